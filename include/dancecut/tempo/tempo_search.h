@@ -1,0 +1,64 @@
+// Global tempo search on a novelty envelope, with explicit half / double / two-thirds handling.
+//
+// Salience over a BPM grid is the product of a Fourier tempogram (peaks at the tempo and its
+// multiples) and an autocorrelation tempogram (peaks at the tempo and its sub-multiples), so only
+// the tempo itself is strong in both (Peeters 2007, "Template-based estimation of time-varying tempo",
+// EURASIP J. Adv. Signal Process.; Grosche & Mueller 2011, IEEE TASLP 19(6)). A weak log-normal
+// prior breaks ties. The winner is then compared explicitly with its x2, x1/2, x3/2 and x2/3
+// relatives (the failures that count, issue 4), and the margin over the best relative is the
+// tempo confidence.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dancecut/core/error.h"
+#include "dancecut/tempo/novelty_envelope.h"
+
+namespace dancecut {
+
+struct tempo_search_options {
+  double min_bpm = 60.0;        // search range, BPM
+  double max_bpm = 200.0;
+  double step_bpm = 0.25;       // grid step, BPM (then refined by parabolic interpolation)
+  double prior_bpm = 120.0;     // centre of the log-normal prior, BPM
+  double prior_octaves = 1.0;   // its standard deviation in octaves (1 = weak)
+  double window_s = 0.0;        // analysis span; 0 = the whole envelope
+};
+
+// A tempo the search considered, and how it relates to the winner.
+struct tempo_candidate {
+  double bpm = 0.0;
+  double score = 0.0;       // salience x prior, 0..1 relative to the grid maximum
+  std::string relation;     // "best", "x2", "x1/2", "x3/2", "x2/3"
+};
+
+struct tempo_search_result {
+  double bpm = 0.0;
+  double confidence = 0.0;  // 0..1: periodicity strength x margin over the best relative
+  double periodicity = 0.0; // normalised autocorrelation at the winning period, 0..1
+  std::vector<tempo_candidate> candidates;  // best first
+  std::vector<double> grid_bpm;             // the grid
+  std::vector<double> salience;             // Fourier x ACF salience per grid BPM (before the prior)
+};
+
+// Salience per grid tempo of one envelope (unnormalised; for summing several envelopes).
+std::vector<double> tempo_salience(const novelty_envelope& e, std::span<const double> grid_bpm);
+
+// The BPM grid of `options` (min..max by step).
+std::vector<double> tempo_grid(const tempo_search_options& options);
+
+// Picks the tempo from a (possibly summed) salience over `grid_bpm`, with the prior and the
+// relative checks. `periodicity` (0..1) is carried into the confidence.
+tempo_search_result pick_tempo(std::span<const double> grid_bpm, std::span<const double> salience,
+                               double periodicity, const tempo_search_options& options);
+
+// Both steps on one envelope. Fails (error_code::value) when the envelope is shorter than 4
+// periods of min_bpm or all zero.
+result<tempo_search_result> search_tempo(const novelty_envelope& e, const tempo_search_options& options = {});
+
+// Normalised autocorrelation (0..1, clamped) of `e` at the period of `bpm`, interpolated.
+double periodicity_at(const novelty_envelope& e, double bpm);
+
+}  // namespace dancecut
