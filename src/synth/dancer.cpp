@@ -1,0 +1,478 @@
+#include "dancecut/synth/dancer.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include <Eigen/Geometry>
+
+#include "dancecut/core/time.h"
+#include "dancecut/synth/perfume_skeleton.h"
+
+namespace dancecut {
+
+namespace {
+
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+
+constexpr double k_pi = std::numbers::pi;
+double rad(double deg) { return deg * k_pi / 180.0; }
+double deg(double r) { return r * 180.0 / k_pi; }
+double smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+double sin2(double s) {
+  const double v = std::sin(k_pi * s);
+  return v * v;
+}
+
+// ---- body constants (cm; from the Perfume offsets, see perfume_skeleton.cpp) ----
+constexpr double k_stand_root_y_cm = 83.0;   // root height while dancing: knees slightly bent (Perfume ~83)
+constexpr double k_step_height_cm = 12.0;    // ankle lift of a step
+constexpr double k_step_forward_cm = 3.0;    // forward excursion of a stepping foot (returns to its spot)
+constexpr double k_jump_height_cm = 10.0;    // rise of root and feet in a jump
+constexpr double k_jump_dip_cm = 4.0;        // knees absorb a jump landing over 0.6 count
+constexpr double k_groove_cm = 1.5;          // the body dips on every count
+constexpr double k_sway_cm = 1.5;            // weight shift left-right, period 2 counts
+constexpr double k_blend_counts = 0.2;       // arm cross-fade half-width around a unit boundary
+constexpr double k_min_ground_counts = 0.25; // a foot stays down at least this long between steps
+
+struct arm_state {
+  Vector3d upper = Vector3d(0, -1, 0);  // upper-arm direction, body frame
+  double flex_deg = 0.0;                 // elbow flexion (0 = straight; elbow angle = 180 - flex)
+  Vector3d bend = Vector3d(0, 0.6, 0.8); // direction the forearm bends towards
+};
+struct arms_state {
+  std::array<arm_state, 2> arm;  // 0 left, 1 right
+};
+
+// Direction of an arm of `side` (0 left = +X, 1 right = -X): elevation from straight down
+// (0 down, 90 horizontal, 180 up) and azimuth from sideways (0) towards the front (90).
+Vector3d arm_dir(int side, double elev_deg, double azim_deg) {
+  const double sx = side == 0 ? 1.0 : -1.0;
+  const double e = rad(elev_deg), a = rad(azim_deg);
+  return Vector3d(sx * std::sin(e) * std::cos(a), -std::cos(e), std::sin(e) * std::sin(a));
+}
+
+const Vector3d k_bend_up_front(0.0, 0.6, 0.8);
+
+arm_state make_arm(int side, double elev, double azim, double flex, Vector3d bend = k_bend_up_front) {
+  arm_state a;
+  a.upper = arm_dir(side, elev, azim);
+  a.flex_deg = flex;
+  a.bend = bend.normalized();
+  return a;
+}
+
+arms_state neutral_arms() {
+  arms_state s;
+  for (int side = 0; side < 2; ++side) s.arm[static_cast<std::size_t>(side)] = make_arm(side, 8.0, 10.0, 12.0);
+  return s;
+}
+
+// The arms of a pattern `v` counts after its unit started (periodic in v, defined for any v).
+arms_state pattern_arms(arm_pattern p, int lead, double v) {
+  arms_state s;
+  const int other = 1 - lead;
+  switch (p) {
+    case arm_pattern::symmetric_pumps: {
+      const double up = 0.5 - 0.5 * std::cos(2.0 * k_pi * v);  // 0 on the count, 1 on the "and"
+      for (int side = 0; side < 2; ++side) {
+        s.arm[static_cast<std::size_t>(side)] = make_arm(side, 35.0 + 55.0 * up, 70.0, 100.0 - 50.0 * up);
+      }
+      break;
+    }
+    case arm_pattern::arm_circles: {
+      const double phi = k_pi * v;  // one circle per 2 counts
+      for (int side = 0; side < 2; ++side) {
+        s.arm[static_cast<std::size_t>(side)] =
+            make_arm(side, 95.0 + 40.0 * std::sin(phi), 15.0 + 40.0 * std::cos(phi), 15.0);
+      }
+      break;
+    }
+    case arm_pattern::mirrored_waves: {
+      const double w = std::sin(k_pi * v);
+      s.arm[static_cast<std::size_t>(lead)] = make_arm(lead, 120.0 + 30.0 * w, 20.0, 15.0 + 15.0 * (0.5 + 0.5 * w));
+      s.arm[static_cast<std::size_t>(other)] = make_arm(other, 60.0 - 20.0 * w, 40.0, 100.0 + 15.0 * (0.5 - 0.5 * w));
+      break;
+    }
+    case arm_pattern::one_arm_points: {
+      const double k = std::floor(v);
+      const double frac = v - k;
+      auto target = [](double count) {
+        const bool even = std::fmod(std::fabs(count), 2.0) < 0.5;
+        return even ? std::array<double, 2>{140.0, 30.0} : std::array<double, 2>{90.0, 80.0};
+      };
+      const auto a = target(k - 1.0), b = target(k);
+      const double t = smoothstep(frac / 0.3);
+      s.arm[static_cast<std::size_t>(lead)] = make_arm(lead, a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, 3.0);
+      const double sx = other == 0 ? 1.0 : -1.0;
+      s.arm[static_cast<std::size_t>(other)] = make_arm(other, 35.0, -20.0, 110.0, Vector3d(-sx, 0.2, 0.4));
+      break;
+    }
+  }
+  return s;
+}
+
+arms_state blend(const arms_state& a, const arms_state& b, double w) {
+  arms_state s;
+  for (std::size_t i = 0; i < 2; ++i) {
+    s.arm[i].upper = ((1.0 - w) * a.arm[i].upper + w * b.arm[i].upper).normalized();
+    s.arm[i].flex_deg = (1.0 - w) * a.arm[i].flex_deg + w * b.arm[i].flex_deg;
+    s.arm[i].bend = ((1.0 - w) * a.arm[i].bend + w * b.arm[i].bend).normalized();
+  }
+  return s;
+}
+
+Vector3d forearm_dir(const arm_state& a) {
+  Vector3d n = a.bend - a.bend.dot(a.upper) * a.upper;
+  if (n.norm() < 1e-6) n = Vector3d(0, 0, 1) - a.upper.z() * a.upper;
+  n.normalize();
+  const double t = rad(a.flex_deg);
+  return (std::cos(t) * a.upper + std::sin(t) * n).normalized();
+}
+
+// BVH Euler angles (degrees) of channels "Yrotation Xrotation Zrotation": R = Ry(a) Rx(b) Rz(c).
+std::array<double, 3> euler_yxz_deg(const Quaterniond& q) {
+  const Eigen::Matrix3d r = q.normalized().toRotationMatrix();
+  const double b = std::asin(std::clamp(-r(1, 2), -1.0, 1.0));
+  const double a = std::atan2(r(0, 2), r(2, 2));
+  const double c = std::atan2(r(1, 0), r(1, 1));
+  return {deg(a), deg(b), deg(c)};
+}
+
+// A step or a jump: the foot (0 left, 1 right, 2 both) leaves at lift_u and lands at land_u
+// (dancer counts).
+struct foot_event {
+  int foot = 0;
+  double lift_u = 0.0;
+  double land_u = 0.0;
+};
+
+std::vector<foot_event> plan_feet(const choreography& c) {
+  std::vector<foot_event> ev;
+  std::array<double, 2> last_land = {-1e9, -1e9};
+  int next_foot = 0;
+  for (const synth_unit& u : c.units) {
+    const int end = u.first_count + u.num_counts;
+    switch (u.feet) {
+      case foot_rhythm::every_count:
+      case foot_rhythm::every_other_count: {
+        const int period = u.feet == foot_rhythm::every_count ? 1 : 2;
+        const double air = u.feet == foot_rhythm::every_count ? 0.5 : 0.75;
+        for (int k = u.first_count; k < end; k += period) {
+          const int f = next_foot;
+          const double land = k;
+          const double lift = std::max(land - air, last_land[static_cast<std::size_t>(f)] + k_min_ground_counts);
+          ev.push_back({f, lift, land});
+          last_land[static_cast<std::size_t>(f)] = land;
+          next_foot = 1 - next_foot;
+        }
+        break;
+      }
+      case foot_rhythm::jumps: {
+        for (int k = u.first_count; k < end; k += 2) {
+          const double land = k;
+          const double lift = std::max(land - 0.5, std::max(last_land[0], last_land[1]) + k_min_ground_counts);
+          ev.push_back({2, lift, land});
+          last_land = {land, land};
+        }
+        break;
+      }
+      case foot_rhythm::hold: break;
+    }
+  }
+  return ev;
+}
+
+struct skeleton_ids {
+  int hips, l_shoulder, l_elbow, l_wrist, r_shoulder, r_elbow, r_wrist;
+  int l_hip, l_knee, l_ankle, r_hip, r_knee, r_ankle;
+};
+
+Vector3d offset_of(const skeleton& s, int p) {
+  const auto& o = s.offsets[static_cast<std::size_t>(p)];
+  return Vector3d(o[0], o[1], o[2]);
+}
+
+// Smooth band-limited noise: a sum of sinusoids between 0.3 and 3 Hz with random phases, of
+// standard deviation `sigma`. A function of time, so the same at every frame rate.
+struct smooth_noise {
+  static constexpr int k_terms = 6;
+  std::array<double, k_terms> freq_hz{}, phase{}, amp{};
+  void init(synth_rng& rng, double sigma) {
+    for (int i = 0; i < k_terms; ++i) {
+      const std::size_t j = static_cast<std::size_t>(i);
+      freq_hz[j] = 0.3 + 2.7 * rng.uniform();
+      phase[j] = 2.0 * k_pi * rng.uniform();
+      amp[j] = sigma * std::sqrt(2.0 / k_terms);
+    }
+  }
+  double at(double t) const {
+    double v = 0.0;
+    for (std::size_t j = 0; j < k_terms; ++j) v += amp[j] * std::sin(2.0 * k_pi * freq_hz[j] * t + phase[j]);
+    return v;
+  }
+};
+
+std::string fmt(double v, int decimals = 3) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(decimals);
+  s << v;
+  return s.str();
+}
+
+std::string label(std::int64_t count) {
+  return std::to_string(count / 8 + 1) + "." + std::to_string(count % 8 + 1);
+}
+
+}  // namespace
+
+result<synth_dance> synthesize_dance(const synth_options& o) {
+  auto bad = [](std::string what, double v, std::string expected) {
+    return make_error(error_code::value, what + " is " + fmt(v, 4) + "; expected " + expected);
+  };
+  if (!(o.bpm >= 40.0 && o.bpm <= 240.0)) return bad("bpm", o.bpm, "40..240");
+  if (!(o.fps >= 10.0 && o.fps <= 480.0)) return bad("fps", o.fps, "10..480");
+  const double beat_s = 60.0 / o.bpm;
+  if (!(o.start_s >= beat_s && o.start_s <= 600.0)) {
+    return bad("start_s", o.start_s, "at least one beat (" + fmt(beat_s) + " s) and at most 600 s, to leave a still lead-in");
+  }
+  if (!(o.jitter_deg >= 0.0 && o.jitter_deg <= 10.0)) return bad("jitter_deg", o.jitter_deg, "0..10");
+  if (!(o.wobble_beats >= 0.0 && o.wobble_beats <= 0.25)) return bad("wobble_beats", o.wobble_beats, "0..0.25");
+  if (!(o.behind_beat_s >= -0.2 && o.behind_beat_s <= 0.3)) return bad("behind_beat_s", o.behind_beat_s, "-0.2..0.3");
+  result<choreography> plan = plan_choreography(o.choreography);
+  if (!plan) return std::move(plan).take_error();
+
+  synth_dance d;
+  d.plan = std::move(*plan);
+  const int n_counts = d.plan.num_counts;
+  for (int k = 0; k <= n_counts; ++k) d.count_times_s.push_back(o.start_s + k * beat_s);
+  d.boundary_counts = d.plan.boundary_counts();
+  for (std::int64_t b : d.boundary_counts) d.boundary_times_s.push_back(d.count_times_s[static_cast<std::size_t>(b)]);
+
+  // ---- the dancer's clock: dancer count x happens at music time start + x*beat + lag + wobble(x)
+  synth_rng rng(o.choreography.seed * 0x2545F4914F6CDD1Dull + 17);
+  const double wob_phase1 = 2.0 * k_pi * rng.uniform(), wob_phase2 = 2.0 * k_pi * rng.uniform();
+  auto wobble_s = [&](double x) {
+    return o.wobble_beats * beat_s *
+           (0.6 * std::sin(2.0 * k_pi * x / 13.0 + wob_phase1) + 0.4 * std::sin(2.0 * k_pi * x / 5.3 + wob_phase2));
+  };
+  auto dancer_time_s = [&](double x) { return o.start_s + x * beat_s + o.behind_beat_s + wobble_s(x); };
+  auto dancer_count = [&](double t) {
+    // Fixed point of x = (t - start - lag - wobble(x)) / beat: a contraction, |wobble'| <= 0.19 beat.
+    double x = (t - o.start_s - o.behind_beat_s) / beat_s;
+    for (int i = 0; i < 30; ++i) x = (t - o.start_s - o.behind_beat_s - wobble_s(x)) / beat_s;
+    return x;
+  };
+
+  // ---- skeleton and its constants
+  motion& m = d.dance;
+  m.skeleton = perfume_like_skeleton();
+  const skeleton& s = m.skeleton;
+  const skeleton_ids id{s.find("Hips"),      s.find("LeftShoulder"), s.find("LeftElbow"),  s.find("LeftWrist"),
+                        s.find("RightShoulder"), s.find("RightElbow"), s.find("RightWrist"), s.find("LeftHip"),
+                        s.find("LeftKnee"),  s.find("LeftAnkle"),   s.find("RightHip"),   s.find("RightKnee"),
+                        s.find("RightAnkle")};
+  const std::array<int, 2> shoulder = {id.l_shoulder, id.r_shoulder}, elbow = {id.l_elbow, id.r_elbow},
+                           wrist = {id.l_wrist, id.r_wrist}, hip = {id.l_hip, id.r_hip},
+                           knee = {id.l_knee, id.r_knee}, ankle = {id.l_ankle, id.r_ankle};
+  const int l_toe = s.find("LeftToe");
+  const Vector3d toe_off = offset_of(s, l_toe), toe_end_off = offset_of(s, l_toe + 1);
+  const double ankle_floor_y = -(toe_off.y() + toe_end_off.y());  // flat foot: toe tip on y = 0
+  std::array<Vector3d, 2> hip_off, home;
+  std::array<double, 2> thigh_len, shin_len;
+  std::array<Vector3d, 2> rest_thigh, rest_shin, rest_upper, rest_fore;
+  for (std::size_t i = 0; i < 2; ++i) {
+    hip_off[i] = offset_of(s, hip[i]);
+    const Vector3d k_off = offset_of(s, knee[i]), a_off = offset_of(s, ankle[i]);
+    thigh_len[i] = k_off.norm();
+    shin_len[i] = a_off.norm();
+    rest_thigh[i] = k_off.normalized();
+    rest_shin[i] = a_off.normalized();
+    rest_upper[i] = offset_of(s, elbow[i]).normalized();
+    rest_fore[i] = offset_of(s, wrist[i]).normalized();
+    home[i] = Vector3d(hip_off[i].x(), ankle_floor_y, hip_off[i].z() + k_off.z() + a_off.z());
+  }
+  const double tpose_root_y = ankle_floor_y - (hip_off[0].y() + offset_of(s, knee[0]).y() + offset_of(s, ankle[0]).y());
+
+  const std::vector<foot_event> events = plan_feet(d.plan);
+  for (const foot_event& e : events) {
+    for (int f = 0; f < 2; ++f) {
+      if (e.foot == f || e.foot == 2) d.landing_times_s[f].push_back(dancer_time_s(e.land_u));
+    }
+  }
+
+  // Jitter generators, one per rotation channel.
+  const std::size_t n_ch = s.num_channels();
+  std::vector<smooth_noise> jitter(n_ch);
+  {
+    synth_rng jrng(o.choreography.seed * 0x9E3779B97F4A7C15ull + 99);
+    for (auto& j : jitter) j.init(jrng, o.jitter_deg);
+  }
+
+  m.frame_time_s = 1.0 / o.fps;
+  const double end_s = o.start_s + (n_counts + 0.5) * beat_s;
+  m.num_frames = static_cast<std::size_t>(frame_at(end_s, m.frame_time_s, rounding::floor)) + 1;
+  m.values.assign(m.num_frames * n_ch, 0.0);
+  m.source = "synth:seed=" + std::to_string(o.choreography.seed);
+
+  const std::vector<synth_unit>& units = d.plan.units;
+  auto unit_arms = [&](int i, double u) {
+    if (i < 0 || i >= static_cast<int>(units.size())) return neutral_arms();
+    const synth_unit& un = units[static_cast<std::size_t>(i)];
+    return pattern_arms(un.arms, un.lead_side, u - un.first_count);
+  };
+  const double nc = static_cast<double>(n_counts);
+
+  for (std::size_t f = 0; f < m.num_frames; ++f) {
+    std::span<double> row = m.frame(f);
+    const double t = time_at(static_cast<std::int64_t>(f), m.frame_time_s);
+    if (f == 0 && o.t_pose) {
+      row[1] = tpose_root_y;  // all rotations zero: the T-pose
+      continue;
+    }
+    const double u = dancer_count(t);
+    // Dance envelope: 0 in the still lead-in and after the end, 1 while dancing.
+    const double env = smoothstep((u + 0.5) / 0.5) * (1.0 - smoothstep((u - nc) / 0.5));
+
+    // Arms: the unit's pattern, cross-faded over +-k_blend_counts around every boundary j (the
+    // start of unit j; j = units.size() is the end), from unit j-1 (neutral before the first) to
+    // unit j (neutral after the last).
+    int ui = -1;
+    for (std::size_t i = 0; i < units.size(); ++i) {
+      if (u >= units[i].first_count) ui = static_cast<int>(i);
+    }
+    if (u >= nc) ui = static_cast<int>(units.size());
+    arms_state arms = unit_arms(ui, u);
+    for (std::size_t j = 0; j <= units.size(); ++j) {
+      const double b = j < units.size() ? units[j].first_count : nc;
+      if (std::fabs(u - b) < k_blend_counts) {
+        const double w = smoothstep((u - b + k_blend_counts) / (2.0 * k_blend_counts));
+        arms = blend(unit_arms(static_cast<int>(j) - 1, u), unit_arms(static_cast<int>(j), u), w);
+        break;
+      }
+    }
+
+    // Feet and root.
+    Vector3d root(k_sway_cm * std::sin(k_pi * u) * env, k_stand_root_y_cm, 0.0);
+    root.y() -= k_groove_cm * (0.5 + 0.5 * std::cos(2.0 * k_pi * u)) * env;
+    std::array<Vector3d, 2> foot = home;
+    for (const foot_event& e : events) {
+      if (u > e.lift_u && u < e.land_u) {
+        const double sp = (u - e.lift_u) / (e.land_u - e.lift_u);
+        if (e.foot == 2) {
+          const double h = k_jump_height_cm * sin2(sp);
+          root.y() += h;
+          foot[0].y() += h;
+          foot[1].y() += h;
+        } else {
+          foot[static_cast<std::size_t>(e.foot)].y() += k_step_height_cm * sin2(sp);
+          foot[static_cast<std::size_t>(e.foot)].z() += k_step_forward_cm * sin2(sp);
+        }
+      } else if (e.foot == 2 && u >= e.land_u && u < e.land_u + 0.6) {
+        root.y() -= k_jump_dip_cm * std::sin(k_pi * (u - e.land_u) / 0.6);
+      }
+    }
+
+    // Root channels: position, no rotation.
+    row[0] = root.x();
+    row[1] = root.y();
+    row[2] = root.z();
+    auto set_rot = [&](int point, const Quaterniond& q) {
+      const auto e = euler_yxz_deg(q);
+      const std::size_t c = s.channel_begin[static_cast<std::size_t>(point)];
+      row[c] = e[0];
+      row[c + 1] = e[1];
+      row[c + 2] = e[2];
+    };
+    for (std::size_t i = 0; i < 2; ++i) {
+      // Arm: shoulder turns the upper arm, elbow the forearm (parents have no rotation).
+      const Quaterniond q_sh = Quaterniond::FromTwoVectors(rest_upper[i], arms.arm[i].upper);
+      const Vector3d fore_local = q_sh.conjugate() * forearm_dir(arms.arm[i]);
+      const Quaterniond q_el = Quaterniond::FromTwoVectors(rest_fore[i], fore_local);
+      set_rot(shoulder[i], q_sh);
+      set_rot(elbow[i], q_el);
+      // Leg: two-bone IK in the plane of hip->ankle and the forward axis (knees bend forward).
+      const Vector3d h = root + hip_off[i];
+      Vector3d to_ankle = foot[i] - h;
+      const double l1 = thigh_len[i], l2 = shin_len[i];
+      const double dist = std::clamp(to_ankle.norm(), std::fabs(l1 - l2) + 1e-3, (l1 + l2) * 0.99999);
+      const Vector3d dir = to_ankle.normalized();
+      Vector3d fwd = Vector3d(0, 0, 1) - dir.z() * dir;
+      fwd.normalize();
+      const double cos_a = std::clamp((l1 * l1 + dist * dist - l2 * l2) / (2.0 * l1 * dist), -1.0, 1.0);
+      const double sin_a = std::sqrt(1.0 - cos_a * cos_a);
+      const Vector3d thigh = cos_a * dir + sin_a * fwd;
+      const Vector3d knee_pos = h + l1 * thigh;
+      const Vector3d shin = (h + dist * dir - knee_pos).normalized();
+      const Quaterniond q_hip = Quaterniond::FromTwoVectors(rest_thigh[i], thigh);
+      const Quaterniond q_knee = Quaterniond::FromTwoVectors(rest_shin[i], q_hip.conjugate() * shin);
+      set_rot(hip[i], q_hip);
+      set_rot(knee[i], q_knee);
+      set_rot(ankle[i], (q_hip * q_knee).conjugate());  // the foot stays flat
+    }
+    if (o.jitter_deg > 0.0) {
+      for (std::size_t c = 0; c < n_ch; ++c) {
+        if (is_rotation(s.channels[c])) row[c] += jitter[c].at(t);
+      }
+    }
+  }
+  return d;
+}
+
+std::string truth_text(const synth_dance& d, const synth_options& o) {
+  std::ostringstream out;
+  out << "# dancecut synthetic dance truth (docs/formats/truth.md): one boundary count per line\n";
+  out << "# bpm " << fmt(o.bpm, 3) << ", count 0 at " << fmt(o.start_s, 3) << " s, fps " << fmt(o.fps, 3)
+      << ", seed " << o.choreography.seed << ", phrases " << o.choreography.num_phrases << "\n";
+  out << "# noise: jitter " << fmt(o.jitter_deg, 2) << " deg, wobble " << fmt(o.wobble_beats, 3)
+      << " beats, behind the beat " << fmt(o.behind_beat_s, 3) << " s\n";
+  out << "# count  label  time_s  cues (the unit starting here)\n";
+  for (std::size_t i = 0; i < d.boundary_counts.size(); ++i) {
+    const std::int64_t c = d.boundary_counts[i];
+    out << c << "  # " << label(c) << "  " << fmt(d.boundary_times_s[i]) << " s";
+    if (i < d.plan.units.size()) {
+      const synth_unit& u = d.plan.units[i];
+      out << "  " << u.num_counts << " counts, arms " << arm_pattern_name(u.arms)
+          << (is_symmetric(u.arms) ? "" : (u.lead_side == 0 ? " (left)" : " (right)")) << ", feet "
+          << foot_rhythm_name(u.feet);
+      if (i > 0) {
+        std::string cues;
+        if (c % 8 == 0) cues += " phrase";
+        if (u.symmetry_switch) cues += " symmetry_switch";
+        if (u.rhythm_change) cues += " rhythm_change";
+        out << "; cues:" << (cues.empty() ? " none" : cues);
+      }
+    } else {
+      out << "  end";
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string truth_times_text(const synth_dance& d) {
+  std::ostringstream out;
+  out << "# dancecut synthetic dance truth as times (music time of each boundary count)\n";
+  for (std::size_t i = 0; i < d.boundary_counts.size(); ++i) {
+    out << fmt(d.boundary_times_s[i], 6) << "s  # count " << d.boundary_counts[i] << "\n";
+  }
+  return out.str();
+}
+
+std::string beats_text(const synth_dance& d) {
+  std::ostringstream out;
+  out << "# count times (s) of the synthetic dance's music, count 0 first\n";
+  for (double t : d.count_times_s) out << fmt(t, 6) << "\n";
+  return out.str();
+}
+
+}  // namespace dancecut
