@@ -1,0 +1,7 @@
+file(GLOB DANCECUT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(dancecut_cli ${DANCECUT_CLI_SOURCES})
+set_target_properties(dancecut_cli PROPERTIES OUTPUT_NAME dancecut RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_include_directories(dancecut_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dancecut_cli PRIVATE dancecut::dancecut CLI11::CLI11 nlohmann_json::nlohmann_json)
+dancecut_set_warnings(dancecut_cli)
+install(TARGETS dancecut_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

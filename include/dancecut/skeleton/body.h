@@ -1,0 +1,80 @@
+// Body roles, body measures and the leading reference pose.
+//
+// Later steps need to know which points are the elbows and toes, how tall the dancer is, which
+// axis is up and what unit the file uses, so thresholds can be relative to the body.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dancecut/core/error.h"
+#include "dancecut/skeleton/forward_kinematics.h"
+#include "dancecut/skeleton/motion.h"
+
+namespace dancecut {
+
+enum class role : int {
+  hips, chest, neck, head,
+  left_shoulder, left_elbow, left_wrist, left_hip, left_knee, left_ankle, left_toe, left_toe_end,
+  right_shoulder, right_elbow, right_wrist, right_hip, right_knee, right_ankle, right_toe, right_toe_end,
+};
+inline constexpr std::size_t k_num_roles = 20;
+
+// "hips", "left_elbow", ... (the keys of a --joints mapping file).
+std::string_view role_name(role r);
+// Parses a role name; empty if unknown.
+std::optional<role> role_from_name(std::string_view name);
+
+// The point index of every role (-1 where not found), and which naming convention matched.
+struct body_roles {
+  std::array<int, k_num_roles> point{};
+  std::string convention;  // "perfume", "cmu", "bandai_namco", "mixamo", "mapping", "mixed"
+  int operator[](role r) const { return point[static_cast<std::size_t>(r)]; }
+  bool has(role r) const { return (*this)[r] >= 0; }
+};
+
+// A mapping from role names to joint names (the --joints JSON file: {"left_elbow": "L_Elbow"}).
+struct joint_mapping {
+  std::vector<std::pair<role, std::string>> entries;
+};
+result<joint_mapping> read_joint_mapping(const std::filesystem::path& path);
+
+// Finds every role by name. Known conventions: Perfume (LeftElbow...), CMU/cgspeed (LeftForeArm...),
+// Bandai Namco (LowerArm_L...), Mixamo ("mixamorig:" prefix), plus a few common variants; a mapping
+// takes precedence. Never fails: missing roles are -1.
+body_roles find_body_roles(const skeleton& s, const joint_mapping* mapping = nullptr);
+
+// Checks that `needed` roles are present. The error lists what is missing, the joint names found,
+// and how to map them with --joints.
+status require_roles(const skeleton& s, const body_roles& roles, std::span<const role> needed);
+
+enum class axis { x, y, z };
+
+// Measures from the rest pose (all channels zero: offsets only).
+struct body_measures {
+  axis up = axis::y;
+  double height = 0.0;      // head top (or head) above the lowest toe, file units
+  double leg_length = 0.0;  // hip -> knee -> ankle, average of both sides, file units
+  std::string unit_guess;   // "cm", "m", "inch", "cmu" (CMU's 1/0.45 inch units) or "unknown"
+  double unit_to_m = 0.0;   // metres per file unit for the guess (0 when unknown)
+};
+
+// Measures the rest pose. Up axis: Y unless the rest pose is clearly taller along Z.
+body_measures measure_body(const skeleton& s, const body_roles& roles);
+
+// The leading reference pose: a T-pose (or any pose) held at frame 0 and not repeated, which many
+// files carry (every Perfume take does). Detected when frame 0 has all rotations near zero, or
+// when frame 0 differs sharply from frame 1 while frames 1.. are continuous.
+struct reference_pose {
+  bool present = false;
+  std::size_t frame = 0;   // the frame holding it (0) when present
+  std::string reason;      // why it was detected, or why not
+};
+reference_pose detect_reference_pose(const motion& m);
+
+}  // namespace dancecut

@@ -1,0 +1,53 @@
+// Forward kinematics: world position and orientation of every joint and End Site, every frame.
+//
+// BVH convention: a point's local transform is a translation by its OFFSET plus its position
+// channels, followed by its rotation channels composed in the order the file lists them
+// (CHANNELS Zrotation Xrotation Yrotation means R = Rz * Rx * Ry, applied to column vectors).
+// World = parent world * local, in one forward pass over the depth-first parent array.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "dancecut/core/error.h"
+#include "dancecut/skeleton/motion.h"
+
+namespace dancecut {
+
+// World positions (file units) and orientations of every point for a range of frames.
+struct poses {
+  std::size_t num_frames = 0;
+  std::size_t num_points = 0;
+  std::size_t first_frame = 0;                 // motion frame of poses frame 0
+  std::vector<Eigen::Vector3d> positions;      // num_frames * num_points, frame-major
+  std::vector<Eigen::Quaterniond> rotations;   // same layout; empty if not requested
+
+  const Eigen::Vector3d& position(std::size_t frame, std::size_t point) const {
+    return positions[frame * num_points + point];
+  }
+  const Eigen::Quaterniond& rotation(std::size_t frame, std::size_t point) const {
+    return rotations[frame * num_points + point];
+  }
+};
+
+struct fk_options {
+  std::size_t first_frame = 0;
+  std::size_t num_frames = static_cast<std::size_t>(-1);  // clamped to the motion's end
+  bool rotations = true;                                   // also keep world orientations
+};
+
+// Local rotation of point `point` in one frame (rotation channels in file order, degrees).
+Eigen::Quaterniond local_rotation(const skeleton& s, std::span<const double> frame, std::size_t point);
+
+// Forward kinematics over a range of frames. Fails (error_code::range) if first_frame is past the end.
+result<poses> forward_kinematics(const motion& m, const fk_options& options = {});
+
+// Forward kinematics of one frame into caller-owned arrays of size num_points (no allocation).
+void forward_kinematics_frame(const skeleton& s, std::span<const double> frame,
+                              std::span<Eigen::Vector3d> positions,
+                              std::span<Eigen::Quaterniond> rotations);
+
+}  // namespace dancecut

@@ -1,0 +1,25 @@
+#include "dancecut/core/time.h"
+
+#include <cassert>
+#include <cmath>
+
+namespace dancecut {
+
+std::int64_t frame_at(double time_s, double frame_time_s, rounding r) {
+  assert(frame_time_s > 0.0);
+  const double q = time_s / frame_time_s;
+  const double nearest = std::floor(q + 0.5);
+  if (std::abs(q - nearest) < 1e-9) return static_cast<std::int64_t>(nearest);
+  switch (r) {
+    case rounding::nearest: return static_cast<std::int64_t>(nearest);
+    case rounding::floor: return static_cast<std::int64_t>(std::floor(q));
+    case rounding::ceil: return static_cast<std::int64_t>(std::ceil(q));
+  }
+  return static_cast<std::int64_t>(nearest);
+}
+
+double time_at(std::int64_t frame, double frame_time_s) {
+  return static_cast<double>(frame) * frame_time_s;
+}
+
+}  // namespace dancecut

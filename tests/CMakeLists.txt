@@ -1,0 +1,46 @@
+# One GoogleTest executable per module folder under tests/unit/ (tests/unit/<module>/*_test.cpp),
+# each test case registered with ctest. Tests that need ../shared/data skip with a message when it
+# is absent (see tests/unit/test_support.h).
+include(GoogleTest)
+
+set(DANCECUT_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder of the shared dance data (tests that need it skip when it is absent)")
+get_filename_component(DANCECUT_SHARED_DATA_DIR "${DANCECUT_SHARED_DATA_DIR}" ABSOLUTE)
+
+file(GLOB DANCECUT_TEST_MODULES LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
+foreach(module_dir ${DANCECUT_TEST_MODULES})
+  if(NOT IS_DIRECTORY ${module_dir})
+    continue()
+  endif()
+  get_filename_component(module ${module_dir} NAME)
+  file(GLOB module_tests CONFIGURE_DEPENDS ${module_dir}/*_test.cpp)
+  if(NOT module_tests)
+    continue()
+  endif()
+  set(target dancecut_${module}_tests)
+  add_executable(${target} ${module_tests})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${target} PRIVATE dancecut::dancecut GTest::gtest GTest::gmock GTest::gtest_main
+                        nlohmann_json::nlohmann_json)
+  target_compile_definitions(${target} PRIVATE
+    DANCECUT_SHARED_DATA_DIR="${DANCECUT_SHARED_DATA_DIR}"
+    DANCECUT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    DANCECUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DANCECUT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  dancecut_set_warnings(${target})
+  # A module may add to its test target (${target}) in tests/unit/<module>/module.cmake.
+  include(${module_dir}/module.cmake OPTIONAL)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endforeach()
+
+# CLI tests: scripts under tests/cli/*.sh, each run with the built binary as $1.
+if(DANCECUT_BUILD_CLI)
+  file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.sh)
+  foreach(script ${cli_tests})
+    get_filename_component(name ${script} NAME_WE)
+    add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:dancecut_cli>)
+    set_tests_properties(cli.${name} PROPERTIES TIMEOUT 600
+      ENVIRONMENT "DANCECUT_SHARED_DATA_DIR=${DANCECUT_SHARED_DATA_DIR};DANCECUT_SOURCE_DIR=${PROJECT_SOURCE_DIR};DANCECUT_BINARY_DIR=${PROJECT_BINARY_DIR}"
+      SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
