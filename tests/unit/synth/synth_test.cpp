@@ -1,0 +1,225 @@
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "dancecut/bvh/reader.h"
+#include "dancecut/bvh/writer.h"
+#include "dancecut/core/time.h"
+#include "dancecut/eval/truth.h"
+#include "dancecut/skeleton/forward_kinematics.h"
+#include "dancecut/synth/dancer.h"
+#include "dancecut/synth/perfume_skeleton.h"
+#include "test_support.h"
+
+namespace dancecut {
+namespace {
+
+double elbow_angle_deg(const poses& p, std::size_t f, int shoulder, int elbow, int wrist) {
+  const Eigen::Vector3d a = p.position(f, static_cast<std::size_t>(shoulder)) - p.position(f, static_cast<std::size_t>(elbow));
+  const Eigen::Vector3d b = p.position(f, static_cast<std::size_t>(wrist)) - p.position(f, static_cast<std::size_t>(elbow));
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / 3.14159265358979323846;
+}
+
+synth_options short_dance(std::uint64_t seed) {
+  synth_options o;
+  o.bpm = 120.0;
+  o.fps = 40.0;
+  o.start_s = 1.5;
+  o.choreography.num_phrases = 3;
+  o.choreography.seed = seed;
+  return o;
+}
+
+TEST(PerfumeSkeleton, LayoutLikeThePerfumeFiles) {
+  const skeleton s = perfume_like_skeleton();
+  EXPECT_EQ(s.num_points(), 28u);
+  EXPECT_EQ(s.num_joints(), 23u);
+  EXPECT_EQ(s.num_channels(), 6u + 22u * 3u);
+  const char* order[] = {"Hips",          "Chest",      "Chest2",        "Chest3",     "Chest4",     "Neck",
+                         "Head",          "Head_End",   "RightCollar",   "RightShoulder", "RightElbow", "RightWrist",
+                         "RightWrist_End", "LeftCollar", "LeftShoulder", "LeftElbow",  "LeftWrist",  "LeftWrist_End",
+                         "RightHip",      "RightKnee",  "RightAnkle",    "RightToe",   "RightToe_End", "LeftHip",
+                         "LeftKnee",      "LeftAnkle",  "LeftToe",       "LeftToe_End"};
+  for (std::size_t i = 0; i < 28; ++i) EXPECT_EQ(s.names[i], order[i]) << i;
+  EXPECT_EQ(s.channels[0], channel::x_position);
+  EXPECT_EQ(s.channels[3], channel::y_rotation);
+  EXPECT_EQ(s.channels[4], channel::x_rotation);
+  EXPECT_EQ(s.channels[5], channel::z_rotation);
+  EXPECT_EQ(s.parents[static_cast<std::size_t>(s.find("RightCollar"))], s.find("Chest4"));
+  EXPECT_DOUBLE_EQ(s.offsets[static_cast<std::size_t>(s.find("LeftElbow"))][0], 26.359998);
+}
+
+TEST(PerfumeSkeleton, SameHierarchyAsAachan) {
+  DANCECUT_REQUIRE_SHARED(path, "perfume/aachan.bvh");
+  const auto m = read_bvh_file(path);
+  ASSERT_TRUE(m) << m.error().describe();
+  const skeleton s = perfume_like_skeleton();
+  ASSERT_EQ(m->skeleton.num_points(), s.num_points());
+  for (std::size_t i = 0; i < s.num_points(); ++i) {
+    EXPECT_EQ(m->skeleton.names[i], s.names[i]);
+    EXPECT_EQ(m->skeleton.parents[i], s.parents[i]);
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(m->skeleton.offsets[i][static_cast<std::size_t>(a)], s.offsets[i][static_cast<std::size_t>(a)], 1e-6);
+  }
+  EXPECT_EQ(m->skeleton.channels, s.channels);
+}
+
+TEST(Synth, DeterministicFromSeed) {
+  const auto a = synthesize_dance(short_dance(7));
+  const auto b = synthesize_dance(short_dance(7));
+  const auto c = synthesize_dance(short_dance(8));
+  ASSERT_TRUE(a && b && c);
+  EXPECT_EQ(a->dance.values, b->dance.values);
+  EXPECT_EQ(a->boundary_counts, b->boundary_counts);
+  EXPECT_NE(a->dance.values, c->dance.values);
+}
+
+TEST(Synth, TimelineAndTruth) {
+  const synth_options o = short_dance(3);
+  const auto d = synthesize_dance(o);
+  ASSERT_TRUE(d) << d.error().describe();
+  const double beat = 0.5;
+  // Ends half a beat after the last count (24): 1.5 + 24.5 * 0.5 = 13.75 s -> frames 0..550.
+  EXPECT_EQ(d->dance.num_frames, 551u);
+  EXPECT_DOUBLE_EQ(d->dance.frame_time_s, 0.025);
+  ASSERT_EQ(d->count_times_s.size(), 25u);
+  EXPECT_DOUBLE_EQ(d->count_times_s[4], 1.5 + 4 * beat);
+  // Every phrase start is a boundary; units are 2, 4 or 8 counts.
+  const std::set<std::int64_t> b(d->boundary_counts.begin(), d->boundary_counts.end());
+  for (int k = 0; k <= 24; k += 8) EXPECT_TRUE(b.count(k)) << k;
+  for (const synth_unit& u : d->plan.units) {
+    EXPECT_TRUE(u.num_counts == 2 || u.num_counts == 4 || u.num_counts == 8);
+    EXPECT_EQ(u.first_count / 8, (u.first_count + u.num_counts - 1) / 8) << "a unit crosses a phrase";
+  }
+  // Inside phrases, with the default probabilities, every boundary changes the foot period.
+  for (std::size_t i = 1; i < d->plan.units.size(); ++i) {
+    if (d->plan.units[i].first_count % 8 != 0) {
+      EXPECT_TRUE(d->plan.units[i].rhythm_change);
+    }
+  }
+  // The truth text parses back to the same counts.
+  const auto t = parse_truth(truth_text(*d, o), "synth");
+  ASSERT_TRUE(t) << t.error().describe();
+  ASSERT_EQ(t->entries.size(), d->boundary_counts.size());
+  for (std::size_t i = 0; i < t->entries.size(); ++i) EXPECT_EQ(t->entries[i].count, d->boundary_counts[i]);
+  const auto tt = parse_truth(truth_times_text(*d), "synth-times");
+  ASSERT_TRUE(tt);
+  EXPECT_NEAR(tt->entries[1].time_s, d->boundary_times_s[1], 1e-6);
+}
+
+TEST(Synth, RejectsBadOptions) {
+  synth_options o = short_dance(1);
+  o.bpm = 20;
+  auto d = synthesize_dance(o);
+  ASSERT_FALSE(d);
+  EXPECT_EQ(d.error().code, error_code::value);
+  EXPECT_NE(d.error().message.find("bpm"), std::string::npos);
+  o = short_dance(1);
+  o.start_s = 0.2;  // less than a beat
+  EXPECT_FALSE(synthesize_dance(o));
+  o = short_dance(1);
+  o.choreography.num_phrases = 0;
+  EXPECT_FALSE(synthesize_dance(o));
+}
+
+// Reads the written BVH back and checks what forward kinematics shows.
+TEST(Synth, FkVisiblePropertiesAfterRoundTrip) {
+  const synth_options o = short_dance(11);
+  const auto d = synthesize_dance(o);
+  ASSERT_TRUE(d);
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "dancecut_synth_test.bvh";
+  ASSERT_TRUE(write_bvh_file(path, d->dance, {0, d->dance.num_frames}));
+  const auto m = read_bvh_file(path);
+  std::filesystem::remove(path);
+  ASSERT_TRUE(m) << m.error().describe();
+  ASSERT_EQ(m->num_frames, d->dance.num_frames);
+  const auto p = forward_kinematics(*m);
+  ASSERT_TRUE(p);
+  const skeleton& s = m->skeleton;
+  const int toe_end[2] = {s.find("LeftToe_End"), s.find("RightToe_End")};
+  const int toe[2] = {s.find("LeftToe"), s.find("RightToe")};
+  // Frame 0: the T-pose, every rotation zero, feet on the floor.
+  for (std::size_t c = 3; c < s.num_channels(); ++c) EXPECT_EQ(m->frame(0)[c], 0.0);
+  EXPECT_NEAR(p->position(0, static_cast<std::size_t>(toe_end[0])).y(), 0.0, 1e-6);
+  // On every planned landing the toe tip is on the floor (y = 0) and the toe is still.
+  const double ft = m->frame_time_s;
+  int checked = 0;
+  for (int f = 0; f < 2; ++f) {
+    for (double t : d->landing_times_s[f]) {
+      const std::int64_t fr = frame_at(t, ft);
+      if (fr < 1 || fr + 1 >= static_cast<std::int64_t>(m->num_frames)) continue;
+      const std::size_t k = static_cast<std::size_t>(fr);
+      EXPECT_NEAR(p->position(k, static_cast<std::size_t>(toe_end[f])).y(), 0.0, 0.3) << "foot " << f << " t " << t;
+      const double speed = (p->position(k + 1, static_cast<std::size_t>(toe[f])) - p->position(k, static_cast<std::size_t>(toe[f]))).norm() / ft;
+      EXPECT_LT(speed, 15.0) << "cm/s, foot " << f << " t " << t;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 5);
+  // No toe goes below the floor; the lifted toe rises clearly above it at times.
+  double lowest = 1e9, highest = -1e9;
+  for (std::size_t k = 0; k < p->num_frames; ++k) {
+    for (int f = 0; f < 2; ++f) {
+      lowest = std::min(lowest, p->position(k, static_cast<std::size_t>(toe_end[f])).y());
+      highest = std::max(highest, p->position(k, static_cast<std::size_t>(toe_end[f])).y());
+    }
+  }
+  EXPECT_GT(lowest, -0.5);
+  EXPECT_GT(highest, 5.0);
+  // Elbow angles: equal in symmetric units, far apart in asymmetric ones (away from the cross-fades).
+  const int ls = s.find("LeftShoulder"), le = s.find("LeftElbow"), lw = s.find("LeftWrist");
+  const int rs = s.find("RightShoulder"), re = s.find("RightElbow"), rw = s.find("RightWrist");
+  for (const synth_unit& u : d->plan.units) {
+    for (double x = u.first_count + 0.3; x < u.first_count + u.num_counts - 0.3; x += 0.1) {
+      const std::size_t k = static_cast<std::size_t>(frame_at(o.start_s + x * 0.5, ft));
+      const double diff = std::fabs(elbow_angle_deg(*p, k, ls, le, lw) - elbow_angle_deg(*p, k, rs, re, rw));
+      if (is_symmetric(u.arms)) {
+        EXPECT_LT(diff, 0.5) << arm_pattern_name(u.arms) << " at count " << x;
+      } else {
+        EXPECT_GT(diff, 50.0) << arm_pattern_name(u.arms) << " at count " << x;
+      }
+    }
+  }
+}
+
+TEST(Synth, TempoAndFrameRateRange) {
+  // The tempo engineer's range: 70-180 BPM at 30/40/60/120 fps.
+  for (double bpm : {70.0, 180.0}) {
+    for (double fps : {30.0, 40.0, 60.0, 120.0}) {
+      synth_options o = short_dance(5);
+      o.bpm = bpm;
+      o.fps = fps;
+      o.choreography.num_phrases = 1;
+      const auto d = synthesize_dance(o);
+      ASSERT_TRUE(d) << bpm << " " << fps;
+      const double end = o.start_s + 8.5 * 60.0 / bpm;
+      EXPECT_NEAR(d->dance.duration_s(), end, 1.0 / fps + 1e-9);
+      for (double v : d->dance.values) ASSERT_TRUE(std::isfinite(v));
+    }
+  }
+}
+
+TEST(Synth, NoiseChangesMotionNotTruth) {
+  synth_options o = short_dance(4);
+  const auto clean = synthesize_dance(o);
+  o.jitter_deg = 1.0;
+  o.wobble_beats = 0.1;
+  o.behind_beat_s = 0.05;
+  const auto noisy = synthesize_dance(o);
+  ASSERT_TRUE(clean && noisy);
+  EXPECT_EQ(clean->boundary_counts, noisy->boundary_counts);
+  EXPECT_NE(clean->dance.values, noisy->dance.values);
+  // The dancer lands late: by 0.05 s plus a wobble of at most 0.1 beat.
+  ASSERT_EQ(clean->landing_times_s[0].size(), noisy->landing_times_s[0].size());
+  for (std::size_t i = 0; i < clean->landing_times_s[0].size(); ++i) {
+    const double late = noisy->landing_times_s[0][i] - clean->landing_times_s[0][i];
+    EXPECT_GE(late, 0.05 - 0.05 - 1e-9);
+    EXPECT_LE(late, 0.05 + 0.05 + 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace dancecut
