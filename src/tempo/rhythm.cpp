@@ -1,16 +1,749 @@
-// Rhythm estimation entry points (include/dancecut/tempo/rhythm.h). Provisional: being written.
+// Rhythm estimation entry points (include/dancecut/tempo/rhythm.h); algorithm in docs/tempo.md.
 #include "dancecut/tempo/rhythm.h"
 
-namespace dancecut {
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numeric>
 
-result<rhythm_estimate> estimate_rhythm(const motion&, const rhythm_options&) {
-  return make_error(error_code::internal, "estimate_rhythm: not implemented yet");
+#include "dancecut/audio/audio_file.h"
+#include "dancecut/core/time.h"
+#include "dancecut/audio/onset_strength.h"
+#include "dancecut/tempo/beat_tracker.h"
+#include "dancecut/tempo/motion_novelty.h"
+#include "dancecut/tempo/tempo_search.h"
+
+namespace dancecut {
+namespace {
+
+constexpr double k_motion_rate_hz = 100.0;      // motion envelopes are resampled to this rate (10 ms beats)
+constexpr double k_count0_early_beats = 0.15;   // count 0 may be this many beats before the dance start
+constexpr double k_min_analysis_s = 4.0;        // shortest signal (after the lead-in) analysed, seconds
+constexpr double k_audio_silence_db = 30.0;     // music starts where the level rises within 30 dB of its 95th percentile
+constexpr double k_audio_floor_dbfs = -60.0;    // ... and above -60 dBFS
+constexpr double k_audio_phrase_decisive = 0.5; // audio phrase confidence from which the audio decides alone
+constexpr double k_tempo_agree = 0.02;          // motion and audio tempi agree within 2 %
+constexpr double k_phase_agree_s = 0.07;        // and their beats within the MIREX 70 ms window
+constexpr double k_low_band_periodicity = 0.25; // low band periodic enough to decide the octave
+constexpr double k_phrase_min_confidence = 0.2; // below this the phrase phase falls back to the prior (count 0 = count 1)
+constexpr double k_half_parity_ratio = 0.5;     // every other beat below half the others' envelope: tempo x1/2
+constexpr double k_double_offbeat_ratio = 0.8;  // off-beats at 80 % of the beats' envelope: tempo x2
+
+std::string fmt(const char* f, double a) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, f, a);
+  return buf;
 }
-result<rhythm_estimate> estimate_rhythm_from_audio(const std::filesystem::path&, const rhythm_options&) {
-  return make_error(error_code::internal, "estimate_rhythm_from_audio: not implemented yet");
+std::string fmt2(const char* f, double a, double b) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, f, a, b);
+  return buf;
 }
-result<rhythm_estimate> estimate_rhythm_combined(const motion&, const std::filesystem::path&, const rhythm_options&) {
-  return make_error(error_code::internal, "estimate_rhythm_combined: not implemented yet");
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const std::size_t k = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+tempo_search_options search_options(const rhythm_options& o) {
+  tempo_search_options t;
+  t.min_bpm = o.min_bpm;
+  t.max_bpm = o.max_bpm;
+  t.prior_bpm = o.prior_bpm;
+  t.prior_octaves = o.prior_octaves;
+  return t;
+}
+
+void add_common_parameters(rhythm_estimate& e, const rhythm_options& o) {
+  e.parameters.emplace_back("min_bpm", o.min_bpm);
+  e.parameters.emplace_back("max_bpm", o.max_bpm);
+  e.parameters.emplace_back("prior_bpm", o.prior_bpm);
+  e.parameters.emplace_back("prior_octaves", o.prior_octaves);
+  e.parameters.emplace_back("tightness", o.tightness);
+  e.parameters.emplace_back("count0_early_beats", k_count0_early_beats);
+  e.parameters.emplace_back("shift_penalty_std", o.shift_penalty);
+  e.parameters.emplace_back("phrase_min_confidence", k_phrase_min_confidence);
+  e.parameters.emplace_back("half_parity_ratio", k_half_parity_ratio);
+  e.parameters.emplace_back("double_offbeat_ratio", k_double_offbeat_ratio);
+  e.parameters.emplace_back("audio_offset_s", o.audio_offset_s);
+}
+
+// Envelope restricted to [begin_s, end_s] (a copy).
+novelty_envelope crop(const novelty_envelope& e, double begin_s, double end_s) {
+  novelty_envelope out;
+  out.rate_hz = e.rate_hz;
+  out.name = e.name;
+  const double dt = 1.0 / e.rate_hz;
+  const std::int64_t n = static_cast<std::int64_t>(e.values.size());
+  const std::int64_t a = std::clamp<std::int64_t>(frame_at(begin_s - e.start_s, dt, rounding::ceil), 0, n);
+  const std::int64_t b = std::clamp<std::int64_t>(frame_at(end_s - e.start_s, dt, rounding::floor) + 1, a, n);
+  out.start_s = e.time_of(static_cast<std::size_t>(a));
+  out.values.assign(e.values.begin() + a, e.values.begin() + b);
+  return out;
+}
+
+// The shared machinery on one (possibly summed) envelope: salience -> tempo -> DP beats.
+struct machinery_result {
+  tempo_search_result tempo;
+  beat_track beats;
+  std::vector<std::string> notes;
+};
+
+machinery_result run_machinery(const novelty_envelope& env, std::span<const double> salience,
+                               std::span<const double> grid, double periodicity, const rhythm_options& o,
+                               double track_from_s) {
+  machinery_result r;
+  const tempo_search_options so = search_options(o);
+  if (o.known_bpm) {
+    r.tempo.bpm = *o.known_bpm;
+    r.tempo.confidence = 1.0;
+    r.tempo.candidates.push_back({*o.known_bpm, 1.0, "given"});
+  } else {
+    r.tempo = pick_tempo(grid, salience, periodicity, so);
+  }
+  beat_track_options bo;
+  bo.tightness = o.tightness;
+  bo.begin_s = track_from_s;
+  r.beats = track_beats(env, r.tempo.bpm, bo);
+  if (o.known_bpm) return r;
+  // Explicit x1/2 and x2 checks on the tracked beats: every other beat clearly weaker means the
+  // winner is a double of the tempo; off-beats as strong as the beats mean it is a half.
+  const double half = r.tempo.bpm / 2.0, dbl = r.tempo.bpm * 2.0;
+  std::string why;
+  double chosen = 0.0;
+  if (half >= o.min_bpm * 0.97 && r.beats.parity_ratio < k_half_parity_ratio) {
+    chosen = half;
+    why = fmt2("every other beat is weaker (parity ratio %.2f < %.2f): halved", r.beats.parity_ratio, k_half_parity_ratio);
+  } else if (dbl <= o.max_bpm * 1.03 && r.beats.offbeat_ratio >= k_double_offbeat_ratio) {
+    chosen = dbl;
+    why = fmt2("off-beats as strong as beats (ratio %.2f >= %.2f): doubled", r.beats.offbeat_ratio, k_double_offbeat_ratio);
+  }
+  if (chosen > 0.0) {
+    const double from = r.tempo.bpm;
+    beat_track alt = track_beats(env, chosen, bo);
+    if (alt.times_s.size() >= 4) {
+      r.notes.push_back(fmt2("tempo %.2f -> %.2f BPM: ", from, chosen) + why);
+      tempo_search_result t = r.tempo;
+      t.bpm = chosen;
+      for (tempo_candidate& c : t.candidates) {
+        if (c.relation == "best") c.relation = chosen < from ? "x2 (rejected by parity)" : "x1/2 (rejected by off-beats)";
+      }
+      t.candidates.insert(t.candidates.begin(), {chosen, t.candidates.empty() ? 0.0 : t.candidates.front().score, "best"});
+      t.confidence *= 0.8;  // the grid disagreed with the beat-level check
+      r.tempo = std::move(t);
+      r.beats = std::move(alt);
+    }
+  } else {
+    r.notes.push_back(fmt2("x1/2 check: parity ratio %.2f; x2 check: off-beat ratio %.2f (tempo kept)", r.beats.parity_ratio,
+                           r.beats.offbeat_ratio));
+  }
+  return r;
+}
+
+// Foote novelty (Foote 2000, ICME "Automatic audio segmentation using a measure of audio novelty")
+// on beat-synchronous feature vectors with a checkerboard kernel of half-width `half` beats,
+// z-scored over the beats.
+std::vector<double> beat_novelty(const std::vector<std::vector<double>>& feats, std::size_t half) {
+  const std::size_t n = feats.size();
+  std::vector<double> nov(n, 0.0);
+  if (n < 2 * half + 1) return nov;
+  auto dist = [&](std::size_t i, std::size_t j) {
+    double s = 0.0;
+    for (std::size_t d = 0; d < feats[i].size(); ++d) {
+      const double x = feats[i][d] - feats[j][d];
+      s += x * x;
+    }
+    return std::sqrt(s);
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    double cross = 0.0, within = 0.0;
+    std::size_t nc = 0, nw = 0;
+    for (std::size_t a = k >= half ? k - half : 0; a < k; ++a) {
+      for (std::size_t b = k; b < std::min(n, k + half); ++b) {
+        cross += dist(a, b);
+        ++nc;
+      }
+      for (std::size_t b = a + 1; b < k; ++b) {
+        within += dist(a, b);
+        ++nw;
+      }
+    }
+    for (std::size_t a = k; a < std::min(n, k + half); ++a) {
+      for (std::size_t b = a + 1; b < std::min(n, k + half); ++b) {
+        within += dist(a, b);
+        ++nw;
+      }
+    }
+    if (nc > 0 && nw > 0) nov[k] = cross / static_cast<double>(nc) - within / static_cast<double>(nw);
+  }
+  return nov;
+}
+
+void zscore(std::vector<double>& v) {
+  if (v.empty()) return;
+  const double mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+  double var = 0.0;
+  for (double x : v) var += (x - mean) * (x - mean);
+  const double sd = std::sqrt(var / static_cast<double>(v.size()));
+  for (double& x : v) x = sd > 1e-12 ? (x - mean) / sd : 0.0;
+}
+
+struct phrase_result {
+  std::size_t offset = 0;
+  double confidence = 0.0;
+  std::vector<std::size_t> starts;
+  std::vector<phrase_shift> shifts;
+};
+
+// Viterbi over the count position (0..7, 0 = count 1) of each beat. A phrase start (position 0)
+// earns the beat's z-scored boundary evidence; a 4-count phrase (position 3 -> 0) or a 12-count
+// phrase (7 -> 4) costs `penalty`. `phase0_bonus` favours count 0 being count 1 (dances start on 1).
+phrase_result phrase_viterbi(const std::vector<double>& ev, bool allow_shifts, double penalty, double phase0_bonus,
+                             const std::vector<double>& times, std::size_t forced_offset = 8) {
+  phrase_result out;
+  const std::size_t n = ev.size();
+  if (n == 0) return out;
+  constexpr double neg = -std::numeric_limits<double>::infinity();
+  auto run = [&](bool shifts, std::size_t forced_start, std::vector<std::array<int, 8>>* back_out,
+                 std::array<double, 8>* final_out) {
+    std::array<double, 8> score{};
+    for (std::size_t s = 0; s < 8; ++s) {
+      // Position of beat 0 is s: the first count 1 is at beat (8 - s) % 8.
+      const std::size_t off = (8 - s) % 8;
+      score[s] = (forced_start < 8 && off != forced_start) ? neg : (off == 0 ? phase0_bonus : 0.0);
+      if (s == 0) score[s] += ev[0];
+    }
+    std::array<int, 8> none{};
+    none.fill(-1);
+    std::vector<std::array<int, 8>> back(n, none);
+    for (std::size_t k = 1; k < n; ++k) {
+      std::array<double, 8> next;
+      next.fill(neg);
+      std::array<int, 8> b{};
+      b.fill(-1);
+      for (int s = 0; s < 8; ++s) {
+        if (score[static_cast<std::size_t>(s)] == neg) continue;
+        auto relax = [&](int to, double cost) {
+          const double v = score[static_cast<std::size_t>(s)] - cost;
+          if (v > next[static_cast<std::size_t>(to)]) {
+            next[static_cast<std::size_t>(to)] = v;
+            b[static_cast<std::size_t>(to)] = s;
+          }
+        };
+        relax((s + 1) % 8, 0.0);
+        if (shifts && s == 3) relax(0, penalty);
+        if (shifts && s == 7) relax(4, penalty);
+      }
+      next[0] += ev[k];
+      score = next;
+      back[k] = b;
+    }
+    if (back_out) *back_out = std::move(back);
+    if (final_out) *final_out = score;
+    return *std::max_element(score.begin(), score.end());
+  };
+  std::vector<std::array<int, 8>> back;
+  std::array<double, 8> final_score{};
+  const double best = run(allow_shifts, forced_offset, &back, &final_score);
+  // Backtrack the positions.
+  std::vector<int> pos(n, 0);
+  int s = static_cast<int>(std::max_element(final_score.begin(), final_score.end()) - final_score.begin());
+  for (std::size_t k = n; k-- > 0;) {
+    pos[k] = s;
+    if (k > 0) s = back[k][static_cast<std::size_t>(s)];
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (pos[k] == 0) out.starts.push_back(k);
+  }
+  out.offset = out.starts.empty() ? 0 : out.starts.front() % 8;
+  // Confidence: margin over the best path with any other initial phase, as a z statistic
+  // (the difference of two phases' sums over P phrases has standard deviation ~ sqrt(2P)).
+  double second = neg;
+  for (std::size_t off = 0; off < 8; ++off) {
+    if (off == out.offset) continue;
+    second = std::max(second, run(allow_shifts, off, nullptr, nullptr));
+  }
+  const double phrases = std::max(1.0, static_cast<double>(n) / 8.0);
+  out.confidence = std::clamp((best - second) / (3.0 * std::sqrt(2.0 * phrases)), 0.0, 1.0);
+  // Shifts: where consecutive phrase starts are not 8 beats apart.
+  if (allow_shifts) {
+    const double without = run(false, forced_offset, nullptr, nullptr);
+    std::size_t count = 0;
+    for (std::size_t i = 1; i < out.starts.size(); ++i) count += (out.starts[i] - out.starts[i - 1]) != 8 ? 1 : 0;
+    for (std::size_t i = 1; i < out.starts.size(); ++i) {
+      if (out.starts[i] - out.starts[i - 1] == 8) continue;
+      phrase_shift ps;
+      ps.beat_index = out.starts[i];
+      ps.time_s = out.starts[i] < times.size() ? times[out.starts[i]] : 0.0;
+      ps.confidence = std::clamp(std::tanh((best - without) / (2.0 * static_cast<double>(count))), 0.0, 1.0);
+      out.shifts.push_back(ps);
+    }
+  }
+  return out;
+}
+
+// Interpolated motion pose at time t (capture seconds).
+std::vector<double> pose_at(const motion_signals& s, double t) {
+  const double t0 = time_at(static_cast<std::int64_t>(s.first_frame), 1.0 / s.frame_rate_hz);
+  const std::size_t n = s.body_speed_height_per_s.size();
+  const double x = std::clamp((t - t0) * s.frame_rate_hz, 0.0, static_cast<double>(n - 1));
+  const auto i0 = static_cast<std::size_t>(x);
+  const std::size_t i1 = std::min(n - 1, i0 + 1);
+  const double w = x - static_cast<double>(i0);
+  std::vector<double> out(s.pose_dim);
+  for (std::size_t d = 0; d < s.pose_dim; ++d) {
+    out[d] = (1.0 - w) * s.pose[i0 * s.pose_dim + d] + w * s.pose[i1 * s.pose_dim + d];
+  }
+  return out;
+}
+
+// Per-beat phrase-boundary evidence from the motion: Foote novelty of the beat-synchronous pose
+// (mean over the beat interval of root-relative effector positions) at 4- and 8-beat scales.
+std::vector<double> motion_phrase_evidence(const motion_signals& s, const std::vector<double>& beats) {
+  std::vector<std::vector<double>> feats;
+  for (std::size_t k = 0; k < beats.size(); ++k) {
+    const double next = k + 1 < beats.size() ? beats[k + 1] : beats[k] + (k > 0 ? beats[k] - beats[k - 1] : 0.5);
+    std::vector<double> f(s.pose_dim, 0.0);
+    constexpr int samples = 4;
+    for (int q = 0; q < samples; ++q) {
+      const std::vector<double> p = pose_at(s, beats[k] + (next - beats[k]) * (static_cast<double>(q) + 0.5) / samples);
+      for (std::size_t d = 0; d < f.size(); ++d) f[d] += p[d] / samples;
+    }
+    feats.push_back(std::move(f));
+  }
+  std::vector<double> a = beat_novelty(feats, 4), b = beat_novelty(feats, 8);
+  zscore(a);
+  zscore(b);
+  for (std::size_t k = 0; k < a.size(); ++k) a[k] = 0.5 * (a[k] + b[k]);
+  zscore(a);
+  return a;
+}
+
+// Per-beat phrase evidence from audio: Foote novelty of beat-synchronous band levels plus the
+// beat's onset strength (accents, crashes), z-scored.
+std::vector<double> audio_phrase_evidence(const onset_analysis& a, const std::vector<double>& beats_song_s) {
+  std::vector<std::vector<double>> feats;
+  std::vector<double> accent;
+  const double dt = 1.0 / a.onset.rate_hz;
+  const auto nf = static_cast<std::int64_t>(a.onset.values.size());
+  for (std::size_t k = 0; k < beats_song_s.size(); ++k) {
+    const double next = k + 1 < beats_song_s.size() ? beats_song_s[k + 1] : beats_song_s[k] + 0.5;
+    const std::int64_t f0 = std::clamp<std::int64_t>(frame_at(beats_song_s[k], dt), 0, nf - 1);
+    const std::int64_t f1 = std::clamp<std::int64_t>(frame_at(next, dt), f0 + 1, nf);
+    std::vector<double> f(a.num_bands, 0.0);
+    for (std::int64_t i = f0; i < f1; ++i) {
+      for (std::size_t b = 0; b < a.num_bands; ++b) {
+        f[b] += a.band_db[static_cast<std::size_t>(i) * a.num_bands + b] / static_cast<double>(f1 - f0);
+      }
+    }
+    feats.push_back(std::move(f));
+    double m = 0.0;
+    for (std::int64_t i = std::max<std::int64_t>(0, f0 - 3); i <= std::min(nf - 1, f0 + 3); ++i) {
+      m = std::max(m, a.onset.values[static_cast<std::size_t>(i)]);
+    }
+    accent.push_back(m);
+  }
+  std::vector<double> nov = beat_novelty(feats, 4);
+  zscore(nov);
+  zscore(accent);
+  for (std::size_t k = 0; k < nov.size(); ++k) nov[k] = 0.5 * (nov[k] + accent[k]);
+  zscore(nov);
+  return nov;
+}
+
+// The phrase grid from per-beat evidence; when the evidence does not pick a phase clearly
+// (confidence < k_phrase_min_confidence), count 0 is taken as count 1 (dances start on 1) and only
+// the 4-count shifts are searched.
+phrase_result decide_phrase(const std::vector<double>& ev, const rhythm_options& o, const std::vector<double>& times,
+                            std::string& source) {
+  phrase_result p = phrase_viterbi(ev, o.detect_phrase_shifts, o.shift_penalty, 1.0, times);
+  if (p.confidence < k_phrase_min_confidence && p.offset != 0) {
+    const double c = p.confidence;
+    p = phrase_viterbi(ev, o.detect_phrase_shifts, o.shift_penalty, 1.0, times, 0);
+    p.confidence = c;
+    source = "prior: count 0 taken as count 1 (" + source + fmt(" evidence weak, confidence %.2f)", c);
+  }
+  return p;
+}
+
+void apply_phrase(rhythm_estimate& e, const phrase_result& p, const std::string& source) {
+  e.phrase_offset_beats = p.offset;
+  e.phrase_start_beats = p.starts;
+  e.shifts = p.shifts;
+  e.shift_found = !p.shifts.empty();
+  e.phrase_origin = {p.confidence, source};
+}
+
+void fill_tempo(rhythm_estimate& e, const machinery_result& r, const std::string& source, bool given) {
+  e.bpm = r.beats.bpm > 0.0 && !given ? r.beats.bpm : r.tempo.bpm;
+  e.bpm_origin = {r.tempo.confidence, given ? "given" : source};
+  e.tempo_candidates_bpm.clear();
+  e.tempo_candidate_scores.clear();
+  for (const tempo_candidate& c : r.tempo.candidates) {
+    e.tempo_candidates_bpm.push_back(c.bpm);
+    e.tempo_candidate_scores.push_back(c.score);
+  }
+  for (const std::string& n : r.notes) e.notes.push_back(n);
+  for (const tempo_candidate& c : r.tempo.candidates) {
+    if (c.relation == "best") continue;
+    e.notes.push_back(fmt2("tempo %.2f BPM rejected: score %.3f", c.bpm, c.score) + " (" + c.relation + " of the winner)");
+  }
+}
+
+// Beats from count 0 on (within [count0, end]).
+void set_beats(rhythm_estimate& e, const beat_track& b, double count0_min_s, double end_s, double shift_s) {
+  e.beat_times_s.clear();
+  e.beat_strength.clear();
+  for (std::size_t i = 0; i < b.times_s.size(); ++i) {
+    const double t = b.times_s[i] - shift_s;
+    if (t < count0_min_s || t > end_s) continue;
+    e.beat_times_s.push_back(t);
+    e.beat_strength.push_back(b.strength[i]);
+  }
+  e.count0_s = e.beat_times_s.empty() ? 0.0 : e.beat_times_s.front();
+}
+
+// Robust constant-tempo grid t_k = a + k P through the tracked beats (two passes dropping beats
+// more than a quarter period off), then the grid's beats within [from_s, end_s].
+void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_envelope& env, double from_s, double end_s) {
+  const std::vector<double>& t = b.times_s;
+  if (t.size() < 4) return;
+  std::vector<bool> use(t.size(), true);
+  double a = t.front(), p = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+  for (int pass = 0; pass < 3; ++pass) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, cnt = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (!use[i]) continue;
+      const auto x = static_cast<double>(i);
+      sx += x; sy += t[i]; sxx += x * x; sxy += x * t[i]; cnt += 1;
+    }
+    if (cnt < 4) break;
+    p = (cnt * sxy - sx * sy) / (cnt * sxx - sx * sx);
+    a = (sy - p * sx) / cnt;
+    for (std::size_t i = 0; i < t.size(); ++i) use[i] = std::abs(t[i] - (a + p * static_cast<double>(i))) <= 0.25 * p;
+  }
+  if (!(p > 0.0)) return;
+  // Refinement: the grid (period within +-2 %, any phase) that maximises the mean of the envelope
+  // (Gaussian-smoothed, sigma 50 ms) at its beats, from the dance start on (a comb search).
+  if (env.values.size() > 8) {
+    std::vector<double> sm(env.values.size());
+    const double sigma = 0.05 * env.rate_hz;
+    const auto radius = static_cast<std::ptrdiff_t>(std::ceil(3.0 * sigma));
+    for (std::size_t i = 0; i < sm.size(); ++i) {
+      double acc = 0.0, ws = 0.0;
+      for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
+        const std::ptrdiff_t j = static_cast<std::ptrdiff_t>(i) + k;
+        if (j < 0 || j >= static_cast<std::ptrdiff_t>(sm.size())) continue;
+        const double w = std::exp(-0.5 * static_cast<double>(k * k) / (sigma * sigma));
+        acc += w * env.values[static_cast<std::size_t>(j)];
+        ws += w;
+      }
+      sm[i] = acc / ws;
+    }
+    auto value_at = [&](double time_s) {
+      const double x = (time_s - env.start_s) * env.rate_hz;
+      if (x < 0.0 || x > static_cast<double>(sm.size() - 1)) return 0.0;
+      const auto i0 = static_cast<std::size_t>(x);
+      const std::size_t i1 = std::min(sm.size() - 1, i0 + 1);
+      const double w = x - static_cast<double>(i0);
+      return (1.0 - w) * sm[i0] + w * sm[i1];
+    };
+    double best = -1.0, best_p = p, best_a = a;
+    const double bpm0 = 60.0 / p;
+    for (double bpm = bpm0 * 0.98; bpm <= bpm0 * 1.02; bpm += 0.02) {
+      const double pp = 60.0 / bpm;
+      for (double ph = 0.0; ph < pp; ph += 0.005) {
+        double acc = 0.0;
+        std::size_t cnt = 0;
+        for (double tk = from_s + ph; tk <= end_s; tk += pp) {
+          acc += value_at(tk);
+          ++cnt;
+        }
+        const double v = cnt > 0 ? acc / static_cast<double>(cnt) : 0.0;
+        if (v > best) {
+          best = v;
+          best_p = pp;
+          best_a = from_s + ph;
+        }
+      }
+    }
+    p = best_p;
+    a = best_a;
+  }
+  std::vector<double> strength_src = b.strength;
+  e.beat_times_s.clear();
+  std::vector<double> strength;
+  const double k0 = std::ceil((from_s - a) / p - 1e-9);
+  for (double k = k0;; k += 1.0) {
+    const double tk = a + k * p;
+    if (tk > end_s) break;
+    e.beat_times_s.push_back(tk);
+    // Strength of the nearest tracked beat.
+    const auto it = std::lower_bound(t.begin(), t.end(), tk);
+    std::size_t j = static_cast<std::size_t>(it - t.begin());
+    if (j >= t.size() || (j > 0 && tk - t[j - 1] < t[j] - tk)) j = j > 0 ? j - 1 : 0;
+    strength.push_back(j < strength_src.size() ? strength_src[j] : 0.0);
+  }
+  e.beat_strength = std::move(strength);
+  e.bpm = 60.0 / p;
+  e.count0_s = e.beat_times_s.empty() ? 0.0 : e.beat_times_s.front();
+  std::size_t inliers = 0;
+  for (bool u : use) inliers += u ? 1 : 0;
+  e.notes.push_back(fmt2("motion beats regularised to a constant-tempo grid (%.0f of %.0f tracked beats within 1/4 beat)",
+                         static_cast<double>(inliers), static_cast<double>(t.size())));
+}
+
+struct motion_analysis {
+  motion_signals signals;
+  novelty_envelope envelope;  // combined, at k_motion_rate_hz
+  machinery_result machinery;
+  double dance_start_s = 0.0;
+  double dance_start_confidence = 0.0;
+  std::vector<double> channel_weights;
+};
+
+result<motion_analysis> analyse_motion(const motion& m, const rhythm_options& o, std::vector<std::string>& notes) {
+  motion_analysis a;
+  result<motion_signals> sig = compute_motion_signals(m, o.mapping);
+  if (!sig) return std::move(sig).take_error();
+  a.signals = std::move(*sig);
+  for (const std::string& n : a.signals.notes) notes.push_back(n);
+  a.dance_start_s = find_dance_start(a.signals, o.still_fraction, o.still_abs_height_per_s, o.still_min_moving_s,
+                                     a.dance_start_confidence);
+  if (o.known_count0_s) a.dance_start_s = std::min(a.dance_start_s, *o.known_count0_s);
+  const double end_s = m.duration_s();
+  if (end_s - a.dance_start_s < k_min_analysis_s) {
+    error e = make_error(error_code::value, fmt2("the dance lasts %.2f s after its still lead-in (ends at %.2f s)", end_s - a.dance_start_s,
+                                                 a.dance_start_s) + fmt("; tempo estimation expects at least %.0f s", k_min_analysis_s));
+    e.file = m.source;
+    return e;
+  }
+  const double from = std::max(0.0, a.dance_start_s - 0.5);
+  const tempo_search_options so = search_options(o);
+  const std::vector<double> grid = tempo_grid(so);
+  std::vector<novelty_envelope> parts;
+  std::vector<double> total(grid.size(), 0.0);
+  for (const novelty_envelope& c : a.signals.channels) {
+    novelty_envelope r = crop(resample_envelope(c, k_motion_rate_hz), from, end_s);
+    std::vector<double> sal = tempo_salience(r, grid);
+    const double smax = *std::max_element(sal.begin(), sal.end());
+    const tempo_search_result own = pick_tempo(grid, sal, 0.0, so);
+    const double w = periodicity_at(r, own.bpm);
+    a.channel_weights.push_back(w);
+    notes.push_back(c.name + fmt2(": own tempo %.2f BPM, periodicity %.3f", own.bpm, w));
+    if (smax > 0.0) {
+      for (std::size_t g = 0; g < grid.size(); ++g) total[g] += w * sal[g] / smax;
+    }
+    parts.push_back(std::move(r));
+  }
+  a.envelope = sum_envelopes(parts, a.channel_weights, "motion_novelty");
+  tempo_search_result first = pick_tempo(grid, total, 0.0, so);
+  const double periodicity = periodicity_at(a.envelope, first.bpm);
+  a.machinery = run_machinery(a.envelope, total, grid, periodicity, o, from);
+  return a;
+}
+
+struct audio_analysis {
+  onset_analysis onsets;
+  machinery_result machinery;
+  double music_start_s = 0.0;  // song time
+  double duration_s = 0.0;
+};
+
+result<audio_analysis> analyse_audio(const std::filesystem::path& song, const rhythm_options& o,
+                                     std::vector<std::string>& notes) {
+  result<audio_clip> clip = read_audio(song);
+  if (!clip) return std::move(clip).take_error();
+  audio_analysis a;
+  a.duration_s = clip->duration_s();
+  a.onsets = analyse_onsets(*clip);
+  notes.push_back(fmt2("audio: %.0f Hz, %.2f s", clip->sample_rate_hz, a.duration_s) + ", " +
+                  std::to_string(clip->source_channels) + " channel(s) mixed to mono");
+  // Music start: the level rises within k_audio_silence_db of its 95th percentile.
+  std::vector<double> lv = a.onsets.rms_db;
+  std::vector<double> sorted = lv;
+  std::sort(sorted.begin(), sorted.end());
+  const double p95 = sorted.empty() ? -120.0 : sorted[static_cast<std::size_t>(0.95 * static_cast<double>(sorted.size() - 1))];
+  const double threshold = std::max(k_audio_floor_dbfs, p95 - k_audio_silence_db);
+  std::size_t start = lv.size();
+  for (std::size_t i = 0; i < lv.size(); ++i) {
+    if (lv[i] >= threshold) {
+      start = i;
+      break;
+    }
+  }
+  if (start == lv.size()) {
+    error e = make_error(error_code::value, fmt("the song is silent (95th-percentile level %.1f dBFS)", p95) +
+                                                fmt("; expected music above %.0f dBFS", k_audio_floor_dbfs));
+    e.file = song.string();
+    return e;
+  }
+  a.music_start_s = a.onsets.onset.time_of(start);
+  if (a.duration_s - a.music_start_s < k_min_analysis_s) {
+    error e = make_error(error_code::value, fmt2("the song has %.2f s of music after %.2f s", a.duration_s - a.music_start_s, a.music_start_s) +
+                                                fmt("; expected at least %.0f s", k_min_analysis_s));
+    e.file = song.string();
+    return e;
+  }
+  const double from = std::max(0.0, a.music_start_s - 0.25);
+  const novelty_envelope env = crop(a.onsets.onset, from, a.duration_s);
+  const tempo_search_options so = search_options(o);
+  const std::vector<double> grid = tempo_grid(so);
+  std::vector<double> sal = tempo_salience(env, grid);
+  const tempo_search_result first = pick_tempo(grid, sal, 0.0, so);
+  double periodicity = periodicity_at(env, first.bpm);
+  // Octave check on the low band (kick and snare body): when it is periodic on its own and its
+  // tempo is x2 or x1/2 of the full band's, the low band's is taken (hi-hats make eighth notes look
+  // like beats in the full band).
+  const novelty_envelope low = crop(a.onsets.low_onset, from, a.duration_s);
+  const std::vector<double> low_sal = tempo_salience(low, grid);
+  const tempo_search_result low_pick = pick_tempo(grid, low_sal, 0.0, so);
+  const double low_periodicity = periodicity_at(low, low_pick.bpm);
+  const double ratio = low_pick.bpm / first.bpm;
+  notes.push_back(fmt2("audio: full-band tempo %.2f BPM, low-band tempo %.2f BPM", first.bpm, low_pick.bpm) +
+                  fmt(" (low-band periodicity %.2f)", low_periodicity));
+  if (!o.known_bpm && low_periodicity >= k_low_band_periodicity &&
+      (std::abs(ratio / 0.5 - 1.0) < 0.04 || std::abs(ratio / 2.0 - 1.0) < 0.04)) {
+    notes.push_back(fmt2("tempo %.2f -> %.2f BPM: the low band (kick/snare) is periodic at the latter", first.bpm, low_pick.bpm));
+    sal = low_sal;
+    periodicity = low_periodicity;
+  }
+  a.machinery = run_machinery(a.onsets.onset, sal, grid, periodicity, o, from);
+  return a;
+}
+
+}  // namespace
+
+result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o) {
+  rhythm_estimate e;
+  add_common_parameters(e, o);
+  e.parameters.emplace_back("still_fraction", o.still_fraction);
+  e.parameters.emplace_back("still_abs_height_per_s", o.still_abs_height_per_s);
+  e.parameters.emplace_back("still_min_moving_s", o.still_min_moving_s);
+  e.parameters.emplace_back("motion_envelope_rate_hz", k_motion_rate_hz);
+  result<motion_analysis> ma = analyse_motion(m, o, e.notes);
+  if (!ma) return std::move(ma).take_error();
+  const motion_analysis& a = *ma;
+  fill_tempo(e, a.machinery, "motion", o.known_bpm.has_value());
+  e.dance_start_s = a.dance_start_s;
+  e.dance_start_origin = {a.dance_start_confidence, "motion: body speed leaves the still lead-in"};
+  const double period = 60.0 / e.bpm;
+  const double count0_min = o.known_count0_s ? *o.known_count0_s - 0.25 * period : a.dance_start_s - k_count0_early_beats * period;
+  set_beats(e, a.machinery.beats, count0_min, m.duration_s(), 0.0);
+  if (e.beat_times_s.empty()) {
+    return make_error(error_code::value, "no beats were found in the motion after its lead-in");
+  }
+  // Motion hits scatter around the music's beats (+-50 ms on the Perfume takes); the music under
+  // a capture keeps its tempo, so the beats are replaced by the robust least-squares grid through them.
+  regularise_beats(e, a.machinery.beats, a.envelope, count0_min, m.duration_s());
+  double mean_strength = 0.0;
+  for (std::size_t i = 0; i < std::min<std::size_t>(4, e.beat_strength.size()); ++i) mean_strength += e.beat_strength[i] / 4.0;
+  e.count0_origin = {o.known_count0_s ? 1.0 : std::clamp(a.dance_start_confidence * (0.5 + mean_strength), 0.0, 1.0),
+                     o.known_count0_s ? "given" : "motion: first tracked beat after the dance start"};
+  const std::vector<double> ev = motion_phrase_evidence(a.signals, e.beat_times_s);
+  std::string src = "motion: pose novelty at 4- and 8-beat scales, count 0 favoured as count 1";
+  const phrase_result p = decide_phrase(ev, o, e.beat_times_s, src);
+  apply_phrase(e, p, src);
+  return e;
+}
+
+result<rhythm_estimate> estimate_rhythm_from_audio(const std::filesystem::path& song, const rhythm_options& o) {
+  rhythm_estimate e;
+  add_common_parameters(e, o);
+  e.parameters.emplace_back("audio_silence_db", k_audio_silence_db);
+  e.parameters.emplace_back("audio_floor_dbfs", k_audio_floor_dbfs);
+  e.parameters.emplace_back("low_band_periodicity", k_low_band_periodicity);
+  result<audio_analysis> aa = analyse_audio(song, o, e.notes);
+  if (!aa) return std::move(aa).take_error();
+  const audio_analysis& a = *aa;
+  fill_tempo(e, a.machinery, "audio", o.known_bpm.has_value());
+  e.dance_start_s = a.music_start_s - o.audio_offset_s;
+  e.dance_start_origin = {0.5, "audio: the music starts (no motion given)"};
+  const double period = 60.0 / e.bpm;
+  set_beats(e, a.machinery.beats, e.dance_start_s - k_count0_early_beats * period, a.duration_s, o.audio_offset_s);
+  if (e.beat_times_s.empty()) return make_error(error_code::value, "no beats were found in the song");
+  e.count0_origin = {0.5, "audio: first beat after the music starts"};
+  std::vector<double> song_beats;
+  for (double t : e.beat_times_s) song_beats.push_back(t + o.audio_offset_s);
+  const std::vector<double> ev = audio_phrase_evidence(a.onsets, song_beats);
+  std::string src = "audio: band-level novelty and beat accents";
+  const phrase_result p = decide_phrase(ev, o, e.beat_times_s, src);
+  apply_phrase(e, p, src);
+  return e;
+}
+
+result<rhythm_estimate> estimate_rhythm_combined(const motion& m, const std::filesystem::path& song,
+                                                 const rhythm_options& o) {
+  rhythm_estimate e;
+  add_common_parameters(e, o);
+  e.parameters.emplace_back("audio_phrase_decisive", k_audio_phrase_decisive);
+  e.parameters.emplace_back("tempo_agree_fraction", k_tempo_agree);
+  e.parameters.emplace_back("phase_agree_s", k_phase_agree_s);
+  result<motion_analysis> ma = analyse_motion(m, o, e.notes);
+  if (!ma) return std::move(ma).take_error();
+  result<audio_analysis> aa = analyse_audio(song, o, e.notes);
+  if (!aa) return std::move(aa).take_error();
+  const motion_analysis& mo = *ma;
+  const audio_analysis& au = *aa;
+  fill_tempo(e, au.machinery, "audio (beats win on timing)", o.known_bpm.has_value());
+  e.dance_start_s = mo.dance_start_s;
+  e.dance_start_origin = {mo.dance_start_confidence, "motion: body speed leaves the still lead-in"};
+  const double period = 60.0 / e.bpm;
+  const double count0_min = o.known_count0_s ? *o.known_count0_s - 0.25 * period : mo.dance_start_s - k_count0_early_beats * period;
+  set_beats(e, au.machinery.beats, count0_min, m.duration_s(), o.audio_offset_s);
+  if (e.beat_times_s.empty()) return make_error(error_code::value, "no audio beats fall within the capture after its lead-in");
+  e.count0_origin = {mo.dance_start_confidence, "audio beat nearest after the motion's dance start"};
+
+  // Sync check: the motion's own beats against the audio's (capture time).
+  audio_sync& sy = e.sync;
+  sy.checked = true;
+  sy.given_offset_s = o.audio_offset_s;
+  sy.motion_bpm = mo.machinery.beats.bpm > 0.0 ? mo.machinery.beats.bpm : mo.machinery.tempo.bpm;
+  sy.audio_bpm = e.bpm;
+  sy.tempo_agrees = std::abs(sy.motion_bpm / sy.audio_bpm - 1.0) <= k_tempo_agree;
+  std::vector<double> residuals;
+  for (double t : mo.machinery.beats.times_s) {
+    if (t < mo.dance_start_s) continue;
+    const auto it = std::lower_bound(e.beat_times_s.begin(), e.beat_times_s.end(), t);
+    double best = std::numeric_limits<double>::infinity();
+    if (it != e.beat_times_s.end()) best = *it - t;
+    if (it != e.beat_times_s.begin() && std::abs(t - *(it - 1)) < std::abs(best)) best = *(it - 1) - t;
+    if (std::abs(best) <= 0.5 * period) residuals.push_back(-best);
+  }
+  sy.residual_offset_s = median(residuals);
+  sy.phase_agrees = std::abs(sy.residual_offset_s) <= k_phase_agree_s;
+  sy.suggested_offset_s = sy.given_offset_s - sy.residual_offset_s;
+  if (!sy.tempo_agrees) {
+    sy.note = fmt2("motion tempo %.2f BPM and audio tempo %.2f BPM disagree", sy.motion_bpm, sy.audio_bpm) +
+              " (is this the song of this capture?)";
+  } else if (!sy.phase_agrees) {
+    sy.note = fmt("motion beats are %+.3f s from the audio beats: the capture may not be synced to the song", sy.residual_offset_s) +
+              fmt("; try --audio-offset %.3f", sy.suggested_offset_s);
+  } else {
+    sy.note = "motion and audio agree on tempo and beat phase";
+  }
+  e.notes.push_back("sync: " + sy.note);
+
+  // Phrase: the audio decides when it is clear, else the motion (with the audio's evidence added).
+  std::vector<double> song_beats;
+  for (double t : e.beat_times_s) song_beats.push_back(t + o.audio_offset_s);
+  const std::vector<double> aev = audio_phrase_evidence(au.onsets, song_beats);
+  const phrase_result pa = phrase_viterbi(aev, o.detect_phrase_shifts, o.shift_penalty, 1.0, e.beat_times_s);
+  if (pa.confidence >= k_audio_phrase_decisive) {
+    apply_phrase(e, pa, "audio: band-level novelty and beat accents (clear)");
+  } else {
+    std::vector<double> mev = motion_phrase_evidence(mo.signals, e.beat_times_s);
+    for (std::size_t k = 0; k < mev.size() && k < aev.size(); ++k) mev[k] += 0.5 * aev[k];
+    zscore(mev);
+    std::string src = fmt("motion (audio phrase evidence ambiguous, confidence %.2f) with the audio's evidence added", pa.confidence);
+    const phrase_result pm = decide_phrase(mev, o, e.beat_times_s, src);
+    apply_phrase(e, pm, src);
+  }
+  return e;
 }
 
 }  // namespace dancecut

@@ -17,10 +17,12 @@ struct onset_options {
   double log_gamma = 100.0;  // log(1 + gamma |X|) compression
   double highpass_s = 0.4;   // local-mean removal window for the flux, seconds
   std::size_t num_bands = 8; // log-spaced bands (60 Hz - 8 kHz) for phrase features
+  double low_band_hz = 400.0; // upper edge of the low band (kick and snare body) for the octave check
 };
 
 struct onset_analysis {
   novelty_envelope onset;        // "spectral_flux", unit standard deviation
+  novelty_envelope low_onset;    // "low_band_flux": the same on the bins below low_band_hz
   std::vector<double> band_db;   // frames x num_bands, row-major, band energy in dB
   std::size_t num_bands = 0;
   std::vector<double> rms_db;    // per frame, signal level in dB full scale (silence detection)

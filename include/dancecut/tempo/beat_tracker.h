@@ -27,9 +27,12 @@ struct beat_track_options {
 struct beat_track {
   std::vector<double> times_s;   // increasing
   std::vector<double> strength;  // per beat: local envelope maximum / the envelope's 95th percentile, clamped to 1
+  std::vector<double> envelope_at_beat;  // per beat: the local envelope maximum itself (unit-std envelope)
   double bpm = 0.0;              // 60 / the least-squares slope of beat time against beat index
   double score = 0.0;            // mean strength of the beats (0..1)
   double offbeat_ratio = 0.0;    // mean envelope at half-way points / mean at beats (x2 evidence)
+  double parity_ratio = 1.0;     // mean envelope of the weaker of even/odd beats over the stronger's (x1/2 evidence)
+  std::size_t strong_parity = 0; // 0 when the even beats are the stronger, 1 when the odd ones are
 };
 
 // Tracks beats at the tempo `bpm` through `e`. Returns no beats for an all-zero envelope.

@@ -1,0 +1,200 @@
+// Global tempo search (include/dancecut/tempo/tempo_search.h).
+//
+// Salience(f) = F(f) * max(0, A(f)): F is the mean magnitude of a Hann-windowed Fourier tempogram
+// over 8 s windows (Grosche & Mueller 2011), A the mean normalised autocorrelation at the period
+// 60/f over the same windows. F peaks at the tempo and its multiples, A at the tempo and its
+// sub-multiples, so their product keeps the tempo itself (Peeters 2007). Local windows (hop 2 s)
+// keep a drifting tempo from smearing the peak.
+#include "dancecut/tempo/tempo_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace dancecut {
+namespace {
+
+constexpr double k_window_s = 8.0;     // local tempogram window, seconds (>= 8 beats at 60 BPM)
+constexpr double k_search_rate_hz = 100.0;  // envelopes faster than this are resampled down first
+constexpr double k_relative_tolerance = 0.03;  // a relative (x2, x2/3, ...) is looked for within +-3 %
+
+struct windowed_analysis {
+  std::vector<double> fourier;  // per grid tempo, mean magnitude
+  std::vector<double> acf;      // per grid tempo, mean normalised autocorrelation
+};
+
+windowed_analysis analyse(const novelty_envelope& e, std::span<const double> grid_bpm) {
+  windowed_analysis out;
+  out.fourier.assign(grid_bpm.size(), 0.0);
+  out.acf.assign(grid_bpm.size(), 0.0);
+  const std::size_t n = e.values.size();
+  if (n < 4) return out;
+  const double rate = e.rate_hz;
+  const std::size_t win = std::min(n, static_cast<std::size_t>(std::round(k_window_s * rate)));
+  const std::size_t hop = std::max<std::size_t>(1, win / 4);
+  double max_lag = 0.0;
+  for (double f : grid_bpm) max_lag = std::max(max_lag, 60.0 / f * rate);
+  const std::size_t lag_count = std::min(win - 1, static_cast<std::size_t>(std::ceil(max_lag)) + 2);
+  std::vector<double> hann(win);
+  for (std::size_t i = 0; i < win; ++i) {
+    hann[i] = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * (static_cast<double>(i) + 0.5) / static_cast<double>(win));
+  }
+  std::vector<double> seg(win), r(lag_count + 1);
+  std::vector<std::size_t> starts;
+  for (std::size_t begin = 0; begin + win <= n; begin += hop) starts.push_back(begin);
+  if (starts.empty() || starts.back() + win < n) starts.push_back(n - win);  // the last window ends at the end
+  std::size_t windows = 0;
+  for (const std::size_t begin : starts) {
+    double mean = 0.0;
+    for (std::size_t i = 0; i < win; ++i) mean += e.values[begin + i];
+    mean /= static_cast<double>(win);
+    double energy = 0.0;
+    for (std::size_t i = 0; i < win; ++i) {
+      seg[i] = e.values[begin + i] - mean;
+      energy += seg[i] * seg[i];
+    }
+    if (energy <= 1e-12) continue;  // a silent window says nothing about tempo
+    ++windows;
+    // Autocorrelation (unbiased, normalised by lag 0).
+    for (std::size_t l = 0; l <= lag_count; ++l) {
+      double s = 0.0;
+      for (std::size_t i = 0; i + l < win; ++i) s += seg[i] * seg[i + l];
+      r[l] = s / static_cast<double>(win - l);
+    }
+    const double r0 = r[0];
+    for (std::size_t g = 0; g < grid_bpm.size(); ++g) {
+      const double lag = 60.0 / grid_bpm[g] * rate;
+      const auto l0 = static_cast<std::size_t>(lag);
+      const double w = lag - static_cast<double>(l0);
+      if (l0 + 1 > lag_count) continue;
+      out.acf[g] += ((1.0 - w) * r[l0] + w * r[l0 + 1]) / r0;
+    }
+    // Fourier tempogram by phasor recursion, normalised by the window's energy.
+    const double norm = std::sqrt(energy);
+    for (std::size_t g = 0; g < grid_bpm.size(); ++g) {
+      const double omega = 2.0 * std::numbers::pi * grid_bpm[g] / 60.0 / rate;
+      const double c = std::cos(omega), s = std::sin(omega);
+      double re = 0.0, im = 0.0, pr = 1.0, pi = 0.0;
+      for (std::size_t i = 0; i < win; ++i) {
+        const double v = seg[i] * hann[i];
+        re += v * pr;
+        im -= v * pi;
+        const double npr = pr * c - pi * s;
+        pi = pr * s + pi * c;
+        pr = npr;
+      }
+      out.fourier[g] += std::sqrt(re * re + im * im) / norm;
+    }
+  }
+  if (windows > 0) {
+    for (double& v : out.fourier) v /= static_cast<double>(windows);
+    for (double& v : out.acf) v /= static_cast<double>(windows);
+  }
+  return out;
+}
+
+novelty_envelope for_search(const novelty_envelope& e) {
+  if (e.rate_hz > k_search_rate_hz * 1.01) return resample_envelope(e, k_search_rate_hz);
+  return e;
+}
+
+double score_near(std::span<const double> grid, std::span<const double> score, double bpm, double& at_bpm) {
+  double best = 0.0;
+  at_bpm = 0.0;
+  for (std::size_t g = 0; g < grid.size(); ++g) {
+    if (std::abs(grid[g] / bpm - 1.0) <= k_relative_tolerance && score[g] > best) {
+      best = score[g];
+      at_bpm = grid[g];
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<double> tempo_grid(const tempo_search_options& o) {
+  std::vector<double> grid;
+  for (double f = o.min_bpm; f <= o.max_bpm + 1e-9; f += o.step_bpm) grid.push_back(f);
+  return grid;
+}
+
+std::vector<double> tempo_salience(const novelty_envelope& e, std::span<const double> grid_bpm) {
+  const novelty_envelope s = for_search(e);
+  const windowed_analysis a = analyse(s, grid_bpm);
+  double fmax = 0.0;
+  for (double v : a.fourier) fmax = std::max(fmax, v);
+  std::vector<double> sal(grid_bpm.size(), 0.0);
+  if (fmax <= 0.0) return sal;
+  for (std::size_t g = 0; g < grid_bpm.size(); ++g) sal[g] = a.fourier[g] / fmax * std::max(0.0, a.acf[g]);
+  return sal;
+}
+
+double periodicity_at(const novelty_envelope& e, double bpm) {
+  const novelty_envelope s = for_search(e);
+  const double grid[1] = {bpm};
+  const windowed_analysis a = analyse(s, grid);
+  return std::clamp(a.acf[0], 0.0, 1.0);
+}
+
+tempo_search_result pick_tempo(std::span<const double> grid_bpm, std::span<const double> salience,
+                               double periodicity, const tempo_search_options& o) {
+  tempo_search_result out;
+  out.grid_bpm.assign(grid_bpm.begin(), grid_bpm.end());
+  out.salience.assign(salience.begin(), salience.end());
+  if (grid_bpm.empty()) return out;
+  double smax = 0.0;
+  for (double v : salience) smax = std::max(smax, v);
+  std::vector<double> score(grid_bpm.size(), 0.0);
+  for (std::size_t g = 0; g < grid_bpm.size(); ++g) {
+    const double octaves = std::log2(grid_bpm[g] / o.prior_bpm) / o.prior_octaves;
+    score[g] = (smax > 0.0 ? salience[g] / smax : 0.0) * std::exp(-0.5 * octaves * octaves);
+  }
+  const auto best_it = std::max_element(score.begin(), score.end());
+  const auto b = static_cast<std::size_t>(best_it - score.begin());
+  double best_bpm = grid_bpm[b];
+  if (b > 0 && b + 1 < score.size()) {  // parabolic refinement between grid points
+    const double y0 = score[b - 1], y1 = score[b], y2 = score[b + 1];
+    const double den = y0 - 2.0 * y1 + y2;
+    if (den < 0.0) best_bpm += std::clamp(0.5 * (y0 - y2) / den, -0.5, 0.5) * (grid_bpm[b + 1] - grid_bpm[b]);
+  }
+  const double best_score = score[b];
+  out.bpm = best_bpm;
+  out.candidates.push_back({best_bpm, best_score, "best"});
+  const std::pair<double, const char*> relatives[] = {{2.0, "x2"}, {0.5, "x1/2"}, {1.5, "x3/2"}, {2.0 / 3.0, "x2/3"}};
+  double worst_margin_score = 0.0;
+  for (const auto& [factor, name] : relatives) {
+    const double target = best_bpm * factor;
+    if (target < o.min_bpm * (1.0 - k_relative_tolerance) || target > o.max_bpm * (1.0 + k_relative_tolerance)) continue;
+    double at = 0.0;
+    const double s = score_near(grid_bpm, score, target, at);
+    out.candidates.push_back({at > 0.0 ? at : target, s, name});
+    worst_margin_score = std::max(worst_margin_score, s);
+  }
+  std::stable_sort(out.candidates.begin() + 1, out.candidates.end(),
+                   [](const tempo_candidate& x, const tempo_candidate& y) { return x.score > y.score; });
+  out.periodicity = std::clamp(periodicity, 0.0, 1.0);
+  const double margin = best_score > 0.0 ? 1.0 - worst_margin_score / best_score : 0.0;
+  out.confidence = std::clamp(std::sqrt(out.periodicity) * margin, 0.0, 1.0);
+  return out;
+}
+
+result<tempo_search_result> search_tempo(const novelty_envelope& e, const tempo_search_options& o) {
+  if (e.rate_hz <= 0.0) return make_error(error_code::value, "tempo search: envelope rate must be > 0");
+  const double min_len_s = 4.0 * 60.0 / o.min_bpm;
+  if (e.duration_s() < min_len_s) {
+    return make_error(error_code::value, "tempo search: the signal lasts " + std::to_string(e.duration_s()) +
+                                             " s; expected at least " + std::to_string(min_len_s) +
+                                             " s (4 beats at the slowest tempo searched)");
+  }
+  bool any = false;
+  for (double v : e.values) any = any || v > 0.0;
+  if (!any) return make_error(error_code::value, "tempo search: the novelty envelope is all zero (no events)");
+  const std::vector<double> grid = tempo_grid(o);
+  const std::vector<double> sal = tempo_salience(e, grid);
+  tempo_search_result r = pick_tempo(grid, sal, 0.0, o);
+  r.periodicity = periodicity_at(e, r.bpm);
+  const tempo_search_result again = pick_tempo(grid, sal, r.periodicity, o);
+  return again;
+}
+
+}  // namespace dancecut
