@@ -1,0 +1,74 @@
+// dancecut segment FILE.bvh [tempo options] [--method M] [--format text|json|csv|audacity] [-o OUT]:
+// choreography boundaries on the music's counts (docs/cli/segment.md, docs/segmentation.md).
+#include <memory>
+
+#include "common.h"
+#include "dancecut/bvh/reader.h"
+#include "dancecut/features/feature_set.h"
+#include "dancecut/segment/report.h"
+#include "dancecut/segment/segmentation.h"
+#include "tempo_options.h"
+
+namespace dancecut::cli {
+
+namespace {
+
+struct segment_cli {
+  std::string path;
+  std::string format;
+  std::string output;
+  tempo_options tempo;
+  analysis_options analysis;
+  method_options methods;
+};
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+void run_segment(const segment_cli& o) {
+  std::string format = o.format;
+  if (format.empty()) {
+    if (ends_with(o.output, ".json")) format = "json";
+    else if (ends_with(o.output, ".csv")) format = "csv";
+    else if (ends_with(o.output, ".txt") || ends_with(o.output, ".labels")) format = "audacity";
+    else format = (o.output.empty() || o.output == "-") && !stdout_is_terminal() ? "json" : "text";
+  }
+  if (format != "text" && format != "json" && format != "csv" && format != "audacity")
+    die_usage("unknown --format \"" + format + "\"; expected text, json, csv or audacity");
+  segment_options so = o.methods.segment;
+  so.which = parse_method(o.methods.method_name);
+
+  motion m = unwrap(read_bvh_file(o.path));
+  joint_mapping mapping_storage;
+  const joint_mapping* mapping = load_mapping(o.analysis, mapping_storage);
+  const body_roles roles = find_body_roles(m.skeleton, mapping);
+  const feature_set f = unwrap(extract_features(m, o.analysis.features, &roles));
+  const resolved_tempo tempo = resolve_tempo(o.tempo, m, mapping);
+  const segmentation s = unwrap(segment(f, tempo.grid, so));
+  const report_context ctx{o.path, tempo.source};
+  write_output(o.output, [&](std::ostream& out) {
+    if (format == "json") write_segmentation_json(out, s, f, tempo.grid, ctx);
+    else if (format == "csv") write_segmentation_csv(out, s, tempo.grid);
+    else if (format == "audacity") write_segmentation_audacity(out, s, tempo.grid);
+    else write_segmentation_text(out, s, f, tempo.grid, ctx);
+  });
+}
+
+}  // namespace
+
+void register_segment(CLI::App& app) {
+  auto o = std::make_shared<segment_cli>();
+  auto* sub = app.add_subcommand("segment", "Cut a dance into choreography units on the music's counts");
+  sub->add_option("file", o->path, "BVH file")->required();
+  add_tempo_options(*sub, o->tempo);
+  add_method_options(*sub, o->methods);
+  add_analysis_options(*sub, o->analysis);
+  sub->add_option("--format", o->format,
+                  "text, json, csv or audacity (default: from -o's extension, else text on a terminal, json "
+                  "when piped)");
+  sub->add_option("-o,--output", o->output, "Output file (default: standard output); written atomically");
+  sub->callback([o] { run_segment(*o); });
+}
+
+}  // namespace dancecut::cli

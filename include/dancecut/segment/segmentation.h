@@ -1,0 +1,120 @@
+// Choreography segmentation on the music's counts: the method of Okada et al. 2015, the baselines
+// it was compared with, and dancecut's own method. This is the API the CLI, plots, the viewer and
+// the clip exporter build on:
+//
+//   auto features = extract_features(motion);                       // features/feature_set.h
+//   auto grid = count_grid::from_tempo(130, 2.8, motion.frame_time_s, motion.num_frames);
+//   auto result = segment(*features, *grid, segment_options{});     // method::dancecut
+//   for (const boundary& b : result->boundaries) ... b.count, b.frame, b.time_s, b.cues, b.score
+//   for (const segment_span& s : result->segments) ... s.start_count, s.end_count
+//
+// Methods (docs/segmentation.md has the details and the evaluation):
+//   tempo              rule 1: every phrase start (8th count).
+//   symmetry           rules 1 + 2: plus arm symmetry switches within beta of a count.
+//   landing            rule 1 plus every landing moved onto a count (after Masurelle et al. 2013).
+//   okada2015          rules 1 + 2 + 3: symmetry candidates minus the counts of even-rhythm landings.
+//   shiratori          Weight Effort minima moved to the nearest count (Shiratori et al. 2006).
+//   shiratori+landing  the same minus the counts of even-rhythm landings.
+//   dancecut           okada2015's cues plus a pose/rhythm novelty score per count, adjacent
+//                      boundaries resolved by score (the paper's own suggestion), rule 1 kept.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dancecut/core/error.h"
+#include "dancecut/features/feature_set.h"
+#include "dancecut/segment/count_grid.h"
+#include "dancecut/segment/rules.h"
+
+namespace dancecut {
+
+enum class method { tempo, symmetry, landing, okada2015, shiratori, shiratori_landing, dancecut };
+
+// "tempo", "symmetry", "landing", "okada2015", "shiratori", "shiratori+landing", "dancecut".
+std::string_view method_name(method m);
+// Parses a method name (also accepts "shiratori_landing"); empty if unknown.
+std::optional<method> method_from_name(std::string_view name);
+// Every method, in the order above.
+std::span<const method> all_methods();
+
+// Why a count is a boundary: a bit set.
+enum cue : std::uint32_t {
+  cue_tempo = 1u << 0,     // rule 1: a phrase start
+  cue_symmetry = 1u << 1,  // rule 2: an arm symmetry switch near this count
+  cue_landing = 1u << 2,   // a foot landing moved onto this count
+  cue_effort = 1u << 3,    // a Weight Effort minimum nearest this count
+  cue_novelty = 1u << 4,   // dancecut: the movement before and after this count differs
+  cue_rhythm = 1u << 5,    // dancecut: the foot rhythm changes at this count
+};
+// Names of the cues set in `cues`, in bit order: "tempo", "symmetry", "landing", "effort",
+// "novelty", "rhythm".
+std::vector<std::string_view> cue_names(std::uint32_t cues);
+
+// Every parameter of the segmentation, with its unit (docs/segmentation.md justifies the defaults).
+struct segment_options {
+  method which = method::dancecut;
+  // Okada et al.'s beta: candidates within this many beats of a count move onto it.
+  double beta_beats = 0.25;
+  // Landings of the two feet closer than this are one event (a jump's two feet).
+  double landing_merge_beats = 0.125;
+  // Two landing intervals are equal ("even rhythm") when they differ by at most this: half of
+  // the smallest rhythmic difference dancers make (an eighth note, half a beat).
+  double even_tolerance_beats = 0.25;
+
+  // dancecut method only.
+  int novelty_window_counts = 2;        // counts compared on either side of a count
+  double novelty_weight = 1.0;          // weight of the novelty (robust z-score) in the score
+  double symmetry_weight = 1.0;         // weight of a surviving symmetry switch
+  double rhythm_weight = 0.5;           // weight of a change of foot rhythm
+  double effort_weight = 0.25;          // weight of a Weight Effort minimum at the count
+  double even_penalty = 1.0;            // subtracted when the count is an even-rhythm landing
+  double odd_count_penalty = 0.75;      // subtracted on odd counts of the phrase (2, 4, 6, 8)
+  double score_threshold = 1.5;         // a count becomes a boundary when its score reaches this
+  int min_gap_counts = 2;               // boundaries closer than this keep the stronger one
+};
+
+// One boundary: a count of the grid where a segment starts.
+struct boundary {
+  std::size_t count = 0;   // 0-based count index
+  std::int64_t frame = 0;  // its frame (count_grid::frame)
+  double time_s = 0.0;     // its time (count_grid::time_s)
+  std::uint32_t cues = 0;  // bit set of `cue`
+  double score = 0.0;      // method-specific strength; rule 1 boundaries and the fixed-rule
+                           // methods score 1 per cue; dancecut its combined score
+};
+
+// One segment: from a boundary to the next (the last ends at the last count).
+struct segment_span {
+  std::size_t start_count = 0, end_count = 0;
+  std::int64_t start_frame = 0, end_frame = 0;
+  double start_s = 0.0, end_s = 0.0;
+  std::uint32_t cues = 0;  // cues of the boundary that starts it (0 when count 0 is no boundary)
+};
+
+struct segmentation {
+  method which = method::dancecut;
+  segment_options options;
+  std::vector<boundary> boundaries;      // sorted by count
+  std::vector<segment_span> segments;    // cover counts [0, last count]
+  // Diagnostics (also written to JSON).
+  std::vector<std::size_t> symmetry_candidates;  // counts from rule 2 before removal
+  std::vector<std::size_t> removed_counts;       // candidates removed as inside a segment
+  std::vector<landing> landings;                 // rule 3's landings of both feet
+  std::vector<double> count_scores;              // dancecut: score per count (empty otherwise)
+};
+
+// Segments the features on the grid with options.which. Fails with error_code::value when an
+// option is out of range, error_code::usage when the grid and the features disagree (frame time
+// or frame count) or the grid has fewer than 2 counts.
+result<segmentation> segment(const feature_set& features, const count_grid& grid, const segment_options& options);
+
+// Builds the segments covering [count 0, last count] from sorted boundaries.
+std::vector<segment_span> segments_from_boundaries(std::span<const boundary> boundaries, const count_grid& grid);
+
+}  // namespace dancecut

@@ -1,0 +1,211 @@
+#include "dancecut/segment/count_grid.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "dancecut/core/time.h"
+
+namespace dancecut {
+
+namespace {
+
+status check_common(double frame_time_s, std::size_t num_frames, int phrase_length, int phrase_offset) {
+  if (!(frame_time_s > 0.0) || !std::isfinite(frame_time_s))
+    return make_error(error_code::value, "count grid: frame time must be > 0 s, found " + std::to_string(frame_time_s));
+  if (num_frames == 0) return make_error(error_code::range, "count grid: the motion has 0 frames; expected at least 1");
+  if (phrase_length < 1 || phrase_length > 64)
+    return make_error(error_code::value,
+                      "count grid: phrase length must be 1..64 counts (8 or 4 in practice), found " +
+                          std::to_string(phrase_length));
+  if (phrase_offset < 0)
+    return make_error(error_code::value,
+                      "count grid: phrase offset must be >= 0 counts, found " + std::to_string(phrase_offset));
+  return ok_status();
+}
+
+}  // namespace
+
+result<count_grid> count_grid::from_tempo(double bpm, double start_s, double frame_time_s, std::size_t num_frames,
+                                          int phrase_length, int phrase_offset) {
+  if (auto s = check_common(frame_time_s, num_frames, phrase_length, phrase_offset); !s) return s.error();
+  if (!std::isfinite(bpm) || bpm <= 0.0 || bpm > 1000.0)
+    return make_error(error_code::value, "tempo must be in (0, 1000] BPM, found " + std::to_string(bpm));
+  if (!std::isfinite(start_s) || start_s < 0.0)
+    return make_error(error_code::value,
+                      "time of the first count must be a finite time >= 0 s, found " + std::to_string(start_s));
+  const double duration_s = time_at(static_cast<std::int64_t>(num_frames) - 1, frame_time_s);
+  const double beat = 60.0 / bpm;
+  std::vector<double> times;
+  const double end_s = duration_s + 0.5 * frame_time_s;
+  for (std::size_t k = 0;; ++k) {
+    const double t = start_s + static_cast<double>(k) * beat;
+    if (t > end_s) break;
+    times.push_back(t);
+  }
+  if (times.empty())
+    return make_error(error_code::range, "the first count (" + std::to_string(start_s) +
+                                             " s) lies after the end of the motion (" + std::to_string(duration_s) +
+                                             " s)");
+  count_grid g;
+  g.frame_time_s_ = frame_time_s;
+  g.num_frames_ = num_frames;
+  g.phrase_length_ = phrase_length;
+  g.phrase_offset_ = phrase_offset;
+  g.times_s_ = std::move(times);
+  g.frames_.reserve(g.times_s_.size());
+  const auto last = static_cast<std::int64_t>(num_frames) - 1;
+  for (double t : g.times_s_) g.frames_.push_back(std::clamp(frame_at(t, frame_time_s), std::int64_t{0}, last));
+  return g;
+}
+
+result<count_grid> count_grid::from_beats(std::vector<double> beat_times_s, double frame_time_s,
+                                          std::size_t num_frames, int phrase_length, int phrase_offset) {
+  if (auto s = check_common(frame_time_s, num_frames, phrase_length, phrase_offset); !s) return s.error();
+  for (std::size_t i = 0; i < beat_times_s.size(); ++i) {
+    if (!std::isfinite(beat_times_s[i]))
+      return make_error(error_code::value, "beat " + std::to_string(i + 1) + " is not a finite time");
+    if (i > 0 && !(beat_times_s[i] > beat_times_s[i - 1]))
+      return make_error(error_code::value, "beat times must increase strictly: beat " + std::to_string(i + 1) +
+                                               " (" + std::to_string(beat_times_s[i]) + " s) is not after beat " +
+                                               std::to_string(i) + " (" + std::to_string(beat_times_s[i - 1]) + " s)");
+  }
+  const double duration_s = time_at(static_cast<std::int64_t>(num_frames) - 1, frame_time_s);
+  const double end_s = duration_s + 0.5 * frame_time_s;
+  std::vector<double> kept;
+  for (double t : beat_times_s)
+    if (t >= 0.0 && t <= end_s) kept.push_back(t);
+  if (kept.size() < 2)
+    return make_error(error_code::range, "only " + std::to_string(kept.size()) + " of " +
+                                             std::to_string(beat_times_s.size()) +
+                                             " beats fall inside the motion (0 to " + std::to_string(duration_s) +
+                                             " s); expected at least 2");
+  count_grid g;
+  g.frame_time_s_ = frame_time_s;
+  g.num_frames_ = num_frames;
+  g.phrase_length_ = phrase_length;
+  g.phrase_offset_ = phrase_offset;
+  g.times_s_ = std::move(kept);
+  const auto last = static_cast<std::int64_t>(num_frames) - 1;
+  for (double t : g.times_s_) g.frames_.push_back(std::clamp(frame_at(t, frame_time_s), std::int64_t{0}, last));
+  return g;
+}
+
+double count_grid::beat_s(std::size_t k) const {
+  const std::size_t n = times_s_.size();
+  if (n < 2) return 0.0;
+  if (k + 1 < n) return times_s_[k + 1] - times_s_[k];
+  return times_s_[n - 1] - times_s_[n - 2];
+}
+
+double count_grid::bpm() const {
+  const std::size_t n = times_s_.size();
+  if (n < 2) return 0.0;
+  return 60.0 * static_cast<double>(n - 1) / (times_s_[n - 1] - times_s_[0]);
+}
+
+bool count_grid::is_phrase_start(std::size_t k) const { return count_in_phrase(k) == 0; }
+
+int count_grid::count_in_phrase(std::size_t k) const {
+  const long long d = static_cast<long long>(k) - phrase_offset_;
+  const long long L = phrase_length_;
+  return static_cast<int>(((d % L) + L) % L);
+}
+
+int count_grid::phrase_number(std::size_t k) const {
+  const long long d = static_cast<long long>(k) - phrase_offset_;
+  if (d < 0) return 0;
+  return static_cast<int>(d / phrase_length_) + 1;
+}
+
+std::string count_grid::label(std::size_t k) const {
+  return std::to_string(phrase_number(k)) + "." + std::to_string(count_in_phrase(k) + 1);
+}
+
+std::size_t count_grid::nearest_count(double t) const {
+  assert(!times_s_.empty());
+  const auto it = std::lower_bound(times_s_.begin(), times_s_.end(), t);
+  if (it == times_s_.begin()) return 0;
+  if (it == times_s_.end()) return times_s_.size() - 1;
+  const auto hi = static_cast<std::size_t>(it - times_s_.begin());
+  const std::size_t lo = hi - 1;
+  return (t - times_s_[lo] < times_s_[hi] - t) ? lo : hi;
+}
+
+std::int64_t count_grid::snap(double t, double tolerance_beats) const {
+  if (times_s_.empty()) return -1;
+  const std::size_t k = nearest_count(t);
+  const double tol = tolerance_beats * beat_s(k) + 1e-9;
+  return std::abs(t - times_s_[k]) <= tol ? static_cast<std::int64_t>(k) : -1;
+}
+
+std::int64_t count_grid::snap_frame(std::int64_t f, double tolerance_beats) const {
+  return snap(time_at(f, frame_time_s_), tolerance_beats);
+}
+
+result<std::vector<double>> parse_beat_list(std::string_view text, std::string_view source) {
+  std::vector<double> out;
+  std::size_t pos = 0;
+  int line_no = 0;
+  while (pos <= text.size()) {
+    std::size_t eol = text.find('\n', pos);
+    if (eol == std::string_view::npos) eol = text.size();
+    std::string_view line = text.substr(pos, eol - pos);
+    pos = eol + 1;
+    ++line_no;
+    if (line_no == 1 && line.size() >= 3 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
+    while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);
+    if (line.empty() || line.front() == '#') {
+      if (eol == text.size()) break;
+      continue;
+    }
+    // The first field (Audacity: start time; a plain list: the only field).
+    std::size_t end = line.find_first_of(" \t,");
+    std::string_view field = line.substr(0, end);
+    if (!field.empty() && field.front() == '+') field.remove_prefix(1);
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+    if (ec != std::errc() || ptr != field.data() + field.size() || !std::isfinite(v)) {
+      error e = make_error(error_code::syntax, "expected a beat time in seconds (or an Audacity label line "
+                                               "\"start<TAB>end<TAB>label\"), found \"" +
+                                                   std::string(line.substr(0, 60)) + "\"");
+      e.file = std::string(source);
+      e.line = line_no;
+      e.column = 1;
+      return e;
+    }
+    if (!out.empty() && !(v > out.back())) {
+      error e = make_error(error_code::value, "beat times must increase: " + std::to_string(v) +
+                                                  " s is not after the previous beat " + std::to_string(out.back()) +
+                                                  " s");
+      e.file = std::string(source);
+      e.line = line_no;
+      return e;
+    }
+    out.push_back(v);
+    if (eol == text.size()) break;
+  }
+  if (out.empty()) {
+    error e = make_error(error_code::value, "the beat list holds no beat times; expected one time in seconds per line");
+    e.file = std::string(source);
+    return e;
+  }
+  return out;
+}
+
+result<std::vector<double>> read_beat_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error e = make_error(error_code::io, "cannot open the beat list for reading");
+    e.file = path.string();
+    return e;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_beat_list(ss.str(), path.string());
+}
+
+}  // namespace dancecut

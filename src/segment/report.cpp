@@ -1,0 +1,178 @@
+#include "dancecut/segment/report.h"
+
+#include <charconv>
+#include <cstdio>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace dancecut {
+
+namespace {
+
+std::string join_cues(std::uint32_t cues, const char* sep) {
+  std::string s;
+  for (std::string_view n : cue_names(cues)) {
+    if (!s.empty()) s += sep;
+    s += n;
+  }
+  return s.empty() ? "-" : s;
+}
+
+// v with `decimals` digits after the point.
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  return std::string(buf, r.ptr);
+}
+
+nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation& s) {
+  const feature_options& fo = f.options;
+  const segment_options& so = s.options;
+  nlohmann::ordered_json features = {
+      {"symmetry_threshold_deg", fo.symmetry_threshold_deg},
+      {"alpha_s", fo.alpha_s},
+      {"alpha_frames", f.alpha_frames},
+      {"landing_speed_leg_per_s", fo.contact.landing_speed_leg_per_s},
+      {"takeoff_accel_leg_per_s2", fo.contact.takeoff_accel_leg_per_s2},
+      {"lift_height_leg", fo.contact.lift_height_leg},
+      {"landing_max_height_leg", fo.contact.landing_max_height_leg},
+      {"speed_smoothing_s", fo.speed_smoothing_s},
+      {"floor_percentile", fo.floor_percentile},
+      {"effort_smoothing_s", fo.effort_smoothing_s},
+      {"effort_minima_half_window_s", fo.effort_minima_half_window_s},
+      {"include_reference_pose", fo.include_reference_pose},
+  };
+  nlohmann::ordered_json seg = {
+      {"beta_beats", so.beta_beats},
+      {"landing_merge_beats", so.landing_merge_beats},
+      {"even_tolerance_beats", so.even_tolerance_beats},
+  };
+  if (s.which == method::dancecut) {
+    seg["novelty_window_counts"] = so.novelty_window_counts;
+    seg["novelty_weight"] = so.novelty_weight;
+    seg["symmetry_weight"] = so.symmetry_weight;
+    seg["rhythm_weight"] = so.rhythm_weight;
+    seg["effort_weight"] = so.effort_weight;
+    seg["even_penalty"] = so.even_penalty;
+    seg["odd_count_penalty"] = so.odd_count_penalty;
+    seg["score_threshold"] = so.score_threshold;
+    seg["min_gap_counts"] = so.min_gap_counts;
+  }
+  return {{"features", features}, {"segment", seg}};
+}
+
+}  // namespace
+
+void write_segmentation_text(std::ostream& out, const segmentation& s, const feature_set& f, const count_grid& g,
+                             const report_context& ctx) {
+  out << "# " << ctx.input_path << ": " << f.num_frames << " frames at " << fixed(1.0 / f.frame_time_s, 3)
+      << " fps";
+  if (f.first_frame > 0) out << " (frame 0 is a reference pose, left out)";
+  out << "\n# tempo: " << fixed(ctx.tempo.bpm, 3) << " BPM, count 0 at " << fixed(g.time_s(0), 3) << " s, "
+      << g.size() << " counts, phrases of " << g.phrase_length() << " (" << ctx.tempo.description << ")\n";
+  out << "# method: " << method_name(s.which) << ", " << s.boundaries.size() << " boundaries, " << s.segments.size()
+      << " segments\n";
+  out << "#  seg  counts       labels        frames        time (s)          cues\n";
+  std::size_t i = 0;
+  for (const segment_span& sp : s.segments) {
+    char line[256];
+    std::snprintf(line, sizeof line, "%6zu  %4zu-%-4zu  %6s-%-6s  %5lld-%-6lld  %8.3f-%-8.3f  %s\n", ++i,
+                  sp.start_count, sp.end_count, g.label(sp.start_count).c_str(), g.label(sp.end_count).c_str(),
+                  static_cast<long long>(sp.start_frame), static_cast<long long>(sp.end_frame), sp.start_s, sp.end_s,
+                  join_cues(sp.cues, "+").c_str());
+    out << line;
+  }
+}
+
+void write_segmentation_json(std::ostream& out, const segmentation& s, const feature_set& f, const count_grid& g,
+                             const report_context& ctx) {
+  nlohmann::ordered_json j;
+  j["format"] = k_segments_format;
+  j["version"] = k_segments_format_version;
+  j["input"] = {
+      {"path", ctx.input_path},
+      {"frames", f.num_frames},
+      {"frame_time_s", f.frame_time_s},
+      {"fps", 1.0 / f.frame_time_s},
+      {"first_analysed_frame", f.first_frame},
+      {"reference_pose", {{"present", f.reference.present}, {"frame", f.reference.frame}, {"reason", f.reference.reason}}},
+      {"joint_convention", f.roles_convention},
+      {"leg_length", f.body.leg_length},
+      {"unit_guess", f.body.unit_guess},
+  };
+  nlohmann::ordered_json tempo = {
+      {"source", ctx.tempo.kind},
+      {"description", ctx.tempo.description},
+      {"bpm", ctx.tempo.bpm},
+      {"start_s", g.time_s(0)},
+      {"mean_bpm", g.bpm()},
+      {"counts", g.size()},
+      {"phrase_length", g.phrase_length()},
+      {"phrase_offset", g.phrase_offset()},
+  };
+  if (!ctx.tempo.beats_file.empty()) tempo["beats_file"] = ctx.tempo.beats_file;
+  if (ctx.tempo.tempo_confidence) tempo["tempo_confidence"] = *ctx.tempo.tempo_confidence;
+  if (ctx.tempo.phase_confidence) tempo["phase_confidence"] = *ctx.tempo.phase_confidence;
+  j["tempo"] = tempo;
+  j["method"] = std::string(method_name(s.which));
+  j["parameters"] = parameters_json(f, s);
+  auto bs = nlohmann::ordered_json::array();
+  for (const boundary& b : s.boundaries) {
+    auto cues = nlohmann::ordered_json::array();
+    for (std::string_view n : cue_names(b.cues)) cues.push_back(std::string(n));
+    bs.push_back({{"count", b.count},
+                  {"label", g.label(b.count)},
+                  {"frame", b.frame},
+                  {"time_s", b.time_s},
+                  {"cues", cues},
+                  {"score", b.score}});
+  }
+  j["boundaries"] = bs;
+  auto ss = nlohmann::ordered_json::array();
+  for (const segment_span& sp : s.segments)
+    ss.push_back({{"start_count", sp.start_count},
+                  {"end_count", sp.end_count},
+                  {"start_label", g.label(sp.start_count)},
+                  {"end_label", g.label(sp.end_count)},
+                  {"length_counts", sp.end_count - sp.start_count},
+                  {"start_frame", sp.start_frame},
+                  {"end_frame", sp.end_frame},
+                  {"start_s", sp.start_s},
+                  {"end_s", sp.end_s}});
+  j["segments"] = ss;
+  auto lands = nlohmann::ordered_json::array();
+  for (const landing& l : s.landings) {
+    nlohmann::ordered_json lj = {{"frame", l.frame},
+                                 {"time_s", l.time_s},
+                                 {"foot", l.foot == 0 ? "left" : l.foot == 1 ? "right" : "both"},
+                                 {"count", l.count >= 0 ? nlohmann::ordered_json(l.count) : nlohmann::ordered_json()},
+                                 {"even", l.even}};
+    lands.push_back(lj);
+  }
+  nlohmann::ordered_json diag = {
+      {"symmetry_candidates", s.symmetry_candidates},
+      {"removed_counts", s.removed_counts},
+      {"symmetry_switch_frames", f.symmetry_switches},
+      {"effort_minimum_frames", f.effort_minima},
+      {"landings", lands},
+  };
+  if (!s.count_scores.empty()) diag["count_scores"] = s.count_scores;
+  j["diagnostics"] = diag;
+  out << j.dump(2) << "\n";
+}
+
+void write_segmentation_csv(std::ostream& out, const segmentation& s, const count_grid& g) {
+  out << "count,label,frame,time_s,cues,score\n";
+  for (const boundary& b : s.boundaries)
+    out << b.count << ',' << g.label(b.count) << ',' << b.frame << ',' << fixed(b.time_s, 6) << ','
+        << join_cues(b.cues, "+") << ',' << fixed(b.score, 4) << '\n';
+}
+
+void write_segmentation_audacity(std::ostream& out, const segmentation& s, const count_grid& g) {
+  for (const segment_span& sp : s.segments)
+    out << fixed(sp.start_s, 6) << '\t' << fixed(sp.end_s, 6) << '\t' << g.label(sp.start_count) << '-'
+        << g.label(sp.end_count) << ' ' << join_cues(sp.cues, "+") << '\n';
+}
+
+}  // namespace dancecut

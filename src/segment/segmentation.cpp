@@ -1,0 +1,315 @@
+#include "dancecut/segment/segmentation.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <map>
+
+#include "dancecut/features/signal.h"
+
+namespace dancecut {
+
+namespace {
+
+constexpr std::array<method, 7> k_methods = {method::tempo,     method::symmetry,          method::landing,
+                                             method::okada2015, method::shiratori,         method::shiratori_landing,
+                                             method::dancecut};
+
+status check_options(const segment_options& o) {
+  auto bad = [](const char* what, double v, const char* expected) -> status {
+    return make_error(error_code::value,
+                      std::string("segment option ") + what + " = " + std::to_string(v) + ": expected " + expected);
+  };
+  if (!(o.beta_beats >= 0.0 && o.beta_beats <= 0.5)) return bad("beta_beats", o.beta_beats, "0 to 0.5 beats");
+  if (!(o.landing_merge_beats >= 0.0 && o.landing_merge_beats < 1.0))
+    return bad("landing_merge_beats", o.landing_merge_beats, "0 to 1 beats");
+  if (!(o.even_tolerance_beats >= 0.0 && o.even_tolerance_beats < 1.0))
+    return bad("even_tolerance_beats", o.even_tolerance_beats, "0 to 1 beats");
+  if (o.novelty_window_counts < 1 || o.novelty_window_counts > 16)
+    return bad("novelty_window_counts", o.novelty_window_counts, "1 to 16 counts");
+  if (o.min_gap_counts < 1 || o.min_gap_counts > 16) return bad("min_gap_counts", o.min_gap_counts, "1 to 16 counts");
+  if (!std::isfinite(o.score_threshold)) return bad("score_threshold", o.score_threshold, "a finite score");
+  return ok_status();
+}
+
+// Adds cues to a count -> cues map.
+void add(std::map<std::size_t, std::uint32_t>& m, std::span<const std::size_t> counts, std::uint32_t c) {
+  for (std::size_t k : counts) m[k] |= c;
+}
+
+// Per count interval [count k, count k + 1): a descriptor of the movement (see docs/segmentation.md).
+constexpr std::size_t k_dims = 16;
+
+std::vector<std::array<double, k_dims>> count_descriptors(const feature_set& f, const count_grid& grid) {
+  const std::size_t K = grid.size();
+  std::vector<std::array<double, k_dims>> d(K > 0 ? K - 1 : 0);
+  for (std::size_t k = 0; k + 1 < K; ++k) {
+    auto& v = d[k];
+    v.fill(std::nan(""));
+    const auto b = static_cast<std::size_t>(std::max<std::int64_t>(grid.frame(k), static_cast<std::int64_t>(f.first_frame)));
+    const auto e = static_cast<std::size_t>(std::max<std::int64_t>(grid.frame(k + 1), 0));
+    if (e <= b) continue;
+    std::array<double, k_dims> s{};
+    for (std::size_t i = b; i < e; ++i) {
+      for (int a = 0; a < 3; ++a) {
+        s[static_cast<std::size_t>(a)] += f.left_wrist_body_leg[i][a];
+        s[static_cast<std::size_t>(3 + a)] += f.right_wrist_body_leg[i][a];
+      }
+      s[6] += f.left_elbow_deg[i];
+      s[7] += f.right_elbow_deg[i];
+      s[8] += std::abs(f.left_elbow_deg[i] - f.right_elbow_deg[i]);
+      s[9] += f.symmetric[i];
+      s[10] += f.left_foot.contact[i];
+      s[11] += f.right_foot.contact[i];
+      s[13] += f.weight_effort_smooth_rad_per_s[i];
+      if (i + 1 < f.num_frames) {
+        s[14] += (f.left_wrist_body_leg[i + 1] - f.left_wrist_body_leg[i]).norm();
+        s[15] += (f.right_wrist_body_leg[i + 1] - f.right_wrist_body_leg[i]).norm();
+      }
+    }
+    const double inv = 1.0 / static_cast<double>(e - b);
+    for (std::size_t j = 0; j < k_dims; ++j) v[j] = s[j] * inv;
+    v[14] = s[14];
+    v[15] = s[15];
+    double landings = 0.0;
+    for (const auto* ls : {&f.left_foot.landings, &f.right_foot.landings})
+      for (std::size_t l : *ls)
+        if (l >= b && l < e) landings += 1.0;
+    v[12] = landings;
+  }
+  return d;
+}
+
+// Novelty per count: distance between the mean descriptors of the `w` count intervals before
+// and after it, each dimension scaled by its robust spread over the dance.
+std::vector<double> novelty_per_count(const std::vector<std::array<double, k_dims>>& d, std::size_t K, int w) {
+  std::vector<double> nov(K, 0.0);
+  if (d.size() < 2) return nov;
+  std::array<double, k_dims> scale{};
+  for (std::size_t j = 0; j < k_dims; ++j) {
+    // Standard deviation over the dance (not an inter-quartile range: a change that holds for
+    // only a few counts must still register).
+    double sum = 0.0, sum2 = 0.0;
+    std::size_t cnt = 0;
+    for (const auto& v : d)
+      if (std::isfinite(v[j])) sum += v[j], sum2 += v[j] * v[j], ++cnt;
+    const double mean = cnt ? sum / static_cast<double>(cnt) : 0.0;
+    const double var = cnt ? sum2 / static_cast<double>(cnt) - mean * mean : 0.0;
+    const double sd = var > 0.0 ? std::sqrt(var) : 0.0;
+    scale[j] = sd > 1e-9 ? 1.0 / sd : 0.0;
+  }
+  const auto W = static_cast<std::size_t>(w);
+  for (std::size_t k = 1; k < K; ++k) {
+    const std::size_t before = std::min(W, k);
+    const std::size_t after = std::min(W, d.size() - std::min(k, d.size()));
+    if (after == 0) continue;
+    double dist2 = 0.0;
+    std::size_t used = 0;
+    for (std::size_t j = 0; j < k_dims; ++j) {
+      if (scale[j] == 0.0) continue;
+      double a = 0.0, b = 0.0;
+      std::size_t na = 0, nb = 0;
+      for (std::size_t i = k - before; i < k; ++i)
+        if (std::isfinite(d[i][j])) a += d[i][j], ++na;
+      for (std::size_t i = k; i < k + after; ++i)
+        if (std::isfinite(d[i][j])) b += d[i][j], ++nb;
+      if (na == 0 || nb == 0) continue;
+      const double diff = (a / static_cast<double>(na) - b / static_cast<double>(nb)) * scale[j];
+      dist2 += std::min(diff * diff, 16.0);  // one wild dimension cannot decide alone
+      ++used;
+    }
+    nov[k] = used ? std::sqrt(dist2 / static_cast<double>(used)) : 0.0;
+  }
+  return nov;
+}
+
+}  // namespace
+
+std::string_view method_name(method m) {
+  switch (m) {
+    case method::tempo: return "tempo";
+    case method::symmetry: return "symmetry";
+    case method::landing: return "landing";
+    case method::okada2015: return "okada2015";
+    case method::shiratori: return "shiratori";
+    case method::shiratori_landing: return "shiratori+landing";
+    case method::dancecut: return "dancecut";
+  }
+  return "?";
+}
+
+std::optional<method> method_from_name(std::string_view name) {
+  for (method m : k_methods)
+    if (method_name(m) == name) return m;
+  if (name == "shiratori_landing") return method::shiratori_landing;
+  return std::nullopt;
+}
+
+std::span<const method> all_methods() { return k_methods; }
+
+std::vector<std::string_view> cue_names(std::uint32_t cues) {
+  static constexpr std::array<std::string_view, 6> names = {"tempo", "symmetry", "landing", "effort", "novelty", "rhythm"};
+  std::vector<std::string_view> out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (cues & (1u << i)) out.push_back(names[i]);
+  return out;
+}
+
+std::vector<segment_span> segments_from_boundaries(std::span<const boundary> boundaries, const count_grid& grid) {
+  std::vector<segment_span> out;
+  if (grid.empty()) return out;
+  const std::size_t last = grid.size() - 1;
+  std::vector<std::pair<std::size_t, std::uint32_t>> starts;
+  if (boundaries.empty() || boundaries.front().count != 0) starts.emplace_back(0, 0u);
+  for (const boundary& b : boundaries)
+    if (b.count < last) starts.emplace_back(b.count, b.cues);
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    segment_span s;
+    s.start_count = starts[i].first;
+    s.end_count = i + 1 < starts.size() ? starts[i + 1].first : last;
+    s.start_frame = grid.frame(s.start_count);
+    s.end_frame = grid.frame(s.end_count);
+    s.start_s = grid.time_s(s.start_count);
+    s.end_s = grid.time_s(s.end_count);
+    s.cues = starts[i].second;
+    out.push_back(s);
+  }
+  return out;
+}
+
+result<segmentation> segment(const feature_set& f, const count_grid& grid, const segment_options& o) {
+  if (auto s = check_options(o); !s) return s.error();
+  if (grid.size() < 2)
+    return make_error(error_code::usage,
+                      "the count grid has " + std::to_string(grid.size()) + " count(s); expected at least 2");
+  if (grid.num_frames() != f.num_frames || std::abs(grid.frame_time_s() - f.frame_time_s) > 1e-12)
+    return make_error(error_code::usage, "the count grid (" + std::to_string(grid.num_frames()) + " frames of " +
+                                             std::to_string(grid.frame_time_s()) +
+                                             " s) was not built for these features (" + std::to_string(f.num_frames) +
+                                             " frames of " + std::to_string(f.frame_time_s) + " s)");
+  segmentation out;
+  out.which = o.which;
+  out.options = o;
+  const std::vector<std::size_t> phrase = phrase_start_counts(grid);
+  out.symmetry_candidates = snap_frames_to_counts(f.symmetry_switches, grid, o.beta_beats);
+  out.landings = rhythm_landings(f.left_foot.landings, f.right_foot.landings, grid, o.beta_beats,
+                                 o.landing_merge_beats, o.even_tolerance_beats);
+  const std::vector<std::size_t> even = even_rhythm_counts(out.landings);
+  std::vector<std::size_t> landing_counts;
+  for (const landing& l : out.landings)
+    if (l.count >= 0) landing_counts.push_back(static_cast<std::size_t>(l.count));
+  std::sort(landing_counts.begin(), landing_counts.end());
+  landing_counts.erase(std::unique(landing_counts.begin(), landing_counts.end()), landing_counts.end());
+  const std::vector<std::size_t> effort = nearest_counts(f.effort_minima, grid);
+
+  std::map<std::size_t, std::uint32_t> cues;
+  switch (o.which) {
+    case method::tempo: add(cues, phrase, cue_tempo); break;
+    case method::symmetry:
+      add(cues, phrase, cue_tempo);
+      add(cues, out.symmetry_candidates, cue_symmetry);
+      break;
+    case method::landing:
+      add(cues, phrase, cue_tempo);
+      add(cues, landing_counts, cue_landing);
+      break;
+    case method::okada2015: {
+      add(cues, phrase, cue_tempo);
+      const auto kept = remove_counts(out.symmetry_candidates, even);
+      for (std::size_t k : out.symmetry_candidates)
+        if (std::binary_search(even.begin(), even.end(), k)) out.removed_counts.push_back(k);
+      add(cues, kept, cue_symmetry);
+      break;
+    }
+    case method::shiratori: add(cues, effort, cue_effort); break;
+    case method::shiratori_landing: {
+      const auto kept = remove_counts(effort, even);
+      for (std::size_t k : effort)
+        if (std::binary_search(even.begin(), even.end(), k)) out.removed_counts.push_back(k);
+      add(cues, kept, cue_effort);
+      break;
+    }
+    case method::dancecut: {
+      const std::size_t K = grid.size();
+      const auto desc = count_descriptors(f, grid);
+      const std::vector<double> nov = novelty_per_count(desc, K, o.novelty_window_counts);
+      // Robust z-score of the novelty over the counts.
+      std::vector<double> inner(nov.begin() + 1, nov.end());
+      const double med = percentile(inner, 50.0);
+      std::vector<double> dev;
+      for (double v : inner) dev.push_back(std::abs(v - med));
+      const double mad = 1.4826 * percentile(dev, 50.0);
+      const double spread = std::isfinite(mad) ? std::max(mad, 0.05) : 1.0;
+      std::vector<std::uint8_t> is_sym(K, 0), is_even(K, 0), is_rhythm(K, 0), is_effort(K, 0);
+      for (std::size_t k : out.symmetry_candidates) is_sym[k] = 1;
+      for (std::size_t k : even) is_even[k] = 1;
+      for (std::size_t k : effort) is_effort[k] = 1;
+      for (std::size_t i = 1; i + 1 < out.landings.size(); ++i)
+        if (out.landings[i].count >= 0 && !out.landings[i].even)
+          is_rhythm[static_cast<std::size_t>(out.landings[i].count)] = 1;
+      out.count_scores.assign(K, 0.0);
+      std::vector<std::uint32_t> count_cues(K, 0);
+      for (std::size_t k = 0; k < K; ++k) {
+        const double z = (nov[k] - med) / spread;
+        double s = o.novelty_weight * std::max(0.0, z);
+        std::uint32_t c = 0;
+        if (z * o.novelty_weight >= 0.5 * o.score_threshold) c |= cue_novelty;
+        if (is_sym[k] && !is_even[k]) s += o.symmetry_weight, c |= cue_symmetry;
+        if (is_rhythm[k]) s += o.rhythm_weight, c |= cue_rhythm;
+        if (is_effort[k]) s += o.effort_weight, c |= cue_effort;
+        if (is_even[k]) s -= o.even_penalty;
+        if (grid.count_in_phrase(k) % 2 == 1) s -= o.odd_count_penalty;
+        out.count_scores[k] = s;
+        count_cues[k] = c;
+      }
+      // Rule 1 first, then candidates by decreasing score, each kept only when no kept boundary
+      // lies closer than min_gap_counts.
+      std::vector<std::uint8_t> taken(K, 0);
+      const auto gap = static_cast<std::size_t>(o.min_gap_counts);
+      auto free_at = [&](std::size_t k) {
+        for (std::size_t j = (k >= gap - 1 ? k - (gap - 1) : 0); j <= std::min(K - 1, k + gap - 1); ++j)
+          if (taken[j] && j != k) return false;
+        return true;
+      };
+      for (std::size_t k : phrase) {
+        taken[k] = 1;
+        cues[k] |= cue_tempo | count_cues[k];
+      }
+      std::vector<std::size_t> order;
+      for (std::size_t k = 0; k < K; ++k)
+        if (!taken[k] && out.count_scores[k] >= o.score_threshold) order.push_back(k);
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::size_t a, std::size_t b) { return out.count_scores[a] > out.count_scores[b]; });
+      for (std::size_t k : order) {
+        if (!free_at(k)) {
+          if (is_sym[k]) out.removed_counts.push_back(k);
+          continue;
+        }
+        taken[k] = 1;
+        cues[k] |= count_cues[k] ? count_cues[k] : cue_novelty;
+      }
+      for (std::size_t k : out.symmetry_candidates)
+        if (is_even[k]) out.removed_counts.push_back(k);
+      std::sort(out.removed_counts.begin(), out.removed_counts.end());
+      out.removed_counts.erase(std::unique(out.removed_counts.begin(), out.removed_counts.end()),
+                               out.removed_counts.end());
+      break;
+    }
+  }
+  for (const auto& [k, c] : cues) {
+    boundary b;
+    b.count = k;
+    b.frame = grid.frame(k);
+    b.time_s = grid.time_s(k);
+    b.cues = c;
+    b.score = o.which == method::dancecut ? (grid.is_phrase_start(k) ? std::max(out.count_scores[k], o.score_threshold)
+                                                                     : out.count_scores[k])
+                                          : static_cast<double>(std::popcount(c));
+    out.boundaries.push_back(b);
+  }
+  out.segments = segments_from_boundaries(out.boundaries, grid);
+  return out;
+}
+
+}  // namespace dancecut
