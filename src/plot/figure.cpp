@@ -20,8 +20,8 @@ namespace dancecut {
 namespace {
 
 // ---- fixed layout measures (pixels; see docs/plot.md) ----------------------------------------
-constexpr double k_margin_left_px = 86.0;   // room for y tick numbers and the rotated y label
-constexpr double k_margin_right_px = 24.0;
+constexpr double k_margin_left_px = k_figure_margin_left_px;
+constexpr double k_margin_right_px = k_figure_margin_right_px;
 constexpr double k_margin_top_px = 12.0;
 constexpr double k_margin_bottom_px = 12.0;
 constexpr double k_panel_gap_px = 6.0;      // between panels of a row
@@ -305,7 +305,9 @@ void draw_panel(cairo_t* cr, const figure& fig, const figure_layout& lay, std::s
     if (in_row(row, v.time_s, last_row)) draw_vline(cr, lay, v, rc.y, rc.y + rc.height);
   }
   for (const auto& v : p.vlines) {
-    if (in_row(row, v.time_s, last_row)) draw_vline(cr, lay, v, rc.y, rc.y + rc.height);
+    if (in_row(row, v.time_s, last_row)) {
+      draw_vline(cr, lay, v, rc.y + rc.height * (1.0 - v.band_top), rc.y + rc.height * (1.0 - v.band_bottom));
+    }
   }
   // Series.
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);

@@ -92,16 +92,19 @@ struct point_marker {
   double size_px = 7.0;  // width of the marker
 };
 
-// A vertical line at time_s. In a panel it spans the panel; at figure level it crosses every panel
-// of its row. `label` is written above the row's first panel (figure level) or at the panel's top.
+// A vertical line at time_s. In a panel it spans the panel (or the band [band_bottom, band_top]
+// of its height); at figure level it crosses every panel of its row. The label of a figure-level
+// line is written above the row's first panel.
 struct vertical_line {
   double time_s = 0.0;
   color stroke = palette::grey;
-  double width_px = 1.0;  // rounded to whole pixels (at least 1)
+  double width_px = 1.0;  // rounded to whole pixels (at least 1), centred on the time's column
   bool dashed = false;
   double opacity = 1.0;
   std::string label;
   bool bold_label = false;
+  double band_bottom = 0.0;  // panel lines only: fraction of the panel height (0 = bottom)
+  double band_top = 1.0;
 };
 
 // One entry of a legend: a short line, a filled patch or a marker, and its text.
@@ -148,6 +151,10 @@ struct figure {
   double font_px = 13.0;                  // base text size
   std::string time_label = "time (s)";
 };
+
+// Fixed margins left and right of the plotting area (y numbers and label; breathing room).
+inline constexpr double k_figure_margin_left_px = 86.0;
+inline constexpr double k_figure_margin_right_px = 24.0;
 
 // Where things go: computed from a figure alone, so tests can find the pixel of a time.
 struct figure_layout {

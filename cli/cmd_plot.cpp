@@ -1,0 +1,79 @@
+// dancecut plot FILE.bvh [tempo options] [--method M] -o OUT.png|svg|pdf: one figure of the
+// signals the segmentation rules see and the boundaries they made, on the music's counts
+// (docs/cli/plot.md, docs/plot.md).
+#include <iostream>
+#include <memory>
+
+#include "common.h"
+#include "dancecut/bvh/reader.h"
+#include "dancecut/features/feature_set.h"
+#include "dancecut/plot/dance_plot.h"
+#include "dancecut/plot/figure.h"
+#include "dancecut/segment/segmentation.h"
+#include "tempo_options.h"
+
+namespace dancecut::cli {
+
+namespace {
+
+struct plot_cli {
+  std::string path;
+  std::string output;
+  tempo_options tempo;
+  analysis_options analysis;
+  method_options methods;
+  dance_plot_options plot;
+  bool quiet = false;
+};
+
+void run_plot(const plot_cli& o) {
+  // Check the output name first: a typo in the extension should not cost a full analysis.
+  (void)unwrap(image_format_from_path(o.output));
+  if (!(o.plot.width_px >= 400.0 && o.plot.width_px <= 20000.0)) {
+    die_usage("--width is " + std::to_string(o.plot.width_px) + " px; expected 400 to 20000");
+  }
+  if (!(o.plot.min_count_px >= 4.0 && o.plot.min_count_px <= 400.0)) {
+    die_usage("--count-px is " + std::to_string(o.plot.min_count_px) + " px; expected 4 to 400");
+  }
+  segment_options so = o.methods.segment;
+  so.which = parse_method(o.methods.method_name);
+
+  motion m = unwrap(read_bvh_file(o.path));
+  joint_mapping mapping_storage;
+  const joint_mapping* mapping = load_mapping(o.analysis, mapping_storage);
+  const body_roles roles = find_body_roles(m.skeleton, mapping);
+  const feature_set f = unwrap(extract_features(m, o.analysis.features, &roles));
+  const resolved_tempo tempo = resolve_tempo(o.tempo, m, mapping);
+  const segmentation s = unwrap(segment(f, tempo.grid, so));
+  const figure fig = unwrap(dance_figure(f, &tempo.grid, &s, o.plot));
+  check(write_figure(o.output, fig));
+  if (!o.quiet) {
+    const auto lay = unwrap(layout_figure(fig));
+    std::cerr << "dancecut plot: wrote " << o.output << " (" << lay.width_px << " x " << lay.height_px << ", "
+              << lay.rows.size() << (lay.rows.size() == 1 ? " row" : " rows") << ", " << s.boundaries.size()
+              << " boundaries)\n";
+  }
+}
+
+}  // namespace
+
+void register_plot(CLI::App& app) {
+  auto o = std::make_shared<plot_cli>();
+  auto* sub = app.add_subcommand(
+      "plot", "Draw the features and the boundaries on the counts: one PNG, SVG or PDF figure");
+  sub->add_option("file", o->path, "BVH file")->required();
+  add_tempo_options(*sub, o->tempo);
+  add_method_options(*sub, o->methods);
+  add_analysis_options(*sub, o->analysis);
+  sub->add_option("-o,--output", o->output, "Output image: .png, .svg or .pdf (chosen by the extension); written atomically")
+      ->required();
+  sub->add_option("--width", o->plot.width_px, "Image width in pixels (points for SVG/PDF)")->capture_default_str();
+  sub->add_option("--count-px", o->plot.min_count_px,
+                  "Narrowest width of one count in pixels; each row holds as many whole phrases as fit")
+      ->capture_default_str();
+  sub->add_option("--title", o->plot.title, "Figure title (default: the file name)");
+  sub->add_flag("-q,--quiet", o->quiet, "Do not report the written file on standard error");
+  sub->callback([o] { run_plot(*o); });
+}
+
+}  // namespace dancecut::cli
