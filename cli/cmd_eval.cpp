@@ -1,0 +1,357 @@
+// dancecut eval: precision, recall and F1 of segmentations against truth (docs/cli/eval.md,
+// docs/evaluation.md).
+//
+//   dancecut eval --truth TRUTH PRED.json [PRED.json ...]       score `dancecut segment` JSON outputs
+//   dancecut eval FILE.bvh --truth TRUTH --bpm B --start S --method all   run the methods and score them
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "common.h"
+#include "dancecut/bvh/reader.h"
+#include "dancecut/eval/evaluate.h"
+#include "dancecut/eval/truth.h"
+#include "dancecut/features/feature_set.h"
+#include "dancecut/segment/count_grid.h"
+#include "dancecut/segment/segmentation.h"
+#include "tempo_options.h"
+
+namespace dancecut::cli {
+
+namespace {
+
+struct eval_cli {
+  std::vector<std::string> inputs;
+  std::string truth_path;
+  std::string level = "";  // all, majority, any, every (default: all for a CSV)
+  std::string format;
+  std::string output;
+  tempo_options tempo;
+  analysis_options analysis;
+  method_options methods;
+  bool no_trim = false;
+};
+
+// One scored prediction.
+struct scored {
+  std::string method;
+  std::string input;
+  std::string level;  // "" for a list truth
+  boundary_evaluation ev;
+};
+
+struct grid_info {
+  std::vector<double> times_s;
+  std::string description;
+  double bpm = 0.0;
+};
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+bool looks_like_bvh(const std::string& path) {
+  std::string lower = path;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ends_with(lower, ".bvh")) return true;
+  if (ends_with(lower, ".json")) return false;
+  std::ifstream in(path);
+  std::string word;
+  in >> word;
+  return word == "HIERARCHY" || word == "\xEF\xBB\xBFHIERARCHY";
+}
+
+std::vector<method> parse_methods(const std::string& spec) {
+  if (spec == "all") return {all_methods().begin(), all_methods().end()};
+  std::vector<method> out;
+  std::stringstream ss(spec);
+  std::string name;
+  while (std::getline(ss, name, ',')) {
+    if (name.empty()) continue;
+    if (name == "all") {
+      out.assign(all_methods().begin(), all_methods().end());
+      continue;
+    }
+    out.push_back(parse_method(name));
+  }
+  if (out.empty()) die_usage("--method is empty; expected a method name, a comma-separated list, or all");
+  return out;
+}
+
+std::vector<truth_level> levels_for(const truth_file& t, const std::string& level) {
+  if (!t.annotated) {
+    if (!level.empty() && level != "all")
+      die_usage("--level " + level + " needs an annotated CSV truth; " + t.source + " is a list of boundaries");
+    return {truth_level::all};
+  }
+  if (level.empty() || level == "all") return {truth_level::all};
+  if (level == "every") return {truth_level::all, truth_level::majority, truth_level::any};
+  const auto l = truth_level_from_name(level);
+  if (!l) die_usage("unknown --level \"" + level + "\"; expected all, majority, any or every");
+  return {*l};
+}
+
+std::string fixed(double v, int decimals) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(decimals);
+  s << v;
+  return s.str();
+}
+
+error json_error(const std::string& path, const std::string& what) {
+  error e = make_error(error_code::syntax, what);
+  e.file = path;
+  return e;
+}
+
+// Reads a `dancecut segment --format json` file: its method, boundaries, and the grid it used.
+struct prediction_file {
+  std::string method;
+  std::vector<boundary_point> boundaries;
+  grid_info grid;
+};
+
+prediction_file read_prediction(const std::string& path, const tempo_options& tempo) {
+  std::ifstream in(path);
+  if (!in) {
+    error e = make_error(error_code::io, "cannot open the prediction file for reading");
+    e.file = path;
+    die(e);
+  }
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& ex) {
+    die(json_error(path, std::string("not valid JSON (") + ex.what() + "); expected the output of dancecut segment --format json"));
+  }
+  if (!j.is_object() || !j.contains("boundaries") || !j["boundaries"].is_array()) {
+    die(json_error(path, "no \"boundaries\" array; expected the output of dancecut segment --format json"));
+  }
+  prediction_file p;
+  p.method = j.contains("method") && j["method"].is_string() ? j["method"].get<std::string>() : path;
+  std::size_t i = 0;
+  for (const auto& b : j["boundaries"]) {
+    if (!b.is_object() || !b.contains("count") || !b["count"].is_number_integer()) {
+      die(json_error(path, "boundaries[" + std::to_string(i) + "] has no integer \"count\"; expected {\"count\": K, \"time_s\": T, ...}"));
+    }
+    boundary_point bp;
+    bp.count = b["count"].get<std::int64_t>();
+    bp.time_s = b.contains("time_s") && b["time_s"].is_number() ? b["time_s"].get<double>() : -1.0;
+    p.boundaries.push_back(bp);
+    ++i;
+  }
+  // The grid: --bpm/--start or --beats when given, else what the file says it used.
+  const auto& t = j.contains("tempo") && j["tempo"].is_object() ? j["tempo"] : nlohmann::json::object();
+  const auto& input = j.contains("input") && j["input"].is_object() ? j["input"] : nlohmann::json::object();
+  std::size_t counts = t.contains("counts") && t["counts"].is_number_unsigned() ? t["counts"].get<std::size_t>() : 0;
+  if (!tempo.beats_path.empty() || (tempo.bpm > 0.0 && tempo.start_s >= 0.0)) {
+    const double ft = input.value("frame_time_s", 0.0);
+    const std::size_t frames = input.value("frames", std::size_t{0});
+    if (ft <= 0.0 || frames == 0) die(json_error(path, "no input.frames / input.frame_time_s to build the --bpm/--beats grid on"));
+    const count_grid g = tempo.beats_path.empty()
+                             ? unwrap(count_grid::from_tempo(tempo.bpm, tempo.start_s, ft, frames, tempo.phrase))
+                             : unwrap(count_grid::from_beats(unwrap(read_beat_file(tempo.beats_path)), ft, frames, tempo.phrase));
+    p.grid.times_s = g.times_s();
+    p.grid.bpm = g.bpm();
+    p.grid.description = tempo.beats_path.empty() ? "--bpm/--start" : "--beats " + tempo.beats_path;
+  } else {
+    std::vector<double> beats;
+    const std::string beats_file = t.value("beats_file", std::string());
+    const double ft = input.value("frame_time_s", 0.0);
+    const std::size_t frames = input.value("frames", std::size_t{0});
+    if (!beats_file.empty() && ft > 0.0 && frames > 0) {
+      auto b = read_beat_file(beats_file);
+      if (b) {
+        auto g = count_grid::from_beats(*b, ft, frames, t.value("phrase_length", 8), t.value("phrase_offset", 0));
+        if (g) {
+          p.grid.times_s = g->times_s();
+          p.grid.bpm = g->bpm();
+          p.grid.description = "beats file " + beats_file + " (from " + path + ")";
+        }
+      }
+    }
+    if (p.grid.times_s.empty()) {
+      const double bpm = t.value("mean_bpm", t.value("bpm", 0.0));
+      if (!t.contains("start_s") || bpm <= 0.0 || counts == 0) {
+        die(json_error(path, "no tempo block (tempo.start_s, tempo.mean_bpm, tempo.counts); give --bpm and --start"));
+      }
+      const double start = t["start_s"].get<double>();
+      for (std::size_t k = 0; k < counts; ++k) p.grid.times_s.push_back(start + static_cast<double>(k) * 60.0 / bpm);
+      p.grid.bpm = bpm;
+      p.grid.description = fixed(bpm, 3) + " BPM from " + fixed(start, 3) + " s (" + path + ")";
+    }
+  }
+  for (boundary_point& b : p.boundaries) {
+    if (b.count < 0 || b.count >= static_cast<std::int64_t>(p.grid.times_s.size())) {
+      die(json_error(path, "boundary count " + std::to_string(b.count) + " is outside the grid's counts 0.." +
+                               std::to_string(p.grid.times_s.size() - 1)));
+    }
+    if (b.time_s < 0.0) b.time_s = p.grid.times_s[static_cast<std::size_t>(b.count)];
+  }
+  return p;
+}
+
+void write_text(std::ostream& out, const truth_file& truth, const grid_info& grid, const std::vector<scored>& rows,
+                const eval_tolerances& tol) {
+  out << "truth: " << truth.source << " ("
+      << (truth.annotated ? std::to_string(truth.annotators.size()) + " annotators, CSV" : "list") << ")\n";
+  out << "grid: " << grid.description << ", " << grid.times_s.size() << " counts (0.." << grid.times_s.size() - 1 << ")\n";
+  if (!rows.empty() && rows.front().ev.trimmed) {
+    out << "the first count (" << rows.front().ev.first_count << ") and the last count (" << rows.front().ev.last_count
+        << ") are left out of the score: every segmentation has them\n";
+  }
+  out << "matching: one-to-one, maximal (as mir_eval.segment.detection); P = precision, R = recall\n\n";
+  std::ostringstream head1, head2;
+  head1 << std::left << std::setw(18) << "" << std::setw(9) << "" << std::setw(12) << "";
+  head2 << std::left << std::setw(18) << "method" << std::setw(9) << "level" << std::setw(12) << "truth/pred";
+  for (const tolerance_result& r : rows.front().ev.results) {
+    std::string name = r.unit == "count" ? (r.value == 0 ? "exact count" : "+-" + fixed(r.value, 0) + " count")
+                                         : "+-" + fixed(r.value, r.value == static_cast<int>(r.value) ? 0 : 1) + " s";
+    head1 << std::setw(19) << name;
+    head2 << std::setw(19) << "P     R     F1";
+  }
+  out << head1.str() << "\n" << head2.str() << "\n";
+  for (const scored& s : rows) {
+    std::ostringstream line;
+    line << std::left << std::setw(18) << s.method << std::setw(9) << (s.level.empty() ? "-" : s.level)
+         << std::setw(12) << (std::to_string(s.ev.truth.size()) + "/" + std::to_string(s.ev.predicted.size()));
+    for (const tolerance_result& r : s.ev.results) {
+      line << std::setw(19)
+           << (fixed(r.score.precision, 3) + " " + fixed(r.score.recall, 3) + " " + fixed(r.score.f1, 3));
+    }
+    out << line.str() << "\n";
+  }
+  (void)tol;
+}
+
+void write_json(std::ostream& out, const truth_file& truth, const grid_info& grid, const std::vector<scored>& rows,
+                const eval_tolerances& tol) {
+  nlohmann::ordered_json j;
+  j["format"] = "dancecut-eval";
+  j["version"] = 1;
+  j["truth"] = {{"path", truth.source},
+                {"form", truth.annotated ? "annotators" : "list"},
+                {"annotators", truth.annotators}};
+  j["grid"] = {{"description", grid.description},
+               {"bpm", grid.bpm},
+               {"counts", grid.times_s.size()},
+               {"start_s", grid.times_s.empty() ? 0.0 : grid.times_s.front()}};
+  nlohmann::ordered_json left_out = nlohmann::ordered_json::array();
+  if (tol.trim_ends && !rows.empty()) left_out = {rows.front().ev.first_count, rows.front().ev.last_count};
+  j["trim"] = {{"left_out_counts", left_out},
+               {"note", tol.trim_ends ? "the first and last count of the grid are left out of truth and predictions: "
+                                        "every segmentation has them"
+                                      : "nothing left out (--no-trim)"}};
+  auto tols = nlohmann::ordered_json::array();
+  for (int c : tol.counts) tols.push_back({{"name", count_tolerance_name(c)}, {"unit", "count"}, {"value", c}});
+  for (double w : tol.windows_s) tols.push_back({{"name", time_window_name(w)}, {"unit", "s"}, {"value", w}});
+  j["tolerances"] = tols;
+  j["matching"] = "one-to-one maximum matching within the tolerance, |truth - prediction| <= tolerance (mir_eval.segment.detection)";
+  auto res = nlohmann::ordered_json::array();
+  for (const scored& s : rows) {
+    nlohmann::ordered_json r;
+    r["method"] = s.method;
+    r["input"] = s.input;
+    r["level"] = s.level.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(s.level);
+    r["num_truth"] = s.ev.truth.size();
+    r["num_predicted"] = s.ev.predicted.size();
+    nlohmann::ordered_json sc;
+    for (const tolerance_result& t : s.ev.results) {
+      sc[t.name] = {{"precision", t.score.precision}, {"recall", t.score.recall}, {"f1", t.score.f1}, {"hits", t.score.hits}};
+    }
+    r["scores"] = sc;
+    r["missed_counts"] = s.ev.missed;
+    r["extra_counts"] = s.ev.extra;
+    res.push_back(r);
+  }
+  j["results"] = res;
+  out << j.dump(2) << "\n";
+}
+
+void run_eval(const eval_cli& o) {
+  std::string format = o.format;
+  if (format.empty()) format = ends_with(o.output, ".json") ? "json" : "text";
+  if (format != "text" && format != "json") die_usage("unknown --format \"" + format + "\"; expected text or json");
+  if (o.inputs.empty()) die_usage("nothing to score; give PRED.json files, or one FILE.bvh with --method");
+  const truth_file truth = unwrap(read_truth_file(o.truth_path));
+  const std::vector<truth_level> levels = levels_for(truth, o.level);
+  eval_tolerances tol;
+  tol.trim_ends = !o.no_trim;
+
+  std::vector<scored> rows;
+  grid_info grid;
+  auto score_all = [&](const std::string& method, const std::string& input, const std::vector<boundary_point>& pred,
+                       const grid_info& g) {
+    for (truth_level l : levels) {
+      const std::vector<truth_entry> entries = truth.boundaries(l);
+      const std::vector<boundary_point> t = unwrap(resolve_truth(entries, g.times_s, truth.source));
+      scored s;
+      s.method = method;
+      s.input = input;
+      s.level = truth.annotated ? std::string(truth_level_name(l)) : "";
+      s.ev = evaluate_boundaries(t, pred, 0, static_cast<std::int64_t>(g.times_s.size()) - 1, tol);
+      rows.push_back(std::move(s));
+    }
+  };
+
+  const bool bvh = looks_like_bvh(o.inputs.front());
+  if (bvh) {
+    if (o.inputs.size() != 1) die_usage("give one BVH file (or several segment JSON files), not " + std::to_string(o.inputs.size()) + " inputs");
+    const motion m = unwrap(read_bvh_file(o.inputs.front()));
+    joint_mapping mapping_storage;
+    const joint_mapping* mapping = load_mapping(o.analysis, mapping_storage);
+    const body_roles roles = find_body_roles(m.skeleton, mapping);
+    const feature_set f = unwrap(extract_features(m, o.analysis.features, &roles));
+    const resolved_tempo tempo = resolve_tempo(o.tempo, m, mapping);
+    grid.times_s = tempo.grid.times_s();
+    grid.bpm = tempo.grid.bpm();
+    grid.description = tempo.source.description;
+    for (method which : parse_methods(o.methods.method_name)) {
+      segment_options so = o.methods.segment;
+      so.which = which;
+      const segmentation s = unwrap(segment(f, tempo.grid, so));
+      std::vector<boundary_point> pred;
+      for (const boundary& b : s.boundaries) pred.push_back({static_cast<std::int64_t>(b.count), b.time_s});
+      score_all(std::string(method_name(which)), o.inputs.front(), pred, grid);
+    }
+  } else {
+    for (const std::string& path : o.inputs) {
+      if (looks_like_bvh(path)) die_usage("mixing BVH and JSON inputs: " + path + "; score one BVH or several JSON files");
+      const prediction_file p = read_prediction(path, o.tempo);
+      if (grid.times_s.empty()) grid = p.grid;
+      score_all(p.method, path, p.boundaries, p.grid);
+    }
+  }
+  write_output(o.output, [&](std::ostream& out) {
+    if (format == "json") write_json(out, truth, grid, rows, tol);
+    else write_text(out, truth, grid, rows, tol);
+  });
+}
+
+}  // namespace
+
+void register_eval(CLI::App& app) {
+  auto o = std::make_shared<eval_cli>();
+  auto* sub = app.add_subcommand("eval", "Score segmentations against truth: precision, recall, F1 by count and by time");
+  sub->add_option("inputs", o->inputs, "dancecut segment JSON files, or one BVH file to segment with --method");
+  sub->add_option("--truth", o->truth_path,
+                  "Truth: one count (or a time with an 's' suffix) per line, or a CSV with one 0/1 column per annotator")
+      ->required();
+  sub->add_option("--level", o->level,
+                  "For a CSV truth: all (every annotator, the default), majority, any, or every (all three)");
+  add_tempo_options(*sub, o->tempo);
+  add_method_options(*sub, o->methods);
+  add_analysis_options(*sub, o->analysis);
+  sub->add_flag("--no-trim", o->no_trim, "Also score the first and last count (left out by default)");
+  sub->add_option("--format", o->format, "text (default) or json (default when -o ends in .json)");
+  sub->add_option("-o,--output", o->output, "Output file (default: standard output); written atomically");
+  sub->callback([o] { run_eval(*o); });
+}
+
+}  // namespace dancecut::cli

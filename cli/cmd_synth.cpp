@@ -1,0 +1,121 @@
+// dancecut synth -o OUT.bvh: a synthetic dancer with known choreography boundaries, on the
+// Perfume-like skeleton (docs/cli/synth.md, docs/synth.md).
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "common.h"
+#include "dancecut/bvh/writer.h"
+#include "dancecut/core/atomic_file.h"
+#include "dancecut/synth/dancer.h"
+
+namespace dancecut::cli {
+
+namespace {
+
+struct synth_cli {
+  std::string output;
+  std::string truth;
+  std::string truth_times;
+  std::string beats;
+  std::string plan;
+  bool no_t_pose = false;
+  bool quiet = false;
+  synth_options options;
+};
+
+std::string plan_json(const synth_dance& d, const synth_options& o) {
+  nlohmann::ordered_json j;
+  j["format"] = "dancecut-synth-plan";
+  j["version"] = 1;
+  j["parameters"] = {{"bpm", o.bpm},
+                     {"fps", o.fps},
+                     {"start_s", o.start_s},
+                     {"t_pose", o.t_pose},
+                     {"phrases", o.choreography.num_phrases},
+                     {"seed", o.choreography.seed},
+                     {"symmetry_switch_probability", o.choreography.symmetry_switch_probability},
+                     {"rhythm_change_probability", o.choreography.rhythm_change_probability},
+                     {"jitter_deg", o.jitter_deg},
+                     {"wobble_beats", o.wobble_beats},
+                     {"behind_beat_s", o.behind_beat_s}};
+  j["frames"] = d.dance.num_frames;
+  j["counts"] = d.plan.num_counts;
+  auto units = nlohmann::ordered_json::array();
+  for (const synth_unit& u : d.plan.units) {
+    units.push_back({{"first_count", u.first_count},
+                     {"num_counts", u.num_counts},
+                     {"start_s", d.count_times_s[static_cast<std::size_t>(u.first_count)]},
+                     {"arms", std::string(arm_pattern_name(u.arms))},
+                     {"symmetric", is_symmetric(u.arms)},
+                     {"lead_side", is_symmetric(u.arms) ? nlohmann::ordered_json() : nlohmann::ordered_json(u.lead_side == 0 ? "left" : "right")},
+                     {"feet", std::string(foot_rhythm_name(u.feet))},
+                     {"symmetry_switch", u.symmetry_switch},
+                     {"rhythm_change", u.rhythm_change}});
+  }
+  j["units"] = units;
+  j["boundary_counts"] = d.boundary_counts;
+  j["boundary_times_s"] = d.boundary_times_s;
+  j["landing_times_s"] = {{"left", d.landing_times_s[0]}, {"right", d.landing_times_s[1]}};
+  return j.dump(2) + "\n";
+}
+
+void run_synth(synth_cli& o) {
+  if (o.output.empty() || o.output == "-") die_usage("give the BVH file to write with -o OUT.bvh");
+  o.options.t_pose = !o.no_t_pose;
+  const synth_dance d = unwrap(synthesize_dance(o.options));
+  std::string truth = o.truth;
+  if (truth.empty()) {
+    std::filesystem::path p(o.output);
+    p.replace_extension(".truth.txt");
+    truth = p.string();
+  }
+  check(write_bvh_file(o.output, d.dance, {0, d.dance.num_frames}));
+  check(write_file_atomically(truth, truth_text(d, o.options)));
+  if (!o.truth_times.empty()) check(write_file_atomically(o.truth_times, truth_times_text(d)));
+  if (!o.beats.empty()) check(write_file_atomically(o.beats, beats_text(d)));
+  if (!o.plan.empty()) check(write_file_atomically(o.plan, plan_json(d, o.options)));
+  if (!o.quiet) {
+    std::cout << "wrote " << o.output << ": " << d.dance.num_frames << " frames at " << o.options.fps << " fps, "
+              << d.plan.num_counts << " counts at " << o.options.bpm << " BPM from " << o.options.start_s << " s, "
+              << d.plan.units.size() << " units\n";
+    std::cout << "wrote " << truth << ": " << d.boundary_counts.size() << " boundary counts (segment with --bpm "
+              << o.options.bpm << " --start " << o.options.start_s << ")\n";
+  }
+}
+
+}  // namespace
+
+void register_synth(CLI::App& app) {
+  auto o = std::make_shared<synth_cli>();
+  auto* sub = app.add_subcommand("synth", "Write a synthetic dance (BVH, Perfume-like skeleton) and its truth boundaries");
+  synth_options& s = o->options;
+  sub->add_option("-o,--output", o->output, "BVH file to write")->required();
+  sub->add_option("--truth", o->truth, "Truth file to write: one boundary count per line (default: OUT.truth.txt)");
+  sub->add_option("--truth-times", o->truth_times, "Also write the boundaries as times (\"12.25s\" lines)");
+  sub->add_option("--beats-out", o->beats, "Also write the music's count times (a beat list for --beats)");
+  sub->add_option("--plan", o->plan, "Also write the choreography (units, arms, feet, landings) as JSON");
+  sub->add_option("--bpm", s.bpm, "Tempo, 40..240 BPM")->default_val(s.bpm);
+  sub->add_option("--fps", s.fps, "Frame rate, 10..480 fps")->default_val(s.fps);
+  sub->add_option("--start", s.start_s, "Time of count 0 in seconds (at least one beat: the still lead-in)")->default_val(s.start_s);
+  sub->add_option("--phrases", s.choreography.num_phrases, "Number of 8-count phrases")->default_val(s.choreography.num_phrases);
+  sub->add_option("--seed", s.choreography.seed, "Random seed: the same seed gives the same dance")->default_val(s.choreography.seed);
+  sub->add_flag("--no-t-pose", o->no_t_pose, "Do not put a T-pose in frame 0");
+  sub->add_option("--symmetry-switch", s.choreography.symmetry_switch_probability,
+                  "Probability that a boundary inside a phrase switches arm symmetry, 0..1")
+      ->default_val(s.choreography.symmetry_switch_probability);
+  sub->add_option("--rhythm-change", s.choreography.rhythm_change_probability,
+                  "Probability that a boundary inside a phrase changes the landing period, 0..1")
+      ->default_val(s.choreography.rhythm_change_probability);
+  sub->add_option("--jitter", s.jitter_deg, "Joint jitter: standard deviation on every rotation channel, 0..10 degrees")
+      ->default_val(s.jitter_deg);
+  sub->add_option("--wobble", s.wobble_beats, "Tempo wobble: the dancer's timing drifts by up to this, 0..0.25 beats")
+      ->default_val(s.wobble_beats);
+  sub->add_option("--behind", s.behind_beat_s, "The dancer is this late behind the beat, -0.2..0.3 s")->default_val(s.behind_beat_s);
+  sub->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
+  sub->callback([o] { run_synth(*o); });
+}
+
+}  // namespace dancecut::cli
