@@ -21,6 +21,7 @@ struct test_song {
   double swing = 0.5;           // position of the off-beat eighth within the beat (0.5 straight, 0.667 swung)
   bool drums = true;            // kick/snare/hi-hat; false = click track (accented downbeat)
   int crash_every_beats = 0;    // a crash cymbal on every n-th beat from the first (0 = none)
+  std::vector<int> crash_beats; // or on these beats
   double noise = 0.0;           // white noise amplitude (full scale 1)
   double sample_rate_hz = 22050.0;
   std::uint32_t seed = 1;
@@ -91,6 +92,9 @@ inline rendered_song render_test_song(const test_song& s) {
       add_hit(beats[k], 3, k % 4 == 0 ? 0.8 : 0.5);
     }
     if (s.crash_every_beats > 0 && k % static_cast<std::size_t>(s.crash_every_beats) == 0) add_hit(beats[k], 4, 0.35);
+    if (std::find(s.crash_beats.begin(), s.crash_beats.end(), static_cast<int>(k)) != s.crash_beats.end()) {
+      add_hit(beats[k], 4, 0.35);
+    }
   }
   for (std::size_t i = 0; i < n; ++i) {
     double v = buf[i];
