@@ -1,0 +1,78 @@
+// dancecut cut FILE.bvh [tempo options] [--method M] -o DIR/ [--pad N] [--reroot]
+// [--include-reference-pose]: each segment written as its own BVH clip plus index.json
+// (docs/cli/cut.md, docs/clips.md).
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "common.h"
+#include "dancecut/bvh/reader.h"
+#include "dancecut/export/clips.h"
+#include "dancecut/features/feature_set.h"
+#include "dancecut/segment/segmentation.h"
+#include "tempo_options.h"
+
+namespace dancecut::cli {
+
+namespace {
+
+struct cut_cli {
+  std::string path;
+  std::string output_dir;
+  tempo_options tempo;
+  analysis_options analysis;
+  method_options methods;
+  clip_options clips;
+  bool quiet = false;
+};
+
+void run_cut(cut_cli& o) {
+  segment_options so = o.methods.segment;
+  so.which = parse_method(o.methods.method_name);
+  motion m = unwrap(read_bvh_file(o.path));
+  joint_mapping mapping_storage;
+  const joint_mapping* mapping = load_mapping(o.analysis, mapping_storage);
+  const body_roles roles = find_body_roles(m.skeleton, mapping);
+  const feature_set f = unwrap(extract_features(m, o.analysis.features, &roles));
+  const resolved_tempo tempo = resolve_tempo(o.tempo, m, mapping);
+  const segmentation s = unwrap(segment(f, tempo.grid, so));
+  o.clips.joints = mapping;
+  clip_source_info info;
+  info.path = o.path;
+  info.tempo_source = tempo.source.description;
+  info.generator = std::string("dancecut ") + version_string() + " cut";
+  const std::vector<clip> written = unwrap(write_clips(o.output_dir, m, tempo.grid, s, o.clips, info));
+  if (!o.quiet) {
+    std::cout << "wrote " << written.size() << " clips and index.json to " << o.output_dir << " ("
+              << tempo.source.description << ", method " << method_name(s.which) << ")\n";
+    for (const clip& c : written) {
+      std::cout << "  " << c.file_name << "  " << c.start_label << "-" << c.end_label << "  frames "
+                << c.source_frames.begin << "-" << c.source_frames.end - 1 << "  " << c.num_frames << " frames\n";
+    }
+  }
+}
+
+}  // namespace
+
+void register_cut(CLI::App& app) {
+  auto o = std::make_shared<cut_cli>();
+  auto* sub = app.add_subcommand("cut", "Write each segment as its own BVH clip, plus index.json");
+  sub->add_option("file", o->path, "BVH file")->required()->check(CLI::ExistingFile);
+  add_tempo_options(*sub, o->tempo);
+  add_method_options(*sub, o->methods);
+  add_analysis_options(*sub, o->analysis);
+  // Here --include-reference-pose means: keep the T-pose frame in every clip. The analysis always
+  // leaves it out, as `segment` does by default, so the cut matches `dancecut segment`.
+  if (CLI::Option* shared = sub->get_option_no_throw("--include-reference-pose")) sub->remove_option(shared);
+  sub->add_option("-o,--output", o->output_dir, "Folder for the clips and index.json (created if missing)")->required();
+  sub->add_option("--pad", o->clips.pad_frames, "Frames added on each side of every clip, for blending")
+      ->default_val(0);
+  sub->add_flag("--reroot", o->clips.reroot,
+                "Move each clip to the origin facing +Z (Y up) at its first frame, so clips can be chained");
+  sub->add_flag("--include-reference-pose", o->clips.include_reference_pose,
+                "Keep the leading reference pose (T-pose) frame as frame 0 of every clip");
+  sub->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
+  sub->callback([o] { run_cut(*o); });
+}
+
+}  // namespace dancecut::cli
