@@ -52,5 +52,11 @@ void register_info(CLI::App& app);
 void register_trim(CLI::App& app);
 void register_segment(CLI::App& app);
 void register_features(CLI::App& app);
+void register_eval(CLI::App& app);
+void register_synth(CLI::App& app);
+void register_tempo(CLI::App& app);
+void register_view(CLI::App& app);
+void register_cut(CLI::App& app);
+void register_plot(CLI::App& app);
 
 }  // namespace dancecut::cli

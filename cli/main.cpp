@@ -19,6 +19,12 @@ int main(int argc, char** argv) {
   register_trim(app);
   register_segment(app);
   register_features(app);
+  register_eval(app);
+  register_synth(app);
+  register_tempo(app);
+  register_view(app);
+  register_cut(app);
+  register_plot(app);
 
   try {
     try {
