@@ -44,3 +44,36 @@ if(DANCECUT_BUILD_CLI)
       SKIP_RETURN_CODE 77)
   endforeach()
 endif()
+
+# Every public header compiles on its own (one generated translation unit per header, after ACL's
+# tests/validate_includes): built with the tests, so a header missing an include breaks the build.
+file(GLOB_RECURSE public_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/dancecut/*.h)
+set(include_tus "")
+foreach(header ${public_headers})
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/include ${header})
+  string(MAKE_C_IDENTIFIER ${rel} id)
+  set(tu ${CMAKE_CURRENT_BINARY_DIR}/validate_includes/${id}.cpp)
+  set(content "#include \"${rel}\"\n#include \"${rel}\"  // twice: include guards hold\n")
+  if(EXISTS ${tu})
+    file(READ ${tu} old)
+  else()
+    set(old "")
+  endif()
+  if(NOT old STREQUAL content)
+    file(WRITE ${tu} "${content}")
+  endif()
+  list(APPEND include_tus ${tu})
+endforeach()
+add_library(dancecut_validate_includes OBJECT ${include_tus})
+target_link_libraries(dancecut_validate_includes PRIVATE dancecut::dancecut)
+dancecut_set_warnings(dancecut_validate_includes)
+
+# An installed dancecut works from another project: install into a scratch prefix, then configure,
+# build and run tests/install/ against it with find_package(dancecut).
+add_test(NAME install.find_package
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check -DCONFIG=$<CONFIG>
+    -DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/data/cmu_05_02.bvh
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_check.cmake)
+set_tests_properties(install.find_package PROPERTIES TIMEOUT 300)
