@@ -24,7 +24,7 @@ foreach(module_dir ${DANCECUT_TEST_MODULES})
                         nlohmann_json::nlohmann_json)
   target_compile_definitions(${target} PRIVATE
     DANCECUT_SHARED_DATA_DIR="${DANCECUT_SHARED_DATA_DIR}"
-    DANCECUT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    DANCECUT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/unit/data"
     DANCECUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DANCECUT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   dancecut_set_warnings(${target})

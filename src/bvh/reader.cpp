@@ -129,7 +129,21 @@ inline bool parse_number(const char*& p, const char* end, double& out) {
   double v = 0.0;
   auto r = std::from_chars(start, end, v, std::chars_format::general);
   if (r.ec != std::errc() && r.ec != std::errc::result_out_of_range) return false;
-  if (r.ec == std::errc::result_out_of_range) v = HUGE_VAL;  // reported as not finite below
+  if (r.ec == std::errc::result_out_of_range) {
+    // Too large (then reported as not finite by the caller) or too small for a double: read it
+    // as a long double (x87: range 1e+-4932) and narrow, giving +-inf, a denormal or +-0.
+    long double wide = 0.0L;
+    const auto rw = std::from_chars(start, end, wide, std::chars_format::general);
+    if (rw.ec == std::errc()) {
+      v = static_cast<double>(wide);
+    } else {  // beyond even that: the exponent's sign says which way
+      const std::string_view token(start, static_cast<std::size_t>(r.ptr - start));
+      const auto e = token.find_first_of("eE");
+      const bool tiny = e != std::string_view::npos && e + 1 < token.size() && token[e + 1] == '-';
+      v = tiny ? 0.0 : HUGE_VAL;
+      if (*start == '-') v = -v;
+    }
+  }
   out = v;
   p = r.ptr;
   return true;
@@ -578,7 +592,7 @@ std::optional<located_error> parse_motion_header(const char* begin, const char* 
     ++stage;
   }
   if (stage < 2) {
-    return located_error{std::max(first_line, lines.line() - 1), 0, error_code::syntax,
+    return located_error{std::max(first_line - 1, lines.line() - 1), 0, error_code::syntax,
                          stage == 0 ? "truncated file: expected 'Frames: N' after MOTION"
                                     : "truncated file: expected 'Frame Time: T' after the Frames line"};
   }
@@ -634,7 +648,11 @@ result<motion> parse_bvh(std::string_view text, std::string_view source, const b
 
   const std::size_t nch = m.skeleton.num_channels();
   if (nch == 0) {
-    // No channels: rows are empty and cannot be counted; the header's count stands.
+    // No channels: rows are empty and cannot be counted; the header's count stands. A value
+    // there is still an error: it would otherwise be silently dropped.
+    chunk all{mh.data_begin, end, mh.data_line, 0, 0, 0};
+    std::size_t rows = 0;
+    if (auto e = parse_rows(all, 0, nullptr, 0, rows)) return to_error(source, std::move(*e));
     m.num_frames = mh.frames;
     return m;
   }

@@ -14,7 +14,7 @@ inline std::filesystem::path shared_data(const std::string& relative) {
   return std::filesystem::exists(p) ? p : std::filesystem::path{};
 }
 
-// Path of a file under tests/data.
+// Path of a file under tests/unit/data (the hand-written fixtures).
 inline std::filesystem::path test_data(const std::string& relative) {
   return std::filesystem::path(DANCECUT_TEST_DATA_DIR) / relative;
 }
