@@ -25,7 +25,7 @@ packages=(
   clang libclang-rt-14-dev                     # libFuzzer harness
   chromium                                     # headless browser test of the viewer
   sox                                          # test audio rendering cross-check
-  python3
+  python3 python3-numpy                        # the Python example and its test
 )
 # Node.js and npm build the viewer bundle. Take Debian's only if the machine has none:
 # a Node.js from elsewhere (e.g. NodeSource) conflicts with Debian's npm package.
