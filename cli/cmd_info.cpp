@@ -33,7 +33,7 @@ void run_info(const info_options& o) {
   if (!o.joints.empty()) mapping = unwrap(read_joint_mapping(o.joints));
   const skeleton& s = m.skeleton;
   const body_roles roles = find_body_roles(s, o.joints.empty() ? nullptr : &mapping);
-  const body_measures body = measure_body(s, roles);
+  const body_measures body = measure_body(m, roles);
   const reference_pose ref = detect_reference_pose(m);
 
   std::size_t end_sites = 0;
@@ -55,7 +55,8 @@ void run_info(const info_options& o) {
     for (auto p : s.parents) roots += p < 0 ? 1u : 0u;
     j["roots"] = roots;
     j["body"] = {{"height", body.height}, {"leg_length", body.leg_length}, {"unit_guess", body.unit_guess},
-                 {"unit_to_m", body.unit_to_m}, {"height_m", body.height * body.unit_to_m}, {"up_axis", axis_name(body.up)}};
+                 {"unit_to_m", body.unit_to_m}, {"height_m", body.height * body.unit_to_m}, {"up_axis", axis_name(body.up)},
+                 {"measured_on", body.from_rest_pose ? "rest_pose" : "motion"}};
     nlohmann::ordered_json r = nlohmann::ordered_json::object();
     std::vector<std::string> missing;
     for (std::size_t i = 0; i < k_num_roles; ++i) {
@@ -88,7 +89,8 @@ void run_info(const info_options& o) {
       << std::setprecision(3) << m.fps() << " fps), " << std::setprecision(2) << m.duration_s() << " s\n";
   out << "  body          height " << std::setprecision(2) << body.height << " " << body.unit_guess;
   if (body.unit_to_m > 0) out << " (" << std::setprecision(2) << body.height * body.unit_to_m << " m)";
-  out << ", leg length " << std::setprecision(2) << body.leg_length << ", up axis " << axis_name(body.up) << "\n";
+  out << ", leg length " << std::setprecision(2) << body.leg_length << ", up axis " << axis_name(body.up)
+      << (body.from_rest_pose ? "" : " (measured on the motion: the rest pose is not a standing body)") << "\n";
   out << "  roles         " << roles.convention << " names:";
   std::string missing;
   for (std::size_t i = 0; i < k_num_roles; ++i) {

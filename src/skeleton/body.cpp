@@ -243,6 +243,11 @@ status require_roles(const skeleton& s, const body_roles& roles, std::span<const
                         "left_/right_ shoulder, elbow, wrist, hip, knee, ankle, toe, toe_end).");
 }
 
+namespace {
+int up_of(const Eigen::Vector3d& d);
+void guess_unit(body_measures& out);
+}  // namespace
+
 body_measures measure_body(const skeleton& s, const body_roles& roles) {
   body_measures out;
   const std::size_t n = s.num_points();
@@ -264,9 +269,7 @@ body_measures measure_body(const skeleton& s, const body_roles& roles) {
   const int head = roles.has(role::head) ? roles[role::head] : -1;
   const int ltoe = roles.has(role::left_toe) ? roles[role::left_toe] : (roles.has(role::left_ankle) ? roles[role::left_ankle] : -1);
   if (head >= 0 && ltoe >= 0) {
-    const Eigen::Vector3d d = rest[static_cast<std::size_t>(head)] - rest[static_cast<std::size_t>(ltoe)];
-    up = std::abs(d.z()) > std::abs(d.y()) ? 2 : 1;
-    if (std::abs(d.x()) > std::max(std::abs(d.y()), std::abs(d.z()))) up = 0;
+    up = up_of(rest[static_cast<std::size_t>(head)] - rest[static_cast<std::size_t>(ltoe)]);
   } else {
     up = extent.z() > extent.y() ? 2 : 1;
   }
@@ -283,7 +286,22 @@ body_measures measure_body(const skeleton& s, const body_roles& roles) {
   if (left > 0 && right > 0) out.leg_length = 0.5 * (left + right);
   else out.leg_length = std::max(left, right);
   if (out.leg_length <= 0.0) out.leg_length = 0.45 * out.height;  // anthropometric ratio (Winter 2009: 0.485-0.53 H incl. foot)
-  // Units from the height, for an adult of 1.4-2.1 m.
+  guess_unit(out);
+  return out;
+}
+
+namespace {
+// The up axis of points along `d` (head minus feet): the axis of its largest component.
+int up_of(const Eigen::Vector3d& d) {
+  int up = std::abs(d.z()) > std::abs(d.y()) ? 2 : 1;
+  if (std::abs(d.x()) > std::max(std::abs(d.y()), std::abs(d.z()))) up = 0;
+  return up;
+}
+}  // namespace
+
+namespace {
+void guess_unit(body_measures& out) {
+  // Units from the height, for an adult of 1.2-2.2 m; the closest to 1.65 m wins.
   struct unit { const char* name; double to_m; };
   static constexpr unit units[] = {{"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"inch", 0.0254}, {"cmu", 0.0254 / 0.45}};
   out.unit_guess = "unknown";
@@ -299,6 +317,69 @@ body_measures measure_body(const skeleton& s, const body_roles& roles) {
       }
     }
   }
+}
+}  // namespace
+
+body_measures measure_body(const motion& m, const body_roles& roles) {
+  const skeleton& s = m.skeleton;
+  body_measures rest = measure_body(s, roles);
+  const int head = roles.has(role::head) ? roles[role::head] : -1;
+  std::vector<int> feet;
+  for (role r : {role::left_toe, role::right_toe, role::left_ankle, role::right_ankle, role::left_toe_end, role::right_toe_end}) {
+    if (roles.has(r)) feet.push_back(roles[r]);
+  }
+  if (head < 0 || feet.empty() || m.num_frames == 0) return rest;
+  // The head top: the End Site (or first child) below the head when there is one.
+  int top = head;
+  for (std::size_t i = static_cast<std::size_t>(head) + 1; i < s.num_points(); ++i) {
+    if (s.parents[i] == head) {
+      top = static_cast<int>(i);
+      break;
+    }
+  }
+  // Is the rest pose a standing body? Its head must stand above its feet along its up axis by
+  // more than half its extent there.
+  std::vector<Eigen::Vector3d> pos(s.num_points());
+  for (std::size_t i = 0; i < s.num_points(); ++i) {
+    const Eigen::Vector3d off(s.offsets[i][0], s.offsets[i][1], s.offsets[i][2]);
+    pos[i] = s.parents[i] < 0 ? off : pos[static_cast<std::size_t>(s.parents[i])] + off;
+  }
+  const int rest_up = static_cast<int>(rest.up);
+  double lowest_foot = pos[static_cast<std::size_t>(feet[0])][rest_up];
+  for (int f : feet) lowest_foot = std::min(lowest_foot, pos[static_cast<std::size_t>(f)][rest_up]);
+  const double rest_rise = pos[static_cast<std::size_t>(top)][rest_up] - lowest_foot;
+  if (rest.up != axis::x && rest_rise > 0.5 * rest.height) return rest;
+
+  // Measure the poses instead: up to 200 frames spread over the motion.
+  body_measures out = rest;
+  out.from_rest_pose = false;
+  const std::size_t samples = std::min<std::size_t>(200, m.num_frames);
+  std::vector<Eigen::Quaterniond> rot(s.num_points());
+  std::vector<std::vector<Eigen::Vector3d>> posed;
+  Eigen::Vector3d mean_rise = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < samples; ++k) {
+    const std::size_t f = samples > 1 ? k * (m.num_frames - 1) / (samples - 1) : 0;
+    forward_kinematics_frame(s, m.frame(f), pos, rot);
+    Eigen::Vector3d foot = Eigen::Vector3d::Zero();
+    for (int p : feet) foot += pos[static_cast<std::size_t>(p)];
+    foot /= static_cast<double>(feet.size());
+    mean_rise += pos[static_cast<std::size_t>(top)] - foot;
+    posed.push_back(pos);
+  }
+  const int up = up_of(mean_rise);
+  out.up = static_cast<axis>(up);
+  const double sign = mean_rise[up] >= 0.0 ? 1.0 : -1.0;
+  double height = 0.0;
+  for (const auto& p : posed) {
+    double low = sign * p[static_cast<std::size_t>(feet[0])][up];
+    for (int f : feet) low = std::min(low, sign * p[static_cast<std::size_t>(f)][up]);
+    height = std::max(height, sign * p[static_cast<std::size_t>(top)][up] - low);
+  }
+  out.height = height;
+  if (rest.leg_length <= 0.0 || rest.leg_length == 0.45 * rest.height) out.leg_length = 0.45 * height;
+  out.unit_guess = "unknown";
+  out.unit_to_m = 0.0;
+  guess_unit(out);
   return out;
 }
 

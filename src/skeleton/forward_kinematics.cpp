@@ -44,8 +44,10 @@ void forward_kinematics_frame(const skeleton& s, std::span<const double> frame, 
       const channel ch = s.channels[b + c];
       if (is_rotation(ch)) {
         q = q * axis_rotation(channel_axis(ch), frame[b + c]);
+      } else if (s.parents[i] < 0) {
+        t[channel_axis(ch)] += frame[b + c];  // a root: the channel adds to the OFFSET
       } else {
-        t[channel_axis(ch)] += frame[b + c];
+        t[channel_axis(ch)] = frame[b + c];   // any other joint: the channel is the translation
       }
     }
     const int p = s.parents[i];

@@ -18,7 +18,9 @@ enum class rounding {
 
 // Frame index of time `time_s`. The quotient is snapped to the nearest integer first when it lies
 // within 1e-9 frames of one, so 2.8 s / 0.025 s is frame 112 under every rule even though the
-// floating-point quotient is 111.99999999999999. May be negative or past the end: callers clamp.
+// floating-point quotient is 111.99999999999999; likewise a quotient within 1e-9 of a half is an
+// exact half (0.0375 s / 0.025 s rounds to frame 2 under `nearest`). May be negative or past the
+// end: callers clamp.
 // Expects frame_time_s > 0.
 std::int64_t frame_at(double time_s, double frame_time_s, rounding r = rounding::nearest);
 

@@ -58,6 +58,7 @@ enum class axis { x, y, z };
 // Measures from the rest pose (all channels zero: offsets only).
 struct body_measures {
   axis up = axis::y;
+  bool from_rest_pose = true;  // false when measured on the motion's poses (see below)
   double height = 0.0;      // head top (or head) above the lowest toe, file units
   double leg_length = 0.0;  // hip -> knee -> ankle, average of both sides, file units
   std::string unit_guess;   // "cm", "m", "inch", "cmu" (CMU's 1/0.45 inch units) or "unknown"
@@ -66,6 +67,15 @@ struct body_measures {
 
 // Measures the rest pose. Up axis: Y unless the rest pose is clearly taller along Z.
 body_measures measure_body(const skeleton& s, const body_roles& roles);
+
+// Measures the rest pose when it is a standing body; otherwise the motion's own poses. Some files'
+// rest pose (all channels zero) is no body shape at all: the Bandai Namco bones lie along their
+// local X axes and only the rotation channels stand the body up. When the rest pose's head is not
+// clearly above its feet, the up axis and height come from forward kinematics of up to 200 frames
+// spread over the motion: up is the axis along which the head stands furthest from the feet on
+// average, and height the largest head-top-above-lowest-foot-point seen. Leg length stays the bone
+// lengths. Prefer this overload wherever the motion is at hand.
+body_measures measure_body(const motion& m, const body_roles& roles);
 
 // The leading reference pose: a T-pose (or any pose) held at frame 0 and not repeated, which many
 // files carry (every Perfume take does). Detected when frame 0 has all rotations near zero, or

@@ -1,9 +1,16 @@
 // Forward kinematics: world position and orientation of every joint and End Site, every frame.
 //
-// BVH convention: a point's local transform is a translation by its OFFSET plus its position
-// channels, followed by its rotation channels composed in the order the file lists them
-// (CHANNELS Zrotation Xrotation Yrotation means R = Rz * Rx * Ry, applied to column vectors).
-// World = parent world * local, in one forward pass over the depth-first parent array.
+// BVH convention: a point's local transform is a translation, followed by its rotation channels
+// composed in the order the file lists them (CHANNELS Zrotation Xrotation Yrotation means
+// R = Rz * Rx * Ry, applied to column vectors). World = parent world * local, in one forward pass
+// over the depth-first parent array.
+//
+// The translation is the OFFSET. A root's position channels add to its OFFSET (roots have OFFSET
+// 0 in every file we know, where add and replace agree). On any other joint a position channel is
+// the translation from the parent along its axis and replaces the OFFSET there: the OFFSET is
+// then the rest value. Files with position channels on every joint (Bandai Namco) write the same
+// numbers in both, so adding would double every bone (the head lands at 2.8 m); three.js, assimp
+// and Blender's importers replace too. See docs/bvh_format.md.
 #pragma once
 
 #include <cstddef>
