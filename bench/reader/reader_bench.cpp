@@ -1,0 +1,75 @@
+// reader_bench FILE.bvh [benchmark flags]: BVH parsing in memory and forward kinematics.
+//
+//   BM_ParseBvh/threads:T  parse_bvh on the file's text already in memory (no I/O): MB/s
+//   BM_ForwardKinematics   world positions of every point for every frame, without and with
+//                          world orientations kept: frames/s and points/s
+// The text is read once before timing. Throughput uses MB = 10^6 bytes.
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <benchmark/benchmark.h>
+
+#include "dancecut/bvh/reader.h"
+#include "dancecut/skeleton/forward_kinematics.h"
+
+namespace {
+
+std::string g_path;
+std::string g_text;
+dancecut::motion g_motion;
+
+void BM_ParseBvh(benchmark::State& state) {
+  dancecut::bvh_read_options o;
+  o.threads = static_cast<unsigned>(state.range(0));
+  o.parallel_min_bytes = 0;
+  for (auto _ : state) {
+    auto m = dancecut::parse_bvh(g_text, g_path, o);
+    if (!m) state.SkipWithError(m.error().describe().c_str());
+    benchmark::DoNotOptimize(m);
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * g_text.size()));
+  state.counters["MB/s"] = benchmark::Counter(static_cast<double>(g_text.size()) / 1e6,
+                                              benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_ForwardKinematics(benchmark::State& state) {
+  dancecut::fk_options o;
+  o.rotations = state.range(0) != 0;
+  for (auto _ : state) {
+    auto p = dancecut::forward_kinematics(g_motion, o);
+    if (!p) state.SkipWithError(p.error().describe().c_str());
+    benchmark::DoNotOptimize(p->positions.data());
+  }
+  const double frames = static_cast<double>(g_motion.num_frames);
+  state.counters["frames/s"] = benchmark::Counter(frames, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["points/s"] = benchmark::Counter(frames * static_cast<double>(g_motion.skeleton.num_points()),
+                                                  benchmark::Counter::kIsIterationInvariantRate);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: reader_bench FILE.bvh [--benchmark_* flags]\n");
+    return 2;
+  }
+  g_path = argv[1];
+  std::ifstream in(g_path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  g_text = std::move(s).str();
+  auto m = dancecut::parse_bvh(g_text, g_path);
+  if (!m) {
+    std::fprintf(stderr, "%s\n", m.error().describe().c_str());
+    return 2;
+  }
+  g_motion = std::move(*m);
+  benchmark::RegisterBenchmark("BM_ParseBvh", BM_ParseBvh)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("BM_ForwardKinematics", BM_ForwardKinematics)->ArgName("rotations")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,25 @@
+# libFuzzer harnesses (DANCECUT_BUILD_FUZZ=ON, clang only). tests/fuzz/run_fuzz.sh configures and
+# builds this in its own build folder and runs it on a corpus seeded from real files.
+#
+# The harness compiles the reader's own sources (BVH reader and writer, skeleton, core) with
+# coverage instrumentation rather than linking the whole library: the fuzz build stays small and
+# quick, and the instrumentation covers exactly the code under test. Add DANCECUT_SANITIZE=ON for
+# ASan + UBSan (run_fuzz.sh does).
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "DANCECUT_BUILD_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ "
+                      "-DCMAKE_C_COMPILER=clang, or use tests/fuzz/run_fuzz.sh")
+endif()
+add_executable(bvh_reader_fuzz
+  bvh_reader_fuzz.cpp
+  ${PROJECT_SOURCE_DIR}/src/bvh/reader.cpp
+  ${PROJECT_SOURCE_DIR}/src/bvh/writer.cpp
+  ${PROJECT_SOURCE_DIR}/src/skeleton/skeleton.cpp
+  ${PROJECT_SOURCE_DIR}/src/core/error.cpp
+  ${PROJECT_SOURCE_DIR}/src/core/atomic_file.cpp)
+target_include_directories(bvh_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bvh_reader_fuzz PRIVATE Threads::Threads)
+target_compile_features(bvh_reader_fuzz PRIVATE cxx_std_20)
+target_compile_options(bvh_reader_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_options(bvh_reader_fuzz PRIVATE -fsanitize=fuzzer)
+dancecut_set_warnings(bvh_reader_fuzz)
+set_target_properties(bvh_reader_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
