@@ -31,8 +31,13 @@ void write_features_csv(std::ostream& out, const feature_set& f, const count_gri
   out << ",analysed,left_elbow_deg,right_elbow_deg,elbow_diff_deg,symmetric_raw,symmetric"
          ",left_toe_speed_leg_per_s,left_toe_accel_leg_per_s2,left_toe_height_leg,left_contact,left_landing"
          ",right_toe_speed_leg_per_s,right_toe_accel_leg_per_s2,right_toe_height_leg,right_contact,right_landing"
-         ",weight_effort_rad_per_s,weight_effort_smooth_rad_per_s,effort_minimum\n";
+         ",weight_effort_rad_per_s,weight_effort_smooth_rad_per_s,effort_minimum"
+         ",symmetry_switch,left_takeoff,right_takeoff\n";
   std::vector<std::uint8_t> lland(f.num_frames, 0), rland(f.num_frames, 0), emin(f.num_frames, 0);
+  std::vector<std::uint8_t> sw(f.num_frames, 0), ltake(f.num_frames, 0), rtake(f.num_frames, 0);
+  for (std::size_t s : f.symmetry_switches) sw[s] = 1;
+  for (std::size_t t : f.left_foot.takeoffs) ltake[t] = 1;
+  for (std::size_t t : f.right_foot.takeoffs) rtake[t] = 1;
   for (std::size_t l : f.left_foot.landings) lland[l] = 1;
   for (std::size_t l : f.right_foot.landings) rland[l] = 1;
   for (std::size_t m : f.effort_minima) emin[m] = 1;
@@ -59,7 +64,7 @@ void write_features_csv(std::ostream& out, const feature_set& f, const count_gri
     const bool analysed = i >= f.first_frame;
     put_int(line, analysed ? 1 : 0);
     if (!analysed) {
-      line.append(18, ',');
+      line.append(21, ',');
       line += '\n';
       out << line;
       continue;
@@ -80,6 +85,9 @@ void write_features_csv(std::ostream& out, const feature_set& f, const count_gri
     put(line, f.weight_effort_rad_per_s[i], 4);
     put(line, f.weight_effort_smooth_rad_per_s[i], 4);
     put_int(line, emin[i]);
+    put_int(line, sw[i]);
+    put_int(line, ltake[i]);
+    put_int(line, rtake[i]);
     line += '\n';
     out << line;
   }

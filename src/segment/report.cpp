@@ -51,6 +51,7 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
   if (s.which == method::dancecut) {
     seg["novelty_window_counts"] = so.novelty_window_counts;
     seg["novelty_weight"] = so.novelty_weight;
+    seg["foot_novelty_weight"] = so.foot_novelty_weight;
     seg["symmetry_weight"] = so.symmetry_weight;
     seg["rhythm_weight"] = so.rhythm_weight;
     seg["effort_weight"] = so.effort_weight;
@@ -99,6 +100,7 @@ void write_segmentation_json(std::ostream& out, const segmentation& s, const fea
       {"reference_pose", {{"present", f.reference.present}, {"frame", f.reference.frame}, {"reason", f.reference.reason}}},
       {"joint_convention", f.roles_convention},
       {"leg_length", f.body.leg_length},
+      {"floor_height", f.floor_height},
       {"unit_guess", f.body.unit_guess},
   };
   nlohmann::ordered_json tempo = {

@@ -39,7 +39,11 @@ void add(std::map<std::size_t, std::uint32_t>& m, std::span<const std::size_t> c
 }
 
 // Per count interval [count k, count k + 1): a descriptor of the movement (see docs/segmentation.md).
-constexpr std::size_t k_dims = 16;
+constexpr std::size_t k_dims = 20;
+// Which descriptor dimensions describe the arms (and the whole body's effort), which the feet.
+constexpr std::array<bool, k_dims> k_foot_dims = {false, false, false, false, false, false, false,
+                                                  false, false, false, true,  true,  true,  false,
+                                                  false, false, true,  true,  true,  true};
 
 std::vector<std::array<double, k_dims>> count_descriptors(const feature_set& f, const count_grid& grid) {
   const std::size_t K = grid.size();
@@ -63,6 +67,10 @@ std::vector<std::array<double, k_dims>> count_descriptors(const feature_set& f, 
       s[10] += f.left_foot.contact[i];
       s[11] += f.right_foot.contact[i];
       s[13] += f.weight_effort_smooth_rad_per_s[i];
+      s[16] += f.left_foot.height_leg[i];
+      s[17] += f.right_foot.height_leg[i];
+      s[18] += f.left_foot.speed_leg_per_s[i];
+      s[19] += f.right_foot.speed_leg_per_s[i];
       if (i + 1 < f.num_frames) {
         s[14] += (f.left_wrist_body_leg[i + 1] - f.left_wrist_body_leg[i]).norm();
         s[15] += (f.right_wrist_body_leg[i + 1] - f.right_wrist_body_leg[i]).norm();
@@ -83,7 +91,8 @@ std::vector<std::array<double, k_dims>> count_descriptors(const feature_set& f, 
 
 // Novelty per count: distance between the mean descriptors of the `w` count intervals before
 // and after it, each dimension scaled by its robust spread over the dance.
-std::vector<double> novelty_per_count(const std::vector<std::array<double, k_dims>>& d, std::size_t K, int w) {
+std::vector<double> novelty_per_count(const std::vector<std::array<double, k_dims>>& d, std::size_t K, int w,
+                                      bool feet) {
   std::vector<double> nov(K, 0.0);
   if (d.size() < 2) return nov;
   std::array<double, k_dims> scale{};
@@ -107,7 +116,7 @@ std::vector<double> novelty_per_count(const std::vector<std::array<double, k_dim
     double dist2 = 0.0;
     std::size_t used = 0;
     for (std::size_t j = 0; j < k_dims; ++j) {
-      if (scale[j] == 0.0) continue;
+      if (scale[j] == 0.0 || k_foot_dims[j] != feet) continue;
       double a = 0.0, b = 0.0;
       std::size_t na = 0, nb = 0;
       for (std::size_t i = k - before; i < k; ++i)
@@ -122,6 +131,21 @@ std::vector<double> novelty_per_count(const std::vector<std::array<double, k_dim
     nov[k] = used ? std::sqrt(dist2 / static_cast<double>(used)) : 0.0;
   }
   return nov;
+}
+
+// Robust z-score of per-count values over the counts after the first: (v - median) / (1.4826 MAD),
+// the spread floored at 0.05 so a nearly constant dance does not blow tiny differences up.
+std::vector<double> robust_z(const std::vector<double>& v) {
+  std::vector<double> out(v.size(), 0.0);
+  if (v.size() < 2) return out;
+  const std::vector<double> inner(v.begin() + 1, v.end());
+  const double med = percentile(inner, 50.0);
+  std::vector<double> dev;
+  for (double x : inner) dev.push_back(std::abs(x - med));
+  const double mad = 1.4826 * percentile(dev, 50.0);
+  const double spread = std::isfinite(mad) ? std::max(mad, 0.05) : 1.0;
+  for (std::size_t k = 0; k < v.size(); ++k) out[k] = (v[k] - med) / spread;
+  return out;
 }
 
 }  // namespace
@@ -233,14 +257,9 @@ result<segmentation> segment(const feature_set& f, const count_grid& grid, const
     case method::dancecut: {
       const std::size_t K = grid.size();
       const auto desc = count_descriptors(f, grid);
-      const std::vector<double> nov = novelty_per_count(desc, K, o.novelty_window_counts);
-      // Robust z-score of the novelty over the counts.
-      std::vector<double> inner(nov.begin() + 1, nov.end());
-      const double med = percentile(inner, 50.0);
-      std::vector<double> dev;
-      for (double v : inner) dev.push_back(std::abs(v - med));
-      const double mad = 1.4826 * percentile(dev, 50.0);
-      const double spread = std::isfinite(mad) ? std::max(mad, 0.05) : 1.0;
+      // Robust z-scores of the arm and the foot novelty over the counts.
+      const std::vector<double> arm_z = robust_z(novelty_per_count(desc, K, o.novelty_window_counts, false));
+      const std::vector<double> foot_z = robust_z(novelty_per_count(desc, K, o.novelty_window_counts, true));
       std::vector<std::uint8_t> is_sym(K, 0), is_even(K, 0), is_rhythm(K, 0), is_effort(K, 0);
       for (std::size_t k : out.symmetry_candidates) is_sym[k] = 1;
       for (std::size_t k : even) is_even[k] = 1;
@@ -251,10 +270,12 @@ result<segmentation> segment(const feature_set& f, const count_grid& grid, const
       out.count_scores.assign(K, 0.0);
       std::vector<std::uint32_t> count_cues(K, 0);
       for (std::size_t k = 0; k < K; ++k) {
-        const double z = (nov[k] - med) / spread;
-        double s = o.novelty_weight * std::max(0.0, z);
+        const double za = o.novelty_weight * std::max(0.0, arm_z[k]);
+        const double zf = o.foot_novelty_weight * std::max(0.0, foot_z[k]);
+        double s = za + zf;
         std::uint32_t c = 0;
-        if (z * o.novelty_weight >= 0.5 * o.score_threshold) c |= cue_novelty;
+        if (za >= 0.5 * o.score_threshold) c |= cue_novelty;
+        if (zf >= 0.5 * o.score_threshold) c |= cue_rhythm;
         if (is_sym[k] && !is_even[k]) s += o.symmetry_weight, c |= cue_symmetry;
         if (is_rhythm[k]) s += o.rhythm_weight, c |= cue_rhythm;
         if (is_effort[k]) s += o.effort_weight, c |= cue_effort;

@@ -15,8 +15,9 @@
 //   okada2015          rules 1 + 2 + 3: symmetry candidates minus the counts of even-rhythm landings.
 //   shiratori          Weight Effort minima moved to the nearest count (Shiratori et al. 2006).
 //   shiratori+landing  the same minus the counts of even-rhythm landings.
-//   dancecut           okada2015's cues plus a pose/rhythm novelty score per count, adjacent
-//                      boundaries resolved by score (the paper's own suggestion), rule 1 kept.
+//   dancecut           okada2015's cues plus arm and foot novelty scores per count (the movement of
+//                      the count before vs the count after), adjacent boundaries resolved by score
+//                      (the paper's own suggestion), rule 1 kept.
 #pragma once
 
 #include <cstddef>
@@ -68,8 +69,9 @@ struct segment_options {
   double even_tolerance_beats = 0.25;
 
   // dancecut method only.
-  int novelty_window_counts = 2;        // counts compared on either side of a count
-  double novelty_weight = 1.0;          // weight of the novelty (robust z-score) in the score
+  int novelty_window_counts = 1;        // counts compared on either side of a count
+  double novelty_weight = 1.0;          // weight of the arm novelty (robust z-score) in the score
+  double foot_novelty_weight = 0.75;     // weight of the foot novelty (robust z-score) in the score
   double symmetry_weight = 1.0;         // weight of a surviving symmetry switch
   double rhythm_weight = 0.5;           // weight of a change of foot rhythm
   double effort_weight = 0.25;          // weight of a Weight Effort minimum at the count

@@ -6,11 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include "dancecut/bvh/reader.h"
 #include "dancecut/eval/evaluate.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
 #include "dancecut/segment/segmentation.h"
 #include "dancecut/synth/dancer.h"
+#include "test_support.h"
 
 namespace dancecut {
 namespace {
@@ -74,6 +76,17 @@ detection_score pooled(method which, double noise, std::uint64_t first_seed, int
 TEST(MethodsOnSynth, DancecutRecoversCleanUnits) {
   const detection_score s = pooled(method::dancecut, 0.0, 1, 6);
   EXPECT_GE(s.f1, 0.95) << "P " << s.precision << " R " << s.recall << " over " << s.num_reference << " boundaries";
+}
+
+TEST(MethodsOnSynth, DancecutBeatsOkada2015) {
+  // The default method must be better than the paper's on the same dances, clean and noisy (the
+  // defaults were chosen on other seeds, 201-220 and 301-320; docs/segmentation.md).
+  for (double noise : {0.0, 1.0}) {
+    const std::uint64_t first = noise == 0.0 ? 1 : 101;
+    const detection_score d = pooled(method::dancecut, noise, first, 6);
+    const detection_score k = pooled(method::okada2015, noise, first, 6);
+    EXPECT_GT(d.f1, k.f1) << "noise " << noise << ": dancecut " << d.f1 << " vs okada2015 " << k.f1;
+  }
 }
 
 TEST(MethodsOnSynth, DancecutUnderNoise) {
@@ -147,6 +160,52 @@ TEST(MethodsOnSynth, EvenLandingsRemoveSymmetryCandidates) {
   }
   EXPECT_GT(removed, 0u);
   EXPECT_LT(found_okada, found_sym);
+}
+
+}  // namespace
+}  // namespace dancecut
+
+namespace dancecut {
+namespace {
+
+// The paper's known truth on the real dance (tests/unit/data/perfume/, docs/perfume-results.md):
+// every method with rule 1 recalls all of it, and okada2015 removes few candidates (the paper: 1).
+TEST(MethodsOnPerfume, PhraseStartTruthIsRecalled) {
+  DANCECUT_REQUIRE_SHARED(path, "perfume/aachan.bvh");
+  auto m = read_bvh_file(path);
+  ASSERT_TRUE(m) << m.error().describe();
+  auto truth = read_truth_file(testing::test_data("perfume/okada2015_phrase_starts.txt"));
+  ASSERT_TRUE(truth) << truth.error().describe();
+  auto beats = read_beat_file(testing::test_data("perfume/counts_130bpm_2.8s.txt"));
+  ASSERT_TRUE(beats) << beats.error().describe();
+  auto f = extract_features(*m);
+  ASSERT_TRUE(f) << f.error().describe();
+  auto g = count_grid::from_beats(*beats, m->frame_time_s, m->num_frames);
+  ASSERT_TRUE(g);
+  ASSERT_EQ(g->size(), 113u);
+  auto t = resolve_truth(truth->boundaries(), g->times_s(), truth->source);
+  ASSERT_TRUE(t) << t.error().describe();
+  ASSERT_EQ(t->size(), 15u);
+  for (method which : {method::tempo, method::okada2015, method::dancecut}) {
+    segment_options so;
+    so.which = which;
+    auto s = segment(*f, *g, so);
+    ASSERT_TRUE(s);
+    std::vector<boundary_point> pred;
+    for (const boundary& b : s->boundaries) pred.push_back({static_cast<std::int64_t>(b.count), b.time_s});
+    const boundary_evaluation e = evaluate_boundaries(*t, pred, 0, 112);
+    EXPECT_EQ(e.results[0].score.recall, 1.0) << method_name(which);
+    if (which == method::okada2015) {
+      EXPECT_LE(s->removed_counts.size(), 6u);
+    }
+    if (which == method::dancecut) {
+      // No two adjacent counts, and about as many boundaries as the paper's truth (23 inside).
+      for (std::size_t i = 1; i < s->boundaries.size(); ++i)
+        EXPECT_GE(s->boundaries[i].count - s->boundaries[i - 1].count, 2u);
+      EXPECT_GE(e.predicted.size(), 15u);
+      EXPECT_LE(e.predicted.size(), 32u);
+    }
+  }
 }
 
 }  // namespace

@@ -176,6 +176,39 @@ TEST(methods, landing_and_shiratori_baselines) {
   EXPECT_EQ(sl->segments.back().end_count, grid().size() - 1);
 }
 
+TEST(methods, dancecut_finds_a_foot_rhythm_change_with_the_arms_unchanged) {
+  // From count 4 to count 8 the left foot hops (in the air for the second half of every count);
+  // the arms do not change and there is no symmetry switch or landing cue. Only the foot novelty
+  // sees the new unit at count 4.
+  feature_set f = flat_features();
+  for (std::size_t k = 4; k < 8; ++k)
+    for (std::size_t i = frame_of_count(static_cast<double>(k) + 0.5); i < frame_of_count(static_cast<double>(k + 1)); ++i) {
+      f.left_foot.contact[i] = 0;
+      f.left_foot.height_leg[i] = 0.2;
+      f.left_foot.speed_leg_per_s[i] = 1.5;
+    }
+  segment_options o;
+  o.which = method::dancecut;
+  auto s = segment(f, grid(), o);
+  ASSERT_TRUE(s) << s.error().describe();
+  auto c = counts_of(*s);
+  EXPECT_TRUE(std::find(c.begin(), c.end(), 4u) != c.end());
+  const auto b = std::find_if(s->boundaries.begin(), s->boundaries.end(), [](const boundary& x) { return x.count == 4; });
+  ASSERT_NE(b, s->boundaries.end());
+  EXPECT_TRUE(b->cues & cue_rhythm);
+  // Without the foot novelty the change is invisible; okada2015 never sees it either.
+  o.foot_novelty_weight = 0.0;
+  s = segment(f, grid(), o);
+  ASSERT_TRUE(s);
+  c = counts_of(*s);
+  EXPECT_TRUE(std::find(c.begin(), c.end(), 4u) == c.end());
+  o.which = method::okada2015;
+  s = segment(f, grid(), o);
+  ASSERT_TRUE(s);
+  c = counts_of(*s);
+  EXPECT_TRUE(std::find(c.begin(), c.end(), 4u) == c.end());
+}
+
 TEST(methods, dancecut_keeps_the_stronger_of_adjacent_counts) {
   feature_set f = flat_features();
   // The arms change pose at count 4 (a clear change) and a symmetry switch lands at count 3 too.
