@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "dancecut/core/time.h"
+#include "dancecut/features/foot_contact.h"
 #include "dancecut/skeleton/forward_kinematics.h"
 
 namespace dancecut {
@@ -111,6 +112,27 @@ result<motion_signals> compute_motion_signals(const motion& m, const joint_mappi
     for (std::size_t f = 0; f < n; ++f) out.body_speed_height_per_s[f] += speeds[j][f] / static_cast<double>(np);
   }
 
+  // Displacement from the opening pose (mean of the first 0.25 s).
+  {
+    const std::size_t k = std::max<std::size_t>(1, std::min(n, static_cast<std::size_t>(std::round(0.25 * rate))));
+    std::vector<std::array<double, 3>> open_pose(np, {0.0, 0.0, 0.0});
+    for (std::size_t j = 0; j < np; ++j) {
+      for (std::size_t a = 0; a < 3; ++a) {
+        for (std::size_t f = 0; f < k; ++f) open_pose[j][a] += traj[j][a][f] / static_cast<double>(k);
+      }
+    }
+    out.displacement_height.assign(n, 0.0);
+    for (std::size_t f = 0; f < n; ++f) {
+      double acc = 0.0;
+      for (std::size_t j = 0; j < np; ++j) {
+        double d2 = 0.0;
+        for (std::size_t a = 0; a < 3; ++a) d2 += (traj[j][a][f] - open_pose[j][a]) * (traj[j][a][f] - open_pose[j][a]);
+        acc += std::sqrt(d2);
+      }
+      out.displacement_height[f] = acc / static_cast<double>(np) / height;
+    }
+  }
+
   std::vector<role> effectors = {role::left_wrist, role::right_wrist, role::left_ankle, role::right_ankle};
   for (role r : {role::head, role::left_elbow, role::right_elbow, role::left_knee, role::right_knee}) {
     if (roles.has(r)) effectors.push_back(r);
@@ -184,6 +206,28 @@ result<motion_signals> compute_motion_signals(const motion& m, const joint_mappi
     const auto& h = traj[static_cast<std::size_t>(roles[role::hips])][static_cast<std::size_t>(up)];
     out.channels.push_back(make_env(h, "hip_bounce", false));
   }
+  // Toe landings (Okada et al.'s landing rule with its default thresholds, features/foot_contact.h),
+  // on the toes when the skeleton has them, else the ankles.
+  {
+    const role toes[2] = {roles.has(role::left_toe) ? role::left_toe : role::left_ankle,
+                          roles.has(role::right_toe) ? role::right_toe : role::right_ankle};
+    std::vector<double> heights;
+    for (role r : toes) {
+      for (std::size_t f = 0; f < n; ++f) heights.push_back(traj[static_cast<std::size_t>(roles[r])][static_cast<std::size_t>(up)][f]);
+    }
+    const double floor_h = percentile(heights, 0.05);
+    std::vector<double> sp(n), ac(n), ht(n);
+    std::vector<std::uint8_t> contact(n);
+    for (role r : toes) {
+      const auto j = static_cast<std::size_t>(roles[r]);
+      std::vector<Eigen::Vector3d> toe(n);
+      for (std::size_t f = 0; f < n; ++f) toe[f] = Eigen::Vector3d(traj[j][0][f], traj[j][1][f], traj[j][2][f]);
+      toe_kinematics(toe, 1.0 / rate, leg, up, floor_h, 0.0, sp, ac, ht);
+      const contact_events ev = detect_contacts(sp, ac, ht, contact_thresholds{}, contact);
+      for (std::size_t l : ev.landings) out.landing_times_s.push_back(t0 + time_at(static_cast<std::int64_t>(l), 1.0 / rate));
+    }
+    std::sort(out.landing_times_s.begin(), out.landing_times_s.end());
+  }
   // Pose features: root-relative positions of the effectors, in body heights.
   const auto hips = static_cast<std::size_t>(roles[role::hips]);
   out.pose_dim = 3 * effectors.size();
@@ -199,37 +243,28 @@ result<motion_signals> compute_motion_signals(const motion& m, const joint_mappi
   return out;
 }
 
-double find_dance_start(const motion_signals& s, double still_fraction, double abs_height_per_s,
-                        double min_moving_s, double& confidence) {
-  const std::vector<double>& v = s.body_speed_height_per_s;
+double find_dance_start(const motion_signals& s, double still_displacement_height, double& confidence) {
   const double t0 = time_at(static_cast<std::int64_t>(s.first_frame), 1.0 / s.frame_rate_hz);
-  confidence = 0.0;
-  if (v.empty()) return t0;
-  const double p90 = percentile(v, 0.9);
-  const double threshold = std::min(still_fraction * p90, abs_height_per_s);
-  const auto need = static_cast<std::size_t>(std::max(1.0, std::round(min_moving_s * s.frame_rate_hz)));
-  std::size_t run = 0, start = 0;
-  bool found = false;
-  for (std::size_t f = 0; f < v.size(); ++f) {
-    if (v[f] > threshold) {
-      if (run == 0) start = f;
-      if (++run >= need) {
-        found = true;
-        break;
-      }
-    } else {
-      run = 0;
+  confidence = 0.3;  // no lead-in found: the dance starts at the first frame
+  const std::vector<double>& d = s.displacement_height;
+  const std::size_t n = d.size();
+  const auto head = static_cast<std::size_t>(std::round(0.5 * s.frame_rate_hz));
+  if (n < 2 * head + 2) return t0;
+  for (std::size_t f = 0; f < head; ++f) {
+    if (d[f] >= still_displacement_height) return t0;
+  }
+  std::size_t start = n;
+  for (std::size_t f = head; f < n; ++f) {
+    if (d[f] >= still_displacement_height) {
+      start = f;
+      break;
     }
   }
-  if (!found) return t0;
-  if (start == 0) {
-    confidence = 0.3;  // moving from the first frame: no lead-in to find
-    return t0;
-  }
-  // Contrast of the lead-in's speed with the dance's.
-  double lead = 0.0;
-  for (std::size_t f = 0; f < start; ++f) lead = std::max(lead, v[f]);
-  confidence = std::clamp(1.0 - lead / std::max(1e-9, p90), 0.0, 1.0);
+  if (start >= n) return t0;
+  const std::vector<double> lead(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(start));
+  const double noise = percentile(lead, 0.9) + 0.1 * still_displacement_height;
+  while (start > 0 && d[start - 1] > noise) --start;
+  confidence = std::clamp(1.0 - noise / still_displacement_height, 0.0, 1.0);
   return t0 + time_at(static_cast<std::int64_t>(start), 1.0 / s.frame_rate_hz);
 }
 

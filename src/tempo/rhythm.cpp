@@ -30,6 +30,10 @@ constexpr double k_low_band_periodicity = 0.25; // low band periodic enough to d
 constexpr double k_phrase_min_confidence = 0.2; // below this the phrase phase falls back to the prior (count 0 = count 1)
 constexpr double k_half_parity_ratio = 0.5;     // every other beat below half the others' envelope: tempo x1/2
 constexpr double k_double_offbeat_ratio = 0.8;  // off-beats at 80 % of the beats' envelope: tempo x2
+constexpr double k_landing_window_beats = 0.125;  // a landing is "on" a beat (or half-beat) within 1/8 beat
+constexpr double k_landing_phase_ratio = 1.5;     // half-beat landings must outnumber on-beat ones 1.5 : 1 ...
+constexpr std::size_t k_landing_min_count = 6;    // ... and number at least 6 to move the beats by half a beat
+constexpr double k_landing_parity_ratio = 0.15;   // landings on odd beats <= 15 % of those on even beats (>= 6): tempo x1/2
 
 std::string fmt(const char* f, double a) {
   char buf[160];
@@ -69,6 +73,10 @@ void add_common_parameters(rhythm_estimate& e, const rhythm_options& o) {
   e.parameters.emplace_back("phrase_min_confidence", k_phrase_min_confidence);
   e.parameters.emplace_back("half_parity_ratio", k_half_parity_ratio);
   e.parameters.emplace_back("double_offbeat_ratio", k_double_offbeat_ratio);
+  e.parameters.emplace_back("landing_window_beats", k_landing_window_beats);
+  e.parameters.emplace_back("landing_phase_ratio", k_landing_phase_ratio);
+  e.parameters.emplace_back("landing_min_count", static_cast<double>(k_landing_min_count));
+  e.parameters.emplace_back("landing_parity_ratio", k_landing_parity_ratio);
   e.parameters.emplace_back("audio_offset_s", o.audio_offset_s);
 }
 
@@ -512,8 +520,7 @@ result<motion_analysis> analyse_motion(const motion& m, const rhythm_options& o,
   if (!sig) return std::move(sig).take_error();
   a.signals = std::move(*sig);
   for (const std::string& n : a.signals.notes) notes.push_back(n);
-  a.dance_start_s = find_dance_start(a.signals, o.still_fraction, o.still_abs_height_per_s, o.still_min_moving_s,
-                                     a.dance_start_confidence);
+  a.dance_start_s = find_dance_start(a.signals, o.still_displacement_height, a.dance_start_confidence);
   if (o.known_count0_s) a.dance_start_s = std::min(a.dance_start_s, *o.known_count0_s);
   const double end_s = m.duration_s();
   if (end_s - a.dance_start_s < k_min_analysis_s) {
@@ -621,9 +628,7 @@ result<audio_analysis> analyse_audio(const std::filesystem::path& song, const rh
 result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o) {
   rhythm_estimate e;
   add_common_parameters(e, o);
-  e.parameters.emplace_back("still_fraction", o.still_fraction);
-  e.parameters.emplace_back("still_abs_height_per_s", o.still_abs_height_per_s);
-  e.parameters.emplace_back("still_min_moving_s", o.still_min_moving_s);
+  e.parameters.emplace_back("still_displacement_height", o.still_displacement_height);
   e.parameters.emplace_back("motion_envelope_rate_hz", k_motion_rate_hz);
   result<motion_analysis> ma = analyse_motion(m, o, e.notes);
   if (!ma) return std::move(ma).take_error();
@@ -640,6 +645,66 @@ result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o
   // Motion hits scatter around the music's beats (+-50 ms on the Perfume takes); the music under
   // a capture keeps its tempo, so the beats are replaced by the robust least-squares grid through them.
   regularise_beats(e, a.machinery.beats, a.envelope, count0_min, m.duration_s());
+  // Beat phase from the feet: motion hits come on the count and on the "and" alike, but dancers
+  // land their steps on the count. When clearly more landings fall near the half-beats than near
+  // the beats, the grid is moved by half a beat.
+  if (!o.known_count0_s && e.beat_times_s.size() >= 8) {
+    const double p = 60.0 / e.bpm;
+    std::size_t on = 0, off = 0;
+    for (double t : a.signals.landing_times_s) {
+      if (t < e.beat_times_s.front() - 0.5 * p) continue;
+      const double x = (t - e.beat_times_s.front()) / p;
+      const double frac = x - std::floor(x);
+      if (frac <= k_landing_window_beats || frac >= 1.0 - k_landing_window_beats) ++on;
+      else if (std::abs(frac - 0.5) <= k_landing_window_beats) ++off;
+    }
+    e.notes.push_back(fmt2("feet phase check: %.0f landings within 1/8 beat of the beats, %.0f of the half-beats",
+                           static_cast<double>(on), static_cast<double>(off)));
+    // Octave from the feet: when the landings on the beats fall (nearly) all on every other beat,
+    // the grid counts the "and"s too: keep the beats of the landings' parity, at half the tempo.
+    std::size_t par[2] = {0, 0};
+    for (double t : a.signals.landing_times_s) {
+      const double x = (t - e.beat_times_s.front()) / p;
+      const double r = std::round(x);
+      if (r >= 0.0 && std::abs(x - r) <= k_landing_window_beats) ++par[static_cast<std::size_t>(r) % 2];
+    }
+    const std::size_t strong = par[1] > par[0] ? 1 : 0;
+    e.notes.push_back(fmt2("feet octave check: %.0f landings on even beats, %.0f on odd beats", static_cast<double>(par[0]),
+                           static_cast<double>(par[1])));
+    if (!o.known_bpm && e.bpm / 2.0 >= o.min_bpm * 0.97 && par[strong] >= k_landing_min_count &&
+        static_cast<double>(par[1 - strong]) <= k_landing_parity_ratio * static_cast<double>(par[strong])) {
+      std::vector<double> kept, kept_strength;
+      for (std::size_t k = strong; k < e.beat_times_s.size(); k += 2) {
+        kept.push_back(e.beat_times_s[k]);
+        kept_strength.push_back(k < e.beat_strength.size() ? e.beat_strength[k] : 0.0);
+      }
+      e.notes.push_back(fmt2("tempo %.2f -> %.2f BPM: the feet land on every other beat only", e.bpm, e.bpm / 2.0));
+      e.bpm /= 2.0;
+      e.bpm_origin.confidence *= 0.8;
+      e.bpm_origin.source += " (halved by the feet octave check)";
+      e.tempo_candidates_bpm.insert(e.tempo_candidates_bpm.begin(), e.bpm);
+      e.tempo_candidate_scores.insert(e.tempo_candidate_scores.begin(),
+                                      e.tempo_candidate_scores.empty() ? 0.0 : e.tempo_candidate_scores.front());
+      e.beat_times_s = std::move(kept);
+      e.beat_strength = std::move(kept_strength);
+      e.count0_s = e.beat_times_s.front();
+      off = 0;  // the half-beats of the old grid are beats of the new one
+    }
+    if (off >= k_landing_min_count && static_cast<double>(off) > k_landing_phase_ratio * static_cast<double>(on)) {
+      std::vector<double> moved;
+      for (double t : e.beat_times_s) {
+        if (t - 0.5 * p >= count0_min) moved.push_back(t - 0.5 * p);
+        moved.push_back(t + 0.5 * p);
+      }
+      std::sort(moved.begin(), moved.end());
+      moved.erase(std::unique(moved.begin(), moved.end(), [](double x, double y) { return std::abs(x - y) < 1e-9; }), moved.end());
+      while (!moved.empty() && moved.back() > m.duration_s()) moved.pop_back();
+      e.beat_times_s = std::move(moved);
+      e.beat_strength.assign(e.beat_times_s.size(), 0.0);
+      e.count0_s = e.beat_times_s.empty() ? 0.0 : e.beat_times_s.front();
+      e.notes.push_back("beats moved by half a beat: the feet land on the half-beats of the motion hits' grid");
+    }
+  }
   double mean_strength = 0.0;
   for (std::size_t i = 0; i < std::min<std::size_t>(4, e.beat_strength.size()); ++i) mean_strength += e.beat_strength[i] / 4.0;
   e.count0_origin = {o.known_count0_s ? 1.0 : std::clamp(a.dance_start_confidence * (0.5 + mean_strength), 0.0, 1.0),

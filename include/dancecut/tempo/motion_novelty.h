@@ -32,6 +32,8 @@ struct motion_signals {
   std::size_t first_frame = 0;                // frame after a leading reference pose (0 if none)
   double height = 0.0;                        // body height, file units
   std::vector<double> body_speed_height_per_s;  // per frame from first_frame: mean point speed / height
+  std::vector<double> displacement_height;      // per frame: mean point distance from the opening pose / height
+  std::vector<double> landing_times_s;          // toe landings of both feet (features/foot_contact.h), capture s, sorted
   std::vector<novelty_envelope> channels;     // at the motion frame rate, start = time of first_frame
   std::vector<double> pose;                   // per frame: root-relative positions / height, row-major
   std::size_t pose_dim = 0;
@@ -43,10 +45,13 @@ struct motion_signals {
 result<motion_signals> compute_motion_signals(const motion& m, const joint_mapping* mapping = nullptr,
                                               const motion_signal_options& options = {});
 
-// End of the still lead-in: the first time from which the body speed stays above the threshold
-// (fraction of its 90th percentile, capped at abs_height_per_s) for at least min_moving_s. Returns
-// the time (capture seconds) and writes a confidence (0..1: how sharp the still/moving contrast is).
-double find_dance_start(const motion_signals& s, double still_fraction, double abs_height_per_s,
-                        double min_moving_s, double& confidence);
+// End of the still lead-in. The opening pose is the mean pose of the first 0.25 s (after a
+// reference pose); there is a lead-in when the mean displacement of the body's points from it
+// stays below `still_displacement_height` body heights for the first 0.5 s. The dance starts where
+// the displacement first exceeds that threshold, moved back to where it left the lead-in's own
+// noise level (its 90th percentile plus a tenth of the threshold). A relative, position-based test:
+// joint jitter in a held pose moves the points little even when it makes them fast. Returns the
+// time (capture seconds; the first frame when there is no lead-in) and writes a confidence (0..1).
+double find_dance_start(const motion_signals& s, double still_displacement_height, double& confidence);
 
 }  // namespace dancecut

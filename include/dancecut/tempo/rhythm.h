@@ -96,11 +96,10 @@ struct rhythm_options {
   std::optional<double> known_count0_s; // skip the dance-start / count-0 search
   // Ellis 2007 DP tightness: how strongly beat intervals are held to the period (librosa's default).
   double tightness = 100.0;
-  // Still lead-in: the body is "still" while its mean joint speed is below this fraction of the
-  // dance's 90th-percentile speed (and below `still_abs_height_per_s` body heights per second).
-  double still_fraction = 0.12;
-  double still_abs_height_per_s = 0.25;
-  double still_min_moving_s = 0.5;      // movement must last this long to end the lead-in
+  // Still lead-in (motion_novelty.h, find_dance_start): the body holds its opening pose while the
+  // mean displacement of its points from that pose stays below this many body heights (0.03 =
+  // 5 cm for a 1.6 m dancer: larger than tracking jitter, smaller than any dance step).
+  double still_displacement_height = 0.03;
   bool detect_phrase_shifts = true;     // allow 4-count phrases in the 8-count grid
   double shift_penalty = 2.0;           // Viterbi cost of a 4-count phrase, in units of novelty std
   double audio_offset_s = 0.0;          // song time at capture time 0 (--audio-offset)
