@@ -767,11 +767,17 @@ result<rhythm_estimate> estimate_rhythm_combined(const motion& m, const std::fil
   audio_sync& sy = e.sync;
   sy.checked = true;
   sy.given_offset_s = o.audio_offset_s;
-  sy.motion_bpm = mo.machinery.beats.bpm > 0.0 ? mo.machinery.beats.bpm : mo.machinery.tempo.bpm;
+  // The motion's own estimate, with its feet phase and octave checks (the raw motion hits come on
+  // the "and" as often as on the count).
+  rhythm_options motion_only = o;
+  motion_only.known_count0_s.reset();
+  result<rhythm_estimate> own = estimate_rhythm(m, motion_only);
+  if (!own) return std::move(own).take_error();
+  sy.motion_bpm = own->bpm;
   sy.audio_bpm = e.bpm;
   sy.tempo_agrees = std::abs(sy.motion_bpm / sy.audio_bpm - 1.0) <= k_tempo_agree;
   std::vector<double> residuals;
-  for (double t : mo.machinery.beats.times_s) {
+  for (double t : own->beat_times_s) {
     if (t < mo.dance_start_s) continue;
     const auto it = std::lower_bound(e.beat_times_s.begin(), e.beat_times_s.end(), t);
     double best = std::numeric_limits<double>::infinity();
