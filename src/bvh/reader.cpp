@@ -16,12 +16,14 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -32,6 +34,22 @@ namespace {
 constexpr std::array<double, 23> k_pow10 = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                             1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
                                             1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// Asks for transparent huge pages on a large, not yet touched buffer. On this kind of machine (a
+// VM, THP in "madvise" mode) first-touch page faults cost more than parsing: a 100 MB file plus its
+// 80 MB motion array is 45,000 faults with 4 KB pages and under 100 with 2 MB pages.
+void advise_huge_pages(const void* p, std::size_t bytes) {
+#ifdef MADV_HUGEPAGE
+  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
+  if (bytes < 2 * huge) return;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(p) + huge - 1) & ~(huge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(huge - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
 
 inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 inline bool is_digit(char c) { return c >= '0' && c <= '9'; }
@@ -661,6 +679,8 @@ result<motion> parse_bvh(std::string_view text, std::string_view source, const b
   const std::size_t data_bytes = static_cast<std::size_t>(end - mh.data_begin);
   const std::size_t max_rows = data_bytes / (2 * nch) + 1;
   const std::size_t capacity = std::min(mh.frames, max_rows);
+  m.values.reserve(capacity * nch);
+  advise_huge_pages(m.values.data(), capacity * nch * sizeof(double));
   m.values.resize(capacity * nch);
 
   unsigned threads = options.threads;
@@ -743,16 +763,32 @@ result<motion> read_bvh_file(const std::filesystem::path& path, const bvh_read_o
     ::close(fd);
     return fail("is a folder, expected a BVH file");
   }
-  std::string text;
-  std::size_t got = 0;
+  // A regular file is read with one read() into a buffer of its size that is not zero-filled
+  // first (std::string would write every byte twice); pipes and devices grow a string.
   const bool regular = S_ISREG(st.st_mode);
-  text.resize(regular ? static_cast<std::size_t>(std::max<off_t>(st.st_size, 0)) : 65536);
+  std::unique_ptr<char[]> buffer;
+  std::string grown;
+  char* data = nullptr;
+  std::size_t capacity = 0;
+  if (regular) {
+    capacity = static_cast<std::size_t>(std::max<off_t>(st.st_size, 0));
+    buffer.reset(new char[std::max<std::size_t>(capacity, 1)]);
+    advise_huge_pages(buffer.get(), capacity);
+    data = buffer.get();
+  } else {
+    grown.resize(65536);
+    data = grown.data();
+    capacity = grown.size();
+  }
+  std::size_t got = 0;
   while (true) {
-    if (got == text.size()) {
-      if (regular) break;  // read exactly the size stat gave (no second buffer)
-      text.resize(text.size() * 2);
+    if (got == capacity) {
+      if (regular) break;  // exactly the size stat gave: no second buffer
+      grown.resize(grown.size() * 2);
+      data = grown.data();
+      capacity = grown.size();
     }
-    const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+    const ssize_t n = ::read(fd, data + got, capacity - got);
     if (n < 0) {
       if (errno == EINTR) continue;
       ::close(fd);
@@ -762,8 +798,7 @@ result<motion> read_bvh_file(const std::filesystem::path& path, const bvh_read_o
     got += static_cast<std::size_t>(n);
   }
   ::close(fd);
-  text.resize(got);
-  return parse_bvh(text, name, options);
+  return parse_bvh(std::string_view(data, got), name, options);
 }
 
 }  // namespace dancecut

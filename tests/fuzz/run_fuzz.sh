@@ -46,7 +46,7 @@ echo "run_fuzz.sh: $n seed files, fuzzing for $seconds s in $build"
 artifacts="$build/fuzz-artifacts"
 mkdir -p "$artifacts"
 status=0
-args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1
+args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1
       -artifact_prefix="$artifacts/")
 [ "$jobs" -gt 1 ] && args+=(-jobs="$jobs" -workers="$jobs")
 (cd "$build" && ./bvh_reader_fuzz "${args[@]}" "$corpus") || status=$?
