@@ -21,6 +21,7 @@ constexpr color k_right = palette::orange;  // right side
 constexpr color k_count_line = color::hex(0xE2E2E2);
 constexpr color k_phrase_line = color::hex(0x8C8C8C);
 constexpr color k_segment_shade = color::hex(0xEDEDED);
+constexpr double k_boundary_bar_top = 0.5;  // the cue bars fill this fraction of the boundaries panel
 constexpr std::array<std::uint32_t, 6> k_cues = {cue_tempo, cue_symmetry, cue_landing, cue_effort, cue_novelty, cue_rhythm};
 
 // v with `decimals` digits after the point, or in %g form when decimals < 0.
@@ -327,10 +328,11 @@ result<figure> dance_figure(const feature_set& f, const count_grid* grid, const 
   if (seg) {
     panel p;
     p.title = "boundaries: " + std::string(method_name(seg->which));
-    p.height_px = 64.0;
+    p.height_px = 90.0;
     p.y_min = 0.0;
     p.y_max = 1.0;
     p.y_ticks = false;
+    p.highlights = false;  // the bars are the boundaries here; a line over them would darken their colours
     p.y_label = "cues";
     for (std::size_t s = 0; s < seg->segments.size(); ++s) {
       if (s % 2 == 1) {
@@ -349,8 +351,9 @@ result<figure> dance_figure(const feature_set& f, const count_grid* grid, const 
         if (b.cues & c) present.push_back(c);
       }
       if (present.empty()) present.push_back(0);
-      // One band per cue, from the bottom, under the panel title's strip.
-      const double usable = 0.72;
+      // One band per cue, from the bottom; above them the boundary's count label (two lines of
+      // labels fit between the bars and the panel title).
+      const double usable = k_boundary_bar_top;
       for (std::size_t i = 0; i < present.size(); ++i) {
         vertical_line v;
         v.time_s = b.time_s;
@@ -360,6 +363,13 @@ result<figure> dance_figure(const feature_set& f, const count_grid* grid, const 
         v.band_top = usable * static_cast<double>(i + 1) / static_cast<double>(present.size());
         p.vlines.push_back(v);
       }
+      text_note note;
+      note.time_s = b.time_s;
+      note.y_frac = 0.66;
+      note.text = grid ? grid->label(b.count) : std::to_string(b.count);
+      note.c = color::hex(0x333333);
+      note.bold = (b.cues & cue_tempo) != 0;
+      p.notes.push_back(std::move(note));
       vertical_line h;
       h.time_s = b.time_s;
       h.stroke = cue_color(main_cue(b.cues));

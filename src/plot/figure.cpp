@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -233,10 +235,35 @@ struct measurer {
   cairo_ptr cr{cairo_create(surface.get())};
 };
 
+// The subtitle as lines no wider than `width`: its "  |  "-separated parts packed greedily (a
+// part wider than the line gets a line of its own).
+std::vector<std::string> wrap_subtitle(cairo_t* cr, const std::string& text, double width) {
+  static constexpr std::string_view k_sep = "  |  ";
+  std::vector<std::string> parts;
+  for (std::size_t at = 0;;) {
+    const std::size_t next = text.find(k_sep, at);
+    parts.push_back(text.substr(at, next == std::string::npos ? std::string::npos : next - at));
+    if (next == std::string::npos) break;
+    at = next + k_sep.size();
+  }
+  std::vector<std::string> lines;
+  for (const std::string& part : parts) {
+    if (!lines.empty() && text_width(cr, lines.back() + std::string(k_sep) + part) <= width) {
+      lines.back() += std::string(k_sep) + part;
+    } else {
+      lines.push_back(part);
+    }
+  }
+  return lines;
+}
+
 double header_height(cairo_t* cr, const figure& fig, double plot_width) {
   double h = k_margin_top_px;
   if (!fig.title.empty()) h += fig.font_px * 1.6;
-  if (!fig.subtitle.empty()) h += fig.font_px * 1.3;
+  if (!fig.subtitle.empty()) {
+    set_font(cr, fig.font_px * 0.9);
+    h += static_cast<double>(wrap_subtitle(cr, fig.subtitle, plot_width).size()) * fig.font_px * 1.3;
+  }
   if (!fig.legend.empty()) {
     set_font(cr, fig.font_px);
     h += static_cast<double>(wrap_legend(cr, fig.legend, plot_width).size()) * fig.font_px * 1.5;
@@ -359,7 +386,26 @@ void draw_panel(cairo_t* cr, const figure& fig, const figure_layout& lay, std::s
   }
   // Figure-level highlights on top.
   for (const auto& v : fig.highlights) {
-    if (in_row(row, v.time_s, last_row)) draw_vline(cr, lay, v, rc.y, rc.y + rc.height);
+    if (p.highlights && in_row(row, v.time_s, last_row)) draw_vline(cr, lay, v, rc.y, rc.y + rc.height);
+  }
+  // Notes: centred on their column; one that would touch the previous note's text (on its line)
+  // goes one line down.
+  {
+    const double note_px = fig.font_px * 0.8;
+    const double line_px = note_px * 1.15;
+    std::vector<double> right_edge;  // per line: where the last note on it ends
+    for (const auto& n : p.notes) {
+      if (!in_row(row, n.time_s, last_row) || n.text.empty()) continue;
+      set_font(cr, note_px, n.bold);
+      const double w = text_width(cr, n.text);
+      const double x = static_cast<double>(lay.column_of(n.time_s)) + 0.5;
+      std::size_t line = 0;
+      while (line < right_edge.size() && x - w / 2.0 < right_edge[line] + 3.0) ++line;
+      if (line == right_edge.size()) right_edge.push_back(0.0);
+      right_edge[line] = x + w / 2.0;
+      set_color(cr, n.c);
+      draw_text(cr, n.text, x, rc.y + rc.height * (1.0 - n.y_frac) + static_cast<double>(line) * line_px, h_align::center);
+    }
   }
   cairo_restore(cr);
 
@@ -484,8 +530,10 @@ void draw_figure(cairo_t* cr, const figure& fig, const figure_layout& lay) {
   if (!fig.subtitle.empty()) {
     set_font(cr, fig.font_px * 0.9);
     cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
-    y += fig.font_px * 1.3;
-    draw_text(cr, fig.subtitle, lay.plot_left_px, y);
+    for (const std::string& line : wrap_subtitle(cr, fig.subtitle, plot_width)) {
+      y += fig.font_px * 1.3;
+      draw_text(cr, line, lay.plot_left_px, y);
+    }
   }
   if (!fig.legend.empty()) {
     set_font(cr, fig.font_px);

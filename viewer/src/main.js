@@ -25,6 +25,8 @@ function start() {
     `${(1 / d0.frame_time_s).toFixed(0)} fps`, fmt_s(duration_s), tempo,
     d0.method ? `method ${d0.method}` : '', data.audio ? `song: ${data.audio.name}` : 'no song',
     data.generator || ''].filter(Boolean).join(' · ');
+  $('meta').title = $('meta').textContent;
+  $('title').title = $('title-text').textContent;
 
   // Song.
   let audio = null;
@@ -295,6 +297,9 @@ function start() {
       refresh(false);
     }
     view.render(state.t);
+    // What this frame showed, and where the song was when it was drawn (read by the browser test).
+    state.drawn = { t: state.t, song_s: audio && !audio.paused ? audio.currentTime - song_offset_s : null,
+                    clock: audio_master ? 'song' : 'timer' };
     requestAnimationFrame(frame_loop);
   }
 
@@ -315,6 +320,11 @@ function start() {
     loop: () => (state.loop ? { ...state.loop } : null),
     speed: () => state.speed,
     segments: (di = 0) => dancers[di].segments.map((s) => ({ ...s })),
+    // The song element's clock (null without a song): its time, whether it is paused, the offset.
+    audio: () => (audio ? { time_s: audio.currentTime, paused: audio.paused, offset_s: song_offset_s } : null),
+    // The last drawn frame: its time, the song's time then (null when silent), and which clock led.
+    drawn: () => (state.drawn ? { ...state.drawn } : null),
+    counts: (di = 0) => [...dancers[di].counts.times_s],
     seek, play: () => set_playing(true), pause: () => set_playing(false), set_speed,
   };
 }

@@ -198,8 +198,8 @@ export class stage {
     this.figures = data.dancers.map((d) => new figure(d, this.scene));
     this.set_layout(true);
     this.follow = true;
-    this.place_camera();
     this.resize();
+    this.place_camera();
   }
 
   set_layout(side_by_side) {
@@ -217,9 +217,14 @@ export class stage {
     const n = this.data.dancers.length;
     const offs = this.figures.map((f) => f.offset[0]);
     const width = n > 1 ? Math.max(...offs) - Math.min(...offs) : 0;
-    const dist = 4.6 + width * 1.1;
+    // Frame the group: the tallest dancer fills about 70 % of the height, and the row of dancers
+    // (plus an arm span each side) fits the width.
+    const tallest = Math.max(...this.data.dancers.map((d) => Math.min(Math.max(d.height_m || 1.7, 0.5), 2.5)));
+    const view_h = 2 * Math.tan((this.camera.fov * Math.PI) / 360);   // view height per metre of distance
+    const dist = Math.max((tallest * 1.25) / (view_h * 0.7), (width + 1.8) / (view_h * this.camera.aspect * 0.9));
     const t = this.controls.target;
-    this.camera.position.set(t.x + fx * dist, 1.7 + width * 0.15, t.z + fz * dist);
+    t.y = tallest * 0.5;
+    this.camera.position.set(t.x + fx * dist, tallest * 0.75 + dist * 0.08, t.z + fz * dist);
     this.camera.lookAt(t);
     this.controls.update();
   }

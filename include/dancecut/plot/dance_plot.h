@@ -8,8 +8,8 @@
 //   3. toe height per foot above the floor (leg lengths) with the lift threshold, contacts and
 //      landings likewise;
 //   4. Weight Effort (rad/s): raw and smoothed, with its local minima;
-//   5. the boundaries: one bar per boundary split into one colour per cue that made it, over the
-//      segments (alternately shaded).
+//   5. the boundaries: one bar per boundary split into one colour per cue that made it (bottom
+//      half of the panel), its count label ("3.5") above it, over the segments (alternately shaded).
 // Across every panel: the count grid (a thin line per count, a darker one per phrase start,
 // labelled "1.1", "2.1", ... above each row) and a thin line per boundary in its main cue's colour.
 //

@@ -107,6 +107,15 @@ struct vertical_line {
   double band_top = 1.0;
 };
 
+// A short text at a time in a panel (a boundary's count label, say), centred on the time's column.
+struct text_note {
+  double time_s = 0.0;
+  double y_frac = 0.5;  // the text's baseline, as a fraction of the panel height from the bottom
+  std::string text;
+  color c = palette::black;
+  bool bold = false;
+};
+
 // One entry of a legend: a short line, a filled patch or a marker, and its text.
 struct legend_entry {
   enum class kind { line, patch, marker, vline };
@@ -125,17 +134,21 @@ struct panel {
   std::optional<double> y_min;  // the y range; from the data (with 5 % headroom) when absent
   std::optional<double> y_max;
   bool y_ticks = true;  // numbered y ticks; off for a panel that is only markers or lines
+  bool highlights = true;  // draw the figure-level highlights over this panel (off where they would hide its own lines)
   std::vector<shaded_span> spans;         // drawn first
   std::vector<vertical_line> vlines;      // then these
   std::vector<line_series> lines;         // then the series
   std::vector<point_marker> markers;      // then markers, on top
+  // Then these notes (in time order); a note that would overlap the one before it in the row is
+  // moved one text line down, so close labels stay readable.
+  std::vector<text_note> notes;
   std::vector<legend_entry> legend;       // written top-right; entries for labelled lines are added
 };
 
 // A whole figure.
 struct figure {
   std::string title;
-  std::string subtitle;  // a second, smaller line (parameters, source)
+  std::string subtitle;  // smaller lines (parameters, source), wrapped at "  |  " to fit the width
   double time_begin_s = 0.0;
   double time_end_s = 0.0;  // > time_begin_s
   std::vector<panel> panels;

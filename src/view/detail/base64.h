@@ -9,5 +9,8 @@ namespace dancecut::detail {
 
 // Encodes `bytes` as base64 text.
 std::string base64_encode(std::string_view bytes);
+// Decodes base64 text; characters outside the alphabet (and the padding) are skipped. For tests
+// and tools reading a page back.
+std::string base64_decode(std::string_view text);
 
 }  // namespace dancecut::detail
