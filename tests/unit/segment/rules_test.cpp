@@ -251,6 +251,7 @@ TEST(report, json_has_the_documented_fields) {
   const count_grid g = grid();
   segment_options o;
   o.which = method::okada2015;
+  f.floor_height = 2.5;
   auto s = segment(f, g, o);
   ASSERT_TRUE(s);
   report_context ctx{"dance.bvh", {"manual", "--bpm 120 --start 1", 120.0, 1.0, "", {}, {}}};
@@ -267,6 +268,15 @@ TEST(report, json_has_the_documented_fields) {
   EXPECT_EQ(j["method"], "okada2015");
   EXPECT_DOUBLE_EQ(j["parameters"]["segment"]["beta_beats"].get<double>(), 0.25);
   EXPECT_TRUE(j["parameters"]["features"].contains("alpha_s"));
+  EXPECT_DOUBLE_EQ(j["input"]["floor_height"].get<double>(), 2.5);
+  // Every parameter docs/formats/segments-json.md lists is there.
+  for (const char* k : {"symmetry_threshold_deg", "alpha_s", "alpha_frames", "landing_speed_leg_per_s",
+                        "takeoff_accel_leg_per_s2", "lift_height_leg", "landing_max_height_leg", "speed_smoothing_s",
+                        "floor_percentile", "effort_smoothing_s", "effort_minima_half_window_s",
+                        "include_reference_pose"})
+    EXPECT_TRUE(j["parameters"]["features"].contains(k)) << k;
+  for (const char* k : {"beta_beats", "landing_merge_beats", "even_tolerance_beats"})
+    EXPECT_TRUE(j["parameters"]["segment"].contains(k)) << k;
   ASSERT_EQ(j["boundaries"].size(), s->boundaries.size());
   const auto& b = j["boundaries"][1];
   EXPECT_EQ(b["count"], 4);
