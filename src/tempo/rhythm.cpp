@@ -27,7 +27,7 @@ constexpr double k_audio_phrase_decisive = 0.5; // audio phrase confidence from 
 constexpr double k_tempo_agree = 0.02;          // motion and audio tempi agree within 2 %
 constexpr double k_phase_agree_s = 0.07;        // and their beats within the MIREX 70 ms window
 constexpr double k_low_band_periodicity = 0.25; // low band periodic enough to decide the octave
-constexpr double k_phrase_min_confidence = 0.2; // below this the phrase phase falls back to the prior (count 0 = count 1)
+constexpr double k_phrase_min_confidence = 0.3; // below this the phrase phase falls back to the prior (count 0 = count 1); random evidence reaches ~0.25 one time in 20
 constexpr double k_half_parity_ratio = 0.5;     // every other beat below half the others' envelope: tempo x1/2
 constexpr double k_double_offbeat_ratio = 0.8;  // off-beats at 80 % of the beats' envelope: tempo x2
 constexpr double k_landing_window_beats = 0.125;  // a landing is "on" a beat (or half-beat) within 1/8 beat
@@ -270,13 +270,16 @@ phrase_result phrase_viterbi(const std::vector<double>& ev, bool allow_shifts, d
   out.offset = out.starts.empty() ? 0 : out.starts.front() % 8;
   // Confidence: margin over the best path with any other initial phase, as a z statistic
   // (the difference of two phases' sums over P phrases has standard deviation ~ sqrt(2P)).
+  // The phases are compared without shifts: with them, any phase can join the best path after
+  // one penalty, which would cap the margin at about the penalty whatever the evidence.
+  const double chosen = run(false, out.offset, nullptr, nullptr);
   double second = neg;
   for (std::size_t off = 0; off < 8; ++off) {
     if (off == out.offset) continue;
-    second = std::max(second, run(allow_shifts, off, nullptr, nullptr));
+    second = std::max(second, run(false, off, nullptr, nullptr));
   }
   const double phrases = std::max(1.0, static_cast<double>(n) / 8.0);
-  out.confidence = std::clamp((best - second) / (3.0 * std::sqrt(2.0 * phrases)), 0.0, 1.0);
+  out.confidence = std::clamp((chosen - second) / (3.0 * std::sqrt(2.0 * phrases)), 0.0, 1.0);
   // Shifts: where consecutive phrase starts are not 8 beats apart.
   if (allow_shifts) {
     const double without = run(false, forced_offset, nullptr, nullptr);
@@ -331,8 +334,8 @@ std::vector<double> motion_phrase_evidence(const motion_signals& s, const std::v
   return a;
 }
 
-// Per-beat phrase evidence from audio: Foote novelty of beat-synchronous band levels plus the
-// beat's onset strength (accents, crashes), z-scored.
+// Per-beat phrase evidence from audio: Foote novelty of beat-synchronous band levels, the beat's
+// onset strength (accents) and how much louder than its neighbours the beat is (crashes), z-scored.
 std::vector<double> audio_phrase_evidence(const onset_analysis& a, const std::vector<double>& beats_song_s) {
   std::vector<std::vector<double>> feats;
   std::vector<double> accent;
@@ -356,9 +359,24 @@ std::vector<double> audio_phrase_evidence(const onset_analysis& a, const std::ve
     accent.push_back(m);
   }
   std::vector<double> nov = beat_novelty(feats, 4);
+  // Single-beat salience: how far a beat's band levels stand from the median of its +-4 beats
+  // (a crash or a stop on count 1 marks one beat, which the checkerboard kernel smears).
+  std::vector<double> dev(feats.size(), 0.0);
+  for (std::size_t k = 0; k < feats.size(); ++k) {
+    const std::size_t lo = k >= 4 ? k - 4 : 0, hi = std::min(feats.size(), k + 5);
+    double d2 = 0.0;
+    for (std::size_t b = 0; b < a.num_bands; ++b) {
+      std::vector<double> col;
+      for (std::size_t i = lo; i < hi; ++i) col.push_back(feats[i][b]);
+      const double x = feats[k][b] - median(col);
+      d2 += x > 0.0 ? x * x : 0.0;  // louder than the neighbours, not quieter
+    }
+    dev[k] = std::sqrt(d2);
+  }
   zscore(nov);
   zscore(accent);
-  for (std::size_t k = 0; k < nov.size(); ++k) nov[k] = 0.5 * (nov[k] + accent[k]);
+  zscore(dev);
+  for (std::size_t k = 0; k < nov.size(); ++k) nov[k] = 0.5 * (nov[k] + accent[k]) + dev[k];
   zscore(nov);
   return nov;
 }

@@ -180,3 +180,26 @@ TEST(rhythm_combined, late_song_is_reported_with_its_offset) {
 
 }  // namespace
 }  // namespace dancecut
+
+namespace dancecut {
+namespace {
+
+// Phrase starts from the audio: a crash cymbal on count 1 of every 8-count, the first one on the
+// 4th beat of the song (beat index 3), so the phrase offset is 3.
+TEST(rhythm_from_audio, crash_on_count_one_gives_the_phrase_offset) {
+  testing::test_song t = song(124, 40);
+  for (int b = 3; b < 90; b += 8) t.crash_beats.push_back(b);
+  const testing::rendered_song s = testing::render_test_song(t);
+  const std::filesystem::path p = scratch("crash_phrases.wav");
+  ASSERT_TRUE(write_wav(p, s.clip));
+  result<rhythm_estimate> r = estimate_rhythm_from_audio(p);
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_GE(r->beat_times_s.size(), 16u);
+  ASSERT_NEAR(r->beat_times_s.front(), s.beats_s.front(), 0.07);
+  EXPECT_EQ(r->phrase_offset_beats, 3u) << r->phrase_origin.source;
+  EXPECT_GE(r->phrase_origin.confidence, 0.5);
+  EXPECT_FALSE(r->shift_found);
+}
+
+}  // namespace
+}  // namespace dancecut
