@@ -21,6 +21,7 @@ constexpr color k_right = palette::orange;  // right side
 constexpr color k_count_line = color::hex(0xE2E2E2);
 constexpr color k_phrase_line = color::hex(0x8C8C8C);
 constexpr color k_segment_shade = color::hex(0xEDEDED);
+constexpr double k_count_label_min_px = 36.0;  // counts at least this wide are numbered (3 digits of text)
 constexpr double k_boundary_bar_top = 0.5;  // the cue bars fill this fraction of the boundaries panel
 constexpr std::array<std::uint32_t, 6> k_cues = {cue_tempo, cue_symmetry, cue_landing, cue_effort, cue_novelty, cue_rhythm};
 
@@ -237,6 +238,13 @@ result<figure> dance_figure(const feature_set& f, const count_grid* grid, const 
 
   // ---- count grid and phrase labels ------------------------------------------------------------
   if (grid) {
+    // Counts wide enough for a label of their own (a short dance drawn wide) get their number
+    // within the phrase; phrase starts always get "P.1".
+    const double row_s = fig.row_starts_s.empty() ? end_s : fig.row_starts_s.size() > 1
+                                                                ? fig.row_starts_s[1] - fig.row_starts_s[0]
+                                                                : end_s;
+    const double count_px = plot_width / std::max(row_s, 1e-9) * (60.0 / grid->bpm());
+    const bool label_counts = count_px >= k_count_label_min_px;
     for (std::size_t k = 0; k < grid->size(); ++k) {
       vertical_line v;
       v.time_s = grid->time_s(k);
@@ -246,6 +254,11 @@ result<figure> dance_figure(const feature_set& f, const count_grid* grid, const 
         v.bold_label = true;
       } else {
         v.stroke = k_count_line;
+        if (label_counts) {
+          const std::string full = grid->label(k);
+          const std::size_t dot = full.rfind('.');
+          v.label = dot == std::string::npos ? full : full.substr(dot + 1);
+        }
       }
       fig.grid.push_back(v);
     }

@@ -398,7 +398,9 @@ void draw_panel(cairo_t* cr, const figure& fig, const figure_layout& lay, std::s
       if (!in_row(row, n.time_s, last_row) || n.text.empty()) continue;
       set_font(cr, note_px, n.bold);
       const double w = text_width(cr, n.text);
-      const double x = static_cast<double>(lay.column_of(n.time_s)) + 0.5;
+      // Kept inside the panel (a label at a row's first or last column is not cut in half).
+      const double x = std::clamp(static_cast<double>(lay.column_of(n.time_s)) + 0.5, rc.x + w / 2.0 + 2.0,
+                                  std::max(rc.x + w / 2.0 + 2.0, rc.x + rc.width - w / 2.0 - 2.0));
       std::size_t line = 0;
       while (line < right_edge.size() && x - w / 2.0 < right_edge[line] + 3.0) ++line;
       if (line == right_edge.size()) right_edge.push_back(0.0);
@@ -485,7 +487,9 @@ void draw_row(cairo_t* cr, const figure& fig, const figure_layout& lay, std::siz
     for (const auto& v : *lines) {
       if (v.label.empty() || !in_row(row, v.time_s, last_row)) continue;
       set_font(cr, fig.font_px * 0.85, v.bold_label);
-      set_color(cr, v.stroke == palette::light_grey ? palette::grey : v.stroke);
+      // A line too light for its label to read on white labels it in mid grey.
+      const double luminance = 0.30 * v.stroke.r + 0.59 * v.stroke.g + 0.11 * v.stroke.b;
+      set_color(cr, luminance > 0.7 ? color::hex(0x6E6E6E) : v.stroke);
       if (v.bold_label) cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
       draw_text(cr, v.label, static_cast<double>(lay.column_of(v.time_s)) + 0.5, first.y - 4.0, h_align::center);
     }

@@ -119,11 +119,15 @@ TEST(dance_plot, count_grid_labels_every_phrase_and_the_legend_names_the_cues_se
   const analysed a = analyse(3, method::okada2015);
   const auto fig = dance_figure(a.f, &a.grid, &a.seg);
   ASSERT_TRUE(fig);
-  std::vector<std::string> labels;
+  std::vector<std::string> phrases, counts;
   for (const vertical_line& v : fig->grid) {
-    if (!v.label.empty()) labels.push_back(v.label);
+    if (v.bold_label) phrases.push_back(v.label);
+    else counts.push_back(v.label);
   }
-  EXPECT_EQ(labels, (std::vector<std::string>{"1.1", "2.1", "3.1", "4.1"}));
+  EXPECT_EQ(phrases, (std::vector<std::string>{"1.1", "2.1", "3.1", "4.1"}));
+  // 14 s on 1490 px: a count is about 50 px wide, so every count is numbered within its phrase.
+  ASSERT_EQ(counts.size(), 21u);
+  for (std::size_t i = 0; i < counts.size(); ++i) EXPECT_EQ(counts[i], std::to_string(2 + i % 7)) << i;
   EXPECT_EQ(fig->grid.size(), a.grid.size());
   std::uint32_t seen = 0;
   for (const boundary& b : a.seg.boundaries) seen |= b.cues;
@@ -153,6 +157,10 @@ TEST(dance_plot, a_long_dance_is_split_into_rows_of_whole_phrases_at_one_scale) 
     const std::size_t k = a.grid.nearest_count(lay->rows[r].begin_s);
     EXPECT_NEAR(a.grid.time_s(k), lay->rows[r].begin_s, 1e-9) << "row " << r << " does not start on a count";
     EXPECT_TRUE(a.grid.is_phrase_start(k)) << "row " << r << " starts on count " << a.grid.label(k);
+  }
+  // At about 24 px a count, only phrase starts are labelled.
+  for (const vertical_line& v : fig->grid) {
+    EXPECT_EQ(v.label.empty(), !v.bold_label) << v.time_s;
   }
   const auto bytes = render_figure(*fig, image_format::png);
   ASSERT_TRUE(bytes);
