@@ -9,6 +9,7 @@
 #   WORK        where the big files go [/tmp/dancecut-bench]
 #   PEERS       peers to time [floor assimp three]; three runs only if node finds three.js
 #   RUNS        runs per reader; medians are reported [3]
+#   THREE_RUNS  runs of the three.js peer, which is slow [RUNS]
 #   TARGET_MB   size of the big file [100]
 #   PEERS_NODE_DIR  folder with node_modules/three [/tmp/peers-node, else the repo's viewer/]
 #
@@ -75,7 +76,7 @@ big=$(make_big "$minutes")
 fkfile=$(make_big 10)
 big_bytes=$(stat -c %s "$big")
 big_mb=$(awk -v b="$big_bytes" 'BEGIN{printf("%.1f", b/1e6)}')
-read -r big_frames big_channels < <("$DC" info --json "$big" | awk -F'[:,]' '/"frames"/{f=$2} /"channels"/{c=$2} END{print f+0, c+0}')
+read -r big_frames big_channels < <("$DC" info --json "$big" | awk -F'[:,]' '!f && /"frames"/{f=$2} !c && /"channels": [0-9]/{c=$2} END{print f+0, c+0}')
 motion_mb=$(awk -v f="$big_frames" -v c="$big_channels" 'BEGIN{printf("%.1f", f*c*8/1e6)}')
 budget_mb=$(awk -v m="$motion_mb" -v b="$big_mb" 'BEGIN{printf("%.1f", 1.5*(m+b))}')
 
@@ -102,7 +103,9 @@ for p in $PEERS; do readers+=("$p"); done
 for r in "${readers[@]}"; do
   cmd_for "$r" || { echo "note: $r unavailable, skipped" >&2; continue; }
   loads=(); walls=(); rsss=()
-  for ((i = 1; i <= RUNS; i++)); do
+  runs=$RUNS
+  [ "$r" = three ] && runs=${THREE_RUNS:-$RUNS}  # 20-120 s a run on 100 MB
+  for ((i = 1; i <= runs; i++)); do
     t0=$EPOCHREALTIME
     /usr/bin/time -f '%M' -o "$WORK/time.$r" "${CMD[@]}" > "$WORK/out.$r" 2> "$WORK/err.$r" \
       || { echo "$r failed: $(tail -3 "$WORK/err.$r")" >&2; continue 2; }
@@ -120,7 +123,7 @@ done
 echo "### Reading a ${big_mb} MB BVH ($(basename "$big"): $big_frames frames x $big_channels channels)"
 echo
 echo "Machine: $(nproc) CPUs, $(awk -F': ' '/model name/{print $2; exit}' /proc/cpuinfo); $(date -u +%Y-%m-%d); dancecut built $build_type."
-echo "Medians of $RUNS runs, warm page cache."
+echo "Medians of $RUNS runs (three.js: ${THREE_RUNS:-$RUNS}), warm page cache."
 echo "load s = the reader's own timer (dancecut: read_s of \`info --json\`, file read + parse + checks;"
 echo "peers: their load_s); wall s = the whole process. MB = 10^6 bytes."
 echo

@@ -170,6 +170,30 @@ TEST(ForwardKinematics, RangesAndOptions) {
   EXPECT_NEAR(local.angularDistance(all->rotation(7, 0)), 0.0, 1e-12);
 }
 
+TEST(ForwardKinematics, LongRangesSplitOverThreadsGiveTheSameResult) {
+  // Over 2048 frames per core the pass runs on several threads; every frame must equal the
+  // one-frame function's result bit for bit.
+  motion m = parse_or_die(
+      "HIERARCHY\nROOT R\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+      " JOINT A\n {\n  OFFSET 0 1 0\n  CHANNELS 3 Yrotation Zrotation Xrotation\n  End Site\n  {\n   OFFSET 1 0 0\n  }\n }\n}\n"
+      "MOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0 0 0 0 0 0 0\n");
+  const std::size_t n = 9000;
+  m.num_frames = n;
+  m.values.resize(n * 9);
+  for (std::size_t i = 0; i < m.values.size(); ++i) m.values[i] = static_cast<double>((i * 7919) % 721) - 360.0;
+  auto all = forward_kinematics(m);
+  ASSERT_TRUE(all);
+  std::vector<Eigen::Vector3d> pos(3);
+  std::vector<Eigen::Quaterniond> rot(3);
+  for (std::size_t f = 0; f < n; f += 13) {
+    forward_kinematics_frame(m.skeleton, m.frame(f), pos, rot);
+    for (std::size_t p = 0; p < 3; ++p) {
+      ASSERT_EQ(all->position(f, p), pos[p]) << "frame " << f;
+      ASSERT_EQ(all->rotation(f, p).coeffs(), rot[p].coeffs()) << "frame " << f;
+    }
+  }
+}
+
 TEST(ForwardKinematics, PerfumeFrameZeroIsTheTPose) {
   DANCECUT_REQUIRE_SHARED(path, "perfume/A_test.bvh");
   auto m = read_bvh_file(path);
