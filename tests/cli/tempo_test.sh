@@ -33,6 +33,23 @@ if expect_exit 0 "$DC" tempo --audio "$TMP/clicks.wav" --audio-offset 0.25 --for
   near "$(json "$TMP/o.json" "d['count0_s']")" 0.75 0.07 && pass "--audio-offset shifts the beats" || fail "offset: $(json "$TMP/o.json" "d['count0_s']")"
 fi
 
+# Combined: a 120 BPM dance (count 0 at 2 s) with the click track (beats at 1 s + k/2): in sync.
+expect_exit 0 "$DC" synth -q -o "$TMP/d120.bvh" --bpm 120 --seed 4 --start 2 --phrases 3
+if expect_exit 0 "$DC" tempo "$TMP/d120.bvh" --audio "$TMP/clicks.wav" --format json -o "$TMP/c.json"; then
+  [ "$(json "$TMP/c.json" "d['sync']['tempo_agrees'] and d['sync']['phase_agrees']")" = True ] && pass "combined: in sync" ||
+    fail "combined sync: $(json "$TMP/c.json" "d['sync']['note']")"
+  near "$(json "$TMP/c.json" "d['count0_s']")" 2.0 0.07 && pass "combined: count 0 on the audio beat" || fail "combined count 0"
+fi
+# The same song 0.2 s late: reported, with the offset that fixes it.
+sox -q "$TMP/clicks.wav" "$TMP/late.wav" pad 0.2 0
+if expect_exit 0 "$DC" tempo "$TMP/d120.bvh" --audio "$TMP/late.wav" --format json -o "$TMP/l.json"; then
+  [ "$(json "$TMP/l.json" "d['sync']['phase_agrees']")" = False ] && pass "combined: late song reported" || fail "late song not reported"
+  near "$(json "$TMP/l.json" "d['sync']['suggested_offset_s']")" 0.2 0.05 && pass "combined: suggested offset ~0.2 s" ||
+    fail "suggested offset $(json "$TMP/l.json" "d['sync']['suggested_offset_s']")"
+fi
+expect_exit 0 "$DC" segment "$TMP/d120.bvh" --audio "$TMP/clicks.wav" --format json -o "$TMP/sa.json" &&
+  [ "$(json "$TMP/sa.json" "d['tempo']['source']")" = estimated_audio ] && pass "segment --audio" || fail "segment --audio"
+
 # Segment with no --bpm uses the estimate and says so.
 if expect_exit 0 "$DC" segment "$TMP/d.bvh" --format json -o "$TMP/s.json"; then
   [ "$(json "$TMP/s.json" "d['tempo']['source']")" = estimated ] && pass "segment: tempo estimated" || fail "segment source"
