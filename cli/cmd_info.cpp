@@ -40,7 +40,7 @@ void run_info(const info_options& o) {
   for (auto e : s.end_site) end_sites += e;
   if (o.json) {
     nlohmann::ordered_json j;
-    j["format"] = "dancecut.info";
+    j["format"] = "dancecut-info";
     j["version"] = 1;
     j["input"] = {{"path", o.path}, {"read_s", read_s}};
     j["joints"] = s.num_joints();
@@ -74,7 +74,12 @@ void run_info(const info_options& o) {
     for (std::size_t i = 0; i < s.num_points(); ++i) {
       nlohmann::ordered_json c = nlohmann::ordered_json::array();
       for (std::size_t k = 0; k < s.channel_count[i]; ++k) c.push_back(std::string(channel_name(s.channels[s.channel_begin[i] + k])));
-      pts.push_back({{"name", s.names[i]}, {"parent", s.parents[i]}, {"end_site", s.end_site[i] != 0}, {"channels", c}});
+      const auto& off = s.offsets[i];
+      pts.push_back({{"name", s.names[i]},
+                     {"parent", s.parents[i]},
+                     {"end_site", s.end_site[i] != 0},
+                     {"offset", {off[0], off[1], off[2]}},
+                     {"channels", c}});
     }
     j["skeleton"] = pts;
     std::cout << j.dump(2) << "\n";
@@ -111,7 +116,7 @@ void register_info(CLI::App& app) {
   auto o = std::make_shared<info_options>();
   auto* sub = app.add_subcommand("info", "Show what a BVH file holds: joints, channels, frames, body size, roles");
   sub->add_option("file", o->path, "BVH file")->required();
-  sub->add_flag("--json", o->json, "Write JSON (format dancecut.info, version 1; see docs/cli.md)");
+  sub->add_flag("--json", o->json, "Write JSON (format dancecut-info, version 1; see docs/cli.md)");
   sub->add_option("--joints", o->joints, "JSON file mapping roles to joint names, for unknown skeletons");
   sub->add_option("--threads", o->threads, "Threads for parsing (0 = one per core on large files)")->default_val(0);
   sub->callback([o] { run_info(*o); });

@@ -30,7 +30,7 @@ import json, sys
 j = json.load(open(sys.argv[1]))
 want_frames, want_conv = int(sys.argv[2]), sys.argv[3]
 errs = []
-if j.get("format") != "dancecut.info" or j.get("version") != 1: errs.append("format/version %r %r" % (j.get("format"), j.get("version")))
+if j.get("format") != "dancecut-info" or j.get("version") != 1: errs.append("format/version %r %r" % (j.get("format"), j.get("version")))
 if j["frames"] != want_frames: errs.append("frames %r != %r" % (j["frames"], want_frames))
 if j["role_convention"] != want_conv: errs.append("convention %r != %r" % (j["role_convention"], want_conv))
 if j["roles_missing"]: errs.append("roles missing: %r" % j["roles_missing"])
