@@ -1,5 +1,6 @@
 // dancecut tempo [FILE.bvh] [--audio SONG] [--audio-offset S] [--format text|json]: tempo, beats,
-// dance start and phrase phase estimated from the motion, the song, or both (docs/cli/tempo.md).
+// dance start and phrase phase estimated from the motion, the song, or both (docs/tempo.md; JSON:
+// docs/formats/tempo-json.md).
 #include <iostream>
 #include <optional>
 #include <string>
