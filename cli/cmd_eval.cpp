@@ -303,12 +303,9 @@ void run_eval(const eval_cli& o) {
   const bool bvh = looks_like_bvh(o.inputs.front());
   if (bvh) {
     if (o.inputs.size() != 1) die_usage("give one BVH file (or several segment JSON files), not " + std::to_string(o.inputs.size()) + " inputs");
-    const motion m = unwrap(read_bvh_file(o.inputs.front()));
-    joint_mapping mapping_storage;
-    const joint_mapping* mapping = load_mapping(o.analysis, mapping_storage);
-    const body_roles roles = find_body_roles(m.skeleton, mapping);
-    const feature_set f = unwrap(extract_features(m, o.analysis.features, &roles));
-    const resolved_tempo tempo = resolve_tempo(o.tempo, m, mapping);
+    const analysed_dance d = analyse_dance(o.inputs.front(), o.analysis, o.tempo);
+    const feature_set& f = d.features;
+    const resolved_tempo& tempo = d.tempo;
     grid.times_s = tempo.grid.times_s();
     grid.bpm = tempo.grid.bpm();
     grid.description = tempo.source.description;

@@ -36,16 +36,11 @@ void run_segment(const segment_cli& o) {
   }
   if (format != "text" && format != "json" && format != "csv" && format != "audacity")
     die_usage("unknown --format \"" + format + "\"; expected text, json, csv or audacity");
-  segment_options so = o.methods.segment;
-  so.which = parse_method(o.methods.method_name);
-
-  motion m = unwrap(read_bvh_file(o.path));
-  joint_mapping mapping_storage;
-  const joint_mapping* mapping = load_mapping(o.analysis, mapping_storage);
-  const body_roles roles = find_body_roles(m.skeleton, mapping);
-  const feature_set f = unwrap(extract_features(m, o.analysis.features, &roles));
-  const resolved_tempo tempo = resolve_tempo(o.tempo, m, mapping);
-  const segmentation s = unwrap(segment(f, tempo.grid, so));
+  (void)parse_method(o.methods.method_name);  // a bad name fails before the analysis
+  const analysed_dance d = analyse_dance(o.path, o.analysis, o.tempo);
+  const segmentation s = segment_dance(d, o.methods);
+  const feature_set& f = d.features;
+  const resolved_tempo& tempo = d.tempo;
   const report_context ctx{o.path, tempo.source};
   write_output(o.output, [&](std::ostream& out) {
     if (format == "json") write_segmentation_json(out, s, f, tempo.grid, ctx);

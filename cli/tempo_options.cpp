@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "common.h"
+#include "dancecut/bvh/reader.h"
 #include "dancecut/tempo/rhythm.h"
 
 namespace dancecut::cli {
@@ -170,6 +171,23 @@ const joint_mapping* load_mapping(const analysis_options& o, joint_mapping& stor
   if (o.joints_path.empty()) return nullptr;
   storage = unwrap(read_joint_mapping(o.joints_path));
   return &storage;
+}
+
+analysed_dance analyse_dance(const std::string& path, const analysis_options& a, const tempo_options& t) {
+  analysed_dance d;
+  d.m = unwrap(read_bvh_file(path));
+  joint_mapping storage;
+  if (load_mapping(a, storage) != nullptr) d.mapping = std::move(storage);
+  d.roles = find_body_roles(d.m.skeleton, d.mapping_or_null());
+  d.features = unwrap(extract_features(d.m, a.features, &d.roles));
+  d.tempo = resolve_tempo(t, d.m, d.mapping_or_null());
+  return d;
+}
+
+segmentation segment_dance(const analysed_dance& d, const method_options& o) {
+  segment_options so = o.segment;
+  so.which = parse_method(o.method_name);
+  return unwrap(segment(d.features, d.tempo.grid, so));
 }
 
 }  // namespace dancecut::cli

@@ -13,6 +13,7 @@
 // --start without --bpm, fixes that value and estimates the other.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -74,5 +75,25 @@ method parse_method(const std::string& name);
 // Reads the --joints mapping when given (dies on a bad file); the returned pointer is null when
 // no mapping was given, else points into `storage`.
 const joint_mapping* load_mapping(const analysis_options& o, joint_mapping& storage);
+
+// A dance read and analysed the way every analysing command does it: the motion, the --joints
+// mapping (when given), the body roles, the features and the count grid.
+struct analysed_dance {
+  motion m;
+  std::optional<joint_mapping> mapping;
+  body_roles roles;
+  feature_set features;
+  resolved_tempo tempo;
+
+  const joint_mapping* mapping_or_null() const { return mapping ? &*mapping : nullptr; }
+};
+
+// Reads the BVH at `path`, finds its roles, extracts the features with `a`, and resolves the
+// count grid with `t` (given or estimated). Dies (exit 2) with the reader's or the analysis's
+// message on failure.
+analysed_dance analyse_dance(const std::string& path, const analysis_options& a, const tempo_options& t);
+
+// Segments an analysed dance with the --method options; dies (exit 2) on a bad method or value.
+segmentation segment_dance(const analysed_dance& d, const method_options& o);
 
 }  // namespace dancecut::cli
