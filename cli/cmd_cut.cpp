@@ -3,12 +3,16 @@
 // (docs/cli/cut.md, docs/clips.md).
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "common.h"
 #include "dancecut/bvh/reader.h"
 #include "dancecut/export/clips.h"
 #include "dancecut/features/feature_set.h"
+#include "dancecut/segment/report.h"
 #include "dancecut/segment/segmentation.h"
 #include "tempo_options.h"
 
@@ -46,6 +50,13 @@ void run_cut(cut_cli& o) {
   info.path = o.path;
   info.tempo_source = tempo.source.description;
   info.generator = std::string("dancecut ") + version_string() + " cut";
+  {
+    // The same parameter block as `dancecut segment --format json`, so every threshold used is on record.
+    std::ostringstream seg_json;
+    write_segmentation_json(seg_json, s, f, tempo.grid, report_context{o.path, tempo.source});
+    const auto parsed = nlohmann::ordered_json::parse(seg_json.str(), nullptr, false);
+    if (!parsed.is_discarded() && parsed.contains("parameters")) info.parameters_json = parsed["parameters"].dump();
+  }
   const std::vector<clip> written = unwrap(write_clips(o.output_dir, m, tempo.grid, s, o.clips, info));
   if (!o.quiet) {
     std::cout << "wrote " << written.size() << " clips and index.json to " << o.output_dir << " ("

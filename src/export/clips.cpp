@@ -13,7 +13,7 @@
 namespace dancecut {
 namespace {
 
-using json = nlohmann::json;
+using json = nlohmann::ordered_json;  // index.json keeps its fields in the documented order
 
 std::string zero_pad(std::size_t v, int width) {
   std::string s = std::to_string(v);
@@ -170,6 +170,10 @@ std::string clips_index_json(const motion& m, const count_grid& grid, const segm
   j["options"] = {{"pad_frames", options.pad_frames},
                   {"reroot", options.reroot},
                   {"include_reference_pose", options.include_reference_pose}};
+  if (!info.parameters_json.empty()) {
+    json p = json::parse(info.parameters_json, nullptr, false);
+    if (!p.is_discarded()) j["parameters"] = std::move(p);
+  }
   json list = json::array();
   for (const clip& c : clips) {
     const std::size_t first_dance = c.has_reference_pose ? 1 : 0;

@@ -36,6 +36,7 @@ if expect_exit 0 "$DC" cut "$TMP/dance.bvh" --bpm 120 --start 2 -o "$TMP/clips";
 import json, sys
 idx = json.load(open(sys.argv[1]))
 assert idx['options'] == {'pad_frames': 0, 'reroot': False, 'include_reference_pose': False}, idx['options']
+assert idx['parameters']['features']['symmetry_threshold_deg'] == 30 and 'beta_beats' in idx['parameters']['segment'], idx.get('parameters')
 for c in idx['clips']:
     f = c['frames']
     assert f['clip_frames'] == f['segment_last'] - f['segment_first'] + 1 and f['pad_before'] == f['pad_after'] == 0

@@ -186,6 +186,7 @@ function start() {
     if (si < 0) si = dir > 0 ? -1 : d.segments.length;
     const looping = !!state.loop;
     const next = Math.min(Math.max(si + dir, 0), d.segments.length - 1);
+    if (next === si) return;   // already in the first / last segment
     if (looping) select_segment(state.tab, next, state.playing);
     else seek(d.segments[next].start_s);
   }

@@ -17,39 +17,88 @@ export function webgl_available() {
 
 const k_up = new THREE.Vector3(0, 1, 0);
 
-// Horizontal placement of each dancer: `side_by_side` spreads them along X around the origin, each
-// centred on its own mean position; otherwise they keep their captured positions (the group centred).
+// The dancers' mean facing direction on the floor [x, z] (unit; +Z when they cancel out).
+export function mean_forward(data) {
+  let fx = 0, fz = 0;
+  for (const d of data.dancers) { fx += d.forward[0]; fz += d.forward[1]; }
+  const len = Math.hypot(fx, fz);
+  return len < 1e-6 ? [0, 1] : [fx / len, fz / len];
+}
+
+// Half width of the window of the travel that "side by side" takes out (s): steps and sways within
+// a few counts stay visible, the walk across the stage over a phrase does not move the dancer out
+// of its place in the row.
+const k_travel_half_s = 2.0;
+
+// The root's floor position [x, z] per frame, averaged over +-k_travel_half_s (prefix sums; a
+// leading reference pose is left out of the averages).
+export function travel_of(d) {
+  const n = d.num_frames, first = d.reference_pose_frame === 0 && n > 1 ? 1 : 0;
+  const cx = new Float64Array(n + 1), cz = new Float64Array(n + 1);
+  const p = [0, 0, 0];
+  for (let f = 0; f < n; f++) {
+    point_at(d, Math.max(f, first) * d.frame_time_s, d.root_point, p);
+    cx[f + 1] = cx[f] + p[0]; cz[f + 1] = cz[f] + p[2];
+  }
+  const h = Math.max(1, Math.round(k_travel_half_s / d.frame_time_s));
+  const out = new Float32Array(n * 2);
+  for (let f = 0; f < n; f++) {
+    const a = Math.max(first, f - h), b = Math.min(n, f + h + 1);
+    out[f * 2] = (cx[b] - cx[a]) / (b - a);
+    out[f * 2 + 1] = (cz[b] - cz[a]) / (b - a);
+  }
+  return out;
+}
+
+// Placement of the dancers on the floor. `side_by_side`: a row across the camera's view
+// (perpendicular to their mean facing direction, the first on the left), each dancer's slow travel
+// (travel_of) taken out so it stays in its slot; otherwise where they were captured, the group
+// centred. Returns { slots: [[x, z]], travel: [Float32Array] or null, width: row length (m) }.
 export function layout_offsets(data, side_by_side) {
   const n = data.dancers.length;
-  const means = data.dancers.map((d) => {
+  if (!side_by_side) {
     let sx = 0, sz = 0, k = 0;
     const p = [0, 0, 0];
-    const first = d.reference_pose_frame === 0 ? 1 : 0;
-    for (let f = first; f < d.num_frames; f += 4) {
-      point_at(d, f * d.frame_time_s, d.root_point, p);
-      sx += p[0]; sz += p[2]; k++;
+    for (const d of data.dancers) {
+      for (let f = d.reference_pose_frame === 0 ? 1 : 0; f < d.num_frames; f += 4) {
+        point_at(d, f * d.frame_time_s, d.root_point, p);
+        sx += p[0]; sz += p[2]; k++;
+      }
     }
-    return k ? [sx / k, sz / k] : [0, 0];
-  });
-  if (!side_by_side) {
-    const cx = means.reduce((a, m) => a + m[0], 0) / n;
-    const cz = means.reduce((a, m) => a + m[1], 0) / n;
-    return means.map(() => [-cx, -cz]);
+    return { slots: data.dancers.map(() => (k ? [-sx / k, -sz / k] : [0, 0])), travel: null, width: 0 };
   }
-  // Spacing: the widest sideways wander of any dancer plus room for the arms, at least 1.4 m.
-  let wander = 0;
+  const travel = data.dancers.map((d) => travel_of(d));
+  // The camera looks along -forward; its right is (fz, -fx) on the floor.
+  const [fx, fz] = mean_forward(data);
+  const rx = fz, rz = -fx;
+  // Spacing: the widest sideways sway left after taking out the travel, plus room for the arms.
+  let sway = 0;
   data.dancers.forEach((d, i) => {
     const p = [0, 0, 0];
-    let lo = Infinity, hi = -Infinity;
-    for (let f = 0; f < d.num_frames; f += 4) {
+    let lo = 0, hi = 0;
+    for (let f = 0; f < d.num_frames; f += 2) {
       point_at(d, f * d.frame_time_s, d.root_point, p);
-      lo = Math.min(lo, p[0] - means[i][0]);
-      hi = Math.max(hi, p[0] - means[i][0]);
+      const side = (p[0] - travel[i][f * 2]) * rx + (p[2] - travel[i][f * 2 + 1]) * rz;
+      lo = Math.min(lo, side); hi = Math.max(hi, side);
     }
-    wander = Math.max(wander, Math.min(hi - lo, 3.0));
+    sway = Math.max(sway, Math.min(hi - lo, 2.0));
   });
-  const spacing = Math.max(1.4, wander * 0.6 + 1.2);
-  return means.map((m, i) => [(i - (n - 1) / 2) * spacing - m[0], -m[1]]);
+  const spacing = Math.max(1.3, sway + 1.1);
+  const slots = data.dancers.map((d, i) => {
+    const a = (i - (n - 1) / 2) * spacing;
+    return [a * rx, a * rz];
+  });
+  return { slots, travel, width: (n - 1) * spacing };
+}
+
+// The [dx, dz] to add to dancer i's positions at time t_s under `layout` (from layout_offsets).
+export function offset_at(layout, i, d, t_s, out) {
+  const slot = layout.slots[i];
+  if (!layout.travel) { out[0] = slot[0]; out[1] = slot[1]; return out; }
+  const f = Math.min(Math.max(Math.round(t_s / d.frame_time_s), 0), d.num_frames - 1);
+  out[0] = slot[0] - layout.travel[i][f * 2];
+  out[1] = slot[1] - layout.travel[i][f * 2 + 1];
+  return out;
 }
 
 function name_sprite(text) {
@@ -108,11 +157,14 @@ class figure {
     this.group.add(this.label);
     this.pts = new Float32Array(d.num_points * 3);
     this.offset = [0, 0];
+    this.layout = null;   // set by stage.set_layout
+    this.index = 0;
     this.colour_index = -2;
   }
 
   update(t_s) {
     const d = this.d, P = this.pts, tmp = [0, 0, 0];
+    if (this.layout) offset_at(this.layout, this.index, d, t_s, this.offset);
     for (let i = 0; i < d.num_points; i++) {
       point_at(d, t_s, i, tmp);
       P[i * 3] = tmp[0] + this.offset[0]; P[i * 3 + 1] = tmp[1]; P[i * 3 + 2] = tmp[2] + this.offset[1];
@@ -203,20 +255,15 @@ export class stage {
   }
 
   set_layout(side_by_side) {
-    const offs = layout_offsets(this.data, side_by_side);
-    this.figures.forEach((f, i) => { f.offset = offs[i]; });
+    const layout = layout_offsets(this.data, side_by_side);
+    this.figures.forEach((f, i) => { f.layout = layout; f.index = i; });
+    this.layout_width = layout.width;
   }
 
   // Puts the camera in front of the dancers (their mean facing direction), far enough to see them all.
   place_camera() {
-    let fx = 0, fz = 0;
-    for (const d of this.data.dancers) { fx += d.forward[0]; fz += d.forward[1]; }
-    let len = Math.hypot(fx, fz);
-    if (len < 1e-6) { fx = 0; fz = 1; len = 1; }
-    fx /= len; fz /= len;
-    const n = this.data.dancers.length;
-    const offs = this.figures.map((f) => f.offset[0]);
-    const width = n > 1 ? Math.max(...offs) - Math.min(...offs) : 0;
+    const [fx, fz] = mean_forward(this.data);
+    const width = this.layout_width || 0;
     // Frame the group: the tallest dancer fills about 70 % of the height, and the row of dancers
     // (plus an arm span each side) fits the width.
     const tallest = Math.max(...this.data.dancers.map((d) => Math.min(Math.max(d.height_m || 1.7, 0.5), 2.5)));
@@ -271,11 +318,11 @@ export class flat_stage {
     this.canvas = canvas;
     this.data = data;
     this.g = canvas.getContext('2d');
-    this.offsets = layout_offsets(data, true);
+    this.layout = layout_offsets(data, true);
     this.follow = true;
     this.resize();
   }
-  set_layout(side_by_side) { this.offsets = layout_offsets(this.data, side_by_side); }
+  set_layout(side_by_side) { this.layout = layout_offsets(this.data, side_by_side); }
   place_camera() {}
   snap() {}
   resize() {
@@ -292,7 +339,9 @@ export class flat_stage {
     const s = Math.min(W / span, H / 2.4);
     const p = [0, 0, 0], q = [0, 0, 0];
     g.strokeStyle = '#343946'; g.beginPath(); g.moveTo(0, H * 0.9); g.lineTo(W, H * 0.9); g.stroke();
+    const off = [0, 0];
     this.data.dancers.forEach((d, di) => {
+      offset_at(this.layout, di, d, t_s, off);
       const seg = segment_at(d, t_s);
       g.strokeStyle = seg >= 0 ? segment_colour(seg) : '#8a90a0';
       g.lineWidth = Math.max(2, s * 0.03); g.lineCap = 'round';
@@ -301,8 +350,8 @@ export class flat_stage {
         if (d.parents[i] < 0) continue;
         point_at(d, t_s, d.parents[i], p); point_at(d, t_s, i, q);
         g.beginPath();
-        g.moveTo(x0 + (p[0] + this.offsets[di][0]) * s, y0 - p[1] * s);
-        g.lineTo(x0 + (q[0] + this.offsets[di][0]) * s, y0 - q[1] * s);
+        g.moveTo(x0 + (p[0] + off[0]) * s, y0 - p[1] * s);
+        g.lineTo(x0 + (q[0] + off[0]) * s, y0 - q[1] * s);
         g.stroke();
       }
     });

@@ -77,6 +77,10 @@ struct clip_source_info {
   std::string path;            // the BVH file, as given
   std::string tempo_source;    // "given", "estimated from motion", ...
   std::string generator;       // "dancecut 0.1.0 cut"
+  // The analysis parameters (feature thresholds and segmentation options, as the "parameters"
+  // object of docs/formats/segments-json.md), JSON text written as index.json's "parameters";
+  // omitted when empty. Not valid JSON: omitted too.
+  std::string parameters_json;
 };
 
 // index.json's text (format "dancecut-clips", version 1).

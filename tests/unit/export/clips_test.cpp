@@ -83,7 +83,7 @@ TEST(write_clips, one_file_per_segment_holding_exactly_its_frames) {
   const cut_input in = make_input();
   ASSERT_GE(in.seg.segments.size(), 3u);
   temp_dir dir;
-  clip_source_info info{"synth.bvh", "given", "test"};
+  clip_source_info info{"synth.bvh", "given", "test", R"({"segment": {"beta_beats": 0.25}})"};
   auto clips = write_clips(dir.path, in.m, in.grid, in.seg, clip_options{}, info);
   ASSERT_TRUE(clips) << clips.error().message;
   ASSERT_EQ(clips->size(), in.seg.segments.size());
@@ -119,6 +119,7 @@ TEST(write_clips, one_file_per_segment_holding_exactly_its_frames) {
   EXPECT_EQ(j["source"]["path"], "synth.bvh");
   EXPECT_EQ(j["source"]["frames"], in.m.num_frames);
   EXPECT_EQ(j["method"], "okada2015");
+  EXPECT_DOUBLE_EQ(j["parameters"]["segment"]["beta_beats"].get<double>(), 0.25);
   EXPECT_DOUBLE_EQ(j["tempo"]["bpm"].get<double>(), 120.0);
   ASSERT_EQ(j["clips"].size(), clips->size());
   for (std::size_t i = 0; i < clips->size(); ++i) {
