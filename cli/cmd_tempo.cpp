@@ -71,7 +71,7 @@ void register_tempo(CLI::App& app) {
   sub->add_option("file", o->path, "BVH file (optional with --audio)");
   sub->add_option("--audio", o->audio, "Song (WAV, FLAC, OGG or MP3) to track beats in");
   sub->add_option("--audio-offset", o->audio_offset_s, "Song time (s) at capture time 0")->default_val(0.0);
-  sub->add_option("--format", o->format, "Output format: text or json (format dancecut.tempo, docs/formats/tempo-json.md)")
+  sub->add_option("--format", o->format, "Output format: text or json (format dancecut-tempo, docs/formats/tempo-json.md)")
       ->default_val("text");
   sub->add_option("-o,--output", o->output, "Write to this file (atomically) instead of standard output");
   sub->add_option("--joints", o->joints, "JSON file mapping roles to joint names, for unknown skeletons");

@@ -41,7 +41,7 @@ int count_of_beat(const rhythm_estimate& e, std::size_t beat_index) {
 
 std::string rhythm_estimate_json(const rhythm_estimate& e, int indent) {
   nlohmann::ordered_json j;
-  j["format"] = "dancecut.tempo";
+  j["format"] = "dancecut-tempo";
   j["version"] = 1;
   j["estimated"] = true;
   j["bpm"] = round_to(e.bpm, 1e-3);

@@ -9,7 +9,7 @@ near() { python3 -c "import sys; sys.exit(0 if abs(float(sys.argv[1]) - float(sy
 # Motion only: a synthetic dance at 112 BPM, count 0 at 2 s.
 expect_exit 0 "$DC" synth -q -o "$TMP/d.bvh" --bpm 112 --seed 9 --jitter 0.5 --start 2 && pass "synth"
 if expect_exit 0 "$DC" tempo "$TMP/d.bvh" --format json -o "$TMP/d.json"; then
-  [ "$(json "$TMP/d.json" "d['format']")" = dancecut.tempo ] && pass "format name" || fail "format name"
+  [ "$(json "$TMP/d.json" "d['format']")" = dancecut-tempo ] && pass "format name" || fail "format name"
   near "$(json "$TMP/d.json" "d['bpm']")" 112 2.2 && pass "motion tempo ~112" || fail "motion tempo $(json "$TMP/d.json" "d['bpm']")"
   near "$(json "$TMP/d.json" "d['count0_s']")" 2.0 0.14 && pass "count 0 ~2 s" || fail "count 0 $(json "$TMP/d.json" "d['count0_s']")"
   [ "$(json "$TMP/d.json" "d['estimated']")" = True ] && pass "estimated flag" || fail "estimated flag"

@@ -125,7 +125,7 @@ TEST(rhythm_json, carries_format_version_and_every_parameter) {
   result<rhythm_estimate> r = estimate_rhythm(d->dance);
   ASSERT_TRUE(r);
   const std::string j = rhythm_estimate_json(*r, -1);
-  EXPECT_NE(j.find("\"format\":\"dancecut.tempo\""), std::string::npos) << j.substr(0, 200);
+  EXPECT_NE(j.find("\"format\":\"dancecut-tempo\""), std::string::npos) << j.substr(0, 200);
   EXPECT_NE(j.find("\"version\":"), std::string::npos);
   for (const auto& [name, value] : r->parameters) EXPECT_NE(j.find("\"" + name + "\""), std::string::npos) << name;
 }
