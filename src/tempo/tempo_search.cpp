@@ -4,7 +4,7 @@
 // over 8 s windows (Grosche & Mueller 2011), A the mean normalised autocorrelation at the period
 // 60/f over the same windows. F peaks at the tempo and its multiples, A at the tempo and its
 // sub-multiples, so their product keeps the tempo itself (Peeters 2007). Local windows (hop 2 s)
-// keep a drifting tempo from smearing the peak.
+// keep a drifting tempo from smearing the peak; at most k_max_windows of them are averaged.
 #include "dancecut/tempo/tempo_search.h"
 
 #include <algorithm>
@@ -17,6 +17,11 @@ namespace {
 constexpr double k_window_s = 8.0;     // local tempogram window, seconds (>= 8 beats at 60 BPM)
 constexpr double k_search_rate_hz = 100.0;  // envelopes faster than this are resampled down first
 constexpr double k_relative_tolerance = 0.03;  // a relative (x2, x2/3, ...) is looked for within +-3 %
+// At most this many windows are averaged: a long take (10 minutes = 300 windows at the 2 s hop)
+// is sampled by windows spread evenly over it instead, which keeps the mean salience (it is an
+// average of the same local estimates) and bounds the cost; takes under ~1.7 minutes keep the
+// 2 s hop. (48 windows of 8 s still see 384 s of a 10-minute dance.)
+constexpr std::size_t k_max_windows = 48;
 
 struct windowed_analysis {
   std::vector<double> fourier;  // per grid tempo, mean magnitude
@@ -31,7 +36,8 @@ windowed_analysis analyse(const novelty_envelope& e, std::span<const double> gri
   if (n < 4) return out;
   const double rate = e.rate_hz;
   const std::size_t win = std::min(n, static_cast<std::size_t>(std::round(k_window_s * rate)));
-  const std::size_t hop = std::max<std::size_t>(1, win / 4);
+  std::size_t hop = std::max<std::size_t>(1, win / 4);
+  if ((n - win) / hop + 1 > k_max_windows) hop = std::max(hop, (n - win) / (k_max_windows - 1));
   double max_lag = 0.0;
   for (double f : grid_bpm) max_lag = std::max(max_lag, 60.0 / f * rate);
   const std::size_t lag_count = std::min(win - 1, static_cast<std::size_t>(std::ceil(max_lag)) + 2);
