@@ -2,7 +2,9 @@
 
 #include <array>
 #include <cmath>
+#include <algorithm>
 #include <limits>
+#include <thread>
 
 #include "dancecut/core/time.h"
 #include "dancecut/features/elbow_angle.h"
@@ -120,35 +122,51 @@ result<feature_set> extract_features(const motion& m, const feature_options& opt
   }
 
   const std::size_t np = sk.num_points();
-  std::vector<Eigen::Vector3d> pos(np);
-  std::vector<Eigen::Quaterniond> rot(np);
-  std::vector<Eigen::Quaterniond> local_prev(effort_joints.size()), local_cur(effort_joints.size());
   const std::size_t na = n - f.first_frame;
   std::vector<Eigen::Vector3d> ltoe(na), rtoe(na);
   std::vector<double> forward_effort(na, 0.0);  // between analysed frame i and i + 1
 
+  // Per analysed frame: FK, elbow angles, wrists in the body frame, toes, and the Weight Effort
+  // towards the next frame. Frames are independent but for that last difference, so the range is
+  // cut into chunks that each also pose the frame after their end; long takes use two threads.
   const auto P = [&](role r) { return static_cast<std::size_t>(roles[r]); };
-  for (std::size_t i = 0; i < na; ++i) {
-    const std::size_t fr = f.first_frame + i;
-    forward_kinematics_frame(sk, m.frame(fr), pos, rot);
-    f.left_elbow_deg[fr] = elbow_angle_deg(pos[P(role::left_shoulder)], pos[P(role::left_elbow)], pos[P(role::left_wrist)]);
-    f.right_elbow_deg[fr] =
-        elbow_angle_deg(pos[P(role::right_shoulder)], pos[P(role::right_elbow)], pos[P(role::right_wrist)]);
-    {
+  const auto run_chunk = [&](std::size_t begin, std::size_t end) {
+    std::vector<Eigen::Vector3d> pos(np);
+    std::vector<Eigen::Quaterniond> rot(np);
+    std::vector<Eigen::Quaterniond> local_prev(effort_joints.size()), local_cur(effort_joints.size());
+    const std::size_t last = std::min(end + 1, na);  // one frame more for the effort difference
+    for (std::size_t i = begin; i < last; ++i) {
+      const std::size_t fr = f.first_frame + i;
+      forward_kinematics_frame(sk, m.frame(fr), pos, rot);
+      for (std::size_t j = 0; j < effort_joints.size(); ++j) {
+        const std::size_t p = effort_joints[j];
+        local_cur[j] = (rot[static_cast<std::size_t>(sk.parents[p])].conjugate() * rot[p]).normalized();
+      }
+      if (i > begin) forward_effort[i - 1] = weight_effort_between(local_prev, local_cur, dt);
+      std::swap(local_prev, local_cur);
+      if (i == end) break;  // the extra frame only closes the last difference
+      f.left_elbow_deg[fr] =
+          elbow_angle_deg(pos[P(role::left_shoulder)], pos[P(role::left_elbow)], pos[P(role::left_wrist)]);
+      f.right_elbow_deg[fr] =
+          elbow_angle_deg(pos[P(role::right_shoulder)], pos[P(role::right_elbow)], pos[P(role::right_wrist)]);
       const Eigen::Vector3d& hp = pos[P(role::hips)];
       const Eigen::Quaterniond hq_inv = rot[P(role::hips)].conjugate();
       const double inv_leg = 1.0 / f.body.leg_length;
       f.left_wrist_body_leg[fr] = (hq_inv * (pos[P(role::left_wrist)] - hp)) * inv_leg;
       f.right_wrist_body_leg[fr] = (hq_inv * (pos[P(role::right_wrist)] - hp)) * inv_leg;
+      ltoe[i] = pos[P(role::left_toe)];
+      rtoe[i] = pos[P(role::right_toe)];
     }
-    ltoe[i] = pos[P(role::left_toe)];
-    rtoe[i] = pos[P(role::right_toe)];
-    for (std::size_t j = 0; j < effort_joints.size(); ++j) {
-      const std::size_t p = effort_joints[j];
-      local_cur[j] = (rot[static_cast<std::size_t>(sk.parents[p])].conjugate() * rot[p]).normalized();
-    }
-    if (i > 0) forward_effort[i - 1] = weight_effort_between(local_prev, local_cur, dt);
-    std::swap(local_prev, local_cur);
+  };
+  constexpr std::size_t k_frames_per_thread = 8192;  // below this a thread costs more than it saves
+  const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 2);
+  if (threads > 1 && na >= 2 * k_frames_per_thread) {
+    const std::size_t mid = na / 2;
+    std::thread other([&] { run_chunk(mid, na); });
+    run_chunk(0, mid);
+    other.join();
+  } else {
+    run_chunk(0, na);
   }
 
   // Weight Effort at a frame: the mean of the forward differences on either side (a central
