@@ -3,7 +3,9 @@
 // assimp computes from it (its node hierarchy and animation keys) are compared with our forward
 // kinematics of the same clip. On a synthetic dancer always; on the CMU take (a ZYX root order,
 // rerooted) when the shared data is present.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -110,10 +112,14 @@ void cut_and_check(const motion& m, const count_grid& grid, const segmentation& 
   auto clips = write_clips(dir.path, m, grid, seg, o, clip_source_info{});
   ASSERT_TRUE(clips) << clips.error().message;
   ASSERT_FALSE(clips->empty());
+  double largest = 0.0;
   for (const clip& c : *clips) {
     const double worst = check_with_assimp(dir.path / c.file_name);
     EXPECT_LT(worst, tolerance) << tag << " " << c.file_name << ": assimp's poses differ from ours by " << worst;
+    largest = std::max(largest, worst);
   }
+  std::printf("  %s: %zu clips, largest joint position difference assimp vs ours %.2e file units\n", tag.c_str(),
+              clips->size(), largest);
 }
 
 TEST(clips_assimp, synthetic_clips_load_in_assimp_with_our_poses) {
