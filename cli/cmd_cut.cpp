@@ -3,10 +3,8 @@
 // (docs/cli/cut.md, docs/clips.md).
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 
-#include <nlohmann/json.hpp>
 
 #include "common.h"
 #include "dancecut/bvh/reader.h"
@@ -36,27 +34,18 @@ void run_cut(cut_cli& o) {
     die_usage("--pad is " + std::to_string(o.pad) + " frames; expected 0 to 100000 frames added on each side");
   }
   o.clips.pad_frames = static_cast<std::size_t>(o.pad);
-  segment_options so = o.methods.segment;
-  so.which = parse_method(o.methods.method_name);
-  motion m = unwrap(read_bvh_file(o.path));
-  joint_mapping mapping_storage;
-  const joint_mapping* mapping = load_mapping(o.analysis, mapping_storage);
-  const body_roles roles = find_body_roles(m.skeleton, mapping);
-  const feature_set f = unwrap(extract_features(m, o.analysis.features, &roles));
-  const resolved_tempo tempo = resolve_tempo(o.tempo, m, mapping);
-  const segmentation s = unwrap(segment(f, tempo.grid, so));
-  o.clips.joints = mapping;
+  (void)parse_method(o.methods.method_name);  // a bad name fails before the analysis
+  const analysed_dance d = analyse_dance(o.path, o.analysis, o.tempo);
+  const segmentation s = segment_dance(d, o.methods);
+  const motion& m = d.m;
+  const resolved_tempo& tempo = d.tempo;
+  o.clips.joints = d.mapping_or_null();
   clip_source_info info;
   info.path = o.path;
   info.tempo_source = tempo.source.description;
   info.generator = std::string("dancecut ") + version_string() + " cut";
-  {
-    // The same parameter block as `dancecut segment --format json`, so every threshold used is on record.
-    std::ostringstream seg_json;
-    write_segmentation_json(seg_json, s, f, tempo.grid, report_context{o.path, tempo.source});
-    const auto parsed = nlohmann::ordered_json::parse(seg_json.str(), nullptr, false);
-    if (!parsed.is_discarded() && parsed.contains("parameters")) info.parameters_json = parsed["parameters"].dump();
-  }
+  // The same parameter block as `dancecut segment --format json`, so every threshold used is on record.
+  info.parameters_json = segmentation_parameters_json(d.features, s);
   const std::vector<clip> written = unwrap(write_clips(o.output_dir, m, tempo.grid, s, o.clips, info));
   if (!o.quiet) {
     std::cout << "wrote " << written.size() << " clips and index.json to " << o.output_dir << " ("

@@ -35,16 +35,11 @@ void run_plot(const plot_cli& o) {
   if (!(o.plot.min_count_px >= 4.0 && o.plot.min_count_px <= 400.0)) {
     die_usage("--count-px is " + std::to_string(o.plot.min_count_px) + " px; expected 4 to 400");
   }
-  segment_options so = o.methods.segment;
-  so.which = parse_method(o.methods.method_name);
-
-  motion m = unwrap(read_bvh_file(o.path));
-  joint_mapping mapping_storage;
-  const joint_mapping* mapping = load_mapping(o.analysis, mapping_storage);
-  const body_roles roles = find_body_roles(m.skeleton, mapping);
-  const feature_set f = unwrap(extract_features(m, o.analysis.features, &roles));
-  const resolved_tempo tempo = resolve_tempo(o.tempo, m, mapping);
-  const segmentation s = unwrap(segment(f, tempo.grid, so));
+  (void)parse_method(o.methods.method_name);  // a bad name fails before the analysis
+  const analysed_dance d = analyse_dance(o.path, o.analysis, o.tempo);
+  const segmentation s = segment_dance(d, o.methods);
+  const feature_set& f = d.features;
+  const resolved_tempo& tempo = d.tempo;
   const figure fig = unwrap(dance_figure(f, &tempo.grid, &s, o.plot));
   check(write_figure(o.output, fig));
   if (!o.quiet) {

@@ -41,8 +41,7 @@ void run_view(const view_cli& o) {
                    "this dancecut was built without the viewer page (viewer/node_modules was missing when cmake "
                    "ran): run `npm ci` in the source tree's viewer/ folder, re-run cmake and rebuild"));
   }
-  segment_options so = o.methods.segment;
-  so.which = parse_method(o.methods.method_name);
+  (void)parse_method(o.methods.method_name);  // a bad name fails before the analysis
   joint_mapping mapping_storage;
   const joint_mapping* mapping = load_mapping(o.analysis, mapping_storage);
 
@@ -54,13 +53,11 @@ void run_view(const view_cli& o) {
   std::vector<std::unique_ptr<loaded_dancer>> loaded;
   for (const std::string& path : o.paths) {
     auto d = std::make_unique<loaded_dancer>();
-    d->m = unwrap(read_bvh_file(path));
-    const body_roles roles = find_body_roles(d->m.skeleton, mapping);
-    const feature_set f = unwrap(extract_features(d->m, o.analysis.features, &roles));
-    resolved_tempo tempo = resolve_tempo(for_grid, d->m, mapping);
-    d->seg = unwrap(segment(f, tempo.grid, so));
-    d->grid = std::move(tempo.grid);
-    d->tempo_description = tempo.source.description;
+    analysed_dance a = analyse_dance(path, o.analysis, for_grid);
+    d->seg = segment_dance(a, o.methods);
+    d->m = std::move(a.m);
+    d->grid = std::move(a.tempo.grid);
+    d->tempo_description = a.tempo.source.description;
     loaded.push_back(std::move(d));
   }
 

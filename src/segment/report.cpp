@@ -65,6 +65,10 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
 
 }  // namespace
 
+std::string segmentation_parameters_json(const feature_set& f, const segmentation& s) {
+  return parameters_json(f, s).dump();
+}
+
 void write_segmentation_text(std::ostream& out, const segmentation& s, const feature_set& f, const count_grid& g,
                              const report_context& ctx) {
   out << "# " << ctx.input_path << ": " << f.num_frames << " frames at " << fixed(1.0 / f.frame_time_s, 3)

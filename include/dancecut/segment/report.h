@@ -36,6 +36,10 @@ struct report_context {
 // "P.C" labels, frames, times and the cues of its starting boundary.
 void write_segmentation_text(std::ostream& out, const segmentation& s, const feature_set& f, const count_grid& g,
                              const report_context& ctx);
+// The `parameters` object of the JSON below alone (every feature and segmentation parameter
+// used, with its unit), compact: for other outputs that must carry the same block (clips'
+// index.json).
+std::string segmentation_parameters_json(const feature_set& f, const segmentation& s);
 // JSON as documented in docs/formats/segments-json.md.
 void write_segmentation_json(std::ostream& out, const segmentation& s, const feature_set& f, const count_grid& g,
                              const report_context& ctx);
