@@ -79,4 +79,12 @@ double percentile(std::span<const double> x, double p) {
   return a + (pos - static_cast<double>(lo)) * (b - a);
 }
 
+double quantile_nearest_rank(std::span<const double> x, double q) {
+  if (x.empty()) return 0.0;
+  std::vector<double> v(x.begin(), x.end());
+  const auto k = static_cast<std::size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
 }  // namespace dancecut

@@ -6,16 +6,10 @@
 #include <limits>
 
 #include "dancecut/core/time.h"
+#include "dancecut/features/signal.h"
 
 namespace dancecut {
 namespace {
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  const auto k = static_cast<std::size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
 
 }  // namespace
 
@@ -123,7 +117,7 @@ beat_track track_beats(const novelty_envelope& e, double bpm, const beat_track_o
 
   // Local strength and sub-sample refinement to the envelope peak within +-refine_fraction period.
   const auto refine = static_cast<std::ptrdiff_t>(std::max(1.0, std::round(o.refine_fraction * period)));
-  const double p95 = percentile(onset, 0.95);
+  const double p95 = quantile_nearest_rank(onset, 0.95);
   std::vector<double> times, strength, local_max;
   for (std::size_t b : beats) {
     std::ptrdiff_t best_i = static_cast<std::ptrdiff_t>(b);
@@ -152,7 +146,7 @@ beat_track track_beats(const novelty_envelope& e, double bpm, const beat_track_o
   // Trim leading / trailing beats on silence.
   std::size_t keep_begin = 0, keep_end = times.size();
   if (o.trim && !local_max.empty()) {
-    const double median = percentile(local_max, 0.5);
+    const double median = quantile_nearest_rank(local_max, 0.5);
     const double floor_v = o.trim_fraction * median;
     while (keep_begin < keep_end && local_max[keep_begin] < floor_v) ++keep_begin;
     while (keep_end > keep_begin && local_max[keep_end - 1] < floor_v) --keep_end;

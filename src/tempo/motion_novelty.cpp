@@ -6,18 +6,12 @@
 #include <cmath>
 
 #include "dancecut/core/time.h"
+#include "dancecut/features/signal.h"
 #include "dancecut/features/foot_contact.h"
 #include "dancecut/skeleton/forward_kinematics.h"
 
 namespace dancecut {
 namespace {
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  const auto k = static_cast<std::size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
 
 // Gaussian smoothing (sigma in samples) with edge renormalisation.
 std::vector<double> smooth(const std::vector<double>& x, double sigma) {
@@ -193,7 +187,7 @@ result<motion_signals> compute_motion_signals(const motion& m, const joint_mappi
     std::vector<double> acc(n, 0.0);
     for (role r : {role::left_ankle, role::right_ankle}) {
       const auto& h = traj[static_cast<std::size_t>(roles[r])][static_cast<std::size_t>(up)];
-      const double floor_h = percentile(h, 0.05);
+      const double floor_h = quantile_nearest_rank(h, 0.05);
       const std::vector<double> a = derivative(derivative(h, rate), rate);
       for (std::size_t f = 0; f < n; ++f) {
         if (h[f] <= floor_h + o.foot_floor_leg * leg) acc[f] += std::max(0.0, a[f]) / height;
@@ -215,7 +209,7 @@ result<motion_signals> compute_motion_signals(const motion& m, const joint_mappi
     for (role r : toes) {
       for (std::size_t f = 0; f < n; ++f) heights.push_back(traj[static_cast<std::size_t>(roles[r])][static_cast<std::size_t>(up)][f]);
     }
-    const double floor_h = percentile(heights, 0.05);
+    const double floor_h = quantile_nearest_rank(heights, 0.05);
     std::vector<double> sp(n), ac(n), ht(n);
     std::vector<std::uint8_t> contact(n);
     for (role r : toes) {
@@ -262,7 +256,7 @@ double find_dance_start(const motion_signals& s, double still_displacement_heigh
   }
   if (start >= n) return t0;
   const std::vector<double> lead(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(start));
-  const double noise = percentile(lead, 0.9) + 0.1 * still_displacement_height;
+  const double noise = quantile_nearest_rank(lead, 0.9) + 0.1 * still_displacement_height;
   while (start > 0 && d[start - 1] > noise) --start;
   confidence = std::clamp(1.0 - noise / still_displacement_height, 0.0, 1.0);
   return t0 + time_at(static_cast<std::int64_t>(start), 1.0 / s.frame_rate_hz);

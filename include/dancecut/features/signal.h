@@ -25,4 +25,8 @@ std::vector<std::size_t> local_minima(std::span<const double> x, std::size_t hal
 // finite values of x; NaN when there are none. Copies x (O(n) with nth_element).
 double percentile(std::span<const double> x, double p);
 
+// The q-quantile (q in [0, 1], clamped) by nearest rank: the element at index floor(q * (n - 1))
+// of x sorted, with no interpolation and every value counted; 0 for an empty x. Copies x.
+double quantile_nearest_rank(std::span<const double> x, double q);
+
 }  // namespace dancecut
