@@ -130,7 +130,7 @@ result<motion> extract_clip(const motion& m, clip& c, const clip_options& option
 
   if (options.reroot) {
     const body_roles roles = find_body_roles(m.skeleton, options.joints);
-    const axis up = measure_body(m.skeleton, roles).up;
+    const axis up = measure_body(m, roles).up;
     auto t = reroot_transform_at(out, first_dance, roles, up);
     if (!t) return t.error();
     if (auto s = apply_reroot(out, *t, first_dance, out.num_frames); !s) return s.error();

@@ -73,7 +73,7 @@ result<feature_set> extract_features(const motion& m, const feature_options& opt
   f.frame_time_s = m.frame_time_s;
   f.options = options;
   f.roles_convention = roles.convention;
-  f.body = measure_body(sk, roles);
+  f.body = measure_body(m, roles);
   f.reference = detect_reference_pose(m);
   f.first_frame = (f.reference.present && !options.include_reference_pose) ? f.reference.frame + 1 : 0;
   const double dt = m.frame_time_s;

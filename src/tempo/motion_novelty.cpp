@@ -61,7 +61,7 @@ result<motion_signals> compute_motion_signals(const motion& m, const joint_mappi
   const body_roles roles = find_body_roles(m.skeleton, mapping);
   const role needed[] = {role::hips, role::left_wrist, role::right_wrist, role::left_ankle, role::right_ankle};
   if (status s = require_roles(m.skeleton, roles, needed); !s) return std::move(s).take_error();
-  const body_measures body = measure_body(m.skeleton, roles);
+  const body_measures body = measure_body(m, roles);
   motion_signals out;
   out.frame_rate_hz = m.fps();
   const reference_pose ref = detect_reference_pose(m);

@@ -169,7 +169,7 @@ result<view_positions> compute_view_positions(const motion& m, const body_roles&
   }
   auto fk = forward_kinematics(m, fk_options{0, m.num_frames, false});
   if (!fk) return fk.error();
-  const body_measures body = measure_body(m.skeleton, roles);
+  const body_measures body = measure_body(m, roles);
   const reference_pose ref = detect_reference_pose(m);
   const std::size_t np = m.skeleton.num_points();
   const std::size_t nf = m.num_frames;
