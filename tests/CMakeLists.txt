@@ -7,6 +7,12 @@ set(DANCECUT_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder of the shared dance data (tests that need it skip when it is absent)")
 get_filename_component(DANCECUT_SHARED_DATA_DIR "${DANCECUT_SHARED_DATA_DIR}" ABSOLUTE)
 
+# Environment of every test: under DANCECUT_SANITIZE, LeakSanitizer's suppressions.
+set(DANCECUT_TEST_ENV "")
+if(DANCECUT_SANITIZE)
+  list(APPEND DANCECUT_TEST_ENV "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/cmake/sanitizer/lsan.supp:print_suppressions=0")
+endif()
+
 file(GLOB DANCECUT_TEST_MODULES LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
 foreach(module_dir ${DANCECUT_TEST_MODULES})
   if(NOT IS_DIRECTORY ${module_dir})
@@ -30,7 +36,7 @@ foreach(module_dir ${DANCECUT_TEST_MODULES})
   dancecut_set_warnings(${target})
   # A module may add to its test target (${target}) in tests/unit/<module>/module.cmake.
   include(${module_dir}/module.cmake OPTIONAL)
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${DANCECUT_TEST_ENV}")
 endforeach()
 
 # CLI tests: scripts under tests/cli/*.sh, each run with the built binary as $1.
@@ -40,7 +46,7 @@ if(DANCECUT_BUILD_CLI)
     get_filename_component(name ${script} NAME_WE)
     add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:dancecut_cli>)
     set_tests_properties(cli.${name} PROPERTIES TIMEOUT 600
-      ENVIRONMENT "DANCECUT_SHARED_DATA_DIR=${DANCECUT_SHARED_DATA_DIR};DANCECUT_SOURCE_DIR=${PROJECT_SOURCE_DIR};DANCECUT_BINARY_DIR=${PROJECT_BINARY_DIR}"
+      ENVIRONMENT "DANCECUT_SHARED_DATA_DIR=${DANCECUT_SHARED_DATA_DIR};DANCECUT_SOURCE_DIR=${PROJECT_SOURCE_DIR};DANCECUT_BINARY_DIR=${PROJECT_BINARY_DIR};${DANCECUT_TEST_ENV}"
       SKIP_RETURN_CODE 77)
   endforeach()
 endif()
