@@ -49,16 +49,7 @@ result<count_grid> count_grid::from_tempo(double bpm, double start_s, double fra
     return make_error(error_code::range, "the first count (" + std::to_string(start_s) +
                                              " s) lies after the end of the motion (" + std::to_string(duration_s) +
                                              " s)");
-  count_grid g;
-  g.frame_time_s_ = frame_time_s;
-  g.num_frames_ = num_frames;
-  g.phrase_length_ = phrase_length;
-  g.phrase_offset_ = phrase_offset;
-  g.times_s_ = std::move(times);
-  g.frames_.reserve(g.times_s_.size());
-  const auto last = static_cast<std::int64_t>(num_frames) - 1;
-  for (double t : g.times_s_) g.frames_.push_back(std::clamp(frame_at(t, frame_time_s), std::int64_t{0}, last));
-  return g;
+  return with_times(std::move(times), frame_time_s, num_frames, phrase_length, phrase_offset);
 }
 
 result<count_grid> count_grid::from_beats(std::vector<double> beat_times_s, double frame_time_s,
@@ -82,12 +73,18 @@ result<count_grid> count_grid::from_beats(std::vector<double> beat_times_s, doub
                                              std::to_string(beat_times_s.size()) +
                                              " beats fall inside the motion (0 to " + std::to_string(duration_s) +
                                              " s); expected at least 2");
+  return with_times(std::move(kept), frame_time_s, num_frames, phrase_length, phrase_offset);
+}
+
+count_grid count_grid::with_times(std::vector<double> times_s, double frame_time_s, std::size_t num_frames,
+                                  int phrase_length, int phrase_offset) {
   count_grid g;
   g.frame_time_s_ = frame_time_s;
   g.num_frames_ = num_frames;
   g.phrase_length_ = phrase_length;
   g.phrase_offset_ = phrase_offset;
-  g.times_s_ = std::move(kept);
+  g.times_s_ = std::move(times_s);
+  g.frames_.reserve(g.times_s_.size());
   const auto last = static_cast<std::int64_t>(num_frames) - 1;
   for (double t : g.times_s_) g.frames_.push_back(std::clamp(frame_at(t, frame_time_s), std::int64_t{0}, last));
   return g;

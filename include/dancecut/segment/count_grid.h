@@ -77,6 +77,10 @@ class count_grid {
   std::int64_t snap_frame(std::int64_t frame, double tolerance_beats) const;
 
  private:
+  // A grid of checked, increasing count times, each at its nearest frame (clamped to the motion).
+  static count_grid with_times(std::vector<double> times_s, double frame_time_s, std::size_t num_frames,
+                               int phrase_length, int phrase_offset);
+
   std::vector<double> times_s_;
   std::vector<std::int64_t> frames_;
   double frame_time_s_ = 0.0;
