@@ -212,12 +212,20 @@ result<motion_signals> compute_motion_signals(const motion& m, const joint_mappi
     const double floor_h = quantile_nearest_rank(heights, 0.05);
     std::vector<double> sp(n), ac(n), ht(n);
     std::vector<std::uint8_t> contact(n);
+    contact_thresholds th;
+    th.landing_max_height_leg = o.landing_max_height_leg;
     for (role r : toes) {
       const auto j = static_cast<std::size_t>(roles[r]);
+      std::array<std::vector<double>, 3> raw;
+      for (std::size_t a = 0; a < 3; ++a) {
+        raw[a].resize(n);
+        for (std::size_t f = 0; f < n; ++f) raw[a][f] = p.position(f, j)[a];
+        raw[a] = smooth(raw[a], o.toe_smooth_s * rate);
+      }
       std::vector<Eigen::Vector3d> toe(n);
-      for (std::size_t f = 0; f < n; ++f) toe[f] = Eigen::Vector3d(traj[j][0][f], traj[j][1][f], traj[j][2][f]);
+      for (std::size_t f = 0; f < n; ++f) toe[f] = Eigen::Vector3d(raw[0][f], raw[1][f], raw[2][f]);
       toe_kinematics(toe, 1.0 / rate, leg, up, floor_h, 0.0, sp, ac, ht);
-      const contact_events ev = detect_contacts(sp, ac, ht, contact_thresholds{}, contact);
+      const contact_events ev = detect_contacts(sp, ac, ht, th, contact);
       for (std::size_t l : ev.landings) out.landing_times_s.push_back(t0 + time_at(static_cast<std::int64_t>(l), 1.0 / rate));
     }
     std::sort(out.landing_times_s.begin(), out.landing_times_s.end());

@@ -648,6 +648,11 @@ result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o
   add_common_parameters(e, o);
   e.parameters.emplace_back("still_displacement_height", o.still_displacement_height);
   e.parameters.emplace_back("motion_envelope_rate_hz", k_motion_rate_hz);
+  {
+    const motion_signal_options so;
+    e.parameters.emplace_back("toe_smooth_s", so.toe_smooth_s);
+    e.parameters.emplace_back("landing_max_height_leg", so.landing_max_height_leg);
+  }
   result<motion_analysis> ma = analyse_motion(m, o, e.notes);
   if (!ma) return std::move(ma).take_error();
   const motion_analysis& a = *ma;

@@ -25,6 +25,13 @@ struct motion_signal_options {
   double smooth_s = 0.05;      // Gaussian smoothing of positions before differencing, seconds (sigma)
   double highpass_s = 0.6;     // local-mean window of the envelopes, seconds
   double foot_floor_leg = 0.15;  // "near the floor": ankle within this many leg lengths of its low percentile
+  // Toe landings for the beat phase: positions smoothed less than the envelopes (sigma 20 ms; at
+  // 50 ms the landing is found up to 1/8 beat late above 150 BPM), and a landing must stop within
+  // 5 % of leg length (~4 cm) of the floor: a 12 cm step lift smoothed down at speed stops its
+  // toe at the top under the features' 15 %, which read the top of the step as a landing half a
+  // step early (docs/tempo.md).
+  double toe_smooth_s = 0.02;
+  double landing_max_height_leg = 0.05;
 };
 
 struct motion_signals {
