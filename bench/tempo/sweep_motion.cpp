@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   int seeds = 1, seed_base = 1, phrases = 4;
   double jitter = 1.0, wobble = 0.05, behind = 0.0;
   bool bench_seeds = false, quiet = false, notes = false;
+  std::string grep;  // --grep STR: print the notes containing STR for every dance
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
     else if (a == "--bench-seeds") bench_seeds = true;
     else if (a == "--quiet") quiet = true;
     else if (a == "--notes") notes = true;
+    else if (a == "--grep") grep = next();
     else {
       std::fprintf(stderr, "sweep_motion: unknown option %s\n", a.c_str());
       return 2;
@@ -115,6 +117,13 @@ int main(int argc, char** argv) {
         if (!quiet || !ok || !cok) {
           std::printf("| %.0f | %.0f | %llu | %.2f | %.2f | %s | %.2f | %.3f |\n", bpm, fps,
                       static_cast<unsigned long long>(seed), r->bpm, err, ok ? "yes" : "NO", c0, r->dance_start_s);
+        }
+        if (!grep.empty()) {
+          std::printf("  %.0f %.0f %llu ok=%d c0=%.2f", bpm, fps, static_cast<unsigned long long>(seed), ok ? 1 : 0, c0);
+          for (const std::string& n : r->notes) {
+            if (n.find(grep) != std::string::npos) std::printf(" | %s", n.c_str());
+          }
+          std::printf("\n");
         }
         if (notes && (!ok || !cok)) {
           for (const std::string& n : r->notes) std::printf("    %s\n", n.c_str());

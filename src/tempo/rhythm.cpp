@@ -31,8 +31,8 @@ constexpr double k_phrase_min_confidence = 0.3; // below this the phrase phase f
 constexpr double k_half_parity_ratio = 0.5;     // every other beat below half the others' envelope: tempo x1/2
 constexpr double k_double_offbeat_ratio = 0.8;  // off-beats at 80 % of the beats' envelope: tempo x2
 constexpr double k_landing_window_beats = 0.125;  // a landing is "on" a beat (or half-beat) within 1/8 beat
-constexpr double k_landing_phase_ratio = 1.5;     // half-beat landings must outnumber on-beat ones 1.5 : 1 ...
-constexpr std::size_t k_landing_min_count = 6;    // ... and number at least 6 to move the beats by half a beat
+constexpr std::size_t k_landing_min_count = 6;    // fewest landings on the strong beats for the feet octave check
+constexpr double k_hip_parity_ratio = 0.25;       // ... and the hips' profile on the other beats < 25 % of theirs
 constexpr double k_landing_parity_ratio = 0.15;   // landings on odd beats <= 15 % of those on even beats (>= 6): tempo x1/2
 
 std::string fmt(const char* f, double a) {
@@ -74,9 +74,9 @@ void add_common_parameters(rhythm_estimate& e, const rhythm_options& o) {
   e.parameters.emplace_back("half_parity_ratio", k_half_parity_ratio);
   e.parameters.emplace_back("double_offbeat_ratio", k_double_offbeat_ratio);
   e.parameters.emplace_back("landing_window_beats", k_landing_window_beats);
-  e.parameters.emplace_back("landing_phase_ratio", k_landing_phase_ratio);
   e.parameters.emplace_back("landing_min_count", static_cast<double>(k_landing_min_count));
   e.parameters.emplace_back("landing_parity_ratio", k_landing_parity_ratio);
+  e.parameters.emplace_back("hip_parity_ratio", k_hip_parity_ratio);
   e.parameters.emplace_back("audio_offset_s", o.audio_offset_s);
 }
 
@@ -523,6 +523,104 @@ void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_env
                          static_cast<double>(inliers), static_cast<double>(t.size())));
 }
 
+// Replaces the beats by the grid a + k p within [from_s, end_s]; each new beat keeps the strength
+// of the nearest old one.
+void regrid(rhythm_estimate& e, double a, double p, double from_s, double end_s) {
+  const std::vector<double> old = e.beat_times_s, old_strength = e.beat_strength;
+  e.beat_times_s.clear();
+  e.beat_strength.clear();
+  for (double k = std::ceil((from_s - a) / p - 1e-9);; k += 1.0) {
+    const double tk = a + k * p;
+    if (tk > end_s) break;
+    e.beat_times_s.push_back(tk);
+    const auto it = std::lower_bound(old.begin(), old.end(), tk);
+    std::size_t j = static_cast<std::size_t>(it - old.begin());
+    if (j >= old.size() || (j > 0 && tk - old[j - 1] < old[j] - tk)) j = j > 0 ? j - 1 : 0;
+    e.beat_strength.push_back(j < old_strength.size() ? old_strength[j] : 0.0);
+  }
+  e.bpm = 60.0 / p;
+  e.count0_s = e.beat_times_s.empty() ? 0.0 : e.beat_times_s.front();
+}
+
+// The body's "down" (docs/tempo.md, "Feet and hips decide the beat's phase and octave"): dancers
+// land their steps on the count and their groove bottoms out on it, while the arms accent the
+// count, the "and" or anything between. The down profile over a cycle of `cycle` beats (period p,
+// phase origin a) is the sum of three cues, each as its relative modulation (value / mean - 1 per
+// bin, so a flat cue adds nothing): the toe landings' phase histogram and the folded foot-landing
+// and hip-bounce envelopes, circularly smoothed by k_down_smooth_beats. Landings weigh by how many
+// there are (full weight from k_down_full_landings).
+constexpr std::size_t k_down_bins_per_beat = 32;  // phase resolution of the down profile, 1/32 beat
+constexpr double k_down_smooth_beats = 1.0 / 32.0; // Gaussian smoothing of the profiles, beats (sigma)
+constexpr double k_down_full_landings = 8.0;       // landings from which their histogram has full weight
+constexpr double k_down_rephase_beats = 0.2;      // the grid moves to the down's phase when they differ by more
+
+struct down_profile {
+  std::vector<double> total;  // per bin over the cycle
+  std::size_t landings = 0;
+};
+
+void circular_smooth(std::vector<double>& v, double sigma_bins) {
+  const std::size_t n = v.size();
+  const auto radius = static_cast<std::ptrdiff_t>(std::ceil(3.0 * sigma_bins));
+  std::vector<double> out(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    double acc = 0.0, ws = 0.0;
+    for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
+      const auto j = static_cast<std::size_t>((static_cast<std::ptrdiff_t>(i) + k + 64 * static_cast<std::ptrdiff_t>(n)) %
+                                              static_cast<std::ptrdiff_t>(n));
+      const double w = std::exp(-0.5 * static_cast<double>(k * k) / (sigma_bins * sigma_bins));
+      acc += w * v[j];
+      ws += w;
+    }
+    out[i] = acc / ws;
+  }
+  v = std::move(out);
+}
+
+void add_relative(std::vector<double>& total, std::vector<double> profile, double weight, double sigma_bins) {
+  circular_smooth(profile, sigma_bins);
+  const double mean = std::accumulate(profile.begin(), profile.end(), 0.0) / static_cast<double>(profile.size());
+  if (!(mean > 1e-12)) return;
+  for (std::size_t i = 0; i < total.size(); ++i) total[i] += weight * (profile[i] / mean - 1.0);
+}
+
+std::size_t bin_of(double t, double a, double p, std::size_t bins, double cycle) {
+  const double x = (t - a) / (p * cycle);
+  const double frac = x - std::floor(x);
+  return std::min(bins - 1, static_cast<std::size_t>(frac * static_cast<double>(bins)));
+}
+
+down_profile fold_down(const std::vector<novelty_envelope>& parts, const std::vector<double>& landings, double a, double p,
+                       double cycle, double from_s, double end_s) {
+  down_profile out;
+  const auto bins = static_cast<std::size_t>(std::lround(cycle * static_cast<double>(k_down_bins_per_beat)));
+  const double sigma = k_down_smooth_beats * static_cast<double>(k_down_bins_per_beat);
+  out.total.assign(bins, 0.0);
+  std::vector<double> hist(bins, 0.0);
+  for (double t : landings) {
+    if (t < from_s - 0.5 * p || t > end_s) continue;
+    hist[bin_of(t, a, p, bins, cycle)] += 1.0;
+    ++out.landings;
+  }
+  if (out.landings > 0) {
+    add_relative(out.total, hist, std::min(1.0, static_cast<double>(out.landings) / k_down_full_landings), sigma);
+  }
+  for (const novelty_envelope& e : parts) {
+    if (e.name != "foot_landing" && e.name != "hip_bounce") continue;
+    std::vector<double> acc(bins, 0.0), cnt(bins, 0.0);
+    for (std::size_t i = 0; i < e.values.size(); ++i) {
+      const double t = e.time_of(i);
+      if (t < from_s || t > end_s) continue;
+      const std::size_t b = bin_of(t, a, p, bins, cycle);
+      acc[b] += e.values[i];
+      cnt[b] += 1.0;
+    }
+    for (std::size_t b = 0; b < bins; ++b) acc[b] = cnt[b] > 0.0 ? acc[b] / cnt[b] : 0.0;
+    add_relative(out.total, acc, 1.0, sigma);
+  }
+  return out;
+}
+
 struct motion_analysis {
   motion_signals signals;
   novelty_envelope envelope;  // combined, at k_motion_rate_hz
@@ -530,6 +628,7 @@ struct motion_analysis {
   double dance_start_s = 0.0;
   double dance_start_confidence = 0.0;
   std::vector<double> channel_weights;
+  std::vector<novelty_envelope> parts;  // the channels at k_motion_rate_hz, from the dance start
 };
 
 result<motion_analysis> analyse_motion(const motion& m, const rhythm_options& o, std::vector<std::string>& notes) {
@@ -566,6 +665,7 @@ result<motion_analysis> analyse_motion(const motion& m, const rhythm_options& o,
     parts.push_back(std::move(r));
   }
   a.envelope = sum_envelopes(parts, a.channel_weights, "motion_novelty");
+  a.parts = parts;
   tempo_search_result first = pick_tempo(grid, total, 0.0, so);
   const double periodicity = periodicity_at(a.envelope, first.bpm);
   a.machinery = run_machinery(a.envelope, total, grid, periodicity, o, from);
@@ -653,6 +753,9 @@ result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o
     e.parameters.emplace_back("toe_smooth_s", so.toe_smooth_s);
     e.parameters.emplace_back("landing_max_height_leg", so.landing_max_height_leg);
   }
+  e.parameters.emplace_back("down_smooth_beats", k_down_smooth_beats);
+  e.parameters.emplace_back("down_full_landings", k_down_full_landings);
+  e.parameters.emplace_back("down_rephase_beats", k_down_rephase_beats);
   result<motion_analysis> ma = analyse_motion(m, o, e.notes);
   if (!ma) return std::move(ma).take_error();
   const motion_analysis& a = *ma;
@@ -668,34 +771,67 @@ result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o
   // Motion hits scatter around the music's beats (+-50 ms on the Perfume takes); the music under
   // a capture keeps its tempo, so the beats are replaced by the robust least-squares grid through them.
   regularise_beats(e, a.machinery.beats, a.envelope, count0_min, m.duration_s());
-  // Beat phase from the feet: motion hits come on the count and on the "and" alike, but dancers
-  // land their steps on the count. When clearly more landings fall near the half-beats than near
-  // the beats, the grid is moved by half a beat.
+  // Beat phase from the body's down: motion hits come on the count, on the "and" and between
+  // (arm accents), but dancers land their steps and bottom out their groove on the count. When
+  // the down profile peaks more than 1/8 beat from the hits' grid, the grid moves to it.
   if (!o.known_count0_s && e.beat_times_s.size() >= 8) {
     const double p = 60.0 / e.bpm;
-    std::size_t on = 0, off = 0;
-    for (double t : a.signals.landing_times_s) {
-      if (t < e.beat_times_s.front() - 0.5 * p) continue;
-      const double x = (t - e.beat_times_s.front()) / p;
-      const double frac = x - std::floor(x);
-      if (frac <= k_landing_window_beats || frac >= 1.0 - k_landing_window_beats) ++on;
-      else if (std::abs(frac - 0.5) <= k_landing_window_beats) ++off;
+    const down_profile d = fold_down(a.parts, a.signals.landing_times_s, e.beat_times_s.front(), p, 1.0, a.dance_start_s, m.duration_s());
+    const auto best = static_cast<std::size_t>(std::max_element(d.total.begin(), d.total.end()) - d.total.begin());
+    double shift = (static_cast<double>(best) + 0.5) / static_cast<double>(d.total.size());
+    if (shift > 0.5) shift -= 1.0;
+    e.notes.push_back(fmt2("down phase check: the feet and hips bottom out %+.2f beat from the hits' grid (%.0f toe landings)", shift,
+                           static_cast<double>(d.landings)));
+    if (std::abs(shift) > k_down_rephase_beats) {
+      regrid(e, e.beat_times_s.front() + shift * p, p, count0_min, m.duration_s());
+      e.notes.push_back(fmt("beats moved by %+.2f beat to the down's phase", shift));
     }
-    e.notes.push_back(fmt2("feet phase check: %.0f landings within 1/8 beat of the beats, %.0f of the half-beats",
-                           static_cast<double>(on), static_cast<double>(off)));
-    // Octave from the feet: when the landings on the beats fall (nearly) all on every other beat,
-    // the grid counts the "and"s too: keep the beats of the landings' parity, at half the tempo.
-    std::size_t par[2] = {0, 0};
+  }
+  // Octave from the feet: when the landings on the beats fall (nearly) all on every other beat,
+  // the grid counts the "and"s too: keep the beats of the landings' parity, at half the tempo.
+  // When as many land on the half-beats as on the beats, the grid counts every other beat: double.
+  if (!o.known_count0_s && !o.known_bpm && e.beat_times_s.size() >= 8) {
+    const double p = 60.0 / e.bpm;
+    std::size_t par[2] = {0, 0}, on = 0, half = 0;
     for (double t : a.signals.landing_times_s) {
+      if (t < a.dance_start_s - 0.5 * p) continue;
       const double x = (t - e.beat_times_s.front()) / p;
       const double r = std::round(x);
-      if (r >= 0.0 && std::abs(x - r) <= k_landing_window_beats) ++par[static_cast<std::size_t>(r) % 2];
+      if (std::abs(x - r) <= k_landing_window_beats) {
+        ++on;
+        if (r >= 0.0) ++par[static_cast<std::size_t>(r) % 2];
+      } else if (std::abs(std::abs(x - r) - 0.5) <= k_landing_window_beats) {
+        ++half;
+      }
     }
     const std::size_t strong = par[1] > par[0] ? 1 : 0;
+    // The hips must agree: the groove bottoms out on every count, so at the double of the tempo
+    // the hip-bounce profile over two beats has its low on one beat only.
+    double hip_ratio = 1.0;
+    {
+      std::vector<novelty_envelope> hips;
+      for (const novelty_envelope& c : a.parts) {
+        if (c.name == "hip_bounce") hips.push_back(c);
+      }
+      const down_profile two = fold_down(hips, {}, e.beat_times_s.front(), p, 2.0, a.dance_start_s, m.duration_s());
+      auto peak_near = [](const std::vector<double>& v, double at_beats) {
+        const auto n = static_cast<std::ptrdiff_t>(v.size());
+        const auto c = static_cast<std::ptrdiff_t>(std::lround(at_beats * static_cast<double>(k_down_bins_per_beat)));
+        const auto w = static_cast<std::ptrdiff_t>(k_down_bins_per_beat / 8);
+        double mx = -1e9;
+        for (std::ptrdiff_t k = c - w; k <= c + w; ++k) mx = std::max(mx, v[static_cast<std::size_t>(((k % n) + n) % n)]);
+        return mx;
+      };
+      const double hs = peak_near(two.total, static_cast<double>(strong)), hw = peak_near(two.total, static_cast<double>(1 - strong));
+      hip_ratio = hs > 1e-9 ? hw / hs : 1.0;
+      e.notes.push_back(fmt2("hips octave check: hip-bounce profile %.2f on the feet's beats, %.2f on the others", hs, hw));
+    }
     e.notes.push_back(fmt2("feet octave check: %.0f landings on even beats, %.0f on odd beats", static_cast<double>(par[0]),
-                           static_cast<double>(par[1])));
-    if (!o.known_bpm && e.bpm / 2.0 >= o.min_bpm * 0.97 && par[strong] >= k_landing_min_count &&
-        static_cast<double>(par[1 - strong]) <= k_landing_parity_ratio * static_cast<double>(par[strong])) {
+                           static_cast<double>(par[1])) +
+                      fmt2(", %.0f on the beats, %.0f on the half-beats", static_cast<double>(on), static_cast<double>(half)));
+    if (e.bpm / 2.0 >= o.min_bpm * 0.97 && par[strong] >= k_landing_min_count &&
+        static_cast<double>(par[1 - strong]) <= k_landing_parity_ratio * static_cast<double>(par[strong]) &&
+        hip_ratio < k_hip_parity_ratio) {
       std::vector<double> kept, kept_strength;
       for (std::size_t k = strong; k < e.beat_times_s.size(); k += 2) {
         kept.push_back(e.beat_times_s[k]);
@@ -711,21 +847,6 @@ result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o
       e.beat_times_s = std::move(kept);
       e.beat_strength = std::move(kept_strength);
       e.count0_s = e.beat_times_s.front();
-      off = 0;  // the half-beats of the old grid are beats of the new one
-    }
-    if (off >= k_landing_min_count && static_cast<double>(off) > k_landing_phase_ratio * static_cast<double>(on)) {
-      std::vector<double> moved;
-      for (double t : e.beat_times_s) {
-        if (t - 0.5 * p >= count0_min) moved.push_back(t - 0.5 * p);
-        moved.push_back(t + 0.5 * p);
-      }
-      std::sort(moved.begin(), moved.end());
-      moved.erase(std::unique(moved.begin(), moved.end(), [](double x, double y) { return std::abs(x - y) < 1e-9; }), moved.end());
-      while (!moved.empty() && moved.back() > m.duration_s()) moved.pop_back();
-      e.beat_times_s = std::move(moved);
-      e.beat_strength.assign(e.beat_times_s.size(), 0.0);
-      e.count0_s = e.beat_times_s.empty() ? 0.0 : e.beat_times_s.front();
-      e.notes.push_back("beats moved by half a beat: the feet land on the half-beats of the motion hits' grid");
     }
   }
   double mean_strength = 0.0;
