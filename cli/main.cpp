@@ -4,10 +4,31 @@
 
 #include <CLI/CLI.hpp>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "common.h"
+
+namespace {
+
+// A run reads a file into large buffers, frees them and allocates the analysis arrays. By default
+// glibc serves every block over 128 KiB with its own mmap and returns it on free, so each new
+// array faults in fresh zeroed pages: on a 10-minute take that was a quarter of `segment`'s time
+// on a VM (docs/performance.md). Keeping blocks up to 32 MiB (glibc's largest mmap threshold) in
+// the heap, and not trimming it, lets the analysis reuse the pages the reader already touched.
+void tune_allocator() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+#endif
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace dancecut::cli;
+  tune_allocator();
   CLI::App app{"dancecut: cut dance motion capture into its choreography units (steps, turns and\n"
                "figures a few counts long), after Okada et al. 2015.",
                "dancecut"};
