@@ -29,6 +29,10 @@ include(cmake/viewer.cmake OPTIONAL)   # the browser viewer's bundled page (view
 file(GLOB_RECURSE DANCECUT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 add_library(dancecut ${DANCECUT_SOURCES})
 add_library(dancecut::dancecut ALIAS dancecut)
+# The batch sine-cosine of forward kinematics is written to be vectorised; GCC's -O2 uses the
+# "very cheap" vectoriser cost model, which gives up on its aliasing check (docs/performance.md).
+set_source_files_properties(src/core/trig.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-ftree-vectorize;-fvect-cost-model=dynamic>")
 target_include_directories(dancecut
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -56,5 +57,19 @@ result<poses> forward_kinematics(const motion& m, const fk_options& options = {}
 void forward_kinematics_frame(const skeleton& s, std::span<const double> frame,
                               std::span<Eigen::Vector3d> positions,
                               std::span<Eigen::Quaterniond> rotations);
+
+// Flags (1 = keep) for the given points and every ancestor of theirs: the points a partial pose
+// needs. Indices past the skeleton are ignored.
+std::vector<std::uint8_t> points_with_ancestors(const skeleton& s, std::span<const std::size_t> points);
+
+// Partial forward kinematics of one frame, for analyses that need a few points' world positions
+// and every joint's local rotation (the Weight Effort): world position and orientation only of
+// the points flagged in `keep` (from points_with_ancestors: a kept point's parent must be kept),
+// and, when `locals` is not empty, the local rotation of every point (identity for points without
+// rotation channels). Each rotation channel's sine and cosine is computed once. Entries of points
+// not kept are left as they were. Every array has num_points entries (`keep` too).
+void forward_kinematics_frame(const skeleton& s, std::span<const double> frame, std::span<const std::uint8_t> keep,
+                              std::span<Eigen::Vector3d> positions, std::span<Eigen::Quaterniond> rotations,
+                              std::span<Eigen::Quaterniond> locals);
 
 }  // namespace dancecut
