@@ -255,9 +255,17 @@ double find_dance_start(const motion_signals& s, double still_displacement_heigh
   for (std::size_t f = 0; f < head; ++f) {
     if (d[f] >= still_displacement_height) return t0;
   }
+  // The first crossing after which the body stays away from the opening pose (over the threshold
+  // for at least k_dance_start_sustain_fraction of the next k_dance_start_sustain_s): a held
+  // pose's sway can cross the threshold for a moment, a dance leaves the pose for good.
+  const auto sustain = std::max<std::size_t>(1, static_cast<std::size_t>(std::round(k_dance_start_sustain_s * s.frame_rate_hz)));
   std::size_t start = n;
   for (std::size_t f = head; f < n; ++f) {
-    if (d[f] >= still_displacement_height) {
+    if (d[f] < still_displacement_height) continue;
+    const std::size_t end = std::min(n, f + sustain);
+    std::size_t above = 0;
+    for (std::size_t g = f; g < end; ++g) above += d[g] >= still_displacement_height ? 1 : 0;
+    if (static_cast<double>(above) >= k_dance_start_sustain_fraction * static_cast<double>(end - f)) {
       start = f;
       break;
     }

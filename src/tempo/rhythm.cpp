@@ -753,6 +753,8 @@ result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o
     e.parameters.emplace_back("toe_smooth_s", so.toe_smooth_s);
     e.parameters.emplace_back("landing_max_height_leg", so.landing_max_height_leg);
   }
+  e.parameters.emplace_back("dance_start_sustain_s", k_dance_start_sustain_s);
+  e.parameters.emplace_back("dance_start_sustain_fraction", k_dance_start_sustain_fraction);
   e.parameters.emplace_back("down_smooth_beats", k_down_smooth_beats);
   e.parameters.emplace_back("down_full_landings", k_down_full_landings);
   e.parameters.emplace_back("down_rephase_beats", k_down_rephase_beats);
