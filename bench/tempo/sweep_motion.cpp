@@ -2,7 +2,8 @@
 // frame rate x seed, through the same BVH text the CLI reads, scored like bench/tempo/run.sh:
 // tempo within 2 % (octave right) and count 0 within 1/4 beat of the truth.
 //   sweep_motion [--bpm 70:180:10] [--fps 30,40,60,120] [--seeds N] [--seed-base B] [--jitter DEG]
-//                [--wobble BEATS] [--behind S] [--phrases N] [--bench-seeds] [--quiet] [--notes]
+//                [--wobble BEATS] [--behind S] [--start S] [--phrases N] [--bench-seeds] [--quiet] [--notes]
+//                [--grep TEXT]
 // --bench-seeds uses run.sh's one seed per cell, (bpm + fps) % 7 + 1; otherwise seeds are
 // B + (bpm + fps + i * 11) % 97 for i < N, so cells do not share a seed. Built by sweep_motion.sh.
 #include <chrono>
@@ -44,7 +45,7 @@ std::vector<double> parse_list(const std::string& s) {
 int main(int argc, char** argv) {
   std::vector<double> bpms = parse_list("70:180:10"), fpss = parse_list("30,40,60,120");
   int seeds = 1, seed_base = 1, phrases = 4;
-  double jitter = 1.0, wobble = 0.05, behind = 0.0;
+  double jitter = 1.0, wobble = 0.05, behind = 0.0, start = 2.0;
   bool bench_seeds = false, quiet = false, notes = false;
   std::string grep;  // --grep STR: print the notes containing STR for every dance
   for (int i = 1; i < argc; ++i) {
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
     else if (a == "--jitter") jitter = std::atof(next().c_str());
     else if (a == "--wobble") wobble = std::atof(next().c_str());
     else if (a == "--behind") behind = std::atof(next().c_str());
+    else if (a == "--start") start = std::atof(next().c_str());
     else if (a == "--phrases") phrases = std::atoi(next().c_str());
     else if (a == "--bench-seeds") bench_seeds = true;
     else if (a == "--quiet") quiet = true;
@@ -82,7 +84,7 @@ int main(int argc, char** argv) {
         synth_options so;
         so.bpm = bpm;
         so.fps = fps;
-        so.start_s = 2.0;
+        so.start_s = start;
         so.choreography.num_phrases = phrases;
         so.choreography.seed = seed;
         so.jitter_deg = jitter;
@@ -131,9 +133,9 @@ int main(int argc, char** argv) {
       }
     }
   }
-  std::printf("\nSummary (jitter %.2f deg, wobble %.3f beats, behind %.3f s, %d phrases): tempo within 2 %% "
+  std::printf("\nSummary (jitter %.2f deg, wobble %.3f beats, behind %.3f s, count 0 at %.2f s, %d phrases): tempo within 2 %% "
               "(octave right) on %d of %d; count 0 within 1/4 beat on %d of %d (half a beat off: %d); "
               "estimate time %.2f s\n",
-              jitter, wobble, behind, phrases, octave_ok, total, c0_ok, total, half_beat, time_s);
+              jitter, wobble, behind, start, phrases, octave_ok, total, c0_ok, total, half_beat, time_s);
   return 0;
 }

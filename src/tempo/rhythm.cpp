@@ -33,6 +33,8 @@ constexpr double k_double_offbeat_ratio = 0.8;  // off-beats at 80 % of the beat
 constexpr double k_landing_window_beats = 0.125;  // a landing is "on" a beat (or half-beat) within 1/8 beat
 constexpr std::size_t k_landing_min_count = 6;    // fewest landings on the strong beats for the feet octave check
 constexpr double k_hip_parity_ratio = 0.25;       // ... and the hips' profile on the other beats < 25 % of theirs
+constexpr double k_hip_alone_ratio = -0.1;        // or the hips alone: their profile on the other beats under its mean ...
+constexpr double k_feet_agree_ratio = 0.35;       // ... and the feet agree (odd-beat landings <= 35 % of the even ones)
 constexpr double k_landing_parity_ratio = 0.15;   // landings on odd beats <= 15 % of those on even beats (>= 6): tempo x1/2
 
 std::string fmt(const char* f, double a) {
@@ -77,6 +79,8 @@ void add_common_parameters(rhythm_estimate& e, const rhythm_options& o) {
   e.parameters.emplace_back("landing_min_count", static_cast<double>(k_landing_min_count));
   e.parameters.emplace_back("landing_parity_ratio", k_landing_parity_ratio);
   e.parameters.emplace_back("hip_parity_ratio", k_hip_parity_ratio);
+  e.parameters.emplace_back("hip_alone_ratio", k_hip_alone_ratio);
+  e.parameters.emplace_back("feet_agree_ratio", k_feet_agree_ratio);
   e.parameters.emplace_back("audio_offset_s", o.audio_offset_s);
 }
 
@@ -831,9 +835,12 @@ result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o
     e.notes.push_back(fmt2("feet octave check: %.0f landings on even beats, %.0f on odd beats", static_cast<double>(par[0]),
                            static_cast<double>(par[1])) +
                       fmt2(", %.0f on the beats, %.0f on the half-beats", static_cast<double>(on), static_cast<double>(half)));
-    if (e.bpm / 2.0 >= o.min_bpm * 0.97 && par[strong] >= k_landing_min_count &&
-        static_cast<double>(par[1 - strong]) <= k_landing_parity_ratio * static_cast<double>(par[strong]) &&
-        hip_ratio < k_hip_parity_ratio) {
+    const bool feet_decide = par[strong] >= k_landing_min_count &&
+                             static_cast<double>(par[1 - strong]) <= k_landing_parity_ratio * static_cast<double>(par[strong]) &&
+                             hip_ratio < k_hip_parity_ratio;
+    const bool hips_decide = hip_ratio < k_hip_alone_ratio &&
+                             static_cast<double>(par[1 - strong]) <= k_feet_agree_ratio * static_cast<double>(par[strong]);
+    if (e.bpm / 2.0 >= o.min_bpm * 0.97 && (feet_decide || hips_decide)) {
       std::vector<double> kept, kept_strength;
       for (std::size_t k = strong; k < e.beat_times_s.size(); k += 2) {
         kept.push_back(e.beat_times_s[k]);
