@@ -31,10 +31,6 @@ struct synth_case {
   std::uint64_t seed;
   double jitter_deg;
   double wobble_beats;
-  // Known limitation (docs/tempo.md): above ~140 BPM the toe-landing detector finds too few
-  // landings to decide the beat phase, and count 0 may sit 3/8 beat off; only the tempo and the
-  // dance start are checked there.
-  bool check_count0 = true;
 };
 
 std::string name_of(const synth_case& c) {
@@ -64,10 +60,8 @@ TEST_P(synthetic_dance, tempo_count0_and_dance_start) {
   ASSERT_TRUE(r) << r.error().message;
   const double period = 60.0 / c.bpm;
   EXPECT_NEAR(r->bpm / c.bpm, 1.0, k_tempo_tolerance) << "estimated " << r->bpm << " BPM for " << c.bpm;
-  if (c.check_count0) {
-    EXPECT_NEAR((r->count0_s - so.start_s) / period, 0.0, k_count0_beats)
-        << "count 0 at " << r->count0_s << " s, true " << so.start_s << " s";
-  }
+  EXPECT_NEAR((r->count0_s - so.start_s) / period, 0.0, k_count0_beats)
+      << "count 0 at " << r->count0_s << " s, true " << so.start_s << " s";
   const double first_move_s = so.start_s - 0.5 * period;
   EXPECT_GE(r->dance_start_s, first_move_s - 0.5 * period);
   EXPECT_LE(r->dance_start_s, first_move_s + 0.75 * period) << "the dancer moves from " << first_move_s << " s";
@@ -84,11 +78,53 @@ TEST_P(synthetic_dance, tempo_count0_and_dance_start) {
 INSTANTIATE_TEST_SUITE_P(
     tempi_and_rates, synthetic_dance,
     ::testing::Values(synth_case{70, 40, 3, 1.0, 0.05}, synth_case{90, 40, 3, 1.0, 0.05}, synth_case{110, 40, 3, 1.0, 0.05},
-                      synth_case{130, 40, 3, 1.0, 0.05}, synth_case{150, 40, 3, 1.0, 0.05, false},
-                      synth_case{180, 40, 3, 1.0, 0.05, false}, synth_case{100, 30, 5, 1.0, 0.05}, synth_case{100, 60, 5, 1.0, 0.05},
+                      synth_case{130, 40, 3, 1.0, 0.05}, synth_case{150, 40, 3, 1.0, 0.05},
+                      synth_case{180, 40, 3, 1.0, 0.05}, synth_case{100, 30, 5, 1.0, 0.05}, synth_case{100, 60, 5, 1.0, 0.05},
                       synth_case{100, 120, 5, 1.0, 0.05}, synth_case{130, 30, 7, 1.0, 0.05},
                       synth_case{130, 60, 7, 1.0, 0.05}, synth_case{130, 120, 7, 0.5, 0.0}),
     [](const ::testing::TestParamInfo<synth_case>& i) { return name_of(i.param); });
+
+// A sweep the fixed cases above do not pin: 48 shorter dances (3 phrases) at 70-180 BPM (step 10)
+// x 30, 40, 60, 120 fps, jitter 1 deg, wobble 0.05 beats, each with its own seed (those of
+// `bench/tempo/sweep_motion.sh` with --phrases 3 --seed-base 20). Measured (docs/tempo.md): octave
+// right on 44, count 0 within 1/4 beat on 44, half a beat off on none. Before the feet-and-hips
+// phase and octave checks, count 0 was right on 30 of bench/tempo/run.sh's 48 dances and 96 of
+// 144 with other seeds, mostly missed by half a beat. The floors allow one more miss each.
+TEST(rhythm_from_motion, sweep_of_tempi_rates_and_seeds) {
+  int total = 0, octave_ok = 0, count0_ok = 0, half_beat = 0;
+  std::string misses;
+  for (int fps : {30, 40, 60, 120}) {
+    for (int bpm = 70; bpm <= 180; bpm += 10) {
+      synth_options so;
+      so.bpm = bpm;
+      so.fps = fps;
+      so.start_s = 2.0;
+      so.choreography.num_phrases = 3;
+      so.choreography.seed = static_cast<std::uint64_t>(20 + (bpm + fps) % 97);
+      so.jitter_deg = 1.0;
+      so.wobble_beats = 0.05;
+      result<synth_dance> d = synthesize_dance(so);
+      ASSERT_TRUE(d) << d.error().message;
+      result<rhythm_estimate> r = estimate_rhythm(d->dance);
+      ASSERT_TRUE(r) << r.error().message;
+      ++total;
+      const bool ok = std::abs(r->bpm / so.bpm - 1.0) <= k_tempo_tolerance;
+      const double c0 = (r->count0_s - so.start_s) * so.bpm / 60.0;
+      octave_ok += ok ? 1 : 0;
+      count0_ok += ok && std::abs(c0) <= k_count0_beats ? 1 : 0;
+      half_beat += ok && std::abs(std::abs(c0) - 0.5) <= k_count0_beats ? 1 : 0;
+      if (!ok || std::abs(c0) > k_count0_beats) {
+        char buf[128];
+        std::snprintf(buf, sizeof buf, " %d BPM %d fps: %.2f BPM, count 0 %+.2f beat;", bpm, fps, r->bpm, c0);
+        misses += buf;
+      }
+    }
+  }
+  EXPECT_EQ(total, 48);
+  EXPECT_GE(octave_ok, 43) << misses;
+  EXPECT_GE(count0_ok, 43) << misses;
+  EXPECT_LE(half_beat, 1) << misses;
+}
 
 TEST(rhythm_from_motion, given_tempo_is_kept_and_tracked) {
   synth_options so;
@@ -161,6 +197,9 @@ TEST(real_dance_start, perfume_trio_stands_still_until_about_2_5_s) {
     result<rhythm_estimate> r = estimate_rhythm(*m);
     ASSERT_TRUE(r);
     EXPECT_NEAR(r->dance_start_s, 2.55, 0.2) << name;
+    // Count 0 at 2.70-2.75 s (docs/tempo.md; the paper's grid puts the first count near 2.8 s):
+    // within 1/8 beat (58 ms) of 2.725 s.
+    EXPECT_NEAR(r->count0_s, 2.725, 0.058) << name;
     EXPECT_GE(r->count0_s, r->dance_start_s - 0.1) << name;
     EXPECT_LE(r->count0_s, r->dance_start_s + 60.0 / r->bpm) << name;
   }
