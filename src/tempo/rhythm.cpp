@@ -484,20 +484,38 @@ void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_env
     };
     double best = -1.0, best_p = p, best_a = a;
     const double bpm0 = 60.0 / p;
+    // Four phases at a time: each keeps its own sum in its own order (the same numbers as one
+    // phase at a time, compared in the same order), the four dependency chains overlap in the CPU.
+    constexpr std::size_t k_lanes = 4;
     for (double bpm = bpm0 * 0.98; bpm <= bpm0 * 1.02; bpm += 0.02) {
       const double pp = 60.0 / bpm;
-      for (double ph = 0.0; ph < pp; ph += 0.005) {
-        double acc = 0.0;
-        std::size_t cnt = 0;
-        for (double tk = from_s + ph; tk <= end_s; tk += pp) {
-          acc += value_at(tk);
-          ++cnt;
+      double ph = 0.0;
+      while (ph < pp) {
+        double phs[k_lanes], tk[k_lanes], acc[k_lanes] = {0.0, 0.0, 0.0, 0.0};
+        std::size_t cnt[k_lanes] = {0, 0, 0, 0}, lanes = 0;
+        for (; lanes < k_lanes && ph < pp; ++lanes, ph += 0.005) {
+          phs[lanes] = ph;
+          tk[lanes] = from_s + ph;
         }
-        const double v = cnt > 0 ? acc / static_cast<double>(cnt) : 0.0;
-        if (v > best) {
-          best = v;
-          best_p = pp;
-          best_a = from_s + ph;
+        bool any = true;
+        while (any) {
+          any = false;
+          for (std::size_t k = 0; k < lanes; ++k) {
+            if (tk[k] <= end_s) {
+              acc[k] += value_at(tk[k]);
+              ++cnt[k];
+              tk[k] += pp;
+              any = true;
+            }
+          }
+        }
+        for (std::size_t k = 0; k < lanes; ++k) {
+          const double v = cnt[k] > 0 ? acc[k] / static_cast<double>(cnt[k]) : 0.0;
+          if (v > best) {
+            best = v;
+            best_p = pp;
+            best_a = from_s + phs[k];
+          }
         }
       }
     }

@@ -45,7 +45,7 @@ windowed_analysis analyse(const novelty_envelope& e, std::span<const double> gri
   for (std::size_t i = 0; i < win; ++i) {
     hann[i] = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * (static_cast<double>(i) + 0.5) / static_cast<double>(win));
   }
-  std::vector<double> seg(win), r(lag_count + 1);
+  std::vector<double> seg(win), wseg(win), r(lag_count + 1);
   std::vector<std::size_t> starts;
   for (std::size_t begin = 0; begin + win <= n; begin += hop) starts.push_back(begin);
   if (starts.empty() || starts.back() + win < n) starts.push_back(n - win);  // the last window ends at the end
@@ -61,11 +61,31 @@ windowed_analysis analyse(const novelty_envelope& e, std::span<const double> gri
     }
     if (energy <= 1e-12) continue;  // a silent window says nothing about tempo
     ++windows;
-    // Autocorrelation (unbiased, normalised by lag 0).
-    for (std::size_t l = 0; l <= lag_count; ++l) {
-      double s = 0.0;
-      for (std::size_t i = 0; i + l < win; ++i) s += seg[i] * seg[i + l];
-      r[l] = s / static_cast<double>(win - l);
+    // Autocorrelation (unbiased, normalised by lag 0). Four lags at a time: each lag's sum keeps
+    // its own order (the same numbers as one lag at a time), the four chains overlap in the CPU.
+    std::size_t l = 0;
+    for (; l + 3 <= lag_count; l += 4) {
+      double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+      const std::size_t common = win - (l + 3);
+      for (std::size_t i = 0; i < common; ++i) {
+        const double x = seg[i];
+        s0 += x * seg[i + l];
+        s1 += x * seg[i + l + 1];
+        s2 += x * seg[i + l + 2];
+        s3 += x * seg[i + l + 3];
+      }
+      for (std::size_t i = common; i + l < win; ++i) s0 += seg[i] * seg[i + l];
+      for (std::size_t i = common; i + l + 1 < win; ++i) s1 += seg[i] * seg[i + l + 1];
+      for (std::size_t i = common; i + l + 2 < win; ++i) s2 += seg[i] * seg[i + l + 2];
+      r[l] = s0 / static_cast<double>(win - l);
+      r[l + 1] = s1 / static_cast<double>(win - l - 1);
+      r[l + 2] = s2 / static_cast<double>(win - l - 2);
+      r[l + 3] = s3 / static_cast<double>(win - l - 3);
+    }
+    for (; l <= lag_count; ++l) {
+      double s0 = 0.0;
+      for (std::size_t i = 0; i + l < win; ++i) s0 += seg[i] * seg[i + l];
+      r[l] = s0 / static_cast<double>(win - l);
     }
     const double r0 = r[0];
     for (std::size_t g = 0; g < grid_bpm.size(); ++g) {
@@ -75,21 +95,35 @@ windowed_analysis analyse(const novelty_envelope& e, std::span<const double> gri
       if (l0 + 1 > lag_count) continue;
       out.acf[g] += ((1.0 - w) * r[l0] + w * r[l0 + 1]) / r0;
     }
-    // Fourier tempogram by phasor recursion, normalised by the window's energy.
+    // Fourier tempogram by phasor recursion, normalised by the window's energy. Four tempi at a
+    // time: each keeps its own recursion (the same numbers as one at a time), the four
+    // dependency chains overlap in the CPU.
     const double norm = std::sqrt(energy);
-    for (std::size_t g = 0; g < grid_bpm.size(); ++g) {
-      const double omega = 2.0 * std::numbers::pi * grid_bpm[g] / 60.0 / rate;
-      const double c = std::cos(omega), s = std::sin(omega);
-      double re = 0.0, im = 0.0, pr = 1.0, pi = 0.0;
-      for (std::size_t i = 0; i < win; ++i) {
-        const double v = seg[i] * hann[i];
-        re += v * pr;
-        im -= v * pi;
-        const double npr = pr * c - pi * s;
-        pi = pr * s + pi * c;
-        pr = npr;
+    for (std::size_t i = 0; i < win; ++i) wseg[i] = seg[i] * hann[i];
+    constexpr std::size_t k_lanes = 4;
+    for (std::size_t g0 = 0; g0 < grid_bpm.size(); g0 += k_lanes) {
+      const std::size_t lanes = std::min(k_lanes, grid_bpm.size() - g0);
+      double c[k_lanes], s[k_lanes], re[k_lanes], im[k_lanes], pr[k_lanes], pi[k_lanes];
+      for (std::size_t k = 0; k < k_lanes; ++k) {
+        const double omega = 2.0 * std::numbers::pi * grid_bpm[g0 + std::min(k, lanes - 1)] / 60.0 / rate;
+        c[k] = std::cos(omega);
+        s[k] = std::sin(omega);
+        re[k] = 0.0;
+        im[k] = 0.0;
+        pr[k] = 1.0;
+        pi[k] = 0.0;
       }
-      out.fourier[g] += std::sqrt(re * re + im * im) / norm;
+      for (std::size_t i = 0; i < win; ++i) {
+        const double v = wseg[i];
+        for (std::size_t k = 0; k < k_lanes; ++k) {
+          re[k] += v * pr[k];
+          im[k] -= v * pi[k];
+          const double npr = pr[k] * c[k] - pi[k] * s[k];
+          pi[k] = pr[k] * s[k] + pi[k] * c[k];
+          pr[k] = npr;
+        }
+      }
+      for (std::size_t k = 0; k < lanes; ++k) out.fourier[g0 + k] += std::sqrt(re[k] * re[k] + im[k] * im[k]) / norm;
     }
   }
   if (windows > 0) {
