@@ -132,7 +132,7 @@ result<feature_set> extract_features(const motion& m, const feature_options& opt
   const auto P = [&](role r) { return static_cast<std::size_t>(roles[r]); };
   std::vector<std::size_t> wanted;
   for (role r : k_feature_roles) wanted.push_back(P(r));
-  const std::vector<std::uint8_t> keep = points_with_ancestors(sk, wanted);
+  const fk_plan plan(sk, points_with_ancestors(sk, wanted), true);
   const auto run_chunk = [&](std::size_t begin, std::size_t end) {
     std::vector<Eigen::Vector3d> pos(np);
     std::vector<Eigen::Quaterniond> rot(np), local(np);
@@ -140,7 +140,7 @@ result<feature_set> extract_features(const motion& m, const feature_options& opt
     const std::size_t last = std::min(end + 1, na);  // one frame more for the effort difference
     for (std::size_t i = begin; i < last; ++i) {
       const std::size_t fr = f.first_frame + i;
-      forward_kinematics_frame(sk, m.frame(fr), keep, pos, rot, local);
+      plan.run(m.frame(fr), pos, rot, local);
       for (std::size_t j = 0; j < effort_joints.size(); ++j) local_cur[j] = local[effort_joints[j]];
       if (i > begin) forward_effort[i - 1] = weight_effort_between(local_prev, local_cur, dt);
       std::swap(local_prev, local_cur);

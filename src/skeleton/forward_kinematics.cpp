@@ -18,54 +18,12 @@ namespace {
 // branch on the axis. With i the axis and j, k the next two (cyclically),
 // q * (cs, sn e_i) = (w cs - v_i sn; v_i cs + w sn, v_j cs + v_k sn, v_k cs - v_j sn).
 // A zero angle (sn = 0, cs = 1) leaves q exactly as it was.
-inline void rotate_about(double* q, int axis, double sn, double cs) {
-  const int i = axis;
-  const int j = i == 2 ? 0 : i + 1;
-  const int k = j == 2 ? 0 : j + 1;
+inline void rotate_about(double* q, int i, int j, int k, double sn, double cs) {
   const double w = q[3], vi = q[i], vj = q[j], vk = q[k];
   q[3] = w * cs - vi * sn;
   q[i] = vi * cs + w * sn;
   q[j] = vj * cs + vk * sn;
   q[k] = vk * cs - vj * sn;
-}
-
-// Point i's local rotation from the frame's half-angle sines and cosines (indexed by channel).
-inline Eigen::Quaterniond local_rotation_of(const skeleton& s, const double* sn, const double* cs, std::size_t i) {
-  double q[4] = {0.0, 0.0, 0.0, 1.0};  // x, y, z, w: Eigen's coefficient order
-  const std::size_t b = s.channel_begin[i];
-  const std::size_t n = s.channel_count[i];
-  for (std::size_t c = 0; c < n; ++c) {
-    const channel ch = s.channels[b + c];
-    if (is_rotation(ch)) rotate_about(q, channel_axis(ch), sn[b + c], cs[b + c]);
-  }
-  return Eigen::Quaterniond(q[3], q[0], q[1], q[2]);
-}
-
-// The translation part of point i's local transform in this frame (file units).
-inline Eigen::Vector3d local_translation(const skeleton& s, std::span<const double> frame, std::size_t i) {
-  Eigen::Vector3d t(s.offsets[i][0], s.offsets[i][1], s.offsets[i][2]);
-  const std::size_t b = s.channel_begin[i];
-  const std::size_t nc = s.channel_count[i];
-  for (std::size_t c = 0; c < nc; ++c) {
-    const channel ch = s.channels[b + c];
-    if (is_rotation(ch)) continue;
-    if (s.parents[i] < 0) t[channel_axis(ch)] += frame[b + c];  // a root: the channel adds to the OFFSET
-    else t[channel_axis(ch)] = frame[b + c];                    // any other joint: the channel is the translation
-  }
-  return t;
-}
-
-inline void compose(const skeleton& s, std::size_t i, const Eigen::Vector3d& t, const Eigen::Quaterniond& q,
-                    std::span<Eigen::Vector3d> positions, std::span<Eigen::Quaterniond> rotations) {
-  const int p = s.parents[i];
-  if (p < 0) {
-    positions[i] = t;
-    rotations[i] = q;
-  } else {
-    const auto pi = static_cast<std::size_t>(p);
-    positions[i] = positions[pi] + rotations[pi] * t;
-    rotations[i] = rotations[pi] * q;
-  }
 }
 
 // Half-angle sines and cosines of one frame, on the stack for the usual skeletons.
@@ -98,19 +56,16 @@ Eigen::Quaterniond local_rotation(const skeleton& s, std::span<const double> fra
   double q[4] = {0.0, 0.0, 0.0, 1.0};
   for (std::size_t c = 0; c < n; ++c) {
     const channel ch = s.channels[b + c];
-    if (is_rotation(ch)) rotate_about(q, channel_axis(ch), sn[c], cs[c]);
+    if (!is_rotation(ch)) continue;
+    const int i = channel_axis(ch);
+    rotate_about(q, i, (i + 1) % 3, (i + 2) % 3, sn[c], cs[c]);
   }
   return Eigen::Quaterniond(q[3], q[0], q[1], q[2]);
 }
 
 void forward_kinematics_frame(const skeleton& s, std::span<const double> frame, std::span<Eigen::Vector3d> positions,
                               std::span<Eigen::Quaterniond> rotations) {
-  const frame_trig trig(frame);
-  const std::size_t n = s.num_points();
-  for (std::size_t i = 0; i < n; ++i) {
-    compose(s, i, local_translation(s, frame, i),
-            local_rotation_of(s, trig.sin_half().data(), trig.cos_half().data(), i), positions, rotations);
-  }
+  fk_plan(s).run(frame, positions, rotations);
 }
 
 std::vector<std::uint8_t> points_with_ancestors(const skeleton& s, std::span<const std::size_t> points) {
@@ -125,19 +80,68 @@ std::vector<std::uint8_t> points_with_ancestors(const skeleton& s, std::span<con
   return keep;
 }
 
-void forward_kinematics_frame(const skeleton& s, std::span<const double> frame, std::span<const std::uint8_t> keep,
-                              std::span<Eigen::Vector3d> positions, std::span<Eigen::Quaterniond> rotations,
-                              std::span<Eigen::Quaterniond> locals) {
-  const frame_trig trig(frame);
+fk_plan::fk_plan(const skeleton& s) : fk_plan(s, std::vector<std::uint8_t>(s.num_points(), 1), false) {}
+
+fk_plan::fk_plan(const skeleton& s, std::span<const std::uint8_t> keep, bool with_locals)
+    : num_points_(s.num_points()), num_channels_(s.num_channels()), with_locals_(with_locals) {
+  for (std::size_t p = 0; p < num_points_; ++p) {
+    const bool world = p < keep.size() && keep[p] != 0;
+    if (!world && !with_locals) continue;
+    point_plan pp{};
+    pp.point = static_cast<std::uint32_t>(p);
+    pp.parent = s.parents[p];
+    pp.world = world;
+    pp.root = s.parents[p] < 0;
+    pp.offset = Eigen::Vector3d(s.offsets[p][0], s.offsets[p][1], s.offsets[p][2]);
+    pp.first_rotation = static_cast<std::uint32_t>(rotations_.size());
+    pp.first_translation = static_cast<std::uint32_t>(translations_.size());
+    for (std::size_t c = 0; c < s.channel_count[p]; ++c) {
+      const std::size_t v = s.channel_begin[p] + c;
+      const channel ch = s.channels[v];
+      const auto axis = static_cast<std::uint8_t>(channel_axis(ch));
+      if (is_rotation(ch)) {
+        rotations_.push_back({static_cast<std::uint32_t>(v), axis, static_cast<std::uint8_t>((axis + 1) % 3),
+                              static_cast<std::uint8_t>((axis + 2) % 3)});
+      } else {
+        translations_.push_back({static_cast<std::uint32_t>(v), axis});
+      }
+    }
+    pp.num_rotations = static_cast<std::uint32_t>(rotations_.size()) - pp.first_rotation;
+    pp.num_translations = static_cast<std::uint32_t>(translations_.size()) - pp.first_translation;
+    points_.push_back(pp);
+  }
+}
+
+void fk_plan::run(std::span<const double> frame, std::span<Eigen::Vector3d> positions,
+                  std::span<Eigen::Quaterniond> rotations, std::span<Eigen::Quaterniond> locals) const {
+  const frame_trig trig(frame.first(num_channels_));
   const double* sn = trig.sin_half().data();
   const double* cs = trig.cos_half().data();
-  const std::size_t n = s.num_points();
-  const bool all_locals = !locals.empty();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!keep[i] && !all_locals) continue;
-    const Eigen::Quaterniond q = local_rotation_of(s, sn, cs, i);
-    if (all_locals) locals[i] = q;
-    if (keep[i]) compose(s, i, local_translation(s, frame, i), q, positions, rotations);
+  const bool want_locals = with_locals_ && !locals.empty();
+  for (const point_plan& pp : points_) {
+    double q[4] = {0.0, 0.0, 0.0, 1.0};  // x, y, z, w: Eigen's coefficient order
+    for (std::uint32_t r = pp.first_rotation; r < pp.first_rotation + pp.num_rotations; ++r) {
+      const rotation_step& st = rotations_[r];
+      rotate_about(q, st.i, st.j, st.k, sn[st.value], cs[st.value]);
+    }
+    const Eigen::Quaterniond local(q[3], q[0], q[1], q[2]);
+    if (want_locals) locals[pp.point] = local;
+    if (!pp.world) continue;
+    Eigen::Vector3d t = pp.offset;
+    for (std::uint32_t k = pp.first_translation; k < pp.first_translation + pp.num_translations; ++k) {
+      const translation_step& st = translations_[k];
+      // A root's position channels add to its OFFSET; any other joint's replace it (header comment).
+      if (pp.root) t[st.axis] += frame[st.value];
+      else t[st.axis] = frame[st.value];
+    }
+    if (pp.parent < 0) {
+      positions[pp.point] = t;
+      rotations[pp.point] = local;
+    } else {
+      const auto pi = static_cast<std::size_t>(pp.parent);
+      positions[pp.point] = positions[pi] + rotations[pi] * t;
+      rotations[pp.point] = rotations[pi] * local;
+    }
   }
 }
 
@@ -158,6 +162,7 @@ result<poses> forward_kinematics(const motion& m, const fk_options& options) {
   } else {
     scratch.resize(out.num_points);
   }
+  const fk_plan plan(m.skeleton);
   // Frames are independent: long ranges are split over the cores (results are identical).
   auto run = [&](std::size_t begin, std::size_t end, std::vector<Eigen::Quaterniond>& own) {
     for (std::size_t f = begin; f < end; ++f) {
@@ -166,7 +171,7 @@ result<poses> forward_kinematics(const motion& m, const fk_options& options) {
                                               ? std::span<Eigen::Quaterniond>(out.rotations.data() + f * out.num_points,
                                                                               out.num_points)
                                               : std::span<Eigen::Quaterniond>(own);
-      forward_kinematics_frame(m.skeleton, m.frame(options.first_frame + f), pos, rot);
+      plan.run(m.frame(options.first_frame + f), pos, rot);
     }
   };
   constexpr std::size_t k_min_frames_per_thread = 2048;

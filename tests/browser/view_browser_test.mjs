@@ -49,6 +49,9 @@ let exit_code = 0;
 try {
   const context = await browser.newContext({ viewport: { width: 1400, height: 860 } });
   const page = await context.newPage();
+  // Software WebGL on a loaded 2-core machine (ctest -j2 next to the other tests) can take well
+  // over Playwright's default 30 s to load and first render; the checks are about behaviour.
+  page.setDefaultTimeout(120000);
   const console_errors = [];
   const outside = [];
   page.on('console', (m) => { if (m.type() === 'error') console_errors.push(m.text()); });
@@ -61,7 +64,7 @@ try {
   });
 
   await page.goto(pathToFileURL(page_path).href, { waitUntil: 'load' });
-  await page.waitForFunction(() => window.dancecut_viewer && window.dancecut_viewer.ready, null, { timeout: 30000 });
+  await page.waitForFunction(() => window.dancecut_viewer && window.dancecut_viewer.ready, null, { timeout: 120000 });
   await sleep(600);   // a few animation frames
   const V = (expr) => page.evaluate(expr);
 

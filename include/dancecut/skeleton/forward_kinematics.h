@@ -62,14 +62,50 @@ void forward_kinematics_frame(const skeleton& s, std::span<const double> frame,
 // needs. Indices past the skeleton are ignored.
 std::vector<std::uint8_t> points_with_ancestors(const skeleton& s, std::span<const std::size_t> points);
 
-// Partial forward kinematics of one frame, for analyses that need a few points' world positions
-// and every joint's local rotation (the Weight Effort): world position and orientation only of
-// the points flagged in `keep` (from points_with_ancestors: a kept point's parent must be kept),
-// and, when `locals` is not empty, the local rotation of every point (identity for points without
-// rotation channels). Each rotation channel's sine and cosine is computed once. Entries of points
-// not kept are left as they were. Every array has num_points entries (`keep` too).
-void forward_kinematics_frame(const skeleton& s, std::span<const double> frame, std::span<const std::uint8_t> keep,
-                              std::span<Eigen::Vector3d> positions, std::span<Eigen::Quaterniond> rotations,
-                              std::span<Eigen::Quaterniond> locals);
+// A forward pass compiled once per skeleton and reused every frame: per point, its parent, OFFSET,
+// translation channels and rotation steps (value index and axis), so the per-frame loop decodes no
+// channel types. It can be partial, for analyses that need a few points' world positions and
+// every joint's local rotation (the Weight Effort): world transforms only for the points flagged
+// in `keep` (from points_with_ancestors: a kept point's parent must be kept), and optionally the
+// local rotation of every point (identity for points without rotation channels). Each rotation
+// channel's half-angle sine and cosine is computed once per frame, vectorised (core/trig.h).
+class fk_plan {
+ public:
+  explicit fk_plan(const skeleton& s);  // every point, world transforms, no locals
+  fk_plan(const skeleton& s, std::span<const std::uint8_t> keep, bool with_locals);
+
+  std::size_t num_points() const { return num_points_; }
+  std::size_t num_channels() const { return num_channels_; }
+
+  // One frame (num_channels values) into caller arrays of num_points entries (`locals` may be
+  // empty when the plan has no locals). Entries of points not kept are left as they were.
+  void run(std::span<const double> frame, std::span<Eigen::Vector3d> positions, std::span<Eigen::Quaterniond> rotations,
+           std::span<Eigen::Quaterniond> locals = {}) const;
+
+ private:
+  struct rotation_step {
+    std::uint32_t value;  // channel index in the frame
+    std::uint8_t i, j, k;  // rotation axis, then the next two cyclically
+  };
+  struct translation_step {
+    std::uint32_t value;
+    std::uint8_t axis;
+  };
+  struct point_plan {
+    std::uint32_t point;
+    std::int32_t parent;  // -1 for a root
+    bool world;           // world transform wanted (else only the local rotation)
+    bool root;            // position channels add to the OFFSET (else they replace it)
+    Eigen::Vector3d offset;
+    std::uint32_t first_rotation, num_rotations;
+    std::uint32_t first_translation, num_translations;
+  };
+  std::size_t num_points_ = 0;
+  std::size_t num_channels_ = 0;
+  bool with_locals_ = false;
+  std::vector<point_plan> points_;
+  std::vector<rotation_step> rotations_;
+  std::vector<translation_step> translations_;
+};
 
 }  // namespace dancecut

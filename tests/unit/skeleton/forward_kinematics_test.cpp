@@ -1,6 +1,7 @@
 // Forward kinematics against positions worked out by hand on tiny skeletons, and the Perfume T-pose.
 #include "dancecut/skeleton/forward_kinematics.h"
 
+#include <cstdint>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -192,6 +193,40 @@ TEST(ForwardKinematics, LongRangesSplitOverThreadsGiveTheSameResult) {
       ASSERT_EQ(all->rotation(f, p).coeffs(), rot[p].coeffs()) << "frame " << f;
     }
   }
+}
+
+TEST(ForwardKinematics, PartialPlanPosesOnlyTheKeptPointsAndEveryLocalRotation) {
+  // Two branches off the root: keep the tip of one (and so its ancestors), not the other.
+  motion m = parse_or_die(
+      "HIERARCHY\nROOT R\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+      " JOINT A\n {\n  OFFSET 0 1 0\n  CHANNELS 3 Yrotation Zrotation Xrotation\n"
+      "  JOINT A2\n  {\n   OFFSET 0 1 0\n   CHANNELS 3 Xrotation Yrotation Zrotation\n   End Site\n   {\n    OFFSET 1 0 0\n   }\n  }\n }\n"
+      " JOINT B\n {\n  OFFSET 1 0 0\n  CHANNELS 4 Xposition Zrotation Yrotation Xrotation\n  End Site\n  {\n   OFFSET 0 0 1\n  }\n }\n}\n"
+      "MOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3 10 20 30 40 -50 60 -70 80 -90 5 100 -110 120\n");
+  const skeleton& s = m.skeleton;
+  ASSERT_EQ(s.num_points(), 6u);  // R, A, A2, A2_End, B, B_End
+  const std::size_t tip = 3;
+  const std::vector<std::uint8_t> keep = points_with_ancestors(s, std::vector<std::size_t>{tip});
+  EXPECT_EQ(keep, (std::vector<std::uint8_t>{1, 1, 1, 1, 0, 0}));
+
+  std::vector<Eigen::Vector3d> full_pos(6), pos(6, Eigen::Vector3d::Constant(-7.0));
+  std::vector<Eigen::Quaterniond> full_rot(6), rot(6), locals(6);
+  forward_kinematics_frame(s, m.frame(0), full_pos, full_rot);
+  const fk_plan plan(s, keep, true);
+  plan.run(m.frame(0), pos, rot, locals);
+  for (std::size_t p = 0; p < 4; ++p) {
+    EXPECT_EQ(pos[p], full_pos[p]) << "kept point " << p << ": the same arithmetic as the full pass";
+    EXPECT_EQ(rot[p].coeffs(), full_rot[p].coeffs()) << p;
+  }
+  EXPECT_EQ(pos[4], Eigen::Vector3d::Constant(-7.0)) << "points not kept are left alone";
+  for (std::size_t p = 0; p < 6; ++p) {
+    EXPECT_NEAR(locals[p].angularDistance(local_rotation(s, m.frame(0), p)), 0.0, 1e-14) << "local " << p;
+  }
+  // B's local rotation is there although B is not posed; End Sites have the identity.
+  EXPECT_GT(locals[4].angularDistance(Eigen::Quaterniond::Identity()), 0.1);
+  EXPECT_EQ(locals[5].coeffs(), Eigen::Quaterniond::Identity().coeffs());
+  // B's position channel replaces its OFFSET x (1 -> 5) in the full pass.
+  EXPECT_NEAR((full_rot[0].conjugate() * (full_pos[4] - full_pos[0])).x(), 5.0, 1e-12);
 }
 
 TEST(ForwardKinematics, PerfumeFrameZeroIsTheTPose) {
