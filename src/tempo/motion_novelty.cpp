@@ -252,15 +252,12 @@ double find_dance_start(const motion_signals& s, double still_displacement_heigh
   const std::size_t n = d.size();
   const auto head = static_cast<std::size_t>(std::round(0.5 * s.frame_rate_hz));
   if (n < 2 * head + 2) return t0;
-  for (std::size_t f = 0; f < head; ++f) {
-    if (d[f] >= still_displacement_height) return t0;
-  }
   // The first crossing after which the body stays away from the opening pose (over the threshold
   // for at least k_dance_start_sustain_fraction of the next k_dance_start_sustain_s): a held
   // pose's sway can cross the threshold for a moment, a dance leaves the pose for good.
   const auto sustain = std::max<std::size_t>(1, static_cast<std::size_t>(std::round(k_dance_start_sustain_s * s.frame_rate_hz)));
   std::size_t start = n;
-  for (std::size_t f = head; f < n; ++f) {
+  for (std::size_t f = 0; f < n; ++f) {
     if (d[f] < still_displacement_height) continue;
     const std::size_t end = std::min(n, f + sustain);
     std::size_t above = 0;
@@ -270,7 +267,7 @@ double find_dance_start(const motion_signals& s, double still_displacement_heigh
       break;
     }
   }
-  if (start >= n) return t0;
+  if (start < head || start >= n) return t0;  // moving within the first 0.5 s: no lead-in
   const std::vector<double> lead(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(start));
   const double noise = quantile_nearest_rank(lead, 0.9) + 0.1 * still_displacement_height;
   while (start > 0 && d[start - 1] > noise) --start;

@@ -59,10 +59,10 @@ inline constexpr double k_dance_start_sustain_s = 1.0;
 inline constexpr double k_dance_start_sustain_fraction = 0.8;
 
 // End of the still lead-in. The opening pose is the mean pose of the first 0.25 s (after a
-// reference pose); there is a lead-in when the mean displacement of the body's points from it
-// stays below `still_displacement_height` body heights for the first 0.5 s. The dance starts where
-// the displacement first exceeds that threshold and stays over it (k_dance_start_sustain_*),
-// moved back to where it left the lead-in's own noise level (its 90th percentile plus a tenth of
+// reference pose). The dance starts where the mean displacement of the body's points from it
+// first exceeds `still_displacement_height` body heights and stays over it
+// (k_dance_start_sustain_*); when that happens within the first 0.5 s there is no lead-in.
+// Otherwise the start is moved back to where it left the lead-in's own noise level (its 90th percentile plus a tenth of
 // the threshold). A relative, position-based test:
 // joint jitter in a held pose moves the points little even when it makes them fast. Returns the
 // time (capture seconds; the first frame when there is no lead-in) and writes a confidence (0..1).

@@ -81,7 +81,10 @@ INSTANTIATE_TEST_SUITE_P(
                       synth_case{130, 40, 3, 1.0, 0.05}, synth_case{150, 40, 3, 1.0, 0.05},
                       synth_case{180, 40, 3, 1.0, 0.05}, synth_case{100, 30, 5, 1.0, 0.05}, synth_case{100, 60, 5, 1.0, 0.05},
                       synth_case{100, 120, 5, 1.0, 0.05}, synth_case{130, 30, 7, 1.0, 0.05},
-                      synth_case{130, 60, 7, 1.0, 0.05}, synth_case{130, 120, 7, 0.5, 0.0}),
+                      synth_case{130, 60, 7, 1.0, 0.05}, synth_case{130, 120, 7, 0.5, 0.0},
+                      // 2 deg of jitter sways the held lead-in pose over the stillness threshold
+                      // for moments: the dance start must wait for the body to leave it for good.
+                      synth_case{120, 40, 9, 2.0, 0.05}, synth_case{150, 120, 12, 2.0, 0.05}),
     [](const ::testing::TestParamInfo<synth_case>& i) { return name_of(i.param); });
 
 // A sweep the fixed cases above do not pin: 48 shorter dances (3 phrases) at 70-180 BPM (step 10)
