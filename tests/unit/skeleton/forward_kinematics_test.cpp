@@ -229,6 +229,27 @@ TEST(ForwardKinematics, PartialPlanPosesOnlyTheKeptPointsAndEveryLocalRotation) 
   EXPECT_NEAR((full_rot[0].conjugate() * (full_pos[4] - full_pos[0])).x(), 5.0, 1e-12);
 }
 
+TEST(ForwardKinematics, SkeletonsWithHundredsOfChannels) {
+  // 120 joints in a chain (363 channels: past the per-frame sin/cos table kept on the stack). The
+  // root turns 90 deg about Z and every joint 0 except the last, which turns 90 deg about Z too.
+  std::string text = "HIERARCHY\nROOT J0\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
+  const int n = 120;
+  for (int i = 1; i < n; ++i) text += "JOINT J" + std::to_string(i) + "\n{\n OFFSET 0 1 0\n CHANNELS 3 Zrotation Xrotation Yrotation\n";
+  text += "End Site\n{\n OFFSET 0 1 0\n}\n";
+  for (int i = 0; i < n; ++i) text += "}\n";
+  text += "MOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0 90 0 0";
+  for (int i = 1; i < n; ++i) text += i + 1 == n ? " 90 0 0" : " 0 0 0";
+  text += "\n";
+  const motion m = parse_or_die(text);
+  ASSERT_EQ(m.skeleton.num_channels(), static_cast<std::size_t>(6 + 3 * (n - 1)));
+  auto p = forward_kinematics(m);
+  ASSERT_TRUE(p) << p.error().describe();
+  // The chain runs along -X for n - 1 units (Y turned to -X by the root), then the End Site turns
+  // once more: another unit along -Y.
+  expect_near(p->position(0, static_cast<std::size_t>(n - 1)), Eigen::Vector3d(-(n - 1), 0, 0), "last joint");
+  expect_near(p->position(0, static_cast<std::size_t>(n)), Eigen::Vector3d(-(n - 1), -1, 0), "End Site");
+}
+
 TEST(ForwardKinematics, PerfumeFrameZeroIsTheTPose) {
   DANCECUT_REQUIRE_SHARED(path, "perfume/A_test.bvh");
   auto m = read_bvh_file(path);
