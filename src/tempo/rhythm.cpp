@@ -35,6 +35,8 @@ constexpr std::size_t k_landing_min_count = 6;    // fewest landings on the stro
 constexpr double k_hip_parity_ratio = 0.25;       // ... and the hips' profile on the other beats < 25 % of theirs
 constexpr double k_hip_alone_ratio = -0.1;        // or the hips alone: their profile on the other beats under its mean ...
 constexpr double k_feet_agree_ratio = 0.35;       // ... and the feet agree (odd-beat landings <= 35 % of the even ones)
+constexpr std::size_t k_half_step_min_count = 3;  // steps half a beat apart: at least this many ...
+constexpr double k_half_step_fraction = 0.15;    // ... and this fraction of all steps: tempo x2
 constexpr double k_landing_parity_ratio = 0.15;   // landings on odd beats <= 15 % of those on even beats (>= 6): tempo x1/2
 
 std::string fmt(const char* f, double a) {
@@ -79,6 +81,8 @@ void add_common_parameters(rhythm_estimate& e, const rhythm_options& o) {
   e.parameters.emplace_back("landing_min_count", static_cast<double>(k_landing_min_count));
   e.parameters.emplace_back("landing_parity_ratio", k_landing_parity_ratio);
   e.parameters.emplace_back("hip_parity_ratio", k_hip_parity_ratio);
+  e.parameters.emplace_back("half_step_min_count", static_cast<double>(k_half_step_min_count));
+  e.parameters.emplace_back("half_step_fraction", k_half_step_fraction);
   e.parameters.emplace_back("hip_alone_ratio", k_hip_alone_ratio);
   e.parameters.emplace_back("feet_agree_ratio", k_feet_agree_ratio);
   e.parameters.emplace_back("audio_offset_s", o.audio_offset_s);
@@ -874,6 +878,46 @@ result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o
       e.beat_times_s = std::move(kept);
       e.beat_strength = std::move(kept_strength);
       e.count0_s = e.beat_times_s.front();
+    }
+  }
+  // Octave up from the feet: steps half a beat apart, again and again, mean the grid counts every
+  // other beat (the beat is at least as fast as sustained stepping). Jumps land both feet at once
+  // and are not steps apart; a tempo that would leave the search range is not doubled.
+  if (!o.known_count0_s && !o.known_bpm && e.beat_times_s.size() >= 8 && e.bpm * 2.0 <= o.max_bpm * 1.03) {
+    const double p = 60.0 / e.bpm;
+    std::vector<double> lands;
+    for (double t : a.signals.landing_times_s) {
+      if (t >= a.dance_start_s - 0.5 * p) lands.push_back(t);
+    }
+    std::size_t half_steps = 0, steps = 0;
+    for (std::size_t i = 1; i < lands.size(); ++i) {
+      const double gap = (lands[i] - lands[i - 1]) / p;
+      if (gap < k_landing_window_beats) continue;  // both feet together: a jump
+      ++steps;
+      if (std::abs(gap - 0.5) <= k_landing_window_beats) ++half_steps;
+    }
+    e.notes.push_back(fmt2("feet double check: %.0f of %.0f steps are half a beat apart", static_cast<double>(half_steps),
+                           static_cast<double>(steps)));
+    if (half_steps >= k_half_step_min_count && static_cast<double>(half_steps) >= k_half_step_fraction * static_cast<double>(steps)) {
+      std::vector<double> beats;
+      for (std::size_t k = 0; k < e.beat_times_s.size(); ++k) {
+        beats.push_back(e.beat_times_s[k]);
+        if (e.beat_times_s[k] + 0.5 * p <= m.duration_s()) beats.push_back(e.beat_times_s[k] + 0.5 * p);
+      }
+      e.notes.push_back(fmt2("tempo %.2f -> %.2f BPM: the feet step half a beat apart", e.bpm, e.bpm * 2.0));
+      regrid(e, e.beat_times_s.front(), 0.5 * p, count0_min, m.duration_s());
+      // The down's phase again, on the new beat (it was measured on beats twice as long).
+      const down_profile d = fold_down(a.parts, a.signals.landing_times_s, e.beat_times_s.front(), 0.5 * p, 1.0,
+                                       a.dance_start_s, m.duration_s());
+      const auto best = static_cast<std::size_t>(std::max_element(d.total.begin(), d.total.end()) - d.total.begin());
+      double shift = (static_cast<double>(best) + 0.5) / static_cast<double>(d.total.size());
+      if (shift > 0.5) shift -= 1.0;
+      if (std::abs(shift) > k_down_rephase_beats) {
+        regrid(e, e.beat_times_s.front() + shift * 0.5 * p, 0.5 * p, count0_min, m.duration_s());
+        e.notes.push_back(fmt("beats moved by %+.2f beat to the down's phase", shift));
+      }
+      e.bpm_origin.confidence *= 0.8;
+      e.bpm_origin.source += " (doubled by the feet)";
     }
   }
   double mean_strength = 0.0;

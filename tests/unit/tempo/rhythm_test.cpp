@@ -90,7 +90,7 @@ INSTANTIATE_TEST_SUITE_P(
 // A sweep the fixed cases above do not pin: 48 shorter dances (3 phrases) at 70-180 BPM (step 10)
 // x 30, 40, 60, 120 fps, jitter 1 deg, wobble 0.05 beats, each with its own seed (those of
 // `bench/tempo/sweep_motion.sh` with --phrases 3 --seed-base 20). Measured (docs/tempo.md): octave
-// right on 44, count 0 within 1/4 beat on 44, half a beat off on none. Before the feet-and-hips
+// right on 46, count 0 within 1/4 beat on 45, half a beat off on none. Before the feet-and-hips
 // phase and octave checks, count 0 was right on 30 of bench/tempo/run.sh's 48 dances and 96 of
 // 144 with other seeds, mostly missed by half a beat. The floors allow one more miss each.
 TEST(rhythm_from_motion, sweep_of_tempi_rates_and_seeds) {
@@ -124,8 +124,8 @@ TEST(rhythm_from_motion, sweep_of_tempi_rates_and_seeds) {
     }
   }
   EXPECT_EQ(total, 48);
-  EXPECT_GE(octave_ok, 43) << misses;
-  EXPECT_GE(count0_ok, 43) << misses;
+  EXPECT_GE(octave_ok, 45) << misses;
+  EXPECT_GE(count0_ok, 44) << misses;
   EXPECT_LE(half_beat, 1) << misses;
 }
 
