@@ -3,7 +3,7 @@
 // tempo within 2 % (octave right) and count 0 within 1/4 beat of the truth.
 //   sweep_motion [--bpm 70:180:10] [--fps 30,40,60,120] [--seeds N] [--seed-base B] [--jitter DEG]
 //                [--wobble BEATS] [--behind S] [--start S] [--phrases N] [--bench-seeds] [--quiet] [--notes]
-//                [--grep TEXT]
+//                [--rhythm-change P] [--symmetry-switch P] [--grep TEXT]
 // --bench-seeds uses run.sh's one seed per cell, (bpm + fps) % 7 + 1; otherwise seeds are
 // B + (bpm + fps + i * 11) % 97 for i < N, so cells do not share a seed. Built by sweep_motion.sh.
 #include <chrono>
@@ -45,7 +45,7 @@ std::vector<double> parse_list(const std::string& s) {
 int main(int argc, char** argv) {
   std::vector<double> bpms = parse_list("70:180:10"), fpss = parse_list("30,40,60,120");
   int seeds = 1, seed_base = 1, phrases = 4;
-  double jitter = 1.0, wobble = 0.05, behind = 0.0, start = 2.0;
+  double jitter = 1.0, wobble = 0.05, behind = 0.0, start = 2.0, rhythm_change = 1.0, symmetry_switch = 0.7;
   bool bench_seeds = false, quiet = false, notes = false;
   std::string grep;  // --grep STR: print the notes containing STR for every dance
   for (int i = 1; i < argc; ++i) {
@@ -59,6 +59,8 @@ int main(int argc, char** argv) {
     else if (a == "--wobble") wobble = std::atof(next().c_str());
     else if (a == "--behind") behind = std::atof(next().c_str());
     else if (a == "--start") start = std::atof(next().c_str());
+    else if (a == "--rhythm-change") rhythm_change = std::atof(next().c_str());
+    else if (a == "--symmetry-switch") symmetry_switch = std::atof(next().c_str());
     else if (a == "--phrases") phrases = std::atoi(next().c_str());
     else if (a == "--bench-seeds") bench_seeds = true;
     else if (a == "--quiet") quiet = true;
@@ -87,6 +89,8 @@ int main(int argc, char** argv) {
         so.start_s = start;
         so.choreography.num_phrases = phrases;
         so.choreography.seed = seed;
+        so.choreography.rhythm_change_probability = rhythm_change;
+        so.choreography.symmetry_switch_probability = symmetry_switch;
         so.jitter_deg = jitter;
         so.wobble_beats = wobble;
         so.behind_beat_s = behind;

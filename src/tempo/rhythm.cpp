@@ -857,9 +857,16 @@ result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o
     e.notes.push_back(fmt2("feet octave check: %.0f landings on even beats, %.0f on odd beats", static_cast<double>(par[0]),
                            static_cast<double>(par[1])) +
                       fmt2(", %.0f on the beats, %.0f on the half-beats", static_cast<double>(on), static_cast<double>(half)));
+    // The tempo prior weighs in: the less likely half the tempo is than the tempo (65 vs 130 BPM:
+    // 0.68 under the default log-normal), the lower the hips must be on the other beats.
+    auto prior = [&](double bpm) {
+      const double oct = std::log2(bpm / o.prior_bpm) / o.prior_octaves;
+      return std::exp(-0.5 * oct * oct);
+    };
+    const double prior_ratio = std::min(1.0, prior(e.bpm / 2.0) / prior(e.bpm));
     const bool feet_decide = par[strong] >= k_landing_min_count &&
                              static_cast<double>(par[1 - strong]) <= k_landing_parity_ratio * static_cast<double>(par[strong]) &&
-                             hip_ratio < k_hip_parity_ratio;
+                             hip_ratio < k_hip_parity_ratio * prior_ratio;
     const bool hips_decide = hip_ratio < k_hip_alone_ratio &&
                              static_cast<double>(par[1 - strong]) <= k_feet_agree_ratio * static_cast<double>(par[strong]);
     if (e.bpm / 2.0 >= o.min_bpm * 0.97 && (feet_decide || hips_decide)) {
