@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <ostream>
 #include <string>
 
 #include "dancecut/audio/audio_file.h"
@@ -31,6 +32,7 @@ struct song_case {
   testing::test_song song;
 };
 
+void PrintTo(const song_case& c, std::ostream* os) { *os << c.name; }
 class rendered_song_case : public ::testing::TestWithParam<song_case> {};
 
 TEST_P(rendered_song_case, beats_within_70_ms_and_tempo_within_half_a_bpm) {

@@ -10,8 +10,11 @@
 //   dance start: within 1/2 beat before or 1/4 beat after the dancer's first movement.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <ostream>
 #include <string>
 
 #include "dancecut/bvh/reader.h"
@@ -32,6 +35,10 @@ struct synth_case {
   double jitter_deg;
   double wobble_beats;
 };
+
+std::string name_of(const synth_case& c);
+// gtest (and ctest's listing) print the parameter with this instead of its bytes.
+void PrintTo(const synth_case& c, std::ostream* os) { *os << name_of(c); }
 
 std::string name_of(const synth_case& c) {
   char buf[96];
@@ -175,6 +182,7 @@ struct real_take {
   const char* path;
   double min_bpm, max_bpm;
 };
+void PrintTo(const real_take& t, std::ostream* os) { *os << t.path; }
 class real_dance : public ::testing::TestWithParam<real_take> {};
 TEST_P(real_dance, about_130_bpm) {
   DANCECUT_REQUIRE_SHARED(path, GetParam().path);
@@ -189,7 +197,12 @@ INSTANTIATE_TEST_SUITE_P(takes, real_dance,
                          ::testing::Values(real_take{"perfume/aachan.bvh", 129.0, 131.0},
                                            real_take{"perfume/kashiyuka.bvh", 129.0, 131.0},
                                            real_take{"perfume/nocchi.bvh", 129.0, 131.0},
-                                           real_take{"bandai_namco/dataset-1_dance-short_normal_001.bvh", 126.0, 132.0}));
+                                           real_take{"bandai_namco/dataset-1_dance-short_normal_001.bvh", 126.0, 132.0}),
+                         [](const ::testing::TestParamInfo<real_take>& i) {
+                           std::string n = std::filesystem::path(i.param.path).stem().string();
+                           for (char& ch : n) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
 
 TEST(real_dance_start, perfume_trio_stands_still_until_about_2_5_s) {
   for (const char* name : {"perfume/aachan.bvh", "perfume/kashiyuka.bvh", "perfume/nocchi.bvh"}) {
