@@ -913,14 +913,26 @@ result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o
       }
       e.notes.push_back(fmt2("tempo %.2f -> %.2f BPM: the feet step half a beat apart", e.bpm, e.bpm * 2.0));
       regrid(e, e.beat_times_s.front(), 0.5 * p, count0_min, m.duration_s());
+      // The period came from the hits' grid at half the tempo, where half as many beats fixed it:
+      // refine it on the new beat with the same comb search (+-2 %) the hits' grid had.
+      {
+        beat_track doubled;
+        doubled.times_s = e.beat_times_s;
+        doubled.strength = e.beat_strength;
+        std::vector<std::string> notes = std::move(e.notes);
+        regularise_beats(e, doubled, a.envelope, count0_min, m.duration_s());
+        notes.push_back(fmt("period refined on the doubled beat: %.2f BPM", e.bpm));
+        e.notes = std::move(notes);
+      }
+      const double p2 = 60.0 / e.bpm;
       // The down's phase again, on the new beat (it was measured on beats twice as long).
-      const down_profile d = fold_down(a.parts, a.signals.landing_times_s, e.beat_times_s.front(), 0.5 * p, 1.0,
+      const down_profile d = fold_down(a.parts, a.signals.landing_times_s, e.beat_times_s.front(), p2, 1.0,
                                        a.dance_start_s, m.duration_s());
       const auto best = static_cast<std::size_t>(std::max_element(d.total.begin(), d.total.end()) - d.total.begin());
       double shift = (static_cast<double>(best) + 0.5) / static_cast<double>(d.total.size());
       if (shift > 0.5) shift -= 1.0;
       if (std::abs(shift) > k_down_rephase_beats) {
-        regrid(e, e.beat_times_s.front() + shift * 0.5 * p, 0.5 * p, count0_min, m.duration_s());
+        regrid(e, e.beat_times_s.front() + shift * p2, p2, count0_min, m.duration_s());
         e.notes.push_back(fmt("beats moved by %+.2f beat to the down's phase", shift));
       }
       e.bpm_origin.confidence *= 0.8;
