@@ -19,6 +19,7 @@
 #include "dancecut/features/feature_set.h"
 #include "dancecut/skeleton/forward_kinematics.h"
 #include "dancecut/synth/dancer.h"
+#include "segmented_dance.h"
 #include "test_support.h"
 
 #ifdef DANCECUT_HAVE_ASSIMP
@@ -126,21 +127,14 @@ TEST(clips_assimp, synthetic_clips_load_in_assimp_with_our_poses) {
   synth_options so;
   so.choreography.num_phrases = 2;
   so.choreography.seed = 9;
-  auto d = synthesize_dance(so);
-  ASSERT_TRUE(d);
-  auto f = extract_features(d->dance);
-  ASSERT_TRUE(f);
-  auto grid = count_grid::from_tempo(so.bpm, so.start_s, d->dance.frame_time_s, d->dance.num_frames);
-  ASSERT_TRUE(grid);
-  auto seg = segment(*f, *grid, segment_options{});
-  ASSERT_TRUE(seg);
+  const testing::segmented_dance d = testing::segmented_synth_dance(so);
   // assimp keeps floats: 0.01 cm allows for their rounding along a chain of joints.
-  cut_and_check(d->dance, *grid, *seg, clip_options{}, "plain", 1e-2);
+  cut_and_check(d.m, d.grid, d.seg, clip_options{}, "plain", 1e-2);
   clip_options all;
   all.pad_frames = 4;
   all.reroot = true;
   all.include_reference_pose = true;
-  cut_and_check(d->dance, *grid, *seg, all, "rerooted", 1e-2);
+  cut_and_check(d.m, d.grid, d.seg, all, "rerooted", 1e-2);
 }
 
 TEST(clips_assimp, cmu_clips_rerooted_load_in_assimp_with_our_poses) {

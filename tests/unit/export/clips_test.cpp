@@ -20,6 +20,7 @@
 #include "dancecut/features/feature_set.h"
 #include "dancecut/skeleton/forward_kinematics.h"
 #include "dancecut/synth/dancer.h"
+#include "segmented_dance.h"
 
 namespace dancecut {
 namespace {
@@ -27,11 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-struct cut_input {
-  motion m;
-  count_grid grid;
-  segmentation seg;
-};
+using cut_input = testing::segmented_dance;
 
 cut_input make_input(bool t_pose = true, int phrases = 3) {
   synth_options so;
@@ -40,21 +37,7 @@ cut_input make_input(bool t_pose = true, int phrases = 3) {
   so.t_pose = t_pose;
   so.choreography.num_phrases = phrases;
   so.choreography.seed = 5;
-  auto d = synthesize_dance(so);
-  EXPECT_TRUE(d);
-  cut_input in;
-  in.m = std::move(d->dance);
-  auto f = extract_features(in.m);
-  EXPECT_TRUE(f);
-  auto g = count_grid::from_tempo(so.bpm, so.start_s, in.m.frame_time_s, in.m.num_frames);
-  EXPECT_TRUE(g);
-  in.grid = std::move(*g);
-  segment_options opt;
-  opt.which = method::okada2015;
-  auto s = segment(*f, in.grid, opt);
-  EXPECT_TRUE(s);
-  in.seg = std::move(*s);
-  return in;
+  return testing::segmented_synth_dance(so, method::okada2015);
 }
 
 // A fresh folder under the test's temporary directory, removed at the end of the test.

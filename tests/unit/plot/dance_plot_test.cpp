@@ -17,6 +17,7 @@
 #include "dancecut/segment/segmentation.h"
 #include "dancecut/synth/dancer.h"
 #include "plot_test_support.h"
+#include "segmented_dance.h"
 
 namespace dancecut {
 namespace {
@@ -24,12 +25,7 @@ namespace {
 using plot_testing::decode_png;
 using plot_testing::png_size;
 
-struct analysed {
-  motion m;
-  feature_set f;
-  count_grid grid;
-  segmentation seg;
-};
+using analysed = testing::segmented_dance;
 
 analysed analyse(int phrases, method which, std::uint64_t seed = 3) {
   synth_options so;
@@ -37,22 +33,7 @@ analysed analyse(int phrases, method which, std::uint64_t seed = 3) {
   so.start_s = 2.0;
   so.choreography.num_phrases = phrases;
   so.choreography.seed = seed;
-  auto d = synthesize_dance(so);
-  EXPECT_TRUE(d) << (d ? "" : d.error().message);
-  analysed a;
-  a.m = std::move(d->dance);
-  auto f = extract_features(a.m);
-  EXPECT_TRUE(f) << (f ? "" : f.error().message);
-  a.f = std::move(*f);
-  auto g = count_grid::from_tempo(so.bpm, so.start_s, a.m.frame_time_s, a.m.num_frames);
-  EXPECT_TRUE(g);
-  a.grid = std::move(*g);
-  segment_options opt;
-  opt.which = which;
-  auto s = segment(a.f, a.grid, opt);
-  EXPECT_TRUE(s) << (s ? "" : s.error().message);
-  a.seg = std::move(*s);
-  return a;
+  return testing::segmented_synth_dance(so, which);
 }
 
 TEST(dance_plot, boundaries_are_drawn_in_their_cue_colours_at_their_times) {

@@ -19,6 +19,7 @@
 #include "dancecut/features/feature_set.h"
 #include "dancecut/skeleton/forward_kinematics.h"
 #include "dancecut/synth/dancer.h"
+#include "segmented_dance.h"
 #include "view/detail/base64.h"
 
 namespace dancecut {
@@ -27,11 +28,7 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
-struct dancer_input {
-  motion m;
-  count_grid grid;
-  segmentation seg;
-};
+using dancer_input = testing::segmented_dance;
 
 dancer_input make_dancer(std::uint64_t seed) {
   synth_options so;
@@ -39,17 +36,7 @@ dancer_input make_dancer(std::uint64_t seed) {
   so.start_s = 2.0;
   so.choreography.num_phrases = 2;
   so.choreography.seed = seed;
-  auto d = synthesize_dance(so);
-  EXPECT_TRUE(d);
-  dancer_input in;
-  in.m = std::move(d->dance);
-  auto f = extract_features(in.m);
-  EXPECT_TRUE(f);
-  in.grid = *count_grid::from_tempo(so.bpm, so.start_s, in.m.frame_time_s, in.m.num_frames);
-  auto s = segment(*f, in.grid, segment_options{});
-  EXPECT_TRUE(s);
-  in.seg = std::move(*s);
-  return in;
+  return testing::segmented_synth_dance(so);
 }
 
 view_dancer as_view(const dancer_input& in, std::string name) {
