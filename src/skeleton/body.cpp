@@ -357,9 +357,10 @@ body_measures measure_body(const motion& m, const body_roles& roles) {
   std::vector<Eigen::Quaterniond> rot(s.num_points());
   std::vector<std::vector<Eigen::Vector3d>> posed;
   Eigen::Vector3d mean_rise = Eigen::Vector3d::Zero();
+  const fk_plan plan(s);
   for (std::size_t k = 0; k < samples; ++k) {
     const std::size_t f = samples > 1 ? k * (m.num_frames - 1) / (samples - 1) : 0;
-    forward_kinematics_frame(s, m.frame(f), pos, rot);
+    plan.run(m.frame(f), pos, rot);
     Eigen::Vector3d foot = Eigen::Vector3d::Zero();
     for (int p : feet) foot += pos[static_cast<std::size_t>(p)];
     foot /= static_cast<double>(feet.size());

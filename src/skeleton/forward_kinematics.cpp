@@ -1,9 +1,7 @@
 #include "dancecut/skeleton/forward_kinematics.h"
 
 #include <algorithm>
-#include <cmath>
 #include <functional>
-#include <numbers>
 #include <thread>
 #include <vector>
 
@@ -26,12 +24,18 @@ inline void rotate_about(double* q, int i, int j, int k, double sn, double cs) {
   q[k] = vk * cs - vj * sn;
 }
 
-// Half-angle sines and cosines of one frame, on the stack for the usual skeletons.
+// Half-angle sines and cosines of one frame: on the stack for the usual skeletons, else in a
+// per-thread buffer that grows once (no allocation per frame either way).
 class frame_trig {
  public:
   explicit frame_trig(std::span<const double> frame) {
     const std::size_t n = frame.size();
-    double* buf = n <= k_stack ? stack_ : (heap_.resize(2 * n), heap_.data());
+    double* buf = stack_;
+    if (n > k_stack) {
+      thread_local std::vector<double> heap;
+      if (heap.size() < 2 * n) heap.resize(2 * n);
+      buf = heap.data();
+    }
     sin_ = std::span<double>(buf, n);
     cos_ = std::span<double>(buf + n, n);
     sincos_half_deg(frame, sin_, cos_);
@@ -42,7 +46,6 @@ class frame_trig {
  private:
   static constexpr std::size_t k_stack = 256;
   double stack_[2 * k_stack];
-  std::vector<double> heap_;
   std::span<double> sin_, cos_;
 };
 
