@@ -919,10 +919,8 @@ result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o
         beat_track doubled;
         doubled.times_s = e.beat_times_s;
         doubled.strength = e.beat_strength;
-        std::vector<std::string> notes = std::move(e.notes);
         regularise_beats(e, doubled, a.envelope, count0_min, m.duration_s());
-        notes.push_back(fmt("period refined on the doubled beat: %.2f BPM", e.bpm));
-        e.notes = std::move(notes);
+        e.notes.push_back(fmt("period refined on the doubled beat: %.2f BPM", e.bpm));
       }
       const double p2 = 60.0 / e.bpm;
       // The down's phase again, on the new beat (it was measured on beats twice as long).
