@@ -15,6 +15,7 @@
 #include "common.h"
 #include "dancecut/bvh/reader.h"
 #include "dancecut/eval/evaluate.h"
+#include "dancecut/eval/kind_recall.h"
 #include "dancecut/eval/truth.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
@@ -43,6 +44,7 @@ struct scored {
   std::string input;
   std::string level;  // "" for a list truth
   boundary_evaluation ev;
+  std::vector<kind_recall> by_kind;  // when the truth labels its changes
 };
 
 struct grid_info {
@@ -227,6 +229,18 @@ void write_text(std::ostream& out, const truth_file& truth, const grid_info& gri
     }
     out << line.str() << "\n";
   }
+  bool kinds = false;
+  for (const scored& s : rows) kinds = kinds || s.by_kind.size() > 1;
+  if (kinds) {
+    out << "\nrecall of the unit starts inside phrases, by the kind of change (the truth's \"changes:\"), hits/truth"
+           " exact (+-1 count):\n";
+    for (const scored& s : rows) {
+      out << std::left << std::setw(18) << s.method;
+      for (const kind_recall& k : s.by_kind)
+        out << " " << k.kind << " " << k.hits << "/" << k.truth << " (" << k.hits_pm1 << ")";
+      out << "\n";
+    }
+  }
   (void)tol;
 }
 
@@ -268,6 +282,12 @@ void write_json(std::ostream& out, const truth_file& truth, const grid_info& gri
     r["scores"] = sc;
     r["missed_counts"] = s.ev.missed;
     r["extra_counts"] = s.ev.extra;
+    if (s.by_kind.size() > 1) {
+      auto kinds = nlohmann::ordered_json::array();
+      for (const kind_recall& k : s.by_kind)
+        kinds.push_back({{"kind", k.kind}, {"truth", k.truth}, {"hits", k.hits}, {"hits_pm1", k.hits_pm1}, {"recall", k.recall()}});
+      r["inner_recall_by_kind"] = kinds;
+    }
     res.push_back(r);
   }
   j["results"] = res;
@@ -296,6 +316,12 @@ void run_eval(const eval_cli& o) {
       s.input = input;
       s.level = truth.annotated ? std::string(truth_level_name(l)) : "";
       s.ev = evaluate_boundaries(t, pred, 0, static_cast<std::int64_t>(g.times_s.size()) - 1, tol);
+      std::vector<labelled_boundary> labelled;
+      for (const truth_entry& e : entries)
+        if (!e.changes.empty() && e.has_count()) labelled.push_back({e.count, e.changes});
+      std::vector<std::int64_t> pc;
+      for (const boundary_point& b : pred) pc.push_back(b.count);
+      if (!labelled.empty()) s.by_kind = recall_by_kind(labelled, pc);
       rows.push_back(std::move(s));
     }
   };

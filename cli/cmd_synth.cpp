@@ -23,6 +23,7 @@ struct synth_cli {
   std::string plan;
   bool no_t_pose = false;
   bool quiet = false;
+  std::string moves = "classic";
   synth_options options;
 };
 
@@ -38,6 +39,7 @@ std::string plan_json(const synth_dance& d, const synth_options& o) {
                      {"seed", o.choreography.seed},
                      {"symmetry_switch_probability", o.choreography.symmetry_switch_probability},
                      {"rhythm_change_probability", o.choreography.rhythm_change_probability},
+                     {"moves", std::string(move_family_name(o.choreography.family))},
                      {"jitter_deg", o.jitter_deg},
                      {"wobble_beats", o.wobble_beats},
                      {"behind_beat_s", o.behind_beat_s}};
@@ -53,7 +55,13 @@ std::string plan_json(const synth_dance& d, const synth_options& o) {
                      {"lead_side", is_symmetric(u.arms) ? nlohmann::ordered_json() : nlohmann::ordered_json(u.lead_side == 0 ? "left" : "right")},
                      {"feet", std::string(foot_rhythm_name(u.feet))},
                      {"symmetry_switch", u.symmetry_switch},
-                     {"rhythm_change", u.rhythm_change}});
+                     {"rhythm_change", u.rhythm_change},
+                     {"lead_foot", u.lead_foot < 0 ? nlohmann::ordered_json() : nlohmann::ordered_json(u.lead_foot == 0 ? "left" : "right")},
+                     {"level", u.level ? "crouched" : "standing"},
+                     {"facing_deg", 90 * u.facing},
+                     {"travel", std::string(travel_name(u.travel))},
+                     {"isolation", std::string(isolation_name(u.iso))},
+                     {"changes", std::string(change_names(u.changes))}});
   }
   j["units"] = units;
   j["boundary_counts"] = d.boundary_counts;
@@ -65,6 +73,7 @@ std::string plan_json(const synth_dance& d, const synth_options& o) {
 void run_synth(synth_cli& o) {
   if (o.output.empty() || o.output == "-") die_usage("give the BVH file to write with -o OUT.bvh");
   o.options.t_pose = !o.no_t_pose;
+  o.options.choreography.family = *move_family_from_name(o.moves);
   const synth_dance d = unwrap(synthesize_dance(o.options));
   std::string truth = o.truth;
   if (truth.empty()) {
@@ -109,6 +118,12 @@ void register_synth(CLI::App& app) {
   sub->add_option("--rhythm-change", s.choreography.rhythm_change_probability,
                   "Probability that a boundary inside a phrase changes the landing period, 0..1")
       ->default_val(s.choreography.rhythm_change_probability);
+  sub->add_option("--moves", o->moves,
+                  "Move vocabulary: classic (arms change at every unit start), wide (one kind of change at each "
+                  "unit start: figure, symmetry, feet, level, direction, travel, isolation) or wide_b (the same, "
+                  "other moves: the held-out family)")
+      ->default_val(o->moves)
+      ->check(CLI::IsMember({"classic", "wide", "wide_b"}));
   sub->add_option("--jitter", s.jitter_deg, "Joint jitter: standard deviation on every rotation channel, 0..10 degrees")
       ->default_val(s.jitter_deg);
   sub->add_option("--wobble", s.wobble_beats, "Tempo wobble: the dancer's timing drifts by up to this, 0..0.25 beats")

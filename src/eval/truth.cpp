@@ -95,6 +95,10 @@ result<truth_file> parse_list(const std::vector<std::string_view>& lines, std::s
     if (s.empty()) continue;
     truth_entry e;
     e.line = line_no;
+    if (const std::size_t c = lines[i].find("changes:"); c != std::string_view::npos && c > lines[i].find('#')) {
+      std::string_view rest = trim(lines[i].substr(c + 8));
+      e.changes = std::string(rest.substr(0, std::min(rest.find_first_of(" \t;"), rest.size())));
+    }
     if (s.back() == 's' || s.back() == 'S') {
       const std::string_view num = trim(s.substr(0, s.size() - 1));
       double v = 0.0;

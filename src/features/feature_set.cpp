@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "dancecut/core/time.h"
+#include "dancecut/features/body_signals.h"
 #include "dancecut/features/elbow_angle.h"
 #include "dancecut/features/signal.h"
 #include "dancecut/features/symmetry.h"
@@ -221,6 +222,7 @@ result<feature_set> extract_features(const motion& m, const feature_options& opt
     for (std::size_t l : ev.landings) ft.landings.push_back(l + f.first_frame);
     for (std::size_t t : ev.takeoffs) ft.takeoffs.push_back(t + f.first_frame);
   }
+  f.body_motion = extract_body_signals(m, roles, f);
   return f;
 }
 

@@ -59,6 +59,19 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
     seg["odd_count_penalty"] = so.odd_count_penalty;
     seg["score_threshold"] = so.score_threshold;
     seg["min_gap_counts"] = so.min_gap_counts;
+    seg["body_window_counts"] = so.body_window_counts;
+    seg["level_step_leg"] = so.level_step_leg;
+    seg["turn_step_deg"] = so.turn_step_deg;
+    seg["travel_step_body_per_count"] = so.travel_step_body_per_count;
+    seg["sway_step_leg"] = so.sway_step_leg;
+    seg["twist_step_deg"] = so.twist_step_deg;
+    seg["tilt_step_deg"] = so.tilt_step_deg;
+    seg["kick_step_leg"] = so.kick_step_leg;
+    seg["foot_rhythm_step_leg_per_s"] = so.foot_rhythm_step_leg_per_s;
+    seg["body_cue_weight"] = so.body_cue_weight;
+    seg["body_dead_zone"] = so.body_dead_zone;
+    seg["body_cue_cap"] = so.body_cue_cap;
+    seg["lead_switch_weight"] = so.lead_switch_weight;
   }
   return {{"features", features}, {"segment", seg}};
 }

@@ -30,6 +30,7 @@ status check_options(const segment_options& o) {
     return bad("novelty_window_counts", o.novelty_window_counts, "1 to 16 counts");
   if (o.min_gap_counts < 1 || o.min_gap_counts > 16) return bad("min_gap_counts", o.min_gap_counts, "1 to 16 counts");
   if (!std::isfinite(o.score_threshold)) return bad("score_threshold", o.score_threshold, "a finite score");
+  if (auto s = check_body_cue_options(o); !s) return s;
   return ok_status();
 }
 
@@ -173,7 +174,9 @@ std::optional<method> method_from_name(std::string_view name) {
 std::span<const method> all_methods() { return k_methods; }
 
 std::vector<std::string_view> cue_names(std::uint32_t cues) {
-  static constexpr std::array<std::string_view, 6> names = {"tempo", "symmetry", "landing", "effort", "novelty", "rhythm"};
+  static constexpr std::array<std::string_view, 11> names = {"tempo",   "symmetry", "landing", "effort",
+                                                              "novelty", "rhythm",   "level",   "turn",
+                                                              "travel",  "isolation", "footwork"};
   std::vector<std::string_view> out;
   for (std::size_t i = 0; i < names.size(); ++i)
     if (cues & (1u << i)) out.push_back(names[i]);
@@ -267,6 +270,7 @@ result<segmentation> segment(const feature_set& f, const count_grid& grid, const
       for (std::size_t i = 1; i + 1 < out.landings.size(); ++i)
         if (out.landings[i].count >= 0 && !out.landings[i].even)
           is_rhythm[static_cast<std::size_t>(out.landings[i].count)] = 1;
+      out.body = compute_body_cues(f, grid, o);
       out.count_scores.assign(K, 0.0);
       std::vector<std::uint32_t> count_cues(K, 0);
       for (std::size_t k = 0; k < K; ++k) {
@@ -281,6 +285,8 @@ result<segmentation> segment(const feature_set& f, const count_grid& grid, const
         if (is_effort[k]) s += o.effort_weight, c |= cue_effort;
         if (is_even[k]) s -= o.even_penalty;
         if (grid.count_in_phrase(k) % 2 == 1) s -= o.odd_count_penalty;
+        s += out.body.score[k];
+        c |= body_cue_bits(out.body, k);
         out.count_scores[k] = s;
         count_cues[k] = c;
       }

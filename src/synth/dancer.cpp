@@ -42,6 +42,14 @@ constexpr double k_groove_cm = 1.5;          // the body dips on every count
 constexpr double k_sway_cm = 1.5;            // weight shift left-right, period 2 counts
 constexpr double k_blend_counts = 0.2;       // arm cross-fade half-width around a unit boundary
 constexpr double k_min_ground_counts = 0.25; // a foot stays down at least this long between steps
+// The wider vocabularies (docs/synth.md): sizes chosen as clearly visible in a dance video.
+constexpr double k_crouch_cm = 16.0;           // a crouched unit's hips are this much lower (0.21 leg)
+constexpr double k_hip_sway_cm = 6.0;          // hip sway isolation: extra left-right amplitude
+constexpr double k_chest_twist_deg = 25.0;     // chest twist isolation: amplitude about the spine
+constexpr double k_head_tilt_deg = 20.0;       // head tilt isolation: amplitude
+constexpr double k_travel_cm_per_count = 12.0; // travel speed (0.075 body heights a count)
+constexpr double k_turn_half_counts = 0.4;     // a quarter turn takes 0.8 count, centred on the unit start
+constexpr double k_shift_half_counts = 0.3;    // level, travel and isolation changes: half-width of the blend
 
 struct arm_state {
   Vector3d upper = Vector3d(0, -1, 0);  // upper-arm direction, body frame
@@ -116,6 +124,29 @@ arms_state pattern_arms(arm_pattern p, int lead, double v) {
       s.arm[static_cast<std::size_t>(other)] = make_arm(other, 35.0, -20.0, 110.0, Vector3d(-sx, 0.2, 0.4));
       break;
     }
+    case arm_pattern::claps: {
+      const double open = 0.5 - 0.5 * std::cos(2.0 * k_pi * v);  // 0 on the count (hands meet), 1 on the "and"
+      for (int side = 0; side < 2; ++side) {
+        s.arm[static_cast<std::size_t>(side)] = make_arm(side, 75.0, 92.0 - 72.0 * open, 35.0 + 25.0 * open);
+      }
+      break;
+    }
+    case arm_pattern::held_v:
+      for (int side = 0; side < 2; ++side) s.arm[static_cast<std::size_t>(side)] = make_arm(side, 150.0, 15.0, 5.0);
+      break;
+    case arm_pattern::diagonal_hold: {
+      const double sx = other == 0 ? 1.0 : -1.0;
+      s.arm[static_cast<std::size_t>(lead)] = make_arm(lead, 140.0, 10.0, 3.0);
+      s.arm[static_cast<std::size_t>(other)] = make_arm(other, 30.0, 60.0, 95.0, Vector3d(-sx, 0.1, 0.6));
+      break;
+    }
+    case arm_pattern::one_arm_wave: {
+      const double w = std::sin(k_pi * v);  // one wave over 2 counts
+      s.arm[static_cast<std::size_t>(lead)] = make_arm(lead, 150.0 + 15.0 * w, 10.0 + 35.0 * w, 15.0 + 10.0 * w);
+      const double sx = other == 0 ? 1.0 : -1.0;
+      s.arm[static_cast<std::size_t>(other)] = make_arm(other, 35.0, -20.0, 110.0, Vector3d(-sx, 0.2, 0.4));
+      break;
+    }
   }
   return s;
 }
@@ -148,12 +179,41 @@ std::array<double, 3> euler_yxz_deg(const Quaterniond& q) {
 }
 
 // A step or a jump: the foot (0 left, 1 right, 2 both) leaves at lift_u and lands at land_u
-// (dancer counts).
+// (dancer counts), lifted by height_cm and swung forward by forward_cm at mid-air.
 struct foot_event {
   int foot = 0;
   double lift_u = 0.0;
   double land_u = 0.0;
+  double height_cm = k_step_height_cm;
+  double forward_cm = k_step_forward_cm;
 };
+
+constexpr double k_kick_height_cm = 28.0;    // a kick lifts the ankle this high...
+constexpr double k_kick_forward_cm = 30.0;   // ...and this far forward at its top
+constexpr double k_quick_height_cm = 6.0;    // a half-count step is small
+constexpr double k_quick_forward_cm = 1.5;
+
+// The steps of one stepping unit: landings at first + offset + i * period for the unit's
+// counts, alternating feet from the unit's lead foot (or the next foot when it has none).
+void plan_steps(const synth_unit& u, std::array<double, 2>& last_land, int& next_foot, std::vector<foot_event>& ev) {
+  double period = 1.0, offset = 0.0, air = 0.5, height = k_step_height_cm, fwd = k_step_forward_cm;
+  switch (u.feet) {
+    case foot_rhythm::every_other_count: period = 2.0, air = 0.75; break;
+    case foot_rhythm::syncopated: offset = 0.5; break;
+    case foot_rhythm::half_counts: period = 0.5, air = 0.3, height = k_quick_height_cm, fwd = k_quick_forward_cm; break;
+    case foot_rhythm::kicks: air = 0.7, height = k_kick_height_cm, fwd = k_kick_forward_cm; break;
+    default: break;
+  }
+  if (u.lead_foot >= 0) next_foot = u.lead_foot;
+  const int end = u.first_count + u.num_counts;
+  for (double land = u.first_count + offset; land < end - 1e-9; land += period) {
+    const int f = next_foot;
+    const double lift = std::max(land - air, last_land[static_cast<std::size_t>(f)] + k_min_ground_counts);
+    ev.push_back({f, lift, land, height, fwd});
+    last_land[static_cast<std::size_t>(f)] = land;
+    next_foot = 1 - next_foot;
+  }
+}
 
 std::vector<foot_event> plan_feet(const choreography& c) {
   std::vector<foot_event> ev;
@@ -162,38 +222,130 @@ std::vector<foot_event> plan_feet(const choreography& c) {
   for (const synth_unit& u : c.units) {
     const int end = u.first_count + u.num_counts;
     switch (u.feet) {
-      case foot_rhythm::every_count:
-      case foot_rhythm::every_other_count: {
-        const int period = u.feet == foot_rhythm::every_count ? 1 : 2;
-        const double air = u.feet == foot_rhythm::every_count ? 0.5 : 0.75;
-        for (int k = u.first_count; k < end; k += period) {
-          const int f = next_foot;
-          const double land = k;
-          const double lift = std::max(land - air, last_land[static_cast<std::size_t>(f)] + k_min_ground_counts);
-          ev.push_back({f, lift, land});
-          last_land[static_cast<std::size_t>(f)] = land;
-          next_foot = 1 - next_foot;
-        }
-        break;
-      }
       case foot_rhythm::jumps: {
         for (int k = u.first_count; k < end; k += 2) {
           const double land = k;
           const double lift = std::max(land - 0.5, std::max(last_land[0], last_land[1]) + k_min_ground_counts);
-          ev.push_back({2, lift, land});
+          ev.push_back({2, lift, land, k_jump_height_cm, 0.0});
           last_land = {land, land};
         }
         break;
       }
       case foot_rhythm::hold: break;
+      default: plan_steps(u, last_land, next_foot, ev); break;
     }
   }
   return ev;
 }
 
+// The body's path through a dance: level, heading and travel per dancer count (each blended
+// over a unit start), and where each foot is (planted where it landed, lifted between).
+class body_path {
+ public:
+  body_path(const std::vector<synth_unit>& units, const std::vector<foot_event>& events, const std::array<Vector3d, 2>& home,
+            double num_counts)
+      : units_(units), home_(home), nc_(num_counts) {
+    // Travel: the turned unit velocity integrated on a fine grid of counts.
+    travel_.push_back(Vector3d::Zero());
+    for (double u = k_u0; u < nc_ + 2.0; u += k_du) {
+      const double um = u + 0.5 * k_du;
+      Vector3d v(blend(um, k_shift_half_counts, [](const synth_unit& x) { return dir(x.travel).x(); }), 0.0,
+                 blend(um, k_shift_half_counts, [](const synth_unit& x) { return dir(x.travel).z(); }));
+      if (um < 0.0 || um > nc_) v.setZero();
+      travel_.push_back(travel_.back() + Quaterniond(Eigen::AngleAxisd(heading_rad(um), Vector3d::UnitY())) * v * k_du);
+    }
+    for (const foot_event& e : events) {
+      for (int f = 0; f < 2; ++f) {
+        if (e.foot != f && e.foot != 2) continue;
+        auto& list = steps_[static_cast<std::size_t>(f)];
+        step st{e, list.empty() ? start_pos(f) : list.back().to, land_pos(f, e.land_u)};
+        list.push_back(st);
+      }
+    }
+  }
+  double heading_rad(double u) const {
+    return rad(90.0) * blend(u, k_turn_half_counts, [](const synth_unit& x) { return static_cast<double>(x.facing); });
+  }
+  double level(double u) const {
+    return blend(u, k_shift_half_counts, [](const synth_unit& x) { return static_cast<double>(x.level); });
+  }
+  double iso_amount(double u, isolation which) const {
+    return blend(u, k_shift_half_counts, [which](const synth_unit& x) { return x.iso == which ? 1.0 : 0.0; });
+  }
+  Vector3d travel_cm(double u) const {
+    const double x = std::clamp((u - k_u0) / k_du, 0.0, static_cast<double>(travel_.size() - 1));
+    const auto i = std::min(static_cast<std::size_t>(x), travel_.size() - 2);
+    const double w = x - static_cast<double>(i);
+    return (1.0 - w) * travel_[i] + w * travel_[i + 1];
+  }
+  // The ankle target of foot f (world, cm) at dancer count u; `turn` is the heading at u.
+  Vector3d foot_cm(int f, double u, const Quaterniond& turn) const {
+    const auto& list = steps_[static_cast<std::size_t>(f)];
+    Vector3d p = start_pos(f);
+    for (const step& st : list) {
+      if (u <= st.e.lift_u) break;
+      if (u >= st.e.land_u) {
+        p = st.to;
+        continue;
+      }
+      const double sp = (u - st.e.lift_u) / (st.e.land_u - st.e.lift_u);
+      p = st.from + smoothstep(sp) * (st.to - st.from);
+      p.y() += st.e.height_cm * sin2(sp);
+      p += turn * Vector3d(0.0, 0.0, st.e.forward_cm * sin2(sp));
+      break;
+    }
+    return p;
+  }
+
+ private:
+  static constexpr double k_u0 = -2.0, k_du = 1.0 / 32.0;
+  struct step {
+    foot_event e;
+    Vector3d from, to;
+  };
+  static Vector3d dir(travel_dir t) {
+    switch (t) {
+      case travel_dir::forward: return Vector3d(0, 0, k_travel_cm_per_count);
+      case travel_dir::backward: return Vector3d(0, 0, -k_travel_cm_per_count);
+      case travel_dir::left: return Vector3d(k_travel_cm_per_count, 0, 0);
+      case travel_dir::right: return Vector3d(-k_travel_cm_per_count, 0, 0);
+      case travel_dir::none: break;
+    }
+    return Vector3d::Zero();
+  }
+  // A unit's value at u, cross-faded over +-half counts around each unit start.
+  template <class F>
+  double blend(double u, double half, F value) const {
+    if (units_.empty()) return 0.0;
+    std::size_t i = 0;
+    while (i + 1 < units_.size() && u >= units_[i + 1].first_count) ++i;
+    for (std::size_t j : {i, i + 1}) {
+      if (j == 0 || j >= units_.size()) continue;
+      const double b = units_[j].first_count;
+      if (std::fabs(u - b) < half) {
+        const double w = smoothstep((u - b + half) / (2.0 * half));
+        return (1.0 - w) * value(units_[j - 1]) + w * value(units_[j]);
+      }
+    }
+    return value(units_[i]);
+  }
+  Vector3d start_pos(int f) const {
+    return Quaterniond(Eigen::AngleAxisd(heading_rad(k_u0), Vector3d::UnitY())) * home_[static_cast<std::size_t>(f)];
+  }
+  Vector3d land_pos(int f, double u) const {
+    return travel_cm(u) + Quaterniond(Eigen::AngleAxisd(heading_rad(u), Vector3d::UnitY())) * home_[static_cast<std::size_t>(f)];
+  }
+  const std::vector<synth_unit>& units_;
+  std::array<Vector3d, 2> home_;
+  double nc_;
+  std::vector<Vector3d> travel_;
+  std::array<std::vector<step>, 2> steps_;
+};
+
 struct skeleton_ids {
   int hips, l_shoulder, l_elbow, l_wrist, r_shoulder, r_elbow, r_wrist;
   int l_hip, l_knee, l_ankle, r_hip, r_knee, r_ankle;
+  int chest, chest2, chest3, neck, head;
 };
 
 Vector3d offset_of(const skeleton& s, int p) {
@@ -236,6 +388,12 @@ std::string label(std::int64_t count) {
 }  // namespace
 
 result<synth_dance> synthesize_dance(const synth_options& o) {
+  result<choreography> plan = plan_choreography(o.choreography);
+  if (!plan) return std::move(plan).take_error();
+  return render_dance(o, std::move(*plan));
+}
+
+result<synth_dance> render_dance(const synth_options& o, choreography plan) {
   auto bad = [](std::string what, double v, std::string expected) {
     return make_error(error_code::value, what + " is " + fmt(v, 4) + "; expected " + expected);
   };
@@ -248,11 +406,20 @@ result<synth_dance> synthesize_dance(const synth_options& o) {
   if (!(o.jitter_deg >= 0.0 && o.jitter_deg <= 10.0)) return bad("jitter_deg", o.jitter_deg, "0..10");
   if (!(o.wobble_beats >= 0.0 && o.wobble_beats <= 0.25)) return bad("wobble_beats", o.wobble_beats, "0..0.25");
   if (!(o.behind_beat_s >= -0.2 && o.behind_beat_s <= 0.3)) return bad("behind_beat_s", o.behind_beat_s, "-0.2..0.3");
-  result<choreography> plan = plan_choreography(o.choreography);
-  if (!plan) return std::move(plan).take_error();
+  int next = 0;
+  for (const synth_unit& u : plan.units) {
+    if (u.first_count != next || u.num_counts < 1)
+      return make_error(error_code::value, "the plan's unit at count " + std::to_string(u.first_count) +
+                                               " does not continue the one before (expected count " +
+                                               std::to_string(next) + ", at least 1 count)");
+    next += u.num_counts;
+  }
+  if (plan.units.empty() || next != plan.num_counts)
+    return make_error(error_code::value, "the plan's units cover " + std::to_string(next) + " counts; expected " +
+                                             std::to_string(plan.num_counts));
 
   synth_dance d;
-  d.plan = std::move(*plan);
+  d.plan = std::move(plan);
   const int n_counts = d.plan.num_counts;
   for (int k = 0; k <= n_counts; ++k) d.count_times_s.push_back(o.start_s + k * beat_s);
   d.boundary_counts = d.plan.boundary_counts();
@@ -280,7 +447,8 @@ result<synth_dance> synthesize_dance(const synth_options& o) {
   const skeleton_ids id{s.find("Hips"),      s.find("LeftShoulder"), s.find("LeftElbow"),  s.find("LeftWrist"),
                         s.find("RightShoulder"), s.find("RightElbow"), s.find("RightWrist"), s.find("LeftHip"),
                         s.find("LeftKnee"),  s.find("LeftAnkle"),   s.find("RightHip"),   s.find("RightKnee"),
-                        s.find("RightAnkle")};
+                        s.find("RightAnkle"), s.find("Chest"), s.find("Chest2"), s.find("Chest3"),
+                        s.find("Neck"),      s.find("Head")};
   const std::array<int, 2> shoulder = {id.l_shoulder, id.r_shoulder}, elbow = {id.l_elbow, id.r_elbow},
                            wrist = {id.l_wrist, id.r_wrist}, hip = {id.l_hip, id.r_hip},
                            knee = {id.l_knee, id.r_knee}, ankle = {id.l_ankle, id.r_ankle};
@@ -325,6 +493,7 @@ result<synth_dance> synthesize_dance(const synth_options& o) {
   m.source = "synth:seed=" + std::to_string(o.choreography.seed);
 
   const std::vector<synth_unit>& units = d.plan.units;
+  const body_path path(units, events, home, static_cast<double>(n_counts));
   auto unit_arms = [&](int i, double u) {
     if (i < 0 || i >= static_cast<int>(units.size())) return neutral_arms();
     const synth_unit& un = units[static_cast<std::size_t>(i)];
@@ -361,31 +530,32 @@ result<synth_dance> synthesize_dance(const synth_options& o) {
       }
     }
 
-    // Feet and root.
-    Vector3d root(k_sway_cm * std::sin(k_pi * u) * env, k_stand_root_y_cm, 0.0);
+    // Feet and root, in the body's own frame (translated by the travel, turned by the heading).
+    const double heading = path.heading_rad(u);
+    const Quaterniond turn(Eigen::AngleAxisd(heading, Vector3d::UnitY()));
+    const Vector3d travel = path.travel_cm(u);
+    const double sway = k_sway_cm + k_hip_sway_cm * path.iso_amount(u, isolation::hip_sway);
+    Vector3d root(sway * std::sin(k_pi * u) * env, k_stand_root_y_cm, 0.0);
     root.y() -= k_groove_cm * (0.5 + 0.5 * std::cos(2.0 * k_pi * u)) * env;
-    std::array<Vector3d, 2> foot = home;
+    root.y() -= k_crouch_cm * path.level(u) * env;
+    std::array<Vector3d, 2> foot;
+    for (std::size_t i = 0; i < 2; ++i) foot[i] = path.foot_cm(static_cast<int>(i), u, turn);
     for (const foot_event& e : events) {
+      if (e.foot != 2) continue;
       if (u > e.lift_u && u < e.land_u) {
-        const double sp = (u - e.lift_u) / (e.land_u - e.lift_u);
-        if (e.foot == 2) {
-          const double h = k_jump_height_cm * sin2(sp);
-          root.y() += h;
-          foot[0].y() += h;
-          foot[1].y() += h;
-        } else {
-          foot[static_cast<std::size_t>(e.foot)].y() += k_step_height_cm * sin2(sp);
-          foot[static_cast<std::size_t>(e.foot)].z() += k_step_forward_cm * sin2(sp);
-        }
-      } else if (e.foot == 2 && u >= e.land_u && u < e.land_u + 0.6) {
+        root.y() += e.height_cm * sin2((u - e.lift_u) / (e.land_u - e.lift_u));
+      } else if (u >= e.land_u && u < e.land_u + 0.6) {
         root.y() -= k_jump_dip_cm * std::sin(k_pi * (u - e.land_u) / 0.6);
       }
     }
+    for (std::size_t i = 0; i < 2; ++i) foot[i] = turn.conjugate() * (foot[i] - travel);
 
-    // Root channels: position, no rotation.
-    row[0] = root.x();
-    row[1] = root.y();
-    row[2] = root.z();
+    // Root channels: position (the travel plus the turned sway), heading.
+    const Vector3d root_world = travel + turn * root;
+    row[0] = root_world.x();
+    row[1] = root_world.y();
+    row[2] = root_world.z();
+    row[3] = deg(heading);
     auto set_rot = [&](int point, const Quaterniond& q) {
       const auto e = euler_yxz_deg(q);
       const std::size_t c = s.channel_begin[static_cast<std::size_t>(point)];
@@ -393,6 +563,13 @@ result<synth_dance> synthesize_dance(const synth_options& o) {
       row[c + 1] = e[1];
       row[c + 2] = e[2];
     };
+    // Isolations: the chest twists about the spine (spread over three joints), the head tilts.
+    const double twist = rad(k_chest_twist_deg) * path.iso_amount(u, isolation::chest_twist) * std::sin(k_pi * u) * env;
+    const double tilt = rad(k_head_tilt_deg) * path.iso_amount(u, isolation::head_tilt) * std::sin(k_pi * u) * env;
+    if (twist != 0.0)
+      for (int p : {id.chest, id.chest2, id.chest3}) set_rot(p, Quaterniond(Eigen::AngleAxisd(twist / 3.0, Vector3d::UnitY())));
+    if (tilt != 0.0)
+      set_rot(id.neck, Quaterniond(Eigen::AngleAxisd(tilt, Vector3d::UnitZ())));
     for (std::size_t i = 0; i < 2; ++i) {
       // Arm: shoulder turns the upper arm, elbow the forearm (parents have no rotation).
       const Quaterniond q_sh = Quaterniond::FromTwoVectors(rest_upper[i], arms.arm[i].upper);
@@ -432,7 +609,8 @@ std::string truth_text(const synth_dance& d, const synth_options& o) {
   std::ostringstream out;
   out << "# dancecut synthetic dance truth (docs/formats/truth.md): one boundary count per line\n";
   out << "# bpm " << fmt(o.bpm, 3) << ", count 0 at " << fmt(o.start_s, 3) << " s, fps " << fmt(o.fps, 3)
-      << ", seed " << o.choreography.seed << ", phrases " << o.choreography.num_phrases << "\n";
+      << ", seed " << o.choreography.seed << ", phrases " << o.choreography.num_phrases << ", moves "
+      << move_family_name(o.choreography.family) << "\n";
   out << "# noise: jitter " << fmt(o.jitter_deg, 2) << " deg, wobble " << fmt(o.wobble_beats, 3)
       << " beats, behind the beat " << fmt(o.behind_beat_s, 3) << " s\n";
   out << "# count  label  time_s  cues (the unit starting here)\n";
@@ -444,12 +622,18 @@ std::string truth_text(const synth_dance& d, const synth_options& o) {
       out << "  " << u.num_counts << " counts, arms " << arm_pattern_name(u.arms)
           << (is_symmetric(u.arms) ? "" : (u.lead_side == 0 ? " (left)" : " (right)")) << ", feet "
           << foot_rhythm_name(u.feet);
+      if (o.choreography.family != move_family::classic) {
+        if (u.feet != foot_rhythm::hold && u.feet != foot_rhythm::jumps) out << " (" << (u.lead_foot == 1 ? "right" : "left") << " lead)";
+        out << ", " << (u.level ? "crouched" : "standing")
+            << ", facing " << 90 * u.facing << " deg, travel " << travel_name(u.travel) << ", isolation "
+            << isolation_name(u.iso);
+      }
       if (i > 0) {
         std::string cues;
         if (c % 8 == 0) cues += " phrase";
         if (u.symmetry_switch) cues += " symmetry_switch";
         if (u.rhythm_change) cues += " rhythm_change";
-        out << "; cues:" << (cues.empty() ? " none" : cues);
+        out << "; cues:" << (cues.empty() ? " none" : cues) << "; changes: " << change_names(u.changes);
       }
     } else {
       out << "  end";

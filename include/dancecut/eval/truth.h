@@ -39,6 +39,8 @@ struct truth_entry {
   std::int64_t count = -1;  // 0-based count index, or -1 when the line gave a time
   double time_s = -1.0;     // seconds from motion frame 0, or -1 when the line gave a count
   int line = 0;             // 1-based line in the file (for messages)
+  std::string changes;      // the kinds of change the line's comment names after "changes:"
+                            // ("feet,level"; `dancecut synth`, docs/formats/truth.md), or empty
   bool has_count() const { return count >= 0; }
 };
 

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include "dancecut/core/error.h"
+#include "dancecut/features/body_signals.h"
 #include "dancecut/features/foot_contact.h"
 #include "dancecut/skeleton/body.h"
 #include "dancecut/skeleton/motion.h"
@@ -81,6 +82,8 @@ struct feature_set {
   std::vector<double> weight_effort_smooth_rad_per_s;  // Gaussian-smoothed
   std::vector<std::size_t> effort_minima;              // local minima of the smoothed curve
   std::size_t effort_minima_half_window = 0;           // frames, used for effort_minima
+  // Level, facing, travel and isolations (features/body_signals.h).
+  body_signals body_motion;
 };
 
 // The roles extract_features needs: hips, shoulders, elbows, wrists, hips, knees, ankles, toes.

@@ -30,6 +30,7 @@
 
 #include "dancecut/core/error.h"
 #include "dancecut/features/feature_set.h"
+#include "dancecut/segment/body_cues.h"
 #include "dancecut/segment/count_grid.h"
 #include "dancecut/segment/rules.h"
 
@@ -52,9 +53,14 @@ enum cue : std::uint32_t {
   cue_effort = 1u << 3,    // a Weight Effort minimum nearest this count
   cue_novelty = 1u << 4,   // dancecut: the movement before and after this count differs
   cue_rhythm = 1u << 5,    // dancecut: the foot rhythm changes at this count
+  cue_level = 1u << 6,     // dancecut: the hips' height changes (segment/body_cues.h)
+  cue_turn = 1u << 7,      // dancecut: the facing direction changes
+  cue_travel = 1u << 8,    // dancecut: the travel across the floor starts, stops or turns
+  cue_isolation = 1u << 9, // dancecut: a hip sway, chest twist or head tilt starts or stops
+  cue_footwork = 1u << 10, // dancecut: kicks, syncopation, half counts or the leading foot change
 };
 // Names of the cues set in `cues`, in bit order: "tempo", "symmetry", "landing", "effort",
-// "novelty", "rhythm".
+// "novelty", "rhythm", "level", "turn", "travel", "isolation", "footwork".
 std::vector<std::string_view> cue_names(std::uint32_t cues);
 
 // Every parameter of the segmentation, with its unit (docs/segmentation.md justifies the defaults).
@@ -79,6 +85,25 @@ struct segment_options {
   double odd_count_penalty = 0.75;      // subtracted on odd counts of the phrase (2, 4, 6, 8)
   double score_threshold = 1.5;         // a count becomes a boundary when its score reaches this
   int min_gap_counts = 2;               // boundaries closer than this keep the stronger one
+  // Body cues (segment/body_cues.h, docs/segmentation.md 4): each cue's change from the counts
+  // before a count to the counts after it, divided by its step; a change of one step scores
+  // body_cue_weight (enough for a boundary alone), under body_dead_zone steps nothing. Steps are
+  // about half the smallest change a dancer makes on purpose (docs/segmentation.md justifies each).
+  int body_window_counts = 2;             // counts compared on either side (one 2-count figure)
+  double level_step_leg = 0.1;            // hip height, leg lengths (a crouch lowers it 0.2)
+  double turn_step_deg = 45.0;            // facing, degrees (half a quarter turn)
+  double travel_step_body_per_count = 0.035;  // floor displacement, body heights per count
+  double sway_step_leg = 0.05;            // hip sway peak-to-peak, leg lengths
+  double twist_step_deg = 15.0;           // chest twist peak-to-peak, degrees
+  double tilt_step_deg = 10.0;            // head tilt peak-to-peak, degrees
+  double kick_step_leg = 0.25;            // highest toe in a count, leg lengths
+  double foot_rhythm_step_leg_per_s = 3.0;  // toe speed's rhythm components (1/2, 1, 2 a count), leg lengths/s
+  // Score of a change of one step: 0 (off) by default until the cues are tuned on real dance
+  // (1.5 on the synthetic suites made the Perfume takes 50 boundaries; docs/segmentation.md 4).
+  double body_cue_weight = 0.0;
+  double body_dead_zone = 0.5;            // change ratios under this score nothing
+  double body_cue_cap = 2.0;              // one cue scores at most this many times the weight
+  double lead_switch_weight = 0.0;        // the same foot lands twice in a row (a new leading foot); 1 with the body cues
 };
 
 // One boundary: a count of the grid where a segment starts.
@@ -109,6 +134,7 @@ struct segmentation {
   std::vector<std::size_t> removed_counts;       // candidates removed as inside a segment
   std::vector<landing> landings;                 // rule 3's landings of both feet
   std::vector<double> count_scores;              // dancecut: score per count (empty otherwise)
+  body_cue_values body;                          // dancecut: the body cues per count (empty otherwise)
 };
 
 // Segments the features on the grid with options.which. Fails with error_code::value when an

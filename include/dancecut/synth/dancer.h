@@ -49,6 +49,11 @@ struct synth_dance {
 // its range (or start_s leaves no room for the lead-in: start_s >= 60 / bpm is required).
 result<synth_dance> synthesize_dance(const synth_options& options);
 
+// Renders a given plan (options.choreography is not used): plan_choreography's output, or a
+// hand-made one for a test (a steady figure with no change). Fails as synthesize_dance, and with
+// error_code::value when the units do not cover [0, plan.num_counts) in order.
+result<synth_dance> render_dance(const synth_options& options, choreography plan);
+
 // The truth file of a dance (docs/formats/truth.md): a comment header with the parameters, then
 // one boundary count per line with its phrase.count label, music time and cues as a comment.
 std::string truth_text(const synth_dance& dance, const synth_options& options);

@@ -1,0 +1,15 @@
+#!/bin/bash
+# Builds bench/segment/cue_suite.cpp against BUILD_DIR/libdancecut.a and prints the tuning and
+# held-out tables of docs/evaluation.md (recall of inner unit starts by kind of change).
+#   bench/segment/cue_suite.sh [BUILD_DIR] [tune|heldout|all] [--method M] [--misses] [OPTION=VALUE ...]
+set -euo pipefail
+SRC=$(cd "$(dirname "$0")/../.." && pwd)
+BUILD=${1:-$SRC/build}
+[ -f "$BUILD/libdancecut.a" ] || { echo "cue_suite.sh: no built libdancecut.a in $BUILD; pass the build dir" >&2; exit 2; }
+shift $(( $# >= 1 ? 1 : 0 ))
+BIN=$BUILD/bench_cue_suite
+if [ ! -x "$BIN" ] || [ "$BUILD/libdancecut.a" -nt "$BIN" ] || [ "$SRC/bench/segment/cue_suite.cpp" -nt "$BIN" ]; then
+  c++ -std=c++20 -O2 -I"$SRC/include" $(pkg-config --cflags eigen3) "$SRC/bench/segment/cue_suite.cpp" "$BUILD/libdancecut.a" \
+    $(pkg-config --libs sndfile kissfft-float) -pthread -o "$BIN"
+fi
+exec "$BIN" "$@"

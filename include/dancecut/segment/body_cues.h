@@ -1,0 +1,57 @@
+// Per-count cues of the whole body for the `dancecut` method (docs/segmentation.md section 4):
+// what the feet, the level, the facing, the travel and the isolations do in each count, and how
+// much that changes from the counts before a count to the counts after it.
+//
+// Each cue is a value per count interval [k, k + 1) in body or beat units:
+//   level        mean hip height above the floor, leg lengths
+//   heading      mean facing, degrees (unwrapped)
+//   travel       the hips' floor displacement over the count, body heights per count (2-D)
+//   sway / twist / tilt   peak-to-peak hip sway (leg lengths), chest twist and head tilt (degrees)
+//   kick         highest toe over the count, leg lengths
+//   foot rhythm  the toe speeds' Fourier components on the count phase: both feet at 1/2, 1 and 2
+//                cycles a count (every other count, every count or on the "and", half counts) and
+//                left minus right at 1/2 a cycle (which foot leads), leg lengths/s; the mean speed
+// A change at count k compares the mean over the `body_window_counts` counts before k with the
+// mean over those after (a whole period of a 2-count figure on each side, so a repeating figure
+// is no change), divided by that cue's step: a change of one step is what one kind of change
+// must show to make a boundary on its own. Steps are in segment_options (and the parameter block).
+// A leading-foot switch (the same foot landing twice in a row on consecutive steps) is an event.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "dancecut/core/error.h"
+#include "dancecut/features/feature_set.h"
+#include "dancecut/segment/count_grid.h"
+
+namespace dancecut {
+
+struct segment_options;
+
+// The kinds of body change scored (bits; the boundary cues cue_level... in segmentation.h).
+struct body_cue_values {
+  // Per count interval k (size = counts - 1; NaN where nothing was analysed).
+  std::vector<double> level_leg, heading_deg, travel_a_body, travel_b_body, sway_leg, twist_deg, tilt_deg,
+      kick_leg, step_beat_leg_per_s, step_phase_deg;
+  // Per count k (size = counts): the change ratios (value change / step) and the events.
+  std::vector<double> level_change, turn_change, travel_change, isolation_change, footwork_change;
+  std::vector<std::uint8_t> lead_switch;  // 1: the foot landing at k also made the step before
+  // The score each count gets from the body cues (segment_options::body_cue_weight times the
+  // ratios above their dead zone, summed, plus the lead-switch weight).
+  std::vector<double> score;
+};
+
+// The boundary cue bits (segmentation.h: cue_level ... cue_footwork) of count k: each kind whose
+// change reaches one step (the lead switch counts as footwork).
+std::uint32_t body_cue_bits(const body_cue_values& c, std::size_t k);
+
+// Fails with error_code::value naming the option when a body cue option is out of range (steps
+// must be > 0, the window 1..16 counts, the dead zone in [0, 1)).
+status check_body_cue_options(const segment_options& o);
+
+// Computes the cue values, changes and scores on the grid.
+body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, const segment_options& o);
+
+}  // namespace dancecut

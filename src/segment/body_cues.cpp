@@ -1,0 +1,256 @@
+#include "dancecut/segment/body_cues.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <utility>
+
+#include "dancecut/segment/segmentation.h"
+
+namespace dancecut {
+
+namespace {
+
+constexpr double k_nan = std::numeric_limits<double>::quiet_NaN();
+
+struct interval {
+  std::size_t b = 0, e = 0;  // frames [b, e)
+};
+
+double mean_of(const std::vector<double>& x, interval r) {
+  double s = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = r.b; i < r.e; ++i)
+    if (std::isfinite(x[i])) s += x[i], ++n;
+  return n ? s / static_cast<double>(n) : k_nan;
+}
+
+double range_of(const std::vector<double>& x, interval r) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t i = r.b; i < r.e; ++i)
+    if (std::isfinite(x[i])) lo = std::min(lo, x[i]), hi = std::max(hi, x[i]);
+  return hi >= lo ? hi - lo : k_nan;
+}
+
+double max_of(const std::vector<double>& x, interval r) {
+  double hi = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = r.b; i < r.e; ++i)
+    if (std::isfinite(x[i])) hi = std::max(hi, x[i]);
+  return std::isfinite(hi) ? hi : k_nan;
+}
+
+double last_finite(const std::vector<double>& x, interval r, bool from_end) {
+  if (r.e <= r.b) return k_nan;
+  for (std::size_t j = 0; j < r.e - r.b; ++j) {
+    const double v = x[from_end ? r.e - 1 - j : r.b + j];
+    if (std::isfinite(v)) return v;
+  }
+  return k_nan;
+}
+
+// Mean of v over the intervals [from, to) that are finite.
+double window_mean(const std::vector<double>& v, std::size_t from, std::size_t to) {
+  double s = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = from; i < to && i < v.size(); ++i)
+    if (std::isfinite(v[i])) s += v[i], ++n;
+  return n ? s / static_cast<double>(n) : k_nan;
+}
+
+}  // namespace
+
+std::uint32_t body_cue_bits(const body_cue_values& c, std::size_t k) {
+  if (k >= c.score.size()) return 0;
+  std::uint32_t bits = 0;
+  if (c.level_change[k] >= 1.0) bits |= cue_level;
+  if (c.turn_change[k] >= 1.0) bits |= cue_turn;
+  if (c.travel_change[k] >= 1.0) bits |= cue_travel;
+  if (c.isolation_change[k] >= 1.0) bits |= cue_isolation;
+  if (c.footwork_change[k] >= 1.0 || c.lead_switch[k]) bits |= cue_footwork;
+  return bits;
+}
+
+status check_body_cue_options(const segment_options& o) {
+  const auto bad = [](const char* what, double v, const char* expected) -> status {
+    return make_error(error_code::value, std::string("segment option ") + what + " = " + std::to_string(v) +
+                                             ": expected " + expected);
+  };
+  if (o.body_window_counts < 1 || o.body_window_counts > 16)
+    return bad("body_window_counts", o.body_window_counts, "1 to 16 counts");
+  const std::pair<const char*, double> steps[] = {
+      {"level_step_leg", o.level_step_leg},
+      {"turn_step_deg", o.turn_step_deg},
+      {"travel_step_body_per_count", o.travel_step_body_per_count},
+      {"sway_step_leg", o.sway_step_leg},
+      {"twist_step_deg", o.twist_step_deg},
+      {"tilt_step_deg", o.tilt_step_deg},
+      {"kick_step_leg", o.kick_step_leg},
+      {"foot_rhythm_step_leg_per_s", o.foot_rhythm_step_leg_per_s}};
+  for (const auto& [name, v] : steps)
+    if (!(v > 0.0) || !std::isfinite(v)) return bad(name, v, "a step > 0 in its unit");
+  if (!(o.body_dead_zone >= 0.0 && o.body_dead_zone < 1.0))
+    return bad("body_dead_zone", o.body_dead_zone, "0 to 1 (exclusive)");
+  if (!(o.body_cue_weight >= 0.0) || !std::isfinite(o.body_cue_weight))
+    return bad("body_cue_weight", o.body_cue_weight, ">= 0");
+  if (!(o.body_cue_cap >= 0.0) || !std::isfinite(o.body_cue_cap))
+    return bad("body_cue_cap", o.body_cue_cap, ">= 0");
+  if (!std::isfinite(o.lead_switch_weight))
+    return bad("lead_switch_weight", o.lead_switch_weight, "a finite score");
+  return ok_status();
+}
+
+body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, const segment_options& o) {
+  body_cue_values c;
+  const std::size_t K = grid.size();
+  if (K < 2) return c;
+  const std::size_t I = K - 1;
+  for (auto* v : {&c.level_leg, &c.heading_deg, &c.travel_a_body, &c.travel_b_body, &c.sway_leg, &c.twist_deg,
+                  &c.tilt_deg, &c.kick_leg, &c.step_beat_leg_per_s, &c.step_phase_deg})
+    v->assign(I, k_nan);
+  for (auto* v :
+       {&c.level_change, &c.turn_change, &c.travel_change, &c.isolation_change, &c.footwork_change, &c.score})
+    v->assign(K, 0.0);
+  c.lead_switch.assign(K, 0);
+  const body_signals& s = f.body_motion;
+  if (s.hip_height_leg.size() != f.num_frames) return c;
+
+  // All landings of both feet, as (time in counts, foot); a landing of both feet within the
+  // merge tolerance is one landing of foot 2.
+  struct hit {
+    double at;  // fractional count
+    int foot;
+  };
+  std::vector<hit> hits;
+  const auto frac_count = [&](std::size_t frame) {
+    const double t = static_cast<double>(frame) * f.frame_time_s;
+    const std::size_t k = std::min(grid.nearest_count(t), K - 1);
+    const double b = grid.beat_s(k);
+    return static_cast<double>(k) + (t - grid.time_s(k)) / b;
+  };
+  for (int foot = 0; foot < 2; ++foot)
+    for (std::size_t l : (foot == 0 ? f.left_foot.landings : f.right_foot.landings))
+      hits.push_back({frac_count(l), foot});
+  std::sort(hits.begin(), hits.end(), [](const hit& a, const hit& b) { return a.at < b.at; });
+  std::vector<hit> merged;
+  for (const hit& h : hits) {
+    if (!merged.empty() && h.at - merged.back().at <= o.landing_merge_beats && merged.back().foot != h.foot) {
+      merged.back().foot = 2;
+      continue;
+    }
+    merged.push_back(h);
+  }
+
+  // Per count interval: means, ranges, and the foot rhythm's Fourier components on the count
+  // phase u (fractional count): the toe speeds of both feet at 1/2, 1 and 2 cycles a count and
+  // their difference (left - right) at 1/2 cycle a count (which foot leads).
+  std::vector<std::complex<double>> half(I), one(I), two(I), lead(I);
+  std::vector<double> activity(I, k_nan);
+  for (std::size_t k = 0; k < I; ++k) {
+    const auto fb = std::max<std::int64_t>(grid.frame(k), static_cast<std::int64_t>(f.first_frame));
+    const auto fe = std::max<std::int64_t>(grid.frame(k + 1), 0);
+    if (fe <= fb) continue;
+    const interval r{static_cast<std::size_t>(fb), static_cast<std::size_t>(fe)};
+    c.level_leg[k] = mean_of(s.hip_height_leg, r);
+    c.heading_deg[k] = mean_of(s.heading_deg, r);
+    const interval whole{r.b, std::min(r.e + 1, f.num_frames)};  // up to the next count's frame
+    const double da = last_finite(s.floor_a_body, whole, true) - last_finite(s.floor_a_body, whole, false);
+    const double db = last_finite(s.floor_b_body, whole, true) - last_finite(s.floor_b_body, whole, false);
+    c.travel_a_body[k] = da;
+    c.travel_b_body[k] = db;
+    // Hip sway: the hips' position along the hip line, less the count's straight-line travel.
+    {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      const double n = static_cast<double>(whole.e - whole.b - 1);
+      for (std::size_t i = whole.b; i < whole.e; ++i) {
+        const double h = s.heading_deg[i] * std::numbers::pi / 180.0;
+        if (!std::isfinite(h) || !std::isfinite(s.floor_a_body[i])) continue;
+        const double w = n > 0 ? static_cast<double>(i - whole.b) / n : 0.0;
+        const double pa = s.floor_a_body[i] - s.floor_a_body[whole.b] - w * da;
+        const double pb = s.floor_b_body[i] - s.floor_b_body[whole.b] - w * db;
+        const double lateral = (pa * std::sin(h) + pb * std::cos(h)) * f.body.height / f.body.leg_length;
+        lo = std::min(lo, lateral), hi = std::max(hi, lateral);
+      }
+      c.sway_leg[k] = hi >= lo ? hi - lo : k_nan;
+    }
+    c.twist_deg[k] = range_of(s.chest_twist_deg, r);
+    c.tilt_deg[k] = range_of(s.head_tilt_deg, r);
+    c.kick_leg[k] = std::max(max_of(f.left_foot.height_leg, r), max_of(f.right_foot.height_leg, r));
+    double act = 0.0;
+    std::size_t used = 0;
+    for (std::size_t i = r.b; i < r.e; ++i) {
+      const double l = f.left_foot.speed_leg_per_s[i], rr = f.right_foot.speed_leg_per_s[i];
+      if (!std::isfinite(l) || !std::isfinite(rr)) continue;
+      const double u = static_cast<double>(k) +
+                       (static_cast<double>(i) * f.frame_time_s - grid.time_s(k)) / grid.beat_s(k);
+      const double ph = 2.0 * std::numbers::pi * u;
+      half[k] += (l + rr) * std::polar(1.0, -0.5 * ph);
+      one[k] += (l + rr) * std::polar(1.0, -ph);
+      two[k] += (l + rr) * std::polar(1.0, -2.0 * ph);
+      lead[k] += (l - rr) * std::polar(1.0, -0.5 * ph);
+      act += l + rr;
+      ++used;
+    }
+    if (used) {
+      const double inv = 1.0 / static_cast<double>(used);
+      half[k] *= inv, one[k] *= inv, two[k] *= inv, lead[k] *= inv;
+      activity[k] = act * inv;
+    }
+    c.step_beat_leg_per_s[k] = std::abs(one[k]);
+    c.step_phase_deg[k] = std::arg(one[k]) * 180.0 / std::numbers::pi;
+  }
+
+  // Changes: the window before count k against the window after it.
+  const auto W = static_cast<std::size_t>(std::max(1, o.body_window_counts));
+  const auto change = [&](const std::vector<double>& v, std::size_t k) {
+    const std::size_t from = k >= W ? k - W : 0;
+    const double a = window_mean(v, from, k), b = window_mean(v, k, std::min(I, k + W));
+    return std::isfinite(a) && std::isfinite(b) ? std::abs(b - a) : 0.0;
+  };
+  const auto cchange = [&](const std::vector<std::complex<double>>& v, std::size_t k) {
+    const std::size_t from = k >= W ? k - W : 0, to = std::min(I, k + W);
+    if (from >= k || to <= k) return 0.0;
+    std::complex<double> a, b;
+    for (std::size_t i = from; i < k; ++i) a += v[i];
+    for (std::size_t i = k; i < to; ++i) b += v[i];
+    return std::abs(b / static_cast<double>(to - k) - a / static_cast<double>(k - from));
+  };
+  for (std::size_t k = 1; k < I; ++k) {
+    c.level_change[k] = change(c.level_leg, k) / o.level_step_leg;
+    c.turn_change[k] = change(c.heading_deg, k) / o.turn_step_deg;
+    const double ta = change(c.travel_a_body, k), tb = change(c.travel_b_body, k);
+    c.travel_change[k] = std::hypot(ta, tb) / o.travel_step_body_per_count;
+    c.isolation_change[k] =
+        std::max({change(c.sway_leg, k) / o.sway_step_leg, change(c.twist_deg, k) / o.twist_step_deg,
+                  change(c.tilt_deg, k) / o.tilt_step_deg});
+    c.footwork_change[k] = std::max(
+        {change(c.kick_leg, k) / o.kick_step_leg, change(activity, k) / o.foot_rhythm_step_leg_per_s,
+         cchange(half, k) / o.foot_rhythm_step_leg_per_s, cchange(one, k) / o.foot_rhythm_step_leg_per_s,
+         cchange(two, k) / o.foot_rhythm_step_leg_per_s, cchange(lead, k) / o.foot_rhythm_step_leg_per_s});
+  }
+  // Leading-foot switch: a single-foot landing near count k whose previous landing, at most
+  // 1.25 counts before, was by the same single foot.
+  for (std::size_t i = 1; i < merged.size(); ++i) {
+    const hit& h = merged[i];
+    const hit& p = merged[i - 1];
+    if (h.foot == 2 || p.foot != h.foot || h.at - p.at > 1.25) continue;
+    const double nearest = std::round(h.at);
+    if (std::abs(h.at - nearest) > o.beta_beats || nearest < 0.0 || nearest >= static_cast<double>(K))
+      continue;
+    c.lead_switch[static_cast<std::size_t>(nearest)] = 1;
+  }
+  const auto part = [&](double ratio) {
+    return o.body_cue_weight *
+           std::clamp((ratio - o.body_dead_zone) / (1.0 - o.body_dead_zone), 0.0, o.body_cue_cap);
+  };
+  for (std::size_t k = 0; k < K; ++k) {
+    c.score[k] = part(c.level_change[k]) + part(c.turn_change[k]) + part(c.travel_change[k]) +
+                 part(c.isolation_change[k]) + part(c.footwork_change[k]) +
+                 (c.lead_switch[k] ? o.lead_switch_weight : 0.0);
+  }
+  return c;
+}
+
+}  // namespace dancecut
