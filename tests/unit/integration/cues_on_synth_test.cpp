@@ -66,11 +66,11 @@ void expect_floors(const synth_suite& s, double kind_floor, double weak_floor, d
 }
 
 TEST(CuesOnSynth, HeldOutSeedsFindEveryKindOfChange) {
-  expect_floors(suite(move_family::wide, 1, 16, 1.0, 0.05, 0.0), 0.75, 0.15, 0.85);
+  expect_floors(suite(move_family::wide, 1, 24, 1.0, 0.05, 0.0), 0.75, 0.15, 0.85);
 }
 
 TEST(CuesOnSynth, HeldOutMoveFamilyFindsEveryKindOfChange) {
-  expect_floors(suite(move_family::wide_b, 1, 16, 1.0, 0.05, 0.0), 0.75, 0.15, 0.83);
+  expect_floors(suite(move_family::wide_b, 1, 24, 1.0, 0.05, 0.0), 0.75, 0.15, 0.83);
 }
 
 TEST(CuesOnSynth, HeavyNoiseKeepsF1) {
