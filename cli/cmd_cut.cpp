@@ -5,13 +5,13 @@
 #include <memory>
 #include <string>
 
-
 #include "common.h"
 #include "dancecut/bvh/reader.h"
 #include "dancecut/export/clips.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/report.h"
 #include "dancecut/segment/segmentation.h"
+#include "segments_option.h"
 #include "tempo_options.h"
 
 namespace dancecut::cli {
@@ -25,18 +25,21 @@ struct cut_cli {
   analysis_options analysis;
   method_options methods;
   clip_options clips;
+  std::string segments_path;
   long long pad = 0;  // --pad, checked before use
   bool quiet = false;
 };
 
 void run_cut(cut_cli& o) {
   if (o.pad < 0 || o.pad > 100000) {
-    die_usage("--pad is " + std::to_string(o.pad) + " frames; expected 0 to 100000 frames added on each side");
+    die_usage("--pad is " + std::to_string(o.pad) +
+              " frames; expected 0 to 100000 frames added on each side");
   }
   o.clips.pad_frames = static_cast<std::size_t>(o.pad);
   (void)parse_method(o.methods.method_name);  // a bad name fails before the analysis
-  const analysed_dance d = analyse_dance(o.path, o.analysis, o.tempo);
-  const segmentation s = segment_dance(d, o.methods);
+  const segmented_dance given = analyse_and_segment(o.path, o.analysis, o.tempo, o.methods, o.segments_path);
+  const analysed_dance& d = given.dance;
+  const segmentation& s = given.seg;
   const motion& m = d.m;
   const resolved_tempo& tempo = d.tempo;
   o.clips.joints = d.mapping_or_null();
@@ -45,14 +48,16 @@ void run_cut(cut_cli& o) {
   info.tempo_source = tempo.source.description;
   info.generator = std::string("dancecut ") + version_string() + " cut";
   // The same parameter block as `dancecut segment --format json`, so every threshold used is on record.
-  info.parameters_json = segmentation_parameters_json(d.features, s);
+  info.parameters_json = given.parameters_json;
   const std::vector<clip> written = unwrap(write_clips(o.output_dir, m, tempo.grid, s, o.clips, info));
   if (!o.quiet) {
     std::cout << "wrote " << written.size() << " clips and index.json to " << o.output_dir << " ("
-              << tempo.source.description << ", method " << method_name(s.which) << ")\n";
+              << tempo.source.description
+              << (given.given ? std::string() : ", method " + std::string(method_name(s.which))) << ")\n";
     for (const clip& c : written) {
       std::cout << "  " << c.file_name << "  " << c.start_label << "-" << c.end_label << "  frames "
-                << c.source_frames.begin << "-" << c.source_frames.end - 1 << "  " << c.num_frames << " frames\n";
+                << c.source_frames.begin << "-" << c.source_frames.end - 1 << "  " << c.num_frames
+                << " frames\n";
     }
   }
 }
@@ -66,11 +71,14 @@ void register_cut(CLI::App& app) {
   add_tempo_options(*sub, o->tempo);
   add_method_options(*sub, o->methods);
   add_analysis_options(*sub, o->analysis);
+  add_segments_option(*sub, o->segments_path);
   // Here --include-reference-pose means: keep the T-pose frame in every clip. The analysis always
   // leaves it out, as `segment` does by default, so the cut matches `dancecut segment`.
   if (CLI::Option* shared = sub->get_option_no_throw("--include-reference-pose")) sub->remove_option(shared);
-  sub->add_option("-o,--output", o->output_dir, "Folder for the clips and index.json (created if missing)")->required();
-  sub->add_option("--pad", o->pad, "Frames added on each side of every clip, for blending (clamped to the motion)")
+  sub->add_option("-o,--output", o->output_dir, "Folder for the clips and index.json (created if missing)")
+      ->required();
+  sub->add_option("--pad", o->pad,
+                  "Frames added on each side of every clip, for blending (clamped to the motion)")
       ->default_val(0);
   sub->add_flag("--reroot", o->clips.reroot,
                 "Move each clip to the origin facing +Z (Y up) at its first frame, so clips can be chained");

@@ -8,9 +8,8 @@
 #include <fstream>
 #include <iomanip>
 #include <memory>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "common.h"
 #include "dancecut/bvh/reader.h"
@@ -19,6 +18,7 @@
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
 #include "dancecut/segment/segmentation.h"
+#include "dancecut/segment/segments_json.h"
 #include "tempo_options.h"
 
 namespace dancecut::cli {
@@ -57,7 +57,8 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 
 bool looks_like_bvh(const std::string& path) {
   std::string lower = path;
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ends_with(lower, ".bvh")) return true;
   if (ends_with(lower, ".json")) return false;
   std::ifstream in(path);
@@ -86,7 +87,8 @@ std::vector<method> parse_methods(const std::string& spec) {
 std::vector<truth_level> levels_for(const truth_file& t, const std::string& level) {
   if (!t.annotated) {
     if (!level.empty() && level != "all")
-      die_usage("--level " + level + " needs an annotated CSV truth; " + t.source + " is a list of boundaries");
+      die_usage("--level " + level + " needs an annotated CSV truth; " + t.source +
+                " is a list of boundaries");
     return {truth_level::all};
   }
   if (level.empty() || level == "all") return {truth_level::all};
@@ -104,13 +106,8 @@ std::string fixed(double v, int decimals) {
   return s.str();
 }
 
-error json_error(const std::string& path, const std::string& what) {
-  error e = make_error(error_code::syntax, what);
-  e.file = path;
-  return e;
-}
-
-// Reads a `dancecut segment --format json` file: its method, boundaries, and the grid it used.
+// A `dancecut segment --format json` file (or one saved by `view --edit`): its method, its
+// boundaries, and the grid to score them on (--bpm/--start or --beats when given, else the file's).
 struct prediction_file {
   std::string method;
   std::vector<boundary_point> boundaries;
@@ -118,101 +115,63 @@ struct prediction_file {
 };
 
 prediction_file read_prediction(const std::string& path, const tempo_options& tempo) {
-  std::ifstream in(path);
-  if (!in) {
-    error e = make_error(error_code::io, "cannot open the prediction file for reading");
-    e.file = path;
-    die(e);
-  }
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& ex) {
-    die(json_error(path, std::string("not valid JSON (") + ex.what() + "); expected the output of dancecut segment --format json"));
-  }
-  if (!j.is_object() || !j.contains("boundaries") || !j["boundaries"].is_array()) {
-    die(json_error(path, "no \"boundaries\" array; expected the output of dancecut segment --format json"));
-  }
+  const segments_document doc = unwrap(read_segments_file(path));
   prediction_file p;
-  p.method = j.contains("method") && j["method"].is_string() ? j["method"].get<std::string>() : path;
-  std::size_t i = 0;
-  for (const auto& b : j["boundaries"]) {
-    if (!b.is_object() || !b.contains("count") || !b["count"].is_number_integer()) {
-      die(json_error(path, "boundaries[" + std::to_string(i) + "] has no integer \"count\"; expected {\"count\": K, \"time_s\": T, ...}"));
-    }
-    boundary_point bp;
-    bp.count = b["count"].get<std::int64_t>();
-    bp.time_s = b.contains("time_s") && b["time_s"].is_number() ? b["time_s"].get<double>() : -1.0;
-    p.boundaries.push_back(bp);
-    ++i;
-  }
-  // The grid: --bpm/--start or --beats when given, else what the file says it used.
-  const auto& t = j.contains("tempo") && j["tempo"].is_object() ? j["tempo"] : nlohmann::json::object();
-  const auto& input = j.contains("input") && j["input"].is_object() ? j["input"] : nlohmann::json::object();
-  std::size_t counts = t.contains("counts") && t["counts"].is_number_unsigned() ? t["counts"].get<std::size_t>() : 0;
+  p.method = doc.method.empty() ? path : doc.method;
+  if (doc.edited()) p.method = "edited:" + p.method;
+  count_grid g;
   if (!tempo.beats_path.empty() || (tempo.bpm > 0.0 && tempo.start_s >= 0.0)) {
-    const double ft = input.value("frame_time_s", 0.0);
-    const std::size_t frames = input.value("frames", std::size_t{0});
-    if (ft <= 0.0 || frames == 0) die(json_error(path, "no input.frames / input.frame_time_s to build the --bpm/--beats grid on"));
-    const count_grid g = tempo.beats_path.empty()
-                             ? unwrap(count_grid::from_tempo(tempo.bpm, tempo.start_s, ft, frames, tempo.phrase))
-                             : unwrap(count_grid::from_beats(unwrap(read_beat_file(tempo.beats_path)), ft, frames, tempo.phrase));
-    p.grid.times_s = g.times_s();
-    p.grid.bpm = g.bpm();
+    if (doc.frame_time_s <= 0.0 || doc.frames == 0) {
+      error e = make_error(error_code::missing,
+                           "no input.frames / input.frame_time_s to build the --bpm/--beats grid on");
+      e.file = path;
+      die(e);
+    }
+    g = tempo.beats_path.empty() ? unwrap(count_grid::from_tempo(tempo.bpm, tempo.start_s, doc.frame_time_s,
+                                                                 doc.frames, tempo.phrase))
+                                 : unwrap(count_grid::from_beats(unwrap(read_beat_file(tempo.beats_path)),
+                                                                 doc.frame_time_s, doc.frames, tempo.phrase));
     p.grid.description = tempo.beats_path.empty() ? "--bpm/--start" : "--beats " + tempo.beats_path;
   } else {
-    std::vector<double> beats;
-    const std::string beats_file = t.value("beats_file", std::string());
-    const double ft = input.value("frame_time_s", 0.0);
-    const std::size_t frames = input.value("frames", std::size_t{0});
-    if (!beats_file.empty() && ft > 0.0 && frames > 0) {
-      auto b = read_beat_file(beats_file);
-      if (b) {
-        auto g = count_grid::from_beats(*b, ft, frames, t.value("phrase_length", 8), t.value("phrase_offset", 0));
-        if (g) {
-          p.grid.times_s = g->times_s();
-          p.grid.bpm = g->bpm();
-          p.grid.description = "beats file " + beats_file + " (from " + path + ")";
-        }
-      }
-    }
-    if (p.grid.times_s.empty()) {
-      const double bpm = t.value("mean_bpm", t.value("bpm", 0.0));
-      if (!t.contains("start_s") || bpm <= 0.0 || counts == 0) {
-        die(json_error(path, "no tempo block (tempo.start_s, tempo.mean_bpm, tempo.counts); give --bpm and --start"));
-      }
-      const double start = t["start_s"].get<double>();
-      for (std::size_t k = 0; k < counts; ++k) p.grid.times_s.push_back(start + static_cast<double>(k) * 60.0 / bpm);
-      p.grid.bpm = bpm;
-      p.grid.description = fixed(bpm, 3) + " BPM from " + fixed(start, 3) + " s (" + path + ")";
-    }
+    g = unwrap(segments_grid(doc));
+    p.grid.description =
+        (doc.count_times_s.empty() ? fixed(g.bpm(), 3) + " BPM from " + fixed(g.time_s(0), 3) + " s"
+                                   : std::to_string(g.size()) + " counts") +
+        " (" + path + ")";
   }
-  for (boundary_point& b : p.boundaries) {
-    if (b.count < 0 || b.count >= static_cast<std::int64_t>(p.grid.times_s.size())) {
-      die(json_error(path, "boundary count " + std::to_string(b.count) + " is outside the grid's counts 0.." +
-                               std::to_string(p.grid.times_s.size() - 1)));
+  p.grid.times_s = g.times_s();
+  p.grid.bpm = g.bpm();
+  for (const segments_boundary& b : doc.boundaries) {
+    if (b.count >= g.size()) {
+      error e = make_error(error_code::range, "boundary count " + std::to_string(b.count) +
+                                                  " is outside the grid's counts 0.." +
+                                                  std::to_string(g.size() - 1));
+      e.file = path;
+      die(e);
     }
-    if (b.time_s < 0.0) b.time_s = p.grid.times_s[static_cast<std::size_t>(b.count)];
+    p.boundaries.push_back({static_cast<std::int64_t>(b.count), g.time_s(b.count)});
   }
   return p;
 }
 
-void write_text(std::ostream& out, const truth_file& truth, const grid_info& grid, const std::vector<scored>& rows,
-                const eval_tolerances& tol) {
+void write_text(std::ostream& out, const truth_file& truth, const grid_info& grid,
+                const std::vector<scored>& rows, const eval_tolerances& tol) {
   out << "truth: " << truth.source << " ("
       << (truth.annotated ? std::to_string(truth.annotators.size()) + " annotators, CSV" : "list") << ")\n";
-  out << "grid: " << grid.description << ", " << grid.times_s.size() << " counts (0.." << grid.times_s.size() - 1 << ")\n";
+  out << "grid: " << grid.description << ", " << grid.times_s.size() << " counts (0.."
+      << grid.times_s.size() - 1 << ")\n";
   if (!rows.empty() && rows.front().ev.trimmed) {
-    out << "the first count (" << rows.front().ev.first_count << ") and the last count (" << rows.front().ev.last_count
-        << ") are left out of the score: every segmentation has them\n";
+    out << "the first count (" << rows.front().ev.first_count << ") and the last count ("
+        << rows.front().ev.last_count << ") are left out of the score: every segmentation has them\n";
   }
   out << "matching: one-to-one, maximal (as mir_eval.segment.detection); P = precision, R = recall\n\n";
   std::ostringstream head1, head2;
   head1 << std::left << std::setw(18) << "" << std::setw(9) << "" << std::setw(12) << "";
   head2 << std::left << std::setw(18) << "method" << std::setw(9) << "level" << std::setw(12) << "truth/pred";
   for (const tolerance_result& r : rows.front().ev.results) {
-    std::string name = r.unit == "count" ? (r.value == 0 ? "exact count" : "+-" + fixed(r.value, 0) + " count")
-                                         : "+-" + fixed(r.value, r.value == static_cast<int>(r.value) ? 0 : 1) + " s";
+    std::string name = r.unit == "count"
+                           ? (r.value == 0 ? "exact count" : "+-" + fixed(r.value, 0) + " count")
+                           : "+-" + fixed(r.value, r.value == static_cast<int>(r.value) ? 0 : 1) + " s";
     head1 << std::setw(19) << name;
     head2 << std::setw(19) << "P     R     F1";
   }
@@ -220,7 +179,8 @@ void write_text(std::ostream& out, const truth_file& truth, const grid_info& gri
   for (const scored& s : rows) {
     std::ostringstream line;
     line << std::left << std::setw(18) << s.method << std::setw(9) << (s.level.empty() ? "-" : s.level)
-         << std::setw(12) << (std::to_string(s.ev.truth.size()) + "/" + std::to_string(s.ev.predicted.size()));
+         << std::setw(12)
+         << (std::to_string(s.ev.truth.size()) + "/" + std::to_string(s.ev.predicted.size()));
     for (const tolerance_result& r : s.ev.results) {
       line << std::setw(19)
            << (fixed(r.score.precision, 3) + " " + fixed(r.score.recall, 3) + " " + fixed(r.score.f1, 3));
@@ -230,8 +190,8 @@ void write_text(std::ostream& out, const truth_file& truth, const grid_info& gri
   (void)tol;
 }
 
-void write_json(std::ostream& out, const truth_file& truth, const grid_info& grid, const std::vector<scored>& rows,
-                const eval_tolerances& tol) {
+void write_json(std::ostream& out, const truth_file& truth, const grid_info& grid,
+                const std::vector<scored>& rows, const eval_tolerances& tol) {
   nlohmann::ordered_json j;
   j["format"] = "dancecut-eval";
   j["version"] = 1;
@@ -244,15 +204,19 @@ void write_json(std::ostream& out, const truth_file& truth, const grid_info& gri
                {"start_s", grid.times_s.empty() ? 0.0 : grid.times_s.front()}};
   nlohmann::ordered_json left_out = nlohmann::ordered_json::array();
   if (tol.trim_ends && !rows.empty()) left_out = {rows.front().ev.first_count, rows.front().ev.last_count};
-  j["trim"] = {{"left_out_counts", left_out},
-               {"note", tol.trim_ends ? "the first and last count of the grid are left out of truth and predictions: "
-                                        "every segmentation has them"
-                                      : "nothing left out (--no-trim)"}};
+  j["trim"] = {
+      {"left_out_counts", left_out},
+      {"note", tol.trim_ends ? "the first and last count of the grid are left out of truth and predictions: "
+                               "every segmentation has them"
+                             : "nothing left out (--no-trim)"}};
   auto tols = nlohmann::ordered_json::array();
-  for (int c : tol.counts) tols.push_back({{"name", count_tolerance_name(c)}, {"unit", "count"}, {"value", c}});
+  for (int c : tol.counts)
+    tols.push_back({{"name", count_tolerance_name(c)}, {"unit", "count"}, {"value", c}});
   for (double w : tol.windows_s) tols.push_back({{"name", time_window_name(w)}, {"unit", "s"}, {"value", w}});
   j["tolerances"] = tols;
-  j["matching"] = "one-to-one maximum matching within the tolerance, |truth - prediction| <= tolerance (mir_eval.segment.detection)";
+  j["matching"] =
+      "one-to-one maximum matching within the tolerance, |truth - prediction| <= tolerance "
+      "(mir_eval.segment.detection)";
   auto res = nlohmann::ordered_json::array();
   for (const scored& s : rows) {
     nlohmann::ordered_json r;
@@ -263,7 +227,10 @@ void write_json(std::ostream& out, const truth_file& truth, const grid_info& gri
     r["num_predicted"] = s.ev.predicted.size();
     nlohmann::ordered_json sc;
     for (const tolerance_result& t : s.ev.results) {
-      sc[t.name] = {{"precision", t.score.precision}, {"recall", t.score.recall}, {"f1", t.score.f1}, {"hits", t.score.hits}};
+      sc[t.name] = {{"precision", t.score.precision},
+                    {"recall", t.score.recall},
+                    {"f1", t.score.f1},
+                    {"hits", t.score.hits}};
     }
     r["scores"] = sc;
     r["missed_counts"] = s.ev.missed;
@@ -277,7 +244,8 @@ void write_json(std::ostream& out, const truth_file& truth, const grid_info& gri
 void run_eval(const eval_cli& o) {
   std::string format = o.format;
   if (format.empty()) format = ends_with(o.output, ".json") ? "json" : "text";
-  if (format != "text" && format != "json") die_usage("unknown --format \"" + format + "\"; expected text or json");
+  if (format != "text" && format != "json")
+    die_usage("unknown --format \"" + format + "\"; expected text or json");
   if (o.inputs.empty()) die_usage("nothing to score; give PRED.json files, or one FILE.bvh with --method");
   const truth_file truth = unwrap(read_truth_file(o.truth_path));
   const std::vector<truth_level> levels = levels_for(truth, o.level);
@@ -286,8 +254,8 @@ void run_eval(const eval_cli& o) {
 
   std::vector<scored> rows;
   grid_info grid;
-  auto score_all = [&](const std::string& method, const std::string& input, const std::vector<boundary_point>& pred,
-                       const grid_info& g) {
+  auto score_all = [&](const std::string& method, const std::string& input,
+                       const std::vector<boundary_point>& pred, const grid_info& g) {
     for (truth_level l : levels) {
       const std::vector<truth_entry> entries = truth.boundaries(l);
       const std::vector<boundary_point> t = unwrap(resolve_truth(entries, g.times_s, truth.source));
@@ -302,7 +270,9 @@ void run_eval(const eval_cli& o) {
 
   const bool bvh = looks_like_bvh(o.inputs.front());
   if (bvh) {
-    if (o.inputs.size() != 1) die_usage("give one BVH file (or several segment JSON files), not " + std::to_string(o.inputs.size()) + " inputs");
+    if (o.inputs.size() != 1)
+      die_usage("give one BVH file (or several segment JSON files), not " + std::to_string(o.inputs.size()) +
+                " inputs");
     const analysed_dance d = analyse_dance(o.inputs.front(), o.analysis, o.tempo);
     const feature_set& f = d.features;
     const resolved_tempo& tempo = d.tempo;
@@ -319,15 +289,18 @@ void run_eval(const eval_cli& o) {
     }
   } else {
     for (const std::string& path : o.inputs) {
-      if (looks_like_bvh(path)) die_usage("mixing BVH and JSON inputs: " + path + "; score one BVH or several JSON files");
+      if (looks_like_bvh(path))
+        die_usage("mixing BVH and JSON inputs: " + path + "; score one BVH or several JSON files");
       const prediction_file p = read_prediction(path, o.tempo);
       if (grid.times_s.empty()) grid = p.grid;
       score_all(p.method, path, p.boundaries, p.grid);
     }
   }
   write_output(o.output, [&](std::ostream& out) {
-    if (format == "json") write_json(out, truth, grid, rows, tol);
-    else write_text(out, truth, grid, rows, tol);
+    if (format == "json")
+      write_json(out, truth, grid, rows, tol);
+    else
+      write_text(out, truth, grid, rows, tol);
   });
 }
 
@@ -335,10 +308,13 @@ void run_eval(const eval_cli& o) {
 
 void register_eval(CLI::App& app) {
   auto o = std::make_shared<eval_cli>();
-  auto* sub = app.add_subcommand("eval", "Score segmentations against truth: precision, recall, F1 by count and by time");
-  sub->add_option("inputs", o->inputs, "dancecut segment JSON files, or one BVH file to segment with --method");
+  auto* sub = app.add_subcommand(
+      "eval", "Score segmentations against truth: precision, recall, F1 by count and by time");
+  sub->add_option("inputs", o->inputs,
+                  "dancecut segment JSON files, or one BVH file to segment with --method");
   sub->add_option("--truth", o->truth_path,
-                  "Truth: one count (or a time with an 's' suffix) per line, or a CSV with one 0/1 column per annotator")
+                  "Truth: one count (or a time with an 's' suffix) per line, or a CSV with one 0/1 column "
+                  "per annotator")
       ->required();
   sub->add_option("--level", o->level,
                   "For a CSV truth: all (every annotator, the default), majority, any, or every (all three)");

@@ -10,6 +10,7 @@
 #include "dancecut/plot/dance_plot.h"
 #include "dancecut/plot/figure.h"
 #include "dancecut/segment/segmentation.h"
+#include "segments_option.h"
 #include "tempo_options.h"
 
 namespace dancecut::cli {
@@ -23,6 +24,7 @@ struct plot_cli {
   analysis_options analysis;
   method_options methods;
   dance_plot_options plot;
+  std::string segments_path;
   bool quiet = false;
 };
 
@@ -36,8 +38,9 @@ void run_plot(const plot_cli& o) {
     die_usage("--count-px is " + std::to_string(o.plot.min_count_px) + " px; expected 4 to 400");
   }
   (void)parse_method(o.methods.method_name);  // a bad name fails before the analysis
-  const analysed_dance d = analyse_dance(o.path, o.analysis, o.tempo);
-  const segmentation s = segment_dance(d, o.methods);
+  const segmented_dance given = analyse_and_segment(o.path, o.analysis, o.tempo, o.methods, o.segments_path);
+  const analysed_dance& d = given.dance;
+  const segmentation& s = given.seg;
   const feature_set& f = d.features;
   const resolved_tempo& tempo = d.tempo;
   const figure fig = unwrap(dance_figure(f, &tempo.grid, &s, o.plot));
@@ -60,9 +63,12 @@ void register_plot(CLI::App& app) {
   add_tempo_options(*sub, o->tempo);
   add_method_options(*sub, o->methods);
   add_analysis_options(*sub, o->analysis);
-  sub->add_option("-o,--output", o->output, "Output image: .png, .svg or .pdf (chosen by the extension); written atomically")
+  add_segments_option(*sub, o->segments_path);
+  sub->add_option("-o,--output", o->output,
+                  "Output image: .png, .svg or .pdf (chosen by the extension); written atomically")
       ->required();
-  sub->add_option("--width", o->plot.width_px, "Image width in pixels (points for SVG/PDF)")->capture_default_str();
+  sub->add_option("--width", o->plot.width_px, "Image width in pixels (points for SVG/PDF)")
+      ->capture_default_str();
   sub->add_option("--count-px", o->plot.min_count_px,
                   "Narrowest width of one count in pixels; each row holds as many whole phrases as fit")
       ->capture_default_str();

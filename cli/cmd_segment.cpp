@@ -4,6 +4,7 @@
 
 #include "common.h"
 #include "dancecut/bvh/reader.h"
+#include "dancecut/core/content_hash.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/report.h"
 #include "dancecut/segment/segmentation.h"
@@ -41,7 +42,7 @@ void run_segment(const segment_cli& o) {
   const segmentation s = segment_dance(d, o.methods);
   const feature_set& f = d.features;
   const resolved_tempo& tempo = d.tempo;
-  const report_context ctx{o.path, tempo.source};
+  const report_context ctx{o.path, tempo.source, unwrap(file_content_hash(o.path))};
   write_output(o.output, [&](std::ostream& out) {
     if (format == "json") write_segmentation_json(out, s, f, tempo.grid, ctx);
     else if (format == "csv") write_segmentation_csv(out, s, tempo.grid);

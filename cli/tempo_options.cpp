@@ -173,13 +173,18 @@ const joint_mapping* load_mapping(const analysis_options& o, joint_mapping& stor
   return &storage;
 }
 
-analysed_dance analyse_dance(const std::string& path, const analysis_options& a, const tempo_options& t) {
+analysed_dance analyse_motion(const std::string& path, const analysis_options& a) {
   analysed_dance d;
   d.m = unwrap(read_bvh_file(path));
   joint_mapping storage;
   if (load_mapping(a, storage) != nullptr) d.mapping = std::move(storage);
   d.roles = find_body_roles(d.m.skeleton, d.mapping_or_null());
   d.features = unwrap(extract_features(d.m, a.features, &d.roles));
+  return d;
+}
+
+analysed_dance analyse_dance(const std::string& path, const analysis_options& a, const tempo_options& t) {
+  analysed_dance d = analyse_motion(path, a);
   d.tempo = resolve_tempo(t, d.m, d.mapping_or_null());
   return d;
 }

@@ -92,6 +92,8 @@ struct analysed_dance {
 // count grid with `t` (given or estimated). Dies (exit 2) with the reader's or the analysis's
 // message on failure.
 analysed_dance analyse_dance(const std::string& path, const analysis_options& a, const tempo_options& t);
+// The same without the count grid (d.tempo left empty): for boundaries given in a segments file.
+analysed_dance analyse_motion(const std::string& path, const analysis_options& a);
 
 // Segments an analysed dance with the --method options; dies (exit 2) on a bad method or value.
 segmentation segment_dance(const analysed_dance& d, const method_options& o);

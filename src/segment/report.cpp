@@ -95,6 +95,7 @@ void write_segmentation_json(std::ostream& out, const segmentation& s, const fea
   nlohmann::ordered_json j;
   j["format"] = k_segments_format;
   j["version"] = k_segments_format_version;
+  j["source"] = "automatic";
   j["input"] = {
       {"path", ctx.input_path},
       {"frames", f.num_frames},
@@ -107,6 +108,7 @@ void write_segmentation_json(std::ostream& out, const segmentation& s, const fea
       {"floor_height", f.floor_height},
       {"unit_guess", f.body.unit_guess},
   };
+  if (!ctx.content_hash.empty()) j["input"]["content_hash"] = ctx.content_hash;
   nlohmann::ordered_json tempo = {
       {"source", ctx.tempo.kind},
       {"description", ctx.tempo.description},
@@ -116,6 +118,7 @@ void write_segmentation_json(std::ostream& out, const segmentation& s, const fea
       {"counts", g.size()},
       {"phrase_length", g.phrase_length()},
       {"phrase_offset", g.phrase_offset()},
+      {"count_times_s", g.times_s()},
   };
   if (!ctx.tempo.beats_file.empty()) tempo["beats_file"] = ctx.tempo.beats_file;
   if (ctx.tempo.tempo_confidence) tempo["tempo_confidence"] = *ctx.tempo.tempo_confidence;

@@ -158,10 +158,27 @@ result<json> dancer_json(const view_dancer& d) {
     }
   }
   j["segments"] = segs;
+  j["content_hash"] = d.content_hash;
+  if (!d.segments_document.empty()) {
+    json doc = json::parse(d.segments_document, nullptr, false);
+    if (doc.is_discarded() || !doc.is_object()) {
+      return make_error(error_code::value, "view: the segments document of " + d.name + " is not a JSON object");
+    }
+    j["segments_document"] = std::move(doc);
+  }
   return j;
 }
 
 }  // namespace
+
+std::string_view view_mode_name(view_mode mode) {
+  switch (mode) {
+    case view_mode::view: return "view";
+    case view_mode::edit: return "edit";
+    case view_mode::annotate: return "annotate";
+  }
+  return "view";
+}
 
 result<view_positions> compute_view_positions(const motion& m, const body_roles& roles) {
   if (m.num_frames == 0) {
@@ -295,6 +312,9 @@ result<std::string> view_data_json(std::span<const view_dancer> dancers, const v
   j["version"] = 1;
   j["title"] = options.title;
   j["generator"] = options.generator;
+  j["mode"] = std::string(view_mode_name(options.mode));
+  j["annotator"] = options.annotator;
+  j["show_automatic"] = options.mode != view_mode::annotate || options.show_automatic;
   j["dancers"] = json::array();
   for (const view_dancer& d : dancers) {
     if (d.source_motion == nullptr) return make_error(error_code::usage, "view: dancer " + d.name + " has no motion");

@@ -30,6 +30,7 @@ struct tempo_source {
 struct report_context {
   std::string input_path;
   tempo_source tempo;
+  std::string content_hash;  // the input file's content hash (core/content_hash.h); not written when empty
 };
 
 // Text: a short header (input, tempo, method) and one line per segment: its number, counts,

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dancecut/core/error.h"
@@ -53,6 +54,11 @@ struct view_dancer {
   const segmentation* segments = nullptr;            // optional: no segments when null
   std::string tempo_source;                          // how the tempo was obtained, shown in the header
   const joint_mapping* joints = nullptr;             // optional --joints mapping for the body roles
+  std::string content_hash;                          // the take's content hash (core/content_hash.h), optional
+  // Optional: the dancecut-segments document of `segments` (docs/formats/segments-json.md), JSON
+  // text. The edit mode saves a copy of it with the edited boundaries, so the download has the
+  // same format, version, input, tempo and parameters as `dancecut segment --format json`.
+  std::string segments_document;
 };
 
 // A song embedded in the page.
@@ -69,9 +75,17 @@ struct view_audio {
 // message says what the first bytes were and what was expected).
 result<view_audio> read_view_audio(const std::filesystem::path& path, double offset_s = 0.0);
 
+// What the page is for: watching, fixing the cuts, or an annotator's own marks (docs/viewer.md).
+enum class view_mode { view, edit, annotate };
+// "view", "edit", "annotate".
+std::string_view view_mode_name(view_mode mode);
+
 struct view_page_options {
   std::string title;      // the page title; the dancers' names when empty
   std::string generator;  // e.g. "dancecut 0.1.0 view", shown in the header
+  view_mode mode = view_mode::view;
+  std::string annotator;         // annotate: the annotator's name, written into the truth file
+  bool show_automatic = true;    // annotate: show the automatic segments (off unless asked)
 };
 
 // True when this build embeds the bundled page (see cmake/viewer.cmake).
