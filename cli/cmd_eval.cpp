@@ -4,6 +4,7 @@
 //   dancecut eval --truth TRUTH PRED.json [PRED.json ...]       score `dancecut segment` JSON outputs
 //   dancecut eval FILE.bvh --truth TRUTH --bpm B --start S --method all   run the methods and score them
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -13,6 +14,8 @@
 
 #include "common.h"
 #include "dancecut/bvh/reader.h"
+#include "dancecut/core/content_hash.h"
+#include "dancecut/eval/annotators.h"
 #include "dancecut/eval/evaluate.h"
 #include "dancecut/eval/truth.h"
 #include "dancecut/features/feature_set.h"
@@ -27,8 +30,8 @@ namespace {
 
 struct eval_cli {
   std::vector<std::string> inputs;
-  std::string truth_path;
-  std::string level = "";  // all, majority, any, every (default: all for a CSV)
+  std::vector<std::string> truth_paths;  // one per annotator (several are merged)
+  std::string level = "";                // all, majority, any, every (default: all for a CSV)
   std::string format;
   std::string output;
   tempo_options tempo;
@@ -84,8 +87,8 @@ std::vector<method> parse_methods(const std::string& spec) {
   return out;
 }
 
-std::vector<truth_level> levels_for(const truth_file& t, const std::string& level) {
-  if (!t.annotated) {
+std::vector<truth_level> levels_for(const truth_file& t, bool merged, const std::string& level) {
+  if (!t.annotated && !merged) {
     if (!level.empty() && level != "all")
       die_usage("--level " + level + " needs an annotated CSV truth; " + t.source +
                 " is a list of boundaries");
@@ -112,12 +115,14 @@ struct prediction_file {
   std::string method;
   std::vector<boundary_point> boundaries;
   grid_info grid;
+  std::string content_hash;  // of the take it was made for ("" when the file does not say)
 };
 
 prediction_file read_prediction(const std::string& path, const tempo_options& tempo) {
   const segments_document doc = unwrap(read_segments_file(path));
   prediction_file p;
   p.method = doc.method.empty() ? path : doc.method;
+  p.content_hash = doc.content_hash;
   if (doc.edited()) p.method = "edited:" + p.method;
   count_grid g;
   if (!tempo.beats_path.empty() || (tempo.bpm > 0.0 && tempo.start_s >= 0.0)) {
@@ -154,8 +159,20 @@ prediction_file read_prediction(const std::string& path, const tempo_options& te
   return p;
 }
 
+void write_agreement_text(std::ostream& out, const annotator_agreement& ag) {
+  out << "agreement of " << ag.annotators.size() << " annotators over " << ag.counts
+      << " counts: Fleiss' kappa "
+      << (std::isnan(ag.fleiss_kappa) ? std::string("undefined (every count rated alike)")
+                                      : fixed(ag.fleiss_kappa, 3))
+      << ", mean pairwise F1 (exact count) " << fixed(ag.mean_pairwise_f1, 3) << "\n";
+  for (const pairwise_agreement& p : ag.pairs) {
+    out << "  " << ag.annotators[p.a] << " / " << ag.annotators[p.b] << ": F1 " << fixed(p.f1, 3) << " ("
+        << p.both << " common of " << p.a_marks << " and " << p.b_marks << ")\n";
+  }
+}
+
 void write_text(std::ostream& out, const truth_file& truth, const grid_info& grid,
-                const std::vector<scored>& rows, const eval_tolerances& tol) {
+                const std::vector<scored>& rows, const eval_tolerances& tol, const annotator_agreement* ag) {
   out << "truth: " << truth.source << " ("
       << (truth.annotated ? std::to_string(truth.annotators.size()) + " annotators, CSV" : "list") << ")\n";
   out << "grid: " << grid.description << ", " << grid.times_s.size() << " counts (0.."
@@ -164,6 +181,7 @@ void write_text(std::ostream& out, const truth_file& truth, const grid_info& gri
     out << "the first count (" << rows.front().ev.first_count << ") and the last count ("
         << rows.front().ev.last_count << ") are left out of the score: every segmentation has them\n";
   }
+  if (ag != nullptr) write_agreement_text(out, *ag);
   out << "matching: one-to-one, maximal (as mir_eval.segment.detection); P = precision, R = recall\n\n";
   std::ostringstream head1, head2;
   head1 << std::left << std::setw(18) << "" << std::setw(9) << "" << std::setw(12) << "";
@@ -191,7 +209,7 @@ void write_text(std::ostream& out, const truth_file& truth, const grid_info& gri
 }
 
 void write_json(std::ostream& out, const truth_file& truth, const grid_info& grid,
-                const std::vector<scored>& rows, const eval_tolerances& tol) {
+                const std::vector<scored>& rows, const eval_tolerances& tol, const annotator_agreement* ag) {
   nlohmann::ordered_json j;
   j["format"] = "dancecut-eval";
   j["version"] = 1;
@@ -214,6 +232,29 @@ void write_json(std::ostream& out, const truth_file& truth, const grid_info& gri
     tols.push_back({{"name", count_tolerance_name(c)}, {"unit", "count"}, {"value", c}});
   for (double w : tol.windows_s) tols.push_back({{"name", time_window_name(w)}, {"unit", "s"}, {"value", w}});
   j["tolerances"] = tols;
+  if (ag != nullptr) {
+    auto pairs = nlohmann::ordered_json::array();
+    for (const pairwise_agreement& p : ag->pairs) {
+      pairs.push_back({{"a", ag->annotators[p.a]},
+                       {"b", ag->annotators[p.b]},
+                       {"f1", p.f1},
+                       {"a_marks", p.a_marks},
+                       {"b_marks", p.b_marks},
+                       {"both", p.both}});
+    }
+    const bool undefined = std::isnan(ag->fleiss_kappa);
+    j["agreement"] = {
+        {"annotators", ag->annotators},
+        {"counts", ag->counts},
+        {"fleiss_kappa", undefined ? nlohmann::ordered_json() : nlohmann::ordered_json(ag->fleiss_kappa)},
+        {"observed", ag->observed},
+        {"expected", ag->expected},
+        {"mean_pairwise_f1", ag->mean_pairwise_f1},
+        {"pairwise", pairs},
+        {"note",
+         "over the scored counts; pairwise F1 at the exact count; Fleiss (1971) kappa with "
+         "two categories per count (a unit starts here or not)"}};
+  }
   j["matching"] =
       "one-to-one maximum matching within the tolerance, |truth - prediction| <= tolerance "
       "(mir_eval.segment.detection)";
@@ -246,34 +287,64 @@ void run_eval(const eval_cli& o) {
   if (format.empty()) format = ends_with(o.output, ".json") ? "json" : "text";
   if (format != "text" && format != "json")
     die_usage("unknown --format \"" + format + "\"; expected text or json");
-  if (o.inputs.empty()) die_usage("nothing to score; give PRED.json files, or one FILE.bvh with --method");
-  const truth_file truth = unwrap(read_truth_file(o.truth_path));
-  const std::vector<truth_level> levels = levels_for(truth, o.level);
+  // Inputs that are neither BVH nor JSON are more truth files: `--truth a.txt b.txt c.txt PRED.json`.
+  std::vector<std::string> truth_paths = o.truth_paths;
+  std::vector<std::string> inputs;
+  for (const std::string& in : o.inputs) {
+    if (!ends_with(in, ".json") && !looks_like_bvh(in))
+      truth_paths.push_back(in);
+    else
+      inputs.push_back(in);
+  }
+  if (inputs.empty()) die_usage("nothing to score; give PRED.json files, or one FILE.bvh with --method");
+  std::vector<truth_file> truth_files;
+  for (const std::string& p : truth_paths) truth_files.push_back(unwrap(read_truth_file(p)));
+  const bool merged = truth_files.size() > 1;
+  // Several annotators' files are merged on each prediction's grid (their times need its counts).
+  const auto truth_on = [&](const grid_info& g) {
+    return merged ? unwrap(merge_annotators(truth_files, g.times_s)) : truth_files.front();
+  };
+  const std::vector<truth_level> levels = levels_for(truth_files.front(), merged, o.level);
   eval_tolerances tol;
   tol.trim_ends = !o.no_trim;
+  // A truth tagged with a take's content hash scores only that take.
+  const auto check_take = [&](const std::string& input, const std::string& hash) {
+    for (const truth_file& t : truth_files) {
+      if (!t.content_hash.empty() && !hash.empty() && t.content_hash != hash) {
+        error e = make_error(error_code::usage, "annotates the take " + t.content_hash + ", but " + input +
+                                                    " is " + hash + "; give the truth made for this take");
+        e.file = t.source;
+        die(e);
+      }
+    }
+  };
+  truth_file truth;  // the truth of the first grid, for the report
 
   std::vector<scored> rows;
   grid_info grid;
   auto score_all = [&](const std::string& method, const std::string& input,
                        const std::vector<boundary_point>& pred, const grid_info& g) {
+    const truth_file t_on = truth_on(g);
+    if (truth.source.empty()) truth = t_on;
     for (truth_level l : levels) {
-      const std::vector<truth_entry> entries = truth.boundaries(l);
+      const std::vector<truth_entry> entries = t_on.boundaries(l);
       const std::vector<boundary_point> t = unwrap(resolve_truth(entries, g.times_s, truth.source));
       scored s;
       s.method = method;
       s.input = input;
-      s.level = truth.annotated ? std::string(truth_level_name(l)) : "";
+      s.level = t_on.annotated ? std::string(truth_level_name(l)) : "";
       s.ev = evaluate_boundaries(t, pred, 0, static_cast<std::int64_t>(g.times_s.size()) - 1, tol);
       rows.push_back(std::move(s));
     }
   };
 
-  const bool bvh = looks_like_bvh(o.inputs.front());
+  const bool bvh = looks_like_bvh(inputs.front());
   if (bvh) {
-    if (o.inputs.size() != 1)
-      die_usage("give one BVH file (or several segment JSON files), not " + std::to_string(o.inputs.size()) +
+    if (inputs.size() != 1)
+      die_usage("give one BVH file (or several segment JSON files), not " + std::to_string(inputs.size()) +
                 " inputs");
-    const analysed_dance d = analyse_dance(o.inputs.front(), o.analysis, o.tempo);
+    check_take(inputs.front(), unwrap(file_content_hash(inputs.front())));
+    const analysed_dance d = analyse_dance(inputs.front(), o.analysis, o.tempo);
     const feature_set& f = d.features;
     const resolved_tempo& tempo = d.tempo;
     grid.times_s = tempo.grid.times_s();
@@ -285,22 +356,29 @@ void run_eval(const eval_cli& o) {
       const segmentation s = unwrap(segment(f, tempo.grid, so));
       std::vector<boundary_point> pred;
       for (const boundary& b : s.boundaries) pred.push_back({static_cast<std::int64_t>(b.count), b.time_s});
-      score_all(std::string(method_name(which)), o.inputs.front(), pred, grid);
+      score_all(std::string(method_name(which)), inputs.front(), pred, grid);
     }
   } else {
-    for (const std::string& path : o.inputs) {
+    for (const std::string& path : inputs) {
       if (looks_like_bvh(path))
         die_usage("mixing BVH and JSON inputs: " + path + "; score one BVH or several JSON files");
       const prediction_file p = read_prediction(path, o.tempo);
+      check_take(path, p.content_hash);
       if (grid.times_s.empty()) grid = p.grid;
       score_all(p.method, path, p.boundaries, p.grid);
     }
   }
+  std::unique_ptr<annotator_agreement> ag;
+  if (truth.annotated && truth.annotators.size() >= 2 && !grid.times_s.empty()) {
+    const std::int64_t n = static_cast<std::int64_t>(grid.times_s.size());
+    ag = std::make_unique<annotator_agreement>(
+        measure_agreement(truth, tol.trim_ends ? 1 : 0, tol.trim_ends ? n - 2 : n - 1));
+  }
   write_output(o.output, [&](std::ostream& out) {
     if (format == "json")
-      write_json(out, truth, grid, rows, tol);
+      write_json(out, truth, grid, rows, tol, ag.get());
     else
-      write_text(out, truth, grid, rows, tol);
+      write_text(out, truth, grid, rows, tol, ag.get());
   });
 }
 
@@ -312,10 +390,14 @@ void register_eval(CLI::App& app) {
       "eval", "Score segmentations against truth: precision, recall, F1 by count and by time");
   sub->add_option("inputs", o->inputs,
                   "dancecut segment JSON files, or one BVH file to segment with --method");
-  sub->add_option("--truth", o->truth_path,
+  sub->add_option("--truth", o->truth_paths,
                   "Truth: one count (or a time with an 's' suffix) per line, or a CSV with one 0/1 column "
-                  "per annotator")
-      ->required();
+                  "per annotator. Several files (--truth a.txt b.txt c.txt, or --truth repeated) are "
+                  "annotators: merged for --level and their agreement reported")
+      ->required()
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->take_all();
   sub->add_option("--level", o->level,
                   "For a CSV truth: all (every annotator, the default), majority, any, or every (all three)");
   add_tempo_options(*sub, o->tempo);

@@ -59,6 +59,11 @@ function(dancecut_viewer_attach)
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/browser/view_browser_test.sh $<TARGET_FILE:dancecut_cli>)
     set_tests_properties(browser.view PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
       ENVIRONMENT "DANCECUT_SHARED_DATA_DIR=${DANCECUT_SHARED_DATA_DIR};DANCECUT_SOURCE_DIR=${PROJECT_SOURCE_DIR};DANCECUT_BINARY_DIR=${PROJECT_BINARY_DIR}")
+    # The edit mode on a shipped take, its downloads read back by eval and cut --segments.
+    add_test(NAME browser.edit
+      COMMAND bash ${PROJECT_SOURCE_DIR}/tests/browser/edit_browser_test.sh $<TARGET_FILE:dancecut_cli>)
+    set_tests_properties(browser.edit PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
+      ENVIRONMENT "DANCECUT_SOURCE_DIR=${PROJECT_SOURCE_DIR};DANCECUT_BINARY_DIR=${PROJECT_BINARY_DIR}")
   endif()
 endfunction()
 cmake_language(DEFER CALL dancecut_viewer_attach)

@@ -39,7 +39,8 @@ std::vector<std::string_view> split_lines(std::string_view text) {
   std::size_t pos = 0;
   while (pos <= text.size()) {
     const std::size_t nl = text.find('\n', pos);
-    std::string_view line = text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
+    std::string_view line =
+        text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     lines.push_back(line);
     if (nl == std::string_view::npos) break;
@@ -99,8 +100,9 @@ result<truth_file> parse_list(const std::vector<std::string_view>& lines, std::s
       const std::string_view num = trim(s.substr(0, s.size() - 1));
       double v = 0.0;
       if (!parse_double(num, v) || v < 0.0) {
-        return syntax_at(source, line_no, 1,
-                         "found " + quoted(s) + "; expected a time in seconds >= 0 with an 's' suffix (\"12.25s\")");
+        return syntax_at(
+            source, line_no, 1,
+            "found " + quoted(s) + "; expected a time in seconds >= 0 with an 's' suffix (\"12.25s\")");
       }
       e.time_s = v;
       if (!seen_times.insert(v).second) continue;
@@ -109,9 +111,10 @@ result<truth_file> parse_list(const std::vector<std::string_view>& lines, std::s
       if (!parse_int(s, v) || v < 0) {
         double d = 0.0;
         const bool looks_like_time = parse_double(s, d);
-        return syntax_at(source, line_no, 1,
-                         "found " + quoted(s) + "; expected a count (an integer >= 0) or a time with an 's' suffix" +
-                             (looks_like_time ? " (write \"" + std::string(s) + "s\" for a time in seconds)" : ""));
+        return syntax_at(
+            source, line_no, 1,
+            "found " + quoted(s) + "; expected a count (an integer >= 0) or a time with an 's' suffix" +
+                (looks_like_time ? " (write \"" + std::string(s) + "s\" for a time in seconds)" : ""));
       }
       e.count = v;
       if (!seen_counts.insert(v).second) continue;
@@ -160,7 +163,8 @@ result<truth_file> parse_csv(const std::vector<std::string_view>& lines, std::st
             skip_cols.push_back(static_cast<int>(c));
           } else {
             vote_cols.push_back(static_cast<int>(c));
-            t.annotators.push_back(cells[c].empty() ? "a" + std::to_string(vote_cols.size()) : std::string(cells[c]));
+            t.annotators.push_back(cells[c].empty() ? "a" + std::to_string(vote_cols.size())
+                                                    : std::string(cells[c]));
           }
         }
         if (vote_cols.empty()) {
@@ -176,8 +180,8 @@ result<truth_file> parse_csv(const std::vector<std::string_view>& lines, std::st
     }
     if (cells.size() != num_cols) {
       return syntax_at(source, line_no, 1,
-                       "found " + std::to_string(cells.size()) + " columns; expected " + std::to_string(num_cols) +
-                           " like the first row");
+                       "found " + std::to_string(cells.size()) + " columns; expected " +
+                           std::to_string(num_cols) + " like the first row");
     }
     // 1-based column of cell c, for messages.
     auto column_of = [&](std::size_t c) {
@@ -194,12 +198,14 @@ result<truth_file> parse_csv(const std::vector<std::string_view>& lines, std::st
     if (count_col >= 0) {
       const std::size_t c = static_cast<std::size_t>(count_col);
       if (!parse_int(cells[c], count) || count < 0) {
-        return syntax_at(source, line_no, column_of(c),
-                         "found " + quoted(cells[c]) + " in column \"count\"; expected an integer count >= 0");
+        return syntax_at(
+            source, line_no, column_of(c),
+            "found " + quoted(cells[c]) + " in column \"count\"; expected an integer count >= 0");
       }
     }
     if (!seen.insert(count).second) {
-      return syntax_at(source, line_no, 1, "count " + std::to_string(count) + " appears twice; expected one row per count");
+      return syntax_at(source, line_no, 1,
+                       "count " + std::to_string(count) + " appears twice; expected one row per count");
     }
     next_count = count + 1;
     std::vector<std::uint8_t> row;
@@ -228,9 +234,12 @@ result<truth_file> parse_csv(const std::vector<std::string_view>& lines, std::st
 
 std::string_view truth_level_name(truth_level level) {
   switch (level) {
-    case truth_level::all: return "all";
-    case truth_level::majority: return "majority";
-    case truth_level::any: return "any";
+    case truth_level::all:
+      return "all";
+    case truth_level::majority:
+      return "majority";
+    case truth_level::any:
+      return "any";
   }
   return "all";
 }
@@ -251,9 +260,15 @@ std::vector<truth_entry> truth_file::boundaries(truth_level level) const {
     for (std::uint8_t v : votes[r]) marks += v;
     bool is_boundary = false;
     switch (level) {
-      case truth_level::all: is_boundary = n > 0 && marks == n; break;
-      case truth_level::majority: is_boundary = 2 * marks > n; break;
-      case truth_level::any: is_boundary = marks > 0; break;
+      case truth_level::all:
+        is_boundary = n > 0 && marks == n;
+        break;
+      case truth_level::majority:
+        is_boundary = 2 * marks > n;
+        break;
+      case truth_level::any:
+        is_boundary = marks > 0;
+        break;
     }
     if (is_boundary) {
       truth_entry e;
@@ -265,13 +280,22 @@ std::vector<truth_entry> truth_file::boundaries(truth_level level) const {
   return out;
 }
 
-result<truth_file> parse_truth(std::string_view text, std::string_view source) {
-  if (text.find('\0') != std::string_view::npos) {
-    error e = make_error(error_code::syntax, "found binary data; expected a text truth file");
-    e.file = std::string(source);
-    return e;
+namespace {
+
+// The value of a "# key: value" comment line, or empty.
+std::string header_field(const std::vector<std::string_view>& lines, std::string_view key) {
+  for (std::string_view line : lines) {
+    std::string_view s = trim(line);
+    if (s.empty() || s.front() != '#') continue;
+    s = trim(s.substr(1));
+    if (s.size() > key.size() && s.substr(0, key.size()) == key && s[key.size()] == ':') {
+      return std::string(trim(s.substr(key.size() + 1)));
+    }
   }
-  const std::vector<std::string_view> lines = split_lines(text);
+  return {};
+}
+
+result<truth_file> parse_truth_lines(const std::vector<std::string_view>& lines, std::string_view source) {
   for (std::string_view line : lines) {
     const std::string_view s = strip_comment(line);
     if (s.empty()) continue;
@@ -279,6 +303,22 @@ result<truth_file> parse_truth(std::string_view text, std::string_view source) {
     break;
   }
   return parse_list(lines, source);
+}
+
+}  // namespace
+
+result<truth_file> parse_truth(std::string_view text, std::string_view source) {
+  if (text.find('\0') != std::string_view::npos) {
+    error e = make_error(error_code::syntax, "found binary data; expected a text truth file");
+    e.file = std::string(source);
+    return e;
+  }
+  const std::vector<std::string_view> lines = split_lines(text);
+  auto t = parse_truth_lines(lines, source);
+  if (!t) return t;
+  t->annotator = header_field(lines, "annotator");
+  t->content_hash = header_field(lines, "content_hash");
+  return t;
 }
 
 result<truth_file> read_truth_file(const std::filesystem::path& path) {

@@ -110,6 +110,7 @@ result<json> dancer_json(const view_dancer& d) {
   counts["times_s"] = json::array();
   counts["labels"] = json::array();
   counts["phrase_start"] = json::array();
+  counts["frames"] = json::array();
   if (d.grid != nullptr) {
     const count_grid& g = *d.grid;
     if (std::abs(g.frame_time_s() - m.frame_time_s) > 1e-12 || g.num_frames() != m.num_frames) {
@@ -123,6 +124,7 @@ result<json> dancer_json(const view_dancer& d) {
       counts["times_s"].push_back(g.time_s(k));
       counts["labels"].push_back(g.label(k));
       counts["phrase_start"].push_back(g.is_phrase_start(k) ? 1 : 0);
+      counts["frames"].push_back(g.frame(k));
     }
     counts["phrase_length"] = g.phrase_length();
     counts["phrase_offset"] = g.phrase_offset();

@@ -11,6 +11,7 @@ export class timeline {
   // `on_seek(t_s)` is called for a click on the ruler or an empty part of a lane;
   // `on_segment(dancer, index)` for a click on a segment block.
   constructor(root, data, duration_s, on_seek, on_segment) {
+    this.edit_rows = null;
     this.data = data;
     this.duration_s = Math.max(duration_s, 1e-3);
     this.scroll = root.querySelector('#timeline-scroll');
@@ -21,7 +22,9 @@ export class timeline {
     this.loop_band = root.querySelector('#loop-band');
     this.zoom = 1;
     this.blocks = [];
+    this.lane_els = [];
     this.on_seek = on_seek;
+    this.on_segment = on_segment;
     data.dancers.forEach((d, di) => {
       const lane = document.createElement('div');
       lane.className = 'lane';
@@ -30,25 +33,10 @@ export class timeline {
       name.className = 'lane-name';
       name.textContent = d.name;
       lane.appendChild(name);
-      const row = [];
-      d.segments.forEach((s, si) => {
-        const b = document.createElement('div');
-        b.className = 'segment-block';
-        b.dataset.dancer = String(di);
-        b.dataset.index = String(si);
-        b.dataset.startS = String(s.start_s);
-        b.dataset.endS = String(s.end_s);
-        b.style.background = segment_colour(si);
-        b.title = `${d.name}: segment ${si + 1}, counts ${s.start_label} to ${s.end_label} ` +
-          `(c${s.start_count}-c${s.end_count}), ${s.start_s.toFixed(2)}-${s.end_s.toFixed(2)} s` +
-          (s.cues && s.cues.length ? `, cues: ${s.cues.join(', ')}` : '');
-        b.textContent = String(si + 1);
-        b.addEventListener('click', (e) => { e.stopPropagation(); on_segment(di, si); });
-        lane.appendChild(b);
-        row.push(b);
-      });
-      this.blocks.push(row);
+      this.blocks.push([]);
+      this.lane_els.push(lane);
       this.lanes.appendChild(lane);
+      this.build_blocks(di);
     });
     const seek_from_event = (e) => {
       const r = this.inner.getBoundingClientRect();
@@ -57,6 +45,117 @@ export class timeline {
     this.ruler.addEventListener('click', seek_from_event);
     this.lanes.addEventListener('click', seek_from_event);
     this.layout();
+  }
+
+  // (Re)draws dancer di's segment blocks from data.dancers[di].segments (after an edit).
+  build_blocks(di) {
+    const d = this.data.dancers[di];
+    const lane = this.lane_els[di];
+    for (const b of this.blocks[di]) b.remove();
+    const row = [];
+    d.segments.forEach((s, si) => {
+      const b = document.createElement('div');
+      b.className = 'segment-block';
+      b.dataset.dancer = String(di);
+      b.dataset.index = String(si);
+      b.dataset.startS = String(s.start_s);
+      b.dataset.endS = String(s.end_s);
+      b.dataset.startCount = String(s.start_count);
+      b.style.background = segment_colour(si);
+      b.title = `${d.name}: segment ${si + 1}, counts ${s.start_label} to ${s.end_label} ` +
+        `(c${s.start_count}-c${s.end_count}), ${s.start_s.toFixed(2)}-${s.end_s.toFixed(2)} s` +
+        (s.cues && s.cues.length ? `, cues: ${s.cues.join(', ')}` : '');
+      b.textContent = String(si + 1);
+      b.addEventListener('click', (e) => { e.stopPropagation(); this.on_segment(di, si); });
+      lane.appendChild(b);
+      row.push(b);
+    });
+    this.blocks[di] = row;
+    if (this.edit_rows) this.mark_edit_row(di);
+    if (this.lane_els.length === this.data.dancers.length) this.layout();   // not while the lanes are being made
+  }
+
+  // Edit and annotation modes: under each lane a row of count cells. A click on a cell, or a drag
+  // from a boundary's cell (or a segment block's left edge) to another count, calls
+  // on_edit({ kind: 'toggle' | 'move', dancer, count, from, to, shift }). `marked(di)` gives the
+  // counts to mark.
+  enable_editing(on_edit, marked) {
+    this.edit_rows = [];
+    this.marked = marked;
+    this.data.dancers.forEach((d, di) => {
+      const row = document.createElement('div');
+      row.className = 'edit-row';
+      row.dataset.dancer = String(di);
+      const cells = d.counts.times_s.map((t, k) => {
+        const c = document.createElement('div');
+        c.className = 'count-cell' + (d.counts.phrase_start[k] ? ' phrase' : '');
+        c.dataset.dancer = String(di);
+        c.dataset.count = String(k);
+        c.title = `count ${d.counts.labels[k]} (c${k}, ${t.toFixed(2)} s): click to toggle a boundary` +
+          (d.counts.phrase_start[k] ? '; a phrase start: shift-click to remove it' : '');
+        row.appendChild(c);
+        return c;
+      });
+      this.edit_rows.push(cells);
+      this.lane_els[di].after(row);
+    });
+    // Pointer: down on a cell or on a block's edge, up on a count.
+    let drag = null;
+    const count_of_x = (di, client_x) => {
+      const r = this.inner.getBoundingClientRect();
+      const t = this.time_of_x(client_x - r.left);
+      const ct = this.data.dancers[di].counts.times_s;
+      let best = 0;
+      for (let k = 1; k < ct.length; k++) if (Math.abs(ct[k] - t) < Math.abs(ct[best] - t)) best = k;
+      return best;
+    };
+    this.lanes.addEventListener('pointerdown', (e) => {
+      const cell = e.target.closest('.count-cell');
+      const block = e.target.closest('.segment-block');
+      let di, from;
+      if (cell) {
+        di = Number(cell.dataset.dancer); from = Number(cell.dataset.count);
+      } else if (block) {
+        const r = block.getBoundingClientRect();
+        if (e.clientX - r.left > 6) return;   // only the left edge of a block is a handle
+        di = Number(block.dataset.dancer); from = Number(block.dataset.startCount);
+      } else {
+        return;
+      }
+      drag = { di, from, x: e.clientX, on_edge: !!block };
+      e.preventDefault();
+      e.stopPropagation();
+    });
+    window.addEventListener('pointermove', (e) => {
+      if (!drag) return;
+      const to = count_of_x(drag.di, e.clientX);
+      this.edit_rows[drag.di].forEach((c, k) => c.classList.toggle('drop', k === to && to !== drag.from));
+    });
+    window.addEventListener('pointerup', (e) => {
+      if (!drag) return;
+      const { di, from, x, on_edge } = drag;
+      drag = null;
+      this.edit_rows[di].forEach((c) => c.classList.remove('drop'));
+      const to = count_of_x(di, e.clientX);
+      if (Math.abs(e.clientX - x) < 3 || to === from) {
+        if (!on_edge) on_edit({ kind: 'toggle', dancer: di, count: from, shift: e.shiftKey });
+        this.suppress_click = on_edge;
+        return;
+      }
+      this.suppress_click = true;
+      on_edit({ kind: 'move', dancer: di, from, to, shift: e.shiftKey });
+    });
+    // A drag ends with a click on whatever is under the pointer: not a seek or a segment jump.
+    this.lanes.addEventListener('click', (e) => {
+      if (this.suppress_click || e.target.closest('.count-cell')) { e.stopPropagation(); this.suppress_click = false; }
+    }, true);
+    this.data.dancers.forEach((d, di) => this.mark_edit_row(di));
+    this.layout();
+  }
+
+  mark_edit_row(di) {
+    const on = new Set(this.marked(di));
+    this.edit_rows[di].forEach((c, k) => c.classList.toggle('boundary', on.has(k)));
   }
 
   px_per_s() {
@@ -85,6 +184,15 @@ export class timeline {
         b.style.width = `${Math.max(2, x1 - x0 - 1)}px`;
         b.textContent = x1 - x0 > 18 ? String(si + 1) : '';
       });
+      if (this.edit_rows) {
+        const ct = d.counts.times_s;
+        this.edit_rows[di].forEach((c, k) => {
+          const half = (k + 1 < ct.length ? ct[k + 1] - ct[k] : ct[k] - ct[k - 1] || 0.5) / 2;
+          const x0 = this.x_of_time(ct[k] - half), x1 = this.x_of_time(ct[k] + half);
+          c.style.left = `${x0}px`;
+          c.style.width = `${Math.max(2, x1 - x0)}px`;
+        });
+      }
     });
     this.draw_ruler(width);
   }
@@ -132,7 +240,7 @@ export class timeline {
     }
     // Lane backgrounds: phrase lines per dancer.
     this.data.dancers.forEach((dd, di) => {
-      const lane = this.lanes.children[di];
+      const lane = this.lane_els[di];
       const stops = [];
       dd.counts.times_s.forEach((t, i) => {
         if (dd.counts.phrase_start[i]) stops.push(this.x_of_time(t));
@@ -169,7 +277,7 @@ export class timeline {
       this.loop_band.hidden = false;
       this.loop_band.style.left = `${this.x_of_time(loop.start_s)}px`;
       this.loop_band.style.width = `${this.x_of_time(loop.end_s) - this.x_of_time(loop.start_s)}px`;
-      this.loop_band.style.top = `${k_ruler_h + loop.dancer * k_lane_h}px`;
+      this.loop_band.style.top = `${k_ruler_h + this.lane_els[loop.dancer].offsetTop}px`;
     } else {
       this.loop_band.hidden = true;
     }

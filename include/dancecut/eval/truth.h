@@ -9,6 +9,8 @@
 //    An optional header row names the columns; a column named `count` gives the row's count
 //    (otherwise data row i is count i); a column named `time_s` or `time` is ignored. Scored at
 //    the levels all / majority / any (truth_level).
+// Comment lines "# annotator: NAME" and "# content_hash: HASH" (written by `dancecut view --edit`
+// and `--annotate`) are kept in truth_file::annotator and content_hash.
 #pragma once
 
 #include <cstdint>
@@ -43,14 +45,18 @@ struct truth_entry {
 };
 
 struct truth_file {
-  std::string source;                // path or name, for messages
-  bool annotated = false;            // true for the CSV form
+  std::string source;      // path or name, for messages
+  bool annotated = false;  // true for the CSV form
+  // From the comment header (`# annotator: NAME`, `# content_hash: fnv1a64:...`), as the viewer's
+  // annotation and edit modes write them; empty when absent.
+  std::string annotator;
+  std::string content_hash;
   std::vector<truth_entry> entries;  // list form: in file order, duplicates merged
   // CSV form:
-  std::vector<std::string> annotators;              // column names ("a1".. when there is no header)
-  std::vector<std::int64_t> row_counts;             // count of each row
-  std::vector<std::vector<std::uint8_t>> votes;     // votes[row][annotator], 0 or 1
-  std::vector<int> row_lines;                       // 1-based line of each row
+  std::vector<std::string> annotators;           // column names ("a1".. when there is no header)
+  std::vector<std::int64_t> row_counts;          // count of each row
+  std::vector<std::vector<std::uint8_t>> votes;  // votes[row][annotator], 0 or 1
+  std::vector<int> row_lines;                    // 1-based line of each row
 
   // The boundaries at `level`: the list's entries (level ignored), or the counts of the CSV rows
   // that enough annotators marked, as count entries.
