@@ -57,12 +57,14 @@ function(dancecut_viewer_attach)
   if(DANCECUT_BUILD_TESTS AND DANCECUT_BUILD_CLI)
     add_test(NAME browser.view
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/browser/view_browser_test.sh $<TARGET_FILE:dancecut_cli>)
-    set_tests_properties(browser.view PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
+    # The browser tests take turns (RESOURCE_LOCK): two software-WebGL Chromiums on 2 cores starve the
+    # timing checks.
+    set_tests_properties(browser.view PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RESOURCE_LOCK chromium
       ENVIRONMENT "DANCECUT_SHARED_DATA_DIR=${DANCECUT_SHARED_DATA_DIR};DANCECUT_SOURCE_DIR=${PROJECT_SOURCE_DIR};DANCECUT_BINARY_DIR=${PROJECT_BINARY_DIR}")
     # The edit mode on a shipped take, its downloads read back by eval and cut --segments.
     add_test(NAME browser.edit
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/browser/edit_browser_test.sh $<TARGET_FILE:dancecut_cli>)
-    set_tests_properties(browser.edit PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
+    set_tests_properties(browser.edit PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 RESOURCE_LOCK chromium
       ENVIRONMENT "DANCECUT_SOURCE_DIR=${PROJECT_SOURCE_DIR};DANCECUT_BINARY_DIR=${PROJECT_BINARY_DIR}")
   endif()
 endfunction()

@@ -26,6 +26,7 @@ packages=(
   chromium                                     # headless browser test of the viewer
   sox                                          # test audio rendering cross-check
   python3 python3-numpy                        # the Python example and its test
+  python3-mir-eval                             # eval's scores cross-checked against mir_eval
 )
 # Node.js and npm build the viewer bundle. Take Debian's only if the machine has none:
 # a Node.js from elsewhere (e.g. NodeSource) conflicts with Debian's npm package.

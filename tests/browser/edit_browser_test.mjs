@@ -13,42 +13,9 @@
 // (DIR/expected_counts.txt) for the shell part to read back with dancecut eval and cut.
 import { join } from 'node:path';
 import { writeFileSync, readFileSync } from 'node:fs';
-import { pathToFileURL } from 'node:url';
+import { run_page_test, sleep, same, truth_counts } from './harness.mjs';
 
-const args = process.argv.slice(2);
-const opt = (name) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : undefined; };
-const [chromium_path, page_path, out_dir, pw_path] = ['--chromium', '--page', '--out', '--playwright'].map(opt);
-if (!chromium_path || !page_path || !out_dir || !pw_path) {
-  console.error('usage: node edit_browser_test.mjs --chromium PATH --page HTML --playwright INDEX_MJS --out DIR');
-  process.exit(2);
-}
-const { chromium } = await import(pathToFileURL(pw_path).href);
-
-let failures = 0;
-const check = (cond, what, detail = '') => {
-  if (cond) console.log(`ok: ${what}`);
-  else { console.log(`FAIL: ${what}${detail ? ` (${detail})` : ''}`); failures++; }
-};
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-const same = (a, b) => JSON.stringify(a) === JSON.stringify(b);
-
-const browser = await chromium.launch({
-  executablePath: chromium_path,
-  headless: true,
-  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--mute-audio'],
-});
-try {
-  const context = await browser.newContext({ viewport: { width: 1400, height: 860 }, acceptDownloads: true });
-  const page = await context.newPage();
-  page.setDefaultTimeout(120000);
-  const errors = [];
-  const dialogs = [];
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  page.on('pageerror', (e) => errors.push(`uncaught: ${e.message}`));
-  page.on('dialog', (d) => { dialogs.push(d.message()); d.dismiss(); });
-  await page.goto(pathToFileURL(page_path).href, { waitUntil: 'load' });
-  await page.waitForFunction(() => window.dancecut_viewer && window.dancecut_viewer.ready, null, { timeout: 120000 });
-  const V = (f, a) => page.evaluate(f, a);
+await run_page_test('edit', async ({ page, V, check, out_dir, dialogs }) => {
   const bounds = () => V(() => window.dancecut_viewer.boundaries(0));
   const starts = () => V(() => window.dancecut_viewer.segments(0).map((s) => s.start_count));
   const ui = () => V(() => ({
@@ -121,17 +88,20 @@ try {
   await V((t) => window.dancecut_viewer.seek(t), counts[j]);
   await page.keyboard.press('b');
   check((await bounds()).includes(j), `B adds a boundary at the current count ${j}`);
-  // The loop follows: loop the segment that starts at j, add a boundary inside it.
+  // The loop follows: loop a segment of 2 counts or more, add a boundary inside it.
   const segs = await V(() => window.dancecut_viewer.segments(0));
-  const si = segs.findIndex((s) => s.start_count === j);
-  await page.click(`.segment-block[data-dancer="0"][data-index="${si}"]`, { position: { x: 12, y: 10 } });
-  await V(() => window.dancecut_viewer.pause());
-  const seg = segs[si];
-  if (seg.end_count - seg.start_count >= 2) {
-    await page.click(cell(j + 1));
+  const si = segs.findIndex((s) => s.end_count - s.start_count >= 2);
+  check(si >= 0, 'a segment of 2 counts or more to loop', JSON.stringify(segs.map((s) => s.start_count)));
+  if (si >= 0) {
+    const seg = segs[si];
+    await page.click(`.segment-block[data-dancer="0"][data-index="${si}"]`, { position: { x: 12, y: 10 } });
+    await V(() => window.dancecut_viewer.pause());
+    const before = await V(() => window.dancecut_viewer.loop());
+    await page.click(cell(seg.start_count + 1));
     const loop = await V(() => window.dancecut_viewer.loop());
-    check(loop && Math.abs(loop.end_s - counts[j + 1]) < 1e-6 && Math.abs(loop.start_s - counts[j]) < 1e-6,
-          'the loop follows the edit (it now ends at the new boundary)', JSON.stringify(loop));
+    check(before && before.index === si && loop && Math.abs(loop.start_s - counts[seg.start_count]) < 1e-6 &&
+          Math.abs(loop.end_s - counts[seg.start_count + 1]) < 1e-6,
+          'the loop follows the edit (it now ends at the new boundary)', `${JSON.stringify(before)} -> ${JSON.stringify(loop)}`);
   }
   const final = await bounds();
   writeFileSync(join(out_dir, 'expected_counts.txt'), final.join(' ') + '\n');
@@ -161,16 +131,8 @@ try {
     check(same(doc.automatic_boundaries.map((x) => x.count), auto), 'the automatic boundaries are kept beside them');
     check(doc.input && doc.input.content_hash && doc.tempo.count_times_s.length === counts.length,
           'it keeps the take\'s content hash and count grid');
-    const tl = readFileSync(truth_path, 'utf8').split('\n').filter((l) => /^\d/.test(l)).map((l) => Number(l.split(/\s/)[0]));
+    const tl = truth_counts(readFileSync(truth_path, 'utf8'));
     check(same(tl, final), 'the truth file lists the edited counts, one a line', `${tl}`);
     writeFileSync(join(out_dir, 'downloads.txt'), `${json_path}\n${truth_path}\n`);
   }
-  check(errors.length === 0, 'no console errors', errors.slice(0, 5).join(' | '));
-  await context.close();
-} catch (e) {
-  check(false, `the test itself failed: ${e && e.stack ? e.stack : e}`);
-} finally {
-  await browser.close();
-}
-console.log(failures ? `${failures} check(s) failed` : 'all edit checks passed');
-process.exit(failures ? 1 : 0);
+});

@@ -66,5 +66,28 @@ PY
 else
   echo "FAIL: dancecut cut --segments of the download: $(head -c 400 "$OUT/cut.err")"; rc=1
 fi
+
+# Annotation mode on the same take: an annotator's download merged with the edited truth by eval.
+"$DC" view "$TAKE" --bpm 120 --start 1.0 --annotate tester -o "$OUT/annotate.html" 2> "$OUT/annotate.err" ||
+  { echo "FAIL: dancecut view --annotate: $(head -c 400 "$OUT/annotate.err")"; rc=1; }
+node "$SRC/tests/browser/annotate_browser_test.mjs" --chromium "$CHROMIUM" --page "$OUT/annotate.html" \
+  --playwright "$SRC/viewer/node_modules/playwright-core/index.mjs" --out "$OUT" 2>&1 | tee -a "$OUT/checks.log"
+[ "${PIPESTATUS[0]}" -eq 0 ] || rc=1
+if [ -f "$OUT/annotation.txt" ]; then
+  ANN=$(sed -n 1p "$OUT/annotation.txt")
+  if "$DC" eval --truth "$TRUTH" "$ANN" "$JSON" --format json -o "$OUT/eval2.json" 2> "$OUT/eval2.err" &&
+     python3 - "$OUT/eval2.json" <<'PY'; then
+import json, sys
+j = json.load(open(sys.argv[1]))
+a = j["agreement"]
+assert a["annotators"][1] == "tester", a["annotators"]
+assert len(a["pairwise"]) == 1 and 0.0 <= a["pairwise"][0]["f1"] <= 1.0
+assert {r["level"] for r in j["results"]} == {"all"}
+PY
+    echo "ok: dancecut eval merges the edited truth and the annotator's file and reports their agreement"
+  else
+    echo "FAIL: eval of two annotators: $(head -c 400 "$OUT/eval2.err")"; rc=1
+  fi
+fi
 echo "artifacts: $OUT"
 exit "$rc"

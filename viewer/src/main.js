@@ -468,9 +468,9 @@ function make_annotator(app) {
         date: new Date().toISOString() }), 'text/plain');
     },
   };
-  if (!app.show_automatic) dancers.forEach((d, di) => apply(di));
   tl.enable_editing((e) => (e.kind === 'toggle' ? app.annotate.mark(e.dancer, e.count) : false),
                     (di) => app.editors[di].counts);
+  if (!app.show_automatic) dancers.forEach((d, di) => apply(di));
   app.edit_key = (e) => {
     const z = e.key === 'z' || e.key === 'Z';
     if ((e.ctrlKey || e.metaKey) && z) { if (e.shiftKey) app.annotate.redo(); else app.annotate.undo(); return true; }
