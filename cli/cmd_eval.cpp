@@ -5,15 +5,14 @@
 //   dancecut eval FILE.bvh --truth TRUTH --bpm B --start S --method all   run the methods and score them
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <memory>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "common.h"
 #include "dancecut/bvh/reader.h"
+#include "dancecut/core/input_file.h"
 #include "dancecut/eval/evaluate.h"
 #include "dancecut/eval/truth.h"
 #include "dancecut/features/feature_set.h"
@@ -60,7 +59,9 @@ bool looks_like_bvh(const std::string& path) {
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ends_with(lower, ".bvh")) return true;
   if (ends_with(lower, ".json")) return false;
-  std::ifstream in(path);
+  // Only the first word is needed, but a folder or a missing file must fail here with its message.
+  const std::string text = unwrap(read_input_file(path, "a BVH file or a prediction JSON file"));
+  std::istringstream in(text);
   std::string word;
   in >> word;
   return word == "HIERARCHY" || word == "\xEF\xBB\xBFHIERARCHY";
@@ -118,15 +119,11 @@ struct prediction_file {
 };
 
 prediction_file read_prediction(const std::string& path, const tempo_options& tempo) {
-  std::ifstream in(path);
-  if (!in) {
-    error e = make_error(error_code::io, "cannot open the prediction file for reading");
-    e.file = path;
-    die(e);
-  }
+  const std::string text =
+      unwrap(read_input_file(path, "a prediction file (the output of dancecut segment --format json)"));
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& ex) {
     die(json_error(path, std::string("not valid JSON (") + ex.what() + "); expected the output of dancecut segment --format json"));
   }

@@ -11,15 +11,15 @@ namespace dancecut::cli {
 bool stdout_is_terminal() { return ::isatty(STDOUT_FILENO) == 1; }
 
 void write_output(const std::string& path, const std::function<void(std::ostream&)>& write) {
-  if (path.empty() || path == "-") {
-    write(std::cout);
-    std::cout.flush();
-    return;
-  }
-  check(write_file_atomically(path, [&](std::ostream& out) -> status {
+  const auto body = [&](std::ostream& out) -> status {
     write(out);
     return ok_status();
-  }));
+  };
+  if (path.empty() || path == "-") {
+    check(write_to_stdout(body));
+    return;
+  }
+  check(write_file_atomically(path, body));
 }
 
 const char* version_string() { return "0.1.0"; }

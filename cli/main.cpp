@@ -60,9 +60,18 @@ int main(int argc, char** argv) {
       app.exit(e);
       return k_exit_bad_input;
     }
+    // What a command printed on standard output without write_output (summaries, info) is checked
+    // here: a full disk or a closed reader is a failure, not a silent exit 0.
+    if (!(std::cout << std::flush)) {
+      std::cerr << "dancecut: error: cannot write to standard output (is the disk full, or did the reader "
+                   "close it?)\n";
+      return k_exit_internal;
+    }
   } catch (const command_failed& f) {
     std::cerr << "dancecut: error: " << f.err.describe() << "\n";
-    return f.err.code == dancecut::error_code::internal ? k_exit_internal : k_exit_bad_input;
+    return f.err.code == dancecut::error_code::internal || f.err.code == dancecut::error_code::runtime
+               ? k_exit_internal
+               : k_exit_bad_input;
   } catch (const std::bad_alloc&) {
     std::cerr << "dancecut: error: out of memory\n";
     return k_exit_internal;

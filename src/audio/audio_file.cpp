@@ -5,7 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <memory>
+#include <string>
+
+#include "dancecut/core/atomic_file.h"
+#include "dancecut/core/input_file.h"
 
 namespace dancecut {
 
@@ -14,6 +20,8 @@ double audio_clip::duration_s() const {
 }
 
 result<audio_clip> read_audio(const std::filesystem::path& path) {
+  if (auto s = check_input_file(path, "a sound file (WAV, FLAC, OGG or MP3)"); !s)
+    return std::move(s).take_error();
   SF_INFO info{};
   SNDFILE* raw = sf_open(path.c_str(), SFM_READ, &info);
   if (raw == nullptr) {
@@ -58,26 +66,76 @@ result<audio_clip> read_audio(const std::filesystem::path& path) {
   return clip;
 }
 
+namespace {
+
+// A growing in-memory file for libsndfile's virtual I/O, so the finished WAV goes through the
+// atomic writer like every other output.
+struct memory_file {
+  std::string bytes;
+  sf_count_t at = 0;
+};
+
+sf_count_t mem_length(void* user) {
+  return static_cast<sf_count_t>(static_cast<memory_file*>(user)->bytes.size());
+}
+
+sf_count_t mem_seek(sf_count_t offset, int whence, void* user) {
+  auto* f = static_cast<memory_file*>(user);
+  const sf_count_t base = whence == SEEK_SET   ? 0
+                          : whence == SEEK_CUR ? f->at
+                                               : static_cast<sf_count_t>(f->bytes.size());
+  if (base + offset < 0) return -1;
+  f->at = base + offset;
+  return f->at;
+}
+
+sf_count_t mem_read(void* out, sf_count_t count, void* user) {
+  auto* f = static_cast<memory_file*>(user);
+  const auto size = static_cast<sf_count_t>(f->bytes.size());
+  const sf_count_t n = std::max<sf_count_t>(0, std::min(count, size - f->at));
+  if (n > 0) std::memcpy(out, f->bytes.data() + f->at, static_cast<std::size_t>(n));
+  f->at += n;
+  return n;
+}
+
+sf_count_t mem_write(const void* in, sf_count_t count, void* user) {
+  auto* f = static_cast<memory_file*>(user);
+  const auto end = static_cast<std::size_t>(f->at + count);
+  if (end > f->bytes.size()) f->bytes.resize(end);
+  std::memcpy(f->bytes.data() + f->at, in, static_cast<std::size_t>(count));
+  f->at += count;
+  return count;
+}
+
+sf_count_t mem_tell(void* user) { return static_cast<memory_file*>(user)->at; }
+
+}  // namespace
+
 status write_wav(const std::filesystem::path& path, const audio_clip& clip) {
   SF_INFO info{};
   info.samplerate = static_cast<int>(std::lround(clip.sample_rate_hz));
   info.channels = 1;
   info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
-  SNDFILE* raw = sf_open(path.c_str(), SFM_WRITE, &info);
-  if (raw == nullptr) {
-    error e = make_error(error_code::io, std::string("cannot write the sound file: ") + sf_strerror(nullptr));
-    e.file = path.string();
-    return e;
-  }
-  const std::unique_ptr<SNDFILE, int (*)(SNDFILE*)> file(raw, sf_close);
-  sf_command(file.get(), SFC_SET_CLIPPING, nullptr, SF_TRUE);
-  const auto n = static_cast<sf_count_t>(clip.samples.size());
-  if (sf_writef_float(file.get(), clip.samples.data(), n) != n) {
-    error e = make_error(error_code::io, std::string("writing failed: ") + sf_strerror(file.get()));
-    e.file = path.string();
-    return e;
-  }
-  return ok_status();
+  memory_file memory;
+  SF_VIRTUAL_IO io{mem_length, mem_seek, mem_read, mem_write, mem_tell};
+  {
+    SNDFILE* raw = sf_open_virtual(&io, SFM_WRITE, &info, &memory);
+    if (raw == nullptr) {
+      error e =
+          make_error(error_code::io, std::string("cannot write the sound file: ") + sf_strerror(nullptr));
+      e.file = path.string();
+      return e;
+    }
+    const std::unique_ptr<SNDFILE, int (*)(SNDFILE*)> file(raw, sf_close);
+    sf_command(file.get(), SFC_SET_CLIPPING, nullptr, SF_TRUE);
+    const auto n = static_cast<sf_count_t>(clip.samples.size());
+    if (sf_writef_float(file.get(), clip.samples.data(), n) != n) {
+      error e = make_error(error_code::io, std::string("writing failed: ") + sf_strerror(file.get()));
+      e.file = path.string();
+      return e;
+    }
+  }  // sf_close writes the final header sizes
+  return write_file_atomically(path, memory.bytes);
 }
 
 }  // namespace dancecut

@@ -27,6 +27,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "dancecut/core/input_file.h"
+
 namespace dancecut {
 
 namespace {
@@ -763,6 +765,7 @@ result<motion> read_bvh_file(const std::filesystem::path& path, const bvh_read_o
     ::close(fd);
     return fail("is a folder, expected a BVH file");
   }
+  note_input_file(fd, path);  // an output may not replace it (core/input_file.h)
   // A regular file is read with one read() into a buffer of its size that is not zero-filled
   // first (std::string would write every byte twice); pipes and devices grow a string.
   const bool regular = S_ISREG(st.st_mode);

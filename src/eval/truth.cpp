@@ -4,9 +4,9 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
+
+#include "dancecut/core/input_file.h"
 
 namespace dancecut {
 
@@ -282,20 +282,9 @@ result<truth_file> parse_truth(std::string_view text, std::string_view source) {
 }
 
 result<truth_file> read_truth_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error e = make_error(error_code::io, "cannot open the truth file for reading");
-    e.file = path.string();
-    return e;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) {
-    error e = make_error(error_code::io, "read error");
-    e.file = path.string();
-    return e;
-  }
-  return parse_truth(ss.str(), path.string());
+  auto text = read_input_file(path, "a truth file (a boundary list or an annotation CSV)");
+  if (!text) return std::move(text).take_error();
+  return parse_truth(*text, path.string());
 }
 
 }  // namespace dancecut

@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
+#include "dancecut/core/input_file.h"
 #include "dancecut/core/time.h"
 
 namespace dancecut {
@@ -194,15 +193,9 @@ result<std::vector<double>> parse_beat_list(std::string_view text, std::string_v
 }
 
 result<std::vector<double>> read_beat_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error e = make_error(error_code::io, "cannot open the beat list for reading");
-    e.file = path.string();
-    return e;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_beat_list(ss.str(), path.string());
+  auto text = read_input_file(path, "a beat list (one time in seconds a line, or an Audacity label track)");
+  if (!text) return std::move(text).take_error();
+  return parse_beat_list(*text, path.string());
 }
 
 }  // namespace dancecut

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include "dancecut/core/input_file.h"
 
 namespace dancecut {
 
@@ -129,15 +129,11 @@ std::optional<role> role_from_name(std::string_view name) {
 }
 
 result<joint_mapping> read_joint_mapping(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) {
-    error e = make_error(error_code::io, "cannot open the joint mapping file");
-    e.file = path.string();
-    return e;
-  }
+  auto text = read_input_file(path, "a JSON joint mapping");
+  if (!text) return std::move(text).take_error();
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = nlohmann::json::parse(*text);
   } catch (const nlohmann::json::parse_error& ex) {
     error e = make_error(error_code::syntax, std::string("not valid JSON: ") + ex.what());
     e.file = path.string();

@@ -4,13 +4,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <iterator>
 #include <sstream>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
 
+#include "dancecut/core/input_file.h"
 #include "dancecut/skeleton/forward_kinematics.h"
 #include "view/detail/base64.h"
 #include "view/detail/page_template.h"
@@ -250,10 +250,9 @@ result<view_positions> compute_view_positions(const motion& m, const body_roles&
 }
 
 result<view_audio> read_view_audio(const std::filesystem::path& path, double offset_s) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return error{error_code::io, path.string(), 0, 0, "cannot open the song for reading"};
-  std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) return error{error_code::io, path.string(), 0, 0, "reading the song failed"};
+  auto read = read_input_file(path, "a song (WAV, FLAC, OGG or MP3)");
+  if (!read) return std::move(read).take_error();
+  const std::string bytes = std::move(*read);
   if (!std::isfinite(offset_s)) {
     return error{error_code::value, path.string(), 0, 0, "the audio offset is not a finite number of seconds"};
   }

@@ -13,7 +13,8 @@
 
 namespace dancecut {
 
-// What kind of failure an error is. The CLI maps every code but `internal` to exit status 2.
+// What kind of failure an error is. The CLI maps `internal` and `runtime` to exit status 1, every
+// other code to 2 (the user's input).
 enum class error_code {
   io,        // a file could not be opened, read or written
   syntax,    // text that does not follow its format
@@ -22,6 +23,7 @@ enum class error_code {
   missing,   // something required is absent (a body role, a frame, a tempo)
   usage,     // a bad combination of options or parameters
   internal,  // a bug in dancecut
+  runtime,   // the system failed an operation the input did not cause (disk full, I/O error)
 };
 
 struct error {
