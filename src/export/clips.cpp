@@ -1,13 +1,22 @@
 #include "dancecut/export/clips.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <system_error>
-
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <system_error>
+#include <utility>
 
+#include "core/detail/temp_files.h"
 #include "dancecut/core/atomic_file.h"
+#include "dancecut/core/input_file.h"
 #include "dancecut/core/time.h"
 
 namespace dancecut {
@@ -208,24 +217,179 @@ std::string clips_index_json(const motion& m, const count_grid& grid, const segm
   return j.dump(2) + "\n";
 }
 
+namespace {
+
+constexpr const char* k_index_name = "index.json";
+
+error folder_error(error_code code, const std::filesystem::path& path, std::string message) {
+  error e = make_error(code, std::move(message));
+  e.file = path.string();
+  return e;
+}
+
+// A name a clips index may list for us to replace or remove: a plain .bvh name in the folder.
+bool plain_clip_name(const std::string& name) {
+  return !name.empty() && name[0] != '.' && name.find('/') == std::string::npos && name.size() > 4 &&
+         name.compare(name.size() - 4, 4, ".bvh") == 0;
+}
+
+// The clip files that the index.json in `dir` lists (the files an earlier cut wrote, which this one
+// may replace or remove). Empty when there is no index; an error when index.json is not ours.
+result<std::set<std::string>> clips_of_earlier_cut(const std::filesystem::path& dir) {
+  const auto index = dir / k_index_name;
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(index, ec))) return std::set<std::string>{};
+  std::ifstream in(index, std::ios::binary);  // read only: not an input of the command
+  const json j = json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || j.value("format", "") != "dancecut-clips" ||
+      !j.contains("clips") || !j["clips"].is_array()) {
+    return folder_error(
+        error_code::usage, index,
+        "is not the index of a dancecut cut; cut replaces only files it wrote. Move it away or cut "
+        "into another folder");
+  }
+  std::set<std::string> names;
+  for (const json& c : j["clips"]) {
+    if (c.is_object() && c.contains("file") && c["file"].is_string()) {
+      const std::string name = c["file"].get<std::string>();
+      if (plain_clip_name(name)) names.insert(name);
+    }
+  }
+  return names;
+}
+
+// Closes a descriptor when it goes.
+struct fd_closer {
+  int fd;
+  ~fd_closer() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+}  // namespace
+
 result<std::vector<clip>> write_clips(const std::filesystem::path& dir, const motion& m, const count_grid& grid,
                                       const segmentation& segments, const clip_options& options,
                                       const clip_source_info& info) {
   auto planned = plan_clips(m, grid, segments, options);
   if (!planned) return planned.error();
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir)) {
-    return error{error_code::io, dir.string(), 0, 0,
-                 "cannot create the output folder" + (ec ? ": " + ec.message() : std::string(" (a file is in the way)"))};
+  const bool existed = std::filesystem::exists(dir, ec);
+  if (existed && !std::filesystem::is_directory(dir, ec)) {
+    return folder_error(error_code::usage, dir,
+                        "is a file; expected a folder for the clips (created if missing)");
   }
+  if (!existed) {
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir)) {
+      return folder_error(error_code::io, dir,
+                          "cannot create the output folder" + (ec ? ": " + ec.message() : std::string()));
+    }
+  }
+  // The folder as it was is restored on any failure: a folder this run created goes again.
+  detail::remove_on_signal created(dir, detail::remove_on_signal::kind::empty_folder);
+  if (existed) created.release();
+  const auto fail = [&](error e) -> result<std::vector<clip>> {
+    if (!existed) ::rmdir(dir.c_str());
+    return e;
+  };
+  // One cut at a time in a folder: a second one waits here.
+  const fd_closer lock{::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)};
+  if (lock.fd < 0) return fail(detail::errno_error(dir, "cannot open the output folder", errno));
+  ::flock(lock.fd, LOCK_EX);
+  detail::remove_stale_temps(dir);
+
+  // What is ours to replace or remove: the files the earlier cut's index lists, and the index.
+  auto earlier = clips_of_earlier_cut(dir);
+  if (!earlier) return fail(std::move(earlier).take_error());
+  std::set<std::string> wanted{k_index_name};
+  for (const clip& c : *planned) wanted.insert(c.file_name);
+  for (const std::string& name : wanted) {
+    const auto p = dir / name;
+    struct stat st {};
+    if (::lstat(p.c_str(), &st) != 0) continue;
+    if (name != k_index_name && earlier->count(name) == 0) {
+      return fail(folder_error(
+          error_code::usage, p,
+          "exists and is not listed in the folder's index.json; cut replaces only files it wrote. "
+          "Move it away or cut into another folder"));
+    }
+    if (!S_ISREG(st.st_mode)) {
+      return fail(
+          folder_error(error_code::usage, p, "is not a regular file; cut replaces only files it wrote"));
+    }
+  }
+  std::vector<std::string>
+      replaced;  // existing files of the earlier cut (and its index), moved aside on commit
+  for (const std::string& name : *earlier) {
+    const auto p = dir / name;
+    if (!std::filesystem::exists(std::filesystem::symlink_status(p, ec))) continue;
+    if (const auto input = input_file_at(p)) {
+      return fail(folder_error(
+          error_code::usage, p,
+          "is the input " + *input + "; the cut would replace or remove it. Cut into another folder"));
+    }
+    replaced.push_back(name);
+  }
+  if (std::filesystem::exists(std::filesystem::symlink_status(dir / k_index_name, ec)))
+    replaced.push_back(k_index_name);
+
+  // Build the whole set in a temporary folder inside `dir` (same file system: renames only).
+  const auto staging = detail::temp_path_in(dir, "cut");
+  if (::mkdir(staging.c_str(), 0700) != 0)
+    return fail(detail::errno_error(dir, "cannot write in the output folder", errno));
+  detail::remove_on_signal guard(staging, detail::remove_on_signal::kind::folder_of_files);
+  const fd_closer staging_lock{::open(staging.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)};
+  if (staging_lock.fd >= 0) ::flock(staging_lock.fd, LOCK_EX);  // tells a later run its writer is alive
+  const auto discard = [&](error e) {
+    detail::remove_folder_of_files(staging.c_str());
+    guard.release();
+    return fail(std::move(e));
+  };
   for (clip& c : *planned) {
     auto cm = extract_clip(m, c, options);
-    if (!cm) return cm.error();
-    if (auto s = write_bvh_file(dir / c.file_name, *cm, frame_range{0, cm->num_frames}); !s) return s.error();
+    if (!cm) return discard(cm.error());
+    if (auto s = write_bvh_file(staging / c.file_name, *cm, frame_range{0, cm->num_frames}); !s) {
+      error e = s.error();
+      e.file = (dir / c.file_name).string();
+      return discard(std::move(e));
+    }
   }
-  if (auto s = write_file_atomically(dir / "index.json", clips_index_json(m, grid, segments, *planned, options, info)); !s) {
-    return s.error();
+  if (auto s = write_file_atomically(staging / k_index_name,
+                                     clips_index_json(m, grid, segments, *planned, options, info));
+      !s) {
+    error e = s.error();
+    e.file = (dir / k_index_name).string();
+    return discard(std::move(e));
+  }
+
+  // Swap: the earlier cut's files aside, the new ones in, the index last; with SIGINT/SIGTERM held
+  // until done, so an interrupt leaves the old set or the new one, never a mix.
+  {
+    const detail::signals_blocked hold;
+    std::vector<std::pair<std::filesystem::path, std::filesystem::path>> done;  // (from, to), for undoing
+    const auto move = [&](const std::filesystem::path& from, const std::filesystem::path& to) {
+      if (::rename(from.c_str(), to.c_str()) != 0) return false;
+      done.emplace_back(from, to);
+      return true;
+    };
+    bool moved = true;
+    for (const std::string& name : replaced) {
+      if (!(moved = move(dir / name, staging / (".old-" + name)))) break;
+    }
+    for (const clip& c : *planned) {
+      if (!moved) break;
+      moved = move(staging / c.file_name, dir / c.file_name);
+    }
+    if (moved) moved = move(staging / k_index_name, dir / k_index_name);
+    if (!moved) {
+      const int err = errno;
+      for (auto it = done.rbegin(); it != done.rend(); ++it) ::rename(it->second.c_str(), it->first.c_str());
+      return discard(detail::errno_error(dir, "cannot move the finished clips into place", err));
+    }
+    detail::remove_folder_of_files(staging.c_str());  // the earlier cut's files
+    guard.release();
+    created.release();
   }
   return planned;
 }

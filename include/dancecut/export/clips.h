@@ -87,9 +87,16 @@ struct clip_source_info {
 std::string clips_index_json(const motion& m, const count_grid& grid, const segmentation& segments,
                              std::span<const clip> clips, const clip_options& options, const clip_source_info& info);
 
-// Plans, extracts and writes every clip into `dir` (created when missing), each file atomically,
-// then index.json. Returns the clips written. Fails with plan_clips' and extract_clip's errors,
-// error_code::io when the folder cannot be created or a file cannot be written.
+// Plans, extracts and writes every clip into `dir` (created when missing), with index.json, as one
+// set: the clips are built in a temporary folder inside `dir`, then swapped in by renames (the
+// earlier cut's files aside, the new ones in, index.json last) with SIGINT/SIGTERM/SIGHUP held
+// until the swap is done. A failed or interrupted cut leaves `dir` as it was (a folder it created
+// is removed); a successful one leaves exactly the clips index.json lists: the files an earlier
+// index.json listed and this cut does not write are removed. Files that no index lists are never
+// replaced or removed: a clip name taken by one, or an index.json that is not a clips index, is
+// refused before anything is written. Returns the clips written. Fails with plan_clips' and
+// extract_clip's errors, error_code::usage for such a refusal (or an input in the way, or `dir`
+// being a file), error_code::io / error_code::runtime as write_file_atomically.
 result<std::vector<clip>> write_clips(const std::filesystem::path& dir, const motion& m, const count_grid& grid,
                                       const segmentation& segments, const clip_options& options,
                                       const clip_source_info& info);
