@@ -29,6 +29,10 @@ constexpr double k_margin_bottom_px = 12.0;
 constexpr double k_panel_gap_px = 6.0;      // between panels of a row
 constexpr double k_row_gap_px = 22.0;       // between rows
 constexpr double k_min_width_px = 200.0;
+// cairo's image surfaces are at most 32767 pixels a side (MAX_IMAGE_SIZE in cairo-image-surface.c).
+constexpr double k_max_png_side_px = 32767.0;
+// PDF readers limit a page to 14400 units a side (200 inches; PDF 1.7, ISO 32000-1, annex C.2).
+constexpr double k_max_pdf_page_pt = 14400.0;
 constexpr const char* k_font = "DejaVu Sans";
 
 double row_label_height(const figure& fig) { return fig.font_px * 1.5; }
@@ -519,9 +523,19 @@ void draw_row(cairo_t* cr, const figure& fig, const figure_layout& lay, std::siz
   }
 }
 
-void draw_figure(cairo_t* cr, const figure& fig, const figure_layout& lay) {
+void draw_header(cairo_t* cr, const figure& fig, const figure_layout& lay);
+
+// Draws the header (title, legend) when `header`, and rows [row_begin, row_end).
+void draw_figure(cairo_t* cr, const figure& fig, const figure_layout& lay, bool header, std::size_t row_begin,
+                 std::size_t row_end) {
   cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
   cairo_paint(cr);
+  if (header) draw_header(cr, fig, lay);
+  cairo_set_line_width(cr, 1.0);
+  for (std::size_t r = row_begin; r < row_end; ++r) draw_row(cr, fig, lay, r);
+}
+
+void draw_header(cairo_t* cr, const figure& fig, const figure_layout& lay) {
   const double plot_width = lay.width_px - k_margin_left_px - k_margin_right_px;
   double y = k_margin_top_px;
   if (!fig.title.empty()) {
@@ -554,8 +568,37 @@ void draw_figure(cairo_t* cr, const figure& fig, const figure_layout& lay) {
       y += fig.font_px * 1.5;
     }
   }
-  cairo_set_line_width(cr, 1.0);
-  for (std::size_t r = 0; r < lay.rows.size(); ++r) draw_row(cr, fig, lay, r);
+}
+
+// A page of a PDF: rows [row_begin, row_end) from y = top to y = top + height.
+struct pdf_page {
+  std::size_t row_begin = 0, row_end = 0;
+  double top = 0.0, height = 0.0;
+};
+
+// The figure cut into pages no higher than k_max_pdf_page_pt, at row boundaries (the header goes
+// on the first page). One page when it fits; a row higher than a page gets a page of its own.
+std::vector<pdf_page> pdf_pages(const figure& fig, const figure_layout& lay) {
+  const auto row_top = [&](std::size_t r) { return lay.rows[r].panels.front().y - row_label_height(fig); };
+  const auto row_bottom = [&](std::size_t r) {
+    const auto& last = lay.rows[r].panels.back();
+    return last.y + last.height + time_axis_height(fig);
+  };
+  if (lay.height_px <= k_max_pdf_page_pt || lay.rows.empty())
+    return {{0, lay.rows.size(), 0.0, lay.height_px}};
+  std::vector<pdf_page> pages;
+  pdf_page page;
+  for (std::size_t r = 0; r < lay.rows.size(); ++r) {
+    const double bottom = row_bottom(r) + k_margin_bottom_px;
+    if (r > page.row_begin && bottom - page.top > k_max_pdf_page_pt) {
+      pages.push_back(page);
+      page = pdf_page{r, r, row_top(r) - k_margin_top_px, 0.0};
+    }
+    page.row_end = r + 1;
+    page.height = std::ceil(bottom - page.top);
+  }
+  pages.push_back(page);
+  return pages;
 }
 
 error cairo_failure(cairo_status_t s, const char* what) {
@@ -681,6 +724,18 @@ result<std::string> render_figure(const figure& fig, image_format format) {
   if (!lay) return std::move(lay).take_error();
   std::string bytes;
   const double w = lay->width_px, h = lay->height_px;
+  if (format == image_format::png && (w > k_max_png_side_px || h > k_max_png_side_px)) {
+    const double minutes = (fig.time_end_s - fig.time_begin_s) / 60.0;
+    char what[160];
+    std::snprintf(what, sizeof what, "%.0f x %.0f px (%zu rows for %.1f min)", w, h, lay->rows.size(),
+                  minutes);
+    return make_error(
+        error_code::usage,
+        std::string("the plot would be ") + what + "; a PNG can be at most " +
+            std::to_string(static_cast<int>(k_max_png_side_px)) +
+            " px a side (cairo's image limit). Write .svg or .pdf instead (a PDF is split into pages), "
+            "or plot a part of the take (dancecut trim)");
+  }
   surface_ptr surface;
   switch (format) {
     case image_format::png:
@@ -696,9 +751,21 @@ result<std::string> render_figure(const figure& fig, image_format format) {
   if (const auto s = cairo_surface_status(surface.get()); s != CAIRO_STATUS_SUCCESS) {
     return cairo_failure(s, "creating the drawing surface");
   }
-  {
+  if (format == image_format::pdf) {
     cairo_ptr cr{cairo_create(surface.get())};
-    draw_figure(cr.get(), fig, *lay);
+    const auto pages = pdf_pages(fig, *lay);
+    for (std::size_t p = 0; p < pages.size(); ++p) {
+      cairo_pdf_surface_set_size(surface.get(), w, pages[p].height);
+      cairo_save(cr.get());
+      cairo_translate(cr.get(), 0.0, -pages[p].top);
+      draw_figure(cr.get(), fig, *lay, p == 0, pages[p].row_begin, pages[p].row_end);
+      cairo_restore(cr.get());
+      cairo_show_page(cr.get());
+    }
+    if (const auto s = cairo_status(cr.get()); s != CAIRO_STATUS_SUCCESS) return cairo_failure(s, "drawing");
+  } else {
+    cairo_ptr cr{cairo_create(surface.get())};
+    draw_figure(cr.get(), fig, *lay, true, 0, lay->rows.size());
     if (const auto s = cairo_status(cr.get()); s != CAIRO_STATUS_SUCCESS) return cairo_failure(s, "drawing");
   }
   if (format == image_format::png) {
