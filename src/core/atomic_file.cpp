@@ -142,6 +142,8 @@ status write_file_atomically(const std::filesystem::path& path,
       target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
   detail::remove_stale_temps(folder);
   const auto tmp = detail::temp_path_in(folder, target.filename().string());
+  // Watched before it exists, so a signal cannot come between its creation and the watch.
+  detail::remove_on_signal guard(tmp, detail::remove_on_signal::kind::file);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) {
     const int err = errno;
@@ -150,7 +152,6 @@ status write_file_atomically(const std::filesystem::path& path,
     return detail::errno_error(path, "cannot create the output in its folder", err);
   }
   ::flock(fd, LOCK_EX);  // tells a later run that this temporary's writer is alive
-  detail::remove_on_signal guard(tmp, detail::remove_on_signal::kind::file);
   if (S_ISREG(st.st_mode)) ::fchmod(fd, st.st_mode & 07777);  // a replaced file keeps its permissions
   status written = write_through(fd, path, "writing failed", write);
   if (written) detail::pause_for_tests();

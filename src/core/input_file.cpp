@@ -41,7 +41,7 @@ error open_error(const std::filesystem::path& path, std::string message) {
 }
 
 std::string folder_message(std::string_view expected) {
-  return "is a folder; expected " + std::string(expected) + " (give the path of a file inside it)";
+  return "is a folder, not a file; expected " + std::string(expected);
 }
 
 }  // namespace

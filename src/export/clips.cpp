@@ -276,9 +276,13 @@ result<std::vector<clip>> write_clips(const std::filesystem::path& dir, const mo
   std::error_code ec;
   const bool existed = std::filesystem::exists(dir, ec);
   if (existed && !std::filesystem::is_directory(dir, ec)) {
-    return folder_error(error_code::usage, dir,
+    return folder_error(error_code::io, dir,
                         "is a file; expected a folder for the clips (created if missing)");
   }
+  // The folder as it was is restored on any failure: a folder this run created goes again (watched
+  // before it exists, so a signal cannot come between its creation and the watch).
+  detail::remove_on_signal created(dir, detail::remove_on_signal::kind::empty_folder);
+  if (existed) created.release();
   if (!existed) {
     std::filesystem::create_directories(dir, ec);
     if (ec || !std::filesystem::is_directory(dir)) {
@@ -286,9 +290,6 @@ result<std::vector<clip>> write_clips(const std::filesystem::path& dir, const mo
                           "cannot create the output folder" + (ec ? ": " + ec.message() : std::string()));
     }
   }
-  // The folder as it was is restored on any failure: a folder this run created goes again.
-  detail::remove_on_signal created(dir, detail::remove_on_signal::kind::empty_folder);
-  if (existed) created.release();
   const auto fail = [&](error e) -> result<std::vector<clip>> {
     if (!existed) ::rmdir(dir.c_str());
     return e;
@@ -336,9 +337,9 @@ result<std::vector<clip>> write_clips(const std::filesystem::path& dir, const mo
 
   // Build the whole set in a temporary folder inside `dir` (same file system: renames only).
   const auto staging = detail::temp_path_in(dir, "cut");
+  detail::remove_on_signal guard(staging, detail::remove_on_signal::kind::folder_of_files);
   if (::mkdir(staging.c_str(), 0700) != 0)
     return fail(detail::errno_error(dir, "cannot write in the output folder", errno));
-  detail::remove_on_signal guard(staging, detail::remove_on_signal::kind::folder_of_files);
   const fd_closer staging_lock{::open(staging.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)};
   if (staging_lock.fd >= 0) ::flock(staging_lock.fd, LOCK_EX);  // tells a later run its writer is alive
   const auto discard = [&](error e) {

@@ -17,7 +17,7 @@ namespace dancecut {
 
 // The whole content of `path`. `expected` names what the file should be, for the messages
 // ("a JSON joint mapping"). Fails with error_code::io and `path` as the file when it cannot be
-// opened or read, or is a folder ("is a folder; expected a JSON joint mapping"). On success the
+// opened or read, or is a folder ("is a folder, not a file; expected a JSON joint mapping"). On success the
 // file is remembered as an input (note_input_file).
 result<std::string> read_input_file(const std::filesystem::path& path, std::string_view expected);
 

@@ -95,8 +95,9 @@ std::string clips_index_json(const motion& m, const count_grid& grid, const segm
 // index.json listed and this cut does not write are removed. Files that no index lists are never
 // replaced or removed: a clip name taken by one, or an index.json that is not a clips index, is
 // refused before anything is written. Returns the clips written. Fails with plan_clips' and
-// extract_clip's errors, error_code::usage for such a refusal (or an input in the way, or `dir`
-// being a file), error_code::io / error_code::runtime as write_file_atomically.
+// extract_clip's errors, error_code::usage for such a refusal (or an input in the way),
+// error_code::io when `dir` is a file or cannot be created, error_code::io / error_code::runtime as
+// write_file_atomically.
 result<std::vector<clip>> write_clips(const std::filesystem::path& dir, const motion& m, const count_grid& grid,
                                       const segmentation& segments, const clip_options& options,
                                       const clip_source_info& info);

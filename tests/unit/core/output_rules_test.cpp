@@ -27,7 +27,10 @@ namespace {
 class OutputRules : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("dancecut_output_rules_" + std::to_string(::getpid()));
+    // A folder of its own per test: the stale clean-up runs once per folder per process.
+    static int counter = 0;
+    dir_ = std::filesystem::temp_directory_path() /
+           ("dancecut_output_rules_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
     std::filesystem::create_directories(dir_);
     forget_input_files();
   }
@@ -204,7 +207,7 @@ TEST_F(OutputRules, AFolderAsAnInputIsSaid) {
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().code, error_code::io);
   EXPECT_EQ(r.error().file, dir_.string());
-  EXPECT_EQ(r.error().message.rfind("is a folder; expected a beat list", 0), 0u) << r.error().message;
+  EXPECT_EQ(r.error().message.rfind("is a folder, not a file; expected a beat list", 0), 0u) << r.error().message;
   auto s = check_input_file(dir_, "a sound file");
   ASSERT_FALSE(s);
   EXPECT_NE(s.error().message.find("is a folder"), std::string::npos);

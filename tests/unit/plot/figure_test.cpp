@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -228,6 +229,43 @@ TEST(render, pdf_has_header_and_trailer) {
   EXPECT_EQ(bytes->substr(0, 5), "%PDF-");
   EXPECT_NE(bytes->rfind("%%EOF"), std::string::npos);
   EXPECT_GT(bytes->rfind("%%EOF"), bytes->size() - 10);
+}
+
+// A figure taller than cairo's image limit: PNG refused (usage, naming the limit and the
+// alternatives), PDF split into pages no higher than PDF readers accept, every row drawn once.
+TEST(render, a_figure_too_tall_for_one_image_is_refused_as_png_and_paged_as_pdf) {
+  figure fig = synthetic_figure();
+  fig.time_end_s = 4000.0;  // 400 rows of 10 s
+  fig.panels[0].lines[0].time_s = {0.0, 4000.0};
+  fig.panels[0].lines[0].value = {0.0, 1.0};
+  fig.panels[1].lines[0].time_s = {0.0, 4000.0};
+  const auto lay = layout_figure(fig);
+  ASSERT_TRUE(lay);
+  ASSERT_GT(lay->height_px, 32767.0);
+  const auto png = render_figure(fig, image_format::png);
+  ASSERT_FALSE(png);
+  EXPECT_EQ(png.error().code, error_code::usage);
+  for (const char* said : {"32767", ".svg", ".pdf"}) {
+    EXPECT_NE(png.error().message.find(said), std::string::npos) << png.error().message;
+  }
+  const auto pdf = render_figure(fig, image_format::pdf);
+  ASSERT_TRUE(pdf) << pdf.error().describe();
+  std::size_t pages = 0;
+  double total = 0.0;
+  for (std::size_t at = pdf->find("/MediaBox ["); at != std::string::npos; at = pdf->find("/MediaBox [", at + 1)) {
+    double x0 = 0, y0 = 0, w = 0, h = 0;
+    ASSERT_EQ(std::sscanf(pdf->c_str() + at, "/MediaBox [ %lf %lf %lf %lf", &x0, &y0, &w, &h), 4);
+    EXPECT_LE(h, 14400.0);
+    EXPECT_EQ(w, lay->width_px);
+    total += h;
+    ++pages;
+  }
+  EXPECT_GE(static_cast<double>(pages), std::ceil(lay->height_px / 14400.0));
+  EXPECT_GE(total, lay->height_px - 1.0) << "no row is left out";
+  // A figure that fits is one page of its own size.
+  const auto small = render_figure(synthetic_figure(), image_format::pdf);
+  ASSERT_TRUE(small);
+  EXPECT_EQ(small->find("/MediaBox [", small->find("/MediaBox [") + 1), std::string::npos);
 }
 
 // Vertical lines of a colour used nowhere else land exactly at the columns the layout names,
