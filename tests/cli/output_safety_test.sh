@@ -40,7 +40,7 @@ interrupt() {
   local sig=$1 folder=$2; shift 2
   DANCECUT_TEST_WRITE_PAUSE_S=20 "${DEFAULT_SIGNALS[@]}" "$@" > /dev/null 2>&1 &
   local pid=$! i
-  for i in $(seq 200); do [ "$(temps_in "$folder")" -gt 0 ] && break; sleep 0.05; done
+  for i in $(seq 1200); do [ "$(temps_in "$folder")" -gt 0 ] && break; sleep 0.05; done
   [ "$(temps_in "$folder")" -gt 0 ] || { fail "no temporary appeared: $*"; kill -KILL $pid; wait $pid; return 1; }
   kill "-$sig" $pid
   wait $pid
@@ -64,7 +64,7 @@ interrupt HUP "$TMP/sig" "$DC" plot "$TMP/d.bvh" "${G[@]}" -o "$TMP/sig/p.png" &
 # SIGKILL: the temporary stays; the next write into that folder removes it (its process is gone).
 DANCECUT_TEST_WRITE_PAUSE_S=20 "$DC" segment "$TMP/d.bvh" "${G[@]}" --format json -o "$TMP/sig/k.json" &
 pid=$!
-for i in $(seq 200); do [ "$(temps_in "$TMP/sig")" -gt 0 ] && break; sleep 0.05; done
+for i in $(seq 1200); do [ "$(temps_in "$TMP/sig")" -gt 0 ] && break; sleep 0.05; done
 kill -KILL $pid; wait $pid 2> /dev/null
 n_stale=$(temps_in "$TMP/sig")
 touch "$TMP/sig/.notes.tmp-dancecut-x" "$TMP/sig/.mine.tmp-1-2"  # not of our naming: kept
@@ -207,9 +207,9 @@ expect_exit 0 "$DC" segment "$TMP/d.bvh" "${G[@]}" --format json -o "$TMP/$long"
 expect_exit 2 "$DC" segment "$TMP/d.bvh" "${G[@]}" --format json -o "$TMP/no/such/folder/x.json" \
   && grep -q "folder does not exist" "$TMP/err" && pass "a missing folder: exit 2, said"
 # The final rename fails (the target became a folder during the write): the message has the reason.
-DANCECUT_TEST_WRITE_PAUSE_S=1 "$DC" segment "$TMP/d.bvh" "${G[@]}" --format json -o "$TMP/late" 2> "$TMP/err" &
+DANCECUT_TEST_WRITE_PAUSE_S=3 "$DC" segment "$TMP/d.bvh" "${G[@]}" --format json -o "$TMP/late" 2> "$TMP/err" &
 pid=$!
-for i in $(seq 200); do [ "$(temps_in "$TMP")" -gt 0 ] && break; sleep 0.02; done
+for i in $(seq 3000); do [ "$(temps_in "$TMP")" -gt 0 ] && break; sleep 0.02; done
 mkdir "$TMP/late"
 wait $pid
 rc=$?

@@ -44,11 +44,11 @@ class OutputRules : public ::testing::Test {
       n += detail::is_temp_name(e.path().filename().string());
     return n;
   }
+  // The content of `p`, read without leaving it among the inputs.
   static std::string read(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
+    auto text = read_input_file(p, "a test output");
+    forget_input_files();
+    return text ? *text : std::string("(unreadable)");
   }
   // A PID that is certainly not running: a child that has exited and been reaped.
   static pid_t dead_pid() {

@@ -234,7 +234,7 @@ TEST(write_clips, refusals_say_what_is_wrong_and_write_nothing) {
   std::ofstream(blocker) << "x";
   auto w = write_clips(blocker, in.m, in.grid, in.seg, clip_options{}, clip_source_info{});
   ASSERT_FALSE(w);
-  EXPECT_EQ(w.error().code, error_code::io);
+  EXPECT_EQ(w.error().code, error_code::io) << w.error().describe();
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator{}), 1);
 }
 
