@@ -14,6 +14,7 @@
 
 #include "common.h"
 #include "dancecut/bvh/reader.h"
+#include "dancecut/core/format.h"
 #include "dancecut/eval/evaluate.h"
 #include "dancecut/eval/truth.h"
 #include "dancecut/features/feature_set.h"
@@ -96,13 +97,7 @@ std::vector<truth_level> levels_for(const truth_file& t, const std::string& leve
   return {*l};
 }
 
-std::string fixed(double v, int decimals) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(decimals);
-  s << v;
-  return s.str();
-}
+std::string fixed(double v, int decimals) { return format_fixed(v, decimals); }
 
 error json_error(const std::string& path, const std::string& what) {
   error e = make_error(error_code::syntax, what);
@@ -150,12 +145,12 @@ prediction_file read_prediction(const std::string& path, const tempo_options& te
   const auto& t = j.contains("tempo") && j["tempo"].is_object() ? j["tempo"] : nlohmann::json::object();
   const auto& input = j.contains("input") && j["input"].is_object() ? j["input"] : nlohmann::json::object();
   std::size_t counts = t.contains("counts") && t["counts"].is_number_unsigned() ? t["counts"].get<std::size_t>() : 0;
-  if (!tempo.beats_path.empty() || (tempo.bpm > 0.0 && tempo.start_s >= 0.0)) {
+  if (!tempo.beats_path.empty() || tempo.manual_grid()) {
     const double ft = input.value("frame_time_s", 0.0);
     const std::size_t frames = input.value("frames", std::size_t{0});
     if (ft <= 0.0 || frames == 0) die(json_error(path, "no input.frames / input.frame_time_s to build the --bpm/--beats grid on"));
     const count_grid g = tempo.beats_path.empty()
-                             ? unwrap(count_grid::from_tempo(tempo.bpm, tempo.start_s, ft, frames, tempo.phrase))
+                             ? unwrap(count_grid::from_tempo(*tempo.bpm, *tempo.start_s, ft, frames, tempo.phrase))
                              : unwrap(count_grid::from_beats(unwrap(read_beat_file(tempo.beats_path)), ft, frames, tempo.phrase));
     p.grid.times_s = g.times_s();
     p.grid.bpm = g.bpm();

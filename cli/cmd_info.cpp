@@ -1,13 +1,14 @@
 // dancecut info FILE.bvh [--json]: what a motion file holds.
 #include <chrono>
-#include <iomanip>
 #include <iostream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "common.h"
+#include "options.h"
 #include "dancecut/bvh/reader.h"
+#include "dancecut/core/format.h"
 #include "dancecut/skeleton/body.h"
 
 namespace dancecut::cli {
@@ -30,7 +31,10 @@ void run_info(const info_options& o) {
   motion m = unwrap(read_bvh_file(o.path, ro));
   const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   joint_mapping mapping;
-  if (!o.joints.empty()) mapping = unwrap(read_joint_mapping(o.joints));
+  if (!o.joints.empty()) {
+    mapping = unwrap(read_joint_mapping(o.joints));
+    check_in(check_joint_mapping(m.skeleton, mapping), o.path);
+  }
   const skeleton& s = m.skeleton;
   const body_roles roles = find_body_roles(s, o.joints.empty() ? nullptr : &mapping);
   const body_measures body = measure_body(m, roles);
@@ -86,15 +90,14 @@ void run_info(const info_options& o) {
     return;
   }
   std::ostringstream out;
-  out << std::fixed;
   out << o.path << "\n";
   out << "  joints        " << s.num_joints() << " (+ " << end_sites << " End Sites = " << s.num_points() << " points)\n";
   out << "  channels      " << s.num_channels() << " per frame\n";
-  out << "  frames        " << m.num_frames << " at " << std::setprecision(6) << m.frame_time_s << " s ("
-      << std::setprecision(3) << m.fps() << " fps), " << std::setprecision(2) << m.duration_s() << " s\n";
-  out << "  body          height " << std::setprecision(2) << body.height << " " << body.unit_guess;
-  if (body.unit_to_m > 0) out << " (" << std::setprecision(2) << body.height * body.unit_to_m << " m)";
-  out << ", leg length " << std::setprecision(2) << body.leg_length << ", up axis " << axis_name(body.up)
+  out << "  frames        " << m.num_frames << " at " << format_fixed(m.frame_time_s, 6) << " s ("
+      << format_fixed(m.fps(), 3) << " fps), " << format_fixed(m.duration_s(), 2) << " s\n";
+  out << "  body          height " << format_fixed(body.height, 2) << " " << body.unit_guess;
+  if (body.unit_to_m > 0) out << " (" << format_fixed(body.height * body.unit_to_m, 2) << " m)";
+  out << ", leg length " << format_fixed(body.leg_length, 2) << ", up axis " << axis_name(body.up)
       << (body.from_rest_pose ? "" : " (measured on the motion: the rest pose is not a standing body)") << "\n";
   out << "  roles         " << roles.convention << " names:";
   std::string missing;
@@ -106,7 +109,7 @@ void run_info(const info_options& o) {
   out << "\n";
   if (!missing.empty()) out << "  missing roles" << missing << " (map them with --joints FILE.json)\n";
   out << "  reference     " << (ref.present ? "frame 0 is a reference pose: " : "none: ") << ref.reason << "\n";
-  out << "  read in       " << std::setprecision(3) << read_s * 1000.0 << " ms\n";
+  out << "  read in       " << format_fixed(read_s * 1000.0, 3) << " ms\n";
   std::cout << out.str();
 }
 
@@ -118,7 +121,7 @@ void register_info(CLI::App& app) {
   sub->add_option("file", o->path, "BVH file")->required();
   sub->add_flag("--json", o->json, "Write JSON (format dancecut-info, version 1; see docs/cli.md)");
   sub->add_option("--joints", o->joints, "JSON file mapping roles to joint names, for unknown skeletons");
-  sub->add_option("--threads", o->threads, "Threads for parsing (0 = one per core on large files)")->default_val(0);
+  add_whole(*sub, "--threads", o->threads, 0u, 64u, "", "Threads for parsing (0 = one per core on large files)");
   sub->callback([o] { run_info(*o); });
 }
 

@@ -6,15 +6,11 @@
 #include <cmath>
 #include <set>
 
+#include "dancecut/core/format.h"
+
 namespace dancecut {
 
 namespace {
-
-std::string format_number(double v) {
-  char buf[32];
-  const auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc{} ? std::string(buf, p) : std::to_string(v);
-}
 
 double local_beat_s(std::span<const double> times, std::size_t k) {
   if (times.size() < 2) return 0.5;

@@ -1,22 +1,20 @@
 #include "dancecut/features/features_csv.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <string>
 
+#include "dancecut/core/format.h"
 #include "dancecut/core/time.h"
 
 namespace dancecut {
 
 namespace {
 
+// A cell: the number at `precision` decimals, or empty when it is not finite (core/format.h).
 void put(std::string& line, double v, int precision = 6) {
   line.push_back(',');
-  if (!std::isfinite(v)) return;
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, precision);
-  line.append(buf, r.ptr);
+  append_fixed(line, v, precision, non_finite::empty);
 }
 void put_int(std::string& line, long long v) {
   line.push_back(',');

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "dancecut/core/format.h"
 #include "dancecut/core/time.h"
 #include "dancecut/features/signal.h"
 
@@ -26,15 +27,7 @@ constexpr double k_boundary_bar_top = 0.5;  // the cue bars fill this fraction o
 constexpr std::array<std::uint32_t, 6> k_cues = {cue_tempo, cue_symmetry, cue_landing, cue_effort, cue_novelty, cue_rhythm};
 
 // v with `decimals` digits after the point, or in %g form when decimals < 0.
-std::string fmt(int decimals, double v) {
-  std::array<char, 64> buf{};
-  if (decimals < 0) {
-    std::snprintf(buf.data(), buf.size(), "%g", v);
-  } else {
-    std::snprintf(buf.data(), buf.size(), "%.*f", decimals, v);
-  }
-  return buf.data();
-}
+std::string fmt(int decimals, double v) { return decimals < 0 ? format_significant(v, 6) : format_fixed(v, decimals); }
 
 std::string cue_legend_text(std::uint32_t c) {
   switch (c) {

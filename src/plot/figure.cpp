@@ -16,6 +16,7 @@
 #include <cairo.h>
 
 #include "dancecut/core/atomic_file.h"
+#include "dancecut/core/format.h"
 
 namespace dancecut {
 
@@ -55,9 +56,7 @@ std::string tick_text(double v, double step) {
     ++decimals;
   }
   if (std::fabs(v) < step * 1e-6) v = 0.0;
-  std::array<char, 64> buf{};
-  std::snprintf(buf.data(), buf.size(), "%.*f", decimals, v);
-  return buf.data();
+  return format_fixed(v, decimals);
 }
 
 struct y_range {

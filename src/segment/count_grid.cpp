@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "dancecut/core/time.h"
+#include "dancecut/core/format.h"
 
 namespace dancecut {
 
@@ -14,7 +15,7 @@ namespace {
 
 status check_common(double frame_time_s, std::size_t num_frames, int phrase_length, int phrase_offset) {
   if (!(frame_time_s > 0.0) || !std::isfinite(frame_time_s))
-    return make_error(error_code::value, "count grid: frame time must be > 0 s, found " + std::to_string(frame_time_s));
+    return make_error(error_code::value, "count grid: frame time must be > 0 s, found " + format_number(frame_time_s));
   if (num_frames == 0) return make_error(error_code::range, "count grid: the motion has 0 frames; expected at least 1");
   if (phrase_length < 1 || phrase_length > 64)
     return make_error(error_code::value,
@@ -32,10 +33,10 @@ result<count_grid> count_grid::from_tempo(double bpm, double start_s, double fra
                                           int phrase_length, int phrase_offset) {
   if (auto s = check_common(frame_time_s, num_frames, phrase_length, phrase_offset); !s) return s.error();
   if (!std::isfinite(bpm) || bpm <= 0.0 || bpm > 1000.0)
-    return make_error(error_code::value, "tempo must be in (0, 1000] BPM, found " + std::to_string(bpm));
+    return make_error(error_code::value, "tempo must be in (0, 1000] BPM, found " + format_number(bpm));
   if (!std::isfinite(start_s) || start_s < 0.0)
     return make_error(error_code::value,
-                      "time of the first count must be a finite time >= 0 s, found " + std::to_string(start_s));
+                      "time of the first count must be a finite time >= 0 s, found " + format_number(start_s));
   const double duration_s = time_at(static_cast<std::int64_t>(num_frames) - 1, frame_time_s);
   const double beat = 60.0 / bpm;
   std::vector<double> times;
@@ -46,8 +47,8 @@ result<count_grid> count_grid::from_tempo(double bpm, double start_s, double fra
     times.push_back(t);
   }
   if (times.empty())
-    return make_error(error_code::range, "the first count (" + std::to_string(start_s) +
-                                             " s) lies after the end of the motion (" + std::to_string(duration_s) +
+    return make_error(error_code::range, "the first count (" + format_number(start_s) +
+                                             " s) lies after the end of the motion (" + format_number(duration_s) +
                                              " s)");
   return with_times(std::move(times), frame_time_s, num_frames, phrase_length, phrase_offset);
 }
@@ -60,8 +61,8 @@ result<count_grid> count_grid::from_beats(std::vector<double> beat_times_s, doub
       return make_error(error_code::value, "beat " + std::to_string(i + 1) + " is not a finite time");
     if (i > 0 && !(beat_times_s[i] > beat_times_s[i - 1]))
       return make_error(error_code::value, "beat times must increase strictly: beat " + std::to_string(i + 1) +
-                                               " (" + std::to_string(beat_times_s[i]) + " s) is not after beat " +
-                                               std::to_string(i) + " (" + std::to_string(beat_times_s[i - 1]) + " s)");
+                                               " (" + format_number(beat_times_s[i]) + " s) is not after beat " +
+                                               std::to_string(i) + " (" + format_number(beat_times_s[i - 1]) + " s)");
   }
   const double duration_s = time_at(static_cast<std::int64_t>(num_frames) - 1, frame_time_s);
   const double end_s = duration_s + 0.5 * frame_time_s;
@@ -71,7 +72,7 @@ result<count_grid> count_grid::from_beats(std::vector<double> beat_times_s, doub
   if (kept.size() < 2)
     return make_error(error_code::range, "only " + std::to_string(kept.size()) + " of " +
                                              std::to_string(beat_times_s.size()) +
-                                             " beats fall inside the motion (0 to " + std::to_string(duration_s) +
+                                             " beats fall inside the motion (0 to " + format_number(duration_s) +
                                              " s); expected at least 2");
   return with_times(std::move(kept), frame_time_s, num_frames, phrase_length, phrase_offset);
 }
@@ -175,8 +176,8 @@ result<std::vector<double>> parse_beat_list(std::string_view text, std::string_v
       return e;
     }
     if (!out.empty() && !(v > out.back())) {
-      error e = make_error(error_code::value, "beat times must increase: " + std::to_string(v) +
-                                                  " s is not after the previous beat " + std::to_string(out.back()) +
+      error e = make_error(error_code::value, "beat times must increase: " + format_number(v) +
+                                                  " s is not after the previous beat " + format_number(out.back()) +
                                                   " s");
       e.file = std::string(source);
       e.line = line_no;

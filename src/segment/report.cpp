@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dancecut/core/format.h"
+
 namespace dancecut {
 
 namespace {
@@ -20,11 +22,7 @@ std::string join_cues(std::uint32_t cues, const char* sep) {
 }
 
 // v with `decimals` digits after the point.
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
-  return std::string(buf, r.ptr);
-}
+std::string fixed(double v, int decimals) { return format_fixed(v, decimals); }
 
 nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation& s) {
   const feature_options& fo = f.options;
@@ -82,9 +80,9 @@ void write_segmentation_text(std::ostream& out, const segmentation& s, const fea
   std::size_t i = 0;
   for (const segment_span& sp : s.segments) {
     char line[256];
-    std::snprintf(line, sizeof line, "%6zu  %4zu-%-4zu  %6s-%-6s  %5lld-%-6lld  %8.3f-%-8.3f  %s\n", ++i,
+    std::snprintf(line, sizeof line, "%6zu  %4zu-%-4zu  %6s-%-6s  %5lld-%-6lld  %8s-%-8s  %s\n", ++i,
                   sp.start_count, sp.end_count, g.label(sp.start_count).c_str(), g.label(sp.end_count).c_str(),
-                  static_cast<long long>(sp.start_frame), static_cast<long long>(sp.end_frame), sp.start_s, sp.end_s,
+                  static_cast<long long>(sp.start_frame), static_cast<long long>(sp.end_frame), fixed(sp.start_s, 3).c_str(), fixed(sp.end_s, 3).c_str(),
                   join_cues(sp.cues, "+").c_str());
     out << line;
   }

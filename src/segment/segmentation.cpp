@@ -7,6 +7,7 @@
 #include <map>
 
 #include "dancecut/features/signal.h"
+#include "dancecut/core/format.h"
 
 namespace dancecut {
 
@@ -19,7 +20,7 @@ constexpr std::array<method, 7> k_methods = {method::tempo,     method::symmetry
 status check_options(const segment_options& o) {
   auto bad = [](const char* what, double v, const char* expected) -> status {
     return make_error(error_code::value,
-                      std::string("segment option ") + what + " = " + std::to_string(v) + ": expected " + expected);
+                      std::string("segment option ") + what + " = " + format_number(v) + ": expected " + expected);
   };
   if (!(o.beta_beats >= 0.0 && o.beta_beats <= 0.5)) return bad("beta_beats", o.beta_beats, "0 to 0.5 beats");
   if (!(o.landing_merge_beats >= 0.0 && o.landing_merge_beats < 1.0))
@@ -209,9 +210,9 @@ result<segmentation> segment(const feature_set& f, const count_grid& grid, const
                       "the count grid has " + std::to_string(grid.size()) + " count(s); expected at least 2");
   if (grid.num_frames() != f.num_frames || std::abs(grid.frame_time_s() - f.frame_time_s) > 1e-12)
     return make_error(error_code::usage, "the count grid (" + std::to_string(grid.num_frames()) + " frames of " +
-                                             std::to_string(grid.frame_time_s()) +
+                                             format_number(grid.frame_time_s()) +
                                              " s) was not built for these features (" + std::to_string(f.num_frames) +
-                                             " frames of " + std::to_string(f.frame_time_s) + " s)");
+                                             " frames of " + format_number(f.frame_time_s) + " s)");
   segmentation out;
   out.which = o.which;
   out.options = o;

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "dancecut/core/format.h"
 #include "dancecut/core/time.h"
 #include "dancecut/synth/perfume_skeleton.h"
 
@@ -221,13 +222,7 @@ struct smooth_noise {
   }
 };
 
-std::string fmt(double v, int decimals = 3) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(decimals);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v, int decimals = 3) { return format_fixed(v, decimals); }
 
 std::string label(std::int64_t count) {
   return std::to_string(count / 8 + 1) + "." + std::to_string(count % 8 + 1);

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dancecut/skeleton/forward_kinematics.h"
+#include "dancecut/core/format.h"
 #include "view/detail/base64.h"
 #include "view/detail/page_template.h"
 
@@ -115,9 +116,9 @@ result<json> dancer_json(const view_dancer& d) {
     if (std::abs(g.frame_time_s() - m.frame_time_s) > 1e-12 || g.num_frames() != m.num_frames) {
       return make_error(error_code::value, "view: the count grid of " + d.name + " is for " +
                                                std::to_string(g.num_frames()) + " frames of " +
-                                               std::to_string(g.frame_time_s()) + " s, but the motion has " +
+                                               format_number(g.frame_time_s()) + " s, but the motion has " +
                                                std::to_string(m.num_frames) + " frames of " +
-                                               std::to_string(m.frame_time_s) + " s");
+                                               format_number(m.frame_time_s) + " s");
     }
     for (std::size_t k = 0; k < g.size(); ++k) {
       counts["times_s"].push_back(g.time_s(k));
