@@ -10,6 +10,8 @@
 // thread then parses its chunk straight into its place in the one frames x channels array.
 #include "dancecut/bvh/reader.h"
 
+#include "dancecut/core/format.h"
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -20,6 +22,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <unordered_map>
 #include <vector>
 
 #include <fcntl.h>
@@ -276,6 +279,7 @@ class hierarchy_parser {
         }
         if (auto e = expect_no_pending(lv.number, words[0].column)) return e;
         if (stack_.empty()) return err(lv.number, words[0].column, "'End Site' outside any joint block");
+        if (nodes_.size() >= k_bvh_max_points) return too_many_points(lv.number, words[0].column);
         pending_ = pending_node{};
         pending_->end_site = true;
         pending_->parent = stack_.back();
@@ -339,6 +343,11 @@ class hierarchy_parser {
   static std::optional<located_error> unexpected(int line, const word& w, std::string_view expected) {
     return err(line, w.column, "unexpected " + quote(w.text) + "; expected " + std::string(expected));
   }
+  std::optional<located_error> too_many_points(int line, int column) const {
+    return located_error{line, column, error_code::value,
+                         "more than " + std::to_string(k_bvh_max_points) +
+                             " joints and End Sites; expected at most that many (docs/bvh_format.md, Limits)"};
+  }
   std::string describe_pending() const {
     return pending_->end_site ? "the End Site of '" + nodes_[static_cast<std::size_t>(pending_->parent)].name + "'"
                               : "joint '" + pending_->name + "'";
@@ -368,6 +377,19 @@ class hierarchy_parser {
       opens = true;
     }
     if (rest.empty()) return err(lv.number, words[0].column, "expected a joint name after " + std::string(words[0].text));
+    if (rest.size() > k_bvh_max_name_bytes) {
+      return located_error{lv.number, static_cast<int>(rest.data() - lv.text.data()) + 1, error_code::value,
+                           "joint name of " + std::to_string(rest.size()) + " bytes (" + quote(rest) +
+                               "); expected at most " + std::to_string(k_bvh_max_name_bytes) + " bytes"};
+    }
+    if (nodes_.size() >= k_bvh_max_points) return too_many_points(lv.number, words[0].column);
+    // Roles and --joints find joints by name: a second joint of the same name would be invisible.
+    const auto [seen, fresh] = name_lines_.try_emplace(std::string(rest), lv.number);
+    if (!fresh) {
+      return located_error{lv.number, static_cast<int>(rest.data() - lv.text.data()) + 1, error_code::value,
+                           "joint name " + quote(rest) + " is already used at line " + std::to_string(seen->second) +
+                               "; expected every ROOT and JOINT to have its own name"};
+    }
     pending_ = pending_node{};
     pending_->name = std::string(rest);
     pending_->parent = stack_.empty() ? -1 : stack_.back();
@@ -463,6 +485,7 @@ class hierarchy_parser {
   }
 
   line_reader lines_;
+  std::unordered_map<std::string, int> name_lines_;  // ROOT/JOINT name -> its line
   std::vector<pending_node> nodes_;
   std::vector<int> stack_;
   std::optional<pending_node> pending_;
@@ -567,6 +590,22 @@ struct motion_header {
   int data_line = 0;
 };
 
+// When `t` starts with `keyword` (any letter case; a space in the keyword matches one or more
+// blanks: "Frame<TAB>Time:", "Frame  Time:"), returns what follows it.
+std::optional<std::string_view> after_keyword(std::string_view t, std::string_view keyword) {
+  std::size_t i = 0;
+  for (std::size_t k = 0; k < keyword.size(); ++k) {
+    if (keyword[k] == ' ') {
+      if (i >= t.size() || !is_blank(t[i])) return std::nullopt;
+      while (i < t.size() && is_blank(t[i])) ++i;
+      continue;
+    }
+    if (i >= t.size() || !iequals(t.substr(i, 1), keyword.substr(k, 1))) return std::nullopt;
+    ++i;
+  }
+  return t.substr(i);
+}
+
 std::optional<located_error> parse_motion_header(const char* begin, const char* end, int first_line,
                                                  motion_header& out) {
   line_reader lines(begin, end, first_line);
@@ -577,13 +616,13 @@ std::optional<located_error> parse_motion_header(const char* begin, const char* 
     if (t.empty()) continue;
     const int col = static_cast<int>(t.data() - lv.text.data()) + 1;
     std::string_view keyword = stage == 0 ? "Frames:" : "Frame Time:";
-    std::string_view head = t.substr(0, std::min(t.size(), keyword.size()));
-    if (!iequals(head, keyword)) {
+    const std::optional<std::string_view> rest = after_keyword(t, keyword);
+    if (!rest) {
       return located_error{lv.number, col, error_code::syntax,
                            "expected '" + std::string(keyword) + "' after " + (stage == 0 ? "MOTION" : "the Frames line") +
                                ", found " + quote(t)};
     }
-    std::string_view value = trim(t.substr(keyword.size()));
+    std::string_view value = trim(*rest);
     const int vcol = static_cast<int>(value.data() - lv.text.data()) + 1;
     if (stage == 0) {
       unsigned long long n = 0;
@@ -604,6 +643,12 @@ std::optional<located_error> parse_motion_header(const char* begin, const char* 
       if (!std::isfinite(v) || v <= 0.0) {
         return located_error{lv.number, vcol, error_code::value,
                              "Frame Time must be a positive number of seconds, found " + quote(value)};
+      }
+      if (v < k_bvh_min_frame_time_s || v > k_bvh_max_frame_time_s) {
+        return located_error{lv.number, vcol, error_code::value,
+                             "Frame Time " + quote(value) + " s (" + format_significant(1.0 / v, 4) +
+                                 " fps) is outside 0.0005 to 2 s (2000 to 0.5 fps); is it in seconds? "
+                                 "(33.3 ms per frame is 'Frame Time: 0.0333')"};
       }
       out.frame_time_s = v;
     }
@@ -665,12 +710,26 @@ result<motion> parse_bvh(std::string_view text, std::string_view source, const b
   m.frame_time_s = mh.frame_time_s;
 
   const std::size_t nch = m.skeleton.num_channels();
+  if (nch > 0 && mh.frames > k_bvh_max_values / nch) {
+    return to_error(source, {h.motion_line, 0, error_code::value,
+                             "Frames: " + std::to_string(mh.frames) + " x " + std::to_string(nch) +
+                                 " channels is more than " + std::to_string(k_bvh_max_values) +
+                                 " values; expected at most that many (docs/bvh_format.md, Limits)"});
+  }
   if (nch == 0) {
     // No channels: rows are empty and cannot be counted; the header's count stands. A value
     // there is still an error: it would otherwise be silently dropped.
     chunk all{mh.data_begin, end, mh.data_line, 0, 0, 0};
     std::size_t rows = 0;
     if (auto e = parse_rows(all, 0, nullptr, 0, rows)) return to_error(source, std::move(*e));
+    // Each frame is still a line (the writer writes an empty row per frame): a count the text
+    // cannot hold would size every later per-frame array from the header alone.
+    const auto lines = static_cast<std::size_t>(std::count(mh.data_begin, end, '\n')) + 1;
+    if (mh.frames > lines) {
+      return to_error(source, {h.motion_line, 0, error_code::value,
+                               "the header says Frames: " + std::to_string(mh.frames) + " but only " +
+                                   std::to_string(lines) + " line(s) follow; with no channels each frame is an empty line"});
+    }
     m.num_frames = mh.frames;
     return m;
   }

@@ -1,29 +1,27 @@
 #include "dancecut/bvh/writer.h"
 
-#include <array>
+#include <algorithm>
 #include <charconv>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "dancecut/core/atomic_file.h"
+#include "dancecut/core/format.h"
 
 namespace dancecut {
 
 namespace {
 
-// Appends the shortest text that reads back as exactly `v`.
-void append_number(std::string& out, double v) {
-  std::array<char, 32> buf{};
-  auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  out.append(buf.data(), static_cast<std::size_t>(r.ptr - buf.data()));
-}
+// Indentation stops growing at this depth: a tab per level made a 10,000-deep chain (1.9 MB)
+// write 252 MB of tabs. Readers ignore indentation, and real skeletons are under 20 deep.
+constexpr std::size_t k_max_indent = 32;
 
 void write_hierarchy(std::string& out, const skeleton& s) {
   out += "HIERARCHY\n";
   const std::size_t n = s.num_points();
   std::vector<int> open;  // stack of open points
-  auto indent = [&](std::size_t depth) { out.append(depth, '\t'); };
+  auto indent = [&](std::size_t depth) { out.append(std::min(depth, k_max_indent), '\t'); };
   for (std::size_t i = 0; i < n; ++i) {
     const int parent = s.parents[i];
     while (!open.empty() && open.back() != parent) {

@@ -532,5 +532,74 @@ TEST(BvhReaderErrors, OtherStructureMistakes) {
   EXPECT_TRUE(contains(e.message, "expected 'Frames:'")) << e.message;
 }
 
+// Issue 10, items 2, 15, 16, 19: the limits on what a file may make the analysis allocate.
+std::string with_frame_time(const std::string& ft) {
+  std::string text = small_bvh("Frames: 2", k_two_rows);
+  const auto at = text.find("Frame Time: 0.04");
+  return text.replace(at, 16, "Frame Time: " + ft);
+}
+
+TEST(BvhReaderLimits, FrameTimeOutsideItsRangeIsRefusedAtItsLine) {
+  for (const char* ft : {"1e-9", "1e300", "1000000", "0.00049", "2.0001"}) {
+    const error e = parse_error(with_frame_time(ft));
+    EXPECT_EQ(e.line, 18) << ft;
+    EXPECT_EQ(e.column, 13) << ft;
+    EXPECT_EQ(e.code, error_code::value) << ft;
+    EXPECT_TRUE(contains(e.message, "outside 0.0005 to 2 s")) << e.message;
+  }
+  for (const char* ft : {"0.0005", "2", "0.0083333"}) EXPECT_TRUE(parse_bvh(with_frame_time(ft))) << ft;
+  EXPECT_DOUBLE_EQ(k_bvh_min_frame_time_s, 0.0005);
+  EXPECT_DOUBLE_EQ(k_bvh_max_frame_time_s, 2.0);
+}
+
+TEST(BvhReaderLimits, AnyBlanksBetweenFrameAndTime) {
+  for (const char* line : {"Frame\tTime: 0.04", "Frame   Time: 0.04", "frame \t time:0.04"}) {
+    std::string text = small_bvh("Frames: 2", k_two_rows);
+    text.replace(text.find("Frame Time: 0.04"), 16, line);
+    auto r = parse_bvh(text);
+    ASSERT_TRUE(r) << line << ": " << r.error().describe();
+    EXPECT_DOUBLE_EQ(r->frame_time_s, 0.04);
+  }
+  std::string glued = small_bvh("Frames: 2", k_two_rows);
+  glued.replace(glued.find("Frame Time: 0.04"), 16, "FrameTime: 0.04");
+  EXPECT_TRUE(contains(parse_error(glued).message, "expected 'Frame Time:'"));
+}
+
+TEST(BvhReaderLimits, DuplicateJointNamesAreRefused) {
+  std::string text = small_bvh("Frames: 2", k_two_rows);
+  text.replace(text.find("JOINT Spine"), 11, "JOINT Hips");
+  const error e = parse_error(text);
+  EXPECT_EQ(e.line, 6);
+  EXPECT_EQ(e.column, 9);
+  EXPECT_TRUE(contains(e.message, "'Hips' is already used at line 2")) << e.message;
+}
+
+TEST(BvhReaderLimits, LongJointNamesAreRefusedInLinearTime) {
+  std::string text = small_bvh("Frames: 2", k_two_rows);
+  const std::string name(k_bvh_max_name_bytes + 1, 'n');
+  text.replace(text.find("JOINT Spine"), 11, "JOINT " + name);
+  const error e = parse_error(text);
+  EXPECT_EQ(e.line, 6);
+  EXPECT_TRUE(contains(e.message, "joint name of 1025 bytes")) << e.message;
+  text = small_bvh("Frames: 2", k_two_rows);
+  text.replace(text.find("JOINT Spine"), 11, "JOINT " + std::string(k_bvh_max_name_bytes, 'n'));
+  EXPECT_TRUE(parse_bvh(text));
+}
+
+TEST(BvhReaderLimits, ValuesOverTheLimitAreRefusedBeforeAllocating) {
+  // 9 channels: 2^30 / 9 + 1 frames is over the limit, and refused at the Frames line.
+  const std::size_t frames = k_bvh_max_values / 9 + 1;
+  const error e = parse_error(small_bvh("Frames: " + std::to_string(frames), k_two_rows));
+  EXPECT_EQ(e.line, 17);
+  EXPECT_TRUE(contains(e.message, "is more than 1073741824 values")) << e.message;
+}
+
+TEST(BvhReaderLimits, NoChannelsMeansOneLinePerFrame) {
+  const std::string head = "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 0\n}\nMOTION\n";
+  EXPECT_TRUE(parse_bvh(head + "Frames: 3\nFrame Time: 0.1\n\n\n\n"));
+  const error e = parse_error(head + "Frames: 2000000000\nFrame Time: 0.1\n\n");
+  EXPECT_TRUE(contains(e.message, "only 2 line(s) follow")) << e.message;
+}
+
 }  // namespace
 }  // namespace dancecut
