@@ -7,6 +7,7 @@
 
 
 #include "common.h"
+#include "options.h"
 #include "dancecut/bvh/reader.h"
 #include "dancecut/export/clips.h"
 #include "dancecut/features/feature_set.h"
@@ -25,14 +26,11 @@ struct cut_cli {
   analysis_options analysis;
   method_options methods;
   clip_options clips;
-  long long pad = 0;  // --pad, checked before use
+  std::int64_t pad = 0;  // --pad
   bool quiet = false;
 };
 
 void run_cut(cut_cli& o) {
-  if (o.pad < 0 || o.pad > 100000) {
-    die_usage("--pad is " + std::to_string(o.pad) + " frames; expected 0 to 100000 frames added on each side");
-  }
   o.clips.pad_frames = static_cast<std::size_t>(o.pad);
   (void)parse_method(o.methods.method_name);  // a bad name fails before the analysis
   const analysed_dance d = analyse_dance(o.path, o.analysis, o.tempo);
@@ -70,8 +68,7 @@ void register_cut(CLI::App& app) {
   // leaves it out, as `segment` does by default, so the cut matches `dancecut segment`.
   if (CLI::Option* shared = sub->get_option_no_throw("--include-reference-pose")) sub->remove_option(shared);
   sub->add_option("-o,--output", o->output_dir, "Folder for the clips and index.json (created if missing)")->required();
-  sub->add_option("--pad", o->pad, "Frames added on each side of every clip, for blending (clamped to the motion)")
-      ->default_val(0);
+  add_whole(*sub, "--pad", o->pad, 0, 100000, "frames", "Frames added on each side of every clip, for blending (clamped to the motion)");
   sub->add_flag("--reroot", o->clips.reroot,
                 "Move each clip to the origin facing +Z (Y up) at its first frame, so clips can be chained");
   sub->add_flag("--include-reference-pose", o->clips.include_reference_pose,

@@ -25,11 +25,12 @@ void run_features(const features_cli& o) {
   motion m = unwrap(read_bvh_file(o.path));
   joint_mapping mapping_storage;
   const joint_mapping* mapping = load_mapping(o.analysis, mapping_storage);
+  check_mapping(m, mapping);
   const body_roles roles = find_body_roles(m.skeleton, mapping);
-  const feature_set f = unwrap(extract_features(m, o.analysis.features, &roles));
+  const feature_set f = unwrap_in(extract_features(m, o.analysis.features, &roles), m.source);
   // Counts are optional here: only when the user gives a tempo.
   std::optional<resolved_tempo> tempo;
-  if (o.tempo.bpm != 0.0 || o.tempo.start_s != -1.0 || !o.tempo.beats_path.empty() || !o.tempo.audio_path.empty())
+  if (o.tempo.any_given())
     tempo = resolve_tempo(o.tempo, m, mapping);
   write_output(o.output, [&](std::ostream& out) { write_features_csv(out, f, tempo ? &tempo->grid : nullptr); });
 }

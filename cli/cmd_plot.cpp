@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "common.h"
+#include "options.h"
 #include "dancecut/bvh/reader.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/plot/dance_plot.h"
@@ -29,12 +30,6 @@ struct plot_cli {
 void run_plot(const plot_cli& o) {
   // Check the output name first: a typo in the extension should not cost a full analysis.
   (void)unwrap(image_format_from_path(o.output));
-  if (!(o.plot.width_px >= 400.0 && o.plot.width_px <= 20000.0)) {
-    die_usage("--width is " + std::to_string(o.plot.width_px) + " px; expected 400 to 20000");
-  }
-  if (!(o.plot.min_count_px >= 4.0 && o.plot.min_count_px <= 400.0)) {
-    die_usage("--count-px is " + std::to_string(o.plot.min_count_px) + " px; expected 4 to 400");
-  }
   (void)parse_method(o.methods.method_name);  // a bad name fails before the analysis
   const analysed_dance d = analyse_dance(o.path, o.analysis, o.tempo);
   const segmentation s = segment_dance(d, o.methods);
@@ -62,10 +57,9 @@ void register_plot(CLI::App& app) {
   add_analysis_options(*sub, o->analysis);
   sub->add_option("-o,--output", o->output, "Output image: .png, .svg or .pdf (chosen by the extension); written atomically")
       ->required();
-  sub->add_option("--width", o->plot.width_px, "Image width in pixels (points for SVG/PDF)")->capture_default_str();
-  sub->add_option("--count-px", o->plot.min_count_px,
-                  "Narrowest width of one count in pixels; each row holds as many whole phrases as fit")
-      ->capture_default_str();
+  add_number(*sub, "--width", o->plot.width_px, {400.0, 20000.0, "px"}, "Image width in pixels (points for SVG/PDF)");
+  add_number(*sub, "--count-px", o->plot.min_count_px, {4.0, 400.0, "px"},
+             "Narrowest width of one count in pixels; each row holds as many whole phrases as fit");
   sub->add_option("--title", o->plot.title, "Figure title (default: the file name)");
   sub->add_flag("-q,--quiet", o->quiet, "Do not report the written file on standard error");
   sub->callback([o] { run_plot(*o); });

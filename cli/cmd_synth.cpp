@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common.h"
+#include "options.h"
 #include "dancecut/bvh/writer.h"
 #include "dancecut/core/atomic_file.h"
 #include "dancecut/synth/dancer.h"
@@ -97,23 +98,23 @@ void register_synth(CLI::App& app) {
   sub->add_option("--truth-times", o->truth_times, "Also write the boundaries as times (\"12.25s\" lines)");
   sub->add_option("--beats-out", o->beats, "Also write the music's count times (a beat list for --beats)");
   sub->add_option("--plan", o->plan, "Also write the choreography (units, arms, feet, landings) as JSON");
-  sub->add_option("--bpm", s.bpm, "Tempo, 40..240 BPM")->default_val(s.bpm);
-  sub->add_option("--fps", s.fps, "Frame rate, 10..480 fps")->default_val(s.fps);
-  sub->add_option("--start", s.start_s, "Time of count 0 in seconds (at least one beat: the still lead-in)")->default_val(s.start_s);
-  sub->add_option("--phrases", s.choreography.num_phrases, "Number of 8-count phrases")->default_val(s.choreography.num_phrases);
-  sub->add_option("--seed", s.choreography.seed, "Random seed: the same seed gives the same dance")->default_val(s.choreography.seed);
+  // The ranges are synthesize_dance's and plan_choreography's (include/dancecut/synth/), except
+  // --phrases: at most 100 (800 counts, 6.7 minutes at 120 BPM), so that the slowest tempo at the
+  // highest frame rate stays under 400 MB of motion.
+  add_number(*sub, "--bpm", s.bpm, {40.0, 240.0, "BPM"}, "Tempo");
+  add_number(*sub, "--fps", s.fps, {10.0, 480.0, "fps"}, "Frame rate");
+  add_number(*sub, "--start", s.start_s, {0.0, 600.0, "s"}, "Time of count 0 in seconds (at least one beat: the still lead-in)");
+  add_whole(*sub, "--phrases", s.choreography.num_phrases, 1, 100, "", "Number of 8-count phrases");
+  add_whole(*sub, "--seed", s.choreography.seed, std::uint64_t{0}, ~std::uint64_t{0}, "",
+            "Random seed: the same seed gives the same dance");
   sub->add_flag("--no-t-pose", o->no_t_pose, "Do not put a T-pose in frame 0");
-  sub->add_option("--symmetry-switch", s.choreography.symmetry_switch_probability,
-                  "Probability that a boundary inside a phrase switches arm symmetry, 0..1")
-      ->default_val(s.choreography.symmetry_switch_probability);
-  sub->add_option("--rhythm-change", s.choreography.rhythm_change_probability,
-                  "Probability that a boundary inside a phrase changes the landing period, 0..1")
-      ->default_val(s.choreography.rhythm_change_probability);
-  sub->add_option("--jitter", s.jitter_deg, "Joint jitter: standard deviation on every rotation channel, 0..10 degrees")
-      ->default_val(s.jitter_deg);
-  sub->add_option("--wobble", s.wobble_beats, "Tempo wobble: the dancer's timing drifts by up to this, 0..0.25 beats")
-      ->default_val(s.wobble_beats);
-  sub->add_option("--behind", s.behind_beat_s, "The dancer is this late behind the beat, -0.2..0.3 s")->default_val(s.behind_beat_s);
+  add_number(*sub, "--symmetry-switch", s.choreography.symmetry_switch_probability, {0.0, 1.0, ""},
+             "Probability that a boundary inside a phrase switches arm symmetry");
+  add_number(*sub, "--rhythm-change", s.choreography.rhythm_change_probability, {0.0, 1.0, ""},
+             "Probability that a boundary inside a phrase changes the landing period");
+  add_number(*sub, "--jitter", s.jitter_deg, {0.0, 10.0, "deg"}, "Joint jitter: standard deviation on every rotation channel");
+  add_number(*sub, "--wobble", s.wobble_beats, {0.0, 0.25, "beats"}, "Tempo wobble: the dancer's timing drifts by up to this");
+  add_number(*sub, "--behind", s.behind_beat_s, {-0.2, 0.3, "s"}, "The dancer is this late behind the beat");
   sub->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
   sub->callback([o] { run_synth(*o); });
 }

@@ -6,7 +6,9 @@
 #include <string>
 
 #include "common.h"
+#include "options.h"
 #include "dancecut/bvh/reader.h"
+#include "dancecut/core/format.h"
 #include "dancecut/skeleton/body.h"
 #include "dancecut/tempo/rhythm.h"
 
@@ -22,24 +24,23 @@ struct tempo_cli_options {
   std::string joints;
   double min_bpm = 60.0;
   double max_bpm = 200.0;
-  double bpm = 0.0;
+  std::optional<double> bpm;
   bool no_shifts = false;
 };
 
 void run_tempo(const tempo_cli_options& o) {
   if (o.path.empty() && o.audio.empty()) die_usage("tempo: give a BVH file, --audio SONG, or both");
   if (o.format != "text" && o.format != "json") die_usage("tempo: --format is '" + o.format + "'; expected text or json");
-  if (!(o.min_bpm > 0.0) || !(o.max_bpm > o.min_bpm * 2.0)) {
-    die_usage("tempo: --min-bpm " + std::to_string(o.min_bpm) + " and --max-bpm " + std::to_string(o.max_bpm) +
-              ": expected 0 < min and max > 2 x min (the search must span an octave)");
+  if (!(o.max_bpm > o.min_bpm * 2.0)) {
+    die_usage("tempo: --min-bpm " + format_number(o.min_bpm) + " and --max-bpm " + format_number(o.max_bpm) +
+              ": expected --max-bpm over 2 x --min-bpm (the search must span an octave)");
   }
-  if (o.bpm < 0.0) die_usage("tempo: --bpm must be > 0");
   rhythm_options ro;
   ro.min_bpm = o.min_bpm;
   ro.max_bpm = o.max_bpm;
   ro.audio_offset_s = o.audio_offset_s;
   ro.detect_phrase_shifts = !o.no_shifts;
-  if (o.bpm > 0.0) ro.known_bpm = o.bpm;
+  ro.known_bpm = o.bpm;
   joint_mapping mapping;
   if (!o.joints.empty()) {
     mapping = unwrap(read_joint_mapping(o.joints));
@@ -50,7 +51,9 @@ void run_tempo(const tempo_cli_options& o) {
     e = unwrap(estimate_rhythm_from_audio(o.audio, ro));
   } else {
     const motion m = unwrap(read_bvh_file(o.path));
-    e = o.audio.empty() ? unwrap(estimate_rhythm(m, ro)) : unwrap(estimate_rhythm_combined(m, o.audio, ro));
+    if (ro.mapping) check_in(check_joint_mapping(m.skeleton, mapping), o.path);
+    e = o.audio.empty() ? unwrap_in(estimate_rhythm(m, ro), o.path)
+                        : unwrap_in(estimate_rhythm_combined(m, o.audio, ro), o.path);
   }
   write_output(o.output, [&](std::ostream& out) {
     if (o.format == "json") {
@@ -70,14 +73,17 @@ void register_tempo(CLI::App& app) {
                                  "from the motion, the song (--audio), or both");
   sub->add_option("file", o->path, "BVH file (optional with --audio)");
   sub->add_option("--audio", o->audio, "Song (WAV, FLAC, OGG or MP3) to track beats in");
-  sub->add_option("--audio-offset", o->audio_offset_s, "Song time (s) at capture time 0")->default_val(0.0);
+  add_number(*sub, "--audio-offset", o->audio_offset_s, {-3600.0, 3600.0, "s"}, "Song time (s) at capture time 0");
   sub->add_option("--format", o->format, "Output format: text or json (format dancecut-tempo, docs/formats/tempo-json.md)")
       ->default_val("text");
   sub->add_option("-o,--output", o->output, "Write to this file (atomically) instead of standard output");
   sub->add_option("--joints", o->joints, "JSON file mapping roles to joint names, for unknown skeletons");
-  sub->add_option("--min-bpm", o->min_bpm, "Slowest tempo searched, BPM")->default_val(60.0);
-  sub->add_option("--max-bpm", o->max_bpm, "Fastest tempo searched, BPM")->default_val(200.0);
-  sub->add_option("--bpm", o->bpm, "Known tempo, BPM: skip the search, still track beats and phrases");
+  // Tempo ranges: music is 20 to 400 BPM in practice (a search of 10..20 BPM would look for
+  // beats 3 to 6 s apart); the lags searched are 60 / BPM seconds, so the fastest tempo bounds the
+  // search's size. --bpm is the count grid's range, as in the analysing commands.
+  add_number(*sub, "--min-bpm", o->min_bpm, {10.0, 200.0, "BPM"}, "Slowest tempo searched");
+  add_number(*sub, "--max-bpm", o->max_bpm, {20.0, 1000.0, "BPM"}, "Fastest tempo searched (over 2 x --min-bpm)");
+  add_number(*sub, "--bpm", o->bpm, {10.0, 1000.0, "BPM"}, "Known tempo: skip the search, still track beats and phrases");
   sub->add_flag("--no-shifts", o->no_shifts, "Do not look for 4-count shifts of the 8-count grid");
   sub->callback([o] { run_tempo(*o); });
 }

@@ -1,7 +1,10 @@
 // dancecut trim FILE.bvh --from-frame A --to-frame B -o OUT.bvh: frames A..B-1 as a BVH file.
+#include <cstdint>
+#include <optional>
 #include <string>
 
 #include "common.h"
+#include "options.h"
 #include "dancecut/bvh/reader.h"
 #include "dancecut/bvh/writer.h"
 
@@ -10,15 +13,15 @@ namespace dancecut::cli {
 namespace {
 struct trim_options {
   std::string path;
-  long long from = 0;
-  long long to = -1;
+  std::int64_t from = 0;
+  std::optional<std::int64_t> to;  // default: the end
   std::string out;
 };
 
 void run_trim(const trim_options& o) {
   motion m = unwrap(read_bvh_file(o.path));
-  const long long n = static_cast<long long>(m.num_frames);
-  const long long to = o.to < 0 ? n : o.to;
+  const auto n = static_cast<std::int64_t>(m.num_frames);
+  const std::int64_t to = o.to ? *o.to : n;
   if (o.from < 0 || o.from >= n || to <= o.from || to > n) {
     die(make_error(error_code::range, "cannot trim frames " + std::to_string(o.from) + ".." + std::to_string(to) +
                                           " (B exclusive): " + o.path + " has frames 0.." + std::to_string(n) +
@@ -32,8 +35,9 @@ void register_trim(CLI::App& app) {
   auto o = std::make_shared<trim_options>();
   auto* sub = app.add_subcommand("trim", "Write frames A..B-1 of a BVH file as a new BVH file");
   sub->add_option("file", o->path, "BVH file")->required();
-  sub->add_option("--from-frame", o->from, "First frame to keep (0-based)")->required();
-  sub->add_option("--to-frame", o->to, "Frame after the last one to keep (exclusive; default: the end)");
+  constexpr std::int64_t most = std::int64_t{1} << 53;
+  add_whole(*sub, "--from-frame", o->from, 0, most, "", "First frame to keep (0-based)")->required();
+  add_whole(*sub, "--to-frame", o->to, 1, most, "", "Frame after the last one to keep (exclusive; default: the end)");
   sub->add_option("-o,--output", o->out, "Output BVH file (written atomically)")->required();
   sub->callback([o] { run_trim(*o); });
 }

@@ -48,7 +48,7 @@ void run_view(const view_cli& o) {
   // When the counts are given (--beats, or --bpm with --start), the song is only played; otherwise
   // it also helps estimate them.
   tempo_options for_grid = o.tempo;
-  if (!o.tempo.beats_path.empty() || (o.tempo.bpm > 0.0 && o.tempo.start_s >= 0.0)) for_grid.audio_path.clear();
+  if (!o.tempo.beats_path.empty() || o.tempo.manual_grid()) for_grid.audio_path.clear();
 
   std::vector<std::unique_ptr<loaded_dancer>> loaded;
   for (const std::string& path : o.paths) {

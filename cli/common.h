@@ -37,6 +37,16 @@ T unwrap(result<T> r) {
 inline void check(status s) {
   if (!s) die(std::move(s).take_error());
 }
+// As unwrap/check, naming `file` in the message when the library's error names no file (the
+// analysis of a motion does not know where the motion came from).
+template <class T>
+T unwrap_in(result<T> r, const std::string& file) {
+  if (r) return std::move(r).value();
+  error e = std::move(r).take_error();
+  if (e.file.empty()) e.file = file;
+  die(std::move(e));
+}
+inline void check_in(status s, const std::string& file) { (void)unwrap_in(std::move(s), file); }
 
 // True when standard output is a terminal.
 bool stdout_is_terminal();

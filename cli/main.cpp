@@ -1,5 +1,8 @@
 // dancecut: cut dance motion capture into choreography units.
+#include <algorithm>
 #include <exception>
+#include <string>
+#include <vector>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +12,7 @@
 #endif
 
 #include "common.h"
+#include "options.h"
 
 namespace {
 
@@ -46,6 +50,23 @@ int main(int argc, char** argv) {
   register_view(app);
   register_cut(app);
   register_plot(app);
+
+  // The first word that is not an option names the subcommand; CLI11 would call an unknown one
+  // "A subcommand is required" (issue 10, item 14): name the word and the closest command.
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') continue;
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), word) != names.end()) break;
+    const std::string near = closest_word(word, names);
+    std::cerr << "dancecut: error: unknown command '" << word << "'"
+              << (near.empty() ? "" : "; did you mean '" + near + "'?") << "\n"
+              << "the commands are:";
+    for (const std::string& n : names) std::cerr << " " << n;
+    std::cerr << " (dancecut --help)\n";
+    return k_exit_bad_input;
+  }
 
   try {
     try {

@@ -13,6 +13,7 @@
 // --start without --bpm, fixes that value and estimates the other.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -27,16 +28,29 @@
 
 namespace dancecut::cli {
 
+// Unset options are empty optionals (cli/options.h: "unset" is never a number a user can type).
 struct tempo_options {
-  double bpm = 0.0;            // 0 = not given
-  double start_s = -1.0;       // < 0 = not given
+  std::optional<double> bpm;
+  std::optional<double> start_s;
   std::string beats_path;
   int phrase = 8;
-  int phrase_offset = -1;      // < 0 = not given
+  std::optional<std::int64_t> phrase_offset;
   std::string audio_path;
   double audio_offset_s = 0.0;
+
+  // --bpm and --start both given: the hand-set grid.
+  bool manual_grid() const { return bpm && start_s; }
+  // Any tempo option given (features then adds counts to its CSV).
+  bool any_given() const { return bpm || start_s || !beats_path.empty() || !audio_path.empty(); }
 };
 
+// The accepted ranges (docs/cli.md shows them in every --help):
+//   --bpm           10 to 1000 BPM: the count grid's own limit is 1000 BPM (count_grid::from_tempo);
+//                   under 10 BPM a count is over 6 s, longer than any dance step.
+//   --start         0 to 86400 s (a day of capture); the grid then checks it is inside the motion.
+//   --phrase        4 or 8 counts.
+//   --phrase-offset 0 to 63 counts.
+//   --audio-offset  -3600 to 3600 s: a song and a take more than an hour apart are not one dance.
 // Adds the options above to `cmd`, writing into `o` (which must outlive parsing).
 void add_tempo_options(CLI::App& cmd, tempo_options& o);
 
@@ -71,6 +85,9 @@ struct method_options {
 void add_method_options(CLI::App& cmd, method_options& o);
 // The parsed method; dies (exit 2) naming the known methods when the name is unknown.
 method parse_method(const std::string& name);
+
+// Dies (exit 2, naming the motion's file) when `mapping` names a joint the motion does not have.
+void check_mapping(const motion& m, const joint_mapping* mapping);
 
 // Reads the --joints mapping when given (dies on a bad file); the returned pointer is null when
 // no mapping was given, else points into `storage`.

@@ -12,6 +12,7 @@
 #include "dancecut/features/symmetry.h"
 #include "dancecut/features/weight_effort.h"
 #include "dancecut/skeleton/forward_kinematics.h"
+#include "dancecut/core/format.h"
 
 namespace dancecut {
 
@@ -24,22 +25,26 @@ constexpr std::array<role, 15> k_feature_roles = {
 
 status check_options(const feature_options& o) {
   auto bad = [](const std::string& what, double v, const std::string& expected) -> status {
-    return make_error(error_code::value, "feature option " + what + " = " + std::to_string(v) + ": expected " + expected);
+    return make_error(error_code::value, "feature option " + what + " = " + format_number(v) + ": expected " + expected);
   };
   if (!(o.symmetry_threshold_deg > 0.0) || o.symmetry_threshold_deg > 180.0)
     return bad("symmetry_threshold_deg", o.symmetry_threshold_deg, "a value in (0, 180] degrees");
   if (!(o.alpha_s >= 0.0) || !std::isfinite(o.alpha_s)) return bad("alpha_s", o.alpha_s, "a duration >= 0 s");
-  if (!(o.contact.landing_speed_leg_per_s > 0.0))
+  if (!(o.contact.landing_speed_leg_per_s > 0.0) || !std::isfinite(o.contact.landing_speed_leg_per_s))
     return bad("landing_speed_leg_per_s", o.contact.landing_speed_leg_per_s, "a speed > 0 leg lengths/s");
-  if (!(o.contact.takeoff_accel_leg_per_s2 > 0.0))
+  if (!(o.contact.takeoff_accel_leg_per_s2 > 0.0) || !std::isfinite(o.contact.takeoff_accel_leg_per_s2))
     return bad("takeoff_accel_leg_per_s2", o.contact.takeoff_accel_leg_per_s2, "> 0 leg lengths/s^2");
-  if (!(o.contact.lift_height_leg >= 0.0)) return bad("lift_height_leg", o.contact.lift_height_leg, ">= 0 leg lengths");
-  if (!(o.speed_smoothing_s >= 0.0)) return bad("speed_smoothing_s", o.speed_smoothing_s, ">= 0 s");
+  if (!(o.contact.lift_height_leg >= 0.0) || !std::isfinite(o.contact.lift_height_leg))
+    return bad("lift_height_leg", o.contact.lift_height_leg, ">= 0 leg lengths");
+  // Smoothing windows: at most a minute (a sigma of 1e9 s was a kernel of 4e10 frames).
+  if (!(o.speed_smoothing_s >= 0.0 && o.speed_smoothing_s <= 60.0))
+    return bad("speed_smoothing_s", o.speed_smoothing_s, "0 to 60 s");
   if (!(o.floor_percentile >= 0.0 && o.floor_percentile <= 100.0))
     return bad("floor_percentile", o.floor_percentile, "a percentile in [0, 100]");
-  if (!(o.effort_smoothing_s >= 0.0)) return bad("effort_smoothing_s", o.effort_smoothing_s, ">= 0 s");
-  if (!(o.effort_minima_half_window_s > 0.0))
-    return bad("effort_minima_half_window_s", o.effort_minima_half_window_s, "> 0 s");
+  if (!(o.effort_smoothing_s >= 0.0 && o.effort_smoothing_s <= 60.0))
+    return bad("effort_smoothing_s", o.effort_smoothing_s, "0 to 60 s");
+  if (!(o.effort_minima_half_window_s > 0.0 && o.effort_minima_half_window_s <= 60.0))
+    return bad("effort_minima_half_window_s", o.effort_minima_half_window_s, "over 0 up to 60 s");
   return ok_status();
 }
 

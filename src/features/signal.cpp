@@ -13,7 +13,8 @@ void gaussian_smooth(std::span<const double> in, double sigma_samples, std::span
     std::copy(in.begin(), in.end(), out.begin());
     return;
   }
-  const auto radius = static_cast<std::ptrdiff_t>(std::ceil(3.0 * sigma_samples));
+  // A kernel wider than the signal adds nothing: its size is bounded by the signal's, whatever sigma.
+  const auto radius = static_cast<std::ptrdiff_t>(std::min(std::ceil(3.0 * sigma_samples), static_cast<double>(n)));
   std::vector<double> kernel(static_cast<std::size_t>(2 * radius + 1));
   for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
     const double x = static_cast<double>(k) / sigma_samples;
