@@ -1,6 +1,8 @@
 // Reading and writing sound files through libsndfile (include/dancecut/audio/audio_file.h).
 #include "dancecut/audio/audio_file.h"
 
+#include "dancecut/core/format.h"
+
 #include <sndfile.h>
 
 #include <algorithm>
@@ -42,6 +44,15 @@ result<audio_clip> read_audio(const std::filesystem::path& path) {
     for (sf_count_t f = 0; f < got; ++f) {
       float acc = 0.0f;
       for (std::size_t c = 0; c < ch; ++c) acc += block[static_cast<std::size_t>(f) * ch + c];
+      // A float WAV can hold NaN or Inf: every later level would be NaN ("silent at nan dBFS").
+      if (!std::isfinite(acc)) {
+        const std::size_t at = clip.samples.size();
+        error e = make_error(error_code::value, "sample " + std::to_string(at) + " (at " +
+                                                    format_fixed(static_cast<double>(at) / info.samplerate, 3) +
+                                                    " s) is not a finite number (NaN or Inf); expected audio samples");
+        e.file = path.string();
+        return e;
+      }
       clip.samples.push_back(acc / static_cast<float>(ch));
     }
   }

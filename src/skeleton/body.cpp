@@ -225,17 +225,42 @@ body_roles find_body_roles(const skeleton& s, const joint_mapping* mapping) {
   return out;
 }
 
+namespace {
+// The skeleton's joint names for a message: the first 40, then how many more (a 10,000-joint
+// skeleton made this list one 69 KB line).
+std::string joint_names_for_message(const skeleton& s) {
+  constexpr std::size_t k_shown = 40;
+  std::string names;
+  std::size_t listed = 0, joints = 0;
+  for (std::size_t i = 0; i < s.num_points(); ++i) {
+    if (s.end_site[i]) continue;
+    ++joints;
+    if (listed == k_shown) continue;
+    names += (names.empty() ? "" : ", ") + s.names[i];
+    ++listed;
+  }
+  if (joints > listed) names += " and " + std::to_string(joints - listed) + " more (dancecut info --json lists them)";
+  return names;
+}
+}  // namespace
+
+status check_joint_mapping(const skeleton& s, const joint_mapping& mapping) {
+  for (const auto& [r, name] : mapping.entries) {
+    if (s.find(name) >= 0 || find_joint(s, name) >= 0) continue;
+    return make_error(error_code::value, "the --joints mapping gives " + std::string(role_name(r)) + " = \"" + name +
+                                             "\", but the file has no joint of that name. Joints in the file: " +
+                                             joint_names_for_message(s));
+  }
+  return ok_status();
+}
+
 status require_roles(const skeleton& s, const body_roles& roles, std::span<const role> needed) {
   std::string missing;
   for (role r : needed) {
     if (!roles.has(r)) missing += (missing.empty() ? "" : ", ") + std::string(role_name(r));
   }
   if (missing.empty()) return ok_status();
-  std::string names;
-  for (std::size_t i = 0; i < s.num_points(); ++i) {
-    if (s.end_site[i]) continue;
-    names += (names.empty() ? "" : ", ") + s.names[i];
-  }
+  const std::string names = joint_names_for_message(s);
   return make_error(error_code::missing,
                     "cannot find the joint(s) for: " + missing + ". Joints in the file: " + names +
                         ". Map them with --joints FILE.json, a JSON object from role to joint name, e.g. "

@@ -49,6 +49,11 @@ result<joint_mapping> read_joint_mapping(const std::filesystem::path& path);
 // takes precedence. Never fails: missing roles are -1.
 body_roles find_body_roles(const skeleton& s, const joint_mapping* mapping = nullptr);
 
+// Checks that every joint a mapping names is in the skeleton (by find_body_roles' name matching):
+// a --joints entry naming no joint was silently ignored. The error names the first such entry
+// and a few of the joints the file has.
+status check_joint_mapping(const skeleton& s, const joint_mapping& mapping);
+
 // Checks that `needed` roles are present. The error lists what is missing, the joint names found,
 // and how to map them with --joints.
 status require_roles(const skeleton& s, const body_roles& roles, std::span<const role> needed);
