@@ -51,6 +51,17 @@ if(DANCECUT_BUILD_CLI)
   endforeach()
 endif()
 
+# The analysis fuzz harness without libFuzzer: replays every input kept in tests/fuzz/regressions/
+# (inputs that once found a crash, a hang or a huge allocation) and a few hundred random ones, each
+# run under a time and memory limit (tests/fuzz/replay_test.sh).
+add_executable(dancecut_analysis_fuzz_replay fuzz/analysis_fuzz.cpp fuzz/replay_main.cpp)
+target_link_libraries(dancecut_analysis_fuzz_replay PRIVATE dancecut::dancecut)
+dancecut_set_warnings(dancecut_analysis_fuzz_replay)
+add_test(NAME fuzz.analysis_replay
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay_test.sh $<TARGET_FILE:dancecut_analysis_fuzz_replay>
+          ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions)
+set_tests_properties(fuzz.analysis_replay PROPERTIES TIMEOUT 300 ENVIRONMENT "${DANCECUT_TEST_ENV}")
+
 # Every public header compiles on its own (one generated translation unit per header, after ACL's
 # tests/validate_includes): built with the tests, so a header missing an include breaks the build.
 file(GLOB_RECURSE public_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/dancecut/*.h)

@@ -58,7 +58,9 @@ for range in "10 5" "5 5" "0 $((N + 1))" "$N $((N + 1))" "-1 10" "2000 2001"; do
   set -- $range
   rm -f "$TMP/bad.bvh"
   if expect_exit 2 "$DC" trim "$EX" --from-frame "$1" --to-frame "$2" -o "$TMP/bad.bvh"; then
-    grep -q "0 <= A < B <= $N" "$TMP/err" || fail "range $range: message $(cat "$TMP/err")"
+    # A negative frame is refused by the option parser, naming the option; the others by trim.
+    if [ "$1" -lt 0 ]; then want="--from-frame is '$1'; expected a whole number from 0"; else want="0 <= A < B <= $N"; fi
+    grep -Fq -- "$want" "$TMP/err" || fail "range $range: message $(cat "$TMP/err")"
     [ -e "$TMP/bad.bvh" ] && fail "range $range left an output file"
   fi
 done

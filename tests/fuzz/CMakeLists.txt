@@ -23,3 +23,13 @@ target_compile_options(bvh_reader_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_options(bvh_reader_fuzz PRIVATE -fsanitize=fuzzer)
 dancecut_set_warnings(bvh_reader_fuzz)
 set_target_properties(bvh_reader_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The whole analysis on small generated takes (analysis_fuzz.cpp). It links the library, which is
+# instrumented for coverage here too so that libFuzzer sees which branches an input reaches.
+target_compile_options(dancecut PRIVATE -fsanitize=fuzzer-no-link)
+add_executable(analysis_fuzz analysis_fuzz.cpp)
+target_link_libraries(analysis_fuzz PRIVATE dancecut::dancecut)
+target_compile_options(analysis_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_options(analysis_fuzz PRIVATE -fsanitize=fuzzer)
+dancecut_set_warnings(analysis_fuzz)
+set_target_properties(analysis_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
