@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# run_fuzz.sh [SECONDS] [BUILD_DIR]: a bounded libFuzzer run of the BVH reader (ASan + UBSan).
+# run_fuzz.sh [SECONDS] [BUILD_DIR]: a bounded libFuzzer run of the BVH reader (ASan + UBSan), or
+# with FUZZ_TARGET=analysis_fuzz of the whole analysis on generated takes (seeded from
+# tests/fuzz/regressions/; keep an input that finds something there, it becomes a ctest case).
 #
 #   SECONDS    total fuzzing time (-max_total_time; default 60)
 #   BUILD_DIR  clang build folder (default: build-fuzz beside the repository, i.e. ../build-fuzz)
@@ -29,12 +31,16 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
     -DDANCECUT_BUILD_FUZZ=ON -DDANCECUT_SANITIZE=ON -DDANCECUT_BUILD_TESTS=OFF -DDANCECUT_BUILD_CLI=OFF > "$build.configure.log" 2>&1 \
     || { cat "$build.configure.log" >&2; exit 1; }
 fi
-cmake --build "$build" --target bvh_reader_fuzz -j "${FUZZ_BUILD_JOBS:-1}"
+target=${FUZZ_TARGET:-bvh_reader_fuzz}
+cmake --build "$build" --target "$target" -j "${FUZZ_BUILD_JOBS:-1}"
 
 corpus=$(mktemp -d)
 trap 'rm -rf "$corpus"' EXIT
 n=0
 seed() { cp "$1" "$corpus/seed_$n.bvh"; n=$((n + 1)); }
+if [ "$target" = analysis_fuzz ]; then
+  for f in "$here"/regressions/*; do [ -f "$f" ] && seed "$f"; done
+fi
 for f in "$repo"/examples/data/*.bvh "$repo"/tests/unit/data/*.bvh; do [ -f "$f" ] && seed "$f"; done
 # The example cut short too, so the hierarchy-only and motion-start paths are seeded.
 for f in "$repo"/examples/data/*.bvh; do head -c 1024 "$f" > "$corpus/seed_head_$n.bvh"; n=$((n + 1)); done
@@ -49,7 +55,7 @@ status=0
 args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1
       -artifact_prefix="$artifacts/")
 [ "$jobs" -gt 1 ] && args+=(-jobs="$jobs" -workers="$jobs")
-(cd "$build" && ./bvh_reader_fuzz "${args[@]}" "$corpus") || status=$?
+(cd "$build" && "./$target" "${args[@]}" "$corpus") || status=$?
 if [ -n "${FUZZ_CORPUS_KEEP:-}" ]; then mkdir -p "$FUZZ_CORPUS_KEEP" && cp -r "$corpus"/. "$FUZZ_CORPUS_KEEP"/; fi
 if [ $status -ne 0 ]; then
   echo "run_fuzz.sh: the fuzzer found a problem (status $status); inputs in $artifacts:" >&2
