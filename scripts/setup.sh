@@ -21,6 +21,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev   # tests, micro-benchmarks
   libcli11-dev nlohmann-json3-dev libeigen3-dev
   libsndfile1-dev libkissfft-dev libcairo2-dev
+  libsqlite3-dev sqlite3                       # the unit library (dancecut index) and its shell
   libassimp-dev                                # test-only: outside check that clips load elsewhere
   clang libclang-rt-14-dev                     # libFuzzer harness
   chromium                                     # headless browser test of the viewer

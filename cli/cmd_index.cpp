@@ -1,0 +1,475 @@
+// dancecut index PATH... --db library.sqlite [tempo options] [--manifest takes.csv] [--jobs N]
+// [--shard I/N] [--quiet]; dancecut index --merge a.sqlite b.sqlite ... --db all.sqlite:
+// every take cut once into a library of units (docs/formats/library-sqlite.md, docs/cli.md).
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "common.h"
+#include "dancecut/library/library_db.h"
+#include "library_pipeline.h"
+#include "tempo_options.h"
+
+namespace dancecut::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct index_cli {
+  std::vector<std::string> paths;
+  std::string db;
+  std::string manifest;
+  std::string shard;
+  int jobs = 0;
+  bool quiet = false;
+  bool merge = false;
+  take_options take;
+};
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int) {
+  g_interrupted.store(true);
+  // A second Ctrl-C ends the process at once; SQLite's journal still keeps whole takes only.
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+bool is_bvh(const fs::path& p) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e == ".bvh";
+}
+
+// Every BVH file under the PATHs (a file given by name is taken whatever its extension), sorted, once each.
+std::vector<std::string> find_takes(const std::vector<std::string>& paths) {
+  std::vector<std::string> out;
+  for (const std::string& p : paths) {
+    std::error_code ec;
+    if (fs::is_directory(p, ec)) {
+      fs::recursive_directory_iterator it(p, fs::directory_options::skip_permission_denied, ec), end;
+      if (ec) die(make_error(error_code::io, p + ": cannot list the folder (" + ec.message() + ")"));
+      for (; it != end; it.increment(ec)) {
+        if (ec) break;
+        if (it->is_regular_file(ec) && is_bvh(it->path()))
+          out.push_back(it->path().lexically_normal().generic_string());
+      }
+    } else if (fs::exists(p, ec)) {
+      out.push_back(fs::path(p).lexically_normal().generic_string());
+    } else {
+      die_usage(p + ": no such file or folder; give BVH files or folders of them");
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+// --shard I/N: the I-th of N contiguous slices of the sorted list.
+std::vector<std::string> shard_of(std::vector<std::string> takes, const std::string& spec) {
+  if (spec.empty()) return takes;
+  long i = -1, n = -1;
+  char slash = 0, extra = 0;
+  std::istringstream in(spec);
+  if (!(in >> i >> slash >> n) || slash != '/' || (in >> extra) || n < 1 || i < 0 || i >= n)
+    die_usage("--shard must be I/N with 0 <= I < N (e.g. 0/4 for the first of 4 slices), found \"" + spec +
+              "\"");
+  const std::size_t total = takes.size();
+  const std::size_t a = total * static_cast<std::size_t>(i) / static_cast<std::size_t>(n);
+  const std::size_t b = total * static_cast<std::size_t>(i + 1) / static_cast<std::size_t>(n);
+  return {takes.begin() + static_cast<std::ptrdiff_t>(a), takes.begin() + static_cast<std::ptrdiff_t>(b)};
+}
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        cell += '"', ++i;
+      else if (c == '"')
+        quoted = false;
+      else
+        cell += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      cells.push_back(cell);
+      cell.clear();
+    } else if (c != '\r') {
+      cell += c;
+    }
+  }
+  cells.push_back(cell);
+  for (std::string& s : cells) {
+    const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
+    s = b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+  }
+  return cells;
+}
+
+// The manifest: per take, the tempo options that override the command line's. Keyed by the
+// lexically normal path (relative paths are relative to the manifest's folder).
+std::map<std::string, tempo_options> read_manifest(const std::string& file, const tempo_options& base) {
+  std::map<std::string, tempo_options> out;
+  std::ifstream in(file);
+  if (!in) die(make_error(error_code::io, file + ": cannot read the manifest"));
+  const fs::path dir = fs::path(file).parent_path();
+  std::string line;
+  std::vector<std::string> header;
+  int line_no = 0;
+  const auto fail = [&](const std::string& what) {
+    error e = make_error(error_code::syntax, what);
+    e.file = file;
+    e.line = line_no;
+    die(std::move(e));
+  };
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#')
+      continue;
+    std::vector<std::string> cells = split_csv_line(line);
+    if (header.empty()) {
+      header = cells;
+      if (std::find(header.begin(), header.end(), "path") == header.end())
+        fail(
+            "the first line must name the columns: path, and any of bpm, start, beats, audio, audio_offset, "
+            "phrase, "
+            "phrase_offset");
+      for (const std::string& h : header) {
+        if (h != "path" && h != "bpm" && h != "start" && h != "beats" && h != "audio" &&
+            h != "audio_offset" && h != "phrase" && h != "phrase_offset")
+          fail("unknown column \"" + h +
+               "\"; expected path, bpm, start, beats, audio, audio_offset, phrase, phrase_offset");
+      }
+      continue;
+    }
+    if (cells.size() != header.size())
+      fail(std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
+    tempo_options t = base;
+    std::string path;
+    const auto rel = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (dir / p).string(); };
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      const std::string& h = header[c];
+      const std::string& v = cells[c];
+      if (v.empty()) continue;
+      const auto number = [&]() {
+        char* end = nullptr;
+        const double x = std::strtod(v.c_str(), &end);
+        if (end == v.c_str() || *end != '\0') fail("column " + h + ": \"" + v + "\" is not a number");
+        return x;
+      };
+      if (h == "path")
+        path = fs::path(rel(v)).lexically_normal().generic_string();
+      else if (h == "bpm")
+        t.bpm = number();
+      else if (h == "start")
+        t.start_s = number();
+      else if (h == "beats")
+        t.beats_path = rel(v);
+      else if (h == "audio")
+        t.audio_path = rel(v);
+      else if (h == "audio_offset")
+        t.audio_offset_s = number();
+      else if (h == "phrase")
+        t.phrase = static_cast<int>(number());
+      else if (h == "phrase_offset")
+        t.phrase_offset = static_cast<int>(number());
+    }
+    if (path.empty()) fail("the path cell is empty");
+    out[path] = t;
+  }
+  return out;
+}
+
+struct job {
+  std::string path;
+  take_options options;
+  std::string parameters;
+  std::string parameters_hash;
+};
+
+struct outcome {
+  enum class kind { indexed, replaced, unchanged, failed } what = kind::indexed;
+  bool write = true;
+  analysed_take result;
+};
+
+std::string format_hms(double s) {
+  const long t = static_cast<long>(s + 0.5);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
+  return buf;
+}
+
+void run_merge(const index_cli& o) {
+  if (o.paths.empty())
+    die_usage(
+        "--merge needs the shard libraries to merge: dancecut index --merge a.sqlite b.sqlite --db "
+        "all.sqlite");
+  std::vector<library_db> inputs;
+  std::string params;
+  std::string params_from;
+  for (const std::string& p : o.paths) {
+    if (fs::weakly_canonical(p) == fs::weakly_canonical(o.db))
+      die_usage(p + " is the --db itself; give another output file");
+    inputs.push_back(unwrap(library_db::open(p, library_db::mode::read_only)));
+    const std::string pj = unwrap(inputs.back().meta("parameters"));
+    if (params_from.empty()) {
+      params = pj;
+      params_from = p;
+    } else if (pj != params) {
+      die_usage("cannot merge " + p + " with " + params_from +
+                ": they were indexed with different parameters; index them again with the same options.\n  " +
+                params_from + ": " + params + "\n  " + p + ": " + pj);
+    }
+  }
+  library_db out = unwrap(library_db::open(o.db, library_db::mode::read_write));
+  const std::string existing = unwrap(out.meta("parameters"));
+  if (!existing.empty() && existing != params)
+    die_usage("cannot merge into " + o.db + ": it was indexed with different parameters than " + params_from);
+  check(out.set_meta("parameters", params));
+  // Every take of every input, in path order, so the merged ids are those of a one-process index.
+  struct source {
+    std::size_t input;
+    take_record take;
+  };
+  std::vector<source> all;
+  for (std::size_t i = 0; i < inputs.size(); ++i)
+    for (take_record& t : unwrap(inputs[i].takes())) all.push_back({i, std::move(t)});
+  std::stable_sort(all.begin(), all.end(),
+                   [](const source& a, const source& b) { return a.take.path < b.take.path; });
+  std::size_t merged = 0;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    if (k > 0 && all[k].take.path == all[k - 1].take.path) {
+      if (all[k].take.content_hash != all[k - 1].take.content_hash)
+        die_usage(all[k].take.path + " is in " + o.paths[all[k - 1].input] + " and " + o.paths[all[k].input] +
+                  " with different contents; index it once");
+      continue;
+    }
+    const std::vector<segment_record> segs = unwrap(inputs[all[k].input].segments_of(all[k].take.id));
+    unwrap(out.write_take(all[k].take, segs));
+    ++merged;
+  }
+  if (!o.quiet)
+    std::cout << "merged " << merged << " takes from " << inputs.size() << " libraries into " << o.db << "\n";
+}
+
+void run_index(index_cli& o) {
+  if (o.merge) return run_merge(o);
+  if (o.jobs < 0 || o.jobs > 256)
+    die_usage("--jobs must be 1 to 256 (0 = one per core), found " + std::to_string(o.jobs));
+  const unsigned jobs =
+      o.jobs > 0 ? static_cast<unsigned>(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
+  (void)parse_method(o.take.methods.method_name);
+  std::map<std::string, tempo_options> manifest;
+  if (!o.manifest.empty()) manifest = read_manifest(o.manifest, o.take.tempo);
+  std::vector<std::string> paths = o.paths;
+  if (paths.empty()) {
+    if (manifest.empty())
+      die_usage("give the takes to index: BVH files or folders (or --manifest takes.csv)");
+    for (const auto& [p, t] : manifest) paths.push_back(p);
+  }
+  const std::vector<std::string> files = shard_of(find_takes(paths), o.shard);
+
+  library_db db = unwrap(library_db::open(o.db, library_db::mode::read_write));
+  const std::string global_params = take_parameters_json(o.take);
+  check(db.set_meta("parameters", global_params));
+  std::map<std::string, take_record> known;
+  for (take_record& t : unwrap(db.takes())) known.emplace(t.path, std::move(t));
+
+  std::vector<job> work;
+  for (const std::string& f : files) {
+    job j{f, o.take, {}, {}};
+    if (auto it = manifest.find(f); it != manifest.end()) j.options.tempo = it->second;
+    j.options.reader_threads = jobs > 1 ? 1 : 0;
+    j.parameters = take_parameters_json(j.options);
+    j.parameters_hash = fnv1a64_hex(j.parameters);
+    work.push_back(std::move(j));
+  }
+
+  // Workers analyse takes in list order; this thread writes them in the same order, so the file's
+  // rows and ids do not depend on --jobs.
+  std::vector<std::optional<outcome>> done(work.size());
+  std::mutex mu;
+  std::condition_variable cv;
+  std::atomic<std::size_t> next{0};
+  const unsigned num_threads =
+      static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(work.size(), 1)));
+  unsigned running = num_threads;  // guarded by mu
+  const auto worker = [&]() {
+    for (;;) {
+      if (g_interrupted.load()) break;
+      const std::size_t i = next.fetch_add(1);
+      if (i >= work.size()) break;
+      const job& j = work[i];
+      outcome r;
+      std::string bytes;
+      try {
+        bytes = read_whole_file(j.path);
+      } catch (const command_failed& f) {
+        r.what = outcome::kind::failed;
+        r.result.take.path = j.path;
+        r.result.take.status = "failed";
+        r.result.take.error = f.err.describe();
+        r.result.take.dancecut_version = version_string();
+      }
+      if (r.what != outcome::kind::failed) {
+        const std::string hash = fnv1a64_hex(bytes);
+        auto it = known.find(j.path);
+        if (it != known.end() && it->second.content_hash == hash &&
+            it->second.parameters_hash == j.parameters_hash) {
+          r.write = false;
+          r.what = it->second.status == "ok" ? outcome::kind::unchanged : outcome::kind::failed;
+          r.result.take = it->second;
+        } else {
+          r.result = analyse_take(j.path, bytes, j.options);
+          r.what = r.result.take.status != "ok" ? outcome::kind::failed
+                   : it != known.end()          ? outcome::kind::replaced
+                                                : outcome::kind::indexed;
+        }
+      }
+      r.result.take.parameters = j.parameters;
+      r.result.take.parameters_hash = j.parameters_hash;
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        done[i] = std::move(r);
+      }
+      cv.notify_all();
+    }
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      --running;
+    }
+    cv.notify_all();
+  };
+
+  g_interrupted.store(false);
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  std::vector<std::thread> threads;
+  for (unsigned t = 0; t < num_threads; ++t) threads.emplace_back(worker);
+
+  const bool progress = !o.quiet && ::isatty(STDERR_FILENO) == 1;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t n_indexed = 0, n_replaced = 0, n_unchanged = 0;
+  std::vector<take_record> failures;
+  double hours = 0.0;
+  std::optional<error> write_error;
+  std::size_t written = 0;
+  for (; written < work.size(); ++written) {
+    outcome r;
+    {
+      std::unique_lock<std::mutex> lock(mu);
+      cv.wait(lock, [&] { return done[written].has_value() || running == 0; });
+      if (!done[written]) break;
+      r = std::move(*done[written]);
+      done[written].reset();
+    }
+    if (r.write) {
+      result<std::int64_t> w = db.write_take(r.result.take, r.result.segments);
+      if (!w) {
+        write_error = w.error();
+        g_interrupted.store(true);
+        break;
+      }
+    }
+    switch (r.what) {
+      case outcome::kind::indexed:
+        ++n_indexed;
+        break;
+      case outcome::kind::replaced:
+        ++n_replaced;
+        break;
+      case outcome::kind::unchanged:
+        ++n_unchanged;
+        break;
+      case outcome::kind::failed:
+        failures.push_back(r.result.take);
+        break;
+    }
+    hours += r.result.take.duration_s / 3600.0;
+    if (progress) {
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double rate = el > 0 ? static_cast<double>(written + 1) / el : 0.0;
+      const double left = rate > 0 ? static_cast<double>(work.size() - written - 1) / rate : 0.0;
+      std::fprintf(stderr, "\rindex: %zu/%zu takes, %.2f h of motion, %.1f takes/s, %s left   ", written + 1,
+                   work.size(), hours, rate, format_hms(left).c_str());
+      std::fflush(stderr);
+    }
+  }
+  // Workers see the flag between takes; one analysing finishes its take first.
+  for (std::thread& t : threads) t.join();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (progress) std::fprintf(stderr, "\n");
+  if (write_error) die(*write_error);
+  const bool interrupted = written < work.size();
+
+  if (!o.quiet) {
+    std::cout << (interrupted ? "interrupted: " : "") << "indexed " << n_indexed << ", replaced "
+              << n_replaced << ", unchanged " << n_unchanged << ", failed " << failures.size() << " of "
+              << work.size() << " takes into " << o.db;
+    if (interrupted)
+      std::cout << " (" << work.size() - written << " not done; run the same command again to resume)";
+    std::cout << "\n";
+    std::cout.flush();
+  }
+  for (const take_record& f : failures) std::cerr << "failed: " << f.path << ": " << f.error << "\n";
+  if (interrupted) {
+    db.close();  // std::exit runs no destructors
+    std::exit(130);
+  }
+  if (!failures.empty())
+    die(make_error(error_code::internal, std::to_string(failures.size()) + " of " +
+                                             std::to_string(work.size()) +
+                                             " takes failed (listed above); the others are in " + o.db));
+}
+
+}  // namespace
+
+void register_library_commands(CLI::App& app) {
+  register_index(app);
+  register_search(app);
+  register_library(app);
+}
+
+void register_index(CLI::App& app) {
+  auto o = std::make_shared<index_cli>();
+  auto* sub = app.add_subcommand("index",
+                                 "Cut every take of a folder once into a library of units (one SQLite file)");
+  sub->add_option("paths", o->paths,
+                  "BVH files or folders (searched recursively for *.bvh); with --merge: libraries");
+  sub->add_option("--db", o->db, "The library file (created when missing)")->required();
+  sub->add_option(
+      "--manifest", o->manifest,
+      "CSV with a header: path, and any of bpm, start, beats, audio, audio_offset, phrase, phrase_offset "
+      "(per-take tempo; paths relative to the manifest)");
+  sub->add_option("--jobs", o->jobs, "Takes analysed in parallel (0 = one per core)")->default_val(0);
+  sub->add_option("--shard", o->shard, "I/N: index only the I-th of N slices of the sorted take list");
+  sub->add_flag("--merge", o->merge, "Merge the libraries given as paths into --db (same parameters only)");
+  sub->add_flag("-q,--quiet", o->quiet, "No progress line and no summary (failures still go to stderr)");
+  add_tempo_options(*sub, o->take.tempo);
+  add_method_options(*sub, o->take.methods);
+  add_analysis_options(*sub, o->take.analysis);
+  sub->callback([o] { run_index(*o); });
+}
+
+}  // namespace dancecut::cli

@@ -1,0 +1,183 @@
+#include "library_pipeline.h"
+
+#include <fstream>
+#include <iterator>
+#include <new>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "common.h"
+#include "dancecut/bvh/reader.h"
+#include "dancecut/features/feature_set.h"
+#include "dancecut/segment/report.h"
+#include "dancecut/segment/segmentation.h"
+
+namespace dancecut::cli {
+
+namespace {
+
+const char* axis_name(axis a) { return a == axis::x ? "x" : a == axis::y ? "y" : "z"; }
+
+struct analysis {
+  motion m;
+  std::optional<joint_mapping> mapping;
+  body_roles roles;
+  feature_set features;
+  resolved_tempo tempo;
+};
+
+// The steps of cli::analyse_dance, from bytes in memory (the bytes hashed are the bytes analysed).
+analysis analyse(const std::string& path, const std::string& bytes, const take_options& o) {
+  analysis a;
+  bvh_read_options ro;
+  ro.threads = o.reader_threads;
+  a.m = unwrap(parse_bvh(bytes, path, ro));
+  joint_mapping storage;
+  if (load_mapping(o.analysis, storage) != nullptr) a.mapping = std::move(storage);
+  const joint_mapping* mp = a.mapping ? &*a.mapping : nullptr;
+  a.roles = find_body_roles(a.m.skeleton, mp);
+  a.features = unwrap(extract_features(a.m, o.analysis.features, &a.roles));
+  a.tempo = resolve_tempo(o.tempo, a.m, mp);
+  return a;
+}
+
+}  // namespace
+
+std::string read_whole_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes;
+  if (in) bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (!in && !in.eof()) {
+    error e = make_error(error_code::io, "cannot read the file");
+    e.file = path;
+    die(std::move(e));
+  }
+  return bytes;
+}
+
+std::string take_parameters_json(const take_options& o) {
+  const feature_options& f = o.analysis.features;
+  const segment_options& s = o.methods.segment;
+  nlohmann::ordered_json j;
+  j["descriptor_version"] = k_descriptor_version;
+  j["tempo"] = {{"bpm", o.tempo.bpm},
+                {"start_s", o.tempo.start_s},
+                {"beats", o.tempo.beats_path},
+                {"phrase", o.tempo.phrase},
+                {"phrase_offset", o.tempo.phrase_offset},
+                {"audio", o.tempo.audio_path},
+                {"audio_offset_s", o.tempo.audio_offset_s}};
+  if (!o.tempo.beats_path.empty()) {
+    std::ifstream in(o.tempo.beats_path, std::ios::binary);
+    const std::string b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    j["tempo"]["beats_hash"] = fnv1a64_hex(b);
+  }
+  j["features"] = {{"symmetry_threshold_deg", f.symmetry_threshold_deg},
+                   {"alpha_s", f.alpha_s},
+                   {"landing_speed_leg_per_s", f.contact.landing_speed_leg_per_s},
+                   {"takeoff_accel_leg_per_s2", f.contact.takeoff_accel_leg_per_s2},
+                   {"lift_height_leg", f.contact.lift_height_leg},
+                   {"speed_smoothing_s", f.speed_smoothing_s},
+                   {"floor_percentile", f.floor_percentile},
+                   {"effort_smoothing_s", f.effort_smoothing_s},
+                   {"effort_minima_half_window_s", f.effort_minima_half_window_s},
+                   {"include_reference_pose", f.include_reference_pose},
+                   {"joints", o.analysis.joints_path}};
+  j["segment"] = {{"method", o.methods.method_name},
+                  {"beta_beats", s.beta_beats},
+                  {"landing_merge_beats", s.landing_merge_beats},
+                  {"even_tolerance_beats", s.even_tolerance_beats},
+                  {"novelty_window_counts", s.novelty_window_counts},
+                  {"novelty_weight", s.novelty_weight},
+                  {"foot_novelty_weight", s.foot_novelty_weight},
+                  {"symmetry_weight", s.symmetry_weight},
+                  {"rhythm_weight", s.rhythm_weight},
+                  {"effort_weight", s.effort_weight},
+                  {"even_penalty", s.even_penalty},
+                  {"odd_count_penalty", s.odd_count_penalty},
+                  {"score_threshold", s.score_threshold},
+                  {"min_gap_counts", s.min_gap_counts}};
+  return j.dump();
+}
+
+analysed_take analyse_take(const std::string& path, const std::string& bytes, const take_options& o) {
+  analysed_take out;
+  take_record& t = out.take;
+  t.path = path;
+  t.content_hash = fnv1a64_hex(bytes);
+  t.size_bytes = static_cast<std::int64_t>(bytes.size());
+  t.dancecut_version = version_string();
+  const auto fail = [&](std::string message) {
+    t.status = "failed";
+    t.error = std::move(message);
+    out.segments.clear();
+    return out;
+  };
+  try {
+    const analysis a = analyse(path, bytes, o);
+    const count_grid& g = a.tempo.grid;
+    t.frames = static_cast<std::int64_t>(a.m.num_frames);
+    t.fps = a.m.fps();
+    t.duration_s = a.m.duration_s();
+    t.skeleton_signature = skeleton_signature(a.m.skeleton);
+    t.joint_convention = a.roles.convention;
+    t.body_height = a.features.body.height;
+    t.leg_length = a.features.body.leg_length;
+    t.unit_guess = a.features.body.unit_guess;
+    t.up_axis = axis_name(a.features.body.up);
+    t.bpm = a.tempo.source.bpm;
+    t.tempo_source = a.tempo.source.kind;
+    t.tempo_description = a.tempo.source.description;
+    t.tempo_confidence = a.tempo.source.tempo_confidence;
+    t.phase_confidence = a.tempo.source.phase_confidence;
+    t.count0_s = a.tempo.source.start_s;
+    t.phrase_length = g.phrase_length();
+    t.num_counts = static_cast<int>(g.size());
+    if (g.size() < static_cast<std::size_t>(g.phrase_length()) + 1) {
+      std::ostringstream m;
+      m << path << ": too short for one phrase: " << g.size() << " counts at " << g.bpm() << " BPM ("
+        << a.m.duration_s() << " s), a phrase is " << g.phrase_length() << " counts";
+      return fail(m.str());
+    }
+    segment_options so = o.methods.segment;
+    so.which = parse_method(o.methods.method_name);
+    const segmentation s = unwrap(segment(a.features, g, so));
+    t.analysis_parameters = segmentation_parameters_json(a.features, s);
+    std::vector<unit_descriptor> d = unwrap(describe_units(a.m, a.roles, a.features, g, s));
+    for (std::size_t i = 0; i < s.segments.size(); ++i) {
+      const segment_span& sp = s.segments[i];
+      segment_record r;
+      r.position = static_cast<int>(i);
+      r.start_count = static_cast<std::int64_t>(sp.start_count);
+      r.end_count = static_cast<std::int64_t>(sp.end_count);
+      r.start_label = g.label(sp.start_count);
+      r.end_label = g.label(sp.end_count);
+      r.start_frame = sp.start_frame;
+      r.end_frame = sp.end_frame;
+      r.start_s = sp.start_s;
+      r.end_s = sp.end_s;
+      for (std::string_view c : cue_names(sp.cues)) r.cues += (r.cues.empty() ? "" : ",") + std::string(c);
+      for (const boundary& b : s.boundaries)
+        if (b.count == sp.start_count) r.score = b.score;
+      r.dancecut_version = t.dancecut_version;
+      r.descriptor = std::move(d[i]);
+      out.segments.push_back(std::move(r));
+    }
+  } catch (const command_failed& f) {
+    error e = f.err;
+    if (e.file.empty()) e.file = path;
+    return fail(e.describe());
+  } catch (const std::bad_alloc&) {
+    return fail(path + ": out of memory");
+  }
+  return out;
+}
+
+unit_descriptor analyse_query(const std::string& path, const take_options& o) {
+  const analysis a = analyse(path, read_whole_file(path), o);
+  const count_grid& g = a.tempo.grid;
+  if (g.size() < 2) die(make_error(error_code::missing, path + ": the clip spans less than one count"));
+  return unwrap(describe_span(a.m, a.roles, a.features, g, 0, g.size() - 1));
+}
+
+}  // namespace dancecut::cli
