@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   register_view(app);
   register_cut(app);
   register_plot(app);
+  register_library_commands(app);
 
   // The first word that is not an option names the subcommand; CLI11 would call an unknown one
   // "A subcommand is required" (issue 10, item 14): name the word and the closest command.
