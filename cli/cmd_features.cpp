@@ -25,12 +25,17 @@ void run_features(const features_cli& o) {
   motion m = unwrap(read_bvh_file(o.path));
   joint_mapping mapping_storage;
   const joint_mapping* mapping = load_mapping(o.analysis, mapping_storage);
-  const body_roles roles = find_body_roles(m.skeleton, mapping);
-  const feature_set f = unwrap(extract_features(m, o.analysis.features, &roles));
   // Counts are optional here: only when the user gives a tempo.
+  const bool counted = o.tempo.bpm != 0.0 || o.tempo.start_s != -1.0 || !o.tempo.beats_path.empty() || !o.tempo.audio_path.empty();
+  const tempo_request request = to_request(o.tempo);
+  if (auto s = request.validate(); counted && !s) die(s.error());
+  dancecut::analysis_options ao;
+  ao.features = o.analysis.features;
+  ao.want_tempo_signals = counted && request.estimates();
+  const analysed_motion a = unwrap(analyse_motion(m, ao, mapping));
+  const feature_set& f = *a.features;
   std::optional<resolved_tempo> tempo;
-  if (o.tempo.bpm != 0.0 || o.tempo.start_s != -1.0 || !o.tempo.beats_path.empty() || !o.tempo.audio_path.empty())
-    tempo = resolve_tempo(o.tempo, m, mapping);
+  if (counted) tempo = unwrap(resolve_tempo(a, request));
   write_output(o.output, [&](std::ostream& out) { write_features_csv(out, f, tempo ? &tempo->grid : nullptr); });
 }
 

@@ -1,68 +1,10 @@
 #include "tempo_options.h"
 
-#include <cmath>
-#include <sstream>
-
 #include "common.h"
 #include "dancecut/bvh/reader.h"
 #include "dancecut/tempo/rhythm.h"
 
 namespace dancecut::cli {
-
-namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-// The tempo estimator's hook: everything specific to include/dancecut/tempo/ stays here.
-resolved_tempo estimate(const tempo_options& o, const motion& m, const joint_mapping* mapping) {
-  rhythm_options ro;
-  ro.mapping = mapping;
-  ro.audio_offset_s = o.audio_offset_s;
-  if (o.bpm > 0.0) ro.known_bpm = o.bpm;
-  if (o.start_s >= 0.0) ro.known_count0_s = o.start_s;
-  result<rhythm_estimate> r = o.audio_path.empty() ? estimate_rhythm(m, ro)
-                                                   : estimate_rhythm_combined(m, o.audio_path, ro);
-  if (!r) {
-    error e = r.error();
-    e.message = "could not estimate the tempo (" + e.message +
-                "); give it by hand with --bpm BPM --start SECONDS, or --beats FILE";
-    die(std::move(e));
-  }
-  const rhythm_estimate& est = *r;
-  const int offset = o.phrase_offset >= 0 ? o.phrase_offset : static_cast<int>(est.phrase_offset_beats);
-  resolved_tempo out;
-  if (o.bpm > 0.0 && o.start_s >= 0.0) {
-    out.grid = unwrap(count_grid::from_tempo(o.bpm, o.start_s, m.frame_time_s, m.num_frames, o.phrase, offset));
-  } else {
-    result<count_grid> g = count_grid::from_beats(est.beat_times_s, m.frame_time_s, m.num_frames, o.phrase, offset);
-    if (!g) {
-      error e = g.error();
-      e.message = "the estimated beats do not make a count grid (" + e.message +
-                  "); give the tempo by hand with --bpm BPM --start SECONDS";
-      die(std::move(e));
-    }
-    out.grid = std::move(*g);
-  }
-  out.source.kind = o.audio_path.empty() ? "estimated" : "estimated_audio";
-  out.source.bpm = o.bpm > 0.0 ? o.bpm : est.bpm;
-  out.source.start_s = out.grid.time_s(0);
-  out.source.tempo_confidence = est.bpm_origin.confidence;
-  out.source.phase_confidence = est.count0_origin.confidence;
-  std::string d = "estimated from the " + std::string(o.audio_path.empty() ? "motion" : "song and the motion");
-  if (o.bpm > 0.0) d += " with --bpm " + num(o.bpm);
-  if (o.start_s >= 0.0) d += " with --start " + num(o.start_s);
-  d += ": " + num(std::round(est.bpm * 100.0) / 100.0) + " BPM (confidence " +
-       num(std::round(est.bpm_origin.confidence * 100.0) / 100.0) + "), count 0 at " +
-       num(std::round(out.grid.time_s(0) * 1000.0) / 1000.0) + " s";
-  out.source.description = d;
-  return out;
-}
-
-}  // namespace
 
 void add_tempo_options(CLI::App& cmd, tempo_options& o) {
   cmd.add_option("--bpm", o.bpm, "Tempo in beats per minute (with --start: the paper's hand-set grid)");
@@ -74,53 +16,16 @@ void add_tempo_options(CLI::App& cmd, tempo_options& o) {
   cmd.add_option("--audio-offset", o.audio_offset_s, "Song time in seconds at capture time 0")->default_val(0.0);
 }
 
-resolved_tempo resolve_tempo(const tempo_options& o, const motion& m, const joint_mapping* mapping) {
-  if (o.phrase != 8 && o.phrase != 4) die_usage("--phrase must be 8 or 4, found " + std::to_string(o.phrase));
-  if (!o.beats_path.empty() && (o.bpm != 0.0 || o.start_s >= 0.0 || !o.audio_path.empty()))
-    die_usage("--beats gives the counts by itself; leave out --bpm, --start and --audio with it");
-  if (o.bpm != 0.0 && !(o.bpm > 0.0 && o.bpm <= 1000.0 && std::isfinite(o.bpm)))
-    die_usage("--bpm must be a tempo in (0, 1000] beats per minute, found " + num(o.bpm));
-  if (o.start_s != -1.0 && !(o.start_s >= 0.0 && std::isfinite(o.start_s)))
-    die_usage("--start must be a time >= 0 s, found " + num(o.start_s));
-  if (m.num_frames == 0) {
-    error e = make_error(error_code::missing, "the motion has 0 frames; nothing to count");
-    e.file = m.source;
-    die(std::move(e));
-  }
-  const int offset = o.phrase_offset >= 0 ? o.phrase_offset : 0;
-  if (!o.beats_path.empty()) {
-    std::vector<double> beats = unwrap(read_beat_file(o.beats_path));
-    resolved_tempo out;
-    result<count_grid> g = count_grid::from_beats(std::move(beats), m.frame_time_s, m.num_frames, o.phrase, offset);
-    if (!g) {
-      error e = g.error();
-      if (e.file.empty()) e.file = o.beats_path;
-      die(std::move(e));
-    }
-    out.grid = std::move(*g);
-    out.source.kind = "beats";
-    out.source.beats_file = o.beats_path;
-    out.source.bpm = out.grid.bpm();
-    out.source.start_s = out.grid.time_s(0);
-    out.source.description = "--beats " + o.beats_path + " (" + std::to_string(out.grid.size()) + " beats in the motion)";
-    return out;
-  }
-  if (o.bpm > 0.0 && o.start_s >= 0.0 && o.audio_path.empty()) {
-    resolved_tempo out;
-    result<count_grid> g = count_grid::from_tempo(o.bpm, o.start_s, m.frame_time_s, m.num_frames, o.phrase, offset);
-    if (!g) {
-      error e = g.error();
-      e.file = m.source;
-      die(std::move(e));
-    }
-    out.grid = std::move(*g);
-    out.source.kind = "manual";
-    out.source.bpm = o.bpm;
-    out.source.start_s = o.start_s;
-    out.source.description = "--bpm " + num(o.bpm) + " --start " + num(o.start_s);
-    return out;
-  }
-  return estimate(o, m, mapping);
+tempo_request to_request(const tempo_options& o) {
+  tempo_request t;
+  if (o.bpm != 0.0) t.bpm = o.bpm;
+  if (o.start_s != -1.0) t.start_s = o.start_s;
+  if (!o.beats_path.empty()) t.beats_path = o.beats_path;
+  t.phrase_length = o.phrase;
+  if (o.phrase_offset >= 0) t.phrase_offset = o.phrase_offset;
+  if (!o.audio_path.empty()) t.audio_path = o.audio_path;
+  t.audio_offset_s = o.audio_offset_s;
+  return t;
 }
 
 void add_analysis_options(CLI::App& cmd, analysis_options& o) {
@@ -178,9 +83,17 @@ analysed_dance analyse_dance(const std::string& path, const analysis_options& a,
   d.m = unwrap(read_bvh_file(path));
   joint_mapping storage;
   if (load_mapping(a, storage) != nullptr) d.mapping = std::move(storage);
-  d.roles = find_body_roles(d.m.skeleton, d.mapping_or_null());
-  d.features = unwrap(extract_features(d.m, a.features, &d.roles));
-  d.tempo = resolve_tempo(t, d.m, d.mapping_or_null());
+  const tempo_request request = to_request(t);
+  if (auto s = request.validate(); !s) die(s.error());
+  if (d.m.num_frames == 0) die(with_file(make_error(error_code::missing, "the motion has 0 frames; nothing to count"), d.m.source));
+  dancecut::analysis_options ao;
+  ao.features = a.features;
+  counted_dance c = unwrap(dancecut::analyse_dance(d.m, ao, request, d.mapping_or_null()));
+  d.roles = c.analysis.roles;
+  d.features = std::move(*c.analysis.features);
+  c.analysis.features.reset();
+  d.tempo = std::move(c.tempo);
+  d.analysis = std::move(c.analysis);
   return d;
 }
 

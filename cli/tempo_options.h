@@ -18,6 +18,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "dancecut/analysis/analysed_motion.h"
+#include "dancecut/analysis/tempo_request.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
 #include "dancecut/segment/segmentation.h"
@@ -40,17 +42,8 @@ struct tempo_options {
 // Adds the options above to `cmd`, writing into `o` (which must outlive parsing).
 void add_tempo_options(CLI::App& cmd, tempo_options& o);
 
-// A count grid and the description of where its tempo came from.
-struct resolved_tempo {
-  count_grid grid;
-  tempo_source source;
-};
-
-// Builds the grid for motion `m`: from --beats, from --bpm + --start, or by estimation (see the
-// file comment). Dies (exit 2) with a clear message on bad values (bpm <= 0, --phrase not 4 or 8,
-// --bpm with --beats, an unreadable beat file) or when estimation fails; the message says which
-// options would give the tempo by hand.
-resolved_tempo resolve_tempo(const tempo_options& o, const motion& m, const joint_mapping* mapping = nullptr);
+// The request the options make (library: analysis/tempo_request.h); unset options stay unset.
+tempo_request to_request(const tempo_options& o);
 
 // The feature thresholds as command-line options (shared by segment, features, plot, view):
 // --symmetry-threshold DEG, --alpha S, --landing-speed LEG_PER_S, --takeoff-accel LEG_PER_S2,
@@ -76,21 +69,22 @@ method parse_method(const std::string& name);
 // no mapping was given, else points into `storage`.
 const joint_mapping* load_mapping(const analysis_options& o, joint_mapping& storage);
 
-// A dance read and analysed the way every analysing command does it: the motion, the --joints
-// mapping (when given), the body roles, the features and the count grid.
+// A dance read and analysed the way every analysing command does it (library: analyse_dance in
+// analysis/tempo_request.h): the motion, the --joints mapping (when given), the body roles, the
+// features and the count grid.
 struct analysed_dance {
   motion m;
   std::optional<joint_mapping> mapping;
   body_roles roles;
   feature_set features;
   resolved_tempo tempo;
+  analysed_motion analysis;  // the rest of the one analysis (its features moved to `features`)
 
   const joint_mapping* mapping_or_null() const { return mapping ? &*mapping : nullptr; }
 };
 
-// Reads the BVH at `path`, finds its roles, extracts the features with `a`, and resolves the
-// count grid with `t` (given or estimated). Dies (exit 2) with the reader's or the analysis's
-// message on failure.
+// Reads the BVH at `path`, analyses it once with `a`'s thresholds and resolves the count grid
+// with `t` (given or estimated). Dies (exit 2) with the reader's or the analysis's message.
 analysed_dance analyse_dance(const std::string& path, const analysis_options& a, const tempo_options& t);
 
 // Segments an analysed dance with the --method options; dies (exit 2) on a bad method or value.

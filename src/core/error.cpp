@@ -23,4 +23,9 @@ error make_error(error_code code, std::string message) {
   return e;
 }
 
+error with_file(error e, std::string file) {
+  if (e.file.empty()) e.file = std::move(file);
+  return e;
+}
+
 }  // namespace dancecut

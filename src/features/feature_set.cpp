@@ -4,14 +4,13 @@
 #include <cmath>
 #include <algorithm>
 #include <limits>
-#include <thread>
 
 #include "dancecut/core/time.h"
 #include "dancecut/features/elbow_angle.h"
 #include "dancecut/features/signal.h"
 #include "dancecut/features/symmetry.h"
 #include "dancecut/features/weight_effort.h"
-#include "dancecut/skeleton/forward_kinematics.h"
+#include "dancecut/analysis/detail/from_pass.h"
 
 namespace dancecut {
 
@@ -22,28 +21,28 @@ constexpr std::array<role, 15> k_feature_roles = {
     role::right_wrist,   role::left_hip,   role::left_knee,  role::left_ankle,     role::left_toe,
     role::right_hip,     role::right_knee, role::right_ankle, role::right_toe};
 
-status check_options(const feature_options& o) {
+}  // namespace
+
+status feature_options::validate() const {
   auto bad = [](const std::string& what, double v, const std::string& expected) -> status {
     return make_error(error_code::value, "feature option " + what + " = " + std::to_string(v) + ": expected " + expected);
   };
-  if (!(o.symmetry_threshold_deg > 0.0) || o.symmetry_threshold_deg > 180.0)
-    return bad("symmetry_threshold_deg", o.symmetry_threshold_deg, "a value in (0, 180] degrees");
-  if (!(o.alpha_s >= 0.0) || !std::isfinite(o.alpha_s)) return bad("alpha_s", o.alpha_s, "a duration >= 0 s");
-  if (!(o.contact.landing_speed_leg_per_s > 0.0))
-    return bad("landing_speed_leg_per_s", o.contact.landing_speed_leg_per_s, "a speed > 0 leg lengths/s");
-  if (!(o.contact.takeoff_accel_leg_per_s2 > 0.0))
-    return bad("takeoff_accel_leg_per_s2", o.contact.takeoff_accel_leg_per_s2, "> 0 leg lengths/s^2");
-  if (!(o.contact.lift_height_leg >= 0.0)) return bad("lift_height_leg", o.contact.lift_height_leg, ">= 0 leg lengths");
-  if (!(o.speed_smoothing_s >= 0.0)) return bad("speed_smoothing_s", o.speed_smoothing_s, ">= 0 s");
-  if (!(o.floor_percentile >= 0.0 && o.floor_percentile <= 100.0))
-    return bad("floor_percentile", o.floor_percentile, "a percentile in [0, 100]");
-  if (!(o.effort_smoothing_s >= 0.0)) return bad("effort_smoothing_s", o.effort_smoothing_s, ">= 0 s");
-  if (!(o.effort_minima_half_window_s > 0.0))
-    return bad("effort_minima_half_window_s", o.effort_minima_half_window_s, "> 0 s");
+  if (!(symmetry_threshold_deg > 0.0) || symmetry_threshold_deg > 180.0)
+    return bad("symmetry_threshold_deg", symmetry_threshold_deg, "a value in (0, 180] degrees");
+  if (!(alpha_s >= 0.0) || !std::isfinite(alpha_s)) return bad("alpha_s", alpha_s, "a duration >= 0 s");
+  if (!(contact.landing_speed_leg_per_s > 0.0))
+    return bad("landing_speed_leg_per_s", contact.landing_speed_leg_per_s, "a speed > 0 leg lengths/s");
+  if (!(contact.takeoff_accel_leg_per_s2 > 0.0))
+    return bad("takeoff_accel_leg_per_s2", contact.takeoff_accel_leg_per_s2, "> 0 leg lengths/s^2");
+  if (!(contact.lift_height_leg >= 0.0)) return bad("lift_height_leg", contact.lift_height_leg, ">= 0 leg lengths");
+  if (!(speed_smoothing_s >= 0.0)) return bad("speed_smoothing_s", speed_smoothing_s, ">= 0 s");
+  if (!(floor_percentile >= 0.0 && floor_percentile <= 100.0))
+    return bad("floor_percentile", floor_percentile, "a percentile in [0, 100]");
+  if (!(effort_smoothing_s >= 0.0)) return bad("effort_smoothing_s", effort_smoothing_s, ">= 0 s");
+  if (!(effort_minima_half_window_s > 0.0))
+    return bad("effort_minima_half_window_s", effort_minima_half_window_s, "> 0 s");
   return ok_status();
 }
-
-}  // namespace
 
 std::span<const role> feature_roles() { return k_feature_roles; }
 
@@ -56,16 +55,32 @@ std::vector<std::size_t> effort_minima(const feature_set& f, std::size_t half_wi
   return out;
 }
 
+std::vector<std::uint8_t> detail::feature_points(const skeleton& sk, const body_roles& roles) {
+  std::vector<std::uint8_t> keep(sk.num_points(), 0);
+  for (role r : k_feature_roles) {
+    if (roles.has(r) && static_cast<std::size_t>(roles[r]) < keep.size()) keep[static_cast<std::size_t>(roles[r])] = 1;
+  }
+  return keep;
+}
+
 result<feature_set> extract_features(const motion& m, const feature_options& options, const body_roles* roles_in) {
-  if (auto s = check_options(options); !s) return s.error();
+  if (auto s = options.validate(); !s) return s.error();
+  const body_roles roles = roles_in ? *roles_in : find_body_roles(m.skeleton);
+  if (auto s = require_roles(m.skeleton, roles, k_feature_roles); !s) return with_file(s.error(), m.source);
+  const reference_pose ref = detect_reference_pose(m);
+  const std::size_t first = (ref.present && !options.include_reference_pose) ? ref.frame + 1 : 0;
+  const detail::pose_pass pass = detail::run_pose_pass(m, detail::feature_points(m.skeleton, roles),
+                                                       static_cast<std::size_t>(roles[role::hips]), first);
+  return detail::features_from_pass(m, options, roles, measure_body(m, roles), ref, pass);
+}
+
+result<feature_set> detail::features_from_pass(const motion& m, const feature_options& options, const body_roles& roles,
+                                               const body_measures& body, const reference_pose& reference,
+                                               const pose_pass& pass) {
+  if (auto s = options.validate(); !s) return s.error();
   if (!(m.frame_time_s > 0.0)) return make_error(error_code::value, "the motion's frame time must be > 0 s");
   const skeleton& sk = m.skeleton;
-  const body_roles roles = roles_in ? *roles_in : find_body_roles(sk);
-  if (auto s = require_roles(sk, roles, k_feature_roles); !s) {
-    error e = s.error();
-    if (e.file.empty()) e.file = m.source;
-    return e;
-  }
+  if (auto s = require_roles(sk, roles, k_feature_roles); !s) return with_file(s.error(), m.source);
 
   feature_set f;
   f.source = m.source;
@@ -73,23 +88,21 @@ result<feature_set> extract_features(const motion& m, const feature_options& opt
   f.frame_time_s = m.frame_time_s;
   f.options = options;
   f.roles_convention = roles.convention;
-  f.body = measure_body(m, roles);
-  f.reference = detect_reference_pose(m);
+  f.body = body;
+  f.reference = reference;
   f.first_frame = (f.reference.present && !options.include_reference_pose) ? f.reference.frame + 1 : 0;
   const double dt = m.frame_time_s;
   const std::size_t n = m.num_frames;
   if (n < f.first_frame + 3) {
-    error e = make_error(error_code::missing, "the motion has " + std::to_string(n) + " frame(s) (" +
-                                                  std::to_string(f.first_frame) +
-                                                  " reference pose); expected at least 3 frames to analyse");
-    e.file = m.source;
-    return e;
+    return with_file(make_error(error_code::missing, "the motion has " + std::to_string(n) + " frame(s) (" +
+                                                         std::to_string(f.first_frame) +
+                                                         " reference pose); expected at least 3 frames to analyse"),
+                     m.source);
   }
   if (!(f.body.leg_length > 0.0)) {
-    error e = make_error(error_code::missing, "the leg length (hip -> knee -> ankle in the rest pose) is 0; "
-                                              "expected a skeleton with leg offsets");
-    e.file = m.source;
-    return e;
+    return with_file(make_error(error_code::missing, "the leg length (hip -> knee -> ankle in the rest pose) is 0; "
+                                                     "expected a skeleton with leg offsets"),
+                     m.source);
   }
   f.alpha_frames = static_cast<std::size_t>(std::max<std::int64_t>(0, frame_at(options.alpha_s, dt)));
   const int up = static_cast<int>(f.body.up);
@@ -110,74 +123,28 @@ result<feature_set> extract_features(const motion& m, const feature_options& opt
     ft->contact.assign(n, 0);
   }
 
-  // Joints whose local rotation counts towards the Weight Effort: non-root joints with rotation
-  // channels (the root's rotation is the whole body's orientation, not a joint angle).
-  std::vector<std::size_t> effort_joints;
-  for (std::size_t p = 0; p < sk.num_points(); ++p) {
-    if (sk.parents[p] < 0 || sk.end_site[p]) continue;
-    bool has_rot = false;
-    for (std::size_t c = 0; c < sk.channel_count[p]; ++c)
-      if (is_rotation(sk.channels[sk.channel_begin[p] + c])) has_rot = true;
-    if (has_rot) effort_joints.push_back(p);
-  }
-
-  const std::size_t np = sk.num_points();
+  // Per analysed frame from the pass: elbow angles, wrists in the body frame, toes.
   const std::size_t na = n - f.first_frame;
-  std::vector<Eigen::Vector3d> ltoe(na), rtoe(na);
-  std::vector<double> forward_effort(na, 0.0);  // between analysed frame i and i + 1
-
-  // Per analysed frame: FK, elbow angles, wrists in the body frame, toes, and the Weight Effort
-  // towards the next frame. Frames are independent but for that last difference, so the range is
-  // cut into chunks that each also pose the frame after their end; long takes use two threads.
+  const std::size_t off = f.first_frame - pass.first_frame;  // pass frame of analysed frame 0
   const auto P = [&](role r) { return static_cast<std::size_t>(roles[r]); };
-  std::vector<std::size_t> wanted;
-  for (role r : k_feature_roles) wanted.push_back(P(r));
-  const fk_plan plan(sk, points_with_ancestors(sk, wanted), true);
-  const auto run_chunk = [&](std::size_t begin, std::size_t end) {
-    std::vector<Eigen::Vector3d> pos(np);
-    std::vector<Eigen::Quaterniond> rot(np), local(np);
-    std::vector<Eigen::Quaterniond> local_prev(effort_joints.size()), local_cur(effort_joints.size());
-    const std::size_t last = std::min(end + 1, na);  // one frame more for the effort difference
-    for (std::size_t i = begin; i < last; ++i) {
-      const std::size_t fr = f.first_frame + i;
-      plan.run(m.frame(fr), pos, rot, local);
-      for (std::size_t j = 0; j < effort_joints.size(); ++j) local_cur[j] = local[effort_joints[j]];
-      if (i > begin) forward_effort[i - 1] = weight_effort_between(local_prev, local_cur, dt);
-      std::swap(local_prev, local_cur);
-      if (i == end) break;  // the extra frame only closes the last difference
-      f.left_elbow_deg[fr] =
-          elbow_angle_deg(pos[P(role::left_shoulder)], pos[P(role::left_elbow)], pos[P(role::left_wrist)]);
-      f.right_elbow_deg[fr] =
-          elbow_angle_deg(pos[P(role::right_shoulder)], pos[P(role::right_elbow)], pos[P(role::right_wrist)]);
-      const Eigen::Vector3d& hp = pos[P(role::hips)];
-      const Eigen::Quaterniond hq_inv = rot[P(role::hips)].conjugate();
-      const double inv_leg = 1.0 / f.body.leg_length;
-      f.left_wrist_body_leg[fr] = (hq_inv * (pos[P(role::left_wrist)] - hp)) * inv_leg;
-      f.right_wrist_body_leg[fr] = (hq_inv * (pos[P(role::right_wrist)] - hp)) * inv_leg;
-      ltoe[i] = pos[P(role::left_toe)];
-      rtoe[i] = pos[P(role::right_toe)];
-    }
-  };
-  constexpr std::size_t k_frames_per_thread = 8192;  // below this a thread costs more than it saves
-  const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 2);
-  if (threads > 1 && na >= 2 * k_frames_per_thread) {
-    const std::size_t mid = na / 2;
-    std::thread other([&] { run_chunk(mid, na); });
-    run_chunk(0, mid);
-    other.join();
-  } else {
-    run_chunk(0, na);
-  }
-
-  // Weight Effort at a frame: the mean of the forward differences on either side (a central
-  // difference of the joint rotations).
+  std::vector<Eigen::Vector3d> ltoe(na), rtoe(na);
+  const double inv_leg = 1.0 / f.body.leg_length;
   for (std::size_t i = 0; i < na; ++i) {
-    double v;
-    if (i == 0) v = forward_effort[0];
-    else if (i + 1 == na) v = forward_effort[na - 2];
-    else v = 0.5 * (forward_effort[i - 1] + forward_effort[i]);
-    f.weight_effort_rad_per_s[f.first_frame + i] = v;
+    const std::size_t fr = f.first_frame + i, q = off + i;
+    const auto at = [&](role r) { return pass.position(P(r), q); };
+    f.left_elbow_deg[fr] = elbow_angle_deg(at(role::left_shoulder), at(role::left_elbow), at(role::left_wrist));
+    f.right_elbow_deg[fr] = elbow_angle_deg(at(role::right_shoulder), at(role::right_elbow), at(role::right_wrist));
+    const Eigen::Vector3d hp = at(role::hips);
+    const Eigen::Quaterniond hq_inv = pass.body_rotation[q].conjugate();
+    f.left_wrist_body_leg[fr] = (hq_inv * (at(role::left_wrist) - hp)) * inv_leg;
+    f.right_wrist_body_leg[fr] = (hq_inv * (at(role::right_wrist) - hp)) * inv_leg;
+    ltoe[i] = at(role::left_toe);
+    rtoe[i] = at(role::right_toe);
   }
+  const std::span<const double> forward_effort(pass.forward_effort.data() + off, na > 0 ? na - 1 : 0);
+
+  // Weight Effort at a frame: the mean of the forward differences on either side.
+  weight_effort_per_frame(forward_effort, std::span<double>(f.weight_effort_rad_per_s.data() + f.first_frame, na));
   {
     const std::span<const double> raw(f.weight_effort_rad_per_s.data() + f.first_frame, na);
     const std::span<double> sm(f.weight_effort_smooth_rad_per_s.data() + f.first_frame, na);

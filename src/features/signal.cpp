@@ -33,6 +33,32 @@ void gaussian_smooth(std::span<const double> in, double sigma_samples, std::span
   }
 }
 
+void gaussian_smooth_circular(std::span<const double> in, double sigma_samples, std::span<double> out) {
+  assert(in.size() == out.size());
+  const std::size_t n = in.size();
+  if (!(sigma_samples > 0.0) || n == 0) {
+    std::copy(in.begin(), in.end(), out.begin());
+    return;
+  }
+  const auto radius = static_cast<std::ptrdiff_t>(std::ceil(3.0 * sigma_samples));
+  const auto sn = static_cast<std::ptrdiff_t>(n);
+  std::vector<double> kernel(static_cast<std::size_t>(2 * radius + 1));
+  for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
+    const double x = static_cast<double>(k) / sigma_samples;
+    kernel[static_cast<std::size_t>(k + radius)] = std::exp(-0.5 * x * x);
+  }
+  for (std::ptrdiff_t i = 0; i < sn; ++i) {
+    double sum = 0.0, weight = 0.0;
+    for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
+      const std::ptrdiff_t j = ((i + k) % sn + sn) % sn;
+      const double w = kernel[static_cast<std::size_t>(k + radius)];
+      sum += w * in[static_cast<std::size_t>(j)];
+      weight += w;
+    }
+    out[static_cast<std::size_t>(i)] = sum / weight;
+  }
+}
+
 void derivative(std::span<const double> x, double dt, std::span<double> out) {
   assert(x.size() == out.size() && dt > 0.0);
   const std::size_t n = x.size();

@@ -33,4 +33,18 @@ double weight_effort_between(std::span<const Eigen::Quaterniond> prev, std::span
   return sum / dt_s;
 }
 
+void weight_effort_per_frame(std::span<const double> forward, std::span<double> out) {
+  const std::size_t n = out.size();
+  assert(n == forward.size() + 1);
+  if (n == 1) {
+    out[0] = 0.0;
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i == 0) out[i] = forward[0];
+    else if (i + 1 == n) out[i] = forward[n - 2];
+    else out[i] = 0.5 * (forward[i - 1] + forward[i]);
+  }
+}
+
 }  // namespace dancecut

@@ -103,15 +103,43 @@ double count_grid::bpm() const {
   return 60.0 * static_cast<double>(n - 1) / (times_s_[n - 1] - times_s_[0]);
 }
 
-bool count_grid::is_phrase_start(std::size_t k) const { return count_in_phrase(k) == 0; }
+result<count_grid> count_grid::with_phrase_starts(std::vector<std::size_t> starts) const {
+  if (starts.empty()) return make_error(error_code::value, "count grid: expected at least one phrase start");
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    if (starts[i] >= times_s_.size())
+      return make_error(error_code::value, "count grid: phrase start " + std::to_string(starts[i]) + " is past the last count (" +
+                                               std::to_string(times_s_.size()) + " counts)");
+    if (i > 0 && starts[i] <= starts[i - 1])
+      return make_error(error_code::value, "count grid: phrase starts must increase strictly (" + std::to_string(starts[i]) +
+                                               " after " + std::to_string(starts[i - 1]) + ")");
+  }
+  count_grid g = *this;
+  g.phrase_offset_ = static_cast<int>(starts.front());
+  g.phrase_starts_ = std::move(starts);
+  return g;
+}
+
+bool count_grid::is_phrase_start(std::size_t k) const {
+  if (!phrase_starts_.empty()) return std::binary_search(phrase_starts_.begin(), phrase_starts_.end(), k);
+  return count_in_phrase(k) == 0;
+}
 
 int count_grid::count_in_phrase(std::size_t k) const {
-  const long long d = static_cast<long long>(k) - phrase_offset_;
   const long long L = phrase_length_;
+  if (!phrase_starts_.empty() && k >= phrase_starts_.front()) {
+    const auto it = std::upper_bound(phrase_starts_.begin(), phrase_starts_.end(), k) - 1;
+    long long c = static_cast<long long>(k - *it);
+    if (c >= L) c = (c - L) % std::max(1LL, L / 2) + (L - std::max(1LL, L / 2));  // a long phrase: its last half again
+    return static_cast<int>(c);
+  }
+  const long long d = static_cast<long long>(k) - phrase_offset_;
   return static_cast<int>(((d % L) + L) % L);
 }
 
 int count_grid::phrase_number(std::size_t k) const {
+  if (!phrase_starts_.empty()) {
+    return static_cast<int>(std::upper_bound(phrase_starts_.begin(), phrase_starts_.end(), k) - phrase_starts_.begin());
+  }
   const long long d = static_cast<long long>(k) - phrase_offset_;
   if (d < 0) return 0;
   return static_cast<int>(d / phrase_length_) + 1;

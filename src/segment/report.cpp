@@ -65,6 +65,16 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
 
 }  // namespace
 
+std::string_view tempo_kind_name(tempo_kind k) {
+  switch (k) {
+    case tempo_kind::manual: return "manual";
+    case tempo_kind::beats: return "beats";
+    case tempo_kind::estimated: return "estimated";
+    case tempo_kind::estimated_audio: return "estimated_audio";
+  }
+  return "manual";
+}
+
 std::string segmentation_parameters_json(const feature_set& f, const segmentation& s) {
   return parameters_json(f, s).dump();
 }
@@ -108,7 +118,7 @@ void write_segmentation_json(std::ostream& out, const segmentation& s, const fea
       {"unit_guess", f.body.unit_guess},
   };
   nlohmann::ordered_json tempo = {
-      {"source", ctx.tempo.kind},
+      {"source", std::string(tempo_kind_name(ctx.tempo.kind))},
       {"description", ctx.tempo.description},
       {"bpm", ctx.tempo.bpm},
       {"start_s", g.time_s(0)},
@@ -117,6 +127,7 @@ void write_segmentation_json(std::ostream& out, const segmentation& s, const fea
       {"phrase_length", g.phrase_length()},
       {"phrase_offset", g.phrase_offset()},
   };
+  if (!g.phrase_starts().empty()) tempo["phrase_starts"] = g.phrase_starts();  // 4-count shifts: explicit starts
   if (!ctx.tempo.beats_file.empty()) tempo["beats_file"] = ctx.tempo.beats_file;
   if (ctx.tempo.tempo_confidence) tempo["tempo_confidence"] = *ctx.tempo.tempo_confidence;
   if (ctx.tempo.phase_confidence) tempo["phase_confidence"] = *ctx.tempo.phase_confidence;

@@ -1,6 +1,7 @@
 #include "dancecut/skeleton/forward_kinematics.h"
 
 #include <algorithm>
+#include <cassert>
 #include <functional>
 #include <thread>
 #include <vector>
@@ -117,6 +118,12 @@ fk_plan::fk_plan(const skeleton& s, std::span<const std::uint8_t> keep, bool wit
 
 void fk_plan::run(std::span<const double> frame, std::span<Eigen::Vector3d> positions,
                   std::span<Eigen::Quaterniond> rotations, std::span<Eigen::Quaterniond> locals) const {
+  // The caller's arrays must hold every point (and the frame every channel): a shorter span would
+  // be written past its end.
+  assert(frame.size() >= num_channels_ && "fk_plan::run: the frame has fewer values than the skeleton's channels");
+  assert(positions.size() >= num_points_ && rotations.size() >= num_points_ &&
+         "fk_plan::run: positions and rotations need one entry per point");
+  assert((locals.empty() || locals.size() >= num_points_) && "fk_plan::run: locals need one entry per point");
   const frame_trig trig(frame.first(num_channels_));
   const double* sn = trig.sin_half().data();
   const double* cs = trig.cos_half().data();

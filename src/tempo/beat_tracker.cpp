@@ -29,9 +29,15 @@ double fit_bpm(const std::vector<double>& times_s) {
   return slope > 0.0 ? 60.0 / slope : 0.0;
 }
 
-beat_track track_beats(const novelty_envelope& e, double bpm, const beat_track_options& o) {
+result<beat_track> track_beats(const novelty_envelope& e, double bpm, const beat_track_options& o) {
+  if (!(bpm > 0.0) || !std::isfinite(bpm))
+    return make_error(error_code::value, "beat tracking: bpm = " + std::to_string(bpm) + "; expected a tempo > 0 BPM");
+  if (!(e.rate_hz > 0.0) || !std::isfinite(e.rate_hz))
+    return make_error(error_code::value, "beat tracking: envelope rate = " + std::to_string(e.rate_hz) + " Hz; expected > 0");
+  if (!(o.tightness >= 0.0))
+    return make_error(error_code::value, "beat tracking: tightness = " + std::to_string(o.tightness) + "; expected >= 0");
   beat_track out;
-  if (e.values.size() < 4 || bpm <= 0.0 || e.rate_hz <= 0.0) return out;
+  if (e.values.size() < 4) return out;
   const double dt = 1.0 / e.rate_hz;
   const std::int64_t n_all = static_cast<std::int64_t>(e.values.size());
   std::int64_t first = 0, last = n_all - 1;
@@ -53,19 +59,9 @@ beat_track track_beats(const novelty_envelope& e, double bpm, const beat_track_o
   const double sd = std::sqrt(std::max(0.0, sum2 / static_cast<double>(n) - mean * mean));
   if (sd <= 1e-12) return out;
   const double sigma = std::max(0.5, period / 32.0);
-  const auto radius = static_cast<std::ptrdiff_t>(std::ceil(3.0 * sigma));
   std::vector<double> local(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    double acc = 0.0, wsum = 0.0;
-    for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
-      const std::ptrdiff_t j = static_cast<std::ptrdiff_t>(i) + k;
-      if (j < 0 || j >= static_cast<std::ptrdiff_t>(n)) continue;
-      const double w = std::exp(-0.5 * static_cast<double>(k * k) / (sigma * sigma));
-      acc += w * onset[static_cast<std::size_t>(j)];
-      wsum += w;
-    }
-    local[i] = acc / wsum / sd;
-  }
+  gaussian_smooth(onset, sigma, local);
+  for (double& v : local) v /= sd;
 
   // C(t) = O(t) + max_{tau in [t - 2p, t - p/2]} C(tau) - tightness * log((t - tau) / p)^2.
   const auto lo_gap = static_cast<std::size_t>(std::max(1.0, std::round(period / 2.0)));

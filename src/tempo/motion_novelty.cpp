@@ -8,43 +8,21 @@
 #include "dancecut/core/time.h"
 #include "dancecut/features/signal.h"
 #include "dancecut/features/foot_contact.h"
-#include "dancecut/skeleton/forward_kinematics.h"
+#include "dancecut/analysis/detail/from_pass.h"
+#include "dancecut/features/weight_effort.h"
 
 namespace dancecut {
 namespace {
 
-// Gaussian smoothing (sigma in samples) with edge renormalisation.
-std::vector<double> smooth(const std::vector<double>& x, double sigma) {
-  if (sigma < 0.3 || x.empty()) return x;
-  const auto radius = static_cast<std::ptrdiff_t>(std::ceil(3.0 * sigma));
-  std::vector<double> w(static_cast<std::size_t>(2 * radius + 1));
-  for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
-    w[static_cast<std::size_t>(k + radius)] = std::exp(-0.5 * static_cast<double>(k * k) / (sigma * sigma));
-  }
-  const auto n = static_cast<std::ptrdiff_t>(x.size());
+std::vector<double> smoothed(std::span<const double> x, double sigma_samples) {
   std::vector<double> y(x.size());
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    double acc = 0.0, ws = 0.0;
-    for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
-      const std::ptrdiff_t j = i + k;
-      if (j < 0 || j >= n) continue;
-      acc += w[static_cast<std::size_t>(k + radius)] * x[static_cast<std::size_t>(j)];
-      ws += w[static_cast<std::size_t>(k + radius)];
-    }
-    y[static_cast<std::size_t>(i)] = acc / ws;
-  }
+  gaussian_smooth(x, sigma_samples, y);
   return y;
 }
 
-// Central-difference derivative per second.
-std::vector<double> derivative(const std::vector<double>& x, double rate_hz) {
-  const std::size_t n = x.size();
-  std::vector<double> d(n, 0.0);
-  if (n < 2) return d;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t a = i > 0 ? i - 1 : 0, b = std::min(n - 1, i + 1);
-    d[i] = (x[b] - x[a]) * rate_hz / static_cast<double>(b - a);
-  }
+std::vector<double> derivative_of(std::span<const double> x, double dt) {
+  std::vector<double> d(x.size());
+  derivative(x, dt, d);
   return d;
 }
 
@@ -52,85 +30,82 @@ std::vector<double> derivative(const std::vector<double>& x, double rate_hz) {
 
 result<motion_signals> compute_motion_signals(const motion& m, const joint_mapping* mapping,
                                               const motion_signal_options& o) {
-  if (m.num_frames < 8 || m.frame_time_s <= 0.0) {
-    error e = make_error(error_code::value, "the motion has " + std::to_string(m.num_frames) +
-                                                " frames; tempo estimation expects at least 8");
-    e.file = m.source;
-    return e;
-  }
   const body_roles roles = find_body_roles(m.skeleton, mapping);
+  const reference_pose ref = detect_reference_pose(m);
+  const std::vector<std::uint8_t> every_point(m.skeleton.num_points(), 1);
+  const std::size_t first = ref.present ? ref.frame + 1 : 0;
+  if (m.num_frames < 8 || m.frame_time_s <= 0.0) return detail::signals_from_pass(m, roles, {}, ref, {}, o);
+  const detail::pose_pass pass = detail::run_pose_pass(m, every_point, m.skeleton.num_points(), first);
+  return detail::signals_from_pass(m, roles, measure_body(m, roles), ref, pass, o);
+}
+
+result<motion_signals> detail::signals_from_pass(const motion& m, const body_roles& roles, const body_measures& body,
+                                                 const reference_pose& ref, const pose_pass& p,
+                                                 const motion_signal_options& o) {
+  if (m.num_frames < 8 || m.frame_time_s <= 0.0) {
+    return with_file(make_error(error_code::value, "the motion has " + std::to_string(m.num_frames) +
+                                                       " frames; tempo estimation expects at least 8"),
+                     m.source);
+  }
   const role needed[] = {role::hips, role::left_wrist, role::right_wrist, role::left_ankle, role::right_ankle};
   if (status s = require_roles(m.skeleton, roles, needed); !s) return std::move(s).take_error();
-  const body_measures body = measure_body(m, roles);
   motion_signals out;
   out.frame_rate_hz = m.fps();
-  const reference_pose ref = detect_reference_pose(m);
   out.first_frame = ref.present ? ref.frame + 1 : 0;
   if (ref.present) out.notes.push_back("skipped the reference pose at frame " + std::to_string(ref.frame) + " (" + ref.reason + ")");
-  fk_options fo;
-  fo.first_frame = out.first_frame;
-  fo.rotations = false;
-  result<poses> fk = forward_kinematics(m, fo);
-  if (!fk) return std::move(fk).take_error();
-  const poses& p = *fk;
-  const std::size_t n = p.num_frames;
-  const double rate = out.frame_rate_hz;
+  const std::size_t off = out.first_frame - p.first_frame;  // pass frame of signal frame 0
+  const std::size_t n = m.num_frames - out.first_frame;
+  const double rate = out.frame_rate_hz, dt = m.frame_time_s;
   double height = body.height > 0.0 ? body.height : 1.0;
   out.height = height;
   const int up = body.up == axis::x ? 0 : body.up == axis::z ? 2 : 1;
   const double leg = body.leg_length > 0.0 ? body.leg_length : 0.5 * height;
   const double sigma = o.smooth_s * rate;
   const double t0 = time_at(static_cast<std::int64_t>(out.first_frame), m.frame_time_s);
-
-  // Smoothed trajectories of every point.
-  const std::size_t np = p.num_points;
-  std::vector<std::array<std::vector<double>, 3>> traj(np);
-  for (std::size_t j = 0; j < np; ++j) {
-    for (int a = 0; a < 3; ++a) {
-      std::vector<double> x(n);
-      for (std::size_t f = 0; f < n; ++f) x[f] = p.position(f, j)[a];
-      traj[j][static_cast<std::size_t>(a)] = smooth(x, sigma);
-    }
-  }
-  auto speed_of = [&](std::size_t j) {
-    std::array<std::vector<double>, 3> v;
-    for (std::size_t a = 0; a < 3; ++a) v[a] = derivative(traj[j][a], rate);
-    std::vector<double> s(n);
-    for (std::size_t f = 0; f < n; ++f) s[f] = std::sqrt(v[0][f] * v[0][f] + v[1][f] * v[1][f] + v[2][f] * v[2][f]) / height;
-    return s;
-  };
-  std::vector<std::vector<double>> speeds(np);
-  for (std::size_t j = 0; j < np; ++j) speeds[j] = speed_of(j);
-  out.body_speed_height_per_s.assign(n, 0.0);
-  for (std::size_t j = 0; j < np; ++j) {
-    for (std::size_t f = 0; f < n; ++f) out.body_speed_height_per_s[f] += speeds[j][f] / static_cast<double>(np);
-  }
-
-  // Displacement from the opening pose (mean of the first 0.25 s).
-  {
-    const std::size_t k = std::max<std::size_t>(1, std::min(n, static_cast<std::size_t>(std::round(0.25 * rate))));
-    std::vector<std::array<double, 3>> open_pose(np, {0.0, 0.0, 0.0});
-    for (std::size_t j = 0; j < np; ++j) {
-      for (std::size_t a = 0; a < 3; ++a) {
-        for (std::size_t f = 0; f < k; ++f) open_pose[j][a] += traj[j][a][f] / static_cast<double>(k);
-      }
-    }
-    out.displacement_height.assign(n, 0.0);
-    for (std::size_t f = 0; f < n; ++f) {
-      double acc = 0.0;
-      for (std::size_t j = 0; j < np; ++j) {
-        double d2 = 0.0;
-        for (std::size_t a = 0; a < 3; ++a) d2 += (traj[j][a][f] - open_pose[j][a]) * (traj[j][a][f] - open_pose[j][a]);
-        acc += std::sqrt(d2);
-      }
-      out.displacement_height[f] = acc / static_cast<double>(np) / height;
-    }
-  }
+  const auto raw = [&](std::size_t j, int a) { return p.axis(j, a).subspan(off, n); };
 
   std::vector<role> effectors = {role::left_wrist, role::right_wrist, role::left_ankle, role::right_ankle};
   for (role r : {role::head, role::left_elbow, role::right_elbow, role::left_knee, role::right_knee}) {
     if (roles.has(r)) effectors.push_back(r);
   }
+  const role toes[2] = {roles.has(role::left_toe) ? role::left_toe : role::left_ankle,
+                        roles.has(role::right_toe) ? role::right_toe : role::right_ankle};
+
+  // Every point's smoothed trajectory and speed, one point at a time: the body speed and the
+  // displacement from the opening pose (mean of the first 0.25 s) average all of them; only the
+  // trajectories and speeds read below are kept.
+  const std::size_t np = m.skeleton.num_points();
+  std::vector<std::uint8_t> keep_traj(np, 0), keep_speed(np, 0);
+  for (role r : effectors) keep_traj[static_cast<std::size_t>(roles[r])] = keep_speed[static_cast<std::size_t>(roles[r])] = 1;
+  for (role r : {role::hips, toes[0], toes[1]}) keep_traj[static_cast<std::size_t>(roles[r])] = 1;
+  std::vector<std::array<std::vector<double>, 3>> traj(np);
+  std::vector<std::vector<double>> speeds(np);
+  out.body_speed_height_per_s.assign(n, 0.0);
+  std::vector<double> distance_sum(n, 0.0);
+  const std::size_t k_open = std::max<std::size_t>(1, std::min(n, static_cast<std::size_t>(std::round(0.25 * rate))));
+  for (std::size_t j = 0; j < np; ++j) {
+    std::array<std::vector<double>, 3> tj;
+    for (int a = 0; a < 3; ++a) tj[static_cast<std::size_t>(a)] = smoothed(raw(j, a), sigma);
+    std::array<std::vector<double>, 3> v;
+    for (std::size_t a = 0; a < 3; ++a) v[a] = derivative_of(tj[a], dt);
+    std::vector<double> sp(n);
+    for (std::size_t f = 0; f < n; ++f) sp[f] = std::sqrt(v[0][f] * v[0][f] + v[1][f] * v[1][f] + v[2][f] * v[2][f]) / height;
+    for (std::size_t f = 0; f < n; ++f) out.body_speed_height_per_s[f] += sp[f] / static_cast<double>(np);
+    std::array<double, 3> open_pose = {0.0, 0.0, 0.0};
+    for (std::size_t a = 0; a < 3; ++a) {
+      for (std::size_t f = 0; f < k_open; ++f) open_pose[a] += tj[a][f] / static_cast<double>(k_open);
+    }
+    for (std::size_t f = 0; f < n; ++f) {
+      double d2 = 0.0;
+      for (std::size_t a = 0; a < 3; ++a) d2 += (tj[a][f] - open_pose[a]) * (tj[a][f] - open_pose[a]);
+      distance_sum[f] += std::sqrt(d2);
+    }
+    if (keep_traj[j]) traj[j] = std::move(tj);
+    if (keep_speed[j]) speeds[j] = std::move(sp);
+  }
+  out.displacement_height.assign(n, 0.0);
+  for (std::size_t f = 0; f < n; ++f) out.displacement_height[f] = distance_sum[f] / static_cast<double>(np) / height;
+
   auto make_env = [&](std::vector<double> v, const char* name, bool already_events) {
     novelty_envelope e;
     e.rate_hz = rate;
@@ -149,7 +124,7 @@ result<motion_signals> compute_motion_signals(const motion& m, const joint_mappi
   {
     std::vector<double> acc(n, 0.0);
     for (role r : effectors) {
-      const std::vector<double> d = derivative(speeds[static_cast<std::size_t>(roles[r])], rate);
+      const std::vector<double> d = derivative_of(speeds[static_cast<std::size_t>(roles[r])], dt);
       for (std::size_t f = 0; f < n; ++f) acc[f] += std::max(0.0, -d[f]);
     }
     out.channels.push_back(make_env(std::move(acc), "deceleration", true));
@@ -163,24 +138,14 @@ result<motion_signals> compute_motion_signals(const motion& m, const joint_mappi
     }
     out.channels.push_back(make_env(std::move(s), "speed_minima", false));
   }
-  // Weight Effort minima (Shiratori et al. 2006: sum of joint angular speeds), from local rotations.
+  // Weight Effort minima (Shiratori et al. 2006: sum of joint angular speeds, features/weight_effort.h)
+  // from the pass, with the body's turning (the roots' rotation) counted too and each frame taking
+  // the step that arrives at it: the channel's definition since it was introduced (docs/tempo.md).
   {
     std::vector<double> we(n, 0.0);
-    std::vector<std::size_t> joints;
-    for (std::size_t j = 0; j < m.skeleton.num_points(); ++j) {
-      if (!m.skeleton.end_site[j] && m.skeleton.channel_count[j] > 0) joints.push_back(j);
-    }
-    std::vector<Eigen::Quaterniond> prev(joints.size());
-    for (std::size_t f = 0; f < n; ++f) {
-      const auto frame = m.frame(out.first_frame + f);
-      for (std::size_t k = 0; k < joints.size(); ++k) {
-        const Eigen::Quaterniond q = local_rotation(m.skeleton, frame, joints[k]);
-        if (f > 0) we[f] += q.angularDistance(prev[k]) * rate;
-        prev[k] = q;
-      }
-    }
+    for (std::size_t f = 1; f < n; ++f) we[f] = p.forward_root_turn[off + f - 1] + p.forward_effort[off + f - 1];
     if (n > 1) we[0] = we[1];
-    out.channels.push_back(make_env(smooth(we, sigma), "weight_effort_minima", false));
+    out.channels.push_back(make_env(smoothed(we, sigma), "weight_effort_minima", false));
   }
   // Foot landings: upward acceleration of an ankle near the floor.
   {
@@ -188,7 +153,7 @@ result<motion_signals> compute_motion_signals(const motion& m, const joint_mappi
     for (role r : {role::left_ankle, role::right_ankle}) {
       const auto& h = traj[static_cast<std::size_t>(roles[r])][static_cast<std::size_t>(up)];
       const double floor_h = quantile_nearest_rank(h, 0.05);
-      const std::vector<double> a = derivative(derivative(h, rate), rate);
+      const std::vector<double> a = derivative_of(derivative_of(h, dt), dt);
       for (std::size_t f = 0; f < n; ++f) {
         if (h[f] <= floor_h + o.foot_floor_leg * leg) acc[f] += std::max(0.0, a[f]) / height;
       }
@@ -203,8 +168,6 @@ result<motion_signals> compute_motion_signals(const motion& m, const joint_mappi
   // Toe landings (Okada et al.'s landing rule with its default thresholds, features/foot_contact.h),
   // on the toes when the skeleton has them, else the ankles.
   {
-    const role toes[2] = {roles.has(role::left_toe) ? role::left_toe : role::left_ankle,
-                          roles.has(role::right_toe) ? role::right_toe : role::right_ankle};
     std::vector<double> heights;
     for (role r : toes) {
       for (std::size_t f = 0; f < n; ++f) heights.push_back(traj[static_cast<std::size_t>(roles[r])][static_cast<std::size_t>(up)][f]);
@@ -216,17 +179,13 @@ result<motion_signals> compute_motion_signals(const motion& m, const joint_mappi
     th.landing_max_height_leg = o.landing_max_height_leg;
     for (role r : toes) {
       const auto j = static_cast<std::size_t>(roles[r]);
-      std::array<std::vector<double>, 3> raw;
-      for (std::size_t a = 0; a < 3; ++a) {
-        raw[a].resize(n);
-        for (std::size_t f = 0; f < n; ++f) raw[a][f] = p.position(f, j)[a];
-        raw[a] = smooth(raw[a], o.toe_smooth_s * rate);
-      }
+      std::array<std::vector<double>, 3> xyz;
+      for (int a = 0; a < 3; ++a) xyz[static_cast<std::size_t>(a)] = smoothed(raw(j, a), o.toe_smooth_s * rate);
       std::vector<Eigen::Vector3d> toe(n);
-      for (std::size_t f = 0; f < n; ++f) toe[f] = Eigen::Vector3d(raw[0][f], raw[1][f], raw[2][f]);
-      toe_kinematics(toe, 1.0 / rate, leg, up, floor_h, 0.0, sp, ac, ht);
+      for (std::size_t f = 0; f < n; ++f) toe[f] = Eigen::Vector3d(xyz[0][f], xyz[1][f], xyz[2][f]);
+      toe_kinematics(toe, dt, leg, up, floor_h, 0.0, sp, ac, ht);
       const contact_events ev = detect_contacts(sp, ac, ht, th, contact);
-      for (std::size_t l : ev.landings) out.landing_times_s.push_back(t0 + time_at(static_cast<std::int64_t>(l), 1.0 / rate));
+      for (std::size_t l : ev.landings) out.landing_times_s.push_back(t0 + time_at(static_cast<std::int64_t>(l), dt));
     }
     std::sort(out.landing_times_s.begin(), out.landing_times_s.end());
   }

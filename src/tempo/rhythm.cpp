@@ -7,11 +7,14 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
+#include <thread>
 
 #include "dancecut/audio/audio_file.h"
 #include "dancecut/core/time.h"
+#include "dancecut/features/signal.h"
 #include "dancecut/audio/onset_strength.h"
 #include "dancecut/tempo/beat_tracker.h"
+#include "dancecut/analysis/analysed_motion.h"
 #include "dancecut/tempo/motion_novelty.h"
 #include "dancecut/tempo/tempo_search.h"
 
@@ -109,7 +112,7 @@ struct machinery_result {
   std::vector<std::string> notes;
 };
 
-machinery_result run_machinery(const novelty_envelope& env, std::span<const double> salience,
+result<machinery_result> run_machinery(const novelty_envelope& env, std::span<const double> salience,
                                std::span<const double> grid, double periodicity, const rhythm_options& o,
                                double track_from_s) {
   machinery_result r;
@@ -117,14 +120,16 @@ machinery_result run_machinery(const novelty_envelope& env, std::span<const doub
   if (o.known_bpm) {
     r.tempo.bpm = *o.known_bpm;
     r.tempo.confidence = 1.0;
-    r.tempo.candidates.push_back({*o.known_bpm, 1.0, "given"});
+    r.tempo.candidates.push_back({*o.known_bpm, 1.0, tempo_relation::given});
   } else {
     r.tempo = pick_tempo(grid, salience, periodicity, so);
   }
   beat_track_options bo;
   bo.tightness = o.tightness;
   bo.begin_s = track_from_s;
-  r.beats = track_beats(env, r.tempo.bpm, bo);
+  result<beat_track> tracked = track_beats(env, r.tempo.bpm, bo);
+  if (!tracked) return std::move(tracked).take_error();
+  r.beats = std::move(*tracked);
   if (o.known_bpm) return r;
   // Explicit x1/2 and x2 checks on the tracked beats: every other beat clearly weaker means the
   // winner is a double of the tempo; off-beats as strong as the beats mean it is a half.
@@ -140,15 +145,18 @@ machinery_result run_machinery(const novelty_envelope& env, std::span<const doub
   }
   if (chosen > 0.0) {
     const double from = r.tempo.bpm;
-    beat_track alt = track_beats(env, chosen, bo);
+    result<beat_track> tracked_alt = track_beats(env, chosen, bo);
+    if (!tracked_alt) return std::move(tracked_alt).take_error();
+    beat_track& alt = *tracked_alt;
     if (alt.times_s.size() >= 4) {
       r.notes.push_back(fmt2("tempo %.2f -> %.2f BPM: ", from, chosen) + why);
       tempo_search_result t = r.tempo;
       t.bpm = chosen;
       for (tempo_candidate& c : t.candidates) {
-        if (c.relation == "best") c.relation = chosen < from ? "x2 (rejected by parity)" : "x1/2 (rejected by off-beats)";
+        if (c.relation == tempo_relation::best)
+          c.relation = chosen < from ? tempo_relation::x2_rejected_by_parity : tempo_relation::x1_2_rejected_by_offbeats;
       }
-      t.candidates.insert(t.candidates.begin(), {chosen, t.candidates.empty() ? 0.0 : t.candidates.front().score, "best"});
+      t.candidates.insert(t.candidates.begin(), {chosen, t.candidates.empty() ? 0.0 : t.candidates.front().score, tempo_relation::best});
       t.confidence *= 0.8;  // the grid disagreed with the beat-level check
       r.tempo = std::move(t);
       r.beats = std::move(alt);
@@ -408,7 +416,6 @@ void apply_phrase(rhythm_estimate& e, const phrase_result& p, const std::string&
   e.phrase_offset_beats = p.offset;
   e.phrase_start_beats = p.starts;
   e.shifts = p.shifts;
-  e.shift_found = !p.shifts.empty();
   e.phrase_origin = {p.confidence, source};
 }
 
@@ -423,8 +430,9 @@ void fill_tempo(rhythm_estimate& e, const machinery_result& r, const std::string
   }
   for (const std::string& n : r.notes) e.notes.push_back(n);
   for (const tempo_candidate& c : r.tempo.candidates) {
-    if (c.relation == "best") continue;
-    e.notes.push_back(fmt2("tempo %.2f BPM rejected: score %.3f", c.bpm, c.score) + " (" + c.relation + " of the winner)");
+    if (c.relation == tempo_relation::best || c.relation == tempo_relation::given) continue;
+    e.notes.push_back(fmt2("tempo %.2f BPM rejected: score %.3f", c.bpm, c.score) + " (" +
+                      std::string(tempo_relation_name(c.relation)) + " of the winner)");
   }
 }
 
@@ -441,108 +449,146 @@ void set_beats(rhythm_estimate& e, const beat_track& b, double count0_min_s, dou
   e.count0_s = e.beat_times_s.empty() ? 0.0 : e.beat_times_s.front();
 }
 
-// Robust constant-tempo grid t_k = a + k P through the tracked beats (two passes dropping beats
-// more than a quarter period off), then the grid's beats within [from_s, end_s].
-void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_envelope& env, double from_s, double end_s) {
-  const std::vector<double>& t = b.times_s;
-  if (t.size() < 4) return;
-  std::vector<bool> use(t.size(), true);
-  double a = t.front(), p = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+// Index of the element of the sorted, non-empty `v` nearest to `t` (ties to the earlier).
+std::size_t nearest_index(const std::vector<double>& v, double t) {
+  const auto it = std::lower_bound(v.begin(), v.end(), t);
+  std::size_t j = static_cast<std::size_t>(it - v.begin());
+  if (j >= v.size() || (j > 0 && t - v[j - 1] < v[j] - t)) j = j > 0 ? j - 1 : 0;
+  return j;
+}
+
+// The estimate's beats become the grid a + k p within [from_s, end_s], each with the strength of
+// the nearest of `ref` (beat times) in `ref_strength` (copies: they may be the estimate's own).
+void grid_beats(rhythm_estimate& e, double a, double p, double from_s, double end_s, std::vector<double> ref,
+                std::vector<double> ref_strength) {
+  e.beat_times_s.clear();
+  e.beat_strength.clear();
+  for (double k = std::ceil((from_s - a) / p - 1e-9);; k += 1.0) {
+    const double tk = a + k * p;
+    if (tk > end_s) break;
+    e.beat_times_s.push_back(tk);
+    const std::size_t j = ref.empty() ? 0 : nearest_index(ref, tk);
+    e.beat_strength.push_back(j < ref_strength.size() ? ref_strength[j] : 0.0);
+  }
+  e.bpm = 60.0 / p;
+  e.count0_s = e.beat_times_s.empty() ? 0.0 : e.beat_times_s.front();
+}
+
+// Robust constant-tempo line t_k = a + k p through the tracked beats: three least-squares passes,
+// each dropping the beats more than a quarter period off the last. Returns false when p <= 0.
+bool robust_line(const std::vector<double>& t, double& a, double& p, std::vector<bool>& use) {
+  use.assign(t.size(), true);
+  a = t.front();
+  p = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
   for (int pass = 0; pass < 3; ++pass) {
     double sx = 0, sy = 0, sxx = 0, sxy = 0, cnt = 0;
     for (std::size_t i = 0; i < t.size(); ++i) {
       if (!use[i]) continue;
       const auto x = static_cast<double>(i);
-      sx += x; sy += t[i]; sxx += x * x; sxy += x * t[i]; cnt += 1;
+      sx += x;
+      sy += t[i];
+      sxx += x * x;
+      sxy += x * t[i];
+      cnt += 1;
     }
     if (cnt < 4) break;
     p = (cnt * sxy - sx * sy) / (cnt * sxx - sx * sx);
     a = (sy - p * sx) / cnt;
     for (std::size_t i = 0; i < t.size(); ++i) use[i] = std::abs(t[i] - (a + p * static_cast<double>(i))) <= 0.25 * p;
   }
-  if (!(p > 0.0)) return;
-  // Refinement: the grid (period within +-2 %, any phase) that maximises the mean of the envelope
-  // (Gaussian-smoothed, sigma 50 ms) at its beats, from the dance start on (a comb search).
-  if (env.values.size() > 8) {
-    std::vector<double> sm(env.values.size());
-    const double sigma = 0.05 * env.rate_hz;
-    const auto radius = static_cast<std::ptrdiff_t>(std::ceil(3.0 * sigma));
-    for (std::size_t i = 0; i < sm.size(); ++i) {
-      double acc = 0.0, ws = 0.0;
-      for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
-        const std::ptrdiff_t j = static_cast<std::ptrdiff_t>(i) + k;
-        if (j < 0 || j >= static_cast<std::ptrdiff_t>(sm.size())) continue;
-        const double w = std::exp(-0.5 * static_cast<double>(k * k) / (sigma * sigma));
-        acc += w * env.values[static_cast<std::size_t>(j)];
-        ws += w;
+  return p > 0.0;
+}
+
+struct comb_best {
+  double value = -1.0, period = 0.0, phase_s = 0.0;
+};
+
+// The comb search over periods[begin, end): per period, every phase in 5 ms steps; the grid whose
+// beats from from_s to end_s have the largest mean of `sm` (sampled linearly, rate and start of
+// `env`). Four phases at a time: each keeps its own sum in its own order (the same numbers as one
+// phase at a time, compared in the same order), the four dependency chains overlap in the CPU.
+comb_best comb_search(const std::vector<double>& sm, const novelty_envelope& env, const std::vector<double>& periods,
+                      std::size_t begin, std::size_t end, double from_s, double end_s) {
+  auto value_at = [&](double time_s) {
+    const double x = (time_s - env.start_s) * env.rate_hz;
+    if (x < 0.0 || x > static_cast<double>(sm.size() - 1)) return 0.0;
+    const auto i0 = static_cast<std::size_t>(x);
+    const std::size_t i1 = std::min(sm.size() - 1, i0 + 1);
+    const double w = x - static_cast<double>(i0);
+    return (1.0 - w) * sm[i0] + w * sm[i1];
+  };
+  comb_best best;
+  constexpr std::size_t k_lanes = 4;
+  for (std::size_t q = begin; q < end; ++q) {
+    const double pp = periods[q];
+    double ph = 0.0;
+    while (ph < pp) {
+      double phs[k_lanes], tk[k_lanes], acc[k_lanes] = {0.0, 0.0, 0.0, 0.0};
+      std::size_t cnt[k_lanes] = {0, 0, 0, 0}, lanes = 0;
+      for (; lanes < k_lanes && ph < pp; ++lanes, ph += 0.005) {
+        phs[lanes] = ph;
+        tk[lanes] = from_s + ph;
       }
-      sm[i] = acc / ws;
-    }
-    auto value_at = [&](double time_s) {
-      const double x = (time_s - env.start_s) * env.rate_hz;
-      if (x < 0.0 || x > static_cast<double>(sm.size() - 1)) return 0.0;
-      const auto i0 = static_cast<std::size_t>(x);
-      const std::size_t i1 = std::min(sm.size() - 1, i0 + 1);
-      const double w = x - static_cast<double>(i0);
-      return (1.0 - w) * sm[i0] + w * sm[i1];
-    };
-    double best = -1.0, best_p = p, best_a = a;
-    const double bpm0 = 60.0 / p;
-    // Four phases at a time: each keeps its own sum in its own order (the same numbers as one
-    // phase at a time, compared in the same order), the four dependency chains overlap in the CPU.
-    constexpr std::size_t k_lanes = 4;
-    for (double bpm = bpm0 * 0.98; bpm <= bpm0 * 1.02; bpm += 0.02) {
-      const double pp = 60.0 / bpm;
-      double ph = 0.0;
-      while (ph < pp) {
-        double phs[k_lanes], tk[k_lanes], acc[k_lanes] = {0.0, 0.0, 0.0, 0.0};
-        std::size_t cnt[k_lanes] = {0, 0, 0, 0}, lanes = 0;
-        for (; lanes < k_lanes && ph < pp; ++lanes, ph += 0.005) {
-          phs[lanes] = ph;
-          tk[lanes] = from_s + ph;
-        }
-        bool any = true;
-        while (any) {
-          any = false;
-          for (std::size_t k = 0; k < lanes; ++k) {
-            if (tk[k] <= end_s) {
-              acc[k] += value_at(tk[k]);
-              ++cnt[k];
-              tk[k] += pp;
-              any = true;
-            }
-          }
-        }
+      bool any = true;
+      while (any) {
+        any = false;
         for (std::size_t k = 0; k < lanes; ++k) {
-          const double v = cnt[k] > 0 ? acc[k] / static_cast<double>(cnt[k]) : 0.0;
-          if (v > best) {
-            best = v;
-            best_p = pp;
-            best_a = from_s + phs[k];
+          if (tk[k] <= end_s) {
+            acc[k] += value_at(tk[k]);
+            ++cnt[k];
+            tk[k] += pp;
+            any = true;
           }
         }
       }
+      for (std::size_t k = 0; k < lanes; ++k) {
+        const double v = cnt[k] > 0 ? acc[k] / static_cast<double>(cnt[k]) : 0.0;
+        if (v > best.value) best = {v, pp, from_s + phs[k]};
+      }
     }
-    p = best_p;
-    a = best_a;
   }
-  std::vector<double> strength_src = b.strength;
-  e.beat_times_s.clear();
-  std::vector<double> strength;
-  const double k0 = std::ceil((from_s - a) / p - 1e-9);
-  for (double k = k0;; k += 1.0) {
-    const double tk = a + k * p;
-    if (tk > end_s) break;
-    e.beat_times_s.push_back(tk);
-    // Strength of the nearest tracked beat.
-    const auto it = std::lower_bound(t.begin(), t.end(), tk);
-    std::size_t j = static_cast<std::size_t>(it - t.begin());
-    if (j >= t.size() || (j > 0 && tk - t[j - 1] < t[j] - tk)) j = j > 0 ? j - 1 : 0;
-    strength.push_back(j < strength_src.size() ? strength_src[j] : 0.0);
+  return best;
+}
+
+// Refines the line (a, p) to the grid (period within +-2 % in 0.02 BPM steps, any phase) that
+// maximises the mean of the envelope (Gaussian-smoothed, sigma 50 ms) at its beats from from_s on.
+// Long takes search the two halves of the periods on two threads; the halves' winners are compared
+// in the order one search would meet them, so the result is the same.
+void comb_refine(const novelty_envelope& env, double from_s, double end_s, double& a, double& p) {
+  std::vector<double> sm(env.values.size());
+  gaussian_smooth(env.values, 0.05 * env.rate_hz, sm);
+  std::vector<double> periods;
+  const double bpm0 = 60.0 / p;
+  for (double bpm = bpm0 * 0.98; bpm <= bpm0 * 1.02; bpm += 0.02) periods.push_back(60.0 / bpm);
+  constexpr double k_thread_beats = 400.0;  // beats per comb from which a second thread pays
+  const bool two = std::thread::hardware_concurrency() > 1 && (end_s - from_s) / p >= k_thread_beats && periods.size() > 1;
+  comb_best best;
+  if (two) {
+    const std::size_t mid = periods.size() / 2;
+    comb_best second;
+    std::thread other([&] { second = comb_search(sm, env, periods, mid, periods.size(), from_s, end_s); });
+    best = comb_search(sm, env, periods, 0, mid, from_s, end_s);
+    other.join();
+    if (second.value > best.value) best = second;
+  } else {
+    best = comb_search(sm, env, periods, 0, periods.size(), from_s, end_s);
   }
-  e.beat_strength = std::move(strength);
-  e.bpm = 60.0 / p;
-  e.count0_s = e.beat_times_s.empty() ? 0.0 : e.beat_times_s.front();
+  if (best.value > -1.0) {
+    p = best.period;
+    a = best.phase_s;
+  }
+}
+
+// The tracked beats become the constant-tempo grid through them (robust_line, then comb_refine),
+// within [from_s, end_s].
+void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_envelope& env, double from_s, double end_s) {
+  const std::vector<double>& t = b.times_s;
+  if (t.size() < 4) return;
+  std::vector<bool> use;
+  double a = 0.0, p = 0.0;
+  if (!robust_line(t, a, p, use)) return;
+  if (env.values.size() > 8) comb_refine(env, from_s, end_s, a, p);
+  grid_beats(e, a, p, from_s, end_s, t, b.strength);
   std::size_t inliers = 0;
   for (bool u : use) inliers += u ? 1 : 0;
   e.notes.push_back(fmt2("motion beats regularised to a constant-tempo grid (%.0f of %.0f tracked beats within 1/4 beat)",
@@ -552,20 +598,7 @@ void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_env
 // Replaces the beats by the grid a + k p within [from_s, end_s]; each new beat keeps the strength
 // of the nearest old one.
 void regrid(rhythm_estimate& e, double a, double p, double from_s, double end_s) {
-  const std::vector<double> old = e.beat_times_s, old_strength = e.beat_strength;
-  e.beat_times_s.clear();
-  e.beat_strength.clear();
-  for (double k = std::ceil((from_s - a) / p - 1e-9);; k += 1.0) {
-    const double tk = a + k * p;
-    if (tk > end_s) break;
-    e.beat_times_s.push_back(tk);
-    const auto it = std::lower_bound(old.begin(), old.end(), tk);
-    std::size_t j = static_cast<std::size_t>(it - old.begin());
-    if (j >= old.size() || (j > 0 && tk - old[j - 1] < old[j] - tk)) j = j > 0 ? j - 1 : 0;
-    e.beat_strength.push_back(j < old_strength.size() ? old_strength[j] : 0.0);
-  }
-  e.bpm = 60.0 / p;
-  e.count0_s = e.beat_times_s.empty() ? 0.0 : e.beat_times_s.front();
+  grid_beats(e, a, p, from_s, end_s, e.beat_times_s, e.beat_strength);
 }
 
 // The body's "down" (docs/tempo.md, "Feet and hips decide the beat's phase and octave"): dancers
@@ -585,26 +618,9 @@ struct down_profile {
   std::size_t landings = 0;
 };
 
-void circular_smooth(std::vector<double>& v, double sigma_bins) {
-  const std::size_t n = v.size();
-  const auto radius = static_cast<std::ptrdiff_t>(std::ceil(3.0 * sigma_bins));
-  std::vector<double> out(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    double acc = 0.0, ws = 0.0;
-    for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
-      const auto j = static_cast<std::size_t>((static_cast<std::ptrdiff_t>(i) + k + 64 * static_cast<std::ptrdiff_t>(n)) %
-                                              static_cast<std::ptrdiff_t>(n));
-      const double w = std::exp(-0.5 * static_cast<double>(k * k) / (sigma_bins * sigma_bins));
-      acc += w * v[j];
-      ws += w;
-    }
-    out[i] = acc / ws;
-  }
-  v = std::move(out);
-}
-
-void add_relative(std::vector<double>& total, std::vector<double> profile, double weight, double sigma_bins) {
-  circular_smooth(profile, sigma_bins);
+void add_relative(std::vector<double>& total, const std::vector<double>& raw, double weight, double sigma_bins) {
+  std::vector<double> profile(raw.size());
+  gaussian_smooth_circular(raw, sigma_bins, profile);
   const double mean = std::accumulate(profile.begin(), profile.end(), 0.0) / static_cast<double>(profile.size());
   if (!(mean > 1e-12)) return;
   for (std::size_t i = 0; i < total.size(); ++i) total[i] += weight * (profile[i] / mean - 1.0);
@@ -648,7 +664,9 @@ down_profile fold_down(const std::vector<novelty_envelope>& parts, const std::ve
 }
 
 struct motion_analysis {
-  motion_signals signals;
+  const motion_signals* signals_ = nullptr;  // the analysed motion's
+  std::vector<std::string> notes;             // what the analysis decided, in order
+  const motion_signals& signals() const { return *signals_; }
   novelty_envelope envelope;  // combined, at k_motion_rate_hz
   machinery_result machinery;
   double dance_start_s = 0.0;
@@ -657,44 +675,70 @@ struct motion_analysis {
   std::vector<novelty_envelope> parts;  // the channels at k_motion_rate_hz, from the dance start
 };
 
-result<motion_analysis> analyse_motion(const motion& m, const rhythm_options& o, std::vector<std::string>& notes) {
+result<motion_analysis> analyse_motion_rhythm(const analysed_motion& am, const rhythm_options& o) {
   motion_analysis a;
-  result<motion_signals> sig = compute_motion_signals(m, o.mapping);
-  if (!sig) return std::move(sig).take_error();
-  a.signals = std::move(*sig);
-  for (const std::string& n : a.signals.notes) notes.push_back(n);
-  a.dance_start_s = find_dance_start(a.signals, o.still_displacement_height, a.dance_start_confidence);
+  a.signals_ = &*am.signals;
+  std::vector<std::string>& notes = a.notes;
+  for (const std::string& n : a.signals().notes) notes.push_back(n);
+  a.dance_start_s = find_dance_start(a.signals(), o.still_displacement_height, a.dance_start_confidence);
   if (o.known_count0_s) a.dance_start_s = std::min(a.dance_start_s, *o.known_count0_s);
-  const double end_s = m.duration_s();
+  const double end_s = am.duration_s;
   if (end_s - a.dance_start_s < k_min_analysis_s) {
-    error e = make_error(error_code::value, fmt2("the dance lasts %.2f s after its still lead-in (ends at %.2f s)", end_s - a.dance_start_s,
-                                                 a.dance_start_s) + fmt("; tempo estimation expects at least %.0f s", k_min_analysis_s));
-    e.file = m.source;
-    return e;
+    return with_file(make_error(error_code::value,
+                                fmt2("the dance lasts %.2f s after its still lead-in (ends at %.2f s)", end_s - a.dance_start_s,
+                                     a.dance_start_s) +
+                                    fmt("; tempo estimation expects at least %.0f s", k_min_analysis_s)),
+                     am.source);
   }
   const double from = std::max(0.0, a.dance_start_s - 0.5);
   const tempo_search_options so = search_options(o);
   const std::vector<double> grid = tempo_grid(so);
+  // Each channel's own salience, tempo and periodicity (independent: long takes split the channels
+  // over two threads), then their weighted sum in channel order.
+  const std::vector<novelty_envelope>& channels = a.signals().channels;
+  struct channel_tempo {
+    novelty_envelope env;
+    std::vector<double> salience;
+    double bpm = 0.0, periodicity = 0.0;
+  };
+  std::vector<channel_tempo> per(channels.size());
+  const auto analyse_channels = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      per[i].env = crop(resample_envelope(channels[i], k_motion_rate_hz), from, end_s);
+      per[i].salience = tempo_salience(per[i].env, grid);
+      per[i].bpm = pick_tempo(grid, per[i].salience, 0.0, so).bpm;
+      per[i].periodicity = periodicity_at(per[i].env, per[i].bpm);
+    }
+  };
+  constexpr double k_thread_s = 60.0;  // from this much dance on, a second thread pays for itself
+  if (std::thread::hardware_concurrency() > 1 && end_s - from >= k_thread_s && channels.size() > 1) {
+    const std::size_t mid = channels.size() / 2;
+    std::thread other(analyse_channels, mid, channels.size());
+    analyse_channels(0, mid);
+    other.join();
+  } else {
+    analyse_channels(0, channels.size());
+  }
   std::vector<novelty_envelope> parts;
   std::vector<double> total(grid.size(), 0.0);
-  for (const novelty_envelope& c : a.signals.channels) {
-    novelty_envelope r = crop(resample_envelope(c, k_motion_rate_hz), from, end_s);
-    std::vector<double> sal = tempo_salience(r, grid);
+  for (std::size_t i = 0; i < channels.size(); ++i) {
+    const std::vector<double>& sal = per[i].salience;
     const double smax = *std::max_element(sal.begin(), sal.end());
-    const tempo_search_result own = pick_tempo(grid, sal, 0.0, so);
-    const double w = periodicity_at(r, own.bpm);
+    const double w = per[i].periodicity;
     a.channel_weights.push_back(w);
-    notes.push_back(c.name + fmt2(": own tempo %.2f BPM, periodicity %.3f", own.bpm, w));
+    notes.push_back(channels[i].name + fmt2(": own tempo %.2f BPM, periodicity %.3f", per[i].bpm, w));
     if (smax > 0.0) {
       for (std::size_t g = 0; g < grid.size(); ++g) total[g] += w * sal[g] / smax;
     }
-    parts.push_back(std::move(r));
+    parts.push_back(std::move(per[i].env));
   }
   a.envelope = sum_envelopes(parts, a.channel_weights, "motion_novelty");
   a.parts = parts;
   tempo_search_result first = pick_tempo(grid, total, 0.0, so);
   const double periodicity = periodicity_at(a.envelope, first.bpm);
-  a.machinery = run_machinery(a.envelope, total, grid, periodicity, o, from);
+  result<machinery_result> r = run_machinery(a.envelope, total, grid, periodicity, o, from);
+  if (!r) return with_file(std::move(r).take_error(), am.source);
+  a.machinery = std::move(*r);
   return a;
 }
 
@@ -763,192 +807,274 @@ result<audio_analysis> analyse_audio(const std::filesystem::path& song, const rh
     sal = low_sal;
     periodicity = low_periodicity;
   }
-  a.machinery = run_machinery(a.onsets.onset, sal, grid, periodicity, o, from);
+  result<machinery_result> r = run_machinery(a.onsets.onset, sal, grid, periodicity, o, from);
+  if (!r) return with_file(std::move(r).take_error(), song.string());
+  a.machinery = std::move(*r);
   return a;
 }
 
-}  // namespace
+// ---- The motion estimate as named stages over one context ------------------------------------
+// analyse (analyse_motion_rhythm, above) -> track -> regularise -> down phase -> octave down ->
+// octave up -> phrase. Each stage reads and updates the context's estimate.
 
-result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o) {
+struct motion_context {
+  const analysed_motion& am;
+  const motion_analysis& a;
+  const rhythm_options& o;
   rhythm_estimate e;
-  add_common_parameters(e, o);
-  e.parameters.emplace_back("still_displacement_height", o.still_displacement_height);
+  double count0_min = 0.0;  // earliest count 0, capture s
+  double end_s = 0.0;       // the motion's end, capture s
+
+  double period() const { return 60.0 / e.bpm; }
+  // The grid's beats may be moved (no count 0 given) and the tempo changed (no tempo given).
+  bool may_rephase() const { return !o.known_count0_s && e.beat_times_s.size() >= 8; }
+  bool may_change_octave() const { return may_rephase() && !o.known_bpm; }
+};
+
+void add_motion_parameters(motion_context& c) {
+  rhythm_estimate& e = c.e;
+  add_common_parameters(e, c.o);
+  e.parameters.emplace_back("still_displacement_height", c.o.still_displacement_height);
   e.parameters.emplace_back("motion_envelope_rate_hz", k_motion_rate_hz);
-  {
-    const motion_signal_options so;
-    e.parameters.emplace_back("toe_smooth_s", so.toe_smooth_s);
-    e.parameters.emplace_back("landing_max_height_leg", so.landing_max_height_leg);
-  }
+  e.parameters.emplace_back("toe_smooth_s", c.am.signal_options.toe_smooth_s);
+  e.parameters.emplace_back("landing_max_height_leg", c.am.signal_options.landing_max_height_leg);
   e.parameters.emplace_back("dance_start_sustain_s", k_dance_start_sustain_s);
   e.parameters.emplace_back("dance_start_sustain_fraction", k_dance_start_sustain_fraction);
   e.parameters.emplace_back("down_smooth_beats", k_down_smooth_beats);
   e.parameters.emplace_back("down_full_landings", k_down_full_landings);
   e.parameters.emplace_back("down_rephase_beats", k_down_rephase_beats);
-  result<motion_analysis> ma = analyse_motion(m, o, e.notes);
-  if (!ma) return std::move(ma).take_error();
-  const motion_analysis& a = *ma;
-  fill_tempo(e, a.machinery, "motion", o.known_bpm.has_value());
-  e.dance_start_s = a.dance_start_s;
-  e.dance_start_origin = {a.dance_start_confidence, "motion: body speed leaves the still lead-in"};
-  const double period = 60.0 / e.bpm;
-  const double count0_min = o.known_count0_s ? *o.known_count0_s - 0.25 * period : a.dance_start_s - k_count0_early_beats * period;
-  set_beats(e, a.machinery.beats, count0_min, m.duration_s(), 0.0);
-  if (e.beat_times_s.empty()) {
-    return make_error(error_code::value, "no beats were found in the motion after its lead-in");
-  }
-  // Motion hits scatter around the music's beats (+-50 ms on the Perfume takes); the music under
-  // a capture keeps its tempo, so the beats are replaced by the robust least-squares grid through them.
-  regularise_beats(e, a.machinery.beats, a.envelope, count0_min, m.duration_s());
-  // Beat phase from the body's down: motion hits come on the count, on the "and" and between
-  // (arm accents), but dancers land their steps and bottom out their groove on the count. When
-  // the down profile peaks more than 1/8 beat from the hits' grid, the grid moves to it.
-  if (!o.known_count0_s && e.beat_times_s.size() >= 8) {
-    const double p = 60.0 / e.bpm;
-    const down_profile d = fold_down(a.parts, a.signals.landing_times_s, e.beat_times_s.front(), p, 1.0, a.dance_start_s, m.duration_s());
-    const auto best = static_cast<std::size_t>(std::max_element(d.total.begin(), d.total.end()) - d.total.begin());
-    double shift = (static_cast<double>(best) + 0.5) / static_cast<double>(d.total.size());
-    if (shift > 0.5) shift -= 1.0;
+}
+
+// Track: the machinery's tempo and beats from count 0 on.
+status stage_track(motion_context& c) {
+  rhythm_estimate& e = c.e;
+  e.notes = c.a.notes;
+  fill_tempo(e, c.a.machinery, "motion", c.o.known_bpm.has_value());
+  e.dance_start_s = c.a.dance_start_s;
+  e.dance_start_origin = {c.a.dance_start_confidence, "motion: body speed leaves the still lead-in"};
+  const double period = c.period();
+  c.count0_min = c.o.known_count0_s ? *c.o.known_count0_s - 0.25 * period : c.a.dance_start_s - k_count0_early_beats * period;
+  set_beats(e, c.a.machinery.beats, c.count0_min, c.end_s, 0.0);
+  if (e.beat_times_s.empty()) return make_error(error_code::value, "no beats were found in the motion after its lead-in");
+  return ok_status();
+}
+
+// Regularise: motion hits scatter around the music's beats (+-50 ms on the Perfume takes); the
+// music under a capture keeps its tempo, so the beats become the robust constant-tempo grid.
+void stage_regularise(motion_context& c) { regularise_beats(c.e, c.a.machinery.beats, c.a.envelope, c.count0_min, c.end_s); }
+
+// Down phase: motion hits come on the count, on the "and" and between (arm accents), but dancers
+// land their steps and bottom out their groove on the count. When the down profile peaks more than
+// k_down_rephase_beats from the grid, the grid moves to it. `report` adds the check's note.
+void stage_down_phase(motion_context& c, bool report) {
+  rhythm_estimate& e = c.e;
+  const double p = c.period();
+  const down_profile d = fold_down(c.a.parts, c.a.signals().landing_times_s, e.beat_times_s.front(), p, 1.0, c.a.dance_start_s, c.end_s);
+  const auto best = static_cast<std::size_t>(std::max_element(d.total.begin(), d.total.end()) - d.total.begin());
+  double shift = (static_cast<double>(best) + 0.5) / static_cast<double>(d.total.size());
+  if (shift > 0.5) shift -= 1.0;
+  if (report) {
     e.notes.push_back(fmt2("down phase check: the feet and hips bottom out %+.2f beat from the hits' grid (%.0f toe landings)", shift,
                            static_cast<double>(d.landings)));
-    if (std::abs(shift) > k_down_rephase_beats) {
-      regrid(e, e.beat_times_s.front() + shift * p, p, count0_min, m.duration_s());
-      e.notes.push_back(fmt("beats moved by %+.2f beat to the down's phase", shift));
+  }
+  if (std::abs(shift) > k_down_rephase_beats) {
+    regrid(e, e.beat_times_s.front() + shift * p, p, c.count0_min, c.end_s);
+    e.notes.push_back(fmt("beats moved by %+.2f beat to the down's phase", shift));
+  }
+}
+
+// The toe landings from half a beat before the dance start on.
+std::vector<double> dance_landings(const motion_context& c) {
+  std::vector<double> out;
+  for (double t : c.a.signals().landing_times_s) {
+    if (t >= c.a.dance_start_s - 0.5 * c.period()) out.push_back(t);
+  }
+  return out;
+}
+
+struct landing_parity {
+  std::size_t even_odd[2] = {0, 0};  // landings on even / odd beats
+  std::size_t on = 0, half = 0;      // on a beat, on a half-beat
+  std::size_t strong = 0;            // the parity with more landings
+};
+
+landing_parity count_landing_parity(const motion_context& c) {
+  landing_parity lp;
+  const double p = c.period();
+  for (double t : dance_landings(c)) {
+    const double x = (t - c.e.beat_times_s.front()) / p;
+    const double r = std::round(x);
+    if (std::abs(x - r) <= k_landing_window_beats) {
+      ++lp.on;
+      if (r >= 0.0) ++lp.even_odd[static_cast<std::size_t>(r) % 2];
+    } else if (std::abs(std::abs(x - r) - 0.5) <= k_landing_window_beats) {
+      ++lp.half;
     }
   }
-  // Octave from the feet: when the landings on the beats fall (nearly) all on every other beat,
-  // the grid counts the "and"s too: keep the beats of the landings' parity, at half the tempo.
-  // When as many land on the half-beats as on the beats, the grid counts every other beat: double.
-  if (!o.known_count0_s && !o.known_bpm && e.beat_times_s.size() >= 8) {
-    const double p = 60.0 / e.bpm;
-    std::size_t par[2] = {0, 0}, on = 0, half = 0;
-    for (double t : a.signals.landing_times_s) {
-      if (t < a.dance_start_s - 0.5 * p) continue;
-      const double x = (t - e.beat_times_s.front()) / p;
-      const double r = std::round(x);
-      if (std::abs(x - r) <= k_landing_window_beats) {
-        ++on;
-        if (r >= 0.0) ++par[static_cast<std::size_t>(r) % 2];
-      } else if (std::abs(std::abs(x - r) - 0.5) <= k_landing_window_beats) {
-        ++half;
-      }
-    }
-    const std::size_t strong = par[1] > par[0] ? 1 : 0;
-    // The hips must agree: the groove bottoms out on every count, so at the double of the tempo
-    // the hip-bounce profile over two beats has its low on one beat only.
-    double hip_ratio = 1.0;
-    {
-      std::vector<novelty_envelope> hips;
-      for (const novelty_envelope& c : a.parts) {
-        if (c.name == "hip_bounce") hips.push_back(c);
-      }
-      const down_profile two = fold_down(hips, {}, e.beat_times_s.front(), p, 2.0, a.dance_start_s, m.duration_s());
-      auto peak_near = [](const std::vector<double>& v, double at_beats) {
-        const auto n = static_cast<std::ptrdiff_t>(v.size());
-        const auto c = static_cast<std::ptrdiff_t>(std::lround(at_beats * static_cast<double>(k_down_bins_per_beat)));
-        const auto w = static_cast<std::ptrdiff_t>(k_down_bins_per_beat / 8);
-        double mx = -1e9;
-        for (std::ptrdiff_t k = c - w; k <= c + w; ++k) mx = std::max(mx, v[static_cast<std::size_t>(((k % n) + n) % n)]);
-        return mx;
-      };
-      const double hs = peak_near(two.total, static_cast<double>(strong)), hw = peak_near(two.total, static_cast<double>(1 - strong));
-      hip_ratio = hs > 1e-9 ? hw / hs : 1.0;
-      e.notes.push_back(fmt2("hips octave check: hip-bounce profile %.2f on the feet's beats, %.2f on the others", hs, hw));
-    }
-    e.notes.push_back(fmt2("feet octave check: %.0f landings on even beats, %.0f on odd beats", static_cast<double>(par[0]),
-                           static_cast<double>(par[1])) +
-                      fmt2(", %.0f on the beats, %.0f on the half-beats", static_cast<double>(on), static_cast<double>(half)));
-    // The tempo prior weighs in: the less likely half the tempo is than the tempo (65 vs 130 BPM:
-    // 0.68 under the default log-normal), the lower the hips must be on the other beats.
-    auto prior = [&](double bpm) {
-      const double oct = std::log2(bpm / o.prior_bpm) / o.prior_octaves;
-      return std::exp(-0.5 * oct * oct);
-    };
-    const double prior_ratio = std::min(1.0, prior(e.bpm / 2.0) / prior(e.bpm));
-    const bool feet_decide = par[strong] >= k_landing_min_count &&
-                             static_cast<double>(par[1 - strong]) <= k_landing_parity_ratio * static_cast<double>(par[strong]) &&
-                             hip_ratio < k_hip_parity_ratio * prior_ratio;
-    const bool hips_decide = hip_ratio < k_hip_alone_ratio &&
-                             static_cast<double>(par[1 - strong]) <= k_feet_agree_ratio * static_cast<double>(par[strong]);
-    if (e.bpm / 2.0 >= o.min_bpm * 0.97 && (feet_decide || hips_decide)) {
-      std::vector<double> kept, kept_strength;
-      for (std::size_t k = strong; k < e.beat_times_s.size(); k += 2) {
-        kept.push_back(e.beat_times_s[k]);
-        kept_strength.push_back(k < e.beat_strength.size() ? e.beat_strength[k] : 0.0);
-      }
-      e.notes.push_back(fmt2("tempo %.2f -> %.2f BPM: the feet land on every other beat only", e.bpm, e.bpm / 2.0));
-      e.bpm /= 2.0;
-      e.bpm_origin.confidence *= 0.8;
-      e.bpm_origin.source += " (halved by the feet octave check)";
-      e.tempo_candidates_bpm.insert(e.tempo_candidates_bpm.begin(), e.bpm);
-      e.tempo_candidate_scores.insert(e.tempo_candidate_scores.begin(),
-                                      e.tempo_candidate_scores.empty() ? 0.0 : e.tempo_candidate_scores.front());
-      e.beat_times_s = std::move(kept);
-      e.beat_strength = std::move(kept_strength);
-      e.count0_s = e.beat_times_s.front();
-    }
+  lp.strong = lp.even_odd[1] > lp.even_odd[0] ? 1 : 0;
+  return lp;
+}
+
+// The hips' profile over two beats on the feet's other beats over on their beats: the groove
+// bottoms out on every count, so at the double of the tempo it has its low on one beat only.
+double hip_parity_ratio(motion_context& c, std::size_t strong) {
+  std::vector<novelty_envelope> hips;
+  for (const novelty_envelope& ch : c.a.parts) {
+    if (ch.name == "hip_bounce") hips.push_back(ch);
   }
-  // Octave up from the feet: steps half a beat apart, again and again, mean the grid counts every
-  // other beat (the beat is at least as fast as sustained stepping). Jumps land both feet at once
-  // and are not steps apart; a tempo that would leave the search range is not doubled.
-  if (!o.known_count0_s && !o.known_bpm && e.beat_times_s.size() >= 8 && e.bpm * 2.0 <= o.max_bpm * 1.03) {
-    const double p = 60.0 / e.bpm;
-    std::vector<double> lands;
-    for (double t : a.signals.landing_times_s) {
-      if (t >= a.dance_start_s - 0.5 * p) lands.push_back(t);
-    }
-    std::size_t half_steps = 0, steps = 0;
-    for (std::size_t i = 1; i < lands.size(); ++i) {
-      const double gap = (lands[i] - lands[i - 1]) / p;
-      if (gap < k_landing_window_beats) continue;  // both feet together: a jump
-      ++steps;
-      if (std::abs(gap - 0.5) <= k_landing_window_beats) ++half_steps;
-    }
-    e.notes.push_back(fmt2("feet double check: %.0f of %.0f steps are half a beat apart", static_cast<double>(half_steps),
-                           static_cast<double>(steps)));
-    if (half_steps >= k_half_step_min_count && static_cast<double>(half_steps) >= k_half_step_fraction * static_cast<double>(steps)) {
-      std::vector<double> beats;
-      for (std::size_t k = 0; k < e.beat_times_s.size(); ++k) {
-        beats.push_back(e.beat_times_s[k]);
-        if (e.beat_times_s[k] + 0.5 * p <= m.duration_s()) beats.push_back(e.beat_times_s[k] + 0.5 * p);
-      }
-      e.notes.push_back(fmt2("tempo %.2f -> %.2f BPM: the feet step half a beat apart", e.bpm, e.bpm * 2.0));
-      regrid(e, e.beat_times_s.front(), 0.5 * p, count0_min, m.duration_s());
-      // The period came from the hits' grid at half the tempo, where half as many beats fixed it:
-      // refine it on the new beat with the same comb search (+-2 %) the hits' grid had.
-      {
-        beat_track doubled;
-        doubled.times_s = e.beat_times_s;
-        doubled.strength = e.beat_strength;
-        regularise_beats(e, doubled, a.envelope, count0_min, m.duration_s());
-        e.notes.push_back(fmt("period refined on the doubled beat: %.2f BPM", e.bpm));
-      }
-      const double p2 = 60.0 / e.bpm;
-      // The down's phase again, on the new beat (it was measured on beats twice as long).
-      const down_profile d = fold_down(a.parts, a.signals.landing_times_s, e.beat_times_s.front(), p2, 1.0,
-                                       a.dance_start_s, m.duration_s());
-      const auto best = static_cast<std::size_t>(std::max_element(d.total.begin(), d.total.end()) - d.total.begin());
-      double shift = (static_cast<double>(best) + 0.5) / static_cast<double>(d.total.size());
-      if (shift > 0.5) shift -= 1.0;
-      if (std::abs(shift) > k_down_rephase_beats) {
-        regrid(e, e.beat_times_s.front() + shift * p2, p2, count0_min, m.duration_s());
-        e.notes.push_back(fmt("beats moved by %+.2f beat to the down's phase", shift));
-      }
-      e.bpm_origin.confidence *= 0.8;
-      e.bpm_origin.source += " (doubled by the feet)";
-    }
+  const down_profile two = fold_down(hips, {}, c.e.beat_times_s.front(), c.period(), 2.0, c.a.dance_start_s, c.end_s);
+  auto peak_near = [](const std::vector<double>& v, double at_beats) {
+    const auto n = static_cast<std::ptrdiff_t>(v.size());
+    const auto centre = static_cast<std::ptrdiff_t>(std::lround(at_beats * static_cast<double>(k_down_bins_per_beat)));
+    const auto w = static_cast<std::ptrdiff_t>(k_down_bins_per_beat / 8);
+    double mx = -1e9;
+    for (std::ptrdiff_t k = centre - w; k <= centre + w; ++k) mx = std::max(mx, v[static_cast<std::size_t>(((k % n) + n) % n)]);
+    return mx;
+  };
+  const double hs = peak_near(two.total, static_cast<double>(strong)), hw = peak_near(two.total, static_cast<double>(1 - strong));
+  c.e.notes.push_back(fmt2("hips octave check: hip-bounce profile %.2f on the feet's beats, %.2f on the others", hs, hw));
+  return hs > 1e-9 ? hw / hs : 1.0;
+}
+
+// Octave down: when the landings on the beats fall (nearly) all on every other beat, and the hips
+// agree, the grid counts the "and"s too: keep the beats of the landings' parity, at half the tempo.
+void stage_octave_down(motion_context& c) {
+  rhythm_estimate& e = c.e;
+  const landing_parity lp = count_landing_parity(c);
+  const std::size_t strong = lp.strong;
+  const double hip_ratio = hip_parity_ratio(c, strong);
+  const double on_strong = static_cast<double>(lp.even_odd[strong]), on_other = static_cast<double>(lp.even_odd[1 - strong]);
+  e.notes.push_back(fmt2("feet octave check: %.0f landings on even beats, %.0f on odd beats", static_cast<double>(lp.even_odd[0]),
+                         static_cast<double>(lp.even_odd[1])) +
+                    fmt2(", %.0f on the beats, %.0f on the half-beats", static_cast<double>(lp.on), static_cast<double>(lp.half)));
+  // The tempo prior weighs in: the less likely half the tempo is than the tempo (65 vs 130 BPM:
+  // 0.68 under the default log-normal), the lower the hips must be on the other beats.
+  const double prior_ratio =
+      std::min(1.0, tempo_prior(e.bpm / 2.0, c.o.prior_bpm, c.o.prior_octaves) / tempo_prior(e.bpm, c.o.prior_bpm, c.o.prior_octaves));
+  const bool feet_decide = lp.even_odd[strong] >= k_landing_min_count && on_other <= k_landing_parity_ratio * on_strong &&
+                           hip_ratio < k_hip_parity_ratio * prior_ratio;
+  const bool hips_decide = hip_ratio < k_hip_alone_ratio && on_other <= k_feet_agree_ratio * on_strong;
+  if (!(e.bpm / 2.0 >= c.o.min_bpm * 0.97 && (feet_decide || hips_decide))) return;
+  std::vector<double> kept, kept_strength;
+  for (std::size_t k = strong; k < e.beat_times_s.size(); k += 2) {
+    kept.push_back(e.beat_times_s[k]);
+    kept_strength.push_back(k < e.beat_strength.size() ? e.beat_strength[k] : 0.0);
   }
+  e.notes.push_back(fmt2("tempo %.2f -> %.2f BPM: the feet land on every other beat only", e.bpm, e.bpm / 2.0));
+  e.bpm /= 2.0;
+  e.bpm_origin.confidence *= 0.8;
+  e.bpm_origin.source += " (halved by the feet octave check)";
+  e.tempo_candidates_bpm.insert(e.tempo_candidates_bpm.begin(), e.bpm);
+  e.tempo_candidate_scores.insert(e.tempo_candidate_scores.begin(),
+                                  e.tempo_candidate_scores.empty() ? 0.0 : e.tempo_candidate_scores.front());
+  e.beat_times_s = std::move(kept);
+  e.beat_strength = std::move(kept_strength);
+  e.count0_s = e.beat_times_s.front();
+}
+
+// Octave up: steps half a beat apart, again and again, mean the grid counts every other beat (the
+// beat is at least as fast as sustained stepping). Jumps land both feet at once and are not steps
+// apart; a tempo that would leave the search range is not doubled.
+void stage_octave_up(motion_context& c) {
+  rhythm_estimate& e = c.e;
+  if (e.bpm * 2.0 > c.o.max_bpm * 1.03) return;
+  const double p = c.period();
+  const std::vector<double> lands = dance_landings(c);
+  std::size_t half_steps = 0, steps = 0;
+  for (std::size_t i = 1; i < lands.size(); ++i) {
+    const double gap = (lands[i] - lands[i - 1]) / p;
+    if (gap < k_landing_window_beats) continue;  // both feet together: a jump
+    ++steps;
+    if (std::abs(gap - 0.5) <= k_landing_window_beats) ++half_steps;
+  }
+  e.notes.push_back(fmt2("feet double check: %.0f of %.0f steps are half a beat apart", static_cast<double>(half_steps),
+                         static_cast<double>(steps)));
+  if (half_steps < k_half_step_min_count || static_cast<double>(half_steps) < k_half_step_fraction * static_cast<double>(steps)) return;
+  e.notes.push_back(fmt2("tempo %.2f -> %.2f BPM: the feet step half a beat apart", e.bpm, e.bpm * 2.0));
+  regrid(e, e.beat_times_s.front(), 0.5 * p, c.count0_min, c.end_s);
+  // The period came from the hits' grid at half the tempo, where half as many beats fixed it:
+  // refine it on the new beat with the same comb search (+-2 %) the hits' grid had.
+  beat_track doubled;
+  doubled.times_s = e.beat_times_s;
+  doubled.strength = e.beat_strength;
+  regularise_beats(e, doubled, c.a.envelope, c.count0_min, c.end_s);
+  e.notes.push_back(fmt("period refined on the doubled beat: %.2f BPM", e.bpm));
+  stage_down_phase(c, false);  // the down's phase again, on the new beat (it was measured on beats twice as long)
+  e.bpm_origin.confidence *= 0.8;
+  e.bpm_origin.source += " (doubled by the feet)";
+}
+
+// Phrase: count 0's confidence, then the 8-count phase and its 4-count shifts from the pose novelty.
+void stage_phrase(motion_context& c) {
+  rhythm_estimate& e = c.e;
   double mean_strength = 0.0;
   for (std::size_t i = 0; i < std::min<std::size_t>(4, e.beat_strength.size()); ++i) mean_strength += e.beat_strength[i] / 4.0;
-  e.count0_origin = {o.known_count0_s ? 1.0 : std::clamp(a.dance_start_confidence * (0.5 + mean_strength), 0.0, 1.0),
-                     o.known_count0_s ? "given" : "motion: first tracked beat after the dance start"};
-  const std::vector<double> ev = motion_phrase_evidence(a.signals, e.beat_times_s);
+  e.count0_origin = {c.o.known_count0_s ? 1.0 : std::clamp(c.a.dance_start_confidence * (0.5 + mean_strength), 0.0, 1.0),
+                     c.o.known_count0_s ? "given" : "motion: first tracked beat after the dance start"};
+  const std::vector<double> ev = motion_phrase_evidence(c.a.signals(), e.beat_times_s);
   std::string src = "motion: pose novelty at 4- and 8-beat scales, count 0 favoured as count 1";
-  const phrase_result p = decide_phrase(ev, o, e.beat_times_s, src);
+  const phrase_result p = decide_phrase(ev, c.o, e.beat_times_s, src);
   apply_phrase(e, p, src);
-  return e;
+}
+
+result<rhythm_estimate> estimate_from_motion(const analysed_motion& am, const motion_analysis& a, const rhythm_options& o) {
+  motion_context c{am, a, o, {}, 0.0, am.duration_s};
+  add_motion_parameters(c);
+  if (status s = stage_track(c); !s) return s.error();
+  stage_regularise(c);
+  if (c.may_rephase()) stage_down_phase(c, true);
+  if (c.may_change_octave()) stage_octave_down(c);
+  if (c.may_change_octave()) stage_octave_up(c);
+  stage_phrase(c);
+  return std::move(c.e);
+}
+
+result<rhythm_estimate> no_signals(const analysed_motion& am) {
+  return with_file(make_error(error_code::usage, "the motion was analysed without the tempo's motion signals "
+                                                 "(analysis_options::want_tempo_signals); the tempo cannot be estimated"),
+                   am.source);
+}
+
+}  // namespace
+
+status rhythm_options::validate() const {
+  auto bad = [](const std::string& what, double v, const std::string& expected) -> status {
+    return make_error(error_code::value, "rhythm option " + what + " = " + fmt("%g", v) + ": expected " + expected);
+  };
+  if (!(min_bpm > 0.0) || !std::isfinite(min_bpm)) return bad("min_bpm", min_bpm, "a tempo > 0 BPM");
+  if (!(max_bpm > min_bpm) || !std::isfinite(max_bpm)) return bad("max_bpm", max_bpm, fmt("a tempo > min_bpm (%g BPM)", min_bpm));
+  if (!(prior_bpm > 0.0) || !std::isfinite(prior_bpm)) return bad("prior_bpm", prior_bpm, "a tempo > 0 BPM");
+  if (!(prior_octaves > 0.0) || !std::isfinite(prior_octaves)) return bad("prior_octaves", prior_octaves, "a width > 0 octaves");
+  if (!(tightness >= 0.0) || !std::isfinite(tightness)) return bad("tightness", tightness, "a weight >= 0");
+  if (known_bpm && !(*known_bpm > 0.0 && *known_bpm <= 1000.0)) return bad("known_bpm", *known_bpm, "a tempo in (0, 1000] BPM");
+  if (known_count0_s && !(*known_count0_s >= 0.0 && std::isfinite(*known_count0_s)))
+    return bad("known_count0_s", *known_count0_s, "a time >= 0 s");
+  if (!(still_displacement_height > 0.0) || !std::isfinite(still_displacement_height))
+    return bad("still_displacement_height", still_displacement_height, "> 0 body heights");
+  if (!(shift_penalty >= 0.0) || !std::isfinite(shift_penalty)) return bad("shift_penalty", shift_penalty, ">= 0 novelty std");
+  if (!std::isfinite(audio_offset_s)) return bad("audio_offset_s", audio_offset_s, "a finite time in seconds");
+  return ok_status();
+}
+
+result<rhythm_estimate> estimate_rhythm(const analysed_motion& am, const rhythm_options& o) {
+  if (auto s = o.validate(); !s) return s.error();
+  if (!am.signals) return no_signals(am);
+  result<motion_analysis> ma = analyse_motion_rhythm(am, o);
+  if (!ma) return std::move(ma).take_error();
+  return estimate_from_motion(am, *ma, o);
+}
+
+result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o) {
+  if (auto s = o.validate(); !s) return s.error();
+  analysis_options ao;
+  ao.want_features = false;
+  result<analysed_motion> am = analyse_motion(m, ao, o.mapping);
+  if (!am) return std::move(am).take_error();
+  return estimate_rhythm(*am, o);
 }
 
 result<rhythm_estimate> estimate_rhythm_from_audio(const std::filesystem::path& song, const rhythm_options& o) {
+  if (auto s = o.validate(); !s) return s.error();
   rhythm_estimate e;
   add_common_parameters(e, o);
   e.parameters.emplace_back("audio_silence_db", k_audio_silence_db);
@@ -975,13 +1101,26 @@ result<rhythm_estimate> estimate_rhythm_from_audio(const std::filesystem::path& 
 
 result<rhythm_estimate> estimate_rhythm_combined(const motion& m, const std::filesystem::path& song,
                                                  const rhythm_options& o) {
+  if (auto s = o.validate(); !s) return s.error();
+  analysis_options ao;
+  ao.want_features = false;
+  result<analysed_motion> am = analyse_motion(m, ao, o.mapping);
+  if (!am) return std::move(am).take_error();
+  return estimate_rhythm_combined(*am, song, o);
+}
+
+result<rhythm_estimate> estimate_rhythm_combined(const analysed_motion& am, const std::filesystem::path& song,
+                                                 const rhythm_options& o) {
+  if (auto s = o.validate(); !s) return s.error();
+  if (!am.signals) return no_signals(am);
   rhythm_estimate e;
   add_common_parameters(e, o);
   e.parameters.emplace_back("audio_phrase_decisive", k_audio_phrase_decisive);
   e.parameters.emplace_back("tempo_agree_fraction", k_tempo_agree);
   e.parameters.emplace_back("phase_agree_s", k_phase_agree_s);
-  result<motion_analysis> ma = analyse_motion(m, o, e.notes);
+  result<motion_analysis> ma = analyse_motion_rhythm(am, o);
   if (!ma) return std::move(ma).take_error();
+  e.notes = ma->notes;
   result<audio_analysis> aa = analyse_audio(song, o, e.notes);
   if (!aa) return std::move(aa).take_error();
   const motion_analysis& mo = *ma;
@@ -991,7 +1130,7 @@ result<rhythm_estimate> estimate_rhythm_combined(const motion& m, const std::fil
   e.dance_start_origin = {mo.dance_start_confidence, "motion: body speed leaves the still lead-in"};
   const double period = 60.0 / e.bpm;
   const double count0_min = o.known_count0_s ? *o.known_count0_s - 0.25 * period : mo.dance_start_s - k_count0_early_beats * period;
-  set_beats(e, au.machinery.beats, count0_min, m.duration_s(), o.audio_offset_s);
+  set_beats(e, au.machinery.beats, count0_min, am.duration_s, o.audio_offset_s);
   if (e.beat_times_s.empty()) return make_error(error_code::value, "no audio beats fall within the capture after its lead-in");
   e.count0_origin = {mo.dance_start_confidence, "audio beat nearest after the motion's dance start"};
 
@@ -1001,9 +1140,12 @@ result<rhythm_estimate> estimate_rhythm_combined(const motion& m, const std::fil
   sy.given_offset_s = o.audio_offset_s;
   // The motion's own estimate, with its feet phase and octave checks (the raw motion hits come on
   // the "and" as often as on the count).
+  // Without a given count 0 the motion's own analysis is the one made above.
   rhythm_options motion_only = o;
   motion_only.known_count0_s.reset();
-  result<rhythm_estimate> own = estimate_rhythm(m, motion_only);
+  result<motion_analysis> own_analysis = o.known_count0_s ? analyse_motion_rhythm(am, motion_only) : result<motion_analysis>(mo);
+  if (!own_analysis) return std::move(own_analysis).take_error();
+  result<rhythm_estimate> own = estimate_from_motion(am, *own_analysis, motion_only);
   if (!own) return std::move(own).take_error();
   sy.motion_bpm = own->bpm;
   sy.audio_bpm = e.bpm;
@@ -1039,7 +1181,7 @@ result<rhythm_estimate> estimate_rhythm_combined(const motion& m, const std::fil
   if (pa.confidence >= k_audio_phrase_decisive) {
     apply_phrase(e, pa, "audio: band-level novelty and beat accents (clear)");
   } else {
-    std::vector<double> mev = motion_phrase_evidence(mo.signals, e.beat_times_s);
+    std::vector<double> mev = motion_phrase_evidence(mo.signals(), e.beat_times_s);
     for (std::size_t k = 0; k < mev.size() && k < aev.size(); ++k) mev[k] += 0.5 * aev[k];
     zscore(mev);
     std::string src = fmt("motion (audio phrase evidence ambiguous, confidence %.2f) with the audio's evidence added", pa.confidence);

@@ -22,23 +22,6 @@ nlohmann::ordered_json origin_json(const estimate_origin& o) {
 
 }  // namespace
 
-int count_of_beat(const rhythm_estimate& e, std::size_t beat_index) {
-  if (e.phrase_start_beats.empty()) {
-    const long d = static_cast<long>(beat_index) - static_cast<long>(e.phrase_offset_beats);
-    return static_cast<int>(((d % 8) + 8) % 8);
-  }
-  // The last phrase start at or before the beat.
-  std::size_t start = e.phrase_start_beats.front();
-  if (beat_index < start) {
-    const long d = static_cast<long>(beat_index) - static_cast<long>(start);
-    return static_cast<int>(((d % 8) + 8) % 8);
-  }
-  for (std::size_t s : e.phrase_start_beats) {
-    if (s <= beat_index) start = s;
-  }
-  return static_cast<int>((beat_index - start) % 8);
-}
-
 std::string rhythm_estimate_json(const rhythm_estimate& e, int indent) {
   nlohmann::ordered_json j;
   j["format"] = "dancecut-tempo";
@@ -53,7 +36,7 @@ std::string rhythm_estimate_json(const rhythm_estimate& e, int indent) {
   j["count0_origin"] = origin_json(e.count0_origin);
   j["phrase_offset_beats"] = e.phrase_offset_beats;
   j["phrase_origin"] = origin_json(e.phrase_origin);
-  j["shift_found"] = e.shift_found;
+  j["shift_found"] = !e.shifts.empty();
   nlohmann::ordered_json shifts = nlohmann::ordered_json::array();
   for (const phrase_shift& s : e.shifts) {
     shifts.push_back({{"beat_index", s.beat_index}, {"time_s", round_to(s.time_s, 1e-4)},

@@ -63,7 +63,18 @@ windowed_analysis analyse(const novelty_envelope& e, std::span<const double> gri
     ++windows;
     // Autocorrelation (unbiased, normalised by lag 0). Four lags at a time: each lag's sum keeps
     // its own order (the same numbers as one lag at a time), the four chains overlap in the CPU.
+    // A grid of one tempo (periodicity_at) needs lag 0 and the two lags around its period only.
     std::size_t l = 0;
+    if (grid_bpm.size() == 1) {
+      const auto l0 = static_cast<std::size_t>(60.0 / grid_bpm[0] * rate);
+      for (const std::size_t lag : {std::size_t{0}, l0, l0 + 1}) {
+        if (lag > lag_count) continue;
+        double s0 = 0.0;
+        for (std::size_t i = 0; i + lag < win; ++i) s0 += seg[i] * seg[i + lag];
+        r[lag] = s0 / static_cast<double>(win - lag);
+      }
+      l = lag_count + 1;
+    }
     for (; l + 3 <= lag_count; l += 4) {
       double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
       const std::size_t common = win - (l + 3);
@@ -152,6 +163,25 @@ double score_near(std::span<const double> grid, std::span<const double> score, d
 
 }  // namespace
 
+std::string_view tempo_relation_name(tempo_relation r) {
+  switch (r) {
+    case tempo_relation::best: return "best";
+    case tempo_relation::given: return "given";
+    case tempo_relation::x2: return "x2";
+    case tempo_relation::x1_2: return "x1/2";
+    case tempo_relation::x3_2: return "x3/2";
+    case tempo_relation::x2_3: return "x2/3";
+    case tempo_relation::x2_rejected_by_parity: return "x2 (rejected by parity)";
+    case tempo_relation::x1_2_rejected_by_offbeats: return "x1/2 (rejected by off-beats)";
+  }
+  return "best";
+}
+
+double tempo_prior(double bpm, double prior_bpm, double prior_octaves) {
+  const double octaves = std::log2(bpm / prior_bpm) / prior_octaves;
+  return std::exp(-0.5 * octaves * octaves);
+}
+
 std::vector<double> tempo_grid(const tempo_search_options& o) {
   std::vector<double> grid;
   for (double f = o.min_bpm; f <= o.max_bpm + 1e-9; f += o.step_bpm) grid.push_back(f);
@@ -186,8 +216,7 @@ tempo_search_result pick_tempo(std::span<const double> grid_bpm, std::span<const
   for (double v : salience) smax = std::max(smax, v);
   std::vector<double> score(grid_bpm.size(), 0.0);
   for (std::size_t g = 0; g < grid_bpm.size(); ++g) {
-    const double octaves = std::log2(grid_bpm[g] / o.prior_bpm) / o.prior_octaves;
-    score[g] = (smax > 0.0 ? salience[g] / smax : 0.0) * std::exp(-0.5 * octaves * octaves);
+    score[g] = (smax > 0.0 ? salience[g] / smax : 0.0) * tempo_prior(grid_bpm[g], o.prior_bpm, o.prior_octaves);
   }
   const auto best_it = std::max_element(score.begin(), score.end());
   const auto b = static_cast<std::size_t>(best_it - score.begin());
@@ -199,15 +228,16 @@ tempo_search_result pick_tempo(std::span<const double> grid_bpm, std::span<const
   }
   const double best_score = score[b];
   out.bpm = best_bpm;
-  out.candidates.push_back({best_bpm, best_score, "best"});
-  const std::pair<double, const char*> relatives[] = {{2.0, "x2"}, {0.5, "x1/2"}, {1.5, "x3/2"}, {2.0 / 3.0, "x2/3"}};
+  out.candidates.push_back({best_bpm, best_score, tempo_relation::best});
+  const std::pair<double, tempo_relation> relatives[] = {
+      {2.0, tempo_relation::x2}, {0.5, tempo_relation::x1_2}, {1.5, tempo_relation::x3_2}, {2.0 / 3.0, tempo_relation::x2_3}};
   double worst_margin_score = 0.0;
-  for (const auto& [factor, name] : relatives) {
+  for (const auto& [factor, relation] : relatives) {
     const double target = best_bpm * factor;
     if (target < o.min_bpm * (1.0 - k_relative_tolerance) || target > o.max_bpm * (1.0 + k_relative_tolerance)) continue;
     double at = 0.0;
     const double s = score_near(grid_bpm, score, target, at);
-    out.candidates.push_back({at > 0.0 ? at : target, s, name});
+    out.candidates.push_back({at > 0.0 ? at : target, s, relation});
     worst_margin_score = std::max(worst_margin_score, s);
   }
   std::stable_sort(out.candidates.begin() + 1, out.candidates.end(),
@@ -216,25 +246,6 @@ tempo_search_result pick_tempo(std::span<const double> grid_bpm, std::span<const
   const double margin = best_score > 0.0 ? 1.0 - worst_margin_score / best_score : 0.0;
   out.confidence = std::clamp(std::sqrt(out.periodicity) * margin, 0.0, 1.0);
   return out;
-}
-
-result<tempo_search_result> search_tempo(const novelty_envelope& e, const tempo_search_options& o) {
-  if (e.rate_hz <= 0.0) return make_error(error_code::value, "tempo search: envelope rate must be > 0");
-  const double min_len_s = 4.0 * 60.0 / o.min_bpm;
-  if (e.duration_s() < min_len_s) {
-    return make_error(error_code::value, "tempo search: the signal lasts " + std::to_string(e.duration_s()) +
-                                             " s; expected at least " + std::to_string(min_len_s) +
-                                             " s (4 beats at the slowest tempo searched)");
-  }
-  bool any = false;
-  for (double v : e.values) any = any || v > 0.0;
-  if (!any) return make_error(error_code::value, "tempo search: the novelty envelope is all zero (no events)");
-  const std::vector<double> grid = tempo_grid(o);
-  const std::vector<double> sal = tempo_salience(e, grid);
-  tempo_search_result r = pick_tempo(grid, sal, 0.0, o);
-  r.periodicity = periodicity_at(e, r.bpm);
-  const tempo_search_result again = pick_tempo(grid, sal, r.periodicity, o);
-  return again;
 }
 
 }  // namespace dancecut

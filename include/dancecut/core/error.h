@@ -38,6 +38,10 @@ struct error {
 // Builds an error without a location.
 error make_error(error_code code, std::string message);
 
+// `e` about input `file`: its file set to `file` unless it already names one (an error from a
+// nested read keeps the file it was about).
+error with_file(error e, std::string file);
+
 // A value or an error. Test it with `if (r)` or `r.ok()`, then use `*r`, `r->` or `r.value()`;
 // use `r.error()` when it failed. Accessing the wrong alternative is an assert.
 template <class T>

@@ -45,6 +45,9 @@ struct feature_options {
   // Analyse the leading reference pose (T-pose frame) too. Off by default: its jump into the
   // first real pose would read as a huge movement.
   bool include_reference_pose = false;
+
+  // ok, or error_code::value naming the first field out of range and its allowed range.
+  status validate() const;
 };
 
 // One foot's signals and events.

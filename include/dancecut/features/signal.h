@@ -1,5 +1,5 @@
-// Small signal kernels shared by the features: Gaussian smoothing, derivatives, local minima,
-// percentiles.
+// Small signal kernels shared by the features and the tempo: Gaussian smoothing (edge-renormalised
+// and circular), derivatives, local minima, percentiles. One home for each (docs/design.md).
 #pragma once
 
 #include <cstddef>
@@ -12,6 +12,10 @@ namespace dancecut {
 // edges handled by renormalising the kernel over the samples that exist, so a constant signal
 // stays constant up to the ends). sigma_samples <= 0 copies. `in` and `out` must not overlap.
 void gaussian_smooth(std::span<const double> in, double sigma_samples, std::span<double> out);
+
+// Gaussian smoothing of a circular signal (the end wraps to the start: a phase histogram), sigma
+// in samples, kernel truncated at 3 sigma. sigma_samples <= 0 copies. `in` and `out` must not overlap.
+void gaussian_smooth_circular(std::span<const double> in, double sigma_samples, std::span<double> out);
 
 // Central difference (x[i+1] - x[i-1]) / (2 dt), one-sided at the ends; 0 for a single sample.
 void derivative(std::span<const double> x, double dt, std::span<double> out);

@@ -22,4 +22,9 @@ double rotation_angle_rad(const Eigen::Quaterniond& a, const Eigen::Quaterniond&
 double weight_effort_between(std::span<const Eigen::Quaterniond> prev, std::span<const Eigen::Quaterniond> next,
                              double dt_s);
 
+// The Weight Effort per frame from the n - 1 forward values between consecutive frames (`forward`,
+// from weight_effort_between): the mean of the two differences around a frame (a central
+// difference), the one difference at either end. `out` has n = forward.size() + 1 entries.
+void weight_effort_per_frame(std::span<const double> forward, std::span<double> out);
+
 }  // namespace dancecut

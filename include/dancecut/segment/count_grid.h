@@ -59,7 +59,17 @@ class count_grid {
   int phrase_offset() const { return phrase_offset_; }
   const std::vector<double>& times_s() const { return times_s_; }
 
-  // True when count k starts a phrase ((k - phrase_offset) mod phrase_length == 0).
+  // The same counts with explicit phrase starts (count indices, strictly increasing, < size()):
+  // where a dance shifts its 8-count by half a phrase (rhythm_estimate::shifts) one phrase has 4
+  // counts (or 12: its counts after the 8th run 5..8 again). Counts before the first start count
+  // back from it; phrase_offset() becomes the first start. Fails with error_code::value when the
+  // starts are empty, not increasing or past the grid.
+  result<count_grid> with_phrase_starts(std::vector<std::size_t> starts) const;
+  // The explicit phrase starts; empty when the regular rule below holds.
+  const std::vector<std::size_t>& phrase_starts() const { return phrase_starts_; }
+
+  // True when count k starts a phrase ((k - phrase_offset) mod phrase_length == 0, or k is one of
+  // the explicit phrase starts).
   bool is_phrase_start(std::size_t k) const;
   // Position of count k in its phrase, 0-based (0 for a phrase start).
   int count_in_phrase(std::size_t k) const;
@@ -87,6 +97,7 @@ class count_grid {
   std::size_t num_frames_ = 0;
   int phrase_length_ = 8;
   int phrase_offset_ = 0;
+  std::vector<std::size_t> phrase_starts_;  // explicit starts (empty: the regular rule)
 };
 
 // Reads a beat list: either one time in seconds per line, or an Audacity label track (lines

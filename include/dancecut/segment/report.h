@@ -5,6 +5,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <string_view>
 
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
@@ -15,9 +16,19 @@ namespace dancecut {
 inline constexpr const char* k_segments_format = "dancecut-segments";
 inline constexpr int k_segments_format_version = 1;
 
+// How the count grid's tempo was obtained.
+enum class tempo_kind {
+  manual,           // given: --bpm with --start
+  beats,            // given: --beats FILE
+  estimated,        // estimated from the motion
+  estimated_audio,  // estimated from the song and the motion
+};
+// The kind as the outputs write it: "manual", "beats", "estimated", "estimated_audio".
+std::string_view tempo_kind_name(tempo_kind k);
+
 // Where the count grid came from, for the output's "tempo" block.
 struct tempo_source {
-  std::string kind;          // "manual" (--bpm/--start), "beats" (--beats FILE), "estimated", ...
+  tempo_kind kind = tempo_kind::manual;
   std::string description;   // one human sentence: "--bpm 130 --start 2.8", "estimated from motion"
   double bpm = 0.0;          // the tempo asked for or estimated (the grid's mean when from beats)
   double start_s = 0.0;      // time of count 0

@@ -53,7 +53,8 @@ Eigen::Quaterniond local_rotation(const skeleton& s, std::span<const double> fra
 // Forward kinematics over a range of frames. Fails (error_code::range) if first_frame is past the end.
 result<poses> forward_kinematics(const motion& m, const fk_options& options = {});
 
-// Forward kinematics of one frame into caller-owned arrays of size num_points (no allocation).
+// Forward kinematics of one frame into caller-owned arrays of size num_points. Compiles a plan
+// (allocates) on every call: loops over frames should build one fk_plan and call fk_plan::run.
 void forward_kinematics_frame(const skeleton& s, std::span<const double> frame,
                               std::span<Eigen::Vector3d> positions,
                               std::span<Eigen::Quaterniond> rotations);
@@ -78,7 +79,8 @@ class fk_plan {
   std::size_t num_channels() const { return num_channels_; }
 
   // One frame (num_channels values) into caller arrays of num_points entries (`locals` may be
-  // empty when the plan has no locals). Entries of points not kept are left as they were.
+  // empty when the plan has no locals). Entries of points not kept are left as they were. Shorter
+  // spans are a caller bug (asserted).
   void run(std::span<const double> frame, std::span<Eigen::Vector3d> positions, std::span<Eigen::Quaterniond> rotations,
            std::span<Eigen::Quaterniond> locals = {}) const;
 

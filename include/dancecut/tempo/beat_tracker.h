@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "dancecut/core/error.h"
 #include "dancecut/tempo/novelty_envelope.h"
 
 namespace dancecut {
@@ -35,8 +36,10 @@ struct beat_track {
   std::size_t strong_parity = 0; // 0 when the even beats are the stronger, 1 when the odd ones are
 };
 
-// Tracks beats at the tempo `bpm` through `e`. Returns no beats for an all-zero envelope.
-beat_track track_beats(const novelty_envelope& e, double bpm, const beat_track_options& options = {});
+// Tracks beats at the tempo `bpm` through `e`. Returns no beats for an all-zero envelope or one
+// shorter than two periods. Fails (error_code::value, naming it) when bpm is not a finite tempo
+// > 0, the envelope's rate is not > 0 or tightness is negative.
+result<beat_track> track_beats(const novelty_envelope& e, double bpm, const beat_track_options& options = {});
 
 // Least-squares tempo (BPM) of a beat sequence: 60 / slope of time over index (0 for < 2 beats).
 double fit_bpm(const std::vector<double>& times_s);

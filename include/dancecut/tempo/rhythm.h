@@ -26,6 +26,7 @@
 #include <utility>
 #include <vector>
 
+#include "dancecut/analysis/analysed_motion.h"
 #include "dancecut/core/error.h"
 #include "dancecut/skeleton/body.h"
 #include "dancecut/skeleton/motion.h"
@@ -74,7 +75,6 @@ struct rhythm_estimate {
   estimate_origin phrase_origin;
   std::vector<std::size_t> phrase_start_beats;  // indices into beat_times_s of every count 1
   std::vector<phrase_shift> shifts;   // 4-count shifts found (empty when none)
-  bool shift_found = false;           // !shifts.empty()
   audio_sync sync;                    // filled when both sources were used
   std::vector<double> tempo_candidates_bpm;  // best first: the candidates considered (x2, /2, x2/3...)
   std::vector<double> tempo_candidate_scores;  // their scores, same order
@@ -104,9 +104,18 @@ struct rhythm_options {
   double shift_penalty = 2.0;           // Viterbi cost of a 4-count phrase, in units of novelty std
   double audio_offset_s = 0.0;          // song time at capture time 0 (--audio-offset)
   const joint_mapping* mapping = nullptr;  // --joints, when the names are not a known convention
+
+  // ok, or error_code::value naming the first field out of range: min_bpm > 0, max_bpm > min_bpm,
+  // prior_bpm > 0, prior_octaves > 0, tightness >= 0, a known tempo in (0, 1000], a known count 0
+  // >= 0 s, still_displacement_height > 0, shift_penalty >= 0, all finite.
+  status validate() const;
 };
 
-// Rhythm from the motion alone. Fails (error_code::missing) when the skeleton lacks the roles
+// Rhythm from an analysed motion (analysis/analysed_motion.h), which must hold the tempo's motion
+// signals (analysis_options::want_tempo_signals; error_code::usage otherwise). Fails as below.
+result<rhythm_estimate> estimate_rhythm(const analysed_motion& motion, const rhythm_options& options = {});
+
+// Rhythm from the motion alone (analyse_motion without the features, then the call above). Fails (error_code::missing) when the skeleton lacks the roles
 // needed (wrists, ankles, hips), (error_code::value) when the motion is shorter than 4 s after its
 // lead-in or has no movement at all.
 result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& options = {});
@@ -121,15 +130,14 @@ result<rhythm_estimate> estimate_rhythm_from_audio(const std::filesystem::path& 
 // ambiguous, and disagreements (tempo, phase, offset) are reported in `sync` and `notes`.
 result<rhythm_estimate> estimate_rhythm_combined(const motion& m, const std::filesystem::path& song,
                                                  const rhythm_options& options = {});
+// The same on an analysed motion (with the tempo's signals): the motion is not analysed again.
+result<rhythm_estimate> estimate_rhythm_combined(const analysed_motion& motion, const std::filesystem::path& song,
+                                                 const rhythm_options& options = {});
 
 // The estimate as a JSON object (docs/formats/tempo-json.md), `indent` spaces (-1 = one line).
 std::string rhythm_estimate_json(const rhythm_estimate& e, int indent = 2);
 
 // The estimate as a short human-readable report (the CLI's text format).
 std::string rhythm_estimate_text(const rhythm_estimate& e);
-
-// The count (0-based within its 8-count, 0..7) of beat `beat_index` under the estimate's phrase
-// grid (including shifts); beats before the first phrase start count back from it.
-int count_of_beat(const rhythm_estimate& e, std::size_t beat_index);
 
 }  // namespace dancecut

@@ -11,6 +11,7 @@
 
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dancecut/core/error.h"
@@ -27,11 +28,26 @@ struct tempo_search_options {
   double window_s = 0.0;        // analysis span; 0 = the whole envelope
 };
 
+// How a candidate tempo relates to the winner.
+enum class tempo_relation {
+  best,                        // the winner
+  given,                       // the tempo was given (no search)
+  x2,                          // twice the winner
+  x1_2,                        // half the winner
+  x3_2,                        // 3/2 of the winner
+  x2_3,                        // 2/3 of the winner
+  x2_rejected_by_parity,       // the search's winner, halved: every other beat was weaker
+  x1_2_rejected_by_offbeats,   // the search's winner, doubled: the off-beats were as strong
+};
+// The relation as text: "best", "given", "x2", "x1/2", "x3/2", "x2/3", "x2 (rejected by parity)",
+// "x1/2 (rejected by off-beats)".
+std::string_view tempo_relation_name(tempo_relation r);
+
 // A tempo the search considered, and how it relates to the winner.
 struct tempo_candidate {
   double bpm = 0.0;
   double score = 0.0;       // salience x prior, 0..1 relative to the grid maximum
-  std::string relation;     // "best", "x2", "x1/2", "x3/2", "x2/3"
+  tempo_relation relation = tempo_relation::best;
 };
 
 struct tempo_search_result {
@@ -43,6 +59,10 @@ struct tempo_search_result {
   std::vector<double> salience;             // Fourier x ACF salience per grid BPM (before the prior)
 };
 
+// The log-normal tempo prior (unnormalised, 1 at prior_bpm): exp(-x^2 / 2) with x the distance
+// from prior_bpm in octaves over prior_octaves (prior_octaves > 0).
+double tempo_prior(double bpm, double prior_bpm, double prior_octaves);
+
 // Salience per grid tempo of one envelope (unnormalised; for summing several envelopes).
 std::vector<double> tempo_salience(const novelty_envelope& e, std::span<const double> grid_bpm);
 
@@ -53,10 +73,6 @@ std::vector<double> tempo_grid(const tempo_search_options& options);
 // relative checks. `periodicity` (0..1) is carried into the confidence.
 tempo_search_result pick_tempo(std::span<const double> grid_bpm, std::span<const double> salience,
                                double periodicity, const tempo_search_options& options);
-
-// Both steps on one envelope. Fails (error_code::value) when the envelope is shorter than 4
-// periods of min_bpm or all zero.
-result<tempo_search_result> search_tempo(const novelty_envelope& e, const tempo_search_options& options = {});
 
 // Normalised autocorrelation (0..1, clamped) of `e` at the period of `bpm`, interpolated.
 double periodicity_at(const novelty_envelope& e, double bpm);

@@ -200,7 +200,7 @@ TEST(rhythm_from_audio, crash_on_count_one_gives_the_phrase_offset) {
   ASSERT_NEAR(r->beat_times_s.front(), s.beats_s.front(), 0.07);
   EXPECT_EQ(r->phrase_offset_beats, 3u) << r->phrase_origin.source;
   EXPECT_GE(r->phrase_origin.confidence, 0.5);
-  EXPECT_FALSE(r->shift_found);
+  EXPECT_TRUE(r->shifts.empty());
 }
 
 }  // namespace

@@ -1,0 +1,107 @@
+// One analysis per take (include/dancecut/analysis/analysed_motion.h): the features and the tempo's
+// signals read from the one pass equal what the single-purpose entry points compute, and the
+// estimate from an analysed motion equals the estimate from the motion.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dancecut/analysis/analysed_motion.h"
+#include "dancecut/tempo/rhythm.h"
+#include "dancecut/synth/dancer.h"
+
+namespace dancecut {
+namespace {
+
+synth_dance dance() {
+  synth_options so;
+  so.bpm = 124.0;
+  so.start_s = 1.5;
+  so.jitter_deg = 1.0;
+  so.choreography.num_phrases = 4;
+  result<synth_dance> d = synthesize_dance(so);
+  EXPECT_TRUE(d) << d.error().message;
+  return std::move(*d);
+}
+
+void expect_same(const std::vector<double>& a, const std::vector<double>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (std::isnan(a[i])) {
+      EXPECT_TRUE(std::isnan(b[i])) << i;
+    } else {
+      EXPECT_EQ(a[i], b[i]) << i;
+    }
+  }
+}
+
+TEST(analyse_motion, features_and_signals_match_the_single_purpose_calls) {
+  const synth_dance d = dance();
+  result<analysed_motion> a = analyse_motion(d.dance);
+  ASSERT_TRUE(a) << a.error().message;
+  ASSERT_TRUE(a->features && a->signals);
+  result<feature_set> f = extract_features(d.dance);
+  ASSERT_TRUE(f) << f.error().message;
+  expect_same(a->features->left_elbow_deg, f->left_elbow_deg);
+  expect_same(a->features->weight_effort_smooth_rad_per_s, f->weight_effort_smooth_rad_per_s);
+  expect_same(a->features->right_foot.speed_leg_per_s, f->right_foot.speed_leg_per_s);
+  EXPECT_EQ(a->features->left_foot.landings, f->left_foot.landings);
+  result<motion_signals> s = compute_motion_signals(d.dance);
+  ASSERT_TRUE(s) << s.error().message;
+  ASSERT_EQ(a->signals->channels.size(), s->channels.size());
+  for (std::size_t c = 0; c < s->channels.size(); ++c) expect_same(a->signals->channels[c].values, s->channels[c].values);
+  EXPECT_EQ(a->signals->landing_times_s, s->landing_times_s);
+  EXPECT_EQ(a->signals->first_frame, a->reference.present ? a->reference.frame + 1 : 0);
+}
+
+TEST(analyse_motion, estimate_from_the_analysis_equals_the_estimate_from_the_motion) {
+  const synth_dance d = dance();
+  result<analysed_motion> a = analyse_motion(d.dance);
+  ASSERT_TRUE(a);
+  result<rhythm_estimate> from_analysis = estimate_rhythm(*a);
+  result<rhythm_estimate> from_motion = estimate_rhythm(d.dance);
+  ASSERT_TRUE(from_analysis && from_motion);
+  EXPECT_EQ(from_analysis->bpm, from_motion->bpm);
+  EXPECT_EQ(from_analysis->beat_times_s, from_motion->beat_times_s);
+  EXPECT_EQ(from_analysis->phrase_start_beats, from_motion->phrase_start_beats);
+  EXPECT_NEAR(from_analysis->bpm, 124.0, 124.0 * 0.02);
+}
+
+TEST(analyse_motion, parts_not_wanted_are_not_computed) {
+  const synth_dance d = dance();
+  analysis_options o;
+  o.want_tempo_signals = false;
+  result<analysed_motion> a = analyse_motion(d.dance, o);
+  ASSERT_TRUE(a);
+  EXPECT_TRUE(a->features.has_value());
+  EXPECT_FALSE(a->signals.has_value());
+  result<rhythm_estimate> r = estimate_rhythm(*a);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().code, error_code::usage);
+}
+
+TEST(analysis_options, validate_names_the_field) {
+  analysis_options o;
+  EXPECT_TRUE(o.validate());
+  o.signals.highpass_s = 0.0;
+  ASSERT_FALSE(o.validate());
+  EXPECT_NE(o.validate().error().message.find("highpass_s"), std::string::npos);
+  o = {};
+  o.features.alpha_s = -1.0;
+  EXPECT_NE(o.validate().error().message.find("alpha_s"), std::string::npos);
+}
+
+TEST(rhythm_options, validate_rejects_a_zero_prior_width_and_an_empty_range) {
+  rhythm_options o;
+  EXPECT_TRUE(o.validate());
+  o.prior_octaves = 0.0;
+  EXPECT_NE(o.validate().error().message.find("prior_octaves"), std::string::npos);
+  o = {};
+  o.min_bpm = 200.0;
+  o.max_bpm = 60.0;
+  EXPECT_NE(o.validate().error().message.find("max_bpm"), std::string::npos);
+  const synth_dance d = dance();
+  EXPECT_FALSE(estimate_rhythm(d.dance, o));
+}
+
+}  // namespace
+}  // namespace dancecut
