@@ -25,17 +25,18 @@ void run_features(const features_cli& o) {
   motion m = unwrap(read_bvh_file(o.path));
   joint_mapping mapping_storage;
   const joint_mapping* mapping = load_mapping(o.analysis, mapping_storage);
+  check_mapping(m, mapping);
   // Counts are optional here: only when the user gives a tempo.
-  const bool counted = o.tempo.bpm != 0.0 || o.tempo.start_s != -1.0 || !o.tempo.beats_path.empty() || !o.tempo.audio_path.empty();
+  const bool counted = o.tempo.any_given();
   const tempo_request request = to_request(o.tempo);
-  if (auto s = request.validate(); counted && !s) die(s.error());
+  if (counted) check_in(request.validate(), m.source);
   dancecut::analysis_options ao;
   ao.features = o.analysis.features;
   ao.want_tempo_signals = counted && request.estimates();
-  const analysed_motion a = unwrap(analyse_motion(m, ao, mapping));
+  const analysed_motion a = unwrap_in(analyse_motion(m, ao, mapping), m.source);
   const feature_set& f = *a.features;
   std::optional<resolved_tempo> tempo;
-  if (counted) tempo = unwrap(resolve_tempo(a, request));
+  if (counted) tempo = unwrap_in(dancecut::resolve_tempo(a, request), m.source);
   write_output(o.output, [&](std::ostream& out) { write_features_csv(out, f, tempo ? &tempo->grid : nullptr); });
 }
 

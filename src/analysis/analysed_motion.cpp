@@ -6,13 +6,14 @@
 #include <vector>
 
 #include "dancecut/analysis/detail/from_pass.h"
+#include "dancecut/core/format.h"
 
 namespace dancecut {
 
 status analysis_options::validate() const {
   if (auto s = features.validate(); !s) return s;
   auto bad = [](const std::string& what, double v, const std::string& expected) -> status {
-    return make_error(error_code::value, "motion signal option " + what + " = " + std::to_string(v) + ": expected " + expected);
+    return make_error(error_code::value, "motion signal option " + what + " = " + format_number(v) + ": expected " + expected);
   };
   const motion_signal_options& o = signals;
   if (!(o.smooth_s >= 0.0) || !std::isfinite(o.smooth_s)) return bad("smooth_s", o.smooth_s, "a duration >= 0 s");

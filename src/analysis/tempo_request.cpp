@@ -2,19 +2,17 @@
 #include "dancecut/analysis/tempo_request.h"
 
 #include <cmath>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "dancecut/core/format.h"
+
 namespace dancecut {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+// Numbers in descriptions and messages as the CLI prints them (core/format.h).
+std::string num(double v) { return format_significant(v, 6); }
 
 std::string rounded(double v, double step) { return num(std::round(v / step) * step); }
 
@@ -54,7 +52,8 @@ result<resolved_tempo> estimated(const analysed_motion& a, const tempo_request& 
     if (!g) return with_file(std::move(g).take_error(), a.source);
     out.grid = std::move(*g);
   } else {
-    result<count_grid> g = count_grid_from_estimate(*r, a.frame_time_s, a.num_frames, t.phrase_length, t.phrase_offset);
+    result<count_grid> g =
+        count_grid_from_estimate(*r, a.frame_time_s, a.num_frames, t.phrase_length, t.phrase_offset, t.shift_min_confidence);
     if (!g) {
       error e = std::move(g).take_error();
       e.message = "the estimated beats do not make a count grid (" + e.message +
@@ -68,6 +67,7 @@ result<resolved_tempo> estimated(const analysed_motion& a, const tempo_request& 
   out.source.start_s = out.grid.time_s(0);
   out.source.tempo_confidence = r->bpm_origin.confidence;
   out.source.phase_confidence = r->count0_origin.confidence;
+  out.source.shift_min_confidence = t.shift_min_confidence;
   std::string d = "estimated from the " + std::string(t.audio_path ? "song and the motion" : "motion");
   if (t.bpm) d += " with --bpm " + num(*t.bpm);
   if (t.start_s) d += " with --start " + num(*t.start_s);
@@ -91,28 +91,39 @@ status tempo_request::validate() const {
     return make_error(error_code::usage, "--start must be a time >= 0 s, found " + num(*start_s));
   if (phrase_offset && *phrase_offset < 0)
     return make_error(error_code::usage, "--phrase-offset must be a count index >= 0, found " + std::to_string(*phrase_offset));
+  if (!(shift_min_confidence >= 0.0 && shift_min_confidence <= 1.0))
+    return make_error(error_code::value, "shift_min_confidence must be a confidence in [0, 1], found " + num(shift_min_confidence));
   if (!std::isfinite(audio_offset_s))
     return make_error(error_code::usage, "--audio-offset must be a finite time in seconds");
   return rhythm.validate();
 }
 
 result<count_grid> count_grid_from_estimate(const rhythm_estimate& e, double frame_time_s, std::size_t num_frames,
-                                            int phrase_length, std::optional<int> phrase_offset) {
+                                            int phrase_length, std::optional<int> phrase_offset,
+                                            double shift_min_confidence) {
   // from_beats keeps the beats inside the motion: the estimate's beat indices move down by the
   // beats dropped before capture time 0.
   std::size_t dropped = 0;
   while (dropped < e.beat_times_s.size() && e.beat_times_s[dropped] < 0.0) ++dropped;
   const auto to_count = [&](std::size_t beat) { return beat >= dropped ? beat - dropped : 0; };
-  const int offset = phrase_offset.value_or(static_cast<int>(to_count(e.phrase_offset_beats)));
+  std::size_t first_start = e.phrase_offset_beats;  // the first phrase start inside the motion
+  while (first_start < dropped) first_start += 8;
+  const int offset = phrase_offset.value_or(static_cast<int>(to_count(first_start)));
   result<count_grid> g = count_grid::from_beats(e.beat_times_s, frame_time_s, num_frames, phrase_length, offset);
-  if (!g || phrase_offset || phrase_length != 8 || e.shifts.empty()) return g;
-  std::vector<std::size_t> starts;
-  for (std::size_t b : e.phrase_start_beats) {
-    if (b < dropped) continue;
-    const std::size_t k = to_count(b);
-    if (k < g->size() && (starts.empty() || k > starts.back())) starts.push_back(k);
+  if (!g || phrase_offset || phrase_length != 8) return g;
+  // 8-count phrases from the first start, restarting at every confident shift.
+  std::vector<std::size_t> restarts = {static_cast<std::size_t>(offset)};
+  for (const phrase_shift& s : e.shifts) {
+    if (s.confidence < shift_min_confidence || s.beat_index < dropped) continue;
+    const std::size_t k = to_count(s.beat_index);
+    if (k > restarts.back() && k < g->size()) restarts.push_back(k);
   }
-  if (starts.empty()) return g;
+  if (restarts.size() == 1) return g;
+  std::vector<std::size_t> starts;
+  for (std::size_t r = 0; r < restarts.size(); ++r) {
+    const std::size_t end = r + 1 < restarts.size() ? restarts[r + 1] : g->size();
+    for (std::size_t k = restarts[r]; k < end; k += 8) starts.push_back(k);
+  }
   return g->with_phrase_starts(std::move(starts));
 }
 

@@ -11,6 +11,7 @@
 #include "dancecut/features/symmetry.h"
 #include "dancecut/features/weight_effort.h"
 #include "dancecut/analysis/detail/from_pass.h"
+#include "dancecut/core/format.h"
 
 namespace dancecut {
 
@@ -25,22 +26,26 @@ constexpr std::array<role, 15> k_feature_roles = {
 
 status feature_options::validate() const {
   auto bad = [](const std::string& what, double v, const std::string& expected) -> status {
-    return make_error(error_code::value, "feature option " + what + " = " + std::to_string(v) + ": expected " + expected);
+    return make_error(error_code::value, "feature option " + what + " = " + format_number(v) + ": expected " + expected);
   };
   if (!(symmetry_threshold_deg > 0.0) || symmetry_threshold_deg > 180.0)
     return bad("symmetry_threshold_deg", symmetry_threshold_deg, "a value in (0, 180] degrees");
   if (!(alpha_s >= 0.0) || !std::isfinite(alpha_s)) return bad("alpha_s", alpha_s, "a duration >= 0 s");
-  if (!(contact.landing_speed_leg_per_s > 0.0))
+  if (!(contact.landing_speed_leg_per_s > 0.0) || !std::isfinite(contact.landing_speed_leg_per_s))
     return bad("landing_speed_leg_per_s", contact.landing_speed_leg_per_s, "a speed > 0 leg lengths/s");
-  if (!(contact.takeoff_accel_leg_per_s2 > 0.0))
+  if (!(contact.takeoff_accel_leg_per_s2 > 0.0) || !std::isfinite(contact.takeoff_accel_leg_per_s2))
     return bad("takeoff_accel_leg_per_s2", contact.takeoff_accel_leg_per_s2, "> 0 leg lengths/s^2");
-  if (!(contact.lift_height_leg >= 0.0)) return bad("lift_height_leg", contact.lift_height_leg, ">= 0 leg lengths");
-  if (!(speed_smoothing_s >= 0.0)) return bad("speed_smoothing_s", speed_smoothing_s, ">= 0 s");
+  if (!(contact.lift_height_leg >= 0.0) || !std::isfinite(contact.lift_height_leg))
+    return bad("lift_height_leg", contact.lift_height_leg, ">= 0 leg lengths");
+  // Smoothing windows: at most a minute (a sigma of 1e9 s was a kernel of 4e10 frames).
+  if (!(speed_smoothing_s >= 0.0 && speed_smoothing_s <= 60.0))
+    return bad("speed_smoothing_s", speed_smoothing_s, "0 to 60 s");
   if (!(floor_percentile >= 0.0 && floor_percentile <= 100.0))
     return bad("floor_percentile", floor_percentile, "a percentile in [0, 100]");
-  if (!(effort_smoothing_s >= 0.0)) return bad("effort_smoothing_s", effort_smoothing_s, ">= 0 s");
-  if (!(effort_minima_half_window_s > 0.0))
-    return bad("effort_minima_half_window_s", effort_minima_half_window_s, "> 0 s");
+  if (!(effort_smoothing_s >= 0.0 && effort_smoothing_s <= 60.0))
+    return bad("effort_smoothing_s", effort_smoothing_s, "0 to 60 s");
+  if (!(effort_minima_half_window_s > 0.0 && effort_minima_half_window_s <= 60.0))
+    return bad("effort_minima_half_window_s", effort_minima_half_window_s, "over 0 up to 60 s");
   return ok_status();
 }
 

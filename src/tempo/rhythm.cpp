@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "dancecut/audio/audio_file.h"
+#include "dancecut/core/format.h"
 #include "dancecut/core/time.h"
 #include "dancecut/features/signal.h"
 #include "dancecut/audio/onset_strength.h"
@@ -1039,10 +1040,10 @@ result<rhythm_estimate> no_signals(const analysed_motion& am) {
 
 status rhythm_options::validate() const {
   auto bad = [](const std::string& what, double v, const std::string& expected) -> status {
-    return make_error(error_code::value, "rhythm option " + what + " = " + fmt("%g", v) + ": expected " + expected);
+    return make_error(error_code::value, "rhythm option " + what + " = " + format_number(v) + ": expected " + expected);
   };
   if (!(min_bpm > 0.0) || !std::isfinite(min_bpm)) return bad("min_bpm", min_bpm, "a tempo > 0 BPM");
-  if (!(max_bpm > min_bpm) || !std::isfinite(max_bpm)) return bad("max_bpm", max_bpm, fmt("a tempo > min_bpm (%g BPM)", min_bpm));
+  if (!(max_bpm > min_bpm) || !std::isfinite(max_bpm)) return bad("max_bpm", max_bpm, "a tempo > min_bpm (" + format_number(min_bpm) + " BPM)");
   if (!(prior_bpm > 0.0) || !std::isfinite(prior_bpm)) return bad("prior_bpm", prior_bpm, "a tempo > 0 BPM");
   if (!(prior_octaves > 0.0) || !std::isfinite(prior_octaves)) return bad("prior_octaves", prior_octaves, "a width > 0 octaves");
   if (!(tightness >= 0.0) || !std::isfinite(tightness)) return bad("tightness", tightness, "a weight >= 0");

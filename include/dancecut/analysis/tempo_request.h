@@ -33,6 +33,10 @@ struct tempo_request {
   std::optional<std::filesystem::path> audio_path;  // a song to estimate the beats from, with the motion
   double audio_offset_s = 0.0;                      // song time at capture time 0
   rhythm_options rhythm{};                          // the estimator's other options (known_* are set from bpm/start_s)
+  // An estimated 4-count shift moves the grid's phrases only from this confidence (0..1) on: on
+  // shift-free synthetic dances (bench/segment/est_vs_given.sh) spurious shifts of 0.19-0.21 cost
+  // up to 0.29 F1 against the given tempo (docs/tempo.md).
+  double shift_min_confidence = 0.5;
 
   // ok, or error_code::usage / value naming the option: phrase_length not 4 or 8, a beat file
   // with bpm, start_s or audio, bpm outside (0, 1000], start_s negative or not finite, a
@@ -50,12 +54,14 @@ struct resolved_tempo {
 };
 
 // The count grid of an estimate: its beats (those inside the motion; count 0 is the first kept)
-// and its phrases. With phrase_length 8 and no phrase_offset the estimate's phrase starts are the
-// grid's, 4-count shifts included (count_grid::with_phrase_starts); a given phrase_offset, or
-// phrases of 4, use the regular rule from that offset (default: the estimate's first phrase start).
-// Fails as count_grid::from_beats.
+// and its phrases. With phrase_length 8 and no phrase_offset, the 8-count phrases run from the
+// estimate's first phrase start and restart at each 4-count shift whose confidence reaches
+// `shift_min_confidence` (count_grid::with_phrase_starts); a given phrase_offset, or phrases of 4,
+// use the regular rule from that offset (default: the estimate's first phrase start). Fails as
+// count_grid::from_beats.
 result<count_grid> count_grid_from_estimate(const rhythm_estimate& e, double frame_time_s, std::size_t num_frames,
-                                            int phrase_length = 8, std::optional<int> phrase_offset = {});
+                                            int phrase_length = 8, std::optional<int> phrase_offset = {},
+                                            double shift_min_confidence = 0.5);
 
 // The grid for analysed motion `a` under `t` (see the file comment). Fails with error_code::usage
 // or value for a bad request (validate), error_code::missing for a motion of 0 frames, the beat

@@ -35,6 +35,7 @@ struct tempo_source {
   std::string beats_file;    // the --beats file, if any
   std::optional<double> tempo_confidence;   // estimators only, 0..1
   std::optional<double> phase_confidence;   // estimators only, 0..1
+  std::optional<double> shift_min_confidence;  // estimators only: a 4-count shift moves the phrases from this confidence
 };
 
 // Everything a report says about its input beyond the features.

@@ -42,6 +42,19 @@ TEST(count_grid_from_estimate, shifts_become_phrase_starts) {
   EXPECT_EQ(g->label(27), "4.8");
 }
 
+TEST(count_grid_from_estimate, an_unsure_shift_leaves_the_8_count_grid) {
+  rhythm_estimate e = shifted_estimate();
+  e.shifts.front().confidence = 0.2;  // under shift_min_confidence (0.5)
+  result<count_grid> g = count_grid_from_estimate(e, 0.025, 800);
+  ASSERT_TRUE(g);
+  EXPECT_TRUE(g->phrase_starts().empty());
+  EXPECT_TRUE(g->is_phrase_start(24));
+  EXPECT_FALSE(g->is_phrase_start(20));
+  result<count_grid> all = count_grid_from_estimate(e, 0.025, 800, 8, {}, 0.0);  // every shift counts
+  ASSERT_TRUE(all);
+  EXPECT_TRUE(all->is_phrase_start(20));
+}
+
 TEST(count_grid_from_estimate, a_given_offset_or_4_count_phrases_keep_the_regular_rule) {
   const rhythm_estimate e = shifted_estimate();
   result<count_grid> g = count_grid_from_estimate(e, 0.025, 800, 8, 2);
