@@ -5,6 +5,19 @@
 #include <cmath>
 
 namespace dancecut {
+namespace {
+
+// exp(-x^2 / 2) at x = k / sigma for k = -radius..radius.
+std::vector<double> gaussian_kernel(std::ptrdiff_t radius, double sigma_samples) {
+  std::vector<double> kernel(static_cast<std::size_t>(2 * radius + 1));
+  for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
+    const double x = static_cast<double>(k) / sigma_samples;
+    kernel[static_cast<std::size_t>(k + radius)] = std::exp(-0.5 * x * x);
+  }
+  return kernel;
+}
+
+}  // namespace
 
 void gaussian_smooth(std::span<const double> in, double sigma_samples, std::span<double> out) {
   assert(in.size() == out.size());
@@ -15,11 +28,7 @@ void gaussian_smooth(std::span<const double> in, double sigma_samples, std::span
   }
   // A kernel wider than the signal adds nothing: its size is bounded by the signal's, whatever sigma.
   const auto radius = static_cast<std::ptrdiff_t>(std::min(std::ceil(3.0 * sigma_samples), static_cast<double>(n)));
-  std::vector<double> kernel(static_cast<std::size_t>(2 * radius + 1));
-  for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
-    const double x = static_cast<double>(k) / sigma_samples;
-    kernel[static_cast<std::size_t>(k + radius)] = std::exp(-0.5 * x * x);
-  }
+  const std::vector<double> kernel = gaussian_kernel(radius, sigma_samples);
   const auto sn = static_cast<std::ptrdiff_t>(n);
   for (std::ptrdiff_t i = 0; i < sn; ++i) {
     const std::ptrdiff_t lo = std::max<std::ptrdiff_t>(0, i - radius);
@@ -43,11 +52,7 @@ void gaussian_smooth_circular(std::span<const double> in, double sigma_samples, 
   }
   const auto radius = static_cast<std::ptrdiff_t>(std::ceil(3.0 * sigma_samples));
   const auto sn = static_cast<std::ptrdiff_t>(n);
-  std::vector<double> kernel(static_cast<std::size_t>(2 * radius + 1));
-  for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
-    const double x = static_cast<double>(k) / sigma_samples;
-    kernel[static_cast<std::size_t>(k + radius)] = std::exp(-0.5 * x * x);
-  }
+  const std::vector<double> kernel = gaussian_kernel(radius, sigma_samples);
   for (std::ptrdiff_t i = 0; i < sn; ++i) {
     double sum = 0.0, weight = 0.0;
     for (std::ptrdiff_t k = -radius; k <= radius; ++k) {

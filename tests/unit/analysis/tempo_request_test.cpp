@@ -121,15 +121,25 @@ TEST(tempo_request, validate_names_the_option) {
   EXPECT_TRUE(tempo_request{}.estimates());
 }
 
-TEST(resolve_tempo, an_unreadable_beat_file_is_an_error) {
+synth_options short_dance_options() {
   synth_options so;
   so.choreography.num_phrases = 2;
+  return so;
+}
+
+// A synthetic dance analysed for its features only (no tempo signals).
+result<analysed_motion> analysed_without_signals(const synth_options& so) {
   result<synth_dance> d = synthesize_dance(so);
-  ASSERT_TRUE(d);
+  if (!d) return d.error();
   analysis_options ao;
   ao.want_tempo_signals = false;
-  result<analysed_motion> a = analyse_motion(d->dance, ao);
-  ASSERT_TRUE(a);
+  return analyse_motion(d->dance, ao);
+}
+
+TEST(resolve_tempo, an_unreadable_beat_file_is_an_error) {
+  const synth_options so = short_dance_options();
+  result<analysed_motion> a = analysed_without_signals(so);
+  ASSERT_TRUE(a) << a.error().message;
   tempo_request t;
   t.beats_path = std::filesystem::temp_directory_path() / "dancecut_no_such_beats_file.txt";
   result<resolved_tempo> r = resolve_tempo(*a, t);
@@ -139,14 +149,9 @@ TEST(resolve_tempo, an_unreadable_beat_file_is_an_error) {
 }
 
 TEST(resolve_tempo, given_tempo_needs_no_signals_and_estimating_without_them_fails) {
-  synth_options so;
-  so.choreography.num_phrases = 2;
-  result<synth_dance> d = synthesize_dance(so);
-  ASSERT_TRUE(d);
-  analysis_options ao;
-  ao.want_tempo_signals = false;
-  result<analysed_motion> a = analyse_motion(d->dance, ao);
-  ASSERT_TRUE(a);
+  const synth_options so = short_dance_options();
+  result<analysed_motion> a = analysed_without_signals(so);
+  ASSERT_TRUE(a) << a.error().message;
   tempo_request t;
   t.bpm = so.bpm;
   t.start_s = so.start_s;
