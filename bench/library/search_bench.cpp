@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -20,6 +21,12 @@
 using namespace dancecut;
 
 namespace {
+
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
+}
 
 double rss_mb() {
   std::ifstream in("/proc/self/statm");
@@ -79,21 +86,26 @@ int main(int argc, char** argv) {
     return refine_data{u.pose, u.left_feet, u.right_feet};
   };
   for (int mirror = 0; mirror < 2; ++mirror) {
-    std::vector<double> ms;
+    std::vector<double> ms, cpu;
     for (int q = 0; q < queries; ++q) {
       search_filters f;
       f.limit = 10;
       f.mirror = mirror != 0;
+      const double c0 = thread_cpu_ms();
       const auto t0 = std::chrono::steady_clock::now();
       const std::vector<search_hit> hits =
           index.search(pool[static_cast<std::size_t>(q * 37) % pool.size()], f, poses);
       const auto t1 = std::chrono::steady_clock::now();
       if (hits.size() != 10) return 1;
       ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+      cpu.push_back(thread_cpu_ms() - c0);
     }
     std::sort(ms.begin(), ms.end());
-    std::printf("units %zu  mirror %s  query median %.1f ms  max %.1f ms  (%d queries)\n", n,
-                mirror ? "on " : "off", ms[ms.size() / 2], ms.back(), queries);
+    std::sort(cpu.begin(), cpu.end());
+    // Wall time counts the time other processes hold the core; the thread's CPU time does not.
+    std::printf(
+        "units %zu  mirror %s  wall median %.1f ms (max %.1f), CPU median %.1f ms (max %.1f), %d queries\n",
+        n, mirror ? "on " : "off", ms[ms.size() / 2], ms.back(), cpu[cpu.size() / 2], cpu.back(), queries);
   }
   std::printf("index %.1f MB (%.0f bytes per unit), resident memory growth %.1f MB\n",
               static_cast<double>(index.memory_bytes()) / 1e6,

@@ -13,22 +13,37 @@ namespace dancecut {
 
 namespace {
 
-// Squared distance over one key: eight independent partial sums, so the compiler vectorises
-// the loop without reassociating a single sum.
-float key_distance2(const float* a, const float* b) {
-  static_assert(k_key_floats % 8 == 0);
-  float acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-  for (std::size_t i = 0; i < k_key_floats; i += 8) {
-    for (std::size_t k = 0; k < 8; ++k) {
-      const float d = a[i + k] - b[i + k];
+// Keys are held as int8 in steps of 1/64 leg length (+-1.98 legs: the wrists and toes stay within
+// 1.6 leg lengths of the hips): a quarter of the memory traffic of float32, the scan's bottleneck.
+// The error (1/128 leg, about 7 mm on a 90 cm leg) only matters for the order of the candidates,
+// which the refine stage re-ranks on the float32 trajectories.
+constexpr float k_key_step = 1.0f / 64.0f;
+
+void quantise(std::span<const float> key, std::int8_t* out) {
+  for (std::size_t i = 0; i < k_key_floats; ++i) {
+    const float v = i < key.size() ? std::round(key[i] / k_key_step) : 0.0f;
+    out[i] = static_cast<std::int8_t>(std::clamp(v, -127.0f, 127.0f));
+  }
+}
+
+// Squared distance over one key in key steps; eight independent partial sums, so the compiler
+// vectorises the loop.
+std::int32_t key_distance2(const std::int8_t* a, const std::int8_t* b) {
+  static_assert(k_key_floats % 16 == 0);
+  std::int32_t acc[16] = {};
+  for (std::size_t i = 0; i < k_key_floats; i += 16) {
+    for (std::size_t k = 0; k < 16; ++k) {
+      const std::int32_t d = static_cast<std::int32_t>(a[i + k]) - static_cast<std::int32_t>(b[i + k]);
       acc[k] += d * d;
     }
   }
-  return ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+  std::int32_t t = 0;
+  for (std::int32_t v : acc) t += v;
+  return t;
 }
 
 struct candidate {
-  float d2;
+  std::int32_t d2;
   std::size_t row;
   bool mirrored;
 };
@@ -148,14 +163,15 @@ void unit_index::add(std::int64_t segment_id, std::int64_t take_id, int counts, 
 
 std::size_t unit_index::memory_bytes() const {
   return ids_.capacity() * 8 + takes_.capacity() * 8 + counts_.capacity() * 2 +
-         (symmetric_.capacity() + steps_.capacity() + travel_.capacity() + keys_.capacity()) * 4;
+         (symmetric_.capacity() + steps_.capacity() + travel_.capacity()) * 4 + keys_.capacity();
 }
 
 std::vector<search_hit> unit_index::search(const unit_descriptor& query, const search_filters& f,
                                            const pose_source& poses) const {
-  const std::vector<float> qkey = search_key(query.pose, query.counts);
   const std::vector<float> qpose_m = f.mirror ? mirror_pose(query.pose) : std::vector<float>();
-  const std::vector<float> qkey_m = f.mirror ? search_key(qpose_m, query.counts) : std::vector<float>();
+  std::int8_t qkey[k_key_floats], qkey_m[k_key_floats];
+  quantise(search_key(query.pose, query.counts), qkey);
+  quantise(f.mirror ? search_key(qpose_m, query.counts) : std::vector<float>(), qkey_m);
   const int want_counts = f.counts ? *f.counts : query.counts;
   const std::size_t keep = std::max(f.limit, poses ? std::max(f.refine, f.limit) : f.limit);
   std::vector<candidate> heap;
@@ -172,10 +188,10 @@ std::vector<search_hit> unit_index::search(const unit_descriptor& query, const s
     if (steps_[r] < steps_lo || steps_[r] > steps_hi || travel_[r] < travel_lo || travel_[r] > travel_hi)
       continue;
     if (ids_[r] == f.exclude_segment || (f.exclude_take != 0 && takes_[r] == f.exclude_take)) continue;
-    const float* k = &keys_[r * k_key_floats];
-    candidate c{key_distance2(qkey.data(), k), r, false};
+    const std::int8_t* k = &keys_[r * k_key_floats];
+    candidate c{key_distance2(qkey, k), r, false};
     if (f.mirror) {
-      const float dm = key_distance2(qkey_m.data(), k);
+      const std::int32_t dm = key_distance2(qkey_m, k);
       if (dm < c.d2) c = {dm, r, true};
     }
     if (heap.size() < keep) {
@@ -195,7 +211,7 @@ std::vector<search_hit> unit_index::search(const unit_descriptor& query, const s
     h.segment_id = ids_[c.row];
     h.take_id = takes_[c.row];
     h.counts = counts_[c.row];
-    h.distance = std::sqrt(static_cast<double>(c.d2) / key_points);
+    h.distance = std::sqrt(static_cast<double>(c.d2) / key_points) * static_cast<double>(k_key_step);
     h.mirrored = c.mirrored;
     if (poses && h.counts == query.counts) {
       const refine_data p = poses(h.segment_id);

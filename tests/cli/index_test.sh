@@ -173,4 +173,12 @@ read -r sf ef <<< "$(q "$F" "SELECT start_frame, end_frame FROM segments WHERE i
 expect_exit 0 "$DC" library export --db "$F" --segment "$seg" -o "$TMP/unit.bvh" \
   && [ "$("$DC" info --json "$TMP/unit.bvh" | python3 -c 'import json,sys; print(json.load(sys.stdin)["frames"])')" = $((ef - sf + 1)) ] \
   && pass "export writes the unit's frames as BVH" || fail "export"
+# The exported unit as a --like query (its count 0 is its first frame) finds itself first.
+expect_exit 0 "$DC" search --db "$F" --like "$TMP/unit.bvh" --bpm 120 --start 0 --limit 3 --format json \
+  && python3 -c "
+import json; j=json.load(open('$TMP/out')); r=j['results']
+assert j['query_counts']==4 and r[0]['segment']==$seg and r[0]['distance']<0.05, r[:2]" \
+  && pass "search --like an exported unit finds that unit first" || fail "--like: $(head -c 600 "$TMP/out") $(head -c 300 "$TMP/err")"
+expect_exit 0 "$DC" search --db "$F" --segment "$seg" --limit 2 --format text
+grep -q "^  1\. segment" "$TMP/out" && pass "text output ranks the units" || fail "text: $(head -3 "$TMP/out")"
 finish

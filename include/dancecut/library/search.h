@@ -6,7 +6,7 @@
 //   auto hits = index->search(query_descriptor, f, pose_lookup(*db));
 //
 // Two stages. The scan compares the query's search key (search_key(): the wrists and toes at 8
-// fractions of the unit, 96 floats) with every unit passing the filters, keeping the best
+// fractions of the unit, 96 values, held as int8) with every unit passing the filters, keeping the best
 // `refine` candidates; those are then ranked by the whole pose trajectory (every point at 4
 // samples per count) plus k_foot_weight_leg x foot_distance when they have the query's number of
 // counts. Pose distances are root mean square differences in leg lengths. With `mirror`, each unit is
@@ -72,7 +72,8 @@ inline constexpr double k_foot_weight_leg = 0.5;
 double foot_distance(std::string_view left_a, std::string_view right_a, std::string_view left_b,
                      std::string_view right_b);
 
-// The search keys and filter columns of every unit, in memory: 96 floats plus 32 bytes per unit.
+// The search keys and filter columns of every unit, in memory: 126 bytes per unit (the key as
+// 96 int8 values in steps of 1/64 leg length, ids and filter columns).
 class unit_index {
  public:
   // Every unit of the library.
@@ -94,7 +95,7 @@ class unit_index {
   std::vector<std::int64_t> ids_, takes_;
   std::vector<std::int16_t> counts_;
   std::vector<float> symmetric_, steps_, travel_;
-  std::vector<float> keys_;  // size() * k_key_floats
+  std::vector<std::int8_t> keys_;  // size() * k_key_floats, in steps of 1/64 leg length
 };
 
 // RMS distance between two pose arrays of equal length (leg lengths); infinity when they differ in length.
