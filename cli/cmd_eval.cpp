@@ -5,15 +5,15 @@
 //   dancecut eval FILE.bvh --truth TRUTH --bpm B --start S --method all   run the methods and score them
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <memory>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "common.h"
 #include "dancecut/bvh/reader.h"
+#include "dancecut/core/format.h"
+#include "dancecut/core/input_file.h"
 #include "dancecut/eval/evaluate.h"
 #include "dancecut/eval/truth.h"
 #include "dancecut/features/feature_set.h"
@@ -60,7 +60,9 @@ bool looks_like_bvh(const std::string& path) {
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ends_with(lower, ".bvh")) return true;
   if (ends_with(lower, ".json")) return false;
-  std::ifstream in(path);
+  // Only the first word is needed, but a folder or a missing file must fail here with its message.
+  const std::string text = unwrap(read_input_file(path, "a BVH file or a prediction JSON file"));
+  std::istringstream in(text);
   std::string word;
   in >> word;
   return word == "HIERARCHY" || word == "\xEF\xBB\xBFHIERARCHY";
@@ -96,13 +98,7 @@ std::vector<truth_level> levels_for(const truth_file& t, const std::string& leve
   return {*l};
 }
 
-std::string fixed(double v, int decimals) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(decimals);
-  s << v;
-  return s.str();
-}
+std::string fixed(double v, int decimals) { return format_fixed(v, decimals); }
 
 error json_error(const std::string& path, const std::string& what) {
   error e = make_error(error_code::syntax, what);
@@ -118,15 +114,11 @@ struct prediction_file {
 };
 
 prediction_file read_prediction(const std::string& path, const tempo_options& tempo) {
-  std::ifstream in(path);
-  if (!in) {
-    error e = make_error(error_code::io, "cannot open the prediction file for reading");
-    e.file = path;
-    die(e);
-  }
+  const std::string text =
+      unwrap(read_input_file(path, "a prediction file (the output of dancecut segment --format json)"));
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& ex) {
     die(json_error(path, std::string("not valid JSON (") + ex.what() + "); expected the output of dancecut segment --format json"));
   }
@@ -150,12 +142,12 @@ prediction_file read_prediction(const std::string& path, const tempo_options& te
   const auto& t = j.contains("tempo") && j["tempo"].is_object() ? j["tempo"] : nlohmann::json::object();
   const auto& input = j.contains("input") && j["input"].is_object() ? j["input"] : nlohmann::json::object();
   std::size_t counts = t.contains("counts") && t["counts"].is_number_unsigned() ? t["counts"].get<std::size_t>() : 0;
-  if (!tempo.beats_path.empty() || (tempo.bpm > 0.0 && tempo.start_s >= 0.0)) {
+  if (!tempo.beats_path.empty() || tempo.manual_grid()) {
     const double ft = input.value("frame_time_s", 0.0);
     const std::size_t frames = input.value("frames", std::size_t{0});
     if (ft <= 0.0 || frames == 0) die(json_error(path, "no input.frames / input.frame_time_s to build the --bpm/--beats grid on"));
     const count_grid g = tempo.beats_path.empty()
-                             ? unwrap(count_grid::from_tempo(tempo.bpm, tempo.start_s, ft, frames, tempo.phrase))
+                             ? unwrap(count_grid::from_tempo(*tempo.bpm, *tempo.start_s, ft, frames, tempo.phrase))
                              : unwrap(count_grid::from_beats(unwrap(read_beat_file(tempo.beats_path)), ft, frames, tempo.phrase));
     p.grid.times_s = g.times_s();
     p.grid.bpm = g.bpm();
