@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dancecut/core/format.h"
+
 namespace dancecut {
 
 namespace {
@@ -20,11 +22,7 @@ std::string join_cues(std::uint32_t cues, const char* sep) {
 }
 
 // v with `decimals` digits after the point.
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
-  return std::string(buf, r.ptr);
-}
+std::string fixed(double v, int decimals) { return format_fixed(v, decimals); }
 
 nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation& s) {
   const feature_options& fo = f.options;
@@ -65,6 +63,16 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
 
 }  // namespace
 
+std::string_view tempo_kind_name(tempo_kind k) {
+  switch (k) {
+    case tempo_kind::manual: return "manual";
+    case tempo_kind::beats: return "beats";
+    case tempo_kind::estimated: return "estimated";
+    case tempo_kind::estimated_audio: return "estimated_audio";
+  }
+  return "manual";
+}
+
 std::string segmentation_parameters_json(const feature_set& f, const segmentation& s) {
   return parameters_json(f, s).dump();
 }
@@ -82,9 +90,9 @@ void write_segmentation_text(std::ostream& out, const segmentation& s, const fea
   std::size_t i = 0;
   for (const segment_span& sp : s.segments) {
     char line[256];
-    std::snprintf(line, sizeof line, "%6zu  %4zu-%-4zu  %6s-%-6s  %5lld-%-6lld  %8.3f-%-8.3f  %s\n", ++i,
+    std::snprintf(line, sizeof line, "%6zu  %4zu-%-4zu  %6s-%-6s  %5lld-%-6lld  %8s-%-8s  %s\n", ++i,
                   sp.start_count, sp.end_count, g.label(sp.start_count).c_str(), g.label(sp.end_count).c_str(),
-                  static_cast<long long>(sp.start_frame), static_cast<long long>(sp.end_frame), sp.start_s, sp.end_s,
+                  static_cast<long long>(sp.start_frame), static_cast<long long>(sp.end_frame), fixed(sp.start_s, 3).c_str(), fixed(sp.end_s, 3).c_str(),
                   join_cues(sp.cues, "+").c_str());
     out << line;
   }
@@ -108,7 +116,7 @@ void write_segmentation_json(std::ostream& out, const segmentation& s, const fea
       {"unit_guess", f.body.unit_guess},
   };
   nlohmann::ordered_json tempo = {
-      {"source", ctx.tempo.kind},
+      {"source", std::string(tempo_kind_name(ctx.tempo.kind))},
       {"description", ctx.tempo.description},
       {"bpm", ctx.tempo.bpm},
       {"start_s", g.time_s(0)},
@@ -117,9 +125,11 @@ void write_segmentation_json(std::ostream& out, const segmentation& s, const fea
       {"phrase_length", g.phrase_length()},
       {"phrase_offset", g.phrase_offset()},
   };
+  if (!g.phrase_starts().empty()) tempo["phrase_starts"] = g.phrase_starts();  // 4-count shifts: explicit starts
   if (!ctx.tempo.beats_file.empty()) tempo["beats_file"] = ctx.tempo.beats_file;
   if (ctx.tempo.tempo_confidence) tempo["tempo_confidence"] = *ctx.tempo.tempo_confidence;
   if (ctx.tempo.phase_confidence) tempo["phase_confidence"] = *ctx.tempo.phase_confidence;
+  if (ctx.tempo.shift_min_confidence) tempo["shift_min_confidence"] = *ctx.tempo.shift_min_confidence;
   j["tempo"] = tempo;
   j["method"] = std::string(method_name(s.which));
   j["parameters"] = parameters_json(f, s);
