@@ -10,7 +10,6 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -20,6 +19,7 @@
 #include <thread>
 
 #include "common.h"
+#include "dancecut/core/input_file.h"
 #include "dancecut/library/library_db.h"
 #include "library_pipeline.h"
 #include "tempo_options.h"
@@ -129,8 +129,7 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 // lexically normal path (relative paths are relative to the manifest's folder).
 std::map<std::string, tempo_options> read_manifest(const std::string& file, const tempo_options& base) {
   std::map<std::string, tempo_options> out;
-  std::ifstream in(file);
-  if (!in) die(make_error(error_code::io, file + ": cannot read the manifest"));
+  std::istringstream in(unwrap(read_input_file(file, "a manifest (CSV: path and tempo options per take)")));
   const fs::path dir = fs::path(file).parent_path();
   std::string line;
   std::vector<std::string> header;

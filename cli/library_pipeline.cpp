@@ -8,6 +8,7 @@
 
 #include "common.h"
 #include "dancecut/bvh/reader.h"
+#include "dancecut/core/input_file.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/report.h"
 #include "dancecut/segment/segmentation.h"
@@ -50,15 +51,8 @@ analysis analyse(const std::string& path, const std::string& bytes, const take_o
 }  // namespace
 
 std::string read_whole_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes;
-  if (in) bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (!in && !in.eof()) {
-    error e = make_error(error_code::io, "cannot read the file");
-    e.file = path;
-    die(std::move(e));
-  }
-  return bytes;
+  // Through the one input opener: a folder is said, and the file is an input no output may replace.
+  return unwrap(read_input_file(path, "a BVH file"));
 }
 
 std::string take_parameters_json(const take_options& o) {
