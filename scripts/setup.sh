@@ -24,6 +24,7 @@ packages=(
   libsqlite3-dev sqlite3                       # the unit library (dancecut index) and its shell
   libassimp-dev                                # test-only: outside check that clips load elsewhere
   clang libclang-rt-14-dev                     # libFuzzer harness
+  clang-format                                 # .ci/run's format check (.ci/format-checked.txt)
   chromium                                     # headless browser test of the viewer
   sox                                          # test audio rendering cross-check
   python3 python3-numpy                        # the Python example and its test
