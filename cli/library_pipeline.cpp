@@ -132,7 +132,7 @@ analysed_take analyse_take(const std::string& path, const std::string& bytes, co
     t.unit_guess = a.features.body.unit_guess;
     t.up_axis = axis_name(a.features.body.up);
     t.bpm = a.tempo.source.bpm;
-    t.tempo_source = a.tempo.source.kind;
+    t.tempo_source = std::string(tempo_kind_name(a.tempo.source.kind));
     t.tempo_description = a.tempo.source.description;
     t.tempo_confidence = a.tempo.source.tempo_confidence;
     t.phase_confidence = a.tempo.source.phase_confidence;
