@@ -22,10 +22,10 @@ struct features_cli {
 };
 
 void run_features(const features_cli& o) {
-  motion m = unwrap(read_bvh_file(o.path));
+  motion m = read_motion(o.path);
   joint_mapping mapping_storage;
   const joint_mapping* mapping = load_mapping(o.analysis, mapping_storage);
-  const body_roles roles = find_body_roles(m.skeleton, mapping);
+  const body_roles roles = find_body_roles(m, mapping);
   const feature_set f = unwrap(extract_features(m, o.analysis.features, &roles));
   // Counts are optional here: only when the user gives a tempo.
   std::optional<resolved_tempo> tempo;

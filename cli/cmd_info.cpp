@@ -1,14 +1,17 @@
 // dancecut info FILE.bvh [--json]: what a motion file holds.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "common.h"
 #include "dancecut/bvh/reader.h"
 #include "dancecut/skeleton/body.h"
+#include "dancecut/skeleton/motion_check.h"
 
 namespace dancecut::cli {
 
@@ -32,9 +35,32 @@ void run_info(const info_options& o) {
   joint_mapping mapping;
   if (!o.joints.empty()) mapping = unwrap(read_joint_mapping(o.joints));
   const skeleton& s = m.skeleton;
-  const body_roles roles = find_body_roles(s, o.joints.empty() ? nullptr : &mapping);
-  const body_measures body = measure_body(m, roles);
+  const body_roles roles = find_body_roles(m, o.joints.empty() ? nullptr : &mapping);
   const reference_pose ref = detect_reference_pose(m);
+  // What the header and channels claim, and what the analysis assumes (skeleton/motion_check.h).
+  const double header_fps = apply_fps_override(m);
+  const channel_report channels = inspect_channels(m, measure_body(m, roles).height);
+  pin_world_position_channels(m, channels);
+  const body_measures body = measure_body(m, roles);
+  const frame_rate_check rate = check_frame_rate(m, roles, body);
+  std::vector<std::string> assumptions = channels.assumptions;
+  {
+    std::ifstream raw(o.path, std::ios::binary);
+    std::string head(65536, '\0');
+    raw.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(raw.gcount()));
+    if (head.find("\r\n") != std::string::npos)
+      assumptions.emplace_back("CRLF line endings: read as line breaks");
+  }
+  if (body.up != axis::y || body.unit_guess != "cm") {
+    std::ostringstream a;
+    a << std::fixed << std::setprecision(2) << "up axis " << axis_name(body.up) << " and unit "
+      << body.unit_guess << " guessed from the body (height " << body.height << " file units";
+    if (body.unit_to_m > 0) a << " = " << body.height * body.unit_to_m << " m";
+    a << "); every threshold is in body units (leg lengths, body heights), so neither changes the analysis";
+    assumptions.push_back(a.str());
+  }
+  if (rate.suspicious) std::cerr << "dancecut: warning: " << o.path << ": " << rate.message << "\n";
 
   std::size_t end_sites = 0;
   for (auto e : s.end_site) end_sites += e;
@@ -48,32 +74,71 @@ void run_info(const info_options& o) {
     j["points"] = s.num_points();
     j["channels"] = s.num_channels();
     j["frames"] = m.num_frames;
+    j["frame_rate"] = {{"source", header_fps > 0.0 ? "--fps" : "header"},
+                       {"header_fps", header_fps > 0.0 ? header_fps : m.fps()},
+                       {"measured", rate.measured},
+                       {"foot_speed_p95_body_heights_per_s", rate.foot_p95_bh_per_s},
+                       {"hips_speed_p95_body_heights_per_s", rate.hips_p95_bh_per_s},
+                       {"limit_body_heights_per_s", rate.limit_bh_per_s},
+                       {"suspicious", rate.suspicious},
+                       {"likely_fps", rate.suspicious ? nlohmann::ordered_json(rate.likely_fps)
+                                                      : nlohmann::ordered_json(nullptr)},
+                       {"warning", rate.message}};
+    nlohmann::ordered_json pj = nlohmann::ordered_json::array();
+    for (const auto& pc : channels.position_joints) {
+      pj.push_back({{"joint", s.names[static_cast<std::size_t>(pc.point)]},
+                    {"holds", std::string(position_channels_name(pc.kind))},
+                    {"median_offset_deviation", pc.deviation}});
+    }
+    j["position_channels"] = pj;
+    j["assumptions"] = assumptions;
     j["frame_time_s"] = m.frame_time_s;
     j["fps"] = m.fps();
     j["duration_s"] = m.duration_s();
     std::size_t roots = 0;
     for (auto p : s.parents) roots += p < 0 ? 1u : 0u;
     j["roots"] = roots;
-    j["body"] = {{"height", body.height}, {"leg_length", body.leg_length}, {"unit_guess", body.unit_guess},
-                 {"unit_to_m", body.unit_to_m}, {"height_m", body.height * body.unit_to_m}, {"up_axis", axis_name(body.up)},
+    j["body"] = {{"height", body.height},
+                 {"leg_length", body.leg_length},
+                 {"unit_guess", body.unit_guess},
+                 {"unit_to_m", body.unit_to_m},
+                 {"height_m", body.height * body.unit_to_m},
+                 {"up_axis", axis_name(body.up)},
                  {"measured_on", body.from_rest_pose ? "rest_pose" : "motion"}};
     nlohmann::ordered_json r = nlohmann::ordered_json::object();
     std::vector<std::string> missing;
     for (std::size_t i = 0; i < k_num_roles; ++i) {
       const int p = roles.point[i];
       const auto name = std::string(role_name(static_cast<role>(i)));
-      if (p >= 0) r[name] = s.names[static_cast<std::size_t>(p)];
-      else missing.push_back(name);
+      if (p >= 0)
+        r[name] = s.names[static_cast<std::size_t>(p)];
+      else
+        missing.push_back(name);
     }
     j["roles"] = r;
     j["roles_missing"] = missing;
-    j["role_convention"] = roles.convention;
-    j["reference_pose"] = {{"present", ref.present}, {"frame", ref.present ? nlohmann::ordered_json(ref.frame) : nlohmann::ordered_json(nullptr)},
-                           {"reason", ref.reason}};
+    j["role_convention"] = std::string(convention_name(roles.convention));
+    nlohmann::ordered_json how = nlohmann::ordered_json::object();
+    for (std::size_t i = 0; i < k_num_roles; ++i) {
+      if (roles.point[i] < 0) continue;
+      how[std::string(role_name(static_cast<role>(i)))] = {
+          {"source", std::string(role_source_name(roles.source[i]))},
+          {"confidence", std::round(roles.confidence[i] * 100.0) / 100.0}};
+    }
+    j["roles_found"] = how;
+    j["structure"] = {{"humanoid", roles.humanoid},
+                      {"judged_on", roles.structure_from_motion ? "motion" : "rest_pose"},
+                      {"sides_from_geometry", roles.sides_from_geometry},
+                      {"note", roles.structure_note}};
+    j["reference_pose"] = {
+        {"present", ref.present},
+        {"frame", ref.present ? nlohmann::ordered_json(ref.frame) : nlohmann::ordered_json(nullptr)},
+        {"reason", ref.reason}};
     nlohmann::ordered_json pts = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < s.num_points(); ++i) {
       nlohmann::ordered_json c = nlohmann::ordered_json::array();
-      for (std::size_t k = 0; k < s.channel_count[i]; ++k) c.push_back(std::string(channel_name(s.channels[s.channel_begin[i] + k])));
+      for (std::size_t k = 0; k < s.channel_count[i]; ++k)
+        c.push_back(std::string(channel_name(s.channels[s.channel_begin[i] + k])));
       const auto& off = s.offsets[i];
       pts.push_back({{"name", s.names[i]},
                      {"parent", s.parents[i]},
@@ -88,24 +153,66 @@ void run_info(const info_options& o) {
   std::ostringstream out;
   out << std::fixed;
   out << o.path << "\n";
-  out << "  joints        " << s.num_joints() << " (+ " << end_sites << " End Sites = " << s.num_points() << " points)\n";
+  out << "  joints        " << s.num_joints() << " (+ " << end_sites << " End Sites = " << s.num_points()
+      << " points)\n";
   out << "  channels      " << s.num_channels() << " per frame\n";
   out << "  frames        " << m.num_frames << " at " << std::setprecision(6) << m.frame_time_s << " s ("
       << std::setprecision(3) << m.fps() << " fps), " << std::setprecision(2) << m.duration_s() << " s\n";
   out << "  body          height " << std::setprecision(2) << body.height << " " << body.unit_guess;
   if (body.unit_to_m > 0) out << " (" << std::setprecision(2) << body.height * body.unit_to_m << " m)";
   out << ", leg length " << std::setprecision(2) << body.leg_length << ", up axis " << axis_name(body.up)
-      << (body.from_rest_pose ? "" : " (measured on the motion: the rest pose is not a standing body)") << "\n";
-  out << "  roles         " << roles.convention << " names:";
+      << (body.from_rest_pose ? "" : " (measured on the motion: the rest pose is not a standing body)")
+      << "\n";
+  out << "  roles         " << convention_name(roles.convention) << ":";
   std::string missing;
   for (std::size_t i = 0; i < k_num_roles; ++i) {
     const int p = roles.point[i];
-    if (p >= 0) out << " " << role_name(static_cast<role>(i)) << "=" << s.names[static_cast<std::size_t>(p)];
-    else missing += " " + std::string(role_name(static_cast<role>(i)));
+    if (p >= 0)
+      out << " " << role_name(static_cast<role>(i)) << "=" << s.names[static_cast<std::size_t>(p)];
+    else
+      missing += " " + std::string(role_name(static_cast<role>(i)));
   }
   out << "\n";
+  // How each role was found, grouped: "name table 1.00: hips chest ...; structure 0.85: ...".
+  out << "  found by     ";
+  std::string groups;
+  for (role_source src : {role_source::mapping, role_source::name_table, role_source::structure}) {
+    std::string names;
+    double lo = 1.0;
+    for (std::size_t i = 0; i < k_num_roles; ++i) {
+      if (roles.point[i] < 0 || roles.source[i] != src) continue;
+      names += " " + std::string(role_name(static_cast<role>(i)));
+      lo = std::min(lo, roles.confidence[i]);
+    }
+    if (names.empty()) continue;
+    std::ostringstream g;
+    g << std::fixed << std::setprecision(2) << (groups.empty() ? " " : "; ") << role_source_name(src)
+      << " (confidence >= " << lo << "):" << names;
+    groups += g.str();
+  }
+  out << (groups.empty() ? " nothing" : groups) << "\n";
+  out << "  structure     " << (roles.humanoid ? "humanoid: " : "not humanoid: ") << roles.structure_note
+      << (roles.structure_from_motion ? " (judged on the motion's poses: the rest pose is no standing body)"
+                                      : "")
+      << "\n";
+  if (!roles.humanoid && !missing.empty()) {
+    out << "  note          this skeleton does not look humanoid to the structure finder and its names are "
+           "not in the tables;\n"
+           "                map the roles with --joints FILE.json (see docs/conventions.md)\n";
+  }
   if (!missing.empty()) out << "  missing roles" << missing << " (map them with --joints FILE.json)\n";
-  out << "  reference     " << (ref.present ? "frame 0 is a reference pose: " : "none: ") << ref.reason << "\n";
+  if (header_fps > 0.0)
+    out << "  frame rate    " << std::setprecision(3) << m.fps() << " fps from --fps (header " << header_fps
+        << ")\n";
+  if (rate.measured) {
+    out << "  speeds        feet " << std::setprecision(2) << rate.foot_p95_bh_per_s << ", hips "
+        << rate.hips_p95_bh_per_s << " body heights/s (95th percentile; feet above " << rate.limit_bh_per_s
+        << " mean a wrong frame rate)\n";
+  }
+  if (rate.suspicious) out << "  WARNING       " << rate.message << "\n";
+  for (const auto& a : assumptions) out << "  assumes       " << a << "\n";
+  out << "  reference     " << (ref.present ? "frame 0 is a reference pose: " : "none: ") << ref.reason
+      << "\n";
   out << "  read in       " << std::setprecision(3) << read_s * 1000.0 << " ms\n";
   std::cout << out.str();
 }
@@ -114,11 +221,13 @@ void run_info(const info_options& o) {
 
 void register_info(CLI::App& app) {
   auto o = std::make_shared<info_options>();
-  auto* sub = app.add_subcommand("info", "Show what a BVH file holds: joints, channels, frames, body size, roles");
+  auto* sub =
+      app.add_subcommand("info", "Show what a BVH file holds: joints, channels, frames, body size, roles");
   sub->add_option("file", o->path, "BVH file")->required();
   sub->add_flag("--json", o->json, "Write JSON (format dancecut-info, version 1; see docs/cli.md)");
   sub->add_option("--joints", o->joints, "JSON file mapping roles to joint names, for unknown skeletons");
-  sub->add_option("--threads", o->threads, "Threads for parsing (0 = one per core on large files)")->default_val(0);
+  sub->add_option("--threads", o->threads, "Threads for parsing (0 = one per core on large files)")
+      ->default_val(0);
   sub->callback([o] { run_info(*o); });
 }
 

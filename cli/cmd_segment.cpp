@@ -41,7 +41,7 @@ void run_segment(const segment_cli& o) {
   const segmentation s = segment_dance(d, o.methods);
   const feature_set& f = d.features;
   const resolved_tempo& tempo = d.tempo;
-  const report_context ctx{o.path, tempo.source};
+  const report_context ctx{o.path, tempo.source, d.warnings};
   write_output(o.output, [&](std::ostream& out) {
     if (format == "json") write_segmentation_json(out, s, f, tempo.grid, ctx);
     else if (format == "csv") write_segmentation_csv(out, s, tempo.grid);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common.h"
+#include "tempo_options.h"
 #include "dancecut/bvh/reader.h"
 #include "dancecut/skeleton/body.h"
 #include "dancecut/tempo/rhythm.h"
@@ -49,9 +50,10 @@ void run_tempo(const tempo_cli_options& o) {
   if (o.path.empty()) {
     e = unwrap(estimate_rhythm_from_audio(o.audio, ro));
   } else {
-    const motion m = unwrap(read_bvh_file(o.path));
+    const motion m = read_motion(o.path);
     e = o.audio.empty() ? unwrap(estimate_rhythm(m, ro)) : unwrap(estimate_rhythm_combined(m, o.audio, ro));
   }
+  if (o.bpm <= 0.0) warn_if_unsure_tempo(o.path.empty() ? o.audio : o.path, e);
   write_output(o.output, [&](std::ostream& out) {
     if (o.format == "json") {
       out << rhythm_estimate_json(e, 2) << "\n";

@@ -16,7 +16,7 @@ struct trim_options {
 };
 
 void run_trim(const trim_options& o) {
-  motion m = unwrap(read_bvh_file(o.path));
+  motion m = read_motion(o.path, nullptr, false);
   const long long n = static_cast<long long>(m.num_frames);
   const long long to = o.to < 0 ? n : o.to;
   if (o.from < 0 || o.from >= n || to <= o.from || to > n) {

@@ -11,10 +11,12 @@
 #include <ostream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "dancecut/core/error.h"
+#include "dancecut/skeleton/motion.h"
 
 namespace dancecut::cli {
 
@@ -43,6 +45,21 @@ bool stdout_is_terminal();
 
 // Writes to `path` atomically, or to standard output when path is empty or "-".
 void write_output(const std::string& path, const std::function<void(std::ostream&)>& write);
+
+// Options every command takes (registered on the top-level app; the subcommands let them fall
+// through): --fps FPS, the capture's frame rate when the header's Frame Time is wrong.
+void add_global_options(CLI::App& app);
+
+// How every command reads a motion: the BVH at `path`, the --fps override applied, and a look at
+// what the header and channels claim (skeleton/motion_check.h): a frame rate that makes the body
+// move faster than a dancer does is warned about on stderr; when `analyse` is set, position
+// channels holding world coordinates are pinned to their OFFSET (said on stderr). Each warning is
+// also appended to `warnings` when given, for the JSON outputs.
+motion read_motion(const std::string& path, std::vector<std::string>* warnings = nullptr,
+                   bool analyse = true);
+
+// Applies --fps to a motion read some other way; returns the header's rate when it was replaced, else 0.
+double apply_fps_override(motion& m);
 
 // The tool's version string.
 const char* version_string();

@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", version_string());
 
+  add_global_options(app);  // --fps (cli/common.cpp)
+
   // One line per subcommand (cli/cmd_<name>.cpp).
   register_info(app);
   register_trim(app);

@@ -1,6 +1,7 @@
 #include "tempo_options.h"
 
 #include <cmath>
+#include <iostream>
 #include <sstream>
 
 #include "common.h"
@@ -16,6 +17,18 @@ std::string num(double v) {
   s << v;
   return s.str();
 }
+
+}  // namespace
+
+void warn_if_unsure_tempo(const std::string& source, const rhythm_estimate& est) {
+  if (!(est.bpm_origin.confidence < k_unsure_tempo_confidence)) return;
+  std::cerr << "dancecut: warning: " << source << ": the tempo estimate is unsure ("
+            << num(std::round(est.bpm * 10.0) / 10.0) << " BPM, confidence "
+            << num(std::round(est.bpm_origin.confidence * 100.0) / 100.0) << " < " << k_unsure_tempo_confidence
+            << "): give the tempo with --bpm BPM (and count 0 with --start SECONDS), or the song with --audio SONG\n";
+}
+
+namespace {
 
 // The tempo estimator's hook: everything specific to include/dancecut/tempo/ stays here.
 resolved_tempo estimate(const tempo_options& o, const motion& m, const joint_mapping* mapping) {
@@ -33,6 +46,7 @@ resolved_tempo estimate(const tempo_options& o, const motion& m, const joint_map
     die(std::move(e));
   }
   const rhythm_estimate& est = *r;
+  if (o.bpm <= 0.0) warn_if_unsure_tempo(m.source, est);
   const int offset = o.phrase_offset >= 0 ? o.phrase_offset : static_cast<int>(est.phrase_offset_beats);
   resolved_tempo out;
   if (o.bpm > 0.0 && o.start_s >= 0.0) {
@@ -175,10 +189,10 @@ const joint_mapping* load_mapping(const analysis_options& o, joint_mapping& stor
 
 analysed_dance analyse_dance(const std::string& path, const analysis_options& a, const tempo_options& t) {
   analysed_dance d;
-  d.m = unwrap(read_bvh_file(path));
+  d.m = read_motion(path, &d.warnings);
   joint_mapping storage;
   if (load_mapping(a, storage) != nullptr) d.mapping = std::move(storage);
-  d.roles = find_body_roles(d.m.skeleton, d.mapping_or_null());
+  d.roles = find_body_roles(d.m, d.mapping_or_null());
   d.features = unwrap(extract_features(d.m, a.features, &d.roles));
   d.tempo = resolve_tempo(t, d.m, d.mapping_or_null());
   return d;

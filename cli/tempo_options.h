@@ -15,6 +15,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -24,6 +25,7 @@
 #include "dancecut/segment/report.h"
 #include "dancecut/skeleton/body.h"
 #include "dancecut/skeleton/motion.h"
+#include "dancecut/tempo/rhythm.h"
 
 namespace dancecut::cli {
 
@@ -76,6 +78,12 @@ method parse_method(const std::string& name);
 // no mapping was given, else points into `storage`.
 const joint_mapping* load_mapping(const analysis_options& o, joint_mapping& storage);
 
+// Below this tempo confidence (0-1, rhythm_estimate::bpm_origin) the terminal says the estimate
+// is unsure and what to give instead (docs/tempo.md, "Unsure tempo").
+inline constexpr double k_unsure_tempo_confidence = 0.2;
+// Writes that warning on stderr when `est` is below it.
+void warn_if_unsure_tempo(const std::string& source, const rhythm_estimate& est);
+
 // A dance read and analysed the way every analysing command does it: the motion, the --joints
 // mapping (when given), the body roles, the features and the count grid.
 struct analysed_dance {
@@ -84,6 +92,7 @@ struct analysed_dance {
   body_roles roles;
   feature_set features;
   resolved_tempo tempo;
+  std::vector<std::string> warnings;  // from read_motion (--fps, suspicious header or channels)
 
   const joint_mapping* mapping_or_null() const { return mapping ? &*mapping : nullptr; }
 };

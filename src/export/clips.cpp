@@ -129,7 +129,7 @@ result<motion> extract_clip(const motion& m, clip& c, const clip_options& option
   c.num_frames = out.num_frames;
 
   if (options.reroot) {
-    const body_roles roles = find_body_roles(m.skeleton, options.joints);
+    const body_roles roles = find_body_roles(m, options.joints);
     const axis up = measure_body(m, roles).up;
     auto t = reroot_transform_at(out, first_dance, roles, up);
     if (!t) return t.error();

@@ -60,7 +60,7 @@ result<feature_set> extract_features(const motion& m, const feature_options& opt
   if (auto s = check_options(options); !s) return s.error();
   if (!(m.frame_time_s > 0.0)) return make_error(error_code::value, "the motion's frame time must be > 0 s");
   const skeleton& sk = m.skeleton;
-  const body_roles roles = roles_in ? *roles_in : find_body_roles(sk);
+  const body_roles roles = roles_in ? *roles_in : find_body_roles(m);
   if (auto s = require_roles(sk, roles, k_feature_roles); !s) {
     error e = s.error();
     if (e.file.empty()) e.file = m.source;
@@ -72,7 +72,7 @@ result<feature_set> extract_features(const motion& m, const feature_options& opt
   f.num_frames = m.num_frames;
   f.frame_time_s = m.frame_time_s;
   f.options = options;
-  f.roles_convention = roles.convention;
+  f.roles_convention = std::string(convention_name(roles.convention));
   f.body = measure_body(m, roles);
   f.reference = detect_reference_pose(m);
   f.first_frame = (f.reference.present && !options.include_reference_pose) ? f.reference.frame + 1 : 0;

@@ -107,6 +107,7 @@ void write_segmentation_json(std::ostream& out, const segmentation& s, const fea
       {"floor_height", f.floor_height},
       {"unit_guess", f.body.unit_guess},
   };
+  if (!ctx.warnings.empty()) j["input"]["warnings"] = ctx.warnings;
   nlohmann::ordered_json tempo = {
       {"source", ctx.tempo.kind},
       {"description", ctx.tempo.description},

@@ -3,57 +3,180 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <tuple>
+
+#include "body_structure.h"
 
 namespace dancecut {
 
 namespace {
 
 constexpr std::array<std::string_view, k_num_roles> k_role_names = {
-    "hips",          "chest",        "neck",          "head",          "left_shoulder",
-    "left_elbow",    "left_wrist",   "left_hip",      "left_knee",     "left_ankle",
-    "left_toe",      "left_toe_end", "right_shoulder", "right_elbow",  "right_wrist",
-    "right_hip",     "right_knee",   "right_ankle",   "right_toe",     "right_toe_end"};
+    "hips",        "chest",     "neck",       "head",        "left_shoulder", "left_elbow",     "left_wrist",
+    "left_hip",    "left_knee", "left_ankle", "left_toe",    "left_toe_end",  "right_shoulder", "right_elbow",
+    "right_wrist", "right_hip", "right_knee", "right_ankle", "right_toe",     "right_toe_end"};
 
-// Candidate joint names per role, by convention, compared case-insensitively after removing a
-// namespace prefix ("mixamorig:", "Character1_") . {L} / {R} stand for the side spellings.
-struct role_candidates {
-  role r;
-  std::vector<std::string_view> names;  // written for the left side, or side-free
+// A joint name split into its side and its core: "mixamorig:LeftForeArm" -> ('L', "forearm"),
+// "CC_Base_R_Calf" -> ('R', "calf"), "DEF-thigh.L" -> ('L', "thigh"), "左ひじ" -> ('L', "ひじ"),
+// "lShldr" -> ('L', "shldr"), "hips_JNT" -> (0, "hips"). The core is lower case without
+// separators ("_", ".", " ", "-"); Japanese stays as written (UTF-8).
+struct parsed_name {
+  char side = 0;  // 'L', 'R' or 0
+  std::string core;
 };
 
-// Side-free roles.
-const std::vector<role_candidates>& center_candidates() {
-  static const std::vector<role_candidates> c = {
-      {role::hips, {"Hips", "Pelvis", "Root", "joint_Root", "Hip", "mixamorig:Hips", "Bip01_Pelvis"}},
-      {role::chest, {"Chest", "Spine1", "Spine2", "UpperChest", "Chest2", "Spine", "Torso", "Spine3"}},
-      {role::neck, {"Neck", "Neck1"}},
-      {role::head, {"Head"}},
+bool ieq_prefix(std::string_view s, std::string_view p) {
+  if (s.size() < p.size()) return false;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(s[i])) != std::tolower(static_cast<unsigned char>(p[i])))
+      return false;
+  }
+  return true;
+}
+bool ieq_suffix(std::string_view s, std::string_view p) {
+  return s.size() >= p.size() && ieq_prefix(s.substr(s.size() - p.size()), p);
+}
+
+std::string core_of(std::string_view t) {
+  std::string c;
+  for (char ch : t) {
+    if (ch == '_' || ch == '.' || ch == ' ' || ch == '-') continue;
+    c.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(ch))));
+  }
+  return c;
+}
+
+// CMU's ASF bone names, written with a bare l/r prefix: lfemur, rtibia, lhumerus...
+bool is_asf_core(std::string_view c) {
+  for (const char* k : {"femur", "tibia", "foot", "toes", "humerus", "radius", "wrist", "hand", "clavicle",
+                        "fingers", "thumb", "hipjoint"}) {
+    if (c == k) return true;
+  }
+  return false;
+}
+
+constexpr std::string_view k_jp_left = "\xe5\xb7\xa6";   // 左
+constexpr std::string_view k_jp_right = "\xe5\x8f\xb3";  // 右
+
+parsed_name parse_name(std::string_view t) {
+  const auto cut = t.find_last_of(":|");
+  if (cut != std::string_view::npos) t.remove_prefix(cut + 1);
+  bool vrm = false;
+  for (bool again = true; again;) {
+    again = false;
+    for (std::string_view p :
+         {"DEF-", "ORG-", "CC_Base_", "J_Bip_", "Bip01_", "Bip01 ", "Bip001_", "Bip001 "}) {
+      if (ieq_prefix(t, p) && t.size() > p.size()) {
+        vrm = vrm || p == "J_Bip_";
+        t.remove_prefix(p.size());
+        again = true;
+      }
+    }
+    if (ieq_prefix(t, "mixamorig") && t.size() > 9) {
+      t.remove_prefix(9);
+      while (!t.empty() && std::isdigit(static_cast<unsigned char>(t[0]))) t.remove_prefix(1);
+      if (!t.empty() && t[0] == '_') t.remove_prefix(1);
+      again = true;
+    }
+  }
+  if (ieq_suffix(t, "_jnt") && t.size() > 4) t.remove_suffix(4);
+  if (vrm && ieq_prefix(t, "C_")) t.remove_prefix(2);
+  parsed_name out;
+  auto sep = [](char ch) { return ch == '_' || ch == '.' || ch == ' ' || ch == '-'; };
+  if (ieq_prefix(t, "left") && t.size() > 4) {
+    out.side = 'L';
+    t.remove_prefix(4);
+  } else if (ieq_prefix(t, "right") && t.size() > 5) {
+    out.side = 'R';
+    t.remove_prefix(5);
+  } else if (t.size() > 2 && (t[0] == 'L' || t[0] == 'l' || t[0] == 'R' || t[0] == 'r') && sep(t[1])) {
+    out.side = static_cast<char>(std::toupper(static_cast<unsigned char>(t[0])));
+    t.remove_prefix(2);
+  } else if (t.size() > 2 && sep(t[t.size() - 2]) &&
+             (t.back() == 'L' || t.back() == 'l' || t.back() == 'R' || t.back() == 'r')) {
+    out.side = static_cast<char>(std::toupper(static_cast<unsigned char>(t.back())));
+    t.remove_suffix(2);
+  } else if (t.size() > 3 && t.substr(0, 3) == k_jp_left) {
+    out.side = 'L';
+    t.remove_prefix(3);
+  } else if (t.size() > 3 && t.substr(0, 3) == k_jp_right) {
+    out.side = 'R';
+    t.remove_prefix(3);
+  } else if (t.size() > 2 && (t[0] == 'L' || t[0] == 'l' || t[0] == 'R' || t[0] == 'r') &&
+             std::isupper(static_cast<unsigned char>(t[1]))) {
+    out.side = static_cast<char>(std::toupper(static_cast<unsigned char>(t[0])));  // lShldr, LHipJoint
+    t.remove_prefix(1);
+  } else if (t.size() > 2 && (t[0] == 'l' || t[0] == 'r') && is_asf_core(core_of(t.substr(1)))) {
+    out.side = static_cast<char>(std::toupper(static_cast<unsigned char>(t[0])));  // lfemur, rtibia
+    t.remove_prefix(1);
+  }
+  out.core = core_of(t);
+  return out;
+}
+
+// The cores of every family, per role, best first (docs/conventions.md has the table).
+struct core_list {
+  role r;
+  std::vector<std::string_view> cores;
+};
+
+const std::vector<core_list>& center_cores() {
+  static const std::vector<core_list> c = {
+      {role::hips,
+       {"hips", "pelvis", "root", "jointroot", "hip", "\xe4\xb8\x8b\xe5\x8d\x8a\xe8\xba\xab" /* 下半身 */,
+        "lowerbody", "\xe3\x82\xbb\xe3\x83\xb3\xe3\x82\xbf\xe3\x83\xbc" /* センター */, "center"}},
+      {role::chest,
+       {"chest", "spine1", "spine2", "upperchest", "chest2", "spine", "torso", "spine3", "thorax",
+        "chestupper", "chestlower", "\xe4\xb8\x8a\xe5\x8d\x8a\xe8\xba\xab\x32" /* 上半身2 */, "upperbody2",
+        "\xe4\xb8\x8a\xe5\x8d\x8a\xe8\xba\xab" /* 上半身 */, "upperbody", "spine02", "spine01", "upperback"}},
+      {role::neck,
+       {"neck", "neck1", "lowerneck", "necklower", "neck01", "\xe9\xa6\x96" /* 首 */, "necktwist01"}},
+      {role::head, {"head", "\xe9\xa0\xad" /* 頭 */}},
   };
   return c;
 }
 
-// Per side: the Left spelling in each convention; the Right one is derived.
-struct side_role {
-  role left;
-  role right;
-  std::vector<std::string_view> names;  // with "Left" / "_L" / "L" markers, see side_variants
+// Rigify's spine is one chain: spine (the hips), spine.001-.003, spine.004-.005 (neck), spine.006.
+const std::vector<core_list>& rigify_center_cores() {
+  static const std::vector<core_list> c = {{role::hips, {"spine"}},
+                                           {role::chest, {"spine003"}},
+                                           {role::neck, {"spine004"}},
+                                           {role::head, {"spine006"}}};
+  return c;
+}
+
+struct side_cores {
+  role left, right;
+  std::vector<std::string_view> cores;
 };
 
-const std::vector<side_role>& side_candidates() {
-  // Order matters within a role: earlier names win. Perfume first, then CMU, Bandai Namco,
-  // Mixamo (same as CMU after the prefix), and common variants.
-  static const std::vector<side_role> c = {
-      {role::left_shoulder, role::right_shoulder, {"LeftShoulder@perfume", "LeftArm", "UpperArm_L", "LeftUpArm", "L_UpperArm", "LeftUpperArm"}},
-      {role::left_elbow, role::right_elbow, {"LeftElbow", "LeftForeArm", "LowerArm_L", "LeftLowArm", "L_Forearm", "LeftLowerArm"}},
-      {role::left_wrist, role::right_wrist, {"LeftWrist", "LeftHand", "Hand_L", "L_Hand"}},
-      {role::left_hip, role::right_hip, {"LeftHip@perfume", "LeftUpLeg", "UpperLeg_L", "LeftThigh", "L_Thigh", "LeftUpperLeg"}},
-      {role::left_knee, role::right_knee, {"LeftKnee", "LeftLeg", "LowerLeg_L", "LeftShin", "L_Calf", "LeftLowLeg", "LeftLowerLeg"}},
-      {role::left_ankle, role::right_ankle, {"LeftAnkle", "LeftFoot", "Foot_L", "L_Foot"}},
-      {role::left_toe, role::right_toe, {"LeftToe", "LeftToeBase", "Toes_L", "LeftToes", "L_Toe"}},
+// "shoulder" (the upper arm in Perfume, the clavicle elsewhere) and "leg" (the shin in CMU, the
+// thigh in MMD's English names) are resolved after these.
+const std::vector<side_cores>& sided_cores() {
+  static const std::vector<side_cores> c = {
+      {role::left_shoulder,
+       role::right_shoulder,
+       {"arm", "upperarm", "uparm", "humerus", "shldr", "shldrbend", "\xe8\x85\x95" /* 腕 */}},
+      {role::left_elbow,
+       role::right_elbow,
+       {"elbow", "forearm", "lowerarm", "lowarm", "radius", "forearmbend",
+        "\xe3\x81\xb2\xe3\x81\x98" /* ひじ */}},
+      {role::left_wrist, role::right_wrist, {"wrist", "hand", "\xe6\x89\x8b\xe9\xa6\x96" /* 手首 */}},
+      {role::left_hip,
+       role::right_hip,
+       {"upleg", "upperleg", "thigh", "thighbend", "femur", "hip", "\xe8\xb6\xb3" /* 足 */}},
+      {role::left_knee,
+       role::right_knee,
+       {"knee", "lowerleg", "lowleg", "shin", "calf", "tibia", "\xe3\x81\xb2\xe3\x81\x96" /* ひざ */}},
+      {role::left_ankle, role::right_ankle, {"ankle", "foot", "\xe8\xb6\xb3\xe9\xa6\x96" /* 足首 */}},
+      {role::left_toe,
+       role::right_toe,
+       {"toe", "toebase", "toes", "\xe3\x81\xa4\xe3\x81\xbe\xe5\x85\x88" /* つま先 */,
+        "\xe8\xb6\xb3\xe5\x85\x88\x65\x78" /* 足先ex */}},
   };
   return c;
 }
@@ -64,37 +187,16 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-// Removes a namespace prefix: "mixamorig:LeftArm" -> "LeftArm", "Character1_LeftArm" kept.
-std::string_view strip_prefix(std::string_view name) {
-  const auto colon = name.rfind(':');
-  if (colon != std::string_view::npos) name.remove_prefix(colon + 1);
-  return name;
-}
-
-// The right-side spelling of a left-side name.
-std::string mirror_name(std::string_view left) {
-  std::string s(left);
-  auto replace = [&](std::string_view from, std::string_view to) {
-    const auto pos = s.find(from);
-    if (pos == std::string::npos) return false;
-    s.replace(pos, from.size(), to);
-    return true;
-  };
-  if (replace("Left", "Right")) return s;
-  if (replace("_L", "_R")) return s;
-  if (replace("L_", "R_")) return s;
-  return s;
-}
-
-// The naming convention of a skeleton, from its elbow joint's name.
-std::string convention_of_skeleton(const skeleton& s);
-
-// Index of the first non-End-Site point whose stripped name matches `name` (case-insensitive).
+// Index of the first non-End-Site point whose name, without letter case and namespace prefix,
+// is `name` (for --joints values).
 int find_joint(const skeleton& s, std::string_view name) {
-  const std::string want = lower(name);
+  std::string want = lower(name);
+  if (const auto c = want.find_last_of(':'); c != std::string::npos) want.erase(0, c + 1);
   for (std::size_t i = 0; i < s.num_points(); ++i) {
     if (s.end_site[i]) continue;
-    if (lower(strip_prefix(s.names[i])) == want) return static_cast<int>(i);
+    std::string_view n = s.names[i];
+    if (const auto c = n.find_last_of(':'); c != std::string_view::npos) n.remove_prefix(c + 1);
+    if (lower(n) == want) return static_cast<int>(i);
   }
   return -1;
 }
@@ -107,14 +209,51 @@ int first_child(const skeleton& s, int point) {
   return -1;
 }
 
-std::string convention_of_skeleton(const skeleton& s) {
-  bool mixamo = false;
-  for (const auto& n : s.names) mixamo = mixamo || lower(n).rfind("mixamorig", 0) == 0;
-  if (mixamo) return "mixamo";
-  if (find_joint(s, "LeftElbow") >= 0) return "perfume";
-  if (find_joint(s, "LeftForeArm") >= 0) return "cmu";
-  if (find_joint(s, "LowerArm_L") >= 0) return "bandai_namco";
-  return "other";
+bool is_ancestor(const skeleton& s, int a, int b) {
+  for (int x = b; x >= 0; x = s.parents[static_cast<std::size_t>(x)]) {
+    if (x == a) return true;
+  }
+  return false;
+}
+
+// The family of a skeleton's names, from its markers and its elbow.
+role_convention convention_of(const skeleton& s, const std::vector<parsed_name>& parsed) {
+  bool any_jp = false, any_rigify = false, mmd_en = false;
+  for (std::size_t i = 0; i < s.num_points(); ++i) {
+    const std::string& n = s.names[i];
+    const std::string l = lower(n);
+    if (l.find("mixamorig") != std::string::npos) return role_convention::mixamo;
+    if (l.find("cc_base_") != std::string::npos) return role_convention::iclone;
+    if (l.find("j_bip_") != std::string::npos) return role_convention::vrm;
+    if (ieq_suffix(l, "_jnt")) return role_convention::deepmotion;
+    if (l.rfind("def-", 0) == 0 || l.rfind("org-", 0) == 0 || l.find("upper_arm.") != std::string::npos ||
+        l.find("spine.00") != std::string::npos)
+      any_rigify = true;
+    if (n.find(k_jp_left) != std::string::npos || n.find(k_jp_right) != std::string::npos ||
+        n.find("\xe4\xb8\x8a\xe5\x8d\x8a\xe8\xba\xab") != std::string::npos)
+      any_jp = true;
+    if (l == "elbow_l" || l == "knee_l" || l == "upper body") mmd_en = true;
+  }
+  if (any_rigify) return role_convention::rigify;
+  if (any_jp || mmd_en) return role_convention::mmd;
+  auto has = [&](char side, std::string_view core, bool exact_case_name = false, std::string_view name = {}) {
+    for (std::size_t i = 0; i < parsed.size(); ++i) {
+      if (s.end_site[i]) continue;
+      if (exact_case_name) {
+        if (lower(s.names[i]) == lower(name)) return true;
+      } else if (parsed[i].side == side && parsed[i].core == core) {
+        return true;
+      }
+    }
+    return false;
+  };
+  if (has('L', "elbow")) return role_convention::perfume;
+  if (has('L', "radius") || has('L', "humerus") || has('L', "femur")) return role_convention::cmu_asf;
+  if (has('L', "shldr") || has('L', "shldrbend")) return role_convention::poser_daz;
+  if (has(0, {}, true, "LowerArm_L")) return role_convention::bandai_namco;
+  if (has(0, {}, true, "LeftLowerArm") || has(0, {}, true, "LeftUpperLeg")) return role_convention::unity;
+  if (has('L', "forearm")) return role_convention::cmu;
+  return role_convention::other;
 }
 
 }  // namespace
@@ -126,6 +265,56 @@ std::optional<role> role_from_name(std::string_view name) {
     if (k_role_names[i] == name) return static_cast<role>(i);
   }
   return std::nullopt;
+}
+
+std::string_view convention_name(role_convention c) {
+  switch (c) {
+    case role_convention::other:
+      return "other";
+    case role_convention::perfume:
+      return "perfume";
+    case role_convention::cmu:
+      return "cmu";
+    case role_convention::cmu_asf:
+      return "cmu_asf";
+    case role_convention::bandai_namco:
+      return "bandai_namco";
+    case role_convention::mixamo:
+      return "mixamo";
+    case role_convention::poser_daz:
+      return "poser_daz";
+    case role_convention::iclone:
+      return "iclone";
+    case role_convention::deepmotion:
+      return "deepmotion";
+    case role_convention::unity:
+      return "unity";
+    case role_convention::vrm:
+      return "vrm";
+    case role_convention::mmd:
+      return "mmd";
+    case role_convention::rigify:
+      return "rigify";
+    case role_convention::structure:
+      return "structure";
+    case role_convention::mapping:
+      return "mapping";
+  }
+  return "other";
+}
+
+std::string_view role_source_name(role_source s) {
+  switch (s) {
+    case role_source::none:
+      return "none";
+    case role_source::mapping:
+      return "mapping";
+    case role_source::name_table:
+      return "name table";
+    case role_source::structure:
+      return "structure";
+  }
+  return "none";
 }
 
 result<joint_mapping> read_joint_mapping(const std::filesystem::path& path) {
@@ -144,8 +333,9 @@ result<joint_mapping> read_joint_mapping(const std::filesystem::path& path) {
     return e;
   }
   if (!j.is_object()) {
-    error e = make_error(error_code::syntax, "expected a JSON object mapping role names to joint names, "
-                                             "e.g. {\"left_elbow\": \"L_Elbow\"}");
+    error e = make_error(error_code::syntax,
+                         "expected a JSON object mapping role names to joint names, "
+                         "e.g. {\"left_elbow\": \"L_Elbow\"}");
     e.file = path.string();
     return e;
   }
@@ -169,60 +359,190 @@ result<joint_mapping> read_joint_mapping(const std::filesystem::path& path) {
   return m;
 }
 
-body_roles find_body_roles(const skeleton& s, const joint_mapping* mapping) {
-  body_roles out;
-  out.point.fill(-1);
-  std::vector<std::string> conventions;
-  auto set = [&](role r, int point, std::string conv) {
-    if (point < 0 || out.has(r)) return;
-    out.point[static_cast<std::size_t>(r)] = point;
-    conventions.push_back(std::move(conv));
-  };
-  if (mapping) {
-    for (const auto& [r, name] : mapping->entries) {
-      int p = s.find(name);
-      if (p < 0) p = find_joint(s, name);
-      set(r, p, "mapping");
+namespace {
+
+constexpr std::array<std::pair<role, role>, 8> k_sided = {{{role::left_shoulder, role::right_shoulder},
+                                                           {role::left_elbow, role::right_elbow},
+                                                           {role::left_wrist, role::right_wrist},
+                                                           {role::left_hip, role::right_hip},
+                                                           {role::left_knee, role::right_knee},
+                                                           {role::left_ankle, role::right_ankle},
+                                                           {role::left_toe, role::right_toe},
+                                                           {role::left_toe_end, role::right_toe_end}}};
+
+// Roles from the name tables (source name_table), into `out` where not yet set.
+void find_by_names(const skeleton& s, body_roles& out) {
+  std::vector<parsed_name> parsed(s.num_points());
+  for (std::size_t i = 0; i < s.num_points(); ++i) parsed[i] = parse_name(s.names[i]);
+  const role_convention conv = convention_of(s, parsed);
+  out.convention = conv;
+  auto find = [&](char side, std::string_view core) {
+    for (std::size_t i = 0; i < s.num_points(); ++i) {
+      if (!s.end_site[i] && parsed[i].side == side && parsed[i].core == core) return static_cast<int>(i);
     }
-  }
-  for (const auto& c : center_candidates()) {
-    for (auto name : c.names) {
-      int p = find_joint(s, strip_prefix(name));
-      if (p >= 0) {
-        set(c.r, p, "");
+    return -1;
+  };
+  auto set = [&](role r, int p) {
+    const auto k = static_cast<std::size_t>(r);
+    if (p < 0 || out.point[k] >= 0) return;
+    out.point[k] = p;
+    out.source[k] = role_source::name_table;
+    out.confidence[k] = 1.0;
+  };
+  for (const auto& c : conv == role_convention::rigify ? rigify_center_cores() : center_cores()) {
+    for (auto core : c.cores) {
+      if (const int p = find(0, core); p >= 0) {
+        set(c.r, p);
         break;
       }
     }
   }
-  // Perfume's "LeftShoulder" is the upper arm (its parent is LeftCollar); CMU's "LeftShoulder" is
-  // the clavicle and its "LeftArm" the upper arm. The "@perfume" names only count when the
-  // skeleton is Perfume-like, i.e. has a "LeftElbow" joint.
-  const bool perfume_like = find_joint(s, "LeftElbow") >= 0;
-  for (const auto& c : side_candidates()) {
-    for (auto raw : c.names) {
-      std::string_view name = raw;
-      const auto at = name.find('@');
-      if (at != std::string_view::npos) {
-        if (name.substr(at + 1) != "perfume" || !perfume_like) continue;
-        name = name.substr(0, at);
-      }
-      const int l = find_joint(s, name);
-      const int r = find_joint(s, mirror_name(name));
-      if (l >= 0 || r >= 0) {
-        set(c.left, l, "names");
-        set(c.right, r, "names");
-        if (l >= 0 && r >= 0) break;
+  // Which core found each sided role, to resolve "shoulder" and "leg".
+  std::array<std::string_view, k_num_roles> via{};
+  for (const auto& c : sided_cores()) {
+    for (const auto& [r, side] : {std::pair{c.left, 'L'}, std::pair{c.right, 'R'}}) {
+      for (auto core : c.cores) {
+        const int p = find(side, core);
+        if (p < 0) continue;
+        if (out.point[static_cast<std::size_t>(r)] < 0) via[static_cast<std::size_t>(r)] = core;
+        set(r, p);
+        break;
       }
     }
   }
-  // Toe ends: the End Site (or first child) below each toe.
-  for (auto [toe, end] : {std::pair{role::left_toe, role::left_toe_end}, std::pair{role::right_toe, role::right_toe_end}}) {
-    if (out.has(toe) && !out.has(end)) set(end, first_child(s, out[toe]), "");
+  for (const auto& [r, side] : {std::pair{role::left_shoulder, 'L'}, std::pair{role::right_shoulder, 'R'}}) {
+    const role elbow = r == role::left_shoulder ? role::left_elbow : role::right_elbow;
+    // Perfume: Collar -> Shoulder (the upper arm) -> Elbow; elsewhere "Shoulder" is the clavicle.
+    if (via[static_cast<std::size_t>(elbow)] == "elbow") set(r, find(side, "shoulder"));
   }
+  for (const auto& [hip, knee, side] : {std::tuple{role::left_hip, role::left_knee, 'L'},
+                                        std::tuple{role::right_hip, role::right_knee, 'R'}}) {
+    // CMU: UpLeg -> Leg (the shin); MMD English: leg (the thigh) -> knee.
+    if (out.point[static_cast<std::size_t>(hip)] >= 0)
+      set(knee, find(side, "leg"));
+    else if (via[static_cast<std::size_t>(knee)] == "knee")
+      set(hip, find(side, "leg"));
+  }
+}
+
+// The name-table and mapping roles agree with the structure's at role r: the same point, or for
+// the chest any joint of the spine between the pelvis and the structure's chest.
+bool agrees(const skeleton& s, const body_roles& out, const detail::structure_roles& sr, role r) {
+  const int mine = out[r], theirs = sr.point[static_cast<std::size_t>(r)];
+  if (theirs < 0 || mine == theirs) return true;
+  if (r == role::chest && out.has(role::hips))
+    return is_ancestor(s, out[role::hips], mine) && is_ancestor(s, mine, theirs);
+  return false;
+}
+
+body_roles find_roles(const skeleton& s, const joint_mapping* mapping, const motion* m) {
+  body_roles out;
+  out.point.fill(-1);
+  out.source.fill(role_source::none);
+  out.confidence.fill(0.0);
   bool mapped = false;
-  for (const auto& c : conventions) mapped = mapped || c == "mapping";
-  out.convention = mapped ? "mapping" : convention_of_skeleton(s);
+  if (mapping) {
+    for (const auto& [r, name] : mapping->entries) {
+      int p = s.find(name);
+      if (p < 0) p = find_joint(s, name);
+      const auto k = static_cast<std::size_t>(r);
+      if (p < 0 || out.point[k] >= 0) continue;
+      out.point[k] = p;
+      out.source[k] = role_source::mapping;
+      out.confidence[k] = 1.0;
+      mapped = true;
+    }
+  }
+  find_by_names(s, out);
+  const role_convention names_conv = out.convention;
+  // Toe ends: the End Site (or first child) below each toe, found the way the toe was.
+  auto toe_ends = [&] {
+    for (auto [toe, end] :
+         {std::pair{role::left_toe, role::left_toe_end}, std::pair{role::right_toe, role::right_toe_end}}) {
+      const auto t = static_cast<std::size_t>(toe), e = static_cast<std::size_t>(end);
+      if (out.point[t] < 0 || out.point[e] >= 0) continue;
+      out.point[e] = first_child(s, out.point[t]);
+      if (out.point[e] >= 0) {
+        out.source[e] = out.source[t];
+        out.confidence[e] = out.confidence[t];
+      }
+    }
+  };
+  toe_ends();
+
+  // The structure: on the rest pose, or on the motion's poses when the rest pose is no standing body.
+  detail::pose_set poses = detail::rest_poses(s);
+  detail::structure_roles sr = detail::find_roles_by_structure(s, poses);
+  if (!sr.standing && m && m->num_frames > 0) {
+    detail::pose_set moving = detail::sampled_poses(*m, 32);
+    detail::structure_roles from_motion = detail::find_roles_by_structure(s, moving);
+    if (from_motion.humanoid && (!sr.humanoid || from_motion.standing)) {
+      sr = std::move(from_motion);
+      poses = std::move(moving);
+      out.structure_from_motion = true;
+    }
+  }
+  out.humanoid = sr.humanoid;
+  out.structure_note = sr.note;
+
+  // Left and right of the names against the body: a mirrored file keeps its names on the other side.
+  auto named = [&](role r) { return out.has(r) && out.source_of(r) == role_source::name_table; };
+  if (sr.humanoid && sr.standing && named(role::left_hip) && named(role::right_hip) &&
+      named(role::left_ankle) && named(role::right_ankle) && out.has(role::hips)) {
+    const int up = out.has(role::chest)  ? out[role::chest]
+                   : out.has(role::neck) ? out[role::neck]
+                                         : out[role::head];
+    const double score =
+        up < 0 ? 0.0
+               : detail::left_side_score(s, poses, out[role::hips], up, out[role::left_hip],
+                                         out[role::right_hip], out[role::left_ankle], out[role::right_ankle],
+                                         out[role::left_toe], out[role::right_toe]);
+    if (score < -0.5) {
+      out.sides_from_geometry = true;
+      for (auto [l, r] : k_sided) {
+        const auto a = static_cast<std::size_t>(l), b = static_cast<std::size_t>(r);
+        if (out.source[a] == role_source::mapping || out.source[b] == role_source::mapping) continue;
+        std::swap(out.point[a], out.point[b]);
+        std::swap(out.source[a], out.source[b]);
+        std::swap(out.confidence[a], out.confidence[b]);
+      }
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "; the names' left is the body's right (%.2f): sides follow the body",
+                    score);
+      out.structure_note += buf;
+    }
+  }
+  // Names the structure contradicts are less sure; roles the names left are the structure's.
+  bool any_structure = false;
+  for (std::size_t k = 0; k < k_num_roles; ++k) {
+    const auto r = static_cast<role>(k);
+    if (out.point[k] >= 0) {
+      if (sr.humanoid && out.source[k] == role_source::name_table && !agrees(s, out, sr, r))
+        out.confidence[k] = 0.8;
+      continue;
+    }
+    if (!sr.humanoid || sr.point[k] < 0) continue;
+    out.point[k] = sr.point[k];
+    out.source[k] = role_source::structure;
+    out.confidence[k] = sr.confidence[k];
+    any_structure = true;
+  }
+  toe_ends();
+  if (mapped)
+    out.convention = role_convention::mapping;
+  else if (names_conv == role_convention::other && any_structure)
+    out.convention = role_convention::structure;
   return out;
+}
+
+}  // namespace
+
+body_roles find_body_roles(const skeleton& s, const joint_mapping* mapping) {
+  return find_roles(s, mapping, nullptr);
+}
+
+body_roles find_body_roles(const motion& m, const joint_mapping* mapping) {
+  return find_roles(m.skeleton, mapping, &m);
 }
 
 status require_roles(const skeleton& s, const body_roles& roles, std::span<const role> needed) {
@@ -236,11 +556,12 @@ status require_roles(const skeleton& s, const body_roles& roles, std::span<const
     if (s.end_site[i]) continue;
     names += (names.empty() ? "" : ", ") + s.names[i];
   }
-  return make_error(error_code::missing,
-                    "cannot find the joint(s) for: " + missing + ". Joints in the file: " + names +
-                        ". Map them with --joints FILE.json, a JSON object from role to joint name, e.g. "
-                        "{\"left_elbow\": \"L_Elbow\", \"right_toe\": \"R_Toe\"} (roles: hips, chest, neck, head, "
-                        "left_/right_ shoulder, elbow, wrist, hip, knee, ankle, toe, toe_end).");
+  return make_error(
+      error_code::missing,
+      "cannot find the joint(s) for: " + missing + ". Joints in the file: " + names +
+          ". Map them with --joints FILE.json, a JSON object from role to joint name, e.g. "
+          "{\"left_elbow\": \"L_Elbow\", \"right_toe\": \"R_Toe\"} (roles: hips, chest, neck, head, "
+          "left_/right_ shoulder, elbow, wrist, hip, knee, ankle, toe, toe_end).");
 }
 
 namespace {
@@ -267,7 +588,8 @@ body_measures measure_body(const skeleton& s, const body_roles& roles) {
   // among Y and Z (a T-pose is wider along X than tall, so X is never taken as up).
   int up = 1;
   const int head = roles.has(role::head) ? roles[role::head] : -1;
-  const int ltoe = roles.has(role::left_toe) ? roles[role::left_toe] : (roles.has(role::left_ankle) ? roles[role::left_ankle] : -1);
+  const int ltoe = roles.has(role::left_toe) ? roles[role::left_toe]
+                                             : (roles.has(role::left_ankle) ? roles[role::left_ankle] : -1);
   if (head >= 0 && ltoe >= 0) {
     up = up_of(rest[static_cast<std::size_t>(head)] - rest[static_cast<std::size_t>(ltoe)]);
   } else {
@@ -283,9 +605,12 @@ body_measures measure_body(const skeleton& s, const body_roles& roles) {
   };
   const double left = bone(role::left_hip, role::left_knee) + bone(role::left_knee, role::left_ankle);
   const double right = bone(role::right_hip, role::right_knee) + bone(role::right_knee, role::right_ankle);
-  if (left > 0 && right > 0) out.leg_length = 0.5 * (left + right);
-  else out.leg_length = std::max(left, right);
-  if (out.leg_length <= 0.0) out.leg_length = 0.45 * out.height;  // anthropometric ratio (Winter 2009: 0.485-0.53 H incl. foot)
+  if (left > 0 && right > 0)
+    out.leg_length = 0.5 * (left + right);
+  else
+    out.leg_length = std::max(left, right);
+  if (out.leg_length <= 0.0)
+    out.leg_length = 0.45 * out.height;  // anthropometric ratio (Winter 2009: 0.485-0.53 H incl. foot)
   guess_unit(out);
   return out;
 }
@@ -302,8 +627,12 @@ int up_of(const Eigen::Vector3d& d) {
 namespace {
 void guess_unit(body_measures& out) {
   // Units from the height, for an adult of 1.2-2.2 m; the closest to 1.65 m wins.
-  struct unit { const char* name; double to_m; };
-  static constexpr unit units[] = {{"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"inch", 0.0254}, {"cmu", 0.0254 / 0.45}};
+  struct unit {
+    const char* name;
+    double to_m;
+  };
+  static constexpr unit units[] = {
+      {"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"inch", 0.0254}, {"cmu", 0.0254 / 0.45}};
   out.unit_guess = "unknown";
   double best = 1e9;
   for (const auto& u : units) {
@@ -325,7 +654,8 @@ body_measures measure_body(const motion& m, const body_roles& roles) {
   body_measures rest = measure_body(s, roles);
   const int head = roles.has(role::head) ? roles[role::head] : -1;
   std::vector<int> feet;
-  for (role r : {role::left_toe, role::right_toe, role::left_ankle, role::right_ankle, role::left_toe_end, role::right_toe_end}) {
+  for (role r : {role::left_toe, role::right_toe, role::left_ankle, role::right_ankle, role::left_toe_end,
+                 role::right_toe_end}) {
     if (roles.has(r)) feet.push_back(roles[r]);
   }
   if (head < 0 || feet.empty() || m.num_frames == 0) return rest;
@@ -417,7 +747,8 @@ reference_pose detect_reference_pose(const motion& m) {
   const double jump01 = rot_change(0, 1);
   // Typical frame-to-frame change: median over the first 200 frames after frame 1.
   std::vector<double> steps;
-  for (std::size_t f = 1; f + 1 < m.num_frames && steps.size() < 200; ++f) steps.push_back(rot_change(f, f + 1));
+  for (std::size_t f = 1; f + 1 < m.num_frames && steps.size() < 200; ++f)
+    steps.push_back(rot_change(f, f + 1));
   std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
   const double typical = steps.empty() ? 0.0 : steps[steps.size() / 2];
   // Frame 0 is a reference pose when its joint rotations are all zero (a bind pose written as
@@ -426,13 +757,18 @@ reference_pose detect_reference_pose(const motion& m) {
   char buf[200];
   if (max_rot0 < 1e-6 && jump01 > 0.5) {
     out.present = true;
-    std::snprintf(buf, sizeof buf, "frame 0 has every joint rotation at 0 (a bind/T-pose) and frame 1 differs by %.1f deg on average", jump01);
+    std::snprintf(
+        buf, sizeof buf,
+        "frame 0 has every joint rotation at 0 (a bind/T-pose) and frame 1 differs by %.1f deg on average",
+        jump01);
   } else if (jump01 > 2.0 && jump01 > 20.0 * std::max(typical, 1e-3)) {
     out.present = true;
-    std::snprintf(buf, sizeof buf, "frame 0 -> 1 changes %.1f deg on average, %.0fx the usual %.2f deg per frame", jump01,
+    std::snprintf(buf, sizeof buf,
+                  "frame 0 -> 1 changes %.1f deg on average, %.0fx the usual %.2f deg per frame", jump01,
                   jump01 / std::max(typical, 1e-3), typical);
   } else {
-    std::snprintf(buf, sizeof buf, "frame 0 -> 1 changes %.2f deg on average (usual %.2f): continuous", jump01, typical);
+    std::snprintf(buf, sizeof buf, "frame 0 -> 1 changes %.2f deg on average (usual %.2f): continuous",
+                  jump01, typical);
   }
   out.reason = buf;
   out.frame = 0;

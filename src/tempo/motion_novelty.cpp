@@ -58,7 +58,7 @@ result<motion_signals> compute_motion_signals(const motion& m, const joint_mappi
     e.file = m.source;
     return e;
   }
-  const body_roles roles = find_body_roles(m.skeleton, mapping);
+  const body_roles roles = find_body_roles(m, mapping);
   const role needed[] = {role::hips, role::left_wrist, role::right_wrist, role::left_ankle, role::right_ankle};
   if (status s = require_roles(m.skeleton, roles, needed); !s) return std::move(s).take_error();
   const body_measures body = measure_body(m, roles);

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include "dancecut/audio/audio_file.h"
 #include "dancecut/core/time.h"
@@ -443,12 +444,14 @@ void set_beats(rhythm_estimate& e, const beat_track& b, double count0_min_s, dou
 
 // Robust constant-tempo grid t_k = a + k P through the tracked beats (two passes dropping beats
 // more than a quarter period off), then the grid's beats within [from_s, end_s].
-void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_envelope& env, double from_s, double end_s) {
+// With a known tempo the period stays 60 / known_bpm and only the phase is searched: given means given.
+void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_envelope& env, double from_s, double end_s,
+                      std::optional<double> known_bpm = std::nullopt) {
   const std::vector<double>& t = b.times_s;
   if (t.size() < 4) return;
   std::vector<bool> use(t.size(), true);
-  double a = t.front(), p = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
-  for (int pass = 0; pass < 3; ++pass) {
+  double a = t.front(), p = known_bpm ? 60.0 / *known_bpm : (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+  for (int pass = 0; pass < (known_bpm ? 0 : 3); ++pass) {
     double sx = 0, sy = 0, sxx = 0, sxy = 0, cnt = 0;
     for (std::size_t i = 0; i < t.size(); ++i) {
       if (!use[i]) continue;
@@ -491,7 +494,8 @@ void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_env
     // Four phases at a time: each keeps its own sum in its own order (the same numbers as one
     // phase at a time, compared in the same order), the four dependency chains overlap in the CPU.
     constexpr std::size_t k_lanes = 4;
-    for (double bpm = bpm0 * 0.98; bpm <= bpm0 * 1.02; bpm += 0.02) {
+    const double span = known_bpm ? 0.0 : 0.02;
+    for (double bpm = bpm0 * (1.0 - span); bpm <= bpm0 * (1.0 + span) + 1e-9; bpm += 0.02) {
       const double pp = 60.0 / bpm;
       double ph = 0.0;
       while (ph < pp) {
@@ -798,7 +802,7 @@ result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o
   }
   // Motion hits scatter around the music's beats (+-50 ms on the Perfume takes); the music under
   // a capture keeps its tempo, so the beats are replaced by the robust least-squares grid through them.
-  regularise_beats(e, a.machinery.beats, a.envelope, count0_min, m.duration_s());
+  regularise_beats(e, a.machinery.beats, a.envelope, count0_min, m.duration_s(), o.known_bpm);
   // Beat phase from the body's down: motion hits come on the count, on the "and" and between
   // (arm accents), but dancers land their steps and bottom out their groove on the count. When
   // the down profile peaks more than 1/8 beat from the hits' grid, the grid moves to it.

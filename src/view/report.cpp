@@ -80,7 +80,7 @@ json cue_list(std::uint32_t cues) {
 
 result<json> dancer_json(const view_dancer& d) {
   const motion& m = *d.source_motion;
-  const body_roles roles = find_body_roles(m.skeleton, d.joints);
+  const body_roles roles = find_body_roles(m, d.joints);
   auto pos = compute_view_positions(m, roles);
   if (!pos) return pos.error();
   const reference_pose ref = detect_reference_pose(m);

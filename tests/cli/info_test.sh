@@ -73,8 +73,17 @@ cat > "$TMP/joints.json" <<'JSON'
  "left_hip": "L_Thigh_Bone", "left_knee": "L_Shin_Bone", "left_ankle": "L_Heel", "left_toe": "L_Ball",
  "right_hip": "R_Thigh_Bone", "right_knee": "R_Shin_Bone", "right_ankle": "R_Heel", "right_toe": "R_Ball"}
 JSON
+# Names in no table: the structure finds the body and info says so, with how sure it is.
 if expect_exit 0 "$DC" info "$DATA/custom_zup_inch.bvh"; then
-  grep -q "missing roles" "$TMP/out" && pass "unknown names: missing roles listed" || fail "no missing roles listed"
+  grep -q "missing roles" "$TMP/out" && fail "unknown names: roles missing: $(cat "$TMP/out")"
+  grep -q "left_elbow=L_Lower" "$TMP/out" && grep -Eq "found by +structure \(confidence >= [0-9.]+\)" "$TMP/out" \
+    && pass "unknown names: found by structure" || fail "structure roles not reported: $(cat "$TMP/out")"
+fi
+# A skeleton that is no body: a clear message and the --joints hint.
+printf 'HIERARCHY\nROOT s0\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n JOINT s1\n {\n  OFFSET 0 0 10\n  CHANNELS 1 Yrotation\n  End Site\n  {\n   OFFSET 0 0 5\n  }\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0 0\n' > "$TMP/snake.bvh"
+if expect_exit 0 "$DC" info "$TMP/snake.bvh"; then
+  grep -q "not humanoid" "$TMP/out" && grep -q -- "--joints" "$TMP/out" && pass "non-humanoid message" \
+    || fail "non-humanoid message: $(cat "$TMP/out")"
 fi
 if expect_exit 0 "$DC" info --joints "$TMP/joints.json" "$DATA/custom_zup_inch.bvh"; then
   grep -q "missing roles" "$TMP/out" && fail "--joints mapping left roles missing: $(cat "$TMP/out")" || pass "--joints"

@@ -5,6 +5,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
@@ -30,6 +31,7 @@ struct tempo_source {
 struct report_context {
   std::string input_path;
   tempo_source tempo;
+  std::vector<std::string> warnings;  // about the input (frame rate, channels): JSON input.warnings
 };
 
 // Text: a short header (input, tempo, method) and one line per segment: its number, counts,

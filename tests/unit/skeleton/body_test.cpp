@@ -1,15 +1,14 @@
 // Body roles per naming convention, --joints mappings, body measures and the reference pose.
 #include "dancecut/skeleton/body.h"
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include "dancecut/bvh/reader.h"
 #include "test_support.h"
@@ -55,13 +54,24 @@ TEST(BodyRoles, RoleNamesRoundTrip) {
 TEST(BodyRoles, PerfumeNames) {
   const motion m = load(testing::test_data("perfume_like.bvh"));
   const body_roles roles = find_body_roles(m.skeleton);
-  EXPECT_EQ(roles.convention, "perfume");
-  expect_roles(m, roles, {{role::hips, "Hips"}, {role::chest, "Chest"}, {role::neck, "Neck"}, {role::head, "Head"},
-                          {role::left_shoulder, "LeftShoulder"}, {role::left_elbow, "LeftElbow"},
-                          {role::left_wrist, "LeftWrist"}, {role::left_hip, "LeftHip"}, {role::left_knee, "LeftKnee"},
-                          {role::left_ankle, "LeftAnkle"}, {role::left_toe, "LeftToe"}, {role::left_toe_end, "LeftToe_End"},
-                          {role::right_shoulder, "RightShoulder"}, {role::right_elbow, "RightElbow"},
-                          {role::right_toe, "RightToe"}, {role::right_toe_end, "RightToe_End"}});
+  EXPECT_EQ(roles.convention, role_convention::perfume);
+  expect_roles(m, roles,
+               {{role::hips, "Hips"},
+                {role::chest, "Chest"},
+                {role::neck, "Neck"},
+                {role::head, "Head"},
+                {role::left_shoulder, "LeftShoulder"},
+                {role::left_elbow, "LeftElbow"},
+                {role::left_wrist, "LeftWrist"},
+                {role::left_hip, "LeftHip"},
+                {role::left_knee, "LeftKnee"},
+                {role::left_ankle, "LeftAnkle"},
+                {role::left_toe, "LeftToe"},
+                {role::left_toe_end, "LeftToe_End"},
+                {role::right_shoulder, "RightShoulder"},
+                {role::right_elbow, "RightElbow"},
+                {role::right_toe, "RightToe"},
+                {role::right_toe_end, "RightToe_End"}});
   EXPECT_TRUE(require_roles(m.skeleton, roles, all_roles()));
 }
 
@@ -69,13 +79,23 @@ TEST(BodyRoles, CmuNames) {
   // CMU / cgspeed: LeftShoulder is the clavicle; the upper arm is LeftArm.
   const motion m = load(testing::test_data("cmu_like.bvh"));
   const body_roles roles = find_body_roles(m.skeleton);
-  EXPECT_EQ(roles.convention, "cmu");
-  expect_roles(m, roles, {{role::hips, "Hips"}, {role::head, "Head"}, {role::neck, "Neck"},
-                          {role::left_shoulder, "LeftArm"}, {role::left_elbow, "LeftForeArm"}, {role::left_wrist, "LeftHand"},
-                          {role::left_hip, "LeftUpLeg"}, {role::left_knee, "LeftLeg"}, {role::left_ankle, "LeftFoot"},
-                          {role::left_toe, "LeftToeBase"}, {role::left_toe_end, "LeftToeBase_End"},
-                          {role::right_shoulder, "RightArm"}, {role::right_elbow, "RightForeArm"},
-                          {role::right_knee, "RightLeg"}, {role::right_toe, "RightToeBase"}});
+  EXPECT_EQ(roles.convention, role_convention::cmu);
+  expect_roles(m, roles,
+               {{role::hips, "Hips"},
+                {role::head, "Head"},
+                {role::neck, "Neck"},
+                {role::left_shoulder, "LeftArm"},
+                {role::left_elbow, "LeftForeArm"},
+                {role::left_wrist, "LeftHand"},
+                {role::left_hip, "LeftUpLeg"},
+                {role::left_knee, "LeftLeg"},
+                {role::left_ankle, "LeftFoot"},
+                {role::left_toe, "LeftToeBase"},
+                {role::left_toe_end, "LeftToeBase_End"},
+                {role::right_shoulder, "RightArm"},
+                {role::right_elbow, "RightForeArm"},
+                {role::right_knee, "RightLeg"},
+                {role::right_toe, "RightToeBase"}});
   EXPECT_TRUE(roles.has(role::chest));
   EXPECT_TRUE(require_roles(m.skeleton, roles, all_roles()));
 }
@@ -83,25 +103,45 @@ TEST(BodyRoles, CmuNames) {
 TEST(BodyRoles, BandaiNamcoNames) {
   const motion m = load(testing::test_data("bandai_namco_like.bvh"));
   const body_roles roles = find_body_roles(m.skeleton);
-  EXPECT_EQ(roles.convention, "bandai_namco");
-  expect_roles(m, roles, {{role::hips, "Hips"}, {role::chest, "Chest"}, {role::neck, "Neck"}, {role::head, "Head"},
-                          {role::left_shoulder, "UpperArm_L"}, {role::left_elbow, "LowerArm_L"}, {role::left_wrist, "Hand_L"},
-                          {role::left_hip, "UpperLeg_L"}, {role::left_knee, "LowerLeg_L"}, {role::left_ankle, "Foot_L"},
-                          {role::left_toe, "Toes_L"}, {role::left_toe_end, "Toes_L_End"}, {role::right_shoulder, "UpperArm_R"},
-                          {role::right_wrist, "Hand_R"}, {role::right_ankle, "Foot_R"}, {role::right_toe, "Toes_R"}});
+  EXPECT_EQ(roles.convention, role_convention::bandai_namco);
+  expect_roles(m, roles,
+               {{role::hips, "Hips"},
+                {role::chest, "Chest"},
+                {role::neck, "Neck"},
+                {role::head, "Head"},
+                {role::left_shoulder, "UpperArm_L"},
+                {role::left_elbow, "LowerArm_L"},
+                {role::left_wrist, "Hand_L"},
+                {role::left_hip, "UpperLeg_L"},
+                {role::left_knee, "LowerLeg_L"},
+                {role::left_ankle, "Foot_L"},
+                {role::left_toe, "Toes_L"},
+                {role::left_toe_end, "Toes_L_End"},
+                {role::right_shoulder, "UpperArm_R"},
+                {role::right_wrist, "Hand_R"},
+                {role::right_ankle, "Foot_R"},
+                {role::right_toe, "Toes_R"}});
   EXPECT_TRUE(require_roles(m.skeleton, roles, all_roles()));
 }
 
 TEST(BodyRoles, MixamoNames) {
   const motion m = load(testing::test_data("mixamo_like.bvh"));
   const body_roles roles = find_body_roles(m.skeleton);
-  EXPECT_EQ(roles.convention, "mixamo");
-  expect_roles(m, roles, {{role::hips, "mixamorig:Hips"}, {role::head, "mixamorig:Head"}, {role::neck, "mixamorig:Neck"},
-                          {role::left_shoulder, "mixamorig:LeftArm"}, {role::left_elbow, "mixamorig:LeftForeArm"},
-                          {role::left_wrist, "mixamorig:LeftHand"}, {role::left_hip, "mixamorig:LeftUpLeg"},
-                          {role::left_knee, "mixamorig:LeftLeg"}, {role::left_ankle, "mixamorig:LeftFoot"},
-                          {role::left_toe, "mixamorig:LeftToeBase"}, {role::left_toe_end, "mixamorig:LeftToe_End"},
-                          {role::right_elbow, "mixamorig:RightForeArm"}, {role::right_toe, "mixamorig:RightToeBase"}});
+  EXPECT_EQ(roles.convention, role_convention::mixamo);
+  expect_roles(m, roles,
+               {{role::hips, "mixamorig:Hips"},
+                {role::head, "mixamorig:Head"},
+                {role::neck, "mixamorig:Neck"},
+                {role::left_shoulder, "mixamorig:LeftArm"},
+                {role::left_elbow, "mixamorig:LeftForeArm"},
+                {role::left_wrist, "mixamorig:LeftHand"},
+                {role::left_hip, "mixamorig:LeftUpLeg"},
+                {role::left_knee, "mixamorig:LeftLeg"},
+                {role::left_ankle, "mixamorig:LeftFoot"},
+                {role::left_toe, "mixamorig:LeftToeBase"},
+                {role::left_toe_end, "mixamorig:LeftToe_End"},
+                {role::right_elbow, "mixamorig:RightForeArm"},
+                {role::right_toe, "mixamorig:RightToeBase"}});
   EXPECT_TRUE(require_roles(m.skeleton, roles, all_roles()));
 }
 
@@ -112,17 +152,18 @@ TEST(BodyRoles, SharedFiles) {
     const char* left_elbow;
     const char* right_toe;
   };
-  const c cases[] = {{"perfume/A_test.bvh", "perfume", "LeftElbow", "RightToe"},
-                     {"perfume/nocchi.bvh", "perfume", "LeftElbow", "RightToe"},
-                     {"cmu_dance/05_02.bvh", "cmu", "LeftForeArm", "RightToeBase"},
-                     {"cmu_dance/05_18.bvh", "cmu", "LeftForeArm", "RightToeBase"},
-                     {"bandai_namco/dataset-1_dance-short_normal_001.bvh", "bandai_namco", "LowerArm_L", "Toes_R"}};
+  const c cases[] = {
+      {"perfume/A_test.bvh", "perfume", "LeftElbow", "RightToe"},
+      {"perfume/nocchi.bvh", "perfume", "LeftElbow", "RightToe"},
+      {"cmu_dance/05_02.bvh", "cmu", "LeftForeArm", "RightToeBase"},
+      {"cmu_dance/05_18.bvh", "cmu", "LeftForeArm", "RightToeBase"},
+      {"bandai_namco/dataset-1_dance-short_normal_001.bvh", "bandai_namco", "LowerArm_L", "Toes_R"}};
   for (const auto& k : cases) {
     const auto p = testing::shared_data(k.path);
     if (p.empty()) GTEST_SKIP() << "shared data " << k.path << " absent under " DANCECUT_SHARED_DATA_DIR;
     const motion m = load(p);
     const body_roles roles = find_body_roles(m.skeleton);
-    EXPECT_EQ(roles.convention, k.convention) << k.path;
+    EXPECT_EQ(convention_name(roles.convention), k.convention) << k.path;
     EXPECT_EQ(role_joint(m, roles, role::left_elbow), k.left_elbow) << k.path;
     EXPECT_EQ(role_joint(m, roles, role::right_toe), k.right_toe) << k.path;
     const auto st = require_roles(m.skeleton, roles, all_roles());
@@ -147,8 +188,21 @@ class MappingFile : public ::testing::Test {
 
 TEST_F(MappingFile, MapsUnknownNames) {
   const motion m = load(testing::test_data("custom_zup_inch.bvh"));
-  const body_roles none = find_body_roles(m.skeleton);
-  EXPECT_FALSE(none.has(role::left_elbow));
+  // No name table knows these names: the structure finds the body (Z up, facing -Y, left at +X).
+  const body_roles found = find_body_roles(m.skeleton);
+  EXPECT_EQ(found.convention, role_convention::structure);
+  EXPECT_TRUE(found.humanoid) << found.structure_note;
+  expect_roles(m, found,
+               {{role::left_elbow, "L_Lower"},
+                {role::right_toe, "R_Ball"},
+                {role::hips, "Pelvis_Bone"},
+                {role::left_wrist, "L_Palm"},
+                {role::right_knee, "R_Shin_Bone"},
+                {role::head, "Skull"}});
+  EXPECT_EQ(found.source_of(role::left_elbow), role_source::structure);
+  // Without the roles, require_roles says which are missing, lists the joints and the way out.
+  body_roles none = found;
+  none.point.fill(-1);
   const role needed[] = {role::left_elbow, role::right_toe};
   auto st = require_roles(m.skeleton, none, needed);
   ASSERT_FALSE(st);
@@ -157,7 +211,8 @@ TEST_F(MappingFile, MapsUnknownNames) {
   EXPECT_NE(st.error().message.find("L_Lower"), std::string::npos) << "lists the joints found";
   EXPECT_NE(st.error().message.find("--joints"), std::string::npos) << "says how to map them";
 
-  const auto file = write("joints.json", R"({"hips": "Pelvis_Bone", "chest": "Torso_Bone", "neck": "Collar_Bone",
+  const auto file =
+      write("joints.json", R"({"hips": "Pelvis_Bone", "chest": "Torso_Bone", "neck": "Collar_Bone",
       "head": "Skull", "left_shoulder": "L_Upper", "left_elbow": "L_Lower", "left_wrist": "L_Palm",
       "right_shoulder": "R_Upper", "right_elbow": "R_Lower", "right_wrist": "R_Palm",
       "left_hip": "L_Thigh_Bone", "left_knee": "L_Shin_Bone", "left_ankle": "L_Heel", "left_toe": "L_Ball",
@@ -166,15 +221,21 @@ TEST_F(MappingFile, MapsUnknownNames) {
   ASSERT_TRUE(mapping) << mapping.error().describe();
   EXPECT_EQ(mapping->entries.size(), 18u);
   const body_roles roles = find_body_roles(m.skeleton, &*mapping);
-  EXPECT_EQ(roles.convention, "mapping");
-  expect_roles(m, roles, {{role::left_elbow, "L_Lower"}, {role::right_toe, "R_Ball"}, {role::hips, "Pelvis_Bone"},
-                          {role::left_toe_end, "L_Ball_End"}, {role::right_toe_end, "R_Ball_End"}});
+  EXPECT_EQ(roles.convention, role_convention::mapping);
+  EXPECT_EQ(roles.source_of(role::left_elbow), role_source::mapping);
+  expect_roles(m, roles,
+               {{role::left_elbow, "L_Lower"},
+                {role::right_toe, "R_Ball"},
+                {role::hips, "Pelvis_Bone"},
+                {role::left_toe_end, "L_Ball_End"},
+                {role::right_toe_end, "R_Ball_End"}});
   EXPECT_TRUE(require_roles(m.skeleton, roles, all_roles()));
 }
 
 TEST_F(MappingFile, MappingWinsOverNames) {
   const motion m = load(testing::test_data("perfume_like.bvh"));
-  auto mapping = read_joint_mapping(write("m.json", R"({"left_elbow": "LeftWrist", "left_toe_end": "LeftAnkle"})"));
+  auto mapping =
+      read_joint_mapping(write("m.json", R"({"left_elbow": "LeftWrist", "left_toe_end": "LeftAnkle"})"));
   ASSERT_TRUE(mapping);
   const body_roles roles = find_body_roles(m.skeleton, &*mapping);
   EXPECT_EQ(role_joint(m, roles, role::left_elbow), "LeftWrist");
@@ -213,10 +274,10 @@ TEST(BodyMeasures, HeightLegLengthUnitsAndUpAxis) {
   };
   // Heights by hand from each fixture's offsets: head-top End Site above the lowest toe.
   const c cases[] = {
-      {"perfume_like.bvh", 160.0, 82.0, "cm", axis::y},           // 20+25+10+15 up, 42+40+8 down
-      {"bandai_namco_like.bvh", 164.0, 81.0, "cm", axis::y},      // floor at 0, head top at 164
-      {"mixamo_like.bvh", 1.75, 0.83, "m", axis::y},              // metres
-      {"cmu_like.bvh", 26.75, 0.0, "cmu", axis::y},               // CMU's 1/0.45 inch units
+      {"perfume_like.bvh", 160.0, 82.0, "cm", axis::y},       // 20+25+10+15 up, 42+40+8 down
+      {"bandai_namco_like.bvh", 164.0, 81.0, "cm", axis::y},  // floor at 0, head top at 164
+      {"mixamo_like.bvh", 1.75, 0.83, "m", axis::y},          // metres
+      {"cmu_like.bvh", 26.75, 0.0, "cmu", axis::y},           // CMU's 1/0.45 inch units
   };
   for (const auto& k : cases) {
     const motion m = load(testing::test_data(k.file));
@@ -239,8 +300,11 @@ TEST(BodyMeasures, HeightLegLengthUnitsAndUpAxis) {
 TEST(BodyMeasures, ZUpInInches) {
   const motion m = load(testing::test_data("custom_zup_inch.bvh"));
   joint_mapping mapping;
-  mapping.entries = {{role::head, "Skull"}, {role::left_toe, "L_Ball"}, {role::left_hip, "L_Thigh_Bone"},
-                     {role::left_knee, "L_Shin_Bone"}, {role::left_ankle, "L_Heel"}};
+  mapping.entries = {{role::head, "Skull"},
+                     {role::left_toe, "L_Ball"},
+                     {role::left_hip, "L_Thigh_Bone"},
+                     {role::left_knee, "L_Shin_Bone"},
+                     {role::left_ankle, "L_Heel"}};
   const body_measures b = measure_body(m.skeleton, find_body_roles(m.skeleton, &mapping));
   EXPECT_EQ(b.up, axis::z);
   EXPECT_NEAR(b.height, 66.5, 1e-9);  // 8+9+4+8 above the pelvis, 2+16.5+16+3 below
@@ -252,7 +316,9 @@ TEST(BodyMeasures, ZUpInInches) {
 }
 
 TEST(BodyMeasures, UnknownUnit) {
-  auto r = parse_bvh("HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n End Site\n {\n  OFFSET 0 7 0\n }\n}\nMOTION\nFrames: 0\nFrame Time: 1\n");
+  auto r = parse_bvh(
+      "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n End Site\n {\n  OFFSET 0 7 0\n }\n}\nMOTION\nFrames: 0\nFrame "
+      "Time: 1\n");
   ASSERT_TRUE(r);
   const body_measures b = measure_body(r->skeleton, find_body_roles(r->skeleton));
   EXPECT_EQ(b.unit_guess, "unknown");
@@ -334,7 +400,8 @@ TEST(ReferencePose, SharedFiles) {
     EXPECT_TRUE(ref.present) << rel << ": " << ref.reason;
   }
   // The cgspeed CMU conversions start with a T-pose frame too (root held, limbs at the ASF rest).
-  for (const char* rel : {"cmu_dance/05_02.bvh", "cmu_dance/05_06.bvh", "cmu_dance/05_12.bvh", "cmu_dance/05_18.bvh"}) {
+  for (const char* rel :
+       {"cmu_dance/05_02.bvh", "cmu_dance/05_06.bvh", "cmu_dance/05_12.bvh", "cmu_dance/05_18.bvh"}) {
     const auto p = testing::shared_data(rel);
     if (p.empty()) GTEST_SKIP() << "shared data " << rel << " absent";
     const reference_pose ref = detect_reference_pose(load(p));

@@ -1,0 +1,216 @@
+// Headers and channels that lie: frame rates that do not fit the motion, position channels that
+// repeat the OFFSET or hold world coordinates, rotation-only roots, leaf joints without End Site.
+#include "dancecut/skeleton/motion_check.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "dancecut/bvh/reader.h"
+#include "dancecut/skeleton/forward_kinematics.h"
+#include "test_support.h"
+
+namespace dancecut {
+namespace {
+
+// A stick figure in cm (height 170) whose root moves along X at `speed_cm_per_frame`, its feet
+// with it, at `fps` declared.
+std::string walking_figure(double speed_cm_per_frame, double fps, int frames) {
+  std::ostringstream b;
+  b << "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation "
+       "Xrotation Yrotation\n";
+  for (const char* side : {"Left", "Right"}) {
+    const double x = side[0] == 'L' ? 9 : -9;
+    b << " JOINT " << side << "UpLeg\n {\n  OFFSET " << x
+      << " -5 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+      << "  JOINT " << side << "Leg\n  {\n   OFFSET 0 -42 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n"
+      << "   JOINT " << side
+      << "Foot\n   {\n    OFFSET 0 -41 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+      << "    JOINT " << side
+      << "ToeBase\n    {\n     OFFSET 0 -5 12\n     CHANNELS 3 Zrotation Xrotation Yrotation\n"
+      << "     End Site\n     {\n      OFFSET 0 0 5\n     }\n    }\n   }\n  }\n }\n";
+  }
+  b << " JOINT Spine\n {\n  OFFSET 0 20 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+    << "  JOINT Neck\n  {\n   OFFSET 0 30 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n"
+    << "   JOINT Head\n   {\n    OFFSET 0 10 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+    << "    End Site\n    {\n     OFFSET 0 17 0\n    }\n   }\n  }\n";
+  for (const char* side : {"Left", "Right"}) {
+    const double x = side[0] == 'L' ? 1 : -1;
+    b << "  JOINT " << side << "Arm\n  {\n   OFFSET " << 17 * x
+      << " 25 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n"
+      << "   JOINT " << side << "ForeArm\n   {\n    OFFSET " << 28 * x
+      << " 0 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+      << "    JOINT " << side << "Hand\n    {\n     OFFSET " << 25 * x
+      << " 0 0\n     CHANNELS 3 Zrotation Xrotation Yrotation\n"
+      << "     End Site\n     {\n      OFFSET " << 8 * x << " 0 0\n     }\n    }\n   }\n  }\n";
+  }
+  b << " }\n}\nMOTION\nFrames: " << frames << "\nFrame Time: " << 1.0 / fps << "\n";
+  const int channels = 6 + 2 * 4 * 3 + 3 * 3 + 2 * 3 * 3;
+  for (int f = 0; f < frames; ++f) {
+    b << f * speed_cm_per_frame << " 93 0";
+    for (int c = 3; c < channels; ++c) b << " 0";
+    b << "\n";
+  }
+  return b.str();
+}
+
+frame_rate_check check(const motion& m) {
+  const body_roles roles = find_body_roles(m);
+  return check_frame_rate(m, roles, measure_body(m, roles));
+}
+
+TEST(FrameRate, FeetFasterThanADancerAreSuspicious) {
+  // 1.4 m/s (a walk, 0.82 body heights/s) at 60 fps: fine.
+  auto slow = parse_bvh(walking_figure(140.0 / 60.0, 60.0, 200));
+  ASSERT_TRUE(slow) << slow.error().describe();
+  const frame_rate_check a = check(*slow);
+  ASSERT_TRUE(a.measured);
+  EXPECT_NEAR(a.foot_p95_bh_per_s, 140.0 / 170.0, 0.01);
+  EXPECT_NEAR(a.hips_p95_bh_per_s, 140.0 / 170.0, 0.01);
+  EXPECT_FALSE(a.suspicious) << a.message;
+  EXPECT_TRUE(a.message.empty());
+  // The same frames declared at 240 fps: 5.6 m/s, 3.3 body heights/s, sustained.
+  auto fast = parse_bvh(walking_figure(140.0 / 60.0, 240.0, 200));
+  ASSERT_TRUE(fast);
+  const frame_rate_check b = check(*fast);
+  EXPECT_TRUE(b.suspicious);
+  EXPECT_NEAR(b.foot_p95_bh_per_s, 4.0 * 140.0 / 170.0, 0.02);
+  EXPECT_NE(b.message.find("--fps"), std::string::npos) << b.message;
+  EXPECT_GT(b.likely_fps, 0.0);
+  EXPECT_LT(b.likely_fps, 240.0);
+  // --fps puts it right.
+  motion fixed = *fast;
+  ASSERT_TRUE(override_frame_rate(fixed, 60.0));
+  EXPECT_NEAR(fixed.frame_time_s, 1.0 / 60.0, 1e-15);
+  EXPECT_FALSE(check(fixed).suspicious);
+  EXPECT_FALSE(override_frame_rate(fixed, 0.0));
+  EXPECT_FALSE(override_frame_rate(fixed, std::nan("")));
+  EXPECT_FALSE(override_frame_rate(fixed, -30.0));
+}
+
+TEST(FrameRate, NotMeasuredWithoutFeet) {
+  auto r = parse_bvh(
+      "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n End Site\n {\n  "
+      "OFFSET 0 7 0\n }\n}\n"
+      "MOTION\nFrames: 3\nFrame Time: 0.01\n0 0 0\n100 0 0\n200 0 0\n");
+  ASSERT_TRUE(r);
+  const frame_rate_check c = check(*r);
+  EXPECT_FALSE(c.measured);
+  EXPECT_FALSE(c.suspicious);
+}
+
+TEST(FrameRate, SharedTakesAtTheirHeaderRatesAreFine) {
+  for (const char* rel : {"perfume/A_test.bvh", "cmu_dance/05_02.bvh", "cmu_dance/05_18.bvh",
+                          "bandai_namco/dataset-1_dance-short_normal_001.bvh"}) {
+    DANCECUT_REQUIRE_SHARED(path, rel);
+    auto m = read_bvh_file(path);
+    ASSERT_TRUE(m);
+    const frame_rate_check c = check(*m);
+    ASSERT_TRUE(c.measured) << rel;
+    EXPECT_FALSE(c.suspicious) << rel << ": " << c.message;
+    // Declared at three times their rate (a 40 fps take written as 120), the feet are too fast.
+    motion wrong = *m;
+    ASSERT_TRUE(override_frame_rate(wrong, 3.0 * m->fps()));
+    const frame_rate_check w = check(wrong);
+    EXPECT_TRUE(w.suspicious) << rel << ": feet " << w.foot_p95_bh_per_s;
+  }
+}
+
+// Every non-root joint carries 6 channels; its position channels repeat the OFFSET (Bandai
+// Namco, UCY) or hold the joint's world position.
+std::string six_channel_chain(bool world) {
+  std::ostringstream b;
+  b << "HIERARCHY\nROOT Root\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation "
+       "Xrotation Yrotation\n"
+    << " JOINT Mid\n {\n  OFFSET 0 -40 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation "
+       "Yrotation\n"
+    << "  JOINT Tip\n  {\n   OFFSET 0 -45 0\n   CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation "
+       "Yrotation\n"
+    << "   End Site\n   {\n    OFFSET 0 -5 0\n   }\n  }\n }\n}\nMOTION\nFrames: 10\nFrame Time: 0.02\n";
+  for (int f = 0; f < 10; ++f) {
+    const double x = 10.0 * f;
+    b << x << " 90 0 0 0 0 ";
+    if (world)
+      b << x << " 50 0 0 0 0 " << x << " 5 0 0 0 0\n";
+    else
+      b << "0 -40 0 0 0 0 0 -45 0 0 0 0\n";
+  }
+  return b.str();
+}
+
+TEST(PositionChannels, RepeatingTheOffsetKeepsRestLengths) {
+  auto m = parse_bvh(six_channel_chain(false));
+  ASSERT_TRUE(m) << m.error().describe();
+  const channel_report r = inspect_channels(*m, 95.0);
+  ASSERT_EQ(r.position_joints.size(), 2u);
+  EXPECT_EQ(r.offset_copies, 2u);
+  EXPECT_EQ(r.world, 0u);
+  for (const auto& j : r.position_joints) EXPECT_EQ(j.kind, position_channels::offset_copy);
+  ASSERT_FALSE(r.assumptions.empty());
+  EXPECT_NE(r.assumptions[0].find("repeat their OFFSET"), std::string::npos) << r.assumptions[0];
+  auto p = forward_kinematics(*m);
+  ASSERT_TRUE(p);
+  EXPECT_NEAR((p->position(5, 2) - p->position(5, 1)).norm(), 45.0, 1e-9);
+  EXPECT_NEAR((p->position(5, 1) - p->position(5, 0)).norm(), 40.0, 1e-9);
+}
+
+TEST(PositionChannels, WorldCoordinatesAreIgnored) {
+  auto m = parse_bvh(six_channel_chain(true));
+  ASSERT_TRUE(m) << m.error().describe();
+  const channel_report r = inspect_channels(*m, 95.0);
+  EXPECT_EQ(r.world, 2u);
+  EXPECT_EQ(r.offset_copies, 0u);
+  // Read as they are, the bones would be 90+ cm long (parent + world position).
+  auto before = forward_kinematics(*m);
+  ASSERT_TRUE(before);
+  EXPECT_GT((before->position(5, 1) - before->position(5, 0)).norm(), 45.0);
+  motion fixed = *m;
+  EXPECT_EQ(pin_world_position_channels(fixed, r), 2u);
+  auto after = forward_kinematics(fixed);
+  ASSERT_TRUE(after);
+  for (std::size_t f = 0; f < 10; ++f) {
+    EXPECT_NEAR((after->position(f, 1) - after->position(f, 0)).norm(), 40.0, 1e-9);
+    EXPECT_NEAR((after->position(f, 2) - after->position(f, 1)).norm(), 45.0, 1e-9);
+    EXPECT_NEAR(after->position(f, 2).x(), 10.0 * static_cast<double>(f),
+                1e-9);  // the joints follow the root
+  }
+}
+
+TEST(PositionChannels, MovingTranslationUnderAStaticRootIsKept) {
+  // Bandai Namco's Hips carry the body's travel below a joint_Root that stays put.
+  DANCECUT_REQUIRE_SHARED(path, "bandai_namco/dataset-1_dance-short_normal_001.bvh");
+  auto m = read_bvh_file(path);
+  ASSERT_TRUE(m);
+  const channel_report r = inspect_channels(*m, 140.0);
+  EXPECT_EQ(r.world, 0u);
+  EXPECT_EQ(r.animated, 1u);
+  EXPECT_EQ(r.offset_copies + r.animated, r.position_joints.size());
+  EXPECT_EQ(m->skeleton.names[static_cast<std::size_t>(r.position_joints[0].point)], "Hips");
+}
+
+TEST(Channels, RotationOnlyRootAndLeafJoints) {
+  // three.js' pirouette.bvh style: a root with 3 rotation channels; a leaf joint with channels
+  // and no End Site.
+  auto m = parse_bvh(
+      "HIERARCHY\nROOT hip\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Xrotation Yrotation\n JOINT chest\n {\n"
+      "  OFFSET 0 30 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  JOINT head\n  {\n   OFFSET 0 30 0\n"
+      "   CHANNELS 3 Zrotation Xrotation Yrotation\n  }\n }\n}\nMOTION\nFrames: 2\nFrame Time: 0.04\n"
+      "0 0 0 0 0 0 0 0 0\r\n10 0 0 0 0 0 0 0 0\r\n");
+  ASSERT_TRUE(m) << m.error().describe();
+  const channel_report r = inspect_channels(*m, 60.0);
+  EXPECT_TRUE(r.rotation_only_root);
+  EXPECT_EQ(r.leaf_joints, 1u);
+  bool said_root = false, said_leaf = false;
+  for (const auto& a : r.assumptions) {
+    said_root = said_root || a.find("rotation channels only") != std::string::npos;
+    said_leaf = said_leaf || a.find("no End Site") != std::string::npos;
+  }
+  EXPECT_TRUE(said_root);
+  EXPECT_TRUE(said_leaf);
+  EXPECT_EQ(position_channels_name(position_channels::world), "world");
+}
+
+}  // namespace
+}  // namespace dancecut
