@@ -3,8 +3,11 @@
 #include <unistd.h>
 
 #include <iostream>
+#include <optional>
 
+#include "options.h"
 #include "dancecut/bvh/reader.h"
+#include "dancecut/core/format.h"
 #include "dancecut/core/atomic_file.h"
 #include "dancecut/skeleton/body.h"
 #include "dancecut/skeleton/motion_check.h"
@@ -14,33 +17,33 @@ namespace dancecut::cli {
 bool stdout_is_terminal() { return ::isatty(STDOUT_FILENO) == 1; }
 
 void write_output(const std::string& path, const std::function<void(std::ostream&)>& write) {
-  if (path.empty() || path == "-") {
-    write(std::cout);
-    std::cout.flush();
-    return;
-  }
-  check(write_file_atomically(path, [&](std::ostream& out) -> status {
+  const auto body = [&](std::ostream& out) -> status {
     write(out);
     return ok_status();
-  }));
+  };
+  if (path.empty() || path == "-") {
+    check(write_to_stdout(body));
+    return;
+  }
+  check(write_file_atomically(path, body));
 }
 
 namespace {
-double g_fps_override = 0.0;  // --fps; 0 = the header's
+std::optional<double> g_fps_override;  // --fps; unset = the header's
 }  // namespace
 
 void add_global_options(CLI::App& app) {
   app.fallthrough();
-  app.add_option(
-      "--fps", g_fps_override,
-      "Frame rate of the capture in frames per second, replacing the header's Frame Time (for files whose "
-      "header is wrong; every command)");
+  // The reader's Frame Time bounds (1/2000 to 2 s, docs/bvh_format.md).
+  add_number(app, "--fps", g_fps_override, {0.5, 2000.0, "fps"},
+             "Frame rate of the capture, replacing the header's Frame Time (for files whose header is wrong; every "
+             "command, before or after its name)");
 }
 
 double apply_fps_override(motion& m) {
-  if (g_fps_override == 0.0) return 0.0;
+  if (!g_fps_override) return 0.0;
   const double header = m.fps();
-  if (status s = override_frame_rate(m, g_fps_override); !s) die_usage(s.error().message);
+  if (status s = override_frame_rate(m, *g_fps_override); !s) die_usage(s.error().message);
   return header;
 }
 
@@ -52,8 +55,8 @@ motion read_motion(const std::string& path, std::vector<std::string>* warnings, 
   };
   if (const double header = apply_fps_override(m); header > 0.0) {
     if (warnings) {
-      warnings->push_back("frame rate " + std::to_string(m.fps()) + " fps from --fps (the header says " +
-                          std::to_string(header) + ")");
+      warnings->push_back("frame rate " + format_significant(m.fps(), 6) + " fps from --fps (the header says " +
+                          format_significant(header, 6) + ")");
     }
   }
   const body_roles roles = find_body_roles(m);
@@ -67,7 +70,7 @@ motion read_motion(const std::string& path, std::vector<std::string>* warnings, 
            "are used so the bones keep their rest lengths");
     }
   }
-  if (g_fps_override == 0.0) {
+  if (!g_fps_override) {
     const frame_rate_check fr = check_frame_rate(m, roles, body);
     if (fr.suspicious) warn(fr.message);
   }

@@ -4,12 +4,14 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <tuple>
 
 #include "body_structure.h"
+
+#include "dancecut/core/input_file.h"
 
 namespace dancecut {
 
@@ -318,15 +320,11 @@ std::string_view role_source_name(role_source s) {
 }
 
 result<joint_mapping> read_joint_mapping(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) {
-    error e = make_error(error_code::io, "cannot open the joint mapping file");
-    e.file = path.string();
-    return e;
-  }
+  auto text = read_input_file(path, "a JSON joint mapping");
+  if (!text) return std::move(text).take_error();
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = nlohmann::json::parse(*text);
   } catch (const nlohmann::json::parse_error& ex) {
     error e = make_error(error_code::syntax, std::string("not valid JSON: ") + ex.what());
     e.file = path.string();
@@ -545,23 +543,47 @@ body_roles find_body_roles(const motion& m, const joint_mapping* mapping) {
   return find_roles(m.skeleton, mapping, &m);
 }
 
+namespace {
+// The skeleton's joint names for a message: the first 40, then how many more (a 10,000-joint
+// skeleton made this list one 69 KB line).
+std::string joint_names_for_message(const skeleton& s) {
+  constexpr std::size_t k_shown = 40;
+  std::string names;
+  std::size_t listed = 0, joints = 0;
+  for (std::size_t i = 0; i < s.num_points(); ++i) {
+    if (s.end_site[i]) continue;
+    ++joints;
+    if (listed == k_shown) continue;
+    names += (names.empty() ? "" : ", ") + s.names[i];
+    ++listed;
+  }
+  if (joints > listed) names += " and " + std::to_string(joints - listed) + " more (dancecut info --json lists them)";
+  return names;
+}
+}  // namespace
+
+status check_joint_mapping(const skeleton& s, const joint_mapping& mapping) {
+  for (const auto& [r, name] : mapping.entries) {
+    if (s.find(name) >= 0 || find_joint(s, name) >= 0) continue;
+    return make_error(error_code::value, "the --joints mapping gives " + std::string(role_name(r)) + " = \"" + name +
+                                             "\", but the file has no joint of that name. Joints in the file: " +
+                                             joint_names_for_message(s));
+  }
+  return ok_status();
+}
+
 status require_roles(const skeleton& s, const body_roles& roles, std::span<const role> needed) {
   std::string missing;
   for (role r : needed) {
     if (!roles.has(r)) missing += (missing.empty() ? "" : ", ") + std::string(role_name(r));
   }
   if (missing.empty()) return ok_status();
-  std::string names;
-  for (std::size_t i = 0; i < s.num_points(); ++i) {
-    if (s.end_site[i]) continue;
-    names += (names.empty() ? "" : ", ") + s.names[i];
-  }
-  return make_error(
-      error_code::missing,
-      "cannot find the joint(s) for: " + missing + ". Joints in the file: " + names +
-          ". Map them with --joints FILE.json, a JSON object from role to joint name, e.g. "
-          "{\"left_elbow\": \"L_Elbow\", \"right_toe\": \"R_Toe\"} (roles: hips, chest, neck, head, "
-          "left_/right_ shoulder, elbow, wrist, hip, knee, ankle, toe, toe_end).");
+  const std::string names = joint_names_for_message(s);
+  return make_error(error_code::missing,
+                    "cannot find the joint(s) for: " + missing + ". Joints in the file: " + names +
+                        ". Map them with --joints FILE.json, a JSON object from role to joint name, e.g. "
+                        "{\"left_elbow\": \"L_Elbow\", \"right_toe\": \"R_Toe\"} (roles: hips, chest, neck, head, "
+                        "left_/right_ shoulder, elbow, wrist, hip, knee, ankle, toe, toe_end).");
 }
 
 namespace {
