@@ -234,6 +234,7 @@ structure_roles find_roles_by_structure(const skeleton& s, const pose_set& poses
   std::vector<limb_pair> pairs;
   for (std::size_t p = 0; p < s.num_points(); ++p) {
     const auto& c = t.children[p];
+    if (c.size() > 64) continue;  // no body joint has that many children (bounded work on odd files)
     for (std::size_t i = 0; i < c.size(); ++i) {
       for (std::size_t j = i + 1; j < c.size(); ++j) {
         const int a = c[i], b = c[j];
@@ -443,8 +444,9 @@ structure_roles find_roles_by_structure(const skeleton& s, const pose_set& poses
       const Eigen::Vector3d up =
           unit_or_zero(p[static_cast<std::size_t>(chest)] - p[static_cast<std::size_t>(pelvis)]);
       double hi = 0.0;
-      for (std::size_t x = static_cast<std::size_t>(c); x < s.num_points(); ++x) {
-        if (!t.is_ancestor(c, static_cast<int>(x))) continue;
+      // Depth-first order: the subtree of c is the range [c, c + size).
+      const auto c0 = static_cast<std::size_t>(c);
+      for (std::size_t x = c0; x < c0 + static_cast<std::size_t>(t.size[c0]); ++x) {
         hi = std::max(hi, (p[x] - p[static_cast<std::size_t>(chest)]).dot(up));
       }
       up_sum += hi;
