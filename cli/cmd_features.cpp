@@ -22,7 +22,7 @@ struct features_cli {
 };
 
 void run_features(const features_cli& o) {
-  motion m = unwrap(read_bvh_file(o.path));
+  motion m = read_motion(o.path);
   joint_mapping mapping_storage;
   const joint_mapping* mapping = load_mapping(o.analysis, mapping_storage);
   check_mapping(m, mapping);

@@ -7,6 +7,7 @@
 
 #include "common.h"
 #include "options.h"
+#include "tempo_options.h"
 #include "dancecut/bvh/reader.h"
 #include "dancecut/core/format.h"
 #include "dancecut/skeleton/body.h"
@@ -50,11 +51,12 @@ void run_tempo(const tempo_cli_options& o) {
   if (o.path.empty()) {
     e = unwrap(estimate_rhythm_from_audio(o.audio, ro));
   } else {
-    const motion m = unwrap(read_bvh_file(o.path));
+    const motion m = read_motion(o.path);
     if (ro.mapping) check_in(check_joint_mapping(m.skeleton, mapping), o.path);
     e = o.audio.empty() ? unwrap_in(estimate_rhythm(m, ro), o.path)
                         : unwrap_in(estimate_rhythm_combined(m, o.audio, ro), o.path);
   }
+  if (!o.bpm) warn_if_unsure_tempo(o.path.empty() ? o.audio : o.path, e);
   write_output(o.output, [&](std::ostream& out) {
     if (o.format == "json") {
       out << rhythm_estimate_json(e, 2) << "\n";

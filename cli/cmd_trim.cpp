@@ -19,7 +19,7 @@ struct trim_options {
 };
 
 void run_trim(const trim_options& o) {
-  motion m = unwrap(read_bvh_file(o.path));
+  motion m = read_motion(o.path, nullptr, false);
   const auto n = static_cast<std::int64_t>(m.num_frames);
   const std::int64_t to = o.to ? *o.to : n;
   if (o.from < 0 || o.from >= n || to <= o.from || to > n) {

@@ -1,10 +1,16 @@
 #include "common.h"
 
-#include <iostream>
-
 #include <unistd.h>
 
+#include <iostream>
+#include <optional>
+
+#include "options.h"
+#include "dancecut/bvh/reader.h"
+#include "dancecut/core/format.h"
 #include "dancecut/core/atomic_file.h"
+#include "dancecut/skeleton/body.h"
+#include "dancecut/skeleton/motion_check.h"
 
 namespace dancecut::cli {
 
@@ -20,6 +26,55 @@ void write_output(const std::string& path, const std::function<void(std::ostream
     return;
   }
   check(write_file_atomically(path, body));
+}
+
+namespace {
+std::optional<double> g_fps_override;  // --fps; unset = the header's
+}  // namespace
+
+void add_global_options(CLI::App& app) {
+  app.fallthrough();
+  // The reader's Frame Time bounds (1/2000 to 2 s, docs/bvh_format.md).
+  add_number(app, "--fps", g_fps_override, {0.5, 2000.0, "fps"},
+             "Frame rate of the capture, replacing the header's Frame Time (for files whose header is wrong; every "
+             "command, before or after its name)");
+}
+
+double apply_fps_override(motion& m) {
+  if (!g_fps_override) return 0.0;
+  const double header = m.fps();
+  if (status s = override_frame_rate(m, *g_fps_override); !s) die_usage(s.error().message);
+  return header;
+}
+
+motion read_motion(const std::string& path, std::vector<std::string>* warnings, bool analyse) {
+  motion m = unwrap(read_bvh_file(path));
+  auto warn = [&](const std::string& w) {
+    std::cerr << "dancecut: warning: " << path << ": " << w << "\n";
+    if (warnings) warnings->push_back(w);
+  };
+  if (const double header = apply_fps_override(m); header > 0.0) {
+    if (warnings) {
+      warnings->push_back("frame rate " + format_significant(m.fps(), 6) + " fps from --fps (the header says " +
+                          format_significant(header, 6) + ")");
+    }
+  }
+  const body_roles roles = find_body_roles(m);
+  const body_measures body = measure_body(m, roles);
+  if (analyse) {
+    const channel_report ch = inspect_channels(m, body.height);
+    if (ch.world > 0) {
+      pin_world_position_channels(m, ch);
+      warn(std::to_string(ch.world) +
+           " joint(s) have position channels holding world coordinates: ignored, the OFFSETs "
+           "are used so the bones keep their rest lengths");
+    }
+  }
+  if (!g_fps_override) {
+    const frame_rate_check fr = check_frame_rate(m, roles, body);
+    if (fr.suspicious) warn(fr.message);
+  }
+  return m;
 }
 
 const char* version_string() { return "0.1.0"; }

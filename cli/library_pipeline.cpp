@@ -33,6 +33,7 @@ analysis analyse(const std::string& path, const std::string& bytes, const take_o
   bvh_read_options ro;
   ro.threads = o.reader_threads;
   a.m = unwrap(parse_bvh(bytes, path, ro));
+  apply_fps_override(a.m);
   joint_mapping storage;
   if (load_mapping(o.analysis, storage) != nullptr) a.mapping = std::move(storage);
   const joint_mapping* mp = a.mapping ? &*a.mapping : nullptr;
@@ -120,7 +121,7 @@ analysed_take analyse_take(const std::string& path, const std::string& bytes, co
     t.fps = a.m.fps();
     t.duration_s = a.m.duration_s();
     t.skeleton_signature = skeleton_signature(a.m.skeleton);
-    t.joint_convention = a.roles.convention;
+    t.joint_convention = std::string(convention_name(a.roles.convention));
     t.body_height = a.features.body.height;
     t.leg_length = a.features.body.leg_length;
     t.unit_guess = a.features.body.unit_guess;

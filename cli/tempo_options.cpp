@@ -1,11 +1,29 @@
 #include "tempo_options.h"
 
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
 #include "common.h"
 #include "options.h"
 #include "dancecut/bvh/reader.h"
 #include "dancecut/tempo/rhythm.h"
 
 namespace dancecut::cli {
+
+namespace {
+
+std::string num(double v) { return format_significant(v, 6); }
+
+}  // namespace
+
+void warn_if_unsure_tempo(const std::string& source, const rhythm_estimate& est) {
+  if (!(est.bpm_origin.confidence < k_unsure_tempo_confidence)) return;
+  std::cerr << "dancecut: warning: " << source << ": the tempo estimate is unsure ("
+            << num(std::round(est.bpm * 10.0) / 10.0) << " BPM, confidence "
+            << num(std::round(est.bpm_origin.confidence * 100.0) / 100.0) << " < " << k_unsure_tempo_confidence
+            << "): give the tempo with --bpm BPM (and count 0 with --start SECONDS), or the song with --audio SONG\n";
+}
 
 void add_tempo_options(CLI::App& cmd, tempo_options& o) {
   add_number(cmd, "--bpm", o.bpm, {10.0, 1000.0, "BPM"}, "Tempo in beats per minute (with --start: the paper's hand-set grid)");
@@ -98,7 +116,7 @@ void check_mapping(const motion& m, const joint_mapping* mapping) {
 
 analysed_dance analyse_dance(const std::string& path, const analysis_options& a, const tempo_options& t) {
   analysed_dance d;
-  d.m = unwrap(read_bvh_file(path));
+  d.m = read_motion(path, &d.warnings);
   joint_mapping storage;
   if (load_mapping(a, storage) != nullptr) d.mapping = std::move(storage);
   check_mapping(d.m, d.mapping_or_null());
@@ -112,6 +130,7 @@ analysed_dance analyse_dance(const std::string& path, const analysis_options& a,
   c.analysis.features.reset();
   d.tempo = std::move(c.tempo);
   d.analysis = std::move(c.analysis);
+  if (d.tempo.estimate && !t.bpm) warn_if_unsure_tempo(d.m.source, *d.tempo.estimate);
   return d;
 }
 

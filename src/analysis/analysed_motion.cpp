@@ -32,7 +32,7 @@ result<analysed_motion> analyse_motion(const motion& m, const analysis_options& 
   a.num_frames = m.num_frames;
   a.duration_s = m.duration_s();
   a.signal_options = o.signals;
-  a.roles = find_body_roles(m.skeleton, mapping);
+  a.roles = find_body_roles(m, mapping);
   if (o.want_features) {
     if (auto s = require_roles(m.skeleton, a.roles, feature_roles()); !s) return with_file(s.error(), m.source);
   }

@@ -70,7 +70,7 @@ std::vector<std::uint8_t> detail::feature_points(const skeleton& sk, const body_
 
 result<feature_set> extract_features(const motion& m, const feature_options& options, const body_roles* roles_in) {
   if (auto s = options.validate(); !s) return s.error();
-  const body_roles roles = roles_in ? *roles_in : find_body_roles(m.skeleton);
+  const body_roles roles = roles_in ? *roles_in : find_body_roles(m);
   if (auto s = require_roles(m.skeleton, roles, k_feature_roles); !s) return with_file(s.error(), m.source);
   const reference_pose ref = detect_reference_pose(m);
   const std::size_t first = (ref.present && !options.include_reference_pose) ? ref.frame + 1 : 0;
@@ -92,7 +92,7 @@ result<feature_set> detail::features_from_pass(const motion& m, const feature_op
   f.num_frames = m.num_frames;
   f.frame_time_s = m.frame_time_s;
   f.options = options;
-  f.roles_convention = roles.convention;
+  f.roles_convention = std::string(convention_name(roles.convention));
   f.body = body;
   f.reference = reference;
   f.first_frame = (f.reference.present && !options.include_reference_pose) ? f.reference.frame + 1 : 0;

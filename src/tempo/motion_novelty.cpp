@@ -30,7 +30,7 @@ std::vector<double> derivative_of(std::span<const double> x, double dt) {
 
 result<motion_signals> compute_motion_signals(const motion& m, const joint_mapping* mapping,
                                               const motion_signal_options& o) {
-  const body_roles roles = find_body_roles(m.skeleton, mapping);
+  const body_roles roles = find_body_roles(m, mapping);
   const reference_pose ref = detect_reference_pose(m);
   const std::vector<std::uint8_t> every_point(m.skeleton.num_points(), 1);
   const std::size_t first = ref.present ? ref.frame + 1 : 0;

@@ -8,6 +8,7 @@
 #include <limits>
 #include <numeric>
 #include <thread>
+#include <optional>
 
 #include "dancecut/audio/audio_file.h"
 #include "dancecut/core/format.h"
@@ -582,13 +583,27 @@ void comb_refine(const novelty_envelope& env, double from_s, double end_s, doubl
 
 // The tracked beats become the constant-tempo grid through them (robust_line, then comb_refine),
 // within [from_s, end_s].
-void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_envelope& env, double from_s, double end_s) {
+// With a known tempo the period stays 60 / known_bpm and only the phase is fitted (the median
+// of the tracked beats' offsets from the grid): given means given.
+void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_envelope& env, double from_s, double end_s,
+                      std::optional<double> known_bpm = std::nullopt) {
   const std::vector<double>& t = b.times_s;
   if (t.size() < 4) return;
   std::vector<bool> use;
   double a = 0.0, p = 0.0;
-  if (!robust_line(t, a, p, use)) return;
-  if (env.values.size() > 8) comb_refine(env, from_s, end_s, a, p);
+  if (known_bpm) {
+    p = 60.0 / *known_bpm;
+    std::vector<double> offsets(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double d = t[i] - t.front() - p * static_cast<double>(i);
+      offsets[i] = d - p * std::round(d / p);
+    }
+    a = t.front() + median(offsets);
+    use.assign(t.size(), true);
+  } else {
+    if (!robust_line(t, a, p, use)) return;
+    if (env.values.size() > 8) comb_refine(env, from_s, end_s, a, p);
+  }
   grid_beats(e, a, p, from_s, end_s, t, b.strength);
   std::size_t inliers = 0;
   for (bool u : use) inliers += u ? 1 : 0;
@@ -862,7 +877,9 @@ status stage_track(motion_context& c) {
 
 // Regularise: motion hits scatter around the music's beats (+-50 ms on the Perfume takes); the
 // music under a capture keeps its tempo, so the beats become the robust constant-tempo grid.
-void stage_regularise(motion_context& c) { regularise_beats(c.e, c.a.machinery.beats, c.a.envelope, c.count0_min, c.end_s); }
+void stage_regularise(motion_context& c) {
+  regularise_beats(c.e, c.a.machinery.beats, c.a.envelope, c.count0_min, c.end_s, c.o.known_bpm);
+}
 
 // Down phase: motion hits come on the count, on the "and" and between (arm accents), but dancers
 // land their steps and bottom out their groove on the count. When the down profile peaks more than

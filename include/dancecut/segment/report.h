@@ -6,6 +6,7 @@
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
@@ -42,6 +43,7 @@ struct tempo_source {
 struct report_context {
   std::string input_path;
   tempo_source tempo;
+  std::vector<std::string> warnings;  // about the input (frame rate, channels): JSON input.warnings
 };
 
 // Text: a short header (input, tempo, method) and one line per segment: its number, counts,
