@@ -1,0 +1,139 @@
+// Tests of the dance quality scores (include/dancecut/quality/dance_quality.h).
+#include "dancecut/quality/dance_quality.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "dancecut/bvh/reader.h"
+#include "dancecut/synth/dancer.h"
+#include "test_support.h"
+
+namespace dancecut {
+namespace {
+
+synth_dance make_dance(std::uint64_t seed, double bpm = 120.0) {
+  synth_options o;
+  o.bpm = bpm;
+  o.fps = 60.0;
+  o.choreography.seed = seed;
+  o.choreography.num_phrases = 2;
+  result<synth_dance> d = synthesize_dance(o);
+  if (!d) throw std::runtime_error(d.error().describe());
+  return std::move(*d);
+}
+
+std::vector<double> shifted(const std::vector<double>& v, double by) {
+  std::vector<double> out;
+  for (double t : v) out.push_back(t + by);
+  return out;
+}
+
+TEST(BeatAlignScore, HandComputed) {
+  const double kin[] = {0.0, 1.05};
+  const double music[] = {0.0, 1.0, 2.0};
+  // 0.0 sits on a beat (1); 1.05 is 0.05 s = one sigma from 1.0 (exp(-1/2)).
+  EXPECT_NEAR(beat_align_score(kin, music, 0.05), (1.0 + std::exp(-0.5)) / 2.0, 1e-12);
+  // Bailando's direction: 2.0 is 0.95 s from the nearest kinematic beat (~0).
+  EXPECT_NEAR(beat_align_score(music, kin, 0.05), (1.0 + std::exp(-0.5) + std::exp(-0.95 * 0.95 / 0.005)) / 3.0, 1e-12);
+  EXPECT_EQ(beat_align_score({}, music, 0.05), 0.0);
+}
+
+// A body that holds one pose and travels along X with speed A (1 - cos(2 pi t / T)): its speed
+// stops exactly on the beats t = k T, so its kinematic beats are the music's.
+TEST(ScoreDance, KinematicBeatsOnTheBeatScoreHighAndOffBeatLow) {
+  const synth_dance d = make_dance(3);
+  motion pulse = d.dance;
+  const std::size_t nc = pulse.skeleton.num_channels();
+  const double beat = 0.5, w = 2.0 * 3.14159265358979323846 / beat;
+  for (std::size_t f = 0; f < pulse.num_frames; ++f) {
+    const double t = static_cast<double>(f) * pulse.frame_time_s;
+    for (std::size_t c = 0; c < nc; ++c) pulse.values[f * nc + c] = d.dance.values[(pulse.num_frames / 2) * nc + c];
+    pulse.values[f * nc + 0] += 40.0 * (t - std::sin(w * t) / w);
+  }
+  std::vector<double> beats;
+  for (double t = 0.0; t < pulse.duration_s(); t += beat) beats.push_back(t);
+  result<dance_quality> on = score_dance(pulse, beats);
+  result<dance_quality> off = score_dance(pulse, shifted(beats, beat / 2.0));
+  ASSERT_TRUE(on && off);
+  EXPECT_GE(on->kinematic_beats_s.size(), beats.size() - 3);
+  EXPECT_GT(on->beat_align_score, 0.95);
+  EXPECT_LT(off->beat_align_score, 0.05);
+  EXPECT_EQ(on->joins, 0u);
+  EXPECT_EQ(on->seam_jerk_ratio, 0.0);
+}
+
+// The Perfume dance scored on its own counts (130 BPM from 2.8 s) against the same grid half a
+// beat late: real dancers stop on the beat.
+TEST(ScoreDance, PerfumeOnItsCountsBeatsHalfABeatOff) {
+  DANCECUT_REQUIRE_SHARED(path, "perfume/aachan.bvh");
+  result<motion> m = read_bvh_file(path);
+  ASSERT_TRUE(m);
+  std::vector<double> counts;
+  for (double t = 2.8; t < m->duration_s(); t += 60.0 / 130.0) counts.push_back(t);
+  result<dance_quality> on = score_dance(*m, counts);
+  result<dance_quality> off = score_dance(*m, shifted(counts, 30.0 / 130.0));
+  ASSERT_TRUE(on && off);
+  EXPECT_GT(on->beat_align_score, off->beat_align_score + 0.1);
+}
+
+TEST(ScoreDance, SlidingFeetUnderAnAcceleratingRootScoreWorse) {
+  const synth_dance d = make_dance(5);
+  motion sliding = d.dance;
+  // Drag the whole body along X with a growing speed: the feet slide with the root.
+  const std::size_t nc = sliding.skeleton.num_channels();
+  for (std::size_t f = 0; f < sliding.num_frames; ++f) {
+    const double t = static_cast<double>(f) * sliding.frame_time_s;
+    sliding.values[f * nc + 0] += 20.0 * t * t * (1.0 + 0.5 * std::sin(3.0 * t));
+  }
+  result<dance_quality> still = score_dance(d.dance, d.count_times_s);
+  result<dance_quality> slid = score_dance(sliding, d.count_times_s);
+  ASSERT_TRUE(still && slid);
+  EXPECT_GT(slid->physical_foot_contact, 5.0 * still->physical_foot_contact);
+  EXPECT_GT(slid->toe_slide_leg_per_s, 5.0 * still->toe_slide_leg_per_s);
+}
+
+TEST(ScoreDance, HardCutsShowInTheSeamRatioAndTheirAbsenceDoesNot) {
+  const synth_dance a = make_dance(7), b = make_dance(8);
+  // Splice b's second half onto a's first half at the same frame: a hard cut between poses.
+  motion spliced = a.dance;
+  const std::size_t nc = spliced.skeleton.num_channels();
+  const std::size_t cut = spliced.num_frames / 2;
+  for (std::size_t f = cut; f < std::min(spliced.num_frames, b.dance.num_frames); ++f)
+    for (std::size_t c = 0; c < nc; ++c) spliced.values[f * nc + c] = b.dance.values[f * nc + c];
+  const double cut_s[] = {static_cast<double>(cut) * spliced.frame_time_s};
+  result<dance_quality> hard = score_dance(spliced, a.count_times_s, cut_s);
+  result<dance_quality> none = score_dance(a.dance, a.count_times_s, cut_s);
+  ASSERT_TRUE(hard && none);
+  EXPECT_GT(hard->seam_jerk_ratio, 3.0);
+  EXPECT_LT(none->seam_jerk_ratio, 2.0);
+}
+
+TEST(ScoreDance, RefusesBadInput) {
+  const synth_dance d = make_dance(1);
+  quality_options o;
+  o.beat_sigma_s = 0.0;
+  result<dance_quality> r = score_dance(d.dance, d.count_times_s, {}, o);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("beat_sigma_s"), std::string::npos);
+  const double nan_beat[] = {std::nan("")};
+  EXPECT_FALSE(score_dance(d.dance, nan_beat));
+  motion tiny = d.dance;
+  tiny.num_frames = 4;
+  tiny.values.resize(4 * tiny.skeleton.num_channels());
+  EXPECT_FALSE(score_dance(tiny, d.count_times_s));
+}
+
+TEST(ScoreDance, JsonCarriesEveryParameter) {
+  const synth_dance d = make_dance(2);
+  result<dance_quality> q = score_dance(d.dance, d.count_times_s);
+  ASSERT_TRUE(q);
+  const nlohmann::json j = nlohmann::json::parse(dance_quality_json(*q));
+  EXPECT_EQ(j["format"], "dancecut-quality");
+  EXPECT_DOUBLE_EQ(j["parameters"]["beat_sigma_s"].get<double>(), 0.05);
+  EXPECT_DOUBLE_EQ(j["beat_align_score"].get<double>(), q->beat_align_score);
+}
+
+}  // namespace
+}  // namespace dancecut
