@@ -59,5 +59,6 @@ void register_view(CLI::App& app);
 void register_cut(CLI::App& app);
 void register_plot(CLI::App& app);
 void register_score(CLI::App& app);
+void register_compose(CLI::App& app);
 
 }  // namespace dancecut::cli

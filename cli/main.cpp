@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   register_cut(app);
   register_plot(app);
   register_score(app);
+  register_compose(app);
 
   try {
     try {

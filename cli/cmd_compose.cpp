@@ -1,0 +1,111 @@
+// dancecut compose TAKE.bvh... (--bpm B --counts N [--start S] | --audio SONG) -o new.bvh: a new
+// dance from the takes' units, on the target's counts (include/dancecut/compose/compose.h,
+// docs/compose.md).
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "common.h"
+#include "dancecut/bvh/writer.h"
+#include "dancecut/compose/compose.h"
+#include "dancecut/core/atomic_file.h"
+#include "dancecut/tempo/rhythm.h"
+#include "tempo_options.h"
+
+namespace dancecut::cli {
+
+namespace {
+
+struct compose_cli {
+  std::vector<std::string> takes;
+  std::string output;
+  std::string plan;
+  std::string audio;
+  bool naive = false;
+  bool quiet = false;
+  tempo_options take_tempo;  // how each take's counts are found (as for segment)
+  analysis_options analysis;
+  method_options methods;
+  compose_options options;
+  std::vector<std::size_t> exclude;
+};
+
+std::string alternative_path(const std::string& path, std::size_t i) {
+  if (i == 0) return path;
+  std::filesystem::path p(path);
+  return (p.parent_path() / (p.stem().string() + "." + std::to_string(i + 1) + p.extension().string())).string();
+}
+
+void run_compose(compose_cli& o) {
+  if (o.output.empty()) die_usage("compose needs -o OUT.bvh");
+  if (!o.audio.empty()) {
+    rhythm_options ro;
+    const rhythm_estimate e = unwrap(estimate_rhythm_from_audio(o.audio, ro));
+    o.options.bpm = std::round(e.bpm * 100.0) / 100.0;
+    o.options.start_s = e.count0_s;
+    const std::size_t beats = e.beat_times_s.size() > 0 ? e.beat_times_s.size() - 1 : 0;
+    o.options.counts = beats / 8 * 8;
+    if (o.options.counts == 0) die_usage(o.audio + ": the song holds less than one 8-count phrase after count 0");
+  }
+  o.options.exclude = o.exclude;
+  check(o.options.validate());
+  std::vector<compose_take> takes;
+  for (const std::string& path : o.takes) {
+    analysed_dance d = analyse_dance(path, o.analysis, o.take_tempo);
+    const segmentation s = segment_dance(d, o.methods);
+    compose_take t;
+    t.name = path;
+    t.grid = d.tempo.grid;
+    t.segments = s.segments;
+    t.dance = std::move(d.m);
+    takes.push_back(std::move(t));
+  }
+  std::vector<composed_dance> dances;
+  if (o.naive) dances.push_back(unwrap(compose_naive(takes, o.options)));
+  else dances = unwrap(compose_dances(takes, o.options));
+  for (std::size_t i = 0; i < dances.size(); ++i) {
+    const composed_dance& d = dances[i];
+    const std::string out = alternative_path(o.output, i);
+    check(write_bvh_file(out, d.dance, frame_range{0, d.dance.num_frames}));
+    if (!o.plan.empty()) {
+      write_output(alternative_path(o.plan, i), [&](std::ostream& s) { s << composed_plan_json(d, takes) << "\n"; });
+    }
+    if (!o.quiet) {
+      std::cerr << "dancecut compose: " << out << ": " << d.slots.size() << " units, " << o.options.counts << " counts at "
+                << o.options.bpm << " BPM from " << o.options.start_s << " s, join cost " << d.total_cost << "\n";
+      for (const std::string& n : d.notes) std::cerr << "  note: " << n << "\n";
+    }
+  }
+}
+
+}  // namespace
+
+void register_compose(CLI::App& app) {
+  auto o = std::make_shared<compose_cli>();
+  auto* sub = app.add_subcommand("compose", "Compose a new dance from the takes' units on a target's counts");
+  sub->add_option("takes", o->takes, "BVH takes to draw units from (segmented as by segment)")->required();
+  sub->add_option("-o,--output", o->output, "BVH file to write (alternatives: OUT.2.bvh, ...)")->required();
+  sub->add_option("--plan", o->plan, "Also write the plan as JSON (docs/formats/compose-plan.md)");
+  sub->add_option("--audio", o->audio, "Target song: its tempo, count 0 and whole phrases (instead of --bpm/--counts)");
+  sub->add_option("--target-bpm", o->options.bpm, "Target tempo, BPM (30..300)")->default_val(o->options.bpm);
+  sub->add_option("--counts", o->options.counts, "Target length in counts, a multiple of 8")->default_val(o->options.counts);
+  sub->add_option("--target-start", o->options.start_s, "Time of the target's count 0, seconds")->default_val(o->options.start_s);
+  sub->add_option("--fps", o->options.fps, "Output frame rate (default: the first take's)");
+  sub->add_option("--seed", o->options.seed, "The same seed gives the same dance")->default_val(o->options.seed);
+  sub->add_option("--alternatives", o->options.alternatives, "Write this many different dances, best first")
+      ->default_val(o->options.alternatives);
+  sub->add_option("--variety", o->options.variety, "Cost of each reuse of a unit within the dance")
+      ->default_val(o->options.variety);
+  sub->add_option("--blend", o->options.blend_beats, "Join blend length, beats")->default_val(o->options.blend_beats);
+  sub->add_option("--beam", o->options.beam, "States kept per count in the search")->default_val(o->options.beam);
+  sub->add_option("--exclude-segment", o->exclude, "Unit ids (from a plan) never to use");
+  sub->add_flag("--naive", o->naive, "The baseline: random units, hard cuts, no alignment, no retiming");
+  sub->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
+  add_tempo_options(*sub, o->take_tempo);
+  add_analysis_options(*sub, o->analysis);
+  add_method_options(*sub, o->methods);
+  sub->callback([o] { run_compose(*o); });
+}
+
+}  // namespace dancecut::cli

@@ -1,0 +1,112 @@
+// Composing a new dance from cut units, on a target's counts (docs/compose.md).
+//
+// The units are segments of captured takes on their own count grids (segment/segmentation.h).
+// Graph-based synthesis from captured units, as in Kovar et al. 2002 (motion graphs), Kim et al.
+// 2003 (rhythmic motion synthesis on motion beats), Shiratori et al. 2006 (dancing to music) and
+// ChoreoMaster (Chen et al. 2021), on dancecut's units and counts:
+//
+//   1. Every 8-count phrase of the target is tiled by units whose lengths in counts add up to 8.
+//   2. A beam search over counts picks the units: the cost of each join is the distance between
+//      the pose and velocity at the end of one unit and at the start of the next (joint positions
+//      in the root's heading frame, body heights; velocities after retiming to the target tempo),
+//      plus a variety cost (the same unit twice in a row is never allowed; each reuse within the
+//      dance costs `variety`). A seeded jitter of the costs makes `seed` choose among near-equal
+//      dances, repeatably.
+//   3. Each unit is retimed count by count: the source time of a target time is the same fraction
+//      of the same count interval, so the unit's accents land on the target's counts; frames are
+//      resampled with quaternion slerp of every local rotation (never Euler interpolation) and
+//      linear root positions.
+//   4. Joins: the unit is turned about the up axis and moved on the floor so it starts facing
+//      where the previous unit ended and with its planted foot (or its hips, when no foot is
+//      planted at both sides of the join) where the previous one left it; the difference of
+//      local rotations and root position at the join, and its rate, are blended out over
+//      `blend_beats` (inertialization, Bollo 2016, with a cubic Hermite decay), and a foot planted across the join is locked on the
+//      floor through the blend by moving the root under it.
+// Units from takes whose skeleton differs from the first take's are left out (retargeting is not
+// done), and the plan says so.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dancecut/core/error.h"
+#include "dancecut/segment/count_grid.h"
+#include "dancecut/segment/segmentation.h"
+#include "dancecut/skeleton/motion.h"
+
+namespace dancecut {
+
+// A take the composer may draw units from: its motion, count grid and segments.
+struct compose_take {
+  std::string name;                    // for the plan (a path)
+  motion dance;
+  count_grid grid;
+  std::vector<segment_span> segments;  // units; those longer than a phrase are not used
+};
+
+struct compose_options {
+  double bpm = 120.0;          // target tempo, 30..300 BPM
+  std::size_t counts = 32;     // target length in counts, a multiple of 8 (1..100000 phrases)
+  double start_s = 1.0;        // time of count 0 in the output, seconds (0..60); a still lead-in before it
+  double fps = 0.0;            // output frame rate; 0 = the first take's (1..480)
+  std::uint64_t seed = 1;      // the same seed gives the same dance
+  double variety = 0.5;        // cost added per earlier use of the same unit in the dance (join-cost units, >= 0)
+  double jitter = 0.05;        // seeded random share added to each join cost, 0..1 (0 = pure minimum cost)
+  std::size_t beam = 64;       // states kept per count position, 1..100000
+  double blend_beats = 0.5;    // join blend length, beats (0..2): an eighth note (docs/compose.md: 0.25 -> 0.5
+                               // lowered the seam jerk ratio 3.38 -> 2.83 on the synthetic library, 1.0 gave 2.66 but
+                               // slid the feet twice as much)
+  double velocity_weight = 0.05;  // weight of the velocity term of the join cost (s^2: velocities
+                                  // are body heights per second, poses body heights)
+  std::vector<std::size_t> exclude;  // unit ids (compose_unit_id) never used
+  std::size_t alternatives = 1;      // how many different dances to return, best first (1..100)
+
+  // Fails (error_code::value) naming the field when a value is out of its range.
+  status validate() const;
+};
+
+// One placed unit.
+struct compose_slot {
+  std::size_t take = 0;            // index into the takes
+  std::size_t segment = 0;         // index into that take's segments
+  std::size_t unit_id = 0;         // compose_unit_id(take, segment)
+  std::size_t target_first_count = 0;
+  std::size_t num_counts = 0;
+  std::size_t source_first_count = 0;
+  std::int64_t source_first_frame = 0, source_end_frame = 0;
+  std::int64_t target_first_frame = 0, target_end_frame = 0;
+  double join_cost = 0.0;          // of the join into this unit (0 for the first)
+  std::string foot_lock;           // "left", "right", "both" or "" (the foot kept planted through the blend)
+};
+
+struct composed_dance {
+  motion dance;                        // on the first take's skeleton
+  std::vector<compose_slot> slots;     // in order
+  std::vector<double> count_times_s;   // the target's counts, count 0..counts
+  std::vector<double> join_times_s;    // the start time of every unit after the first
+  double total_cost = 0.0;             // join costs + variety costs
+  std::vector<std::string> notes;      // what was left out and why
+  compose_options options;
+};
+
+// Unit ids: take index and segment index packed (take << 20 | segment).
+std::size_t compose_unit_id(std::size_t take, std::size_t segment);
+
+// Composes `options.alternatives` dances (best first, each with a different unit sequence). Fails
+// with error_code::value for bad options, error_code::missing when the takes hold no usable unit
+// (none of at most 8 counts on the first take's skeleton, or all excluded) or no tiling of a phrase
+// exists with the units' lengths.
+result<std::vector<composed_dance>> compose_dances(std::span<const compose_take> takes, const compose_options& options);
+
+// The naive baseline: random units of lengths that tile each phrase (seeded), hard cuts (no
+// alignment, no blend), no retiming (each unit plays at its own tempo, cut or padded to the target
+// count interval length), for side-by-side scoring.
+result<composed_dance> compose_naive(std::span<const compose_take> takes, const compose_options& options);
+
+// The plan as JSON (docs/formats/compose-plan.md): every slot, the totals, every parameter.
+std::string composed_plan_json(const composed_dance& d, std::span<const compose_take> takes, int indent = 2);
+
+}  // namespace dancecut

@@ -1,0 +1,731 @@
+// Composing a dance from cut units (include/dancecut/compose/compose.h, docs/compose.md).
+#include "dancecut/compose/compose.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <set>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include "dancecut/core/time.h"
+#include "dancecut/features/feature_set.h"
+#include "dancecut/skeleton/body.h"
+#include "dancecut/skeleton/euler.h"
+#include "dancecut/skeleton/forward_kinematics.h"
+
+namespace dancecut {
+namespace {
+
+constexpr double k_deg = std::numbers::pi / 180.0;
+constexpr std::size_t k_phrase = 8;
+constexpr double k_inf = std::numeric_limits<double>::infinity();
+
+error value_error(std::string message) { return make_error(error_code::value, std::move(message)); }
+
+bool same_skeleton(const skeleton& a, const skeleton& b) {
+  return a.names == b.names && a.parents == b.parents && a.channels == b.channels && a.channel_count == b.channel_count;
+}
+
+int up_index(axis a) { return a == axis::x ? 0 : a == axis::z ? 2 : 1; }
+
+Eigen::Vector3d unit_axis(int a) {
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  v[a] = 1.0;
+  return v;
+}
+
+Eigen::Vector3d on_floor(Eigen::Vector3d v, int up) {
+  v[up] = 0.0;
+  return v;
+}
+
+// Signed angle (radians) about `up` turning direction a onto b (both on the floor).
+double yaw_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int up) {
+  return std::atan2(a.cross(b).dot(unit_axis(up)), a.dot(b));
+}
+
+// Rotation vector (axis times angle, radians) of the shortest rotation q represents.
+Eigen::Vector3d rotation_vector(Eigen::Quaterniond q) {
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  const Eigen::AngleAxisd aa(q.normalized());
+  return aa.axis() * aa.angle();
+}
+
+Eigen::Quaterniond from_rotation_vector(const Eigen::Vector3d& r) {
+  const double angle = r.norm();
+  if (angle < 1e-12) return Eigen::Quaterniond::Identity();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, r / angle));
+}
+
+double smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+
+// SplitMix64 of a few words: the seeded jitter, the same for the same inputs.
+double hash_unit(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
+  std::uint64_t z = a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull ^ c;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+// What a take gives the composer, computed once per take: world positions of every point, the
+// toes' planted state, the body's size and facing.
+struct take_analysis {
+  poses fk;
+  body_roles roles;
+  body_measures body;
+  std::vector<std::uint8_t> planted[2];  // per motion frame, left and right toe
+  bool usable = false;
+};
+
+Eigen::Vector3d facing_of(const take_analysis& a, std::size_t frame, int up) {
+  const auto lh = static_cast<std::size_t>(a.roles[role::left_hip]);
+  const auto rh = static_cast<std::size_t>(a.roles[role::right_hip]);
+  const Eigen::Vector3d lateral = a.fk.position(frame, lh) - a.fk.position(frame, rh);
+  Eigen::Vector3d f = on_floor(lateral.cross(unit_axis(up)), up);
+  const double n = f.norm();
+  return n > 1e-9 ? Eigen::Vector3d(f / n) : unit_axis(up == 2 ? 1 : 2);
+}
+
+// A unit and its join descriptors (docs/compose.md).
+struct unit_info {
+  std::size_t take = 0, segment = 0, id = 0;
+  std::size_t first_count = 0, num_counts = 0;
+  std::size_t first_frame = 0, last_frame = 0;  // source frames of its first and last count
+  std::vector<double> start_pose, end_pose, start_vel, end_vel;  // body frame, body heights (/s)
+  double start_beat_s = 0.0, end_beat_s = 0.0;
+  bool start_planted[2] = {false, false}, end_planted[2] = {false, false};
+};
+
+// Joint positions relative to the root point in the heading frame at `frame`, in body heights.
+std::vector<double> body_frame_pose(const take_analysis& a, std::size_t frame, int up) {
+  const Eigen::Vector3d f = facing_of(a, frame, up);
+  const double yaw = yaw_between(f, unit_axis(up == 2 ? 1 : 2), up);
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(yaw, unit_axis(up)).toRotationMatrix();
+  const std::size_t np = a.fk.num_points;
+  const Eigen::Vector3d root = a.fk.position(frame, 0);
+  const double h = a.body.height > 0.0 ? a.body.height : 1.0;
+  std::vector<double> out(3 * np);
+  for (std::size_t p = 0; p < np; ++p) {
+    const Eigen::Vector3d v = r * (a.fk.position(frame, p) - root) / h;
+    for (int k = 0; k < 3; ++k) out[3 * p + static_cast<std::size_t>(k)] = v[k];
+  }
+  return out;
+}
+
+std::vector<double> body_frame_velocity(const take_analysis& a, std::size_t frame, double dt, int up) {
+  const std::size_t n = a.fk.num_frames;
+  const std::size_t f0 = frame > 0 ? frame - 1 : 0, f1 = std::min(n - 1, frame + 1);
+  std::vector<double> p0 = body_frame_pose(a, f0, up), p1 = body_frame_pose(a, f1, up);
+  const double span = static_cast<double>(f1 - f0) * dt;
+  for (std::size_t i = 0; i < p0.size(); ++i) p1[i] = span > 0.0 ? (p1[i] - p0[i]) / span : 0.0;
+  return p1;
+}
+
+double mean_sq(const std::vector<double>& a, const std::vector<double>& b, double scale_b = 1.0, double scale_a = 1.0) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double d = a[i] * scale_a - b[i] * scale_b;
+    s += d * d;
+  }
+  return a.empty() ? 0.0 : s / static_cast<double>(a.size() / 3);
+}
+
+struct prepared {
+  std::vector<take_analysis> takes;
+  std::vector<unit_info> units;
+  std::vector<std::string> notes;
+  int up = 1;
+};
+
+result<prepared> prepare(std::span<const compose_take> takes, const compose_options& o) {
+  prepared out;
+  if (takes.empty()) return make_error(error_code::missing, "no takes to compose from");
+  const skeleton& ref = takes[0].dance.skeleton;
+  out.takes.resize(takes.size());
+  const std::set<std::size_t> excluded(o.exclude.begin(), o.exclude.end());
+  for (std::size_t t = 0; t < takes.size(); ++t) {
+    const compose_take& take = takes[t];
+    take_analysis& a = out.takes[t];
+    if (!same_skeleton(take.dance.skeleton, ref)) {
+      out.notes.push_back(take.name + ": left out, its skeleton differs from " + takes[0].name +
+                          "'s (units are not retargeted)");
+      continue;
+    }
+    a.roles = find_body_roles(take.dance.skeleton);
+    result<feature_set> f = extract_features(take.dance, feature_options{}, &a.roles);
+    if (!f) {
+      out.notes.push_back(take.name + ": left out (" + f.error().message + ")");
+      continue;
+    }
+    a.body = f->body;
+    a.planted[0] = f->left_foot.contact;
+    a.planted[1] = f->right_foot.contact;
+    fk_options fo;
+    fo.rotations = false;
+    result<poses> p = forward_kinematics(take.dance, fo);
+    if (!p) return std::move(p).take_error();
+    a.fk = std::move(*p);
+    a.usable = true;
+    if (t == 0) out.up = up_index(a.body.up);
+  }
+  if (!out.takes[0].usable) return make_error(error_code::missing, takes[0].name + ": " + out.notes.front());
+  const double dt0 = takes[0].dance.frame_time_s;
+  for (std::size_t t = 0; t < takes.size(); ++t) {
+    const take_analysis& a = out.takes[t];
+    if (!a.usable) continue;
+    const compose_take& take = takes[t];
+    for (std::size_t s = 0; s < take.segments.size(); ++s) {
+      const segment_span& seg = take.segments[s];
+      const std::size_t len = seg.end_count - seg.start_count;
+      if (len < 1 || len > k_phrase || seg.end_count >= take.grid.size() + 1) continue;
+      if (seg.end_count >= take.grid.size()) continue;
+      unit_info u;
+      u.take = t;
+      u.segment = s;
+      u.id = compose_unit_id(t, s);
+      if (excluded.count(u.id)) continue;
+      u.first_count = seg.start_count;
+      u.num_counts = len;
+      u.first_frame = static_cast<std::size_t>(std::clamp<std::int64_t>(take.grid.frame(seg.start_count), 0,
+                                                                         static_cast<std::int64_t>(a.fk.num_frames - 1)));
+      u.last_frame = static_cast<std::size_t>(std::clamp<std::int64_t>(take.grid.frame(seg.end_count), 0,
+                                                                        static_cast<std::int64_t>(a.fk.num_frames - 1)));
+      if (u.last_frame <= u.first_frame) continue;
+      const double dt = take.dance.frame_time_s;
+      u.start_pose = body_frame_pose(a, u.first_frame, out.up);
+      u.end_pose = body_frame_pose(a, u.last_frame, out.up);
+      u.start_vel = body_frame_velocity(a, u.first_frame, dt, out.up);
+      u.end_vel = body_frame_velocity(a, u.last_frame, dt, out.up);
+      u.start_beat_s = take.grid.beat_s(seg.start_count);
+      u.end_beat_s = take.grid.beat_s(seg.end_count - 1);
+      for (int side = 0; side < 2; ++side) {
+        u.start_planted[side] = a.planted[side][u.first_frame] != 0;
+        u.end_planted[side] = a.planted[side][u.last_frame] != 0;
+      }
+      out.units.push_back(std::move(u));
+    }
+  }
+  (void)dt0;
+  if (out.units.empty())
+    return make_error(error_code::missing, "the takes hold no unit of 1 to 8 counts to compose from (after exclusions)");
+  return out;
+}
+
+// The beam search over counts (compose.h, step 2).
+struct beam_state {
+  double cost = 0.0;
+  std::int64_t parent = -1;  // index into the arena
+  std::uint32_t unit = 0;    // index into units
+  std::uint32_t position = 0;
+  double join = 0.0;
+  std::vector<std::uint32_t> used;  // sorted unit indices on the path (with repeats)
+};
+
+std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_options& o,
+                                             std::vector<std::vector<double>>& joins_out, std::vector<double>& totals) {
+  const std::size_t nu = p.units.size();
+  const double target_beat = 60.0 / o.bpm;
+  // Join cost matrix: end of a -> start of b, velocities retimed to the target tempo.
+  std::vector<double> join(nu * nu, 0.0);
+  for (std::size_t a = 0; a < nu; ++a) {
+    const unit_info& ua = p.units[a];
+    for (std::size_t b = 0; b < nu; ++b) {
+      const unit_info& ub = p.units[b];
+      const double pose = mean_sq(ua.end_pose, ub.start_pose);
+      const double vel = mean_sq(ua.end_vel, ub.start_vel, ub.start_beat_s / target_beat, ua.end_beat_s / target_beat);
+      join[a * nu + b] = pose + o.velocity_weight * vel;
+    }
+  }
+  std::vector<double> sorted_join = join;
+  std::nth_element(sorted_join.begin(), sorted_join.begin() + static_cast<std::ptrdiff_t>(sorted_join.size() / 2),
+                   sorted_join.end());
+  const double jitter_scale = o.jitter * std::max(1e-9, sorted_join[sorted_join.size() / 2]);
+
+  const std::size_t n = o.counts;
+  std::vector<beam_state> arena;
+  std::vector<std::vector<beam_state>> pending(n + 1);
+  std::vector<std::vector<std::int64_t>> kept(n + 1);
+  // Position 0: every unit may start.
+  for (std::size_t u = 0; u < nu; ++u) {
+    if (p.units[u].num_counts > k_phrase) continue;
+    beam_state s;
+    s.unit = static_cast<std::uint32_t>(u);
+    s.position = static_cast<std::uint32_t>(p.units[u].num_counts);
+    s.cost = jitter_scale * hash_unit(o.seed, 0, u);
+    s.used = {s.unit};
+    pending[p.units[u].num_counts].push_back(std::move(s));
+  }
+  for (std::size_t pos = 1; pos <= n; ++pos) {
+    std::vector<beam_state>& cand = pending[pos];
+    if (cand.empty()) continue;
+    const std::size_t keep = std::min(o.beam, cand.size());
+    std::partial_sort(cand.begin(), cand.begin() + static_cast<std::ptrdiff_t>(keep), cand.end(),
+                      [](const beam_state& a, const beam_state& b) { return a.cost < b.cost; });
+    for (std::size_t i = 0; i < keep; ++i) {
+      // Only survivors carry the list of units on their path (copying it for every candidate
+      // would be the search's largest cost).
+      beam_state& c = cand[i];
+      if (c.parent >= 0) {
+        c.used = arena[static_cast<std::size_t>(c.parent)].used;
+        c.used.insert(std::upper_bound(c.used.begin(), c.used.end(), c.unit), c.unit);
+      }
+      kept[pos].push_back(static_cast<std::int64_t>(arena.size()));
+      arena.push_back(std::move(c));
+    }
+    std::vector<beam_state>().swap(cand);
+    if (pos == n) break;
+    const std::size_t room = k_phrase - pos % k_phrase;
+    for (std::int64_t si : kept[pos]) {
+      const beam_state& s = arena[static_cast<std::size_t>(si)];
+      for (std::size_t u = 0; u < nu; ++u) {
+        const std::size_t len = p.units[u].num_counts;
+        if (len > room || u == s.unit || pos + len > n) continue;
+        const double j = join[s.unit * nu + u];
+        const auto uses = std::equal_range(s.used.begin(), s.used.end(), static_cast<std::uint32_t>(u));
+        const double reuse = o.variety * static_cast<double>(uses.second - uses.first);
+        beam_state next;
+        next.join = j;
+        next.cost = s.cost + j + reuse + jitter_scale * hash_unit(o.seed, pos, u * 131 + s.unit);
+        next.parent = si;
+        next.unit = static_cast<std::uint32_t>(u);
+        next.position = static_cast<std::uint32_t>(pos + len);
+        pending[pos + len].push_back(std::move(next));
+      }
+    }
+  }
+  std::vector<std::vector<std::size_t>> out;
+  std::set<std::vector<std::size_t>> seen;
+  for (std::int64_t si : kept[n]) {
+    std::vector<std::size_t> seq;
+    std::vector<double> joins;
+    for (std::int64_t k = si; k >= 0; k = arena[static_cast<std::size_t>(k)].parent) {
+      seq.push_back(arena[static_cast<std::size_t>(k)].unit);
+      joins.push_back(arena[static_cast<std::size_t>(k)].join);
+    }
+    std::reverse(seq.begin(), seq.end());
+    std::reverse(joins.begin(), joins.end());
+    if (!seen.insert(seq).second) continue;
+    out.push_back(seq);
+    joins_out.push_back(joins);
+    totals.push_back(arena[static_cast<std::size_t>(si)].cost);
+    if (out.size() >= o.alternatives) break;
+  }
+  return out;
+}
+
+// Output frames as local rotations of every point plus every channel value (positions linear).
+struct frames_buffer {
+  std::size_t num_frames = 0, num_points = 0, num_channels = 0;
+  std::vector<Eigen::Quaterniond> locals;  // frames x points
+  std::vector<double> values;              // frames x channels
+  Eigen::Quaterniond& local(std::size_t f, std::size_t p) { return locals[f * num_points + p]; }
+};
+
+// Samples take `t` at source time `s` into output frame `f` (slerp of local rotations).
+void sample(const motion& m, double s, frames_buffer& out, std::size_t f) {
+  const double x = std::clamp(s / m.frame_time_s, 0.0, static_cast<double>(m.num_frames - 1));
+  const auto f0 = static_cast<std::size_t>(std::floor(x));
+  const std::size_t f1 = std::min(m.num_frames - 1, f0 + 1);
+  const double w = x - static_cast<double>(f0);
+  const skeleton& sk = m.skeleton;
+  const std::span<const double> a = m.frame(f0), b = m.frame(f1);
+  for (std::size_t c = 0; c < out.num_channels; ++c) out.values[f * out.num_channels + c] = a[c] + w * (b[c] - a[c]);
+  for (std::size_t p = 0; p < out.num_points; ++p) {
+    if (sk.channel_count[p] == 0) {
+      out.local(f, p) = Eigen::Quaterniond::Identity();
+      continue;
+    }
+    out.local(f, p) = local_rotation(sk, a, p).slerp(w, local_rotation(sk, b, p));
+  }
+}
+
+// The rotation channels of point p: their indices and axes.
+struct rotation_layout {
+  std::vector<std::uint32_t> channels;
+  std::vector<int> axes;
+  bool solvable = false;  // three distinct axes
+};
+
+std::vector<rotation_layout> rotation_layouts(const skeleton& s) {
+  std::vector<rotation_layout> out(s.num_points());
+  for (std::size_t p = 0; p < s.num_points(); ++p) {
+    for (std::uint32_t c = s.channel_begin[p]; c < s.channel_begin[p] + s.channel_count[p]; ++c) {
+      if (!is_rotation(s.channels[c])) continue;
+      out[p].channels.push_back(c);
+      out[p].axes.push_back(channel_axis(s.channels[c]));
+    }
+    const auto& ax = out[p].axes;
+    out[p].solvable = ax.size() == 3 && ax[0] != ax[1] && ax[1] != ax[2] && ax[0] != ax[2];
+  }
+  return out;
+}
+
+// Writes the local rotations back as Euler channels, each frame referenced on the one before.
+void write_rotations(frames_buffer& b, const std::vector<rotation_layout>& layouts) {
+  for (std::size_t f = 0; f < b.num_frames; ++f) {
+    for (std::size_t p = 0; p < b.num_points; ++p) {
+      const rotation_layout& l = layouts[p];
+      if (!l.solvable) continue;
+      std::array<double, 3> ref{};
+      const std::size_t rf = f > 0 ? f - 1 : f;
+      for (std::size_t k = 0; k < 3; ++k) ref[k] = b.values[rf * b.num_channels + l.channels[k]];
+      const std::array<double, 3> e =
+          euler_from_matrix(b.local(f, p).toRotationMatrix(), l.axes[0], l.axes[1], l.axes[2], ref);
+      for (std::size_t k = 0; k < 3; ++k) b.values[f * b.num_channels + l.channels[k]] = e[k];
+    }
+  }
+}
+
+// Root position channels (per axis, -1 when absent) of point 0.
+std::array<int, 3> root_position_channels(const skeleton& s) {
+  std::array<int, 3> out{-1, -1, -1};
+  for (std::uint32_t c = s.channel_begin[0]; c < s.channel_begin[0] + s.channel_count[0]; ++c)
+    if (!is_rotation(s.channels[c])) out[static_cast<std::size_t>(channel_axis(s.channels[c]))] = static_cast<int>(c);
+  return out;
+}
+
+Eigen::Vector3d root_world(const frames_buffer& b, std::size_t f, const skeleton& s, const std::array<int, 3>& pc) {
+  Eigen::Vector3d v(s.offsets[0][0], s.offsets[0][1], s.offsets[0][2]);
+  for (int k = 0; k < 3; ++k)
+    if (pc[static_cast<std::size_t>(k)] >= 0) v[k] += b.values[f * b.num_channels + static_cast<std::size_t>(pc[static_cast<std::size_t>(k)])];
+  return v;
+}
+
+void set_root_world(frames_buffer& b, std::size_t f, const skeleton& s, const std::array<int, 3>& pc, const Eigen::Vector3d& v) {
+  for (int k = 0; k < 3; ++k)
+    if (pc[static_cast<std::size_t>(k)] >= 0)
+      b.values[f * b.num_channels + static_cast<std::size_t>(pc[static_cast<std::size_t>(k)])] = v[k] - s.offsets[0][static_cast<std::size_t>(k)];
+}
+
+std::vector<double> target_counts(const compose_options& o) {
+  std::vector<double> t(o.counts + 1);
+  for (std::size_t k = 0; k <= o.counts; ++k) t[k] = o.start_s + static_cast<double>(k) * 60.0 / o.bpm;
+  return t;
+}
+
+// Renders a unit sequence (compose.h, steps 3 and 4).
+composed_dance render(std::span<const compose_take> takes, const prepared& p, const std::vector<std::size_t>& seq,
+                      const std::vector<double>& joins, double total, const compose_options& o) {
+  const motion& first = takes[0].dance;
+  const skeleton& sk = first.skeleton;
+  const double fps = o.fps > 0.0 ? o.fps : first.fps();
+  const double dt = 1.0 / fps;
+  const int up = p.up;
+  const double beat = 60.0 / o.bpm;
+  composed_dance out;
+  out.options = o;
+  out.notes = p.notes;
+  out.total_cost = total;
+  out.count_times_s = target_counts(o);
+  const auto end_frame = static_cast<std::size_t>(frame_at(out.count_times_s.back() + 0.5 * beat, dt, rounding::nearest));
+  frames_buffer b;
+  b.num_frames = end_frame + 1;
+  b.num_points = sk.num_points();
+  b.num_channels = sk.num_channels();
+  b.locals.resize(b.num_frames * b.num_points);
+  b.values.resize(b.num_frames * b.num_channels);
+  const std::array<int, 3> pc = root_position_channels(sk);
+  const std::vector<rotation_layout> layouts = rotation_layouts(sk);
+  const std::size_t blend_frames = static_cast<std::size_t>(std::llround(o.blend_beats * beat / dt));
+
+  Eigen::Vector3d end_facing = unit_axis(up == 2 ? 1 : 2);
+  Eigen::Vector3d end_anchor[3] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // left toe, right toe, hips
+  std::size_t count = 0;
+  std::vector<std::pair<std::size_t, int>> locks;  // join frame, planted side mask
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    const unit_info& u = p.units[seq[i]];
+    const compose_take& take = takes[u.take];
+    const take_analysis& a = p.takes[u.take];
+    compose_slot slot;
+    slot.take = u.take;
+    slot.segment = u.segment;
+    slot.unit_id = u.id;
+    slot.target_first_count = count;
+    slot.num_counts = u.num_counts;
+    slot.source_first_count = u.first_count;
+    slot.source_first_frame = static_cast<std::int64_t>(u.first_frame);
+    slot.source_end_frame = static_cast<std::int64_t>(u.last_frame);
+    slot.join_cost = i < joins.size() && i > 0 ? joins[i] : 0.0;
+    const std::size_t f_begin = i == 0 ? 0 : static_cast<std::size_t>(frame_at(out.count_times_s[count], dt, rounding::nearest));
+    const std::size_t f_end = i + 1 == seq.size()
+                                  ? b.num_frames
+                                  : static_cast<std::size_t>(frame_at(out.count_times_s[count + u.num_counts], dt, rounding::nearest));
+    slot.target_first_frame = static_cast<std::int64_t>(f_begin);
+    slot.target_end_frame = static_cast<std::int64_t>(f_end);
+    // Retime: the same fraction of the same count interval.
+    for (std::size_t f = f_begin; f < f_end; ++f) {
+      const double tau = static_cast<double>(f) * dt;
+      const double rel = std::clamp((tau - out.count_times_s[count]) / beat, 0.0, static_cast<double>(u.num_counts));
+      const std::size_t k = std::min(u.num_counts - 1, static_cast<std::size_t>(std::floor(rel)));
+      const double phi = rel - static_cast<double>(k);
+      const double s0 = take.grid.time_s(u.first_count + k), s1 = take.grid.time_s(u.first_count + k + 1);
+      sample(take.dance, s0 + phi * (s1 - s0), b, f);
+    }
+    // Align: turn and move on the floor so the unit continues where the last one ended.
+    int planted_mask = 0;
+    if (i > 0) {
+      const unit_info& prev = p.units[seq[i - 1]];
+      for (int side = 0; side < 2; ++side)
+        if (prev.end_planted[side] && u.start_planted[side]) planted_mask |= 1 << side;
+    }
+    const Eigen::Vector3d f_src = facing_of(a, u.first_frame, up);
+    const double yaw = yaw_between(f_src, end_facing, up);
+    const Eigen::Matrix3d rot = Eigen::AngleAxisd(yaw, unit_axis(up)).toRotationMatrix();
+    const Eigen::Quaterniond qrot(rot);
+    Eigen::Vector3d src_anchor = Eigen::Vector3d::Zero(), dst_anchor = Eigen::Vector3d::Zero();
+    const std::size_t toe_point[2] = {static_cast<std::size_t>(a.roles[role::left_toe]),
+                                      static_cast<std::size_t>(a.roles[role::right_toe])};
+    const std::size_t hips = static_cast<std::size_t>(a.roles[role::hips]);
+    if (planted_mask != 0) {
+      int nsides = 0;
+      for (int side = 0; side < 2; ++side) {
+        if (!(planted_mask & (1 << side))) continue;
+        src_anchor += a.fk.position(u.first_frame, toe_point[side]);
+        dst_anchor += end_anchor[side];
+        ++nsides;
+      }
+      src_anchor /= nsides;
+      dst_anchor /= nsides;
+      slot.foot_lock = planted_mask == 3 ? "both" : planted_mask == 1 ? "left" : "right";
+    } else {
+      src_anchor = a.fk.position(u.first_frame, hips);
+      dst_anchor = end_anchor[2];
+    }
+    src_anchor = on_floor(src_anchor, up);
+    dst_anchor = on_floor(dst_anchor, up);
+    for (std::size_t f = f_begin; f < f_end; ++f) {
+      const Eigen::Vector3d w = root_world(b, f, sk, pc);
+      Eigen::Vector3d moved = rot * (w - src_anchor) + dst_anchor;
+      moved[up] = w[up];
+      set_root_world(b, f, sk, pc, moved);
+      b.local(f, 0) = qrot * b.local(f, 0);
+    }
+    // Where this unit ends, for the next join.
+    end_facing = rot * facing_of(a, u.last_frame, up);
+    for (int side = 0; side < 2; ++side) end_anchor[side] = rot * on_floor(a.fk.position(u.last_frame, toe_point[side]) - src_anchor, up) + dst_anchor;
+    end_anchor[2] = rot * on_floor(a.fk.position(u.last_frame, hips) - src_anchor, up) + dst_anchor;
+    // Blend the difference at the join out over the blend window: the previous unit continued
+    // at its last velocity minus the new unit gives an offset and its rate at the join; a cubic
+    // Hermite curve takes both to zero by the end of the window (inertialization after Bollo
+    // 2016, with a cubic instead of his quintic), so position AND velocity are continuous.
+    if (i > 0 && f_begin > 1 && blend_frames > 0 && f_begin + 1 < f_end) {
+      const std::size_t j = f_begin;
+      const std::size_t nb = std::min(blend_frames, f_end - j);
+      const double span_s = static_cast<double>(nb) * dt;
+      std::vector<Eigen::Vector3d> r0(b.num_points), rdot(b.num_points);
+      for (std::size_t q = 0; q < b.num_points; ++q) {
+        const Eigen::Quaterniond step = b.local(j - 2, q).inverse() * b.local(j - 1, q);
+        const Eigen::Quaterniond x0 = b.local(j - 1, q) * step, x1 = x0 * step;
+        r0[q] = rotation_vector(x0 * b.local(j, q).inverse());
+        rdot[q] = (rotation_vector(x1 * b.local(j + 1, q).inverse()) - r0[q]) / dt;
+      }
+      const Eigen::Vector3d p1 = root_world(b, j - 1, sk, pc), p2 = root_world(b, j - 2, sk, pc);
+      const Eigen::Vector3d d0 = p1 + (p1 - p2) - root_world(b, j, sk, pc);
+      const Eigen::Vector3d ddot = (p1 + 2.0 * (p1 - p2) - root_world(b, j + 1, sk, pc) - d0) / dt;
+      for (std::size_t k = 0; k < nb; ++k) {
+        const double x = static_cast<double>(k) / static_cast<double>(nb);
+        const double h00 = 2 * x * x * x - 3 * x * x + 1, h10 = x * x * x - 2 * x * x + x;
+        for (std::size_t q = 0; q < b.num_points; ++q)
+          b.local(j + k, q) = from_rotation_vector(r0[q] * h00 + rdot[q] * (span_s * h10)) * b.local(j + k, q);
+        set_root_world(b, j + k, sk, pc, root_world(b, j + k, sk, pc) + d0 * h00 + ddot * (span_s * h10));
+      }
+      if (planted_mask != 0) locks.emplace_back(j, planted_mask);
+      out.join_times_s.push_back(out.count_times_s[count]);
+    } else if (i > 0) {
+      out.join_times_s.push_back(out.count_times_s[count]);
+    }
+    out.slots.push_back(slot);
+    count += u.num_counts;
+  }
+  write_rotations(b, layouts);
+
+  // Foot lock: through each blend, move the root under a foot planted across the join, then hand
+  // the correction back over half a blend.
+  if (!locks.empty()) {
+    const take_analysis& a0 = p.takes[0];
+    const std::size_t toe_point[2] = {static_cast<std::size_t>(a0.roles[role::left_toe]),
+                                      static_cast<std::size_t>(a0.roles[role::right_toe])};
+    std::vector<Eigen::Vector3d> pos(b.num_points);
+    std::vector<Eigen::Quaterniond> rots(b.num_points);
+    const auto toes_at = [&](std::size_t f, int mask) {
+      forward_kinematics_frame(sk, std::span<const double>(b.values.data() + f * b.num_channels, b.num_channels), pos, rots);
+      Eigen::Vector3d v = Eigen::Vector3d::Zero();
+      int n = 0;
+      for (int side = 0; side < 2; ++side)
+        if (mask & (1 << side)) {
+          v += pos[toe_point[side]];
+          ++n;
+        }
+      return on_floor(v / n, up);
+    };
+    for (const auto& [j, mask] : locks) {
+      const Eigen::Vector3d lock = toes_at(j - 1, mask);
+      Eigen::Vector3d last = Eigen::Vector3d::Zero();
+      const std::size_t stop = std::min(b.num_frames, j + blend_frames);
+      for (std::size_t f = j; f < stop; ++f) {
+        last = lock - toes_at(f, mask);
+        set_root_world(b, f, sk, pc, root_world(b, f, sk, pc) + last);
+      }
+      const std::size_t taper = std::max<std::size_t>(1, blend_frames / 2);
+      for (std::size_t k = 0; k < taper && stop + k < b.num_frames; ++k) {
+        const double w = 1.0 - smoothstep(static_cast<double>(k + 1) / static_cast<double>(taper + 1));
+        set_root_world(b, stop + k, sk, pc, root_world(b, stop + k, sk, pc) + w * last);
+      }
+    }
+  }
+
+  out.dance.skeleton = sk;
+  out.dance.frame_time_s = dt;
+  out.dance.num_frames = b.num_frames;
+  out.dance.values = std::move(b.values);
+  out.dance.source = "compose:seed=" + std::to_string(o.seed);
+  return out;
+}
+
+}  // namespace
+
+std::size_t compose_unit_id(std::size_t take, std::size_t segment) { return (take << 20) | segment; }
+
+status compose_options::validate() const {
+  const auto range = [](const char* name, double v, double lo, double hi) -> status {
+    if (std::isfinite(v) && v >= lo && v <= hi) return ok_status();
+    return value_error(std::string(name) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " +
+                       (std::isnan(v) ? std::string("nan") : std::to_string(v)));
+  };
+  for (const status& s : {range("bpm", bpm, 30.0, 300.0), range("start_s", start_s, 0.0, 60.0),
+                          range("variety", variety, 0.0, 1e6), range("jitter", jitter, 0.0, 1.0),
+                          range("blend_beats", blend_beats, 0.0, 2.0), range("velocity_weight", velocity_weight, 0.0, 1e3)})
+    if (!s) return s;
+  if (fps != 0.0) {
+    if (status s = range("fps", fps, 1.0, 480.0); !s) return s;
+  }
+  if (counts < k_phrase || counts % k_phrase != 0 || counts > 100000 * k_phrase)
+    return value_error("counts must be a multiple of 8 between 8 and 800000, found " + std::to_string(counts));
+  if (beam < 1 || beam > 100000) return value_error("beam must be in [1, 100000], found " + std::to_string(beam));
+  if (alternatives < 1 || alternatives > 100)
+    return value_error("alternatives must be in [1, 100], found " + std::to_string(alternatives));
+  return ok_status();
+}
+
+result<std::vector<composed_dance>> compose_dances(std::span<const compose_take> takes, const compose_options& o) {
+  if (status s = o.validate(); !s) return std::move(s).take_error();
+  result<prepared> p = prepare(takes, o);
+  if (!p) return std::move(p).take_error();
+  std::vector<std::vector<double>> joins;
+  std::vector<double> totals;
+  const std::vector<std::vector<std::size_t>> seqs = search(*p, o, joins, totals);
+  if (seqs.empty())
+    return make_error(error_code::missing,
+                      "no sequence of the takes' units tiles the 8-count phrases (unit lengths available: see the plan)");
+  std::vector<composed_dance> out;
+  for (std::size_t i = 0; i < seqs.size(); ++i) out.push_back(render(takes, *p, seqs[i], joins[i], totals[i], o));
+  return out;
+}
+
+result<composed_dance> compose_naive(std::span<const compose_take> takes, const compose_options& o) {
+  if (status s = o.validate(); !s) return std::move(s).take_error();
+  result<prepared> pr = prepare(takes, o);
+  if (!pr) return std::move(pr).take_error();
+  const prepared& p = *pr;
+  std::map<std::size_t, std::vector<std::size_t>> by_length;
+  for (std::size_t u = 0; u < p.units.size(); ++u) by_length[p.units[u].num_counts].push_back(u);
+  const motion& first = takes[0].dance;
+  const double fps = o.fps > 0.0 ? o.fps : first.fps();
+  const double dt = 1.0 / fps;
+  composed_dance out;
+  out.options = o;
+  out.notes = p.notes;
+  out.count_times_s = target_counts(o);
+  const double beat = 60.0 / o.bpm;
+  const auto end_frame = static_cast<std::size_t>(frame_at(out.count_times_s.back() + 0.5 * beat, dt, rounding::nearest));
+  const std::size_t nc = first.skeleton.num_channels();
+  out.dance.skeleton = first.skeleton;
+  out.dance.frame_time_s = dt;
+  out.dance.num_frames = end_frame + 1;
+  out.dance.values.assign(out.dance.num_frames * nc, 0.0);
+  out.dance.source = "compose-naive:seed=" + std::to_string(o.seed);
+  std::size_t count = 0, draw = 0;
+  while (count < o.counts) {
+    const std::size_t room = k_phrase - count % k_phrase;
+    std::vector<std::size_t> fits;
+    for (const auto& [len, us] : by_length)
+      if (len <= room) fits.insert(fits.end(), us.begin(), us.end());
+    if (fits.empty()) return make_error(error_code::missing, "no unit fits the rest of a phrase");
+    const std::size_t pick = fits[static_cast<std::size_t>(hash_unit(o.seed, draw++, 7) * static_cast<double>(fits.size()))];
+    const unit_info& u = p.units[pick];
+    const motion& src = takes[u.take].dance;
+    const std::size_t f_begin = count == 0 ? 0 : static_cast<std::size_t>(frame_at(out.count_times_s[count], dt, rounding::nearest));
+    const std::size_t f_end = count + u.num_counts >= o.counts
+                                  ? out.dance.num_frames
+                                  : static_cast<std::size_t>(frame_at(out.count_times_s[count + u.num_counts], dt, rounding::nearest));
+    compose_slot slot;
+    slot.take = u.take;
+    slot.segment = u.segment;
+    slot.unit_id = u.id;
+    slot.target_first_count = count;
+    slot.num_counts = u.num_counts;
+    slot.source_first_count = u.first_count;
+    slot.source_first_frame = static_cast<std::int64_t>(u.first_frame);
+    slot.source_end_frame = static_cast<std::int64_t>(u.last_frame);
+    slot.target_first_frame = static_cast<std::int64_t>(f_begin);
+    slot.target_end_frame = static_cast<std::int64_t>(f_end);
+    for (std::size_t f = f_begin; f < f_end; ++f) {
+      // Played at its own speed from its first frame (no retiming), held when it runs out.
+      const double s = static_cast<double>(u.first_frame) * src.frame_time_s + static_cast<double>(f - f_begin) * dt;
+      const std::size_t sf = std::min(src.num_frames - 1, static_cast<std::size_t>(std::llround(s / src.frame_time_s)));
+      std::copy_n(src.frame(sf).begin(), nc, out.dance.values.begin() + static_cast<std::ptrdiff_t>(f * nc));
+    }
+    if (count > 0) out.join_times_s.push_back(out.count_times_s[count]);
+    out.slots.push_back(slot);
+    count += u.num_counts;
+  }
+  return out;
+}
+
+std::string composed_plan_json(const composed_dance& d, std::span<const compose_take> takes, int indent) {
+  nlohmann::ordered_json j;
+  j["format"] = "dancecut-compose-plan";
+  j["version"] = 1;
+  const compose_options& o = d.options;
+  j["parameters"] = {{"bpm", o.bpm},           {"counts", o.counts},
+                     {"start_s", o.start_s},   {"fps", o.fps > 0.0 ? o.fps : d.dance.fps()},
+                     {"seed", o.seed},         {"variety", o.variety},
+                     {"jitter", o.jitter},     {"beam", o.beam},
+                     {"blend_beats", o.blend_beats}, {"velocity_weight_s2", o.velocity_weight},
+                     {"alternatives", o.alternatives}, {"exclude", o.exclude}};
+  j["frames"] = d.dance.num_frames;
+  j["duration_s"] = d.dance.duration_s();
+  j["total_cost"] = d.total_cost;
+  double join_sum = 0.0;
+  auto slots = nlohmann::ordered_json::array();
+  for (const compose_slot& s : d.slots) {
+    join_sum += s.join_cost;
+    slots.push_back({{"unit", s.unit_id},
+                     {"take", s.take < takes.size() ? takes[s.take].name : std::string()},
+                     {"segment", s.segment},
+                     {"source_first_count", s.source_first_count},
+                     {"source_frames", {s.source_first_frame, s.source_end_frame}},
+                     {"target_first_count", s.target_first_count},
+                     {"counts", s.num_counts},
+                     {"target_frames", {s.target_first_frame, s.target_end_frame}},
+                     {"start_s", d.count_times_s[s.target_first_count]},
+                     {"join_cost", s.join_cost},
+                     {"mirrored", false},
+                     {"foot_lock", s.foot_lock}});
+  }
+  j["join_cost_sum"] = join_sum;
+  j["slots"] = slots;
+  j["join_times_s"] = d.join_times_s;
+  j["count_times_s"] = d.count_times_s;
+  j["notes"] = d.notes;
+  return j.dump(indent);
+}
+
+}  // namespace dancecut

@@ -1,0 +1,158 @@
+// Tests of dance composition (include/dancecut/compose/compose.h) on a library of synthetic takes
+// whose units are known (the synthetic dancer's plan), at several tempi.
+#include "dancecut/compose/compose.h"
+
+#include <set>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "dancecut/bvh/reader.h"
+#include "dancecut/bvh/writer.h"
+#include "dancecut/quality/dance_quality.h"
+#include "dancecut/synth/dancer.h"
+
+namespace dancecut {
+namespace {
+
+compose_take synthetic_take(std::uint64_t seed, double bpm) {
+  synth_options o;
+  o.bpm = bpm;
+  o.fps = 60.0;
+  o.start_s = 1.0;
+  o.choreography.seed = seed;
+  o.choreography.num_phrases = 3;
+  result<synth_dance> d = synthesize_dance(o);
+  if (!d) throw std::runtime_error(d.error().describe());
+  compose_take t;
+  t.name = "synth_" + std::to_string(seed) + "_" + std::to_string(static_cast<int>(bpm));
+  t.grid = *count_grid::from_tempo(bpm, o.start_s, d->dance.frame_time_s, d->dance.num_frames);
+  for (const synth_unit& u : d->plan.units) {
+    segment_span s;
+    s.start_count = static_cast<std::size_t>(u.first_count);
+    s.end_count = static_cast<std::size_t>(u.first_count + u.num_counts);
+    t.segments.push_back(s);
+  }
+  t.dance = std::move(d->dance);
+  return t;
+}
+
+const std::vector<compose_take>& library() {
+  static const std::vector<compose_take> takes = [] {
+    std::vector<compose_take> v;
+    v.push_back(synthetic_take(11, 110.0));
+    v.push_back(synthetic_take(12, 120.0));
+    v.push_back(synthetic_take(13, 135.0));
+    return v;
+  }();
+  return takes;
+}
+
+compose_options four_phrases(std::uint64_t seed = 1) {
+  compose_options o;
+  o.bpm = 125.0;
+  o.counts = 32;
+  o.start_s = 1.0;
+  o.seed = seed;
+  return o;
+}
+
+TEST(Compose, FourPhrasesReadBackLastTheSongAndTilePhrases) {
+  result<std::vector<composed_dance>> r = compose_dances(library(), four_phrases());
+  ASSERT_TRUE(r) << r.error().describe();
+  ASSERT_EQ(r->size(), 1u);
+  const composed_dance& d = r->front();
+  std::ostringstream bvh;
+  ASSERT_TRUE(write_bvh(bvh, d.dance));
+  result<motion> back = parse_bvh(bvh.str(), "composed.bvh");
+  ASSERT_TRUE(back) << back.error().describe();
+  EXPECT_EQ(back->num_frames, d.dance.num_frames);
+  const double beat = 60.0 / 125.0;
+  EXPECT_NEAR(back->duration_s(), 1.0 + 32 * beat + 0.5 * beat, 2.0 / 60.0);
+  std::size_t next = 0;
+  for (const compose_slot& s : d.slots) {
+    EXPECT_EQ(s.target_first_count, next);
+    EXPECT_EQ(s.target_first_count / 8, (s.target_first_count + s.num_counts - 1) / 8) << "a unit crosses a phrase";
+    // The plan's unit start is on its count's frame.
+    EXPECT_EQ(s.target_first_frame == 0 ? 0 : s.target_first_frame,
+              s.target_first_count == 0 ? 0 : static_cast<std::int64_t>(std::llround(d.count_times_s[s.target_first_count] * 60.0)));
+    next += s.num_counts;
+  }
+  EXPECT_EQ(next, 32u);
+  for (std::size_t i = 1; i < d.slots.size(); ++i) EXPECT_NE(d.slots[i].unit_id, d.slots[i - 1].unit_id);
+}
+
+TEST(Compose, SameSeedSameDanceAndAlternativesDiffer) {
+  compose_options o = four_phrases(5);
+  o.alternatives = 3;
+  result<std::vector<composed_dance>> a = compose_dances(library(), o);
+  result<std::vector<composed_dance>> b = compose_dances(library(), o);
+  ASSERT_TRUE(a && b);
+  ASSERT_EQ(a->size(), 3u);
+  EXPECT_EQ(a->front().dance.values, b->front().dance.values);
+  std::set<std::vector<std::size_t>> sequences;
+  for (const composed_dance& d : *a) {
+    std::vector<std::size_t> seq;
+    for (const compose_slot& s : d.slots) seq.push_back(s.unit_id);
+    sequences.insert(seq);
+  }
+  EXPECT_EQ(sequences.size(), 3u);
+  EXPECT_LE((*a)[0].total_cost, (*a)[1].total_cost);
+}
+
+TEST(Compose, ExcludedUnitsNeverAppear) {
+  compose_options o = four_phrases(2);
+  result<std::vector<composed_dance>> first = compose_dances(library(), o);
+  ASSERT_TRUE(first);
+  for (const compose_slot& s : first->front().slots) o.exclude.push_back(s.unit_id);
+  result<std::vector<composed_dance>> second = compose_dances(library(), o);
+  ASSERT_TRUE(second) << second.error().describe();
+  const std::set<std::size_t> excluded(o.exclude.begin(), o.exclude.end());
+  for (const compose_slot& s : second->front().slots) EXPECT_EQ(excluded.count(s.unit_id), 0u) << s.unit_id;
+}
+
+// The seam and foot-contact floors. The synthetic dancer changes its figure at every unit start,
+// so its own takes are rougher at their unit boundaries than inside the units (seam ratio 2.0-3.0
+// at their own boundaries); a join is as good as the choreography's own unit changes when its
+// ratio is within 20 % of theirs, and must beat hard cuts of random units by far. The sources'
+// feet never slide (their legs are solved on the floor), so toe slide is held to an absolute
+// margin: under 1 % of a leg length per second more than the sources.
+TEST(Compose, SeamsAndFeetMatchTheSourcesAndBeatTheNaiveBaseline) {
+  const compose_options o = four_phrases(3);
+  result<std::vector<composed_dance>> r = compose_dances(library(), o);
+  result<composed_dance> naive = compose_naive(library(), o);
+  ASSERT_TRUE(r && naive);
+  const composed_dance& d = r->front();
+  result<dance_quality> q = score_dance(d.dance, d.count_times_s, d.join_times_s);
+  result<dance_quality> qn = score_dance(naive->dance, naive->count_times_s, naive->join_times_s);
+  ASSERT_TRUE(q && qn);
+  double source_slide = 0.0, source_seam = 0.0;
+  for (const compose_take& t : library()) {
+    std::vector<double> own;
+    for (const segment_span& s : t.segments)
+      if (s.start_count > 0) own.push_back(t.grid.time_s(s.start_count));
+    result<dance_quality> qs = score_dance(t.dance, t.grid.times_s(), own);
+    ASSERT_TRUE(qs);
+    source_slide += qs->toe_slide_leg_per_s / static_cast<double>(library().size());
+    source_seam += qs->seam_jerk_ratio / static_cast<double>(library().size());
+  }
+  EXPECT_GT(q->joins, 4u);
+  EXPECT_LE(q->seam_jerk_ratio, 1.2 * source_seam);
+  EXPECT_LT(q->seam_jerk_ratio, 0.5 * qn->seam_jerk_ratio);
+  EXPECT_LE(q->toe_slide_leg_per_s, source_slide + 0.01);
+}
+
+TEST(Compose, RefusesBadOptionsAndEmptyLibraries) {
+  compose_options o = four_phrases();
+  o.counts = 12;
+  result<std::vector<composed_dance>> r = compose_dances(library(), o);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("counts"), std::string::npos);
+  o = four_phrases();
+  o.bpm = std::nan("");
+  EXPECT_FALSE(compose_dances(library(), o));
+  EXPECT_FALSE(compose_dances({}, four_phrases()));
+}
+
+}  // namespace
+}  // namespace dancecut
