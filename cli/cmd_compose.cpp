@@ -5,8 +5,10 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "common.h"
+#include "options.h"
 #include "dancecut/bvh/writer.h"
 #include "dancecut/compose/compose.h"
 #include "dancecut/core/atomic_file.h"
@@ -29,6 +31,10 @@ struct compose_cli {
   method_options methods;
   compose_options options;
   std::vector<std::size_t> exclude;
+  int counts = 32;
+  int alternatives = 1;
+  int beam = 64;
+  std::optional<double> fps;
 };
 
 std::string alternative_path(const std::string& path, std::size_t i) {
@@ -49,6 +55,10 @@ void run_compose(compose_cli& o) {
     if (o.options.counts == 0) die_usage(o.audio + ": the song holds less than one 8-count phrase after count 0");
   }
   o.options.exclude = o.exclude;
+  if (o.audio.empty()) o.options.counts = static_cast<std::size_t>(o.counts);
+  o.options.alternatives = static_cast<std::size_t>(o.alternatives);
+  o.options.beam = static_cast<std::size_t>(o.beam);
+  if (o.fps) o.options.fps = *o.fps;
   check(o.options.validate());
   std::vector<compose_take> takes;
   for (const std::string& path : o.takes) {
@@ -87,18 +97,17 @@ void register_compose(CLI::App& app) {
   sub->add_option("takes", o->takes, "BVH takes to draw units from (segmented as by segment)")->required();
   sub->add_option("-o,--output", o->output, "BVH file to write (alternatives: OUT.2.bvh, ...)")->required();
   sub->add_option("--plan", o->plan, "Also write the plan as JSON (docs/formats/compose-plan.md)");
-  sub->add_option("--audio", o->audio, "Target song: its tempo, count 0 and whole phrases (instead of --bpm/--counts)");
-  sub->add_option("--target-bpm", o->options.bpm, "Target tempo, BPM (30..300)")->default_val(o->options.bpm);
-  sub->add_option("--counts", o->options.counts, "Target length in counts, a multiple of 8")->default_val(o->options.counts);
-  sub->add_option("--target-start", o->options.start_s, "Time of the target's count 0, seconds")->default_val(o->options.start_s);
-  sub->add_option("--fps", o->options.fps, "Output frame rate (default: the first take's)");
-  sub->add_option("--seed", o->options.seed, "The same seed gives the same dance")->default_val(o->options.seed);
-  sub->add_option("--alternatives", o->options.alternatives, "Write this many different dances, best first")
-      ->default_val(o->options.alternatives);
-  sub->add_option("--variety", o->options.variety, "Cost of each reuse of a unit within the dance")
-      ->default_val(o->options.variety);
-  sub->add_option("--blend", o->options.blend_beats, "Join blend length, beats")->default_val(o->options.blend_beats);
-  sub->add_option("--beam", o->options.beam, "States kept per count in the search")->default_val(o->options.beam);
+  sub->add_option("--song", o->audio, "Target song: its tempo, count 0 and whole phrases (instead of --target-bpm/--counts)");
+  // Ranges: compose_options::validate's (include/dancecut/compose/compose.h).
+  add_number(*sub, "--target-bpm", o->options.bpm, {30.0, 300.0, "BPM"}, "Target tempo");
+  add_whole(*sub, "--counts", o->counts, 8, 800000, "counts", "Target length in counts, a multiple of 8");
+  add_number(*sub, "--target-start", o->options.start_s, {0.0, 60.0, "s"}, "Time of the target's count 0");
+  add_number(*sub, "--out-fps", o->fps, {1.0, 480.0, "fps"}, "Output frame rate (default: the first take's)");
+  add_whole(*sub, "--seed", o->options.seed, std::uint64_t{0}, ~std::uint64_t{0}, "", "The same seed gives the same dance");
+  add_whole(*sub, "--alternatives", o->alternatives, 1, 100, "dances", "Write this many different dances, best first");
+  add_number(*sub, "--variety", o->options.variety, {0.0, 1e6, ""}, "Cost of each reuse of a unit within the dance");
+  add_number(*sub, "--blend", o->options.blend_beats, {0.0, 2.0, "beats"}, "Join blend length");
+  add_whole(*sub, "--beam", o->beam, 1, 100000, "states", "States kept per count in the search");
   sub->add_option("--exclude-segment", o->exclude, "Unit ids (from a plan) never to use");
   sub->add_flag("--naive", o->naive, "The baseline: random units, hard cuts, no alignment, no retiming");
   sub->add_flag("-q,--quiet", o->quiet, "Print nothing on success");

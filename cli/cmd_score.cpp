@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "common.h"
+#include "options.h"
 #include "dancecut/bvh/reader.h"
 #include "dancecut/segment/count_grid.h"
 #include "dancecut/quality/dance_quality.h"
@@ -54,10 +55,10 @@ void register_score(CLI::App& app) {
   sub->add_option("file", o->path, "BVH file")->required();
   add_tempo_options(*sub, o->tempo);
   sub->add_option("--joins", o->joins_path, "Join times (one time in seconds per line, e.g. from compose's plan)");
-  sub->add_option("--beat-sigma", o->quality.beat_sigma_s, "Beat Align Score sigma, seconds")
-      ->default_val(o->quality.beat_sigma_s);
-  sub->add_option("--join-window", o->quality.join_window_s, "Frames within this many seconds of a join are at the join")
-      ->default_val(o->quality.join_window_s);
+  // A sigma or window over 10 s would span a whole dance's beats: nothing is left to measure.
+  add_number(*sub, "--beat-sigma", o->quality.beat_sigma_s, {0.0, 10.0, "s", true}, "Beat Align Score sigma");
+  add_number(*sub, "--join-window", o->quality.join_window_s, {0.0, 10.0, "s", true},
+             "Frames within this many seconds of a join are at the join");
   sub->add_option("--format", o->format, "text or json")->default_val("text");
   sub->add_option("-o,--output", o->output, "Output file (default: standard output); written atomically");
   sub->callback([o] { run_score(*o); });
