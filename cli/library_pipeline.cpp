@@ -35,9 +35,15 @@ analysis analyse(const std::string& path, const std::string& bytes, const take_o
   joint_mapping storage;
   if (load_mapping(o.analysis, storage) != nullptr) a.mapping = std::move(storage);
   const joint_mapping* mp = a.mapping ? &*a.mapping : nullptr;
-  a.roles = find_body_roles(a.m.skeleton, mp);
-  a.features = unwrap(extract_features(a.m, o.analysis.features, &a.roles));
-  a.tempo = resolve_tempo(o.tempo, a.m, mp);
+  // One analysis of the take (analysis/tempo_request.h analyse_dance), as cli::analyse_dance.
+  const tempo_request request = to_request(o.tempo);
+  check_in(request.validate(), a.m.source);
+  dancecut::analysis_options ao;
+  ao.features = o.analysis.features;
+  counted_dance c = unwrap_in(dancecut::analyse_dance(a.m, ao, request, mp), a.m.source);
+  a.roles = c.analysis.roles;
+  a.features = std::move(*c.analysis.features);
+  a.tempo = std::move(c.tempo);
   return a;
 }
 
