@@ -85,6 +85,8 @@ void register_tempo(CLI::App& app);
 void register_view(CLI::App& app);
 void register_cut(CLI::App& app);
 void register_plot(CLI::App& app);
+void register_score(CLI::App& app);
+void register_compose(CLI::App& app);
 void register_library_commands(CLI::App& app);  // index, search, library (cmd_index.cpp)
 
 }  // namespace dancecut::cli

@@ -52,6 +52,8 @@ int main(int argc, char** argv) {
   register_view(app);
   register_cut(app);
   register_plot(app);
+  register_score(app);
+  register_compose(app);
   register_library_commands(app);
 
   // The first word that is not an option names the subcommand; CLI11 would call an unknown one
