@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common.h"
+#include "options.h"
 #include "dancecut/bvh/reader.h"
 #include "dancecut/export/clips.h"
 #include "dancecut/features/feature_set.h"
@@ -26,15 +27,11 @@ struct cut_cli {
   method_options methods;
   clip_options clips;
   std::string segments_path;
-  long long pad = 0;  // --pad, checked before use
+  std::int64_t pad = 0;  // --pad
   bool quiet = false;
 };
 
 void run_cut(cut_cli& o) {
-  if (o.pad < 0 || o.pad > 100000) {
-    die_usage("--pad is " + std::to_string(o.pad) +
-              " frames; expected 0 to 100000 frames added on each side");
-  }
   o.clips.pad_frames = static_cast<std::size_t>(o.pad);
   (void)parse_method(o.methods.method_name);  // a bad name fails before the analysis
   const segmented_dance given = analyse_and_segment(o.path, o.analysis, o.tempo, o.methods, o.segments_path);
@@ -75,11 +72,8 @@ void register_cut(CLI::App& app) {
   // Here --include-reference-pose means: keep the T-pose frame in every clip. The analysis always
   // leaves it out, as `segment` does by default, so the cut matches `dancecut segment`.
   if (CLI::Option* shared = sub->get_option_no_throw("--include-reference-pose")) sub->remove_option(shared);
-  sub->add_option("-o,--output", o->output_dir, "Folder for the clips and index.json (created if missing)")
-      ->required();
-  sub->add_option("--pad", o->pad,
-                  "Frames added on each side of every clip, for blending (clamped to the motion)")
-      ->default_val(0);
+  sub->add_option("-o,--output", o->output_dir, "Folder for the clips and index.json (created if missing)")->required();
+  add_whole(*sub, "--pad", o->pad, 0, 100000, "frames", "Frames added on each side of every clip, for blending (clamped to the motion)");
   sub->add_flag("--reroot", o->clips.reroot,
                 "Move each clip to the origin facing +Z (Y up) at its first frame, so clips can be chained");
   sub->add_flag("--include-reference-pose", o->clips.include_reference_pose,

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -16,6 +15,8 @@
 #include "dancecut/bvh/reader.h"
 #include "dancecut/core/content_hash.h"
 #include "dancecut/eval/annotators.h"
+#include "dancecut/core/format.h"
+#include "dancecut/core/input_file.h"
 #include "dancecut/eval/evaluate.h"
 #include "dancecut/eval/truth.h"
 #include "dancecut/features/feature_set.h"
@@ -64,7 +65,9 @@ bool looks_like_bvh(const std::string& path) {
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ends_with(lower, ".bvh")) return true;
   if (ends_with(lower, ".json")) return false;
-  std::ifstream in(path);
+  // Only the first word is needed, but a folder or a missing file must fail here with its message.
+  const std::string text = unwrap(read_input_file(path, "a BVH file or a prediction JSON file"));
+  std::istringstream in(text);
   std::string word;
   in >> word;
   return word == "HIERARCHY" || word == "\xEF\xBB\xBFHIERARCHY";
@@ -101,13 +104,7 @@ std::vector<truth_level> levels_for(const truth_file& t, bool merged, const std:
   return {*l};
 }
 
-std::string fixed(double v, int decimals) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(decimals);
-  s << v;
-  return s.str();
-}
+std::string fixed(double v, int decimals) { return format_fixed(v, decimals); }
 
 // A `dancecut segment --format json` file (or one saved by `view --edit`): its method, its
 // boundaries, and the grid to score them on (--bpm/--start or --beats when given, else the file's).
@@ -125,14 +122,14 @@ prediction_file read_prediction(const std::string& path, const tempo_options& te
   p.content_hash = doc.content_hash;
   if (doc.edited()) p.method = "edited:" + p.method;
   count_grid g;
-  if (!tempo.beats_path.empty() || (tempo.bpm > 0.0 && tempo.start_s >= 0.0)) {
+  if (!tempo.beats_path.empty() || tempo.manual_grid()) {
     if (doc.frame_time_s <= 0.0 || doc.frames == 0) {
       error e = make_error(error_code::missing,
                            "no input.frames / input.frame_time_s to build the --bpm/--beats grid on");
       e.file = path;
       die(e);
     }
-    g = tempo.beats_path.empty() ? unwrap(count_grid::from_tempo(tempo.bpm, tempo.start_s, doc.frame_time_s,
+    g = tempo.beats_path.empty() ? unwrap(count_grid::from_tempo(*tempo.bpm, *tempo.start_s, doc.frame_time_s,
                                                                  doc.frames, tempo.phrase))
                                  : unwrap(count_grid::from_beats(unwrap(read_beat_file(tempo.beats_path)),
                                                                  doc.frame_time_s, doc.frames, tempo.phrase));

@@ -1,14 +1,19 @@
 // dancecut info FILE.bvh [--json]: what a motion file holds.
+#include <algorithm>
 #include <chrono>
-#include <iomanip>
+#include <cmath>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "common.h"
+#include "options.h"
 #include "dancecut/bvh/reader.h"
+#include "dancecut/core/format.h"
 #include "dancecut/skeleton/body.h"
+#include "dancecut/skeleton/motion_check.h"
 
 namespace dancecut::cli {
 
@@ -30,11 +35,35 @@ void run_info(const info_options& o) {
   motion m = unwrap(read_bvh_file(o.path, ro));
   const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   joint_mapping mapping;
-  if (!o.joints.empty()) mapping = unwrap(read_joint_mapping(o.joints));
+  if (!o.joints.empty()) {
+    mapping = unwrap(read_joint_mapping(o.joints));
+    check_in(check_joint_mapping(m.skeleton, mapping), o.path);
+  }
   const skeleton& s = m.skeleton;
-  const body_roles roles = find_body_roles(s, o.joints.empty() ? nullptr : &mapping);
-  const body_measures body = measure_body(m, roles);
+  const body_roles roles = find_body_roles(m, o.joints.empty() ? nullptr : &mapping);
   const reference_pose ref = detect_reference_pose(m);
+  // What the header and channels claim, and what the analysis assumes (skeleton/motion_check.h).
+  const double header_fps = apply_fps_override(m);
+  const channel_report channels = inspect_channels(m, measure_body(m, roles).height);
+  pin_world_position_channels(m, channels);
+  const body_measures body = measure_body(m, roles);
+  const frame_rate_check rate = check_frame_rate(m, roles, body);
+  std::vector<std::string> assumptions = channels.assumptions;
+  {
+    std::ifstream raw(o.path, std::ios::binary);
+    std::string head(65536, '\0');
+    raw.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(raw.gcount()));
+    if (head.find("\r\n") != std::string::npos) assumptions.emplace_back("CRLF line endings: read as line breaks");
+  }
+  if (body.up != axis::y || body.unit_guess != "cm") {
+    std::string a = "up axis " + std::string(axis_name(body.up)) + " and unit " + body.unit_guess +
+                    " guessed from the body (height " + format_fixed(body.height, 2) + " file units";
+    if (body.unit_to_m > 0) a += " = " + format_fixed(body.height * body.unit_to_m, 2) + " m";
+    a += "); every threshold is in body units (leg lengths, body heights), so neither changes the analysis";
+    assumptions.push_back(a);
+  }
+  if (rate.suspicious) std::cerr << "dancecut: warning: " << o.path << ": " << rate.message << "\n";
 
   std::size_t end_sites = 0;
   for (auto e : s.end_site) end_sites += e;
@@ -48,6 +77,23 @@ void run_info(const info_options& o) {
     j["points"] = s.num_points();
     j["channels"] = s.num_channels();
     j["frames"] = m.num_frames;
+    j["frame_rate"] = {{"source", header_fps > 0.0 ? "--fps" : "header"},
+                       {"header_fps", header_fps > 0.0 ? header_fps : m.fps()},
+                       {"measured", rate.measured},
+                       {"foot_speed_p95_body_heights_per_s", rate.foot_p95_bh_per_s},
+                       {"hips_speed_p95_body_heights_per_s", rate.hips_p95_bh_per_s},
+                       {"limit_body_heights_per_s", rate.limit_bh_per_s},
+                       {"suspicious", rate.suspicious},
+                       {"likely_fps", rate.suspicious ? nlohmann::ordered_json(rate.likely_fps) : nlohmann::ordered_json(nullptr)},
+                       {"warning", rate.message}};
+    nlohmann::ordered_json pj = nlohmann::ordered_json::array();
+    for (const auto& pc : channels.position_joints) {
+      pj.push_back({{"joint", s.names[static_cast<std::size_t>(pc.point)]},
+                    {"holds", std::string(position_channels_name(pc.kind))},
+                    {"median_offset_deviation", pc.deviation}});
+    }
+    j["position_channels"] = pj;
+    j["assumptions"] = assumptions;
     j["frame_time_s"] = m.frame_time_s;
     j["fps"] = m.fps();
     j["duration_s"] = m.duration_s();
@@ -67,7 +113,18 @@ void run_info(const info_options& o) {
     }
     j["roles"] = r;
     j["roles_missing"] = missing;
-    j["role_convention"] = roles.convention;
+    j["role_convention"] = std::string(convention_name(roles.convention));
+    nlohmann::ordered_json how = nlohmann::ordered_json::object();
+    for (std::size_t i = 0; i < k_num_roles; ++i) {
+      if (roles.point[i] < 0) continue;
+      how[std::string(role_name(static_cast<role>(i)))] = {{"source", std::string(role_source_name(roles.source[i]))},
+                                                           {"confidence", std::round(roles.confidence[i] * 100.0) / 100.0}};
+    }
+    j["roles_found"] = how;
+    j["structure"] = {{"humanoid", roles.humanoid},
+                      {"judged_on", roles.structure_from_motion ? "motion" : "rest_pose"},
+                      {"sides_from_geometry", roles.sides_from_geometry},
+                      {"note", roles.structure_note}};
     j["reference_pose"] = {{"present", ref.present}, {"frame", ref.present ? nlohmann::ordered_json(ref.frame) : nlohmann::ordered_json(nullptr)},
                            {"reason", ref.reason}};
     nlohmann::ordered_json pts = nlohmann::ordered_json::array();
@@ -86,17 +143,16 @@ void run_info(const info_options& o) {
     return;
   }
   std::ostringstream out;
-  out << std::fixed;
   out << o.path << "\n";
   out << "  joints        " << s.num_joints() << " (+ " << end_sites << " End Sites = " << s.num_points() << " points)\n";
   out << "  channels      " << s.num_channels() << " per frame\n";
-  out << "  frames        " << m.num_frames << " at " << std::setprecision(6) << m.frame_time_s << " s ("
-      << std::setprecision(3) << m.fps() << " fps), " << std::setprecision(2) << m.duration_s() << " s\n";
-  out << "  body          height " << std::setprecision(2) << body.height << " " << body.unit_guess;
-  if (body.unit_to_m > 0) out << " (" << std::setprecision(2) << body.height * body.unit_to_m << " m)";
-  out << ", leg length " << std::setprecision(2) << body.leg_length << ", up axis " << axis_name(body.up)
+  out << "  frames        " << m.num_frames << " at " << format_fixed(m.frame_time_s, 6) << " s ("
+      << format_fixed(m.fps(), 3) << " fps), " << format_fixed(m.duration_s(), 2) << " s\n";
+  out << "  body          height " << format_fixed(body.height, 2) << " " << body.unit_guess;
+  if (body.unit_to_m > 0) out << " (" << format_fixed(body.height * body.unit_to_m, 2) << " m)";
+  out << ", leg length " << format_fixed(body.leg_length, 2) << ", up axis " << axis_name(body.up)
       << (body.from_rest_pose ? "" : " (measured on the motion: the rest pose is not a standing body)") << "\n";
-  out << "  roles         " << roles.convention << " names:";
+  out << "  roles         " << convention_name(roles.convention) << ":";
   std::string missing;
   for (std::size_t i = 0; i < k_num_roles; ++i) {
     const int p = roles.point[i];
@@ -104,9 +160,40 @@ void run_info(const info_options& o) {
     else missing += " " + std::string(role_name(static_cast<role>(i)));
   }
   out << "\n";
+  // How each role was found, grouped: "name table (confidence >= 1.00): hips chest ...".
+  std::string groups;
+  for (role_source src : {role_source::mapping, role_source::name_table, role_source::structure}) {
+    std::string names;
+    double lo = 1.0;
+    for (std::size_t i = 0; i < k_num_roles; ++i) {
+      if (roles.point[i] < 0 || roles.source[i] != src) continue;
+      names += " " + std::string(role_name(static_cast<role>(i)));
+      lo = std::min(lo, roles.confidence[i]);
+    }
+    if (names.empty()) continue;
+    groups += (groups.empty() ? " " : "; ") + std::string(role_source_name(src)) + " (confidence >= " + format_fixed(lo, 2) +
+              "):" + names;
+  }
+  out << "  found by     " << (groups.empty() ? " nothing" : groups) << "\n";
+  out << "  structure     " << (roles.humanoid ? "humanoid: " : "not humanoid: ") << roles.structure_note
+      << (roles.structure_from_motion ? " (judged on the motion's poses: the rest pose is no standing body)" : "") << "\n";
+  if (!roles.humanoid && !missing.empty()) {
+    out << "  note          this skeleton does not look humanoid to the structure finder and its names are not in the "
+           "tables;\n                map the roles with --joints FILE.json (see docs/conventions.md)\n";
+  }
   if (!missing.empty()) out << "  missing roles" << missing << " (map them with --joints FILE.json)\n";
+  if (header_fps > 0.0) {
+    out << "  frame rate    " << format_fixed(m.fps(), 3) << " fps from --fps (header " << format_fixed(header_fps, 3) << ")\n";
+  }
+  if (rate.measured) {
+    out << "  speeds        feet " << format_fixed(rate.foot_p95_bh_per_s, 2) << ", hips "
+        << format_fixed(rate.hips_p95_bh_per_s, 2) << " body heights/s (95th percentile; feet above "
+        << format_fixed(rate.limit_bh_per_s, 1) << " mean a wrong frame rate)\n";
+  }
+  if (rate.suspicious) out << "  WARNING       " << rate.message << "\n";
+  for (const auto& a : assumptions) out << "  assumes       " << a << "\n";
   out << "  reference     " << (ref.present ? "frame 0 is a reference pose: " : "none: ") << ref.reason << "\n";
-  out << "  read in       " << std::setprecision(3) << read_s * 1000.0 << " ms\n";
+  out << "  read in       " << format_fixed(read_s * 1000.0, 3) << " ms\n";
   std::cout << out.str();
 }
 
@@ -118,7 +205,7 @@ void register_info(CLI::App& app) {
   sub->add_option("file", o->path, "BVH file")->required();
   sub->add_flag("--json", o->json, "Write JSON (format dancecut-info, version 1; see docs/cli.md)");
   sub->add_option("--joints", o->joints, "JSON file mapping roles to joint names, for unknown skeletons");
-  sub->add_option("--threads", o->threads, "Threads for parsing (0 = one per core on large files)")->default_val(0);
+  add_whole(*sub, "--threads", o->threads, 0u, 64u, "", "Threads for parsing (0 = one per core on large files)");
   sub->callback([o] { run_info(*o); });
 }
 

@@ -68,10 +68,7 @@ void run_view(const view_cli& o) {
   // When the counts are given (--beats, or --bpm with --start), the song is only played; otherwise
   // it also helps estimate them.
   tempo_options for_grid = o.tempo;
-  if (!o.tempo.beats_path.empty() || (o.tempo.bpm > 0.0 && o.tempo.start_s >= 0.0) ||
-      !o.segments_paths.empty()) {
-    for_grid.audio_path.clear();
-  }
+  if (!o.tempo.beats_path.empty() || o.tempo.manual_grid() || !o.segments_paths.empty()) for_grid.audio_path.clear();
 
   std::vector<std::unique_ptr<segmented_dance>> loaded;
   for (std::size_t i = 0; i < o.paths.size(); ++i) {

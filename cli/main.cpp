@@ -1,5 +1,8 @@
 // dancecut: cut dance motion capture into choreography units.
+#include <algorithm>
 #include <exception>
+#include <string>
+#include <vector>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +12,7 @@
 #endif
 
 #include "common.h"
+#include "options.h"
 
 namespace {
 
@@ -35,6 +39,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", version_string());
 
+  add_global_options(app);  // --fps (cli/common.cpp)
+
   // One line per subcommand (cli/cmd_<name>.cpp).
   register_info(app);
   register_trim(app);
@@ -46,6 +52,26 @@ int main(int argc, char** argv) {
   register_view(app);
   register_cut(app);
   register_plot(app);
+  register_score(app);
+  register_compose(app);
+  register_library_commands(app);
+
+  // The first word that is not an option names the subcommand; CLI11 would call an unknown one
+  // "A subcommand is required" (issue 10, item 14): name the word and the closest command.
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') continue;
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), word) != names.end()) break;
+    const std::string near = closest_word(word, names);
+    std::cerr << "dancecut: error: unknown command '" << word << "'"
+              << (near.empty() ? "" : "; did you mean '" + near + "'?") << "\n"
+              << "the commands are:";
+    for (const std::string& n : names) std::cerr << " " << n;
+    std::cerr << " (dancecut --help)\n";
+    return k_exit_bad_input;
+  }
 
   try {
     try {
@@ -60,9 +86,18 @@ int main(int argc, char** argv) {
       app.exit(e);
       return k_exit_bad_input;
     }
+    // What a command printed on standard output without write_output (summaries, info) is checked
+    // here: a full disk or a closed reader is a failure, not a silent exit 0.
+    if (!(std::cout << std::flush)) {
+      std::cerr << "dancecut: error: cannot write to standard output (is the disk full, or did the reader "
+                   "close it?)\n";
+      return k_exit_internal;
+    }
   } catch (const command_failed& f) {
     std::cerr << "dancecut: error: " << f.err.describe() << "\n";
-    return f.err.code == dancecut::error_code::internal ? k_exit_internal : k_exit_bad_input;
+    return f.err.code == dancecut::error_code::internal || f.err.code == dancecut::error_code::runtime
+               ? k_exit_internal
+               : k_exit_bad_input;
   } catch (const std::bad_alloc&) {
     std::cerr << "dancecut: error: out of memory\n";
     return k_exit_internal;

@@ -32,7 +32,7 @@ segmented_dance analyse_and_segment(const std::string& path, const analysis_opti
   // Read the file first: a wrong file should not cost an analysis.
   const segments_document doc = unwrap(read_segments_file(segments_path));
   const bool tempo_given =
-      tempo.bpm != 0.0 || tempo.start_s >= 0.0 || !tempo.beats_path.empty() || tempo.phrase_offset >= 0;
+      tempo.bpm.has_value() || tempo.start_s.has_value() || !tempo.beats_path.empty() || tempo.phrase_offset.has_value();
   if (tempo_given && !doc.count_times_s.empty()) {
     die_usage("--segments " + segments_path +
               " carries its own count grid (tempo.count_times_s); leave out --bpm, --start, --beats and "

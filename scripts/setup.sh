@@ -21,8 +21,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev   # tests, micro-benchmarks
   libcli11-dev nlohmann-json3-dev libeigen3-dev
   libsndfile1-dev libkissfft-dev libcairo2-dev
+  libsqlite3-dev sqlite3                       # the unit library (dancecut index) and its shell
   libassimp-dev                                # test-only: outside check that clips load elsewhere
   clang libclang-rt-14-dev                     # libFuzzer harness
+  clang-format                                 # .ci/run's format check (.ci/format-checked.txt)
   chromium                                     # headless browser test of the viewer
   sox                                          # test audio rendering cross-check
   python3 python3-numpy                        # the Python example and its test

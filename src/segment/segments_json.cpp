@@ -93,7 +93,11 @@ result<segments_document> parse_segments_json(std::string_view text, std::string
     d.frame_time_s = input.value("frame_time_s", 0.0);
     d.content_hash = input.value("content_hash", std::string());
     const json t = j.contains("tempo") && j["tempo"].is_object() ? j["tempo"] : json::object();
-    d.tempo.kind = t.value("source", std::string());
+    const std::string kind = t.value("source", std::string("manual"));
+    d.tempo.kind = kind == "beats" ? tempo_kind::beats
+                   : kind == "estimated" ? tempo_kind::estimated
+                   : kind == "estimated_audio" ? tempo_kind::estimated_audio
+                                               : tempo_kind::manual;
     d.tempo.description = t.value("description", std::string());
     d.tempo.bpm = t.value("bpm", 0.0);
     d.tempo.start_s = t.value("start_s", -1.0);

@@ -4,14 +4,15 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <iterator>
 #include <sstream>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
 
+#include "dancecut/core/input_file.h"
 #include "dancecut/skeleton/forward_kinematics.h"
+#include "dancecut/core/format.h"
 #include "view/detail/base64.h"
 #include "view/detail/page_template.h"
 
@@ -80,7 +81,7 @@ json cue_list(std::uint32_t cues) {
 
 result<json> dancer_json(const view_dancer& d) {
   const motion& m = *d.source_motion;
-  const body_roles roles = find_body_roles(m.skeleton, d.joints);
+  const body_roles roles = find_body_roles(m, d.joints);
   auto pos = compute_view_positions(m, roles);
   if (!pos) return pos.error();
   const reference_pose ref = detect_reference_pose(m);
@@ -116,9 +117,9 @@ result<json> dancer_json(const view_dancer& d) {
     if (std::abs(g.frame_time_s() - m.frame_time_s) > 1e-12 || g.num_frames() != m.num_frames) {
       return make_error(error_code::value, "view: the count grid of " + d.name + " is for " +
                                                std::to_string(g.num_frames()) + " frames of " +
-                                               std::to_string(g.frame_time_s()) + " s, but the motion has " +
+                                               format_number(g.frame_time_s()) + " s, but the motion has " +
                                                std::to_string(m.num_frames) + " frames of " +
-                                               std::to_string(m.frame_time_s) + " s");
+                                               format_number(m.frame_time_s) + " s");
     }
     for (std::size_t k = 0; k < g.size(); ++k) {
       counts["times_s"].push_back(g.time_s(k));
@@ -269,10 +270,9 @@ result<view_positions> compute_view_positions(const motion& m, const body_roles&
 }
 
 result<view_audio> read_view_audio(const std::filesystem::path& path, double offset_s) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return error{error_code::io, path.string(), 0, 0, "cannot open the song for reading"};
-  std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) return error{error_code::io, path.string(), 0, 0, "reading the song failed"};
+  auto read = read_input_file(path, "a song (WAV, FLAC, OGG or MP3)");
+  if (!read) return std::move(read).take_error();
+  const std::string bytes = std::move(*read);
   if (!std::isfinite(offset_s)) {
     return error{error_code::value, path.string(), 0, 0, "the audio offset is not a finite number of seconds"};
   }
