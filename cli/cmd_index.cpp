@@ -22,6 +22,7 @@
 #include "common.h"
 #include "dancecut/library/library_db.h"
 #include "library_pipeline.h"
+#include "options.h"
 #include "tempo_options.h"
 
 namespace dancecut::cli {
@@ -170,28 +171,25 @@ std::map<std::string, tempo_options> read_manifest(const std::string& file, cons
       const std::string& h = header[c];
       const std::string& v = cells[c];
       if (v.empty()) continue;
-      const auto number = [&]() {
-        char* end = nullptr;
-        const double x = std::strtod(v.c_str(), &end);
-        if (end == v.c_str() || *end != '\0') fail("column " + h + ": \"" + v + "\" is not a number");
-        return x;
-      };
+      // The same ranges as the command-line options (cli/tempo_options.h), named by file:line.
+      const std::string where = file + ":" + std::to_string(line_no) + ": column " + h;
+      const auto number = [&](number_range r) { return parse_number(where, v, r); };
       if (h == "path")
         path = fs::path(rel(v)).lexically_normal().generic_string();
       else if (h == "bpm")
-        t.bpm = number();
+        t.bpm = number({10.0, 1000.0, "BPM"});
       else if (h == "start")
-        t.start_s = number();
+        t.start_s = number({0.0, 86400.0, "s"});
       else if (h == "beats")
         t.beats_path = rel(v);
       else if (h == "audio")
         t.audio_path = rel(v);
       else if (h == "audio_offset")
-        t.audio_offset_s = number();
+        t.audio_offset_s = number({-3600.0, 3600.0, "s"});
       else if (h == "phrase")
-        t.phrase = static_cast<int>(number());
+        t.phrase = static_cast<int>(parse_whole(where, v, 4, 8, "counts"));
       else if (h == "phrase_offset")
-        t.phrase_offset = static_cast<int>(number());
+        t.phrase_offset = parse_whole(where, v, 0, 63, "counts");
     }
     if (path.empty()) fail("the path cell is empty");
     out[path] = t;
@@ -274,8 +272,6 @@ void run_merge(const index_cli& o) {
 
 void run_index(index_cli& o) {
   if (o.merge) return run_merge(o);
-  if (o.jobs < 0 || o.jobs > 256)
-    die_usage("--jobs must be 1 to 256 (0 = one per core), found " + std::to_string(o.jobs));
   const unsigned jobs =
       o.jobs > 0 ? static_cast<unsigned>(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
   (void)parse_method(o.take.methods.method_name);
@@ -462,7 +458,7 @@ void register_index(CLI::App& app) {
       "--manifest", o->manifest,
       "CSV with a header: path, and any of bpm, start, beats, audio, audio_offset, phrase, phrase_offset "
       "(per-take tempo; paths relative to the manifest)");
-  sub->add_option("--jobs", o->jobs, "Takes analysed in parallel (0 = one per core)")->default_val(0);
+  add_whole(*sub, "--jobs", o->jobs, 0, 256, "takes", "Takes analysed in parallel (0 = one per core)");
   sub->add_option("--shard", o->shard, "I/N: index only the I-th of N slices of the sorted take list");
   sub->add_flag("--merge", o->merge, "Merge the libraries given as paths into --db (same parameters only)");
   sub->add_flag("-q,--quiet", o->quiet, "No progress line and no summary (failures still go to stderr)");

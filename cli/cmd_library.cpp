@@ -3,6 +3,7 @@
 // (docs/formats/library-sqlite.md, docs/cli.md).
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -12,6 +13,7 @@
 #include "dancecut/export/clips.h"
 #include "dancecut/library/library_db.h"
 #include "library_pipeline.h"
+#include "options.h"
 
 namespace dancecut::cli {
 
@@ -21,7 +23,7 @@ struct library_cli {
   std::string action;
   std::string db;
   std::string take;
-  std::int64_t segment = 0;
+  std::optional<std::int64_t> segment;
   std::string output;
   std::string format;
   bool reroot = false;
@@ -130,9 +132,9 @@ void run_show(const library_cli& o, const library_db& db, bool json) {
 }
 
 void run_export(const library_cli& o, const library_db& db) {
-  if (o.segment == 0 || o.output.empty()) die_usage("library export needs --segment ID and -o clip.bvh");
-  const std::optional<segment_record> s = unwrap(db.segment_by_id(o.segment, false));
-  if (!s) die_usage("the library has no segment " + std::to_string(o.segment));
+  if (!o.segment || o.output.empty()) die_usage("library export needs --segment ID and -o clip.bvh");
+  const std::optional<segment_record> s = unwrap(db.segment_by_id(*o.segment, false));
+  if (!s) die_usage("the library has no segment " + std::to_string(*o.segment));
   const take_record t = *unwrap(db.take_by_id(s->take_id));
   const std::string bytes = read_whole_file(t.path);
   if (fnv1a64_hex(bytes) != t.content_hash)
@@ -178,7 +180,8 @@ void register_library(CLI::App& app) {
   sub->add_option("action", o->action, "list, show or export")->required();
   sub->add_option("--db", o->db, "The library file (dancecut index)")->required();
   sub->add_option("--take", o->take, "show: the take (id or path)");
-  sub->add_option("--segment", o->segment, "export: the unit's segment id");
+  add_whole(*sub, "--segment", o->segment, 1, std::numeric_limits<std::int64_t>::max(), "",
+            "export: the unit's segment id");
   sub->add_option("-o,--output", o->output, "export: the BVH file to write (atomically)");
   sub->add_flag("--reroot", o->reroot,
                 "export: move the clip to the origin facing forward at its first frame");

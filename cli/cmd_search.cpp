@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include "dancecut/library/library_db.h"
 #include "dancecut/library/search.h"
 #include "library_pipeline.h"
+#include "options.h"
 
 namespace dancecut::cli {
 
@@ -21,8 +23,8 @@ namespace {
 struct search_cli {
   std::string db;
   std::string like;
-  std::int64_t segment = 0;
-  int counts = 0;
+  std::optional<std::int64_t> segment;
+  std::optional<std::int64_t> counts;
   bool symmetric = false, asymmetric = false;
   std::string steps, travel;
   bool mirror = false;
@@ -55,18 +57,14 @@ void parse_range(const std::string& text, const char* option, std::optional<doub
 }
 
 void run_search(search_cli& o) {
-  if (o.like.empty() == (o.segment == 0))
+  if (o.like.empty() == !o.segment)
     die_usage("give the query: --like CLIP.bvh or --segment ID (one of them)");
   if (o.symmetric && o.asymmetric) die_usage("--symmetric and --asymmetric exclude each other");
-  if (o.limit < 1 || o.limit > 100000)
-    die_usage("--limit must be 1 to 100000, found " + std::to_string(o.limit));
-  if (o.counts < 0 || o.counts > 1000)
-    die_usage("--counts must be 1 to 1000, found " + std::to_string(o.counts));
   std::string format = o.format.empty() ? (stdout_is_terminal() ? "text" : "json") : o.format;
   if (format != "text" && format != "json")
     die_usage("unknown --format \"" + format + "\"; expected text or json");
   search_filters f;
-  if (o.counts > 0) f.counts = o.counts;
+  if (o.counts) f.counts = static_cast<int>(*o.counts);
   if (o.symmetric) f.symmetric = true;
   if (o.asymmetric) f.symmetric = false;
   parse_range(o.steps, "--steps-per-count", f.min_steps_per_count, f.max_steps_per_count);
@@ -77,15 +75,15 @@ void run_search(search_cli& o) {
   const library_db db = unwrap(library_db::open(o.db, library_db::mode::read_only));
   unit_descriptor query;
   std::string query_name;
-  if (o.segment != 0) {
-    std::optional<segment_record> s = unwrap(db.segment_by_id(o.segment));
+  if (o.segment) {
+    std::optional<segment_record> s = unwrap(db.segment_by_id(*o.segment));
     if (!s)
-      die_usage("the library has no segment " + std::to_string(o.segment) +
+      die_usage("the library has no segment " + std::to_string(*o.segment) +
                 "; see `dancecut library list --db " + o.db + "`");
     query = std::move(s->descriptor);
     f.exclude_segment = s->id;
     if (o.other_takes) f.exclude_take = s->take_id;
-    query_name = "segment " + std::to_string(o.segment);
+    query_name = "segment " + std::to_string(*o.segment);
   } else {
     query = analyse_query(o.like, o.take);
     query_name = o.like;
@@ -154,15 +152,17 @@ void register_search(CLI::App& app) {
   auto* sub = app.add_subcommand("search", "Find the library's units nearest a clip or a stored unit");
   sub->add_option("--db", o->db, "The library file (dancecut index)")->required();
   sub->add_option("--like", o->like, "Query clip (BVH): analysed as one unit over its whole count grid");
-  sub->add_option("--segment", o->segment, "Query: a unit of the library, by segment id");
-  sub->add_option("--counts", o->counts, "Only units of N counts (default: the query's length)");
+  add_whole(*sub, "--segment", o->segment, 1, std::numeric_limits<std::int64_t>::max(), "",
+            "Query: a unit of the library, by segment id");
+  add_whole(*sub, "--counts", o->counts, 1, 1000, "counts",
+            "Only units of N counts (default: the query's length)");
   sub->add_flag("--symmetric", o->symmetric, "Only units whose arms are symmetric at least half the time");
   sub->add_flag("--asymmetric", o->asymmetric, "Only units whose arms are symmetric less than half the time");
   sub->add_option("--steps-per-count", o->steps, "MIN:MAX landings per count (both feet)");
   sub->add_option("--travel", o->travel, "MIN:MAX hip travel over the unit, body heights");
   sub->add_flag("--mirror", o->mirror, "Also match the query's left-right mirror image");
   sub->add_flag("--other-takes", o->other_takes, "With --segment: leave out the query's own take");
-  sub->add_option("--limit", o->limit, "Number of results")->default_val(10);
+  add_whole(*sub, "--limit", o->limit, 1, 100000, "units", "Number of results");
   sub->add_option("--format", o->format, "text or json (default: text on a terminal, json when piped)");
   add_tempo_options(*sub, o->take.tempo);
   add_analysis_options(*sub, o->take.analysis);

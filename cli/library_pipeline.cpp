@@ -56,15 +56,14 @@ std::string read_whole_file(const std::string& path) {
 }
 
 std::string take_parameters_json(const take_options& o) {
-  const feature_options& f = o.analysis.features;
-  const segment_options& s = o.methods.segment;
   nlohmann::ordered_json j;
   j["descriptor_version"] = k_descriptor_version;
-  j["tempo"] = {{"bpm", o.tempo.bpm},
-                {"start_s", o.tempo.start_s},
+  const auto opt = [](const auto& v) { return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(); };
+  j["tempo"] = {{"bpm", opt(o.tempo.bpm)},
+                {"start_s", opt(o.tempo.start_s)},
                 {"beats", o.tempo.beats_path},
                 {"phrase", o.tempo.phrase},
-                {"phrase_offset", o.tempo.phrase_offset},
+                {"phrase_offset", opt(o.tempo.phrase_offset)},
                 {"audio", o.tempo.audio_path},
                 {"audio_offset_s", o.tempo.audio_offset_s}};
   if (!o.tempo.beats_path.empty()) {
@@ -72,31 +71,16 @@ std::string take_parameters_json(const take_options& o) {
     const std::string b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     j["tempo"]["beats_hash"] = fnv1a64_hex(b);
   }
-  j["features"] = {{"symmetry_threshold_deg", f.symmetry_threshold_deg},
-                   {"alpha_s", f.alpha_s},
-                   {"landing_speed_leg_per_s", f.contact.landing_speed_leg_per_s},
-                   {"takeoff_accel_leg_per_s2", f.contact.takeoff_accel_leg_per_s2},
-                   {"lift_height_leg", f.contact.lift_height_leg},
-                   {"speed_smoothing_s", f.speed_smoothing_s},
-                   {"floor_percentile", f.floor_percentile},
-                   {"effort_smoothing_s", f.effort_smoothing_s},
-                   {"effort_minima_half_window_s", f.effort_minima_half_window_s},
-                   {"include_reference_pose", f.include_reference_pose},
-                   {"joints", o.analysis.joints_path}};
-  j["segment"] = {{"method", o.methods.method_name},
-                  {"beta_beats", s.beta_beats},
-                  {"landing_merge_beats", s.landing_merge_beats},
-                  {"even_tolerance_beats", s.even_tolerance_beats},
-                  {"novelty_window_counts", s.novelty_window_counts},
-                  {"novelty_weight", s.novelty_weight},
-                  {"foot_novelty_weight", s.foot_novelty_weight},
-                  {"symmetry_weight", s.symmetry_weight},
-                  {"rhythm_weight", s.rhythm_weight},
-                  {"effort_weight", s.effort_weight},
-                  {"even_penalty", s.even_penalty},
-                  {"odd_count_penalty", s.odd_count_penalty},
-                  {"score_threshold", s.score_threshold},
-                  {"min_gap_counts", s.min_gap_counts}};
+  // Every feature and segmentation option, as `segment --format json` lists them (one list to
+  // keep up to date: report.cpp); the frame-rate-derived values are left at 0 here.
+  feature_set f;
+  f.options = o.analysis.features;
+  segmentation sg;
+  sg.options = o.methods.segment;
+  sg.which = parse_method(o.methods.method_name);
+  j["method"] = o.methods.method_name;
+  j["joints"] = o.analysis.joints_path;
+  j["analysis"] = nlohmann::ordered_json::parse(segmentation_parameters_json(f, sg));
   return j.dump();
 }
 
