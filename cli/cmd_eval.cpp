@@ -4,22 +4,26 @@
 //   dancecut eval --truth TRUTH PRED.json [PRED.json ...]       score `dancecut segment` JSON outputs
 //   dancecut eval FILE.bvh --truth TRUTH --bpm B --start S --method all   run the methods and score them
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <memory>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "common.h"
 #include "dancecut/bvh/reader.h"
+#include "dancecut/core/content_hash.h"
+#include "dancecut/eval/annotators.h"
+#include "dancecut/core/format.h"
+#include "dancecut/core/input_file.h"
 #include "dancecut/eval/evaluate.h"
 #include "dancecut/eval/kind_recall.h"
 #include "dancecut/eval/truth.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
 #include "dancecut/segment/segmentation.h"
+#include "dancecut/segment/segments_json.h"
 #include "tempo_options.h"
 
 namespace dancecut::cli {
@@ -28,8 +32,8 @@ namespace {
 
 struct eval_cli {
   std::vector<std::string> inputs;
-  std::string truth_path;
-  std::string level = "";  // all, majority, any, every (default: all for a CSV)
+  std::vector<std::string> truth_paths;  // one per annotator (several are merged)
+  std::string level = "";                // all, majority, any, every (default: all for a CSV)
   std::string format;
   std::string output;
   tempo_options tempo;
@@ -59,10 +63,13 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 
 bool looks_like_bvh(const std::string& path) {
   std::string lower = path;
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ends_with(lower, ".bvh")) return true;
   if (ends_with(lower, ".json")) return false;
-  std::ifstream in(path);
+  // Only the first word is needed, but a folder or a missing file must fail here with its message.
+  const std::string text = unwrap(read_input_file(path, "a BVH file or a prediction JSON file"));
+  std::istringstream in(text);
   std::string word;
   in >> word;
   return word == "HIERARCHY" || word == "\xEF\xBB\xBFHIERARCHY";
@@ -85,10 +92,11 @@ std::vector<method> parse_methods(const std::string& spec) {
   return out;
 }
 
-std::vector<truth_level> levels_for(const truth_file& t, const std::string& level) {
-  if (!t.annotated) {
+std::vector<truth_level> levels_for(const truth_file& t, bool merged, const std::string& level) {
+  if (!t.annotated && !merged) {
     if (!level.empty() && level != "all")
-      die_usage("--level " + level + " needs an annotated CSV truth; " + t.source + " is a list of boundaries");
+      die_usage("--level " + level + " needs an annotated CSV truth; " + t.source +
+                " is a list of boundaries");
     return {truth_level::all};
   }
   if (level.empty() || level == "all") return {truth_level::all};
@@ -98,123 +106,89 @@ std::vector<truth_level> levels_for(const truth_file& t, const std::string& leve
   return {*l};
 }
 
-std::string fixed(double v, int decimals) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(decimals);
-  s << v;
-  return s.str();
-}
+std::string fixed(double v, int decimals) { return format_fixed(v, decimals); }
 
-error json_error(const std::string& path, const std::string& what) {
-  error e = make_error(error_code::syntax, what);
-  e.file = path;
-  return e;
-}
-
-// Reads a `dancecut segment --format json` file: its method, boundaries, and the grid it used.
+// A `dancecut segment --format json` file (or one saved by `view --edit`): its method, its
+// boundaries, and the grid to score them on (--bpm/--start or --beats when given, else the file's).
 struct prediction_file {
   std::string method;
   std::vector<boundary_point> boundaries;
   grid_info grid;
+  std::string content_hash;  // of the take it was made for ("" when the file does not say)
 };
 
 prediction_file read_prediction(const std::string& path, const tempo_options& tempo) {
-  std::ifstream in(path);
-  if (!in) {
-    error e = make_error(error_code::io, "cannot open the prediction file for reading");
-    e.file = path;
-    die(e);
-  }
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& ex) {
-    die(json_error(path, std::string("not valid JSON (") + ex.what() + "); expected the output of dancecut segment --format json"));
-  }
-  if (!j.is_object() || !j.contains("boundaries") || !j["boundaries"].is_array()) {
-    die(json_error(path, "no \"boundaries\" array; expected the output of dancecut segment --format json"));
-  }
+  const segments_document doc = unwrap(read_segments_file(path));
   prediction_file p;
-  p.method = j.contains("method") && j["method"].is_string() ? j["method"].get<std::string>() : path;
-  std::size_t i = 0;
-  for (const auto& b : j["boundaries"]) {
-    if (!b.is_object() || !b.contains("count") || !b["count"].is_number_integer()) {
-      die(json_error(path, "boundaries[" + std::to_string(i) + "] has no integer \"count\"; expected {\"count\": K, \"time_s\": T, ...}"));
+  p.method = doc.method.empty() ? path : doc.method;
+  p.content_hash = doc.content_hash;
+  if (doc.edited()) p.method = "edited:" + p.method;
+  count_grid g;
+  if (!tempo.beats_path.empty() || tempo.manual_grid()) {
+    if (doc.frame_time_s <= 0.0 || doc.frames == 0) {
+      error e = make_error(error_code::missing,
+                           "no input.frames / input.frame_time_s to build the --bpm/--beats grid on");
+      e.file = path;
+      die(e);
     }
-    boundary_point bp;
-    bp.count = b["count"].get<std::int64_t>();
-    bp.time_s = b.contains("time_s") && b["time_s"].is_number() ? b["time_s"].get<double>() : -1.0;
-    p.boundaries.push_back(bp);
-    ++i;
-  }
-  // The grid: --bpm/--start or --beats when given, else what the file says it used.
-  const auto& t = j.contains("tempo") && j["tempo"].is_object() ? j["tempo"] : nlohmann::json::object();
-  const auto& input = j.contains("input") && j["input"].is_object() ? j["input"] : nlohmann::json::object();
-  std::size_t counts = t.contains("counts") && t["counts"].is_number_unsigned() ? t["counts"].get<std::size_t>() : 0;
-  if (!tempo.beats_path.empty() || (tempo.bpm > 0.0 && tempo.start_s >= 0.0)) {
-    const double ft = input.value("frame_time_s", 0.0);
-    const std::size_t frames = input.value("frames", std::size_t{0});
-    if (ft <= 0.0 || frames == 0) die(json_error(path, "no input.frames / input.frame_time_s to build the --bpm/--beats grid on"));
-    const count_grid g = tempo.beats_path.empty()
-                             ? unwrap(count_grid::from_tempo(tempo.bpm, tempo.start_s, ft, frames, tempo.phrase))
-                             : unwrap(count_grid::from_beats(unwrap(read_beat_file(tempo.beats_path)), ft, frames, tempo.phrase));
-    p.grid.times_s = g.times_s();
-    p.grid.bpm = g.bpm();
+    g = tempo.beats_path.empty() ? unwrap(count_grid::from_tempo(*tempo.bpm, *tempo.start_s, doc.frame_time_s,
+                                                                 doc.frames, tempo.phrase))
+                                 : unwrap(count_grid::from_beats(unwrap(read_beat_file(tempo.beats_path)),
+                                                                 doc.frame_time_s, doc.frames, tempo.phrase));
     p.grid.description = tempo.beats_path.empty() ? "--bpm/--start" : "--beats " + tempo.beats_path;
   } else {
-    std::vector<double> beats;
-    const std::string beats_file = t.value("beats_file", std::string());
-    const double ft = input.value("frame_time_s", 0.0);
-    const std::size_t frames = input.value("frames", std::size_t{0});
-    if (!beats_file.empty() && ft > 0.0 && frames > 0) {
-      auto b = read_beat_file(beats_file);
-      if (b) {
-        auto g = count_grid::from_beats(*b, ft, frames, t.value("phrase_length", 8), t.value("phrase_offset", 0));
-        if (g) {
-          p.grid.times_s = g->times_s();
-          p.grid.bpm = g->bpm();
-          p.grid.description = "beats file " + beats_file + " (from " + path + ")";
-        }
-      }
-    }
-    if (p.grid.times_s.empty()) {
-      const double bpm = t.value("mean_bpm", t.value("bpm", 0.0));
-      if (!t.contains("start_s") || bpm <= 0.0 || counts == 0) {
-        die(json_error(path, "no tempo block (tempo.start_s, tempo.mean_bpm, tempo.counts); give --bpm and --start"));
-      }
-      const double start = t["start_s"].get<double>();
-      for (std::size_t k = 0; k < counts; ++k) p.grid.times_s.push_back(start + static_cast<double>(k) * 60.0 / bpm);
-      p.grid.bpm = bpm;
-      p.grid.description = fixed(bpm, 3) + " BPM from " + fixed(start, 3) + " s (" + path + ")";
-    }
+    g = unwrap(segments_grid(doc));
+    p.grid.description =
+        (doc.count_times_s.empty() ? fixed(g.bpm(), 3) + " BPM from " + fixed(g.time_s(0), 3) + " s"
+                                   : std::to_string(g.size()) + " counts") +
+        " (" + path + ")";
   }
-  for (boundary_point& b : p.boundaries) {
-    if (b.count < 0 || b.count >= static_cast<std::int64_t>(p.grid.times_s.size())) {
-      die(json_error(path, "boundary count " + std::to_string(b.count) + " is outside the grid's counts 0.." +
-                               std::to_string(p.grid.times_s.size() - 1)));
+  p.grid.times_s = g.times_s();
+  p.grid.bpm = g.bpm();
+  for (const segments_boundary& b : doc.boundaries) {
+    if (b.count >= g.size()) {
+      error e = make_error(error_code::range, "boundary count " + std::to_string(b.count) +
+                                                  " is outside the grid's counts 0.." +
+                                                  std::to_string(g.size() - 1));
+      e.file = path;
+      die(e);
     }
-    if (b.time_s < 0.0) b.time_s = p.grid.times_s[static_cast<std::size_t>(b.count)];
+    p.boundaries.push_back({static_cast<std::int64_t>(b.count), g.time_s(b.count)});
   }
   return p;
 }
 
-void write_text(std::ostream& out, const truth_file& truth, const grid_info& grid, const std::vector<scored>& rows,
-                const eval_tolerances& tol) {
+void write_agreement_text(std::ostream& out, const annotator_agreement& ag) {
+  out << "agreement of " << ag.annotators.size() << " annotators over " << ag.counts
+      << " counts: Fleiss' kappa "
+      << (std::isnan(ag.fleiss_kappa) ? std::string("undefined (every count rated alike)")
+                                      : fixed(ag.fleiss_kappa, 3))
+      << ", mean pairwise F1 (exact count) " << fixed(ag.mean_pairwise_f1, 3) << "\n";
+  for (const pairwise_agreement& p : ag.pairs) {
+    out << "  " << ag.annotators[p.a] << " / " << ag.annotators[p.b] << ": F1 " << fixed(p.f1, 3) << " ("
+        << p.both << " common of " << p.a_marks << " and " << p.b_marks << ")\n";
+  }
+}
+
+void write_text(std::ostream& out, const truth_file& truth, const grid_info& grid,
+                const std::vector<scored>& rows, const eval_tolerances& tol, const annotator_agreement* ag) {
   out << "truth: " << truth.source << " ("
       << (truth.annotated ? std::to_string(truth.annotators.size()) + " annotators, CSV" : "list") << ")\n";
-  out << "grid: " << grid.description << ", " << grid.times_s.size() << " counts (0.." << grid.times_s.size() - 1 << ")\n";
+  out << "grid: " << grid.description << ", " << grid.times_s.size() << " counts (0.."
+      << grid.times_s.size() - 1 << ")\n";
   if (!rows.empty() && rows.front().ev.trimmed) {
-    out << "the first count (" << rows.front().ev.first_count << ") and the last count (" << rows.front().ev.last_count
-        << ") are left out of the score: every segmentation has them\n";
+    out << "the first count (" << rows.front().ev.first_count << ") and the last count ("
+        << rows.front().ev.last_count << ") are left out of the score: every segmentation has them\n";
   }
+  if (ag != nullptr) write_agreement_text(out, *ag);
   out << "matching: one-to-one, maximal (as mir_eval.segment.detection); P = precision, R = recall\n\n";
   std::ostringstream head1, head2;
   head1 << std::left << std::setw(18) << "" << std::setw(9) << "" << std::setw(12) << "";
   head2 << std::left << std::setw(18) << "method" << std::setw(9) << "level" << std::setw(12) << "truth/pred";
   for (const tolerance_result& r : rows.front().ev.results) {
-    std::string name = r.unit == "count" ? (r.value == 0 ? "exact count" : "+-" + fixed(r.value, 0) + " count")
-                                         : "+-" + fixed(r.value, r.value == static_cast<int>(r.value) ? 0 : 1) + " s";
+    std::string name = r.unit == "count"
+                           ? (r.value == 0 ? "exact count" : "+-" + fixed(r.value, 0) + " count")
+                           : "+-" + fixed(r.value, r.value == static_cast<int>(r.value) ? 0 : 1) + " s";
     head1 << std::setw(19) << name;
     head2 << std::setw(19) << "P     R     F1";
   }
@@ -222,7 +196,8 @@ void write_text(std::ostream& out, const truth_file& truth, const grid_info& gri
   for (const scored& s : rows) {
     std::ostringstream line;
     line << std::left << std::setw(18) << s.method << std::setw(9) << (s.level.empty() ? "-" : s.level)
-         << std::setw(12) << (std::to_string(s.ev.truth.size()) + "/" + std::to_string(s.ev.predicted.size()));
+         << std::setw(12)
+         << (std::to_string(s.ev.truth.size()) + "/" + std::to_string(s.ev.predicted.size()));
     for (const tolerance_result& r : s.ev.results) {
       line << std::setw(19)
            << (fixed(r.score.precision, 3) + " " + fixed(r.score.recall, 3) + " " + fixed(r.score.f1, 3));
@@ -244,8 +219,8 @@ void write_text(std::ostream& out, const truth_file& truth, const grid_info& gri
   (void)tol;
 }
 
-void write_json(std::ostream& out, const truth_file& truth, const grid_info& grid, const std::vector<scored>& rows,
-                const eval_tolerances& tol) {
+void write_json(std::ostream& out, const truth_file& truth, const grid_info& grid,
+                const std::vector<scored>& rows, const eval_tolerances& tol, const annotator_agreement* ag) {
   nlohmann::ordered_json j;
   j["format"] = "dancecut-eval";
   j["version"] = 1;
@@ -258,15 +233,42 @@ void write_json(std::ostream& out, const truth_file& truth, const grid_info& gri
                {"start_s", grid.times_s.empty() ? 0.0 : grid.times_s.front()}};
   nlohmann::ordered_json left_out = nlohmann::ordered_json::array();
   if (tol.trim_ends && !rows.empty()) left_out = {rows.front().ev.first_count, rows.front().ev.last_count};
-  j["trim"] = {{"left_out_counts", left_out},
-               {"note", tol.trim_ends ? "the first and last count of the grid are left out of truth and predictions: "
-                                        "every segmentation has them"
-                                      : "nothing left out (--no-trim)"}};
+  j["trim"] = {
+      {"left_out_counts", left_out},
+      {"note", tol.trim_ends ? "the first and last count of the grid are left out of truth and predictions: "
+                               "every segmentation has them"
+                             : "nothing left out (--no-trim)"}};
   auto tols = nlohmann::ordered_json::array();
-  for (int c : tol.counts) tols.push_back({{"name", count_tolerance_name(c)}, {"unit", "count"}, {"value", c}});
+  for (int c : tol.counts)
+    tols.push_back({{"name", count_tolerance_name(c)}, {"unit", "count"}, {"value", c}});
   for (double w : tol.windows_s) tols.push_back({{"name", time_window_name(w)}, {"unit", "s"}, {"value", w}});
   j["tolerances"] = tols;
-  j["matching"] = "one-to-one maximum matching within the tolerance, |truth - prediction| <= tolerance (mir_eval.segment.detection)";
+  if (ag != nullptr) {
+    auto pairs = nlohmann::ordered_json::array();
+    for (const pairwise_agreement& p : ag->pairs) {
+      pairs.push_back({{"a", ag->annotators[p.a]},
+                       {"b", ag->annotators[p.b]},
+                       {"f1", p.f1},
+                       {"a_marks", p.a_marks},
+                       {"b_marks", p.b_marks},
+                       {"both", p.both}});
+    }
+    const bool undefined = std::isnan(ag->fleiss_kappa);
+    j["agreement"] = {
+        {"annotators", ag->annotators},
+        {"counts", ag->counts},
+        {"fleiss_kappa", undefined ? nlohmann::ordered_json() : nlohmann::ordered_json(ag->fleiss_kappa)},
+        {"observed", ag->observed},
+        {"expected", ag->expected},
+        {"mean_pairwise_f1", ag->mean_pairwise_f1},
+        {"pairwise", pairs},
+        {"note",
+         "over the scored counts; pairwise F1 at the exact count; Fleiss (1971) kappa with "
+         "two categories per count (a unit starts here or not)"}};
+  }
+  j["matching"] =
+      "one-to-one maximum matching within the tolerance, |truth - prediction| <= tolerance "
+      "(mir_eval.segment.detection)";
   auto res = nlohmann::ordered_json::array();
   for (const scored& s : rows) {
     nlohmann::ordered_json r;
@@ -277,7 +279,10 @@ void write_json(std::ostream& out, const truth_file& truth, const grid_info& gri
     r["num_predicted"] = s.ev.predicted.size();
     nlohmann::ordered_json sc;
     for (const tolerance_result& t : s.ev.results) {
-      sc[t.name] = {{"precision", t.score.precision}, {"recall", t.score.recall}, {"f1", t.score.f1}, {"hits", t.score.hits}};
+      sc[t.name] = {{"precision", t.score.precision},
+                    {"recall", t.score.recall},
+                    {"f1", t.score.f1},
+                    {"hits", t.score.hits}};
     }
     r["scores"] = sc;
     r["missed_counts"] = s.ev.missed;
@@ -297,24 +302,54 @@ void write_json(std::ostream& out, const truth_file& truth, const grid_info& gri
 void run_eval(const eval_cli& o) {
   std::string format = o.format;
   if (format.empty()) format = ends_with(o.output, ".json") ? "json" : "text";
-  if (format != "text" && format != "json") die_usage("unknown --format \"" + format + "\"; expected text or json");
-  if (o.inputs.empty()) die_usage("nothing to score; give PRED.json files, or one FILE.bvh with --method");
-  const truth_file truth = unwrap(read_truth_file(o.truth_path));
-  const std::vector<truth_level> levels = levels_for(truth, o.level);
+  if (format != "text" && format != "json")
+    die_usage("unknown --format \"" + format + "\"; expected text or json");
+  // Inputs that are neither BVH nor JSON are more truth files: `--truth a.txt b.txt c.txt PRED.json`.
+  std::vector<std::string> truth_paths = o.truth_paths;
+  std::vector<std::string> inputs;
+  for (const std::string& in : o.inputs) {
+    if (!ends_with(in, ".json") && !looks_like_bvh(in))
+      truth_paths.push_back(in);
+    else
+      inputs.push_back(in);
+  }
+  if (inputs.empty()) die_usage("nothing to score; give PRED.json files, or one FILE.bvh with --method");
+  std::vector<truth_file> truth_files;
+  for (const std::string& p : truth_paths) truth_files.push_back(unwrap(read_truth_file(p)));
+  const bool merged = truth_files.size() > 1;
+  // Several annotators' files are merged on each prediction's grid (their times need its counts).
+  const auto truth_on = [&](const grid_info& g) {
+    return merged ? unwrap(merge_annotators(truth_files, g.times_s)) : truth_files.front();
+  };
+  const std::vector<truth_level> levels = levels_for(truth_files.front(), merged, o.level);
   eval_tolerances tol;
   tol.trim_ends = !o.no_trim;
+  // A truth tagged with a take's content hash scores only that take.
+  const auto check_take = [&](const std::string& input, const std::string& hash) {
+    for (const truth_file& t : truth_files) {
+      if (!t.content_hash.empty() && !hash.empty() && t.content_hash != hash) {
+        error e = make_error(error_code::usage, "annotates the take " + t.content_hash + ", but " + input +
+                                                    " is " + hash + "; give the truth made for this take");
+        e.file = t.source;
+        die(e);
+      }
+    }
+  };
+  truth_file truth;  // the truth of the first grid, for the report
 
   std::vector<scored> rows;
   grid_info grid;
-  auto score_all = [&](const std::string& method, const std::string& input, const std::vector<boundary_point>& pred,
-                       const grid_info& g) {
+  auto score_all = [&](const std::string& method, const std::string& input,
+                       const std::vector<boundary_point>& pred, const grid_info& g) {
+    const truth_file t_on = truth_on(g);
+    if (truth.source.empty()) truth = t_on;
     for (truth_level l : levels) {
-      const std::vector<truth_entry> entries = truth.boundaries(l);
+      const std::vector<truth_entry> entries = t_on.boundaries(l);
       const std::vector<boundary_point> t = unwrap(resolve_truth(entries, g.times_s, truth.source));
       scored s;
       s.method = method;
       s.input = input;
-      s.level = truth.annotated ? std::string(truth_level_name(l)) : "";
+      s.level = t_on.annotated ? std::string(truth_level_name(l)) : "";
       s.ev = evaluate_boundaries(t, pred, 0, static_cast<std::int64_t>(g.times_s.size()) - 1, tol);
       std::vector<labelled_boundary> labelled;
       for (const truth_entry& e : entries)
@@ -326,10 +361,13 @@ void run_eval(const eval_cli& o) {
     }
   };
 
-  const bool bvh = looks_like_bvh(o.inputs.front());
+  const bool bvh = looks_like_bvh(inputs.front());
   if (bvh) {
-    if (o.inputs.size() != 1) die_usage("give one BVH file (or several segment JSON files), not " + std::to_string(o.inputs.size()) + " inputs");
-    const analysed_dance d = analyse_dance(o.inputs.front(), o.analysis, o.tempo);
+    if (inputs.size() != 1)
+      die_usage("give one BVH file (or several segment JSON files), not " + std::to_string(inputs.size()) +
+                " inputs");
+    check_take(inputs.front(), unwrap(file_content_hash(inputs.front())));
+    const analysed_dance d = analyse_dance(inputs.front(), o.analysis, o.tempo);
     const feature_set& f = d.features;
     const resolved_tempo& tempo = d.tempo;
     grid.times_s = tempo.grid.times_s();
@@ -341,19 +379,29 @@ void run_eval(const eval_cli& o) {
       const segmentation s = unwrap(segment(f, tempo.grid, so));
       std::vector<boundary_point> pred;
       for (const boundary& b : s.boundaries) pred.push_back({static_cast<std::int64_t>(b.count), b.time_s});
-      score_all(std::string(method_name(which)), o.inputs.front(), pred, grid);
+      score_all(std::string(method_name(which)), inputs.front(), pred, grid);
     }
   } else {
-    for (const std::string& path : o.inputs) {
-      if (looks_like_bvh(path)) die_usage("mixing BVH and JSON inputs: " + path + "; score one BVH or several JSON files");
+    for (const std::string& path : inputs) {
+      if (looks_like_bvh(path))
+        die_usage("mixing BVH and JSON inputs: " + path + "; score one BVH or several JSON files");
       const prediction_file p = read_prediction(path, o.tempo);
+      check_take(path, p.content_hash);
       if (grid.times_s.empty()) grid = p.grid;
       score_all(p.method, path, p.boundaries, p.grid);
     }
   }
+  std::unique_ptr<annotator_agreement> ag;
+  if (truth.annotated && truth.annotators.size() >= 2 && !grid.times_s.empty()) {
+    const std::int64_t n = static_cast<std::int64_t>(grid.times_s.size());
+    ag = std::make_unique<annotator_agreement>(
+        measure_agreement(truth, tol.trim_ends ? 1 : 0, tol.trim_ends ? n - 2 : n - 1));
+  }
   write_output(o.output, [&](std::ostream& out) {
-    if (format == "json") write_json(out, truth, grid, rows, tol);
-    else write_text(out, truth, grid, rows, tol);
+    if (format == "json")
+      write_json(out, truth, grid, rows, tol, ag.get());
+    else
+      write_text(out, truth, grid, rows, tol, ag.get());
   });
 }
 
@@ -361,11 +409,18 @@ void run_eval(const eval_cli& o) {
 
 void register_eval(CLI::App& app) {
   auto o = std::make_shared<eval_cli>();
-  auto* sub = app.add_subcommand("eval", "Score segmentations against truth: precision, recall, F1 by count and by time");
-  sub->add_option("inputs", o->inputs, "dancecut segment JSON files, or one BVH file to segment with --method");
-  sub->add_option("--truth", o->truth_path,
-                  "Truth: one count (or a time with an 's' suffix) per line, or a CSV with one 0/1 column per annotator")
-      ->required();
+  auto* sub = app.add_subcommand(
+      "eval", "Score segmentations against truth: precision, recall, F1 by count and by time");
+  sub->add_option("inputs", o->inputs,
+                  "dancecut segment JSON files, or one BVH file to segment with --method");
+  sub->add_option("--truth", o->truth_paths,
+                  "Truth: one count (or a time with an 's' suffix) per line, or a CSV with one 0/1 column "
+                  "per annotator. Several files (--truth a.txt b.txt c.txt, or --truth repeated) are "
+                  "annotators: merged for --level and their agreement reported")
+      ->required()
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->take_all();
   sub->add_option("--level", o->level,
                   "For a CSV truth: all (every annotator, the default), majority, any, or every (all three)");
   add_tempo_options(*sub, o->tempo);

@@ -5,6 +5,19 @@
 #include <cmath>
 
 namespace dancecut {
+namespace {
+
+// exp(-x^2 / 2) at x = k / sigma for k = -radius..radius.
+std::vector<double> gaussian_kernel(std::ptrdiff_t radius, double sigma_samples) {
+  std::vector<double> kernel(static_cast<std::size_t>(2 * radius + 1));
+  for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
+    const double x = static_cast<double>(k) / sigma_samples;
+    kernel[static_cast<std::size_t>(k + radius)] = std::exp(-0.5 * x * x);
+  }
+  return kernel;
+}
+
+}  // namespace
 
 void gaussian_smooth(std::span<const double> in, double sigma_samples, std::span<double> out) {
   assert(in.size() == out.size());
@@ -13,12 +26,9 @@ void gaussian_smooth(std::span<const double> in, double sigma_samples, std::span
     std::copy(in.begin(), in.end(), out.begin());
     return;
   }
-  const auto radius = static_cast<std::ptrdiff_t>(std::ceil(3.0 * sigma_samples));
-  std::vector<double> kernel(static_cast<std::size_t>(2 * radius + 1));
-  for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
-    const double x = static_cast<double>(k) / sigma_samples;
-    kernel[static_cast<std::size_t>(k + radius)] = std::exp(-0.5 * x * x);
-  }
+  // A kernel wider than the signal adds nothing: its size is bounded by the signal's, whatever sigma.
+  const auto radius = static_cast<std::ptrdiff_t>(std::min(std::ceil(3.0 * sigma_samples), static_cast<double>(n)));
+  const std::vector<double> kernel = gaussian_kernel(radius, sigma_samples);
   const auto sn = static_cast<std::ptrdiff_t>(n);
   for (std::ptrdiff_t i = 0; i < sn; ++i) {
     const std::ptrdiff_t lo = std::max<std::ptrdiff_t>(0, i - radius);
@@ -26,6 +36,28 @@ void gaussian_smooth(std::span<const double> in, double sigma_samples, std::span
     double sum = 0.0, weight = 0.0;
     for (std::ptrdiff_t j = lo; j <= hi; ++j) {
       const double w = kernel[static_cast<std::size_t>(j - i + radius)];
+      sum += w * in[static_cast<std::size_t>(j)];
+      weight += w;
+    }
+    out[static_cast<std::size_t>(i)] = sum / weight;
+  }
+}
+
+void gaussian_smooth_circular(std::span<const double> in, double sigma_samples, std::span<double> out) {
+  assert(in.size() == out.size());
+  const std::size_t n = in.size();
+  if (!(sigma_samples > 0.0) || n == 0) {
+    std::copy(in.begin(), in.end(), out.begin());
+    return;
+  }
+  const auto radius = static_cast<std::ptrdiff_t>(std::ceil(3.0 * sigma_samples));
+  const auto sn = static_cast<std::ptrdiff_t>(n);
+  const std::vector<double> kernel = gaussian_kernel(radius, sigma_samples);
+  for (std::ptrdiff_t i = 0; i < sn; ++i) {
+    double sum = 0.0, weight = 0.0;
+    for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
+      const std::ptrdiff_t j = ((i + k) % sn + sn) % sn;
+      const double w = kernel[static_cast<std::size_t>(k + radius)];
       sum += w * in[static_cast<std::size_t>(j)];
       weight += w;
     }

@@ -4,14 +4,15 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <iterator>
 #include <sstream>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
 
+#include "dancecut/core/input_file.h"
 #include "dancecut/skeleton/forward_kinematics.h"
+#include "dancecut/core/format.h"
 #include "view/detail/base64.h"
 #include "view/detail/page_template.h"
 
@@ -80,7 +81,7 @@ json cue_list(std::uint32_t cues) {
 
 result<json> dancer_json(const view_dancer& d) {
   const motion& m = *d.source_motion;
-  const body_roles roles = find_body_roles(m.skeleton, d.joints);
+  const body_roles roles = find_body_roles(m, d.joints);
   auto pos = compute_view_positions(m, roles);
   if (!pos) return pos.error();
   const reference_pose ref = detect_reference_pose(m);
@@ -110,19 +111,21 @@ result<json> dancer_json(const view_dancer& d) {
   counts["times_s"] = json::array();
   counts["labels"] = json::array();
   counts["phrase_start"] = json::array();
+  counts["frames"] = json::array();
   if (d.grid != nullptr) {
     const count_grid& g = *d.grid;
     if (std::abs(g.frame_time_s() - m.frame_time_s) > 1e-12 || g.num_frames() != m.num_frames) {
       return make_error(error_code::value, "view: the count grid of " + d.name + " is for " +
                                                std::to_string(g.num_frames()) + " frames of " +
-                                               std::to_string(g.frame_time_s()) + " s, but the motion has " +
+                                               format_number(g.frame_time_s()) + " s, but the motion has " +
                                                std::to_string(m.num_frames) + " frames of " +
-                                               std::to_string(m.frame_time_s) + " s");
+                                               format_number(m.frame_time_s) + " s");
     }
     for (std::size_t k = 0; k < g.size(); ++k) {
       counts["times_s"].push_back(g.time_s(k));
       counts["labels"].push_back(g.label(k));
       counts["phrase_start"].push_back(g.is_phrase_start(k) ? 1 : 0);
+      counts["frames"].push_back(g.frame(k));
     }
     counts["phrase_length"] = g.phrase_length();
     counts["phrase_offset"] = g.phrase_offset();
@@ -158,10 +161,27 @@ result<json> dancer_json(const view_dancer& d) {
     }
   }
   j["segments"] = segs;
+  j["content_hash"] = d.content_hash;
+  if (!d.segments_document.empty()) {
+    json doc = json::parse(d.segments_document, nullptr, false);
+    if (doc.is_discarded() || !doc.is_object()) {
+      return make_error(error_code::value, "view: the segments document of " + d.name + " is not a JSON object");
+    }
+    j["segments_document"] = std::move(doc);
+  }
   return j;
 }
 
 }  // namespace
+
+std::string_view view_mode_name(view_mode mode) {
+  switch (mode) {
+    case view_mode::view: return "view";
+    case view_mode::edit: return "edit";
+    case view_mode::annotate: return "annotate";
+  }
+  return "view";
+}
 
 result<view_positions> compute_view_positions(const motion& m, const body_roles& roles) {
   if (m.num_frames == 0) {
@@ -250,10 +270,9 @@ result<view_positions> compute_view_positions(const motion& m, const body_roles&
 }
 
 result<view_audio> read_view_audio(const std::filesystem::path& path, double offset_s) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return error{error_code::io, path.string(), 0, 0, "cannot open the song for reading"};
-  std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) return error{error_code::io, path.string(), 0, 0, "reading the song failed"};
+  auto read = read_input_file(path, "a song (WAV, FLAC, OGG or MP3)");
+  if (!read) return std::move(read).take_error();
+  const std::string bytes = std::move(*read);
   if (!std::isfinite(offset_s)) {
     return error{error_code::value, path.string(), 0, 0, "the audio offset is not a finite number of seconds"};
   }
@@ -295,6 +314,9 @@ result<std::string> view_data_json(std::span<const view_dancer> dancers, const v
   j["version"] = 1;
   j["title"] = options.title;
   j["generator"] = options.generator;
+  j["mode"] = std::string(view_mode_name(options.mode));
+  j["annotator"] = options.annotator;
+  j["show_automatic"] = options.mode != view_mode::annotate || options.show_automatic;
   j["dancers"] = json::array();
   for (const view_dancer& d : dancers) {
     if (d.source_motion == nullptr) return make_error(error_code::usage, "view: dancer " + d.name + " has no motion");
