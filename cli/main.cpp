@@ -60,6 +60,10 @@ int main(int argc, char** argv) {
   // "A subcommand is required" (issue 10, item 14): name the word and the closest command.
   for (int i = 1; i < argc; ++i) {
     const std::string word = argv[i];
+    if (word == "--fps") {  // the one app-wide option with a value (cli/common.cpp add_global_options)
+      ++i;
+      continue;
+    }
     if (word.empty() || word[0] == '-') continue;
     std::vector<std::string> names;
     for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) names.push_back(sub->get_name());

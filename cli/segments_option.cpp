@@ -24,7 +24,7 @@ segmented_dance analyse_and_segment(const std::string& path, const analysis_opti
     out.content_hash = unwrap(file_content_hash(path));
     out.parameters_json = segmentation_parameters_json(out.dance.features, out.seg);
     std::ostringstream doc;
-    const report_context ctx{path, out.dance.tempo.source, out.content_hash};
+    const report_context ctx{path, out.dance.tempo.source, out.content_hash, {}};
     write_segmentation_json(doc, out.seg, out.dance.features, out.dance.tempo.grid, ctx);
     out.segments_document = doc.str();
     return out;

@@ -7,6 +7,7 @@
 #include "common.h"
 #include "options.h"
 #include "dancecut/bvh/reader.h"
+#include "dancecut/core/format.h"
 #include "dancecut/tempo/rhythm.h"
 
 namespace dancecut::cli {

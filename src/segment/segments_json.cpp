@@ -1,5 +1,7 @@
 #include "dancecut/segment/segments_json.h"
 
+#include "dancecut/core/input_file.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -138,6 +140,8 @@ result<segments_document> parse_segments_json(std::string_view text, std::string
 }
 
 result<segments_document> read_segments_file(const std::filesystem::path& path) {
+  if (status s = check_input_file(path, "a segments file (the output of dancecut segment --format json)"); !s)
+    return std::move(s).take_error();
   std::ifstream in(path, std::ios::binary);
   if (!in) return error{error_code::io, path.string(), 0, 0, "cannot open the segments file for reading"};
   std::ostringstream ss;

@@ -133,9 +133,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check_csv(csv.str());
   }
   dancecut::tempo_source src;
-  src.kind = "manual";
+  src.kind = dancecut::tempo_kind::manual;
   src.bpm = 120.0;
-  const dancecut::report_context ctx{"fuzz.bvh", src};
+  dancecut::report_context ctx;
+  ctx.input_path = "fuzz.bvh";
+  ctx.tempo = src;
   for (dancecut::method which : dancecut::all_methods()) {
     dancecut::segment_options so;
     so.which = which;

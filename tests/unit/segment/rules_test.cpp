@@ -254,7 +254,12 @@ TEST(report, json_has_the_documented_fields) {
   f.floor_height = 2.5;
   auto s = segment(f, g, o);
   ASSERT_TRUE(s);
-  report_context ctx{"dance.bvh", {tempo_kind::manual, "--bpm 120 --start 1", 120.0, 1.0, "", {}, {}}};
+  report_context ctx;
+  ctx.input_path = "dance.bvh";
+  ctx.tempo.kind = tempo_kind::manual;
+  ctx.tempo.description = "--bpm 120 --start 1";
+  ctx.tempo.bpm = 120.0;
+  ctx.tempo.start_s = 1.0;
   std::ostringstream out;
   write_segmentation_json(out, *s, f, g, ctx);
   const auto j = nlohmann::json::parse(out.str());

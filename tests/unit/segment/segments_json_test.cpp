@@ -29,7 +29,7 @@ written write_synth(double bpm = 125.0) {
   std::ostringstream out;
   report_context ctx;
   ctx.input_path = "dance.bvh";
-  ctx.tempo.kind = "manual";
+  ctx.tempo.kind = tempo_kind::manual;
   ctx.tempo.description = "--bpm 125 --start 1.25";
   ctx.tempo.bpm = bpm;
   ctx.tempo.start_s = 1.25;
