@@ -111,8 +111,10 @@ fi
 # Item 17: refusals name the file.
 awk 'NR < 188 {print} NR == 188 {for (i = 0; i < 1124; i++) print}' "$EX" > "$TMP/still.bvh"
 refused "$TMP/still.bvh" "$DC" tempo "$TMP/still.bvh"
-sed 's/LeftFoot/Foo1/; s/RightFoot/Foo2/' "$EX" > "$TMP/noroles.bvh"
-refused "$TMP/noroles.bvh: cannot find the joint(s)" "$DC" tempo "$TMP/noroles.bvh"
+# A skeleton that is no body (renamed feet are found by structure now): the refusal names the file.
+{ printf 'HIERARCHY\nROOT s0\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n JOINT s1\n {\n  OFFSET 0 0 10\n  CHANNELS 1 Yrotation\n  End Site\n  {\n   OFFSET 0 0 5\n  }\n }\n}\nMOTION\nFrames: 400\nFrame Time: 0.025\n'
+  for i in $(seq 400); do echo "0 0 $((i % 7)) $((i % 30))"; done; } > "$TMP/noroles.bvh"
+refused "$TMP/noroles.bvh:" "$DC" tempo "$TMP/noroles.bvh"
 if command -v python3 > /dev/null; then
   for v in inf nan; do
     python3 - "$TMP/$v.wav" "$v" <<'PY'
