@@ -103,6 +103,20 @@ struct unit_info {
   bool start_planted[2] = {false, false}, end_planted[2] = {false, false};
 };
 
+// The plan's slot of unit `u` placed at target count `count` (frames and join cost set by the caller).
+compose_slot slot_of(const unit_info& u, std::size_t count) {
+  compose_slot slot;
+  slot.take = u.take;
+  slot.segment = u.segment;
+  slot.unit_id = u.id;
+  slot.target_first_count = count;
+  slot.num_counts = u.num_counts;
+  slot.source_first_count = u.first_count;
+  slot.source_first_frame = static_cast<std::int64_t>(u.first_frame);
+  slot.source_end_frame = static_cast<std::int64_t>(u.last_frame);
+  return slot;
+}
+
 // Joint positions relative to the root point in the heading frame at `frame`, in body heights.
 std::vector<double> body_frame_pose(const take_analysis& a, std::size_t frame, int up) {
   const Eigen::Vector3d f = facing_of(a, frame, up);
@@ -443,15 +457,7 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
     const unit_info& u = p.units[seq[i]];
     const compose_take& take = takes[u.take];
     const take_analysis& a = p.takes[u.take];
-    compose_slot slot;
-    slot.take = u.take;
-    slot.segment = u.segment;
-    slot.unit_id = u.id;
-    slot.target_first_count = count;
-    slot.num_counts = u.num_counts;
-    slot.source_first_count = u.first_count;
-    slot.source_first_frame = static_cast<std::int64_t>(u.first_frame);
-    slot.source_end_frame = static_cast<std::int64_t>(u.last_frame);
+    compose_slot slot = slot_of(u, count);
     slot.join_cost = i < joins.size() && i > 0 ? joins[i] : 0.0;
     const std::size_t f_begin = i == 0 ? 0 : static_cast<std::size_t>(frame_at(out.count_times_s[count], dt, rounding::nearest));
     const std::size_t f_end = i + 1 == seq.size()
@@ -665,15 +671,7 @@ result<composed_dance> compose_naive(std::span<const compose_take> takes, const 
     const std::size_t f_end = count + u.num_counts >= o.counts
                                   ? out.dance.num_frames
                                   : static_cast<std::size_t>(frame_at(out.count_times_s[count + u.num_counts], dt, rounding::nearest));
-    compose_slot slot;
-    slot.take = u.take;
-    slot.segment = u.segment;
-    slot.unit_id = u.id;
-    slot.target_first_count = count;
-    slot.num_counts = u.num_counts;
-    slot.source_first_count = u.first_count;
-    slot.source_first_frame = static_cast<std::int64_t>(u.first_frame);
-    slot.source_end_frame = static_cast<std::int64_t>(u.last_frame);
+    compose_slot slot = slot_of(u, count);
     slot.target_first_frame = static_cast<std::int64_t>(f_begin);
     slot.target_end_frame = static_cast<std::int64_t>(f_end);
     for (std::size_t f = f_begin; f < f_end; ++f) {
