@@ -70,7 +70,7 @@ void install_handlers() {
     sa.sa_handler = on_terminating_signal;
     sigemptyset(&sa.sa_mask);
     for (int other : k_signals) sigaddset(&sa.sa_mask, other);
-    sa.sa_flags = SA_RESETHAND;
+    sa.sa_flags = static_cast<int>(SA_RESETHAND);  // 0x80000000 is an unsigned literal; sa_flags is int
     ::sigaction(sig, &sa, nullptr);
   }
 }

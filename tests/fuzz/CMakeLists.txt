@@ -9,13 +9,15 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "DANCECUT_BUILD_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ "
                       "-DCMAKE_C_COMPILER=clang, or use tests/fuzz/run_fuzz.sh")
 endif()
+# Every core source: the reader reports through core's formatter, input-file and atomic-writer
+# helpers, and a list of single files went stale when core grew (the CI link failure of 2026-12-15).
+file(GLOB fuzz_core_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*.cpp)
 add_executable(bvh_reader_fuzz
   bvh_reader_fuzz.cpp
   ${PROJECT_SOURCE_DIR}/src/bvh/reader.cpp
   ${PROJECT_SOURCE_DIR}/src/bvh/writer.cpp
   ${PROJECT_SOURCE_DIR}/src/skeleton/skeleton.cpp
-  ${PROJECT_SOURCE_DIR}/src/core/error.cpp
-  ${PROJECT_SOURCE_DIR}/src/core/atomic_file.cpp)
+  ${fuzz_core_sources})
 target_include_directories(bvh_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bvh_reader_fuzz PRIVATE Threads::Threads)
 target_compile_features(bvh_reader_fuzz PRIVATE cxx_std_20)
