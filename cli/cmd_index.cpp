@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "common.h"
+#include "dancecut/core/content_hash.h"
 #include "dancecut/core/input_file.h"
 #include "dancecut/library/library_db.h"
 #include "library_pipeline.h"
@@ -39,6 +40,8 @@ struct index_cli {
   int jobs = 0;
   bool quiet = false;
   bool merge = false;
+  bool automatic = false;                   // --automatic: re-cut takes whose cuts came from a file
+  std::vector<std::string> segments_files;  // --segments FILE.json ...
   take_options take;
 };
 
@@ -126,10 +129,16 @@ std::vector<std::string> split_csv_line(const std::string& line) {
   return cells;
 }
 
-// The manifest: per take, the tempo options that override the command line's. Keyed by the
-// lexically normal path (relative paths are relative to the manifest's folder).
-std::map<std::string, tempo_options> read_manifest(const std::string& file, const tempo_options& base) {
-  std::map<std::string, tempo_options> out;
+// One take's row of the manifest.
+struct manifest_entry {
+  tempo_options tempo;
+  std::string segments;  // a segments JSON to use instead of segmenting, or empty
+};
+
+// The manifest: per take, the tempo options that override the command line's, and a segments
+// file. Keyed by the lexically normal path (relative paths are relative to the manifest's folder).
+std::map<std::string, manifest_entry> read_manifest(const std::string& file, const tempo_options& base) {
+  std::map<std::string, manifest_entry> out;
   std::istringstream in(unwrap(read_input_file(file, "a manifest (CSV: path and tempo options per take)")));
   const fs::path dir = fs::path(file).parent_path();
   std::string line;
@@ -152,19 +161,19 @@ std::map<std::string, tempo_options> read_manifest(const std::string& file, cons
         fail(
             "the first line must name the columns: path, and any of bpm, start, beats, audio, audio_offset, "
             "phrase, "
-            "phrase_offset");
+            "phrase_offset, segments");
       for (const std::string& h : header) {
         if (h != "path" && h != "bpm" && h != "start" && h != "beats" && h != "audio" &&
-            h != "audio_offset" && h != "phrase" && h != "phrase_offset")
+            h != "audio_offset" && h != "phrase" && h != "phrase_offset" && h != "segments")
           fail("unknown column \"" + h +
-               "\"; expected path, bpm, start, beats, audio, audio_offset, phrase, phrase_offset");
+               "\"; expected path, bpm, start, beats, audio, audio_offset, phrase, phrase_offset, segments");
       }
       continue;
     }
     if (cells.size() != header.size())
       fail(std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
     tempo_options t = base;
-    std::string path;
+    std::string path, segments;
     const auto rel = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (dir / p).string(); };
     for (std::size_t c = 0; c < cells.size(); ++c) {
       const std::string& h = header[c];
@@ -189,9 +198,11 @@ std::map<std::string, tempo_options> read_manifest(const std::string& file, cons
         t.phrase = static_cast<int>(parse_whole(where, v, 4, 8, "counts"));
       else if (h == "phrase_offset")
         t.phrase_offset = parse_whole(where, v, 0, 63, "counts");
+      else if (h == "segments")
+        segments = rel(v);
     }
     if (path.empty()) fail("the path cell is empty");
-    out[path] = t;
+    out[path] = {t, segments};
   }
   return out;
 }
@@ -206,8 +217,40 @@ struct job {
 struct outcome {
   enum class kind { indexed, replaced, unchanged, failed } what = kind::indexed;
   bool write = true;
+  std::string note;  // a warning for stderr (a kept cut dropped), or empty
   analysed_take result;
 };
+
+// --segments files: each read once, found by the path it was made from or its content hash.
+struct given_cuts {
+  std::vector<segments_document> docs;
+  std::map<std::string, std::size_t> by_path;  // lexically normal input path -> doc
+  std::map<std::string, std::size_t> by_hash;  // content hash -> doc (docs not found by path)
+  std::vector<char> used;                      // per doc: matched a take
+};
+
+given_cuts read_given_cuts(const std::vector<std::string>& files, const std::vector<std::string>& takes) {
+  given_cuts c;
+  for (const std::string& f : files) {
+    c.docs.push_back(unwrap(read_segments_file(f)));
+    c.used.push_back(0);
+    const segments_document& d = c.docs.back();
+    const std::size_t k = c.docs.size() - 1;
+    const std::string p = fs::path(d.input_path).lexically_normal().generic_string();
+    const bool by_path = std::binary_search(takes.begin(), takes.end(), p);
+    if (by_path && !c.by_path.emplace(p, k).second)
+      die_usage("--segments " + f + " and " + c.docs[c.by_path[p]].path + " are both made for " + p +
+                "; give one");
+    if (!by_path) {
+      if (d.content_hash.empty())
+        die_usage("--segments " + f + " was made for " + d.input_path +
+                  ", which is not among the takes, and records no content hash to find it by; give that "
+                  "take, or write the file again with this dancecut");
+      c.by_hash.emplace(d.content_hash, k);
+    }
+  }
+  return c;
+}
 
 std::string format_hms(double s) {
   const long t = static_cast<long>(s + 0.5);
@@ -274,7 +317,7 @@ void run_index(index_cli& o) {
   const unsigned jobs =
       o.jobs > 0 ? static_cast<unsigned>(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
   (void)parse_method(o.take.methods.method_name);
-  std::map<std::string, tempo_options> manifest;
+  std::map<std::string, manifest_entry> manifest;
   if (!o.manifest.empty()) manifest = read_manifest(o.manifest, o.take.tempo);
   std::vector<std::string> paths = o.paths;
   if (paths.empty()) {
@@ -290,15 +333,25 @@ void run_index(index_cli& o) {
   std::map<std::string, take_record> known;
   for (take_record& t : unwrap(db.takes())) known.emplace(t.path, std::move(t));
 
+  // Cuts given by file, read before any analysis (a bad file should not cost one): matched to a
+  // take by the path they were made from, else by the content hash they record.
+  given_cuts cuts = read_given_cuts(o.segments_files, files);
+
   std::vector<job> work;
   for (const std::string& f : files) {
     job j{f, o.take, {}, {}};
-    if (auto it = manifest.find(f); it != manifest.end()) j.options.tempo = it->second;
+    if (auto it = manifest.find(f); it != manifest.end()) {
+      j.options.tempo = it->second.tempo;
+      if (!it->second.segments.empty()) j.options.segments = unwrap(read_segments_file(it->second.segments));
+    }
+    if (auto it = cuts.by_path.find(f); it != cuts.by_path.end() && !j.options.segments) {
+      j.options.segments = cuts.docs[it->second];
+      cuts.used[it->second] = 1;
+    }
     j.options.reader_threads = jobs > 1 ? 1 : 0;
-    j.parameters = take_parameters_json(j.options);
-    j.parameters_hash = fnv1a64_hex(j.parameters);
     work.push_back(std::move(j));
   }
+  std::mutex cuts_mu;  // guards cuts.used
 
   // Workers analyse takes in list order; this thread writes them in the same order, so the file's
   // rows and ids do not depend on --jobs.
@@ -314,7 +367,7 @@ void run_index(index_cli& o) {
       if (g_interrupted.load()) break;
       const std::size_t i = next.fetch_add(1);
       if (i >= work.size()) break;
-      const job& j = work[i];
+      job j = work[i];
       outcome r;
       std::string bytes;
       try {
@@ -325,10 +378,34 @@ void run_index(index_cli& o) {
         r.result.take.status = "failed";
         r.result.take.error = f.err.describe();
         r.result.take.dancecut_version = version_string();
+        j.parameters = take_parameters_json(j.options);
+        j.parameters_hash = fnv1a64_hex(j.parameters);
       }
       if (r.what != outcome::kind::failed) {
         const std::string hash = fnv1a64_hex(bytes);
         auto it = known.find(j.path);
+        if (!j.options.segments && !cuts.by_hash.empty()) {
+          if (auto h = cuts.by_hash.find(content_hash(bytes)); h != cuts.by_hash.end()) {
+            j.options.segments = cuts.docs[h->second];
+            std::lock_guard<std::mutex> lock(cuts_mu);
+            cuts.used[h->second] = 1;
+          }
+        }
+        // A cut given by file earlier is kept while the take is unchanged (unless --automatic).
+        if (!j.options.segments && it != known.end() && it->second.cut_source != k_cut_automatic &&
+            !o.automatic) {
+          if (it->second.content_hash != hash) {
+            r.note = j.path + ": the file changed since its cut was given by file (" + it->second.cut_source +
+                     "); it is cut by the method again";
+          } else if (result<segments_document> d = parse_segments_json(
+                         it->second.segments_document, o.db + ": the kept cut of " + j.path)) {
+            j.options.segments = std::move(*d);
+          } else {
+            r.note = d.error().describe() + "; it is cut by the method again";
+          }
+        }
+        j.parameters = take_parameters_json(j.options);
+        j.parameters_hash = fnv1a64_hex(j.parameters);
         if (it != known.end() && it->second.content_hash == hash &&
             it->second.parameters_hash == j.parameters_hash) {
           r.write = false;
@@ -378,6 +455,7 @@ void run_index(index_cli& o) {
       r = std::move(*done[written]);
       done[written].reset();
     }
+    if (!r.note.empty()) std::cerr << "warning: " << r.note << "\n";
     if (r.write) {
       result<std::int64_t> w = db.write_take(r.result.take, r.result.segments);
       if (!w) {
@@ -428,10 +506,22 @@ void run_index(index_cli& o) {
     std::cout.flush();
   }
   for (const take_record& f : failures) std::cerr << "failed: " << f.path << ": " << f.error << "\n";
+  std::size_t unmatched = 0;
+  for (std::size_t d = 0; d < cuts.docs.size(); ++d) {
+    if (cuts.used[d] != 0 || interrupted) continue;
+    ++unmatched;
+    std::cerr << "failed: --segments " << cuts.docs[d].path << ": made for " << cuts.docs[d].input_path
+              << (cuts.docs[d].content_hash.empty() ? "" : " (" + cuts.docs[d].content_hash + ")")
+              << ", which is none of the takes indexed; give it with its take\n";
+  }
   if (interrupted) {
     db.close();  // std::exit runs no destructors
     std::exit(130);
   }
+  if (unmatched > 0 && failures.empty())
+    die(make_error(error_code::internal,
+                   std::to_string(unmatched) +
+                       " segments file(s) matched no take (listed above); the takes are in " + o.db));
   if (!failures.empty())
     die(make_error(error_code::internal, std::to_string(failures.size()) + " of " +
                                              std::to_string(work.size()) +
@@ -455,10 +545,17 @@ void register_index(CLI::App& app) {
   sub->add_option("--db", o->db, "The library file (created when missing)")->required();
   sub->add_option(
       "--manifest", o->manifest,
-      "CSV with a header: path, and any of bpm, start, beats, audio, audio_offset, phrase, phrase_offset "
-      "(per-take tempo; paths relative to the manifest)");
+      "CSV with a header: path, and any of bpm, start, beats, audio, audio_offset, phrase, phrase_offset, "
+      "segments (per-take tempo or cut; paths relative to the manifest)");
   add_whole(*sub, "--jobs", o->jobs, 0, 256, "takes", "Takes analysed in parallel (0 = one per core)");
   sub->add_option("--shard", o->shard, "I/N: index only the I-th of N slices of the sorted take list");
+  sub->add_option(
+      "--segments", o->segments_files,
+      "Segments JSON files (segment --format json, or saved by view --edit) whose boundaries are used "
+      "instead of segmenting their takes (found by path or content hash); kept on re-index until the "
+      "take changes");
+  sub->add_flag("--automatic", o->automatic,
+                "Cut every take by the method, also those whose cuts were given by file earlier");
   sub->add_flag("--merge", o->merge, "Merge the libraries given as paths into --db (same parameters only)");
   sub->add_flag("-q,--quiet", o->quiet, "No progress line and no summary (failures still go to stderr)");
   add_tempo_options(*sub, o->take.tempo);

@@ -62,10 +62,12 @@ void run_list(const library_cli& o, const library_db& db, bool json) {
                      {"duration_s", t.duration_s},
                      {"fps", t.fps},
                      {"bpm", t.bpm},
-                     {"tempo_source", t.tempo_source}});
+                     {"tempo_source", t.tempo_source},
+                     {"cut_source", t.cut_source}});
     } else if (t.status == "ok") {
-      std::printf("%5lld  %s  %zu units  %.1f s  %.0f fps  %.1f BPM (%s)\n", static_cast<long long>(t.id),
-                  t.path.c_str(), n, t.duration_s, t.fps, t.bpm, t.tempo_source.c_str());
+      std::printf("%5lld  %s  %zu units  %.1f s  %.0f fps  %.1f BPM (%s)%s\n", static_cast<long long>(t.id),
+                  t.path.c_str(), n, t.duration_s, t.fps, t.bpm, t.tempo_source.c_str(),
+                  t.cut_source == k_cut_automatic ? "" : ("  cut " + t.cut_source).c_str());
     } else {
       std::printf("%5lld  %s  FAILED: %s\n", static_cast<long long>(t.id), t.path.c_str(), t.error.c_str());
     }
@@ -113,15 +115,22 @@ void run_show(const library_cli& o, const library_db& db, bool json) {
     nlohmann::ordered_json j;
     j["format"] = "dancecut-library-take";
     j["version"] = 1;
-    j["take"] = {
-        {"id", t.id},         {"path", t.path}, {"status", t.status}, {"error", t.error},
-        {"frames", t.frames}, {"fps", t.fps},   {"bpm", t.bpm},       {"tempo", t.tempo_description}};
+    j["take"] = {{"id", t.id},
+                 {"path", t.path},
+                 {"status", t.status},
+                 {"error", t.error},
+                 {"frames", t.frames},
+                 {"fps", t.fps},
+                 {"bpm", t.bpm},
+                 {"tempo", t.tempo_description},
+                 {"cut_source", t.cut_source}};
     j["segments"] = arr;
     std::cout << j.dump(2) << "\n";
     return;
   }
-  std::printf("take %lld: %s (%s)\n", static_cast<long long>(t.id), t.path.c_str(),
-              t.status == "ok" ? t.tempo_description.c_str() : ("FAILED: " + t.error).c_str());
+  std::printf("take %lld: %s (%s)%s\n", static_cast<long long>(t.id), t.path.c_str(),
+              t.status == "ok" ? t.tempo_description.c_str() : ("FAILED: " + t.error).c_str(),
+              t.cut_source == k_cut_automatic ? "" : ("; cut " + t.cut_source + " by file").c_str());
   for (const segment_record& s : segs) {
     const unit_descriptor& u = s.descriptor;
     std::printf(

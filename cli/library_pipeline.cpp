@@ -8,6 +8,7 @@
 
 #include "common.h"
 #include "dancecut/bvh/reader.h"
+#include "dancecut/core/content_hash.h"
 #include "dancecut/core/input_file.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/report.h"
@@ -37,11 +38,25 @@ analysis analyse(const std::string& path, const std::string& bytes, const take_o
   joint_mapping storage;
   if (load_mapping(o.analysis, storage) != nullptr) a.mapping = std::move(storage);
   const joint_mapping* mp = a.mapping ? &*a.mapping : nullptr;
+  dancecut::analysis_options ao;
+  ao.features = o.analysis.features;
+  if (o.segments) {
+    // The cut and its counts come from the file: no tempo to estimate.
+    const segments_document& doc = *o.segments;
+    check_in(check_segments_take(doc, a.m.num_frames, a.m.frame_time_s, content_hash(bytes), path), path);
+    ao.want_tempo_signals = false;
+    analysed_motion am = unwrap_in(analyse_motion(a.m, ao, mp), a.m.source);
+    a.roles = am.roles;
+    a.features = std::move(*am.features);
+    a.tempo.grid = unwrap_in(segments_grid(doc), doc.path);
+    a.tempo.source = doc.tempo;
+    a.tempo.source.description = std::string(doc.edited() ? "edited segments " : "segments ") + doc.path +
+                                 " (" + doc.tempo.description + ")";
+    return a;
+  }
   // One analysis of the take (analysis/tempo_request.h analyse_dance), as cli::analyse_dance.
   const tempo_request request = to_request(o.tempo);
   check_in(request.validate(), a.m.source);
-  dancecut::analysis_options ao;
-  ao.features = o.analysis.features;
   counted_dance c = unwrap_in(dancecut::analyse_dance(a.m, ao, request, mp), a.m.source);
   a.roles = c.analysis.roles;
   a.features = std::move(*c.analysis.features);
@@ -82,6 +97,7 @@ std::string take_parameters_json(const take_options& o) {
   j["method"] = o.methods.method_name;
   j["joints"] = o.analysis.joints_path;
   j["analysis"] = nlohmann::ordered_json::parse(segmentation_parameters_json(f, sg));
+  if (o.segments) j["segments"] = {{"source", o.segments->origin}, {"hash", content_hash(o.segments->text)}};
   return j.dump();
 }
 
@@ -124,10 +140,18 @@ analysed_take analyse_take(const std::string& path, const std::string& bytes, co
         << a.m.duration_s() << " s), a phrase is " << g.phrase_length() << " counts";
       return fail(m.str());
     }
-    segment_options so = o.methods.segment;
-    so.which = parse_method(o.methods.method_name);
-    const segmentation s = unwrap(segment(a.features, g, so));
-    t.analysis_parameters = segmentation_parameters_json(a.features, s);
+    segmentation s;
+    if (o.segments) {
+      s = unwrap_in(segmentation_from_document(*o.segments, g), o.segments->path);
+      t.analysis_parameters = o.segments->parameters_json;
+      t.cut_source = o.segments->edited() ? k_cut_edited : k_cut_file;
+      t.segments_document = o.segments->text;
+    } else {
+      segment_options so = o.methods.segment;
+      so.which = parse_method(o.methods.method_name);
+      s = unwrap(segment(a.features, g, so));
+      t.analysis_parameters = segmentation_parameters_json(a.features, s);
+    }
     std::vector<unit_descriptor> d = unwrap(describe_units(a.m, a.roles, a.features, g, s));
     for (std::size_t i = 0; i < s.segments.size(); ++i) {
       const segment_span& sp = s.segments[i];

@@ -6,10 +6,12 @@
 // CLI's resolve_tempo (which reports errors by throwing command_failed).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "dancecut/library/library_db.h"
+#include "dancecut/segment/segments_json.h"
 #include "tempo_options.h"
 
 namespace dancecut::cli {
@@ -20,11 +22,15 @@ struct take_options {
   analysis_options analysis;
   method_options methods;
   unsigned reader_threads = 0;  // bvh_read_options::threads
+  // A cut given by file (index --segments, the manifest's segments column, or the edited cut the
+  // library kept): its boundaries and count grid are used instead of segmenting and the tempo
+  // options. Must be made for the take (check_segments_take).
+  std::optional<segments_document> segments;
 };
 
 // The options as canonical JSON (the `parameters` column: a rerun skips a take when this and
-// the file's content hash are unchanged). Includes the descriptor version and a hash of a
-// --beats file's content.
+// the file's content hash are unchanged). Includes the descriptor version, a hash of a --beats
+// file's content and, for a cut given by file, its origin and a hash of the document.
 std::string take_parameters_json(const take_options& o);
 
 // A take analysed into rows, or the reason it could not be.

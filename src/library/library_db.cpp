@@ -8,14 +8,17 @@
 #include <cstring>
 #include <utility>
 
+#include "dancecut/core/content_hash.h"
+
 namespace dancecut {
 
 static_assert(std::endian::native == std::endian::little, "pose blobs are little-endian float32");
 
 namespace {
 
-// The tables of schema version 1 (docs/formats/library-sqlite.md documents every column).
-constexpr const char* k_schema_v1 = R"sql(
+// The tables of the current schema version (docs/formats/library-sqlite.md documents every
+// column; version 2 added takes.cut_source and takes.segments_document).
+constexpr const char* k_schema = R"sql(
 CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS takes(
   id INTEGER PRIMARY KEY,
@@ -44,7 +47,9 @@ CREATE TABLE IF NOT EXISTS takes(
   analysis_parameters TEXT NOT NULL,
   status TEXT NOT NULL CHECK (status IN ('ok', 'failed')),
   error TEXT NOT NULL,
-  dancecut_version TEXT NOT NULL);
+  dancecut_version TEXT NOT NULL,
+  cut_source TEXT NOT NULL DEFAULT 'automatic' CHECK (cut_source IN ('automatic', 'edited', 'file')),
+  segments_document TEXT NOT NULL DEFAULT '');
 CREATE TABLE IF NOT EXISTS segments(
   id INTEGER PRIMARY KEY,
   take_id INTEGER NOT NULL REFERENCES takes(id) ON DELETE CASCADE,
@@ -182,7 +187,24 @@ constexpr const char* k_take_columns =
     "body_height, leg_length, unit_guess, up_axis, bpm, tempo_source, tempo_description, tempo_confidence, "
     "phase_confidence, count0_s, phrase_length, num_counts, parameters, parameters_hash, "
     "analysis_parameters, "
-    "status, error, dancecut_version";
+    "status, error, dancecut_version, cut_source, segments_document";
+// A version-1 file read in place (read-only: it cannot be migrated): its takes' cuts were all made
+// by the method.
+constexpr const char* k_take_columns_v1 =
+    "id, path, content_hash, size_bytes, frames, fps, duration_s, skeleton_signature, joint_convention, "
+    "body_height, leg_length, unit_guess, up_axis, bpm, tempo_source, tempo_description, tempo_confidence, "
+    "phase_confidence, count0_s, phrase_length, num_counts, parameters, parameters_hash, "
+    "analysis_parameters, "
+    "status, error, dancecut_version, 'automatic', ''";
+
+// Version 1 -> 2: where each take's cut came from, and the segments document of a cut given by
+// file (kept on re-index while the take is unchanged).
+constexpr const char* k_migrate_1_to_2 = R"sql(
+ALTER TABLE takes ADD COLUMN cut_source TEXT NOT NULL DEFAULT 'automatic'
+  CHECK (cut_source IN ('automatic', 'edited', 'file'));
+ALTER TABLE takes ADD COLUMN segments_document TEXT NOT NULL DEFAULT '';
+UPDATE meta SET value = '2' WHERE key = 'schema_version';
+)sql";
 
 take_record read_take(const stmt& s) {
   take_record t;
@@ -214,6 +236,8 @@ take_record read_take(const stmt& s) {
   t.status = s.text(c++);
   t.error = s.text(c++);
   t.dancecut_version = s.text(c++);
+  t.cut_source = s.text(c++);
+  t.segments_document = s.text(c++);
   return t;
 }
 
@@ -274,14 +298,8 @@ segment_record read_segment(const stmt& s, bool with_descriptors) {
 }  // namespace
 
 std::string fnv1a64_hex(std::string_view bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  // The digits of core's content hash (one FNV-1a), without its "fnv1a64:" prefix.
+  return content_hash(bytes).substr(std::string_view("fnv1a64:").size());
 }
 
 std::string skeleton_signature(const skeleton& s) {
@@ -297,12 +315,13 @@ std::string skeleton_signature(const skeleton& s) {
 }
 
 library_db::library_db(library_db&& o) noexcept
-    : db_(std::exchange(o.db_, nullptr)), path_(std::move(o.path_)) {}
+    : db_(std::exchange(o.db_, nullptr)), path_(std::move(o.path_)), take_columns_(o.take_columns_) {}
 library_db& library_db::operator=(library_db&& o) noexcept {
   if (this != &o) {
     if (db_) sqlite3_close(db_);
     db_ = std::exchange(o.db_, nullptr);
     path_ = std::move(o.path_);
+    take_columns_ = o.take_columns_;
   }
   return *this;
 }
@@ -315,6 +334,7 @@ void library_db::close() {
 result<library_db> library_db::open(const std::filesystem::path& path, mode m, int busy_timeout_ms) {
   library_db lib;
   lib.path_ = path;
+  lib.take_columns_ = k_take_columns;
   std::error_code ec;
   if (m == mode::read_only && !std::filesystem::exists(path, ec)) {
     error e = make_error(
@@ -382,12 +402,24 @@ result<library_db> library_db::open(const std::filesystem::path& path, mode m, i
       e.file = path.string();
       return e;
     }
-    if (version != std::to_string(k_library_schema_version)) {
-      // Migrations from older versions go here, one step per version. Version 1 is the first, so
-      // any other number comes from another (newer, or unreleased) dancecut.
+    if (version == "1" && m == mode::read_write) {
+      // One step per version, in one transaction: a failed migration leaves the version-1 file.
+      if (status s = exec(db, path, "BEGIN IMMEDIATE", "cannot start upgrading the library"); !s)
+        return std::move(s).take_error();
+      if (status s = exec(db, path, k_migrate_1_to_2, "cannot upgrade the library from schema version 1");
+          !s) {
+        sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+        return std::move(s).take_error();
+      }
+      if (status s = exec(db, path, "COMMIT", "cannot upgrade the library from schema version 1"); !s)
+        return std::move(s).take_error();
+    } else if (version == "1") {
+      lib.take_columns_ = k_take_columns_v1;  // read as it is; the next index run upgrades it
+    } else if (version != std::to_string(k_library_schema_version)) {
+      // Any other number comes from another (newer, or unreleased) dancecut.
       error e =
           make_error(error_code::value,
-                     "library schema version " + version + ", this dancecut reads version " +
+                     "library schema version " + version + ", this dancecut reads versions 1 to " +
                          std::to_string(k_library_schema_version) +
                          " only; use the dancecut that wrote it, or index the takes again into a new file");
       e.file = path.string();
@@ -407,7 +439,7 @@ result<library_db> library_db::open(const std::filesystem::path& path, mode m, i
     if (tables == 0) {
       if (status s = exec(db, path, "BEGIN IMMEDIATE", "cannot start the library"); !s)
         return std::move(s).take_error();
-      if (status s = exec(db, path, k_schema_v1, "cannot create the library's tables"); !s)
+      if (status s = exec(db, path, k_schema, "cannot create the library's tables"); !s)
         return std::move(s).take_error();
       if (status s = lib.set_meta("format", "dancecut-library"); !s) return std::move(s).take_error();
       if (status s = lib.set_meta("schema_version", std::to_string(k_library_schema_version)); !s)
@@ -449,7 +481,7 @@ status library_db::set_meta(std::string_view key, std::string_view value) {
 }
 
 result<std::vector<take_record>> library_db::takes() const {
-  const std::string sql = std::string("SELECT ") + k_take_columns + " FROM takes ORDER BY path";
+  const std::string sql = std::string("SELECT ") + take_columns_ + " FROM takes ORDER BY path";
   stmt s(db_, sql.c_str());
   if (!s.ok()) return db_error(db_, path_, "cannot read the takes");
   std::vector<take_record> out;
@@ -460,7 +492,7 @@ result<std::vector<take_record>> library_db::takes() const {
 }
 
 result<std::optional<take_record>> library_db::take_by_path(std::string_view path) const {
-  const std::string sql = std::string("SELECT ") + k_take_columns + " FROM takes WHERE path = ?";
+  const std::string sql = std::string("SELECT ") + take_columns_ + " FROM takes WHERE path = ?";
   stmt s(db_, sql.c_str());
   if (!s.ok()) return db_error(db_, path_, "cannot read the takes");
   s.bind(1, path);
@@ -471,7 +503,7 @@ result<std::optional<take_record>> library_db::take_by_path(std::string_view pat
 }
 
 result<std::optional<take_record>> library_db::take_by_id(std::int64_t id) const {
-  const std::string sql = std::string("SELECT ") + k_take_columns + " FROM takes WHERE id = ?";
+  const std::string sql = std::string("SELECT ") + take_columns_ + " FROM takes WHERE id = ?";
   stmt s(db_, sql.c_str());
   if (!s.ok()) return db_error(db_, path_, "cannot read the takes");
   s.bind(1, id);
@@ -513,7 +545,7 @@ result<std::int64_t> library_db::write_take(const take_record& t, std::span<cons
   {
     const std::string sql =
         std::string("INSERT INTO takes(") + k_take_columns +
-        ") VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)";
+        ") VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)";
     stmt s(db_, sql.c_str());
     if (!s.ok()) return fail("cannot write the take");
     int c = 1;
@@ -548,6 +580,8 @@ result<std::int64_t> library_db::write_take(const take_record& t, std::span<cons
     s.bind(c++, t.status);
     s.bind(c++, t.error);
     s.bind(c++, t.dancecut_version);
+    s.bind(c++, t.cut_source);
+    s.bind(c++, t.segments_document);
     if (s.step() != SQLITE_DONE) return fail("cannot write the take");
     take_id = sqlite3_last_insert_rowid(db_);
   }

@@ -32,7 +32,7 @@ DB="$TMP/one.sqlite"
 expect_exit 1 "$DC" index "$TMP/lib" --db "$DB" --manifest "$TMP/lib/takes.csv" --jobs 1
 grep -q "indexed 6, replaced 0, unchanged 0, failed 1 of 7 takes" "$TMP/out" && pass "summary counts the takes" || fail "summary: $(cat "$TMP/out")"
 grep -q "failed: .*broken.bvh" "$TMP/err" && pass "the failure is listed with its file" || fail "stderr: $(head -c 300 "$TMP/err")"
-[ "$(q "$DB" "SELECT value FROM meta WHERE key='schema_version'")" = 1 ] && pass "meta holds the schema version" || fail "meta"
+[ "$(q "$DB" "SELECT value FROM meta WHERE key='schema_version'")" = 2 ] && pass "meta holds the schema version" || fail "meta"
 [ "$(q "$DB" "PRAGMA journal_mode")" = wal ] && pass "WAL journal" || fail "journal mode"
 [ "$(q "$DB" "SELECT COUNT(*) FROM takes WHERE status='failed' AND path LIKE '%broken.bvh' AND error <> ''")" = 1 ] \
   && pass "the bad take is stored with its message" || fail "bad take row"
@@ -139,7 +139,7 @@ expect_exit 2 "$DC" index "$TMP/big" --db "$TMP/x.sqlite" --shard 3/3 && grep -q
 
 # 8. Old, foreign and non-SQLite files are refused with what to do.
 cp "$DB" "$TMP/future.sqlite"; q "$TMP/future.sqlite" "UPDATE meta SET value = '99' WHERE key = 'schema_version'"
-expect_exit 2 "$DC" index "$TMP/lib" --db "$TMP/future.sqlite" && grep -q "schema version 99, this dancecut reads version 1" "$TMP/err" \
+expect_exit 2 "$DC" index "$TMP/lib" --db "$TMP/future.sqlite" && grep -q "schema version 99, this dancecut reads versions 1 to 2" "$TMP/err" \
   && pass "another schema version is refused" || fail "schema refusal: $(cat "$TMP/err")"
 q "$TMP/foreign.sqlite" "CREATE TABLE t(x)"
 expect_exit 2 "$DC" search --db "$TMP/foreign.sqlite" --segment 1 && grep -q "no dancecut library" "$TMP/err" && pass "a foreign SQLite file is refused" || fail "foreign"
@@ -181,4 +181,62 @@ assert j['query_counts']==4 and r[0]['segment']==$seg and r[0]['distance']<0.05,
   && pass "search --like an exported unit finds that unit first" || fail "--like: $(head -c 600 "$TMP/out") $(head -c 300 "$TMP/err")"
 expect_exit 0 "$DC" search --db "$F" --segment "$seg" --limit 2 --format text
 grep -q "^  1\. segment" "$TMP/out" && pass "text output ranks the units" || fail "text: $(head -3 "$TMP/out")"
+# 10. Cuts given by file (index --segments, the manifest's segments column): the edited boundaries
+# are the take's segments, the take is marked edited, a rerun keeps them until the file changes;
+# --automatic re-cuts; a file made for no take is reported; a version-1 library is upgraded.
+mkdir -p "$TMP/ed"
+"$DC" synth -q -o "$TMP/ed/d.bvh" --seed 5 --bpm 120 --start 1.5 --phrases 3
+"$DC" synth -q -o "$TMP/ed/e.bvh" --seed 6 --bpm 120 --start 1.5 --phrases 3
+"$DC" segment "$TMP/ed/d.bvh" --bpm 120 --start 1.5 --format json -o "$TMP/auto.json"
+python3 - "$TMP/auto.json" "$TMP/edited.json" <<'PY' || fail "edit the JSON"
+import json, sys
+j = json.load(open(sys.argv[1]))
+auto = j["boundaries"]
+keep = [b for i, b in enumerate(auto) if i != 1 and b["count"] != 11]
+keep.append({"count": 11, "cues": [], "score": 0})
+keep.sort(key=lambda b: b["count"])
+j.update(source="edited", automatic_boundaries=auto, boundaries=keep)
+j["input"]["path"] = "elsewhere/d.bvh"  # found by its content hash, not its path
+json.dump(j, open(sys.argv[2], "w"))
+print(" ".join(str(b["count"]) for b in keep), file=open(sys.argv[2] + ".counts", "w"))
+PY
+want=$(cat "$TMP/edited.json.counts")
+ED="$TMP/ed.sqlite"
+starts() { q "$ED" "SELECT group_concat(start_count, ' ') FROM (SELECT s.start_count FROM segments s JOIN takes t ON t.id = s.take_id WHERE t.path LIKE '%/d.bvh' AND s.start_count > 0 ORDER BY s.position)"; }
+want_inner=$(for c in $want; do [ "$c" -gt 0 ] && printf '%s ' "$c"; done | sed 's/ $//')
+expect_exit 0 "$DC" index "$TMP/ed" --db "$ED" --bpm 120 --start 1.5 --segments "$TMP/edited.json" -q
+last=$(q "$ED" "SELECT max(end_count) FROM segments s JOIN takes t ON t.id = s.take_id WHERE t.path LIKE '%/d.bvh'")
+want_inner=$(for c in $want_inner; do [ "$c" -lt "$last" ] && printf '%s ' "$c"; done | sed 's/ $//')
+[ "$(starts)" = "$want_inner" ] && pass "index --segments stores the edited boundaries" || fail "edited starts: $(starts) want $want_inner"
+[ "$(q "$ED" "SELECT cut_source FROM takes WHERE path LIKE '%/d.bvh'")" = edited ] \
+  && [ "$(q "$ED" "SELECT cut_source FROM takes WHERE path LIKE '%/e.bvh'")" = automatic ] \
+  && "$DC" library list --db "$ED" | grep -q "d.bvh .*cut edited" \
+  && pass "the library records which cut was edited by hand (and library list says so)" || fail "cut_source: $(q "$ED" "SELECT path, cut_source FROM takes")"
+expect_exit 0 "$DC" index "$TMP/ed" --db "$ED" --bpm 120 --start 1.5
+grep -q "unchanged 2" "$TMP/out" && [ "$(starts)" = "$want_inner" ] && pass "a rerun without --segments keeps the edited cut" \
+  || fail "rerun: $(cat "$TMP/out") $(starts)"
+expect_exit 0 "$DC" index "$TMP/ed" --db "$ED" --bpm 120 --start 1.5 --alpha 0.3
+[ "$(starts)" = "$want_inner" ] && [ "$(q "$ED" "SELECT cut_source FROM takes WHERE path LIKE '%/d.bvh'")" = edited ] \
+  && pass "changed parameters re-describe the edited cut, they do not re-cut it" || fail "parameters: $(starts)"
+expect_exit 0 "$DC" index "$TMP/ed" --db "$ED" --bpm 120 --start 1.5 --automatic
+[ "$(q "$ED" "SELECT cut_source FROM takes WHERE path LIKE '%/d.bvh'")" = automatic ] && pass "--automatic re-cuts it by the method" || fail "--automatic"
+expect_exit 0 "$DC" index "$TMP/ed" --db "$ED" --bpm 120 --start 1.5 --segments "$TMP/edited.json" -q
+"$DC" synth -q -o "$TMP/ed/d.bvh" --seed 7 --bpm 120 --start 1.5 --phrases 3
+expect_exit 0 "$DC" index "$TMP/ed" --db "$ED" --bpm 120 --start 1.5
+grep -q "warning: .*d.bvh: the file changed" "$TMP/err" && [ "$(q "$ED" "SELECT cut_source FROM takes WHERE path LIKE '%/d.bvh'")" = automatic ] \
+  && pass "a changed take drops its edited cut, with a warning" || fail "changed take: $(cat "$TMP/err")"
+expect_exit 1 "$DC" index "$TMP/ed/e.bvh" --db "$TMP/ed2.sqlite" --bpm 120 --start 1.5 --segments "$TMP/edited.json"
+grep -q "segments .*edited.json: made for elsewhere/d.bvh" "$TMP/err" && pass "a segments file for no take is reported (exit 1)" || fail "unmatched: $(cat "$TMP/err")"
+printf 'path,segments\ned/e.bvh,auto.json\n' > "$TMP/ed_manifest.csv"
+expect_exit 1 "$DC" index --db "$TMP/ed3.sqlite" --manifest "$TMP/ed_manifest.csv" --bpm 120 --start 1.5
+grep -q "failed: .*e.bvh" "$TMP/err" && pass "the manifest's segments file is checked against its take (the take fails, the run goes on)" || fail "manifest segments: $(cat "$TMP/err") $(cat "$TMP/out")"
+# A version-1 library (before cut_source): read as it is, upgraded by the next index.
+cp "$ED" "$TMP/v1.sqlite"
+q "$TMP/v1.sqlite" "ALTER TABLE takes DROP COLUMN cut_source; ALTER TABLE takes DROP COLUMN segments_document; UPDATE meta SET value = '1' WHERE key = 'schema_version'" \
+  && expect_exit 0 "$DC" library list --db "$TMP/v1.sqlite" && expect_exit 0 "$DC" index "$TMP/ed" --db "$TMP/v1.sqlite" --bpm 120 --start 1.5 -q \
+  && [ "$(q "$TMP/v1.sqlite" "SELECT value FROM meta WHERE key='schema_version'")" = 2 ] \
+  && [ "$(q "$TMP/v1.sqlite" "SELECT count(*) FROM takes WHERE cut_source = 'automatic'")" = 2 ] \
+  && [ "$(q "$TMP/v1.sqlite" "PRAGMA integrity_check")" = ok ] \
+  && pass "a version-1 library is read, then upgraded in place" || fail "v1 upgrade: $(cat "$TMP/err")"
+
 finish

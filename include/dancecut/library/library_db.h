@@ -26,8 +26,14 @@ struct sqlite3;
 
 namespace dancecut {
 
-// Version of the file's tables (meta table, key "schema_version").
-inline constexpr int k_library_schema_version = 1;
+// Version of the file's tables (meta table, key "schema_version"). A version-1 file is upgraded
+// in place when opened read_write and read as it is when opened read_only.
+inline constexpr int k_library_schema_version = 2;
+
+// takes.cut_source: where a take's boundaries came from.
+inline constexpr const char* k_cut_automatic = "automatic";  // the segmentation method's
+inline constexpr const char* k_cut_edited = "edited";        // a segments file edited by hand (view --edit)
+inline constexpr const char* k_cut_file = "file";            // a segments file the method wrote, given back
 
 // One row of `takes`.
 struct take_record {
@@ -57,6 +63,8 @@ struct take_record {
   std::string status = "ok";        // "ok" or "failed"
   std::string error;                // the failure's message when failed
   std::string dancecut_version;
+  std::string cut_source = k_cut_automatic;  // k_cut_automatic, k_cut_edited or k_cut_file
+  std::string segments_document;             // the dancecut-segments JSON of a cut given by file, else empty
 };
 
 // One row of `segments` with its row of `descriptors`.
@@ -130,6 +138,7 @@ class library_db {
   library_db() = default;
   sqlite3* db_ = nullptr;
   std::filesystem::path path_;
+  const char* take_columns_ = nullptr;  // the takes columns to read (set by open for the file's version)
 };
 
 }  // namespace dancecut
