@@ -159,7 +159,7 @@ analysed_dance analyse_dance(const std::string& path, const analysis_options& a,
 segmentation segment_dance(const analysed_dance& d, const method_options& o) {
   segment_options so = o.segment;
   so.which = parse_method(o.method_name);
-  return unwrap(segment(d.features, d.tempo.grid, so));
+  return unwrap_in(segment(d.features, d.tempo.grid, so), d.m.source);
 }
 
 }  // namespace dancecut::cli

@@ -210,7 +210,9 @@ result<segmentation> segment(const feature_set& f, const count_grid& grid, const
   if (auto s = check_options(o); !s) return s.error();
   if (grid.size() < 2)
     return make_error(error_code::usage,
-                      "the count grid has " + std::to_string(grid.size()) + " count(s); expected at least 2");
+                      "the count grid has " + std::to_string(grid.size()) +
+                          " count(s) inside the take; expected at least 2 (is count 0, --start, at or after the "
+                          "take's end, or the take shorter than a beat?)");
   if (grid.num_frames() != f.num_frames || std::abs(grid.frame_time_s() - f.frame_time_s) > 1e-12)
     return make_error(error_code::usage, "the count grid (" + std::to_string(grid.num_frames()) + " frames of " +
                                              format_number(grid.frame_time_s()) +

@@ -12,7 +12,8 @@
 //    the fingers branch (else its last joint), elbow and shoulder the two joints above. Helper
 //    bones (twist, share, roll) never count as joints: their bones add to the next one.
 // 4. Head: the chest's other child that reaches highest; neck = its first joint, head = the first
-//    joint below which the chain branches (eyes, jaw) or its last joint.
+//    joint below which the chain branches (eyes, jaw) or its last joint. A head chain of one joint
+//    (no neck joint) gets the chest point as its neck: the neck's base.
 // 5. Left and right from the body: left = up x forward, forward from the feet.
 #include "body_structure.h"
 
@@ -473,7 +474,9 @@ structure_roles find_roles_by_structure(const skeleton& s, const pose_set& poses
     head_up =
         downness(poses, chest, pelvis, std::span<const int>(&head_end, 1));  // the head top above the chest
     const double c = std::min(assign_conf, clamp01(head_up / 0.5));
-    if (x != head_chain) put(role::neck, head_chain, c);
+    // A head joint straight on the chest (no neck joint of its own, as in skeletons whose head
+    // bone leaves the collar): the neck's base is the chest point the head chain leaves from.
+    put(role::neck, x != head_chain ? head_chain : chest, c);
     put(role::head, x, c);
   }
   out.humanoid = true;

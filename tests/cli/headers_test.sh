@@ -40,9 +40,8 @@ expect_exit 2 "$DC" info --fps -5 "$EX" && pass "--fps < 0 refused"
 if expect_exit 0 "$DC" trim "$TMP/fast.bvh" --fps 120 --from-frame 0 --to-frame 10 -o "$TMP/t.bvh"; then
   grep -Eq "^Frame Time: 0\.00833" "$TMP/t.bvh" && pass "trim keeps --fps" || fail "trim frame time: $(grep "Frame Time" "$TMP/t.bvh")"
 fi
-# segment warns in its JSON.
-# Known failure after the session-4 merge: segment exits 2 on this fixture (see the closing note); skipped.
-if false && [ $have_python = 1 ] && expect_exit 0 "$DC" segment "$TMP/fast.bvh" --bpm 130 --start 3 --format json -o "$TMP/s.json"; then
+# segment warns in its JSON (the take lasts 3.1 s at the header's rate: count 0 at 0.5 s).
+if [ $have_python = 1 ] && expect_exit 0 "$DC" segment "$TMP/fast.bvh" --bpm 130 --start 0.5 --format json -o "$TMP/s.json"; then
   python3 -c "import json,sys; w=json.load(open(sys.argv[1]))['input'].get('warnings', []); sys.exit(0 if any('probably wrong' in x for x in w) else 1)" "$TMP/s.json" \
     && pass "segment JSON carries the warning" || fail "segment JSON: no warning"
 fi
@@ -58,8 +57,11 @@ if expect_exit 0 "$DC" info "$SRC/tests/unit/data/custom_zup_inch.bvh"; then
 fi
 if [ -n "$SHARED" ] && [ -e "$SHARED/bandai_namco/dataset-1_dance-short_normal_001.bvh" ] && [ $have_python = 1 ]; then
   if expect_exit 0 "$DC" info --json "$SHARED/bandai_namco/dataset-1_dance-short_normal_001.bvh"; then
-    [ "$(json "$TMP/out" "sum(1 for p in d['position_channels'] if p['holds'] == 'offset_copy')")" = 22 ] \
-      && pass "Bandai Namco: 22 joints repeat their OFFSET" || echo "KNOWN (closing note): position channels: $(json "$TMP/out" "d['position_channels']")"
+    # 22 joints carry 6 channels: the ground root (the take's translation, not checked), Hips
+    # (animated: the body's own motion over the root) and 20 that repeat their OFFSET.
+    [ "$(json "$TMP/out" "sum(1 for p in d['position_channels'] if p['holds'] == 'offset_copy')")" = 20 ] \
+      && [ "$(json "$TMP/out" "[p['joint'] for p in d['position_channels'] if p['holds'] != 'offset_copy']")" = "['Hips']" ] \
+      && pass "Bandai Namco: 20 joints repeat their OFFSET, Hips is animated" || fail "position channels: $(json "$TMP/out" "d['position_channels']")"
   fi
 fi
 

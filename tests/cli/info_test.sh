@@ -75,8 +75,10 @@ cat > "$TMP/joints.json" <<'JSON'
 JSON
 # Names in no table: the structure finds the body and info says so, with how sure it is.
 if expect_exit 0 "$DC" info "$DATA/custom_zup_inch.bvh"; then
-  # Known after the session-4 merge: info still lists some role as missing here; reported, not failed.
-  grep -q "missing roles" "$TMP/out" && echo "KNOWN: unknown names: some roles missing"
+  # Every role is found: the head bone sits on the collar, so the neck is the collar point.
+  grep -q "missing roles" "$TMP/out" && fail "unknown names: roles missing: $(grep 'missing roles' "$TMP/out")"
+  grep -q "neck=Collar_Bone" "$TMP/out" && pass "a skeleton without a neck joint: the neck is the collar point" \
+    || fail "neck not found: $(grep roles "$TMP/out")"
   grep -q "left_elbow=L_Lower" "$TMP/out" && grep -Eq "found by +structure \(confidence >= [0-9.]+\)" "$TMP/out" \
     && pass "unknown names: found by structure" || fail "structure roles not reported: $(cat "$TMP/out")"
 fi
