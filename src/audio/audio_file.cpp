@@ -27,17 +27,17 @@ result<audio_clip> read_audio(const std::filesystem::path& path) {
   SF_INFO info{};
   SNDFILE* raw = sf_open(path.c_str(), SFM_READ, &info);
   if (raw == nullptr) {
-    error e = make_error(error_code::io, std::string("cannot read the sound file: ") + sf_strerror(nullptr) +
-                                             " (expected WAV, FLAC, OGG or MP3 that libsndfile can decode)");
-    e.file = path.string();
-    return e;
+    return with_file(
+        make_error(error_code::io, std::string("cannot read the sound file: ") + sf_strerror(nullptr) +
+                                       " (expected WAV, FLAC, OGG or MP3 that libsndfile can decode)"),
+        path.string());
   }
   const std::unique_ptr<SNDFILE, int (*)(SNDFILE*)> file(raw, sf_close);
   if (info.channels <= 0 || info.samplerate <= 0) {
-    error e = make_error(error_code::value, "the sound file has " + std::to_string(info.channels) + " channels at " +
-                                                std::to_string(info.samplerate) + " Hz; expected >= 1 channel at > 0 Hz");
-    e.file = path.string();
-    return e;
+    return with_file(make_error(error_code::value, "the sound file has " + std::to_string(info.channels) +
+                                                       " channels at " + std::to_string(info.samplerate) +
+                                                       " Hz; expected >= 1 channel at > 0 Hz"),
+                     path.string());
   }
   audio_clip clip;
   clip.sample_rate_hz = info.samplerate;
@@ -55,24 +55,22 @@ result<audio_clip> read_audio(const std::filesystem::path& path) {
       // A float WAV can hold NaN or Inf: every later level would be NaN ("silent at nan dBFS").
       if (!std::isfinite(acc)) {
         const std::size_t at = clip.samples.size();
-        error e = make_error(error_code::value, "sample " + std::to_string(at) + " (at " +
-                                                    format_fixed(static_cast<double>(at) / info.samplerate, 3) +
-                                                    " s) is not a finite number (NaN or Inf); expected audio samples");
-        e.file = path.string();
-        return e;
+        return with_file(make_error(error_code::value,
+                                    "sample " + std::to_string(at) + " (at " +
+                                        format_fixed(static_cast<double>(at) / info.samplerate, 3) +
+                                        " s) is not a finite number (NaN or Inf); expected audio samples"),
+                         path.string());
       }
       clip.samples.push_back(acc / static_cast<float>(ch));
     }
   }
   if (sf_error(file.get()) != SF_ERR_NO_ERROR) {
-    error e = make_error(error_code::io, std::string("decoding failed: ") + sf_strerror(file.get()));
-    e.file = path.string();
-    return e;
+    return with_file(make_error(error_code::io, std::string("decoding failed: ") + sf_strerror(file.get())),
+                     path.string());
   }
   if (clip.samples.empty()) {
-    error e = make_error(error_code::value, "the sound file holds no samples; expected audio");
-    e.file = path.string();
-    return e;
+    return with_file(make_error(error_code::value, "the sound file holds no samples; expected audio"),
+                     path.string());
   }
   return clip;
 }
@@ -132,18 +130,16 @@ status write_wav(const std::filesystem::path& path, const audio_clip& clip) {
   {
     SNDFILE* raw = sf_open_virtual(&io, SFM_WRITE, &info, &memory);
     if (raw == nullptr) {
-      error e =
-          make_error(error_code::io, std::string("cannot write the sound file: ") + sf_strerror(nullptr));
-      e.file = path.string();
-      return e;
+      return with_file(
+          make_error(error_code::io, std::string("cannot write the sound file: ") + sf_strerror(nullptr)),
+          path.string());
     }
     const std::unique_ptr<SNDFILE, int (*)(SNDFILE*)> file(raw, sf_close);
     sf_command(file.get(), SFC_SET_CLIPPING, nullptr, SF_TRUE);
     const auto n = static_cast<sf_count_t>(clip.samples.size());
     if (sf_writef_float(file.get(), clip.samples.data(), n) != n) {
-      error e = make_error(error_code::io, std::string("writing failed: ") + sf_strerror(file.get()));
-      e.file = path.string();
-      return e;
+      return with_file(make_error(error_code::io, std::string("writing failed: ") + sf_strerror(file.get())),
+                       path.string());
     }
   }  // sf_close writes the final header sizes
   return write_file_atomically(path, memory.bytes);

@@ -808,11 +808,7 @@ result<motion> parse_bvh(std::string_view text, std::string_view source, const b
 
 result<motion> read_bvh_file(const std::filesystem::path& path, const bvh_read_options& options) {
   const std::string name = path.string();
-  auto fail = [&](const std::string& why) {
-    error e = make_error(error_code::io, why);
-    e.file = name;
-    return e;
-  };
+  auto fail = [&](const std::string& why) { return with_file(make_error(error_code::io, why), name); };
   const int fd = ::open(name.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return fail(std::string("cannot open the file: ") + std::strerror(errno));
   struct stat st {};

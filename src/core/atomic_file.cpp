@@ -62,9 +62,7 @@ class fd_buffer final : public std::streambuf {
 };
 
 error usage_error(const std::filesystem::path& path, std::string message) {
-  error e = make_error(error_code::usage, std::move(message));
-  e.file = path.string();
-  return e;
+  return with_file(make_error(error_code::usage, std::move(message)), path.string());
 }
 
 // Runs `write` on a stream over `fd`; the error (with `path` as its file) when it or a write failed.
@@ -73,11 +71,7 @@ status write_through(int fd, const std::filesystem::path& path, const std::strin
   fd_buffer buffer(fd);
   std::ostream out(&buffer);
   status st = write(out);
-  if (!st) {
-    error e = std::move(st).take_error();
-    if (e.file.empty()) e.file = path.string();
-    return e;
-  }
+  if (!st) return with_file(std::move(st).take_error(), path.string());
   out.flush();
   if (!buffer.drain() || !out) {
     return detail::errno_error(path, what, buffer.error() != 0 ? buffer.error() : EIO);
@@ -122,9 +116,8 @@ status write_file_atomically(const std::filesystem::path& path,
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode)) {
-      error e = make_error(error_code::io, "is a folder; expected a file name for the output");
-      e.file = path.string();
-      return e;
+      return with_file(make_error(error_code::io, "is a folder; expected a file name for the output"),
+                       path.string());
     }
     if (!S_ISREG(st.st_mode)) return write_in_place(path, write);  // a device or FIFO: never replaced
     if (const auto input = input_file_at(path)) {

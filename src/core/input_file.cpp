@@ -35,9 +35,7 @@ void remember(const struct stat& st, const std::filesystem::path& path) {
 }
 
 error open_error(const std::filesystem::path& path, std::string message) {
-  error e = make_error(error_code::io, std::move(message));
-  e.file = path.string();
-  return e;
+  return with_file(make_error(error_code::io, std::move(message)), path.string());
 }
 
 std::string folder_message(std::string_view expected) {

@@ -232,9 +232,8 @@ error errno_error(const std::filesystem::path& path, std::string what, int err) 
   const bool system = err == ENOSPC || err == EDQUOT || err == EIO || err == EFBIG || err == ENOMEM;
   std::string message = std::move(what) + ": " + std::strerror(err);
   if (err == ENOSPC || err == EDQUOT) message += " (the disk is full; free some space and run again)";
-  error e = make_error(system ? error_code::runtime : error_code::io, std::move(message));
-  e.file = path.string();
-  return e;
+  return with_file(make_error(system ? error_code::runtime : error_code::io, std::move(message)),
+                   path.string());
 }
 
 void pause_for_tests() {

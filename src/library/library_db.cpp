@@ -111,9 +111,7 @@ error db_error(sqlite3* db, const std::filesystem::path& path, std::string what)
     msg += " (the disk is full; the take being written was rolled back, the library holds only whole takes)";
   else if (code == SQLITE_READONLY)
     msg += " (the file or its folder is read-only)";
-  error e = make_error(error_code::io, std::move(msg));
-  e.file = path.string();
-  return e;
+  return with_file(make_error(error_code::io, std::move(msg)), path.string());
 }
 
 // A prepared statement, finalised on scope exit.
@@ -337,15 +335,14 @@ result<library_db> library_db::open(const std::filesystem::path& path, mode m, i
   lib.take_columns_ = k_take_columns;
   std::error_code ec;
   if (m == mode::read_only && !std::filesystem::exists(path, ec)) {
-    error e = make_error(
-        error_code::io, "no library here; build one with `dancecut index FOLDER --db " + path.string() + "`");
-    e.file = path.string();
-    return e;
+    return with_file(
+        make_error(error_code::io,
+                   "no library here; build one with `dancecut index FOLDER --db " + path.string() + "`"),
+        path.string());
   }
   if (std::filesystem::is_directory(path, ec)) {
-    error e = make_error(error_code::io, "is a folder; --db expects a library file (library.sqlite)");
-    e.file = path.string();
-    return e;
+    return with_file(make_error(error_code::io, "is a folder; --db expects a library file (library.sqlite)"),
+                     path.string());
   }
   const int flags =
       m == mode::read_only ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
@@ -362,10 +359,9 @@ result<library_db> library_db::open(const std::filesystem::path& path, mode m, i
     if (!s.ok()) {
       const int code = sqlite3_errcode(db);
       if (code == SQLITE_NOTADB) {
-        error e =
-            make_error(error_code::io, "is not an SQLite file (is it a library written by dancecut index?)");
-        e.file = path.string();
-        return e;
+        return with_file(
+            make_error(error_code::io, "is not an SQLite file (is it a library written by dancecut index?)"),
+            path.string());
       }
       return db_error(db, path, "cannot read the library");
     }
@@ -376,10 +372,9 @@ result<library_db> library_db::open(const std::filesystem::path& path, mode m, i
     }
     if (rc != SQLITE_DONE) {
       if (sqlite3_errcode(db) == SQLITE_NOTADB) {
-        error e =
-            make_error(error_code::io, "is not an SQLite file (is it a library written by dancecut index?)");
-        e.file = path.string();
-        return e;
+        return with_file(
+            make_error(error_code::io, "is not an SQLite file (is it a library written by dancecut index?)"),
+            path.string());
       }
       return db_error(db, path, "cannot read the library");
     }
@@ -395,12 +390,12 @@ result<library_db> library_db::open(const std::filesystem::path& path, mode m, i
       version = *v;
     }
     if (format != "dancecut-library") {
-      error e = make_error(
-          error_code::value,
-          "is an SQLite file but no dancecut library (no meta table with format dancecut-library); "
-          "give a new file to --db");
-      e.file = path.string();
-      return e;
+      return with_file(
+          make_error(
+              error_code::value,
+              "is an SQLite file but no dancecut library (no meta table with format dancecut-library); "
+              "give a new file to --db"),
+          path.string());
     }
     if (version == "1" && m == mode::read_write) {
       // One step per version, in one transaction: a failed migration leaves the version-1 file.
@@ -417,18 +412,17 @@ result<library_db> library_db::open(const std::filesystem::path& path, mode m, i
       lib.take_columns_ = k_take_columns_v1;  // read as it is; the next index run upgrades it
     } else if (version != std::to_string(k_library_schema_version)) {
       // Any other number comes from another (newer, or unreleased) dancecut.
-      error e =
+      return with_file(
           make_error(error_code::value,
                      "library schema version " + version + ", this dancecut reads versions 1 to " +
                          std::to_string(k_library_schema_version) +
-                         " only; use the dancecut that wrote it, or index the takes again into a new file");
-      e.file = path.string();
-      return e;
+                         " only; use the dancecut that wrote it, or index the takes again into a new file"),
+          path.string());
     }
   } else if (m == mode::read_only) {
-    error e = make_error(error_code::value, "is an empty file, not a library; build one with dancecut index");
-    e.file = path.string();
-    return e;
+    return with_file(
+        make_error(error_code::value, "is an empty file, not a library; build one with dancecut index"),
+        path.string());
   }
   if (m == mode::read_write) {
     if (status s = exec(db, path,

@@ -612,10 +612,10 @@ result<image_format> image_format_from_path(const std::filesystem::path& path) {
   if (ext == ".png") return image_format::png;
   if (ext == ".svg") return image_format::svg;
   if (ext == ".pdf") return image_format::pdf;
-  error e = make_error(error_code::usage, "the output name ends in '" + path.extension().string() +
-                                              "'; expected .png, .svg or .pdf (the format is chosen by the extension)");
-  e.file = path.string();
-  return e;
+  return with_file(make_error(error_code::usage,
+                              "the output name ends in '" + path.extension().string() +
+                                  "'; expected .png, .svg or .pdf (the format is chosen by the extension)"),
+                   path.string());
 }
 
 std::string_view image_format_name(image_format f) {
@@ -786,11 +786,7 @@ status write_figure(const std::filesystem::path& path, const figure& fig) {
   auto format = image_format_from_path(path);
   if (!format) return std::move(format).take_error();
   auto bytes = render_figure(fig, *format);
-  if (!bytes) {
-    error e = std::move(bytes).take_error();
-    if (e.file.empty()) e.file = path.string();
-    return e;
-  }
+  if (!bytes) return with_file(std::move(bytes).take_error(), path.string());
   return write_file_atomically(path, *bytes);
 }
 

@@ -16,9 +16,7 @@ namespace dancecut {
 namespace {
 
 error file_error(error_code code, const motion& m, std::string message) {
-  error e = make_error(code, std::move(message));
-  e.file = m.source;
-  return e;
+  return with_file(make_error(code, std::move(message)), m.source);
 }
 
 int axis_index(axis a) { return a == axis::x ? 0 : a == axis::z ? 2 : 1; }

@@ -214,9 +214,9 @@ result<std::vector<double>> parse_beat_list(std::string_view text, std::string_v
     if (eol == text.size()) break;
   }
   if (out.empty()) {
-    error e = make_error(error_code::value, "the beat list holds no beat times; expected one time in seconds per line");
-    e.file = std::string(source);
-    return e;
+    return with_file(make_error(error_code::value,
+                                "the beat list holds no beat times; expected one time in seconds per line"),
+                     std::string(source));
   }
   return out;
 }

@@ -18,9 +18,7 @@ constexpr const char* k_expected =
     "expected the output of dancecut segment --format json or a page's saved segments";
 
 error at(std::string_view source, std::string message) {
-  error e = make_error(error_code::syntax, std::move(message));
-  e.file = std::string(source);
-  return e;
+  return with_file(make_error(error_code::syntax, std::move(message)), std::string(source));
 }
 
 std::uint32_t cues_from_names(const json& names) {
@@ -77,11 +75,11 @@ result<segments_document> parse_segments_json(std::string_view text, std::string
   d.version = j.contains("version") && j["version"].is_number_integer() ? j["version"].get<int>() : 0;
   if (d.version < 1) return at(source, "no integer \"version\"; expected 1");
   if (d.version > k_segments_format_version) {
-    error e = make_error(error_code::value,
-                         "version " + std::to_string(d.version) + " is newer than this dancecut reads (" +
-                             std::to_string(k_segments_format_version) + "); update dancecut");
-    e.file = std::string(source);
-    return e;
+    return with_file(
+        make_error(error_code::value, "version " + std::to_string(d.version) +
+                                          " is newer than this dancecut reads (" +
+                                          std::to_string(k_segments_format_version) + "); update dancecut"),
+        std::string(source));
   }
   try {
     d.origin = j.value("source", std::string(k_segments_source_automatic));
@@ -152,9 +150,7 @@ result<segments_document> read_segments_file(const std::filesystem::path& path) 
 
 result<count_grid> segments_grid(const segments_document& d) {
   const auto fail = [&](std::string message) {
-    error e = make_error(error_code::missing, std::move(message));
-    e.file = d.path;
-    return e;
+    return with_file(make_error(error_code::missing, std::move(message)), d.path);
   };
   if (d.frames == 0 || !(d.frame_time_s > 0.0)) {
     return fail(
@@ -208,39 +204,35 @@ status check_segments_take(const segments_document& d, std::size_t frames, doubl
   const bool same_time = std::abs(d.frame_time_s - frame_time_s) <= 1e-9 * std::max(1.0, frame_time_s);
   const bool same_hash = d.content_hash.empty() || content_hash.empty() || d.content_hash == content_hash;
   if (same_frames && same_time && same_hash) return ok_status();
-  error e =
+  return with_file(
       make_error(error_code::usage, "made for another take: it was made for " +
                                         (d.input_path.empty() ? std::string("a take") : d.input_path) + " (" +
                                         describe(d.frames, d.frame_time_s, d.content_hash) + "), but " +
                                         std::string(take_name) + " has " +
                                         describe(frames, frame_time_s, same_hash ? "" : content_hash) +
-                                        "; give the segments file made for this take, or segment it again");
-  e.file = d.path;
-  return e;
+                                        "; give the segments file made for this take, or segment it again"),
+      d.path);
 }
 
 result<segmentation> segmentation_from_document(const segments_document& d, const count_grid& grid) {
   if (grid.num_frames() != d.frames || std::abs(grid.frame_time_s() - d.frame_time_s) > 1e-9) {
-    error e = make_error(error_code::usage, "the count grid is not laid on the file's frames");
-    e.file = d.path;
-    return e;
+    return with_file(make_error(error_code::usage, "the count grid is not laid on the file's frames"),
+                     d.path);
   }
   segmentation s;
   s.which = method_from_name(d.method).value_or(method::dancecut);
   for (const segments_boundary& b : d.boundaries) {
     if (b.count >= grid.size()) {
-      error e = make_error(error_code::range, "boundary count " + std::to_string(b.count) +
-                                                  " is outside the grid's counts 0.." +
-                                                  std::to_string(grid.size() - 1));
-      e.file = d.path;
-      return e;
+      return with_file(make_error(error_code::range, "boundary count " + std::to_string(b.count) +
+                                                         " is outside the grid's counts 0.." +
+                                                         std::to_string(grid.size() - 1)),
+                       d.path);
     }
     if (!s.boundaries.empty() && s.boundaries.back().count >= b.count) {
-      error e = make_error(error_code::value,
-                           "boundary count " + std::to_string(b.count) +
-                               " is not after the one before it; expected boundaries sorted by count");
-      e.file = d.path;
-      return e;
+      return with_file(make_error(error_code::value,
+                                  "boundary count " + std::to_string(b.count) +
+                                      " is not after the one before it; expected boundaries sorted by count"),
+                       d.path);
     }
     boundary out;
     out.count = b.count;

@@ -326,16 +326,14 @@ result<joint_mapping> read_joint_mapping(const std::filesystem::path& path) {
   try {
     j = nlohmann::json::parse(*text);
   } catch (const nlohmann::json::parse_error& ex) {
-    error e = make_error(error_code::syntax, std::string("not valid JSON: ") + ex.what());
-    e.file = path.string();
-    return e;
+    return with_file(make_error(error_code::syntax, std::string("not valid JSON: ") + ex.what()),
+                     path.string());
   }
   if (!j.is_object()) {
-    error e = make_error(error_code::syntax,
-                         "expected a JSON object mapping role names to joint names, "
-                         "e.g. {\"left_elbow\": \"L_Elbow\"}");
-    e.file = path.string();
-    return e;
+    return with_file(make_error(error_code::syntax,
+                                "expected a JSON object mapping role names to joint names, "
+                                "e.g. {\"left_elbow\": \"L_Elbow\"}"),
+                     path.string());
   }
   joint_mapping m;
   for (auto it = j.begin(); it != j.end(); ++it) {
@@ -343,14 +341,14 @@ result<joint_mapping> read_joint_mapping(const std::filesystem::path& path) {
     if (!r) {
       std::string known;
       for (auto n : k_role_names) known += (known.empty() ? "" : ", ") + std::string(n);
-      error e = make_error(error_code::value, "unknown role '" + it.key() + "'; expected one of: " + known);
-      e.file = path.string();
-      return e;
+      return with_file(
+          make_error(error_code::value, "unknown role '" + it.key() + "'; expected one of: " + known),
+          path.string());
     }
     if (!it.value().is_string()) {
-      error e = make_error(error_code::value, "role '" + it.key() + "' must map to a joint name (a string)");
-      e.file = path.string();
-      return e;
+      return with_file(
+          make_error(error_code::value, "role '" + it.key() + "' must map to a joint name (a string)"),
+          path.string());
     }
     m.entries.emplace_back(*r, it.value().get<std::string>());
   }

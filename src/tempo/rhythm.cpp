@@ -788,17 +788,17 @@ result<audio_analysis> analyse_audio(const std::filesystem::path& song, const rh
     }
   }
   if (start == lv.size()) {
-    error e = make_error(error_code::value, fmt("the song is silent (95th-percentile level %.1f dBFS)", p95) +
-                                                fmt("; expected music above %.0f dBFS", k_audio_floor_dbfs));
-    e.file = song.string();
-    return e;
+    return with_file(
+        make_error(error_code::value, fmt("the song is silent (95th-percentile level %.1f dBFS)", p95) +
+                                          fmt("; expected music above %.0f dBFS", k_audio_floor_dbfs)),
+        song.string());
   }
   a.music_start_s = a.onsets.onset.time_of(start);
   if (a.duration_s - a.music_start_s < k_min_analysis_s) {
-    error e = make_error(error_code::value, fmt2("the song has %.2f s of music after %.2f s", a.duration_s - a.music_start_s, a.music_start_s) +
-                                                fmt("; expected at least %.0f s", k_min_analysis_s));
-    e.file = song.string();
-    return e;
+    return with_file(make_error(error_code::value, fmt2("the song has %.2f s of music after %.2f s",
+                                                        a.duration_s - a.music_start_s, a.music_start_s) +
+                                                       fmt("; expected at least %.0f s", k_min_analysis_s)),
+                     song.string());
   }
   const double from = std::max(0.0, a.music_start_s - 0.25);
   const novelty_envelope env = crop(a.onsets.onset, from, a.duration_s);
