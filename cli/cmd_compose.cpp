@@ -8,11 +8,13 @@
 #include <optional>
 
 #include "common.h"
-#include "options.h"
 #include "dancecut/bvh/writer.h"
 #include "dancecut/compose/compose.h"
 #include "dancecut/core/atomic_file.h"
+#include "dancecut/library/library_db.h"
 #include "dancecut/tempo/rhythm.h"
+#include "library_pipeline.h"
+#include "options.h"
 #include "tempo_options.h"
 
 namespace dancecut::cli {
@@ -21,6 +23,8 @@ namespace {
 
 struct compose_cli {
   std::vector<std::string> takes;
+  std::string db;                     // --db: draw the units from this library
+  std::vector<std::string> db_takes;  // --take: only these of the library's takes (ids or paths)
   std::string output;
   std::string plan;
   std::string audio;
@@ -43,6 +47,63 @@ std::string alternative_path(const std::string& path, std::size_t i) {
   return (p.parent_path() / (p.stem().string() + "." + std::to_string(i + 1) + p.extension().string())).string();
 }
 
+// The library's takes as compose's: each take's file read again (refused when it changed since it
+// was indexed), its count grid and segments from the rows. `exclude` receives the compose unit
+// ids of the --exclude-segment library ids.
+std::vector<compose_take> library_takes(const compose_cli& o, std::vector<std::size_t>& exclude) {
+  const library_db db = unwrap(library_db::open(o.db, library_db::mode::read_only));
+  std::vector<take_record> chosen;
+  if (o.db_takes.empty()) {
+    for (take_record& t : unwrap(db.takes()))
+      if (t.status == "ok") chosen.push_back(std::move(t));
+  } else {
+    for (const std::string& k : o.db_takes) {
+      std::optional<take_record> r = unwrap(db.take_by_path(k));
+      char* end = nullptr;
+      const long long id = std::strtoll(k.c_str(), &end, 10);
+      if (!r && end != k.c_str() && *end == '\0') r = unwrap(db.take_by_id(id));
+      if (!r)
+        die_usage(o.db + " has no take \"" + k +
+                  "\" (give its id or path as `dancecut library list` shows them)");
+      if (r->status != "ok") die_usage(o.db + ": take " + k + " failed when indexed: " + r->error);
+      chosen.push_back(std::move(*r));
+    }
+  }
+  if (chosen.empty())
+    die_usage(o.db + " holds no take that was indexed successfully; run dancecut index first");
+  std::vector<compose_take> out;
+  for (const take_record& t : chosen) {
+    if (t.count_times.size() < 2)
+      die_usage(t.path +
+                ": the library holds no count grid for it (written by an older dancecut); index it again");
+    const std::string bytes = read_whole_file(t.path);
+    if (fnv1a64_hex(bytes) != t.content_hash)
+      die_usage(t.path + ": the file changed since it was indexed into " + o.db + "; index it again first");
+    compose_take c;
+    c.name = t.path;
+    c.dance = read_motion(t.path);
+    c.grid = unwrap_in(count_grid::from_beats(t.count_times, c.dance.frame_time_s, c.dance.num_frames,
+                                              t.phrase_length, t.phrase_offset),
+                       t.path);
+    for (const segment_record& r : unwrap(db.segments_of(t.id, false))) {
+      segment_span sp;
+      sp.start_count = static_cast<std::size_t>(r.start_count);
+      sp.end_count = static_cast<std::size_t>(r.end_count);
+      sp.start_frame = r.start_frame;
+      sp.end_frame = r.end_frame;
+      sp.start_s = r.start_s;
+      sp.end_s = r.end_s;
+      for (std::size_t x : o.exclude)
+        if (static_cast<std::int64_t>(x) == r.id)
+          exclude.push_back(compose_unit_id(out.size(), c.segments.size()));
+      c.segments.push_back(sp);
+      c.library_ids.push_back(r.id);
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
 void run_compose(compose_cli& o) {
   if (o.output.empty()) die_usage("compose needs -o OUT.bvh");
   if (!o.audio.empty()) {
@@ -54,13 +115,18 @@ void run_compose(compose_cli& o) {
     o.options.counts = beats / 8 * 8;
     if (o.options.counts == 0) die_usage(o.audio + ": the song holds less than one 8-count phrase after count 0");
   }
-  o.options.exclude = o.exclude;
+  if (o.db.empty()) o.options.exclude = o.exclude;  // with --db: library segment ids, mapped below
   if (o.audio.empty()) o.options.counts = static_cast<std::size_t>(o.counts);
   o.options.alternatives = static_cast<std::size_t>(o.alternatives);
   o.options.beam = static_cast<std::size_t>(o.beam);
   if (o.fps) o.options.fps = *o.fps;
   check(o.options.validate());
+  if (o.db.empty() == o.takes.empty())
+    die_usage(o.db.empty() ? "compose needs the units: BVH takes, or --db library.sqlite"
+                           : "give the units by takes or by --db, not both");
+  if (!o.db_takes.empty() && o.db.empty()) die_usage("--take chooses among a library's takes; give --db too");
   std::vector<compose_take> takes;
+  if (!o.db.empty()) takes = library_takes(o, o.options.exclude);
   for (const std::string& path : o.takes) {
     analysed_dance d = analyse_dance(path, o.analysis, o.take_tempo);
     const segmentation s = segment_dance(d, o.methods);
@@ -94,7 +160,10 @@ void run_compose(compose_cli& o) {
 void register_compose(CLI::App& app) {
   auto o = std::make_shared<compose_cli>();
   auto* sub = app.add_subcommand("compose", "Compose a new dance from the takes' units on a target's counts");
-  sub->add_option("takes", o->takes, "BVH takes to draw units from (segmented as by segment)")->required();
+  sub->add_option("takes", o->takes, "BVH takes to draw units from (segmented as by segment); or --db");
+  sub->add_option("--db", o->db,
+                  "Draw the units from this library (dancecut index) instead of segmenting takes");
+  sub->add_option("--take", o->db_takes, "With --db: only these takes (ids or paths, as library list shows)");
   sub->add_option("-o,--output", o->output, "BVH file to write (alternatives: OUT.2.bvh, ...)")->required();
   sub->add_option("--plan", o->plan, "Also write the plan as JSON (docs/formats/compose-plan.md)");
   sub->add_option("--song", o->audio, "Target song: its tempo, count 0 and whole phrases (instead of --target-bpm/--counts)");
@@ -108,7 +177,8 @@ void register_compose(CLI::App& app) {
   add_number(*sub, "--variety", o->options.variety, {0.0, 1e6, ""}, "Cost of each reuse of a unit within the dance");
   add_number(*sub, "--blend", o->options.blend_beats, {0.0, 2.0, "beats"}, "Join blend length");
   add_whole(*sub, "--beam", o->beam, 1, 100000, "states", "States kept per count in the search");
-  sub->add_option("--exclude-segment", o->exclude, "Unit ids (from a plan) never to use");
+  sub->add_option("--exclude-segment", o->exclude,
+                  "Units never to use: unit ids from a plan, or with --db the library's segment ids");
   sub->add_flag("--naive", o->naive, "The baseline: random units, hard cuts, no alignment, no retiming");
   sub->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
   add_tempo_options(*sub, o->take_tempo);

@@ -406,8 +406,11 @@ void run_index(index_cli& o) {
         }
         j.parameters = take_parameters_json(j.options);
         j.parameters_hash = fnv1a64_hex(j.parameters);
+        // A row upgraded from schema version 1 has no count grid yet: redo it.
+        const bool complete =
+            it != known.end() && (it->second.status != "ok" || !it->second.count_times.empty());
         if (it != known.end() && it->second.content_hash == hash &&
-            it->second.parameters_hash == j.parameters_hash) {
+            it->second.parameters_hash == j.parameters_hash && complete) {
           r.write = false;
           r.what = it->second.status == "ok" ? outcome::kind::unchanged : outcome::kind::failed;
           r.result.take = it->second;

@@ -134,6 +134,8 @@ analysed_take analyse_take(const std::string& path, const std::string& bytes, co
     t.count0_s = a.tempo.source.start_s;
     t.phrase_length = g.phrase_length();
     t.num_counts = static_cast<int>(g.size());
+    t.phrase_offset = g.phrase_offset();
+    t.count_times = g.times_s();
     if (g.size() < static_cast<std::size_t>(g.phrase_length()) + 1) {
       std::ostringstream m;
       m << path << ": too short for one phrase: " << g.size() << " counts at " << g.bpm() << " BPM ("

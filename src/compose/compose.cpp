@@ -717,6 +717,8 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"join_cost", s.join_cost},
                      {"mirrored", false},
                      {"foot_lock", s.foot_lock}});
+    if (s.take < takes.size() && s.segment < takes[s.take].library_ids.size())
+      slots.back()["library_segment"] = takes[s.take].library_ids[s.segment];
   }
   j["join_cost_sum"] = join_sum;
   j["slots"] = slots;

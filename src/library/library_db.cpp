@@ -49,7 +49,9 @@ CREATE TABLE IF NOT EXISTS takes(
   error TEXT NOT NULL,
   dancecut_version TEXT NOT NULL,
   cut_source TEXT NOT NULL DEFAULT 'automatic' CHECK (cut_source IN ('automatic', 'edited', 'file')),
-  segments_document TEXT NOT NULL DEFAULT '');
+  segments_document TEXT NOT NULL DEFAULT '',
+  phrase_offset INTEGER NOT NULL DEFAULT 0,
+  count_times BLOB NOT NULL DEFAULT x'');
 CREATE TABLE IF NOT EXISTS segments(
   id INTEGER PRIMARY KEY,
   take_id INTEGER NOT NULL REFERENCES takes(id) ON DELETE CASCADE,
@@ -139,7 +141,10 @@ class stmt {
   }
   template <class T>
   void bind_blob(int i, std::span<const T> v) {
-    sqlite3_bind_blob(s_, i, v.data(), static_cast<int>(v.size_bytes()), SQLITE_TRANSIENT);
+    if (v.empty())
+      sqlite3_bind_zeroblob(s_, i, 0);  // a null pointer would bind NULL, not an empty blob
+    else
+      sqlite3_bind_blob(s_, i, v.data(), static_cast<int>(v.size_bytes()), SQLITE_TRANSIENT);
   }
   int step() { return sqlite3_step(s_); }
   void reset() {
@@ -157,6 +162,13 @@ class stmt {
     return t ? std::string(reinterpret_cast<const char*>(t),
                            static_cast<std::size_t>(sqlite3_column_bytes(s_, c)))
              : std::string();
+  }
+  std::vector<double> doubles(int c) const {
+    const void* p = sqlite3_column_blob(s_, c);
+    const std::size_t n = static_cast<std::size_t>(sqlite3_column_bytes(s_, c)) / sizeof(double);
+    std::vector<double> v(n);
+    if (n > 0) std::memcpy(v.data(), p, n * sizeof(double));
+    return v;
   }
   std::vector<float> floats(int c) const {
     const void* p = sqlite3_column_blob(s_, c);
@@ -185,7 +197,7 @@ constexpr const char* k_take_columns =
     "body_height, leg_length, unit_guess, up_axis, bpm, tempo_source, tempo_description, tempo_confidence, "
     "phase_confidence, count0_s, phrase_length, num_counts, parameters, parameters_hash, "
     "analysis_parameters, "
-    "status, error, dancecut_version, cut_source, segments_document";
+    "status, error, dancecut_version, cut_source, segments_document, phrase_offset, count_times";
 // A version-1 file read in place (read-only: it cannot be migrated): its takes' cuts were all made
 // by the method.
 constexpr const char* k_take_columns_v1 =
@@ -193,14 +205,17 @@ constexpr const char* k_take_columns_v1 =
     "body_height, leg_length, unit_guess, up_axis, bpm, tempo_source, tempo_description, tempo_confidence, "
     "phase_confidence, count0_s, phrase_length, num_counts, parameters, parameters_hash, "
     "analysis_parameters, "
-    "status, error, dancecut_version, 'automatic', ''";
+    "status, error, dancecut_version, 'automatic', '', 0, x''";
 
-// Version 1 -> 2: where each take's cut came from, and the segments document of a cut given by
-// file (kept on re-index while the take is unchanged).
+// Version 1 -> 2: where each take's cut came from, the segments document of a cut given by file
+// (kept on re-index while the take is unchanged), and the count grid (for compose --db; a
+// version-1 take has none until it is indexed again).
 constexpr const char* k_migrate_1_to_2 = R"sql(
 ALTER TABLE takes ADD COLUMN cut_source TEXT NOT NULL DEFAULT 'automatic'
   CHECK (cut_source IN ('automatic', 'edited', 'file'));
 ALTER TABLE takes ADD COLUMN segments_document TEXT NOT NULL DEFAULT '';
+ALTER TABLE takes ADD COLUMN phrase_offset INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE takes ADD COLUMN count_times BLOB NOT NULL DEFAULT x'';
 UPDATE meta SET value = '2' WHERE key = 'schema_version';
 )sql";
 
@@ -236,6 +251,8 @@ take_record read_take(const stmt& s) {
   t.dancecut_version = s.text(c++);
   t.cut_source = s.text(c++);
   t.segments_document = s.text(c++);
+  t.phrase_offset = static_cast<int>(s.i64(c++));
+  t.count_times = s.doubles(c++);
   return t;
 }
 
@@ -537,9 +554,9 @@ result<std::int64_t> library_db::write_take(const take_record& t, std::span<cons
     }
   }
   {
-    const std::string sql =
-        std::string("INSERT INTO takes(") + k_take_columns +
-        ") VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)";
+    const std::string sql = std::string("INSERT INTO takes(") + k_take_columns +
+                            ") VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+                            "?, ?, ?, ?, ?, ?, ?, ?)";
     stmt s(db_, sql.c_str());
     if (!s.ok()) return fail("cannot write the take");
     int c = 1;
@@ -576,6 +593,8 @@ result<std::int64_t> library_db::write_take(const take_record& t, std::span<cons
     s.bind(c++, t.dancecut_version);
     s.bind(c++, t.cut_source);
     s.bind(c++, t.segments_document);
+    s.bind(c++, t.phrase_offset);
+    s.bind_blob(c++, std::span<const double>(t.count_times));
     if (s.step() != SQLITE_DONE) return fail("cannot write the take");
     take_id = sqlite3_last_insert_rowid(db_);
   }

@@ -232,11 +232,12 @@ expect_exit 1 "$DC" index --db "$TMP/ed3.sqlite" --manifest "$TMP/ed_manifest.cs
 grep -q "failed: .*e.bvh" "$TMP/err" && pass "the manifest's segments file is checked against its take (the take fails, the run goes on)" || fail "manifest segments: $(cat "$TMP/err") $(cat "$TMP/out")"
 # A version-1 library (before cut_source): read as it is, upgraded by the next index.
 cp "$ED" "$TMP/v1.sqlite"
-q "$TMP/v1.sqlite" "ALTER TABLE takes DROP COLUMN cut_source; ALTER TABLE takes DROP COLUMN segments_document; UPDATE meta SET value = '1' WHERE key = 'schema_version'" \
+q "$TMP/v1.sqlite" "ALTER TABLE takes DROP COLUMN cut_source; ALTER TABLE takes DROP COLUMN segments_document; ALTER TABLE takes DROP COLUMN phrase_offset; ALTER TABLE takes DROP COLUMN count_times; UPDATE meta SET value = '1' WHERE key = 'schema_version'" \
   && expect_exit 0 "$DC" library list --db "$TMP/v1.sqlite" && expect_exit 0 "$DC" index "$TMP/ed" --db "$TMP/v1.sqlite" --bpm 120 --start 1.5 -q \
   && [ "$(q "$TMP/v1.sqlite" "SELECT value FROM meta WHERE key='schema_version'")" = 2 ] \
   && [ "$(q "$TMP/v1.sqlite" "SELECT count(*) FROM takes WHERE cut_source = 'automatic'")" = 2 ] \
   && [ "$(q "$TMP/v1.sqlite" "PRAGMA integrity_check")" = ok ] \
+  && [ "$(q "$TMP/v1.sqlite" "SELECT count(*) FROM takes WHERE length(count_times) = 8 * num_counts")" = 2 ] \
   && pass "a version-1 library is read, then upgraded in place" || fail "v1 upgrade: $(cat "$TMP/err")"
 
 finish

@@ -45,6 +45,8 @@ struct compose_take {
   motion dance;
   count_grid grid;
   std::vector<segment_span> segments;  // units; those longer than a phrase are not used
+  std::vector<std::int64_t>
+      library_ids;  // per segment, its id in a unit library (compose --db); may be empty
 };
 
 struct compose_options {

@@ -65,6 +65,8 @@ struct take_record {
   std::string dancecut_version;
   std::string cut_source = k_cut_automatic;  // k_cut_automatic, k_cut_edited or k_cut_file
   std::string segments_document;             // the dancecut-segments JSON of a cut given by file, else empty
+  int phrase_offset = 0;                     // count_grid::phrase_offset
+  std::vector<double> count_times;  // every count's time, s (count_grid::times_s); empty in version-1 rows
 };
 
 // One row of `segments` with its row of `descriptors`.
