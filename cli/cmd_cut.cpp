@@ -27,6 +27,7 @@ struct cut_cli {
   clip_options clips;
   long long pad = 0;  // --pad, checked before use
   bool quiet = false;
+  std::string format = "bvh";  // --format
 };
 
 void run_cut(cut_cli& o) {
@@ -34,6 +35,12 @@ void run_cut(cut_cli& o) {
     die_usage("--pad is " + std::to_string(o.pad) + " frames; expected 0 to 100000 frames added on each side");
   }
   o.clips.pad_frames = static_cast<std::size_t>(o.pad);
+  if (o.format != "bvh" && o.format != "gltf" && o.format != "vmd") {
+    die_usage("--format is \"" + o.format + "\"; expected bvh, gltf or vmd");
+  }
+  o.clips.format = o.format == "gltf"  ? motion_format::gltf
+                   : o.format == "vmd" ? motion_format::vmd
+                                       : motion_format::bvh;
   (void)parse_method(o.methods.method_name);  // a bad name fails before the analysis
   const analysed_dance d = analyse_dance(o.path, o.analysis, o.tempo);
   const segmentation s = segment_dance(d, o.methods);
@@ -44,6 +51,7 @@ void run_cut(cut_cli& o) {
   info.path = o.path;
   info.tempo_source = tempo.source.description;
   info.generator = std::string("dancecut ") + version_string() + " cut";
+  info.model_name = "dancecut";
   // The same parameter block as `dancecut segment --format json`, so every threshold used is on record.
   info.parameters_json = segmentation_parameters_json(d.features, s);
   const std::vector<clip> written = unwrap(write_clips(o.output_dir, m, tempo.grid, s, o.clips, info));
@@ -62,7 +70,9 @@ void run_cut(cut_cli& o) {
 void register_cut(CLI::App& app) {
   auto o = std::make_shared<cut_cli>();
   auto* sub = app.add_subcommand("cut", "Write each segment as its own BVH clip, plus index.json");
-  sub->add_option("file", o->path, "BVH file")->required()->check(CLI::ExistingFile);
+  sub->add_option("file", o->path, "Motion file: BVH, FBX, glTF or Collada")
+      ->required()
+      ->check(CLI::ExistingFile);
   add_tempo_options(*sub, o->tempo);
   add_method_options(*sub, o->methods);
   add_analysis_options(*sub, o->analysis);
@@ -76,6 +86,10 @@ void register_cut(CLI::App& app) {
                 "Move each clip to the origin facing +Z (Y up) at its first frame, so clips can be chained");
   sub->add_flag("--include-reference-pose", o->clips.include_reference_pose,
                 "Keep the leading reference pose (T-pose) frame as frame 0 of every clip");
+  sub->add_option("--format", o->format,
+                  "Clip files: bvh, gltf (glTF 2.0 binary .glb, the source skeleton) or vmd (MMD motion, for "
+                  "a VMD input)")
+      ->default_val("bvh");
   sub->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
   sub->callback([o] { run_cut(*o); });
 }

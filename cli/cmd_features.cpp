@@ -4,9 +4,9 @@
 #include <optional>
 
 #include "common.h"
-#include "dancecut/bvh/reader.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/features/features_csv.h"
+#include "dancecut/io/motion_file.h"
 #include "tempo_options.h"
 
 namespace dancecut::cli {
@@ -22,7 +22,7 @@ struct features_cli {
 };
 
 void run_features(const features_cli& o) {
-  motion m = unwrap(read_bvh_file(o.path));
+  motion m = unwrap(read_motion(o.path, o.analysis.read));
   joint_mapping mapping_storage;
   const joint_mapping* mapping = load_mapping(o.analysis, mapping_storage);
   const body_roles roles = find_body_roles(m.skeleton, mapping);
@@ -39,7 +39,7 @@ void run_features(const features_cli& o) {
 void register_features(CLI::App& app) {
   auto o = std::make_shared<features_cli>();
   auto* sub = app.add_subcommand("features", "Write the per-frame signals the segmentation rules use, as CSV");
-  sub->add_option("file", o->path, "BVH file")->required();
+  sub->add_option("file", o->path, "Motion file: BVH, FBX, glTF or Collada")->required();
   sub->add_flag("--csv", o->csv, "Write CSV (the only format; accepted for clarity)");
   add_tempo_options(*sub, o->tempo);
   add_analysis_options(*sub, o->analysis);

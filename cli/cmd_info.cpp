@@ -2,13 +2,13 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "common.h"
-#include "dancecut/bvh/reader.h"
+#include "dancecut/io/motion_file.h"
 #include "dancecut/skeleton/body.h"
+#include "motion_input.h"
 
 namespace dancecut::cli {
 
@@ -19,15 +19,17 @@ struct info_options {
   bool json = false;
   std::string joints;
   unsigned threads = 0;
+  motion_read_options read;
 };
 
 const char* axis_name(axis a) { return a == axis::x ? "x" : a == axis::y ? "y" : "z"; }
 
 void run_info(const info_options& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  bvh_read_options ro;
+  motion_read_options ro = o.read;
   ro.threads = o.threads;
-  motion m = unwrap(read_bvh_file(o.path, ro));
+  motion_file_info file;
+  motion m = unwrap(read_motion(o.path, ro, &file));
   const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   joint_mapping mapping;
   if (!o.joints.empty()) mapping = unwrap(read_joint_mapping(o.joints));
@@ -42,7 +44,15 @@ void run_info(const info_options& o) {
     nlohmann::ordered_json j;
     j["format"] = "dancecut-info";
     j["version"] = 1;
-    j["input"] = {{"path", o.path}, {"read_s", read_s}};
+    j["input"] = {
+        {"path", o.path}, {"read_s", read_s}, {"format", std::string(motion_format_name(file.format))}};
+    nlohmann::ordered_json anims = nlohmann::ordered_json::array();
+    for (const animation_info& a : file.animations) {
+      anims.push_back(
+          {{"name", a.name}, {"duration_s", a.duration_s}, {"key_fps", a.key_fps}, {"channels", a.channels}});
+    }
+    j["animations"] = anims;
+    j["animation"] = file.animation;
     j["joints"] = s.num_joints();
     j["end_sites"] = end_sites;
     j["points"] = s.num_points();
@@ -88,6 +98,17 @@ void run_info(const info_options& o) {
   std::ostringstream out;
   out << std::fixed;
   out << o.path << "\n";
+  if (file.format != motion_format::bvh) {
+    out << "  format        " << motion_format_name(file.format) << ", " << file.animations.size()
+        << " animation" << (file.animations.size() == 1 ? "" : "s") << ", read " << file.animation
+        << " sampled at " << std::setprecision(3) << file.sample_fps << " fps\n";
+    for (std::size_t i = 0; i < file.animations.size(); ++i) {
+      const animation_info& a = file.animations[i];
+      out << "  animation " << i << (i == file.animation ? "*" : " ") << "  \"" << a.name << "\"  "
+          << std::setprecision(3) << a.duration_s << " s, keys at " << a.key_fps << " fps, " << a.channels
+          << " nodes\n";
+    }
+  }
   out << "  joints        " << s.num_joints() << " (+ " << end_sites << " End Sites = " << s.num_points() << " points)\n";
   out << "  channels      " << s.num_channels() << " per frame\n";
   out << "  frames        " << m.num_frames << " at " << std::setprecision(6) << m.frame_time_s << " s ("
@@ -115,7 +136,8 @@ void run_info(const info_options& o) {
 void register_info(CLI::App& app) {
   auto o = std::make_shared<info_options>();
   auto* sub = app.add_subcommand("info", "Show what a BVH file holds: joints, channels, frames, body size, roles");
-  sub->add_option("file", o->path, "BVH file")->required();
+  sub->add_option("file", o->path, "Motion file: BVH, FBX, glTF or Collada")->required();
+  add_motion_input_options(*sub, o->read);
   sub->add_flag("--json", o->json, "Write JSON (format dancecut-info, version 1; see docs/cli.md)");
   sub->add_option("--joints", o->joints, "JSON file mapping roles to joint names, for unknown skeletons");
   sub->add_option("--threads", o->threads, "Threads for parsing (0 = one per core on large files)")->default_val(0);

@@ -56,7 +56,7 @@ void register_plot(CLI::App& app) {
   auto o = std::make_shared<plot_cli>();
   auto* sub = app.add_subcommand(
       "plot", "Draw the features and the boundaries on the counts: one PNG, SVG or PDF figure");
-  sub->add_option("file", o->path, "BVH file")->required();
+  sub->add_option("file", o->path, "Motion file: BVH, FBX, glTF or Collada")->required();
   add_tempo_options(*sub, o->tempo);
   add_method_options(*sub, o->methods);
   add_analysis_options(*sub, o->analysis);

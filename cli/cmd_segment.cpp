@@ -55,7 +55,7 @@ void run_segment(const segment_cli& o) {
 void register_segment(CLI::App& app) {
   auto o = std::make_shared<segment_cli>();
   auto* sub = app.add_subcommand("segment", "Cut a dance into choreography units on the music's counts");
-  sub->add_option("file", o->path, "BVH file")->required();
+  sub->add_option("file", o->path, "Motion file: BVH, FBX, glTF or Collada")->required();
   add_tempo_options(*sub, o->tempo);
   add_method_options(*sub, o->methods);
   add_analysis_options(*sub, o->analysis);

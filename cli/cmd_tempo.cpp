@@ -6,9 +6,10 @@
 #include <string>
 
 #include "common.h"
-#include "dancecut/bvh/reader.h"
+#include "dancecut/io/motion_file.h"
 #include "dancecut/skeleton/body.h"
 #include "dancecut/tempo/rhythm.h"
+#include "motion_input.h"
 
 namespace dancecut::cli {
 namespace {
@@ -24,6 +25,7 @@ struct tempo_cli_options {
   double max_bpm = 200.0;
   double bpm = 0.0;
   bool no_shifts = false;
+  motion_read_options read;
 };
 
 void run_tempo(const tempo_cli_options& o) {
@@ -49,7 +51,7 @@ void run_tempo(const tempo_cli_options& o) {
   if (o.path.empty()) {
     e = unwrap(estimate_rhythm_from_audio(o.audio, ro));
   } else {
-    const motion m = unwrap(read_bvh_file(o.path));
+    const motion m = unwrap(read_motion(o.path, o.read));
     e = o.audio.empty() ? unwrap(estimate_rhythm(m, ro)) : unwrap(estimate_rhythm_combined(m, o.audio, ro));
   }
   write_output(o.output, [&](std::ostream& out) {
@@ -68,7 +70,8 @@ void register_tempo(CLI::App& app) {
   auto* sub = app.add_subcommand("tempo",
                                  "Estimate tempo (BPM), beats, the dance start, count 0 and the 8-count phrase phase\n"
                                  "from the motion, the song (--audio), or both");
-  sub->add_option("file", o->path, "BVH file (optional with --audio)");
+  sub->add_option("file", o->path, "Motion file: BVH, FBX, glTF or Collada (optional with --audio)");
+  add_motion_input_options(*sub, o->read);
   sub->add_option("--audio", o->audio, "Song (WAV, FLAC, OGG or MP3) to track beats in");
   sub->add_option("--audio-offset", o->audio_offset_s, "Song time (s) at capture time 0")->default_val(0.0);
   sub->add_option("--format", o->format, "Output format: text or json (format dancecut-tempo, docs/formats/tempo-json.md)")

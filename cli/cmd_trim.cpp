@@ -2,8 +2,9 @@
 #include <string>
 
 #include "common.h"
-#include "dancecut/bvh/reader.h"
 #include "dancecut/bvh/writer.h"
+#include "dancecut/io/motion_file.h"
+#include "motion_input.h"
 
 namespace dancecut::cli {
 
@@ -13,10 +14,11 @@ struct trim_options {
   long long from = 0;
   long long to = -1;
   std::string out;
+  motion_read_options read;
 };
 
 void run_trim(const trim_options& o) {
-  motion m = unwrap(read_bvh_file(o.path));
+  motion m = unwrap(read_motion(o.path, o.read));
   const long long n = static_cast<long long>(m.num_frames);
   const long long to = o.to < 0 ? n : o.to;
   if (o.from < 0 || o.from >= n || to <= o.from || to > n) {
@@ -31,7 +33,8 @@ void run_trim(const trim_options& o) {
 void register_trim(CLI::App& app) {
   auto o = std::make_shared<trim_options>();
   auto* sub = app.add_subcommand("trim", "Write frames A..B-1 of a BVH file as a new BVH file");
-  sub->add_option("file", o->path, "BVH file")->required();
+  sub->add_option("file", o->path, "Motion file: BVH, FBX, glTF or Collada")->required();
+  add_motion_input_options(*sub, o->read);
   sub->add_option("--from-frame", o->from, "First frame to keep (0-based)")->required();
   sub->add_option("--to-frame", o->to, "Frame after the last one to keep (exclusive; default: the end)");
   sub->add_option("-o,--output", o->out, "Output BVH file (written atomically)")->required();

@@ -58,5 +58,6 @@ void register_tempo(CLI::App& app);
 void register_view(CLI::App& app);
 void register_cut(CLI::App& app);
 void register_plot(CLI::App& app);
+void register_positions(CLI::App& app);
 
 }  // namespace dancecut::cli

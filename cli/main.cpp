@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   register_view(app);
   register_cut(app);
   register_plot(app);
+  register_positions(app);
 
   try {
     try {

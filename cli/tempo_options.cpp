@@ -4,8 +4,9 @@
 #include <sstream>
 
 #include "common.h"
-#include "dancecut/bvh/reader.h"
+#include "dancecut/io/motion_file.h"
 #include "dancecut/tempo/rhythm.h"
+#include "motion_input.h"
 
 namespace dancecut::cli {
 
@@ -126,6 +127,7 @@ resolved_tempo resolve_tempo(const tempo_options& o, const motion& m, const join
 void add_analysis_options(CLI::App& cmd, analysis_options& o) {
   feature_options& f = o.features;
   cmd.add_option("--joints", o.joints_path, "JSON file mapping roles to joint names, for unknown skeletons");
+  add_motion_input_options(cmd, o.read);
   cmd.add_option("--symmetry-threshold", f.symmetry_threshold_deg,
                  "Arms are symmetric when the elbow angles differ by less than this (degrees)")
       ->default_val(f.symmetry_threshold_deg);
@@ -175,7 +177,7 @@ const joint_mapping* load_mapping(const analysis_options& o, joint_mapping& stor
 
 analysed_dance analyse_dance(const std::string& path, const analysis_options& a, const tempo_options& t) {
   analysed_dance d;
-  d.m = unwrap(read_bvh_file(path));
+  d.m = unwrap(read_motion(path, a.read));
   joint_mapping storage;
   if (load_mapping(a, storage) != nullptr) d.mapping = std::move(storage);
   d.roles = find_body_roles(d.m.skeleton, d.mapping_or_null());

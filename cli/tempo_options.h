@@ -13,15 +13,15 @@
 // --start without --bpm, fixes that value and estimates the other.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
 
-#include <CLI/CLI.hpp>
-
 #include "dancecut/features/feature_set.h"
+#include "dancecut/io/motion_file.h"
 #include "dancecut/segment/count_grid.h"
-#include "dancecut/segment/segmentation.h"
 #include "dancecut/segment/report.h"
+#include "dancecut/segment/segmentation.h"
 #include "dancecut/skeleton/body.h"
 #include "dancecut/skeleton/motion.h"
 
@@ -59,6 +59,7 @@ resolved_tempo resolve_tempo(const tempo_options& o, const motion& m, const join
 struct analysis_options {
   feature_options features{};
   std::string joints_path;
+  motion_read_options read;  // --animation, --fps (motion_input.h)
 };
 void add_analysis_options(CLI::App& cmd, analysis_options& o);
 

@@ -2,6 +2,7 @@
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)         # MPL-2.0, header-only: rotations and vectors
 find_package(nlohmann_json 3.10 REQUIRED)           # MIT: JSON in and out
+find_package(assimp 5 REQUIRED CONFIG)              # BSD-3: FBX, glTF 2.0, Collada in; glTF clips out
 # (kissfft below)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(sndfile REQUIRED IMPORTED_TARGET sndfile)   # LGPL-2.1 (dynamic): WAV/FLAC/OGG/MP3

@@ -21,7 +21,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev   # tests, micro-benchmarks
   libcli11-dev nlohmann-json3-dev libeigen3-dev
   libsndfile1-dev libkissfft-dev libcairo2-dev
-  libassimp-dev                                # test-only: outside check that clips load elsewhere
+  libassimp-dev                                # FBX, glTF 2.0 and Collada in, glTF clips out (BSD-3)
+  assimp-testmodels                            # test-only: assimp's own FBX exports, an outside check of the reader
   clang libclang-rt-14-dev                     # libFuzzer harness
   chromium                                     # headless browser test of the viewer
   sox                                          # test audio rendering cross-check

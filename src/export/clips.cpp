@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <system_error>
-
 #include <nlohmann/json.hpp>
+#include <system_error>
 
 #include "dancecut/core/atomic_file.h"
 #include "dancecut/core/time.h"
+#include "dancecut/io/mmd.h"
+#include "dancecut/io/motion_export.h"
 
 namespace dancecut {
 namespace {
@@ -47,6 +48,12 @@ std::string clip_file_name(std::size_t number, std::size_t num_clips, std::size_
 result<std::vector<clip>> plan_clips(const motion& m, const count_grid& grid, const segmentation& segments,
                                      const clip_options& options) {
   if (m.num_frames == 0) return make_error(error_code::value, m.source + ": the motion has no frames to cut");
+  if (options.format != motion_format::bvh && options.format != motion_format::gltf &&
+      options.format != motion_format::vmd) {
+    return make_error(error_code::usage, "clips are written as bvh or gltf, not " +
+                                             std::string(motion_format_name(options.format)) +
+                                             " (docs/clips.md says why not FBX)");
+  }
   if (std::abs(grid.frame_time_s() - m.frame_time_s) > 1e-12 || grid.num_frames() != m.num_frames) {
     return make_error(error_code::value, m.source + ": the count grid is for " + std::to_string(grid.num_frames()) +
                                              " frames, the motion has " + std::to_string(m.num_frames));
@@ -75,6 +82,8 @@ result<std::vector<clip>> plan_clips(const motion& m, const count_grid& grid, co
     clip c;
     c.number = i + 1;
     c.file_name = clip_file_name(c.number, segments.segments.size(), sp.start_count, sp.end_count);
+    if (options.format == motion_format::gltf) c.file_name.replace(c.file_name.size() - 4, 4, ".glb");
+    if (options.format == motion_format::vmd) c.file_name.replace(c.file_name.size() - 4, 4, ".vmd");
     c.start_count = sp.start_count;
     c.end_count = sp.end_count;
     c.start_label = grid.label(sp.start_count);
@@ -222,7 +231,13 @@ result<std::vector<clip>> write_clips(const std::filesystem::path& dir, const mo
   for (clip& c : *planned) {
     auto cm = extract_clip(m, c, options);
     if (!cm) return cm.error();
-    if (auto s = write_bvh_file(dir / c.file_name, *cm, frame_range{0, cm->num_frames}); !s) return s.error();
+    const frame_range all{0, cm->num_frames};
+    const status s = options.format == motion_format::gltf
+                         ? write_motion_assimp(dir / c.file_name, *cm, all, motion_format::gltf)
+                     : options.format == motion_format::vmd
+                         ? write_vmd_clip(dir / c.file_name, *cm, all, info.model_name)
+                         : write_bvh_file(dir / c.file_name, *cm, all);
+    if (!s) return s.error();
   }
   if (auto s = write_file_atomically(dir / "index.json", clips_index_json(m, grid, segments, *planned, options, info)); !s) {
     return s.error();

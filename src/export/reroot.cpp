@@ -1,12 +1,12 @@
 #include "dancecut/export/reroot.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
-
+#include "dancecut/skeleton/euler.h"
 #include "dancecut/skeleton/forward_kinematics.h"
 
 namespace dancecut {
@@ -24,52 +24,6 @@ Eigen::Vector3d unit(int a) {
 
 Eigen::Vector3d to_eigen(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 std::array<double, 3> to_array(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
-// The nearest value to `ref` of `angle` + k * 360 (degrees).
-double unwrap_near(double angle_deg, double ref_deg) {
-  return angle_deg + 360.0 * std::round((ref_deg - angle_deg) / 360.0);
-}
-
-// Solves R = R_i(a) R_j(b) R_k(c) for distinct axes (i, j, k) (Tait-Bryan angles), radians, with
-// the two solutions (a, b, c) and (a + pi, pi - b, c + pi); returns the one nearest `ref` (degrees,
-// each angle unwrapped to within 180 degrees of its reference). In gimbal lock (cos b ~ 0) the
-// third angle is kept at its reference and the first solved from the rest.
-std::array<double, 3> solve_tait_bryan(const Eigen::Matrix3d& r, int i, int j, int k, const std::array<double, 3>& ref) {
-  // s = +1 for a cyclic order (XYZ, YZX, ZXY), -1 otherwise.
-  const double s = ((j - i + 3) % 3 == 1) ? 1.0 : -1.0;
-  const double sin_b = std::clamp(s * r(i, k), -1.0, 1.0);
-  const double b = std::asin(sin_b);
-  double a = 0.0, c = 0.0;
-  if (std::abs(std::cos(b)) > 1e-7) {
-    a = std::atan2(-s * r(j, k), r(k, k));
-    c = std::atan2(-s * r(i, j), r(i, i));
-  } else {
-    c = ref[2] * k_deg;
-    const Eigen::Matrix3d rest = r * Eigen::AngleAxisd(-c, unit(k)).toRotationMatrix() *
-                                 Eigen::AngleAxisd(-b, unit(j)).toRotationMatrix();
-    a = std::atan2(s * rest(k, j), rest(j, j));
-  }
-  const std::array<std::array<double, 3>, 2> candidates = {{
-      {a / k_deg, b / k_deg, c / k_deg},
-      {(a + std::numbers::pi) / k_deg, (std::numbers::pi - b) / k_deg, (c + std::numbers::pi) / k_deg},
-  }};
-  std::array<double, 3> best{};
-  double best_cost = INFINITY;
-  for (const auto& cand : candidates) {
-    std::array<double, 3> u{};
-    double cost = 0.0;
-    for (int q = 0; q < 3; ++q) {
-      u[static_cast<std::size_t>(q)] = unwrap_near(cand[static_cast<std::size_t>(q)], ref[static_cast<std::size_t>(q)]);
-      const double d = u[static_cast<std::size_t>(q)] - ref[static_cast<std::size_t>(q)];
-      cost += d * d;
-    }
-    if (cost < best_cost) {
-      best_cost = cost;
-      best = u;
-    }
-  }
-  return best;
-}
 
 // How one root's channels are rewritten.
 struct root_plan {
@@ -223,7 +177,7 @@ status apply_reroot(motion& m, const reroot_transform& t, std::size_t begin, std
         }
         const std::array<double, 3> ref = f == begin ? angles : prev;
         const std::array<double, 3> out =
-            solve_tait_bryan(q * r, rp.rotation_axes[0], rp.rotation_axes[1], rp.rotation_axes[2], ref);
+            solve_tait_bryan_deg(q * r, rp.rotation_axes[0], rp.rotation_axes[1], rp.rotation_axes[2], ref);
         for (std::size_t k = 0; k < 3; ++k) v[static_cast<std::size_t>(rp.rotation_channels[k])] = out[k];
         prev = out;
       }

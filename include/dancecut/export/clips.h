@@ -18,6 +18,7 @@
 #include "dancecut/bvh/writer.h"
 #include "dancecut/core/error.h"
 #include "dancecut/export/reroot.h"
+#include "dancecut/io/motion_file.h"
 #include "dancecut/segment/count_grid.h"
 #include "dancecut/segment/segmentation.h"
 #include "dancecut/skeleton/body.h"
@@ -36,6 +37,10 @@ struct clip_options {
   bool include_reference_pose = false;
   // Optional --joints mapping for the body roles (used by reroot to find the hips).
   const joint_mapping* joints = nullptr;
+  // File format of the clips: motion_format::bvh (".bvh"), motion_format::gltf (glTF 2.0 binary,
+  // ".glb", io/motion_export.h) or motion_format::vmd (".vmd", a motion on an MMD skeleton,
+  // io/mmd.h). FBX and Collada are refused (error_code::usage).
+  motion_format format = motion_format::bvh;
 };
 
 // One clip: where it comes from and what it holds.
@@ -77,6 +82,7 @@ struct clip_source_info {
   std::string path;            // the BVH file, as given
   std::string tempo_source;    // "given", "estimated from motion", ...
   std::string generator;       // "dancecut 0.1.0 cut"
+  std::string model_name;      // VMD clips: the model name they record (at most 20 Shift-JIS bytes)
   // The analysis parameters (feature thresholds and segmentation options, as the "parameters"
   // object of docs/formats/segments-json.md), JSON text written as index.json's "parameters";
   // omitted when empty. Not valid JSON: omitted too.
