@@ -45,7 +45,7 @@ void run_features(const features_cli& o) {
 void register_features(CLI::App& app) {
   auto o = std::make_shared<features_cli>();
   auto* sub = app.add_subcommand("features", "Write the per-frame signals the segmentation rules use, as CSV");
-  sub->add_option("file", o->path, "BVH file")->required();
+  sub->add_option("file", o->path, "Motion file: BVH, FBX, glTF, Collada, or VMD with --model")->required();
   sub->add_flag("--csv", o->csv, "Write CSV (the only format; accepted for clarity)");
   add_tempo_options(*sub, o->tempo);
   add_analysis_options(*sub, o->analysis);

@@ -73,7 +73,8 @@ void register_tempo(CLI::App& app) {
   auto* sub = app.add_subcommand("tempo",
                                  "Estimate tempo (BPM), beats, the dance start, count 0 and the 8-count phrase phase\n"
                                  "from the motion, the song (--audio), or both");
-  sub->add_option("file", o->path, "BVH file (optional with --audio)");
+  sub->add_option("file", o->path,
+                  "Motion file: BVH, FBX, glTF, Collada, or VMD with --model (optional with --audio)");
   sub->add_option("--audio", o->audio, "Song (WAV, FLAC, OGG or MP3) to track beats in");
   add_number(*sub, "--audio-offset", o->audio_offset_s, {-3600.0, 3600.0, "s"}, "Song time (s) at capture time 0");
   sub->add_option("--format", o->format, "Output format: text or json (format dancecut-tempo, docs/formats/tempo-json.md)")

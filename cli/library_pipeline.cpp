@@ -30,10 +30,14 @@ struct analysis {
 // The steps of cli::analyse_dance, from bytes in memory (the bytes hashed are the bytes analysed).
 analysis analyse(const std::string& path, const std::string& bytes, const take_options& o) {
   analysis a;
-  bvh_read_options ro;
-  ro.threads = o.reader_threads;
-  a.m = unwrap(parse_bvh(bytes, path, ro));
-  apply_fps_override(a.m);
+  if (motion_format_of(path) == motion_format::bvh) {
+    bvh_read_options ro;
+    ro.threads = o.reader_threads;
+    a.m = unwrap(parse_bvh(bytes, path, ro));
+    apply_fps_override(a.m);
+  } else {
+    a.m = read_motion_file(path, o.reader_threads).m;  // FBX, glTF, Collada, VMD: read by their readers
+  }
   joint_mapping storage;
   if (load_mapping(o.analysis, storage) != nullptr) a.mapping = std::move(storage);
   const joint_mapping* mp = a.mapping ? &*a.mapping : nullptr;
