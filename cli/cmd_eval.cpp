@@ -20,6 +20,7 @@
 #include "dancecut/eval/evaluate.h"
 #include "dancecut/eval/kind_recall.h"
 #include "dancecut/eval/truth.h"
+#include "dancecut/io/annotations.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
 #include "dancecut/segment/segmentation.h"
@@ -67,6 +68,7 @@ bool looks_like_bvh(const std::string& path) {
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ends_with(lower, ".bvh")) return true;
   if (ends_with(lower, ".json")) return false;
+  if (motion_format_of(path) != motion_format::bvh) return true;  // FBX, glTF, Collada, VMD
   // Only the first word is needed, but a folder or a missing file must fail here with its message.
   const std::string text = unwrap(read_input_file(path, "a BVH file or a prediction JSON file"));
   std::istringstream in(text);
@@ -315,7 +317,7 @@ void run_eval(const eval_cli& o) {
   }
   if (inputs.empty()) die_usage("nothing to score; give PRED.json files, or one FILE.bvh with --method");
   std::vector<truth_file> truth_files;
-  for (const std::string& p : truth_paths) truth_files.push_back(unwrap(read_truth_file(p)));
+  for (const std::string& p : truth_paths) truth_files.push_back(unwrap(read_truth_any_form(p)));
   const bool merged = truth_files.size() > 1;
   // Several annotators' files are merged on each prediction's grid (their times need its counts).
   const auto truth_on = [&](const grid_info& g) {

@@ -1,12 +1,12 @@
 #include "dancecut/segment/count_grid.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
+#include "dancecut/core/format.h"
 #include "dancecut/core/input_file.h"
 #include "dancecut/core/time.h"
-#include "dancecut/core/format.h"
+#include "dancecut/io/annotations.h"
 
 namespace dancecut {
 
@@ -171,58 +171,27 @@ std::int64_t count_grid::snap_frame(std::int64_t f, double tolerance_beats) cons
 }
 
 result<std::vector<double>> parse_beat_list(std::string_view text, std::string_view source) {
-  std::vector<double> out;
-  std::size_t pos = 0;
-  int line_no = 0;
-  while (pos <= text.size()) {
-    std::size_t eol = text.find('\n', pos);
-    if (eol == std::string_view::npos) eol = text.size();
-    std::string_view line = text.substr(pos, eol - pos);
-    pos = eol + 1;
-    ++line_no;
-    if (line_no == 1 && line.size() >= 3 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
-    while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);
-    if (line.empty() || line.front() == '#') {
-      if (eol == text.size()) break;
-      continue;
-    }
-    // The first field (Audacity: start time; a plain list: the only field).
-    std::size_t end = line.find_first_of(" \t,");
-    std::string_view field = line.substr(0, end);
-    if (!field.empty() && field.front() == '+') field.remove_prefix(1);
-    double v = 0.0;
-    const auto [ptr, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
-    if (ec != std::errc() || ptr != field.data() + field.size() || !std::isfinite(v)) {
-      error e = make_error(error_code::syntax, "expected a beat time in seconds (or an Audacity label line "
-                                               "\"start<TAB>end<TAB>label\"), found \"" +
-                                                   std::string(line.substr(0, 60)) + "\"");
+  // The one reader of time files (io/annotations.h): one number a line, CSV with a header, or an
+  // Audacity label track.
+  auto list = parse_time_list(text, source);
+  if (!list) return std::move(list).take_error();
+  const std::vector<double>& t = list->times_s;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (!(t[i] > t[i - 1])) {
+      error e = make_error(error_code::value, "beat times must increase: " + format_number(t[i]) +
+                                                  " s is not after the previous beat " +
+                                                  format_number(t[i - 1]) + " s");
       e.file = std::string(source);
-      e.line = line_no;
-      e.column = 1;
+      e.line = list->lines[i];
       return e;
     }
-    if (!out.empty() && !(v > out.back())) {
-      error e = make_error(error_code::value, "beat times must increase: " + format_number(v) +
-                                                  " s is not after the previous beat " + format_number(out.back()) +
-                                                  " s");
-      e.file = std::string(source);
-      e.line = line_no;
-      return e;
-    }
-    out.push_back(v);
-    if (eol == text.size()) break;
   }
-  if (out.empty()) {
-    error e = make_error(error_code::value, "the beat list holds no beat times; expected one time in seconds per line");
-    e.file = std::string(source);
-    return e;
-  }
-  return out;
+  return std::move(list->times_s);
 }
 
 result<std::vector<double>> read_beat_file(const std::filesystem::path& path) {
-  auto text = read_input_file(path, "a beat list (one time in seconds a line, or an Audacity label track)");
+  auto text = read_input_file(
+      path, "a beat list (one time in seconds a line, a CSV with a time column, or an Audacity label track)");
   if (!text) return std::move(text).take_error();
   return parse_beat_list(*text, path.string());
 }

@@ -7,17 +7,18 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
-#include <thread>
 #include <optional>
+#include <thread>
 
+#include "dancecut/analysis/analysed_motion.h"
 #include "dancecut/audio/audio_file.h"
+#include "dancecut/audio/onset_strength.h"
 #include "dancecut/core/format.h"
 #include "dancecut/core/time.h"
 #include "dancecut/features/signal.h"
-#include "dancecut/audio/onset_strength.h"
 #include "dancecut/tempo/beat_tracker.h"
-#include "dancecut/analysis/analysed_motion.h"
 #include "dancecut/tempo/motion_novelty.h"
+#include "dancecut/tempo/onset_envelope.h"
 #include "dancecut/tempo/tempo_search.h"
 
 namespace dancecut {
@@ -1207,6 +1208,18 @@ result<rhythm_estimate> estimate_rhythm_combined(const analysed_motion& am, cons
     apply_phrase(e, pm, src);
   }
   return e;
+}
+
+}  // namespace dancecut
+
+namespace dancecut {
+
+result<novelty_envelope> motion_onset_envelope(const analysed_motion& am, const rhythm_options& o) {
+  if (auto s = o.validate(); !s) return s.error();
+  if (!am.signals) return no_signals(am).error();
+  result<motion_analysis> ma = analyse_motion_rhythm(am, o);
+  if (!ma) return std::move(ma).take_error();
+  return std::move(ma->envelope);
 }
 
 }  // namespace dancecut

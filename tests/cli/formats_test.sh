@@ -38,6 +38,9 @@ first=$(ls "$TMP/clips"/seg*.glb | head -1)
 expect_exit 0 "$DC" features "$first" -o "$TMP/f.csv" && [ "$(wc -l < "$TMP/f.csv")" -gt 10 ] && pass "features reads a .glb" || fail "features on glb"
 expect_exit 0 "$DC" trim "$first" --from-frame 0 --to-frame 10 -o "$TMP/t.bvh" && expect_exit 0 "$DC" info "$TMP/t.bvh" \
   && grep -q "frames        10 at" "$TMP/out" && pass "trim converts a .glb to BVH" || fail "trim glb: $(head -c 300 "$TMP/out")"
+printf '4\n' > "$TMP/truth.txt"
+expect_exit 0 "$DC" eval "$first" --truth "$TMP/truth.txt" --bpm 120 --start 0 --method tempo --format json -o "$TMP/ev.json" \
+  && pass "eval takes a .glb as the take (not as a truth file)" || fail "eval glb: $(head -c 300 "$TMP/err")"
 expect_exit 0 "$DC" info "$first" --fps 80 && grep -q "sampled at 80" "$TMP/out" && pass "--fps resamples" || fail "--fps: $(head -c 300 "$TMP/out")"
 expect_exit 2 "$DC" info "$first" --animation walk && grep -q "is not in the file" "$TMP/err" && grep -q "$first" "$TMP/err" \
   && pass "unknown --animation: exit 2, names the file" || fail "--animation walk"
