@@ -63,6 +63,18 @@ expect_exit 2 "$DC" cut "$TMP/long.bvh" --bpm 120 --start 2 --format vmd -o "$TM
 printf 'glTF\x02\x00\x00\x00garbage' > "$TMP/broken.glb"
 expect_exit 2 "$DC" info "$TMP/broken.glb" && grep -q "assimp cannot read it" "$TMP/err" && pass "a broken .glb: exit 2" || fail "broken glb: $(head -c 300 "$TMP/err")"
 
+# MMD through the app-wide --model: the fixture made by our own writers (tests/unit/data/mmd).
+MMD="$SRC/tests/unit/data/mmd"
+expect_exit 0 "$DC" info --json "$MMD/dance.vmd" --model "$MMD/model.pmx" && python3 - "$TMP/out" <<'PY' && pass "info reads a VMD on its PMX (--model after the command)" || fail "VMD info: $(head -c 300 "$TMP/err")"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j['input']['format'] == 'vmd' and j['frames'] == 31 and j['fps'] == 30 and j['points'] == 13, (j['frames'], j['fps'], j['points'])
+PY
+expect_exit 0 "$DC" --model "$MMD/model.pmx" positions "$MMD/dance.vmd" -o "$TMP/vmd.csv" && [ "$(wc -l < "$TMP/vmd.csv")" -eq 32 ] \
+  && pass "positions of a VMD (--model before the command): 31 frames" || fail "VMD positions: $(head -c 300 "$TMP/err")"
+expect_exit 2 "$DC" info "$MMD/dance.vmd" && grep -q "give the PMX model" "$TMP/err" && pass "a VMD without --model: exit 2, says what to give" || fail "VMD without model"
+expect_exit 2 "$DC" info "$MMD/dance.vmd" --model "$MMD/model.pmx" --fps 60 && grep -q "30 fps" "$TMP/err" && pass "--fps on a VMD: exit 2" || fail "VMD --fps"
+
 MODEL=/usr/share/assimp/models/FBX/animation_with_skeleton.fbx
 if [ -e "$MODEL" ]; then
   expect_exit 0 "$DC" info --json "$MODEL" && python3 - "$TMP/out" <<'PY' && pass "assimp's animated FBX test model (a Blender export) reads" || fail "FBX model: $(head -c 300 "$TMP/err")"

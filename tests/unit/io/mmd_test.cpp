@@ -22,82 +22,15 @@
 #include "dancecut/io/motion_file.h"
 #include "dancecut/skeleton/forward_kinematics.h"
 #include "io_test_support.h"
+#include "mmd_fixture.h"
 
 namespace dancecut {
 namespace {
 
 namespace fs = std::filesystem;
-
-// センター at the origin, a spine up, a left arm out along +X, a left leg down; tips as leaves.
-std::vector<pmx_bone> model() {
-  auto bone = [](std::string n, int parent, double x, double y, double z) {
-    pmx_bone b;
-    b.name = std::move(n);
-    b.parent = parent;
-    b.position = {x, y, z};
-    return b;
-  };
-  std::vector<pmx_bone> b = {
-      bone("センター", -1, 0, 8, 0),   bone("上半身", 0, 0, 10, 0.2),  bone("首", 1, 0, 15, 0.3),
-      bone("頭", 2, 0, 16, 0.2),       bone("左腕", 1, 1.5, 14, 0.5),  bone("左ひじ", 4, 4, 12.5, 0.6),
-      bone("左手首", 5, 6.5, 11, 0.4), bone("下半身", 0, 0, 9.5, 0),   bone("左足", 7, 1, 9, 0),
-      bone("左ひざ", 8, 1.1, 5, -0.3), bone("左足首", 9, 1.2, 1, 0.2), bone("左つま先", 10, 1.2, 0, -1.5),
-  };
-  b[1].english_name = "upper body";
-  // An IK bone, kept and keyed but not evaluated (documented).
-  pmx_bone ik = bone("左足ＩＫ", 0, 1.2, 1, 0.2);
-  ik.flags = 0x0020;
-  ik.ik_target = 10;
-  ik.ik_links = {9, 8};
-  b.push_back(ik);
-  return b;
-}
-
-vmd_key key(const std::string& bone, std::uint32_t frame, Eigen::Vector3f t, Eigen::Quaternionf q,
-            const std::array<std::uint8_t, 64>& curve = vmd_linear_interpolation()) {
-  vmd_key k;
-  k.bone = bone;
-  k.frame = frame;
-  k.translation = {t.x(), t.y(), t.z()};
-  q.normalize();
-  k.rotation = {q.x(), q.y(), q.z(), q.w()};
-  k.interpolation = curve;
-  return k;
-}
-
-Eigen::Quaternionf turn(float deg, Eigen::Vector3f axis) {
-  return Eigen::Quaternionf(Eigen::AngleAxisf(deg * static_cast<float>(M_PI / 180.0), axis.normalized()));
-}
-
-// A curve with the given control points on every axis.
-std::array<std::uint8_t, 64> curve(std::uint8_t x1, std::uint8_t y1, std::uint8_t x2, std::uint8_t y2) {
-  std::array<std::uint8_t, 64> b{};
-  for (std::size_t a = 0; a < 4; ++a) {
-    b[a] = x1;
-    b[a + 4] = y1;
-    b[a + 8] = x2;
-    b[a + 12] = y2;
-  }
-  return b;
-}
-
-vmd_motion dance() {
-  vmd_motion v;
-  v.model_name = "テストモデル";
-  v.keys = {
-      key("センター", 0, {0, 0, 0}, Eigen::Quaternionf::Identity()),
-      key("センター", 30, {1, -0.5f, 2}, turn(40, {0, 1, 0}), curve(127, 0, 127, 30)),
-      key("上半身", 0, {0, 0, 0}, turn(10, {1, 0, 0})),
-      key("上半身", 20, {0, 0, 0}, turn(-25, {1, 0.3f, 0})),
-      key("左腕", 10, {0, 0, 0}, turn(-30, {0, 0, 1})),
-      key("左ひじ", 0, {0, 0, 0}, Eigen::Quaternionf::Identity()),
-      key("左ひじ", 30, {0, 0, 0}, turn(90, {0, 1, 0.2f}), curve(64, 0, 64, 127)),
-      key("左ひざ", 15, {0, 0, 0}, turn(45, {1, 0, 0})),
-      key("左足ＩＫ", 30, {0, 2, 1}, Eigen::Quaternionf::Identity()),
-      key("NotInModel", 5, {0, 0, 0}, Eigen::Quaternionf::Identity()),
-  };
-  return v;
-}
+using testing::dance;
+using testing::key;
+using testing::model;
 
 // MMD's rule, in MMD's space, at `frame`: keys held before the first / after the last, and between
 // two keys each axis follows the later key's curve. Bezier solved by fine sampling (independent of
@@ -313,6 +246,27 @@ TEST(mmd, mmd_parser_reads_our_pmx_vmd_and_vmd_clips_as_written) {
   // The clip: 11 frames of every joint, numbered from 0.
   EXPECT_EQ(clip_keys->keys.size(), 11 * m->skeleton.num_joints());
   EXPECT_EQ(clip_keys->keys.back().frame, 10u);
+}
+
+// tests/unit/data/mmd/ (the CLI tests' MMD input) is what our writers write for the fixture.
+// DANCECUT_WRITE_MMD_FIXTURE=1 rewrites it.
+TEST(mmd, committed_fixture_is_what_our_writers_write) {
+  const fs::path data = fs::path(DANCECUT_TEST_DATA_DIR) / "mmd";
+  files f;
+  if (std::getenv("DANCECUT_WRITE_MMD_FIXTURE") != nullptr) {
+    fs::create_directories(data);
+    fs::copy_file(f.pmx, data / "model.pmx", fs::copy_options::overwrite_existing);
+    fs::copy_file(f.vmd, data / "dance.vmd", fs::copy_options::overwrite_existing);
+  }
+  const auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  EXPECT_EQ(bytes(data / "model.pmx"), bytes(f.pmx))
+      << "rerun with DANCECUT_WRITE_MMD_FIXTURE=1 to rewrite it";
+  EXPECT_EQ(bytes(data / "dance.vmd"), bytes(f.vmd))
+      << "rerun with DANCECUT_WRITE_MMD_FIXTURE=1 to rewrite it";
+  EXPECT_GT(bytes(data / "dance.vmd").size(), 100u);
 }
 
 TEST(mmd, broken_files_are_refused_with_the_reason) {
