@@ -1,17 +1,20 @@
-// format_read_bench FILE.bvh [benchmark flags]: the time to read one take in each motion format.
+// format_read_bench FILE.bvh [OTHER_MOTION_FILE...] [benchmark flags]: the time to read one take
+// in each motion format, through read_motion (io/motion_file.h).
 //
-//   BM_ReadMotion/bvh      read_motion on the BVH (the file from disk, page cache warm)
-//   BM_ReadMotion/gltf     the same take written as glTF 2.0 binary by write_motion_assimp, read back
-//   BM_ReadMotion/fbx      ... as binary FBX
-//   BM_ReadMotion/collada  ... as Collada
+//   BM_ReadMotion/bvh      the BVH (from disk, page cache warm)
+//   BM_ReadMotion/gltf     the same take written as glTF 2.0 binary by write_motion_assimp
+//   BM_ReadMotion/<file>   each other file given (an FBX or Collada export from another tool:
+//                          assimp 5.2.5 does not read back its own FBX and Collada exports of a
+//                          take, docs/formats/motion-files.md, so none is made here)
 // Every read includes the file's I/O and, for the assimp formats, assimp's import and our sampling
-// onto the flat skeleton (io/motion_file.h). Counters: frames/s and file MB.
+// onto the flat skeleton. Counters: frames/s and the file's MB.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "dancecut/io/motion_export.h"
 #include "dancecut/io/motion_file.h"
@@ -19,22 +22,20 @@
 namespace {
 
 namespace fs = std::filesystem;
-fs::path g_dir;
-fs::path g_files[4];  // bvh, gltf, fbx, collada
-std::size_t g_frames = 0;
 
-void BM_ReadMotion(benchmark::State& state) {
-  const fs::path& p = g_files[state.range(0)];
+void read_file(benchmark::State& state, const fs::path& p) {
+  std::size_t frames = 0;
   for (auto _ : state) {
     auto m = dancecut::read_motion(p);
     if (!m) {
       state.SkipWithError(m.error().describe().c_str());
       break;
     }
-    benchmark::DoNotOptimize(m->channels.data());
+    frames = m->num_frames;
+    benchmark::DoNotOptimize(m->values.data());
   }
   state.counters["frames/s"] =
-      benchmark::Counter(static_cast<double>(g_frames), benchmark::Counter::kIsIterationInvariantRate);
+      benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["MB"] = static_cast<double>(fs::file_size(p)) / 1e6;
 }
 
@@ -42,37 +43,34 @@ void BM_ReadMotion(benchmark::State& state) {
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: format_read_bench FILE.bvh [benchmark flags]\n");
+  std::vector<fs::path> files;
+  for (int i = 1; i < argc; ++i) files.emplace_back(argv[i]);
+  if (files.empty()) {
+    std::fprintf(stderr, "usage: format_read_bench FILE.bvh [OTHER_MOTION_FILE...] [benchmark flags]\n");
     return 2;
   }
-  auto m = dancecut::read_motion(argv[1]);
+  auto m = dancecut::read_motion(files[0]);
   if (!m) {
     std::fprintf(stderr, "%s\n", m.error().describe().c_str());
     return 2;
   }
-  g_frames = m->num_frames;
-  g_dir = fs::temp_directory_path() / ("dancecut_format_bench_" + std::to_string(::getpid()));
-  fs::create_directories(g_dir);
-  g_files[0] = argv[1];
-  const dancecut::motion_format formats[] = {dancecut::motion_format::gltf, dancecut::motion_format::fbx,
-                                             dancecut::motion_format::collada};
-  const char* ext[] = {".glb", ".fbx", ".dae"};
-  for (int i = 0; i < 3; ++i) {
-    g_files[i + 1] = g_dir / (std::string("take") + ext[i]);
-    if (auto s = dancecut::write_motion_assimp(g_files[i + 1], *m, {0, m->num_frames}, formats[i]); !s) {
-      std::fprintf(stderr, "%s\n", s.error().describe().c_str());
-      return 1;
-    }
+  const fs::path dir = fs::temp_directory_path() / ("dancecut_format_bench_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path glb = dir / "take.glb";
+  if (auto s = dancecut::write_motion_assimp(glb, *m, {0, m->num_frames}, dancecut::motion_format::gltf);
+      !s) {
+    std::fprintf(stderr, "%s\n", s.error().describe().c_str());
+    return 1;
   }
-  const char* names[] = {"bvh", "gltf", "fbx", "collada"};
-  for (int i = 0; i < 4; ++i) {
-    benchmark::RegisterBenchmark((std::string("BM_ReadMotion/") + names[i]).c_str(), BM_ReadMotion)
-        ->Arg(i)
+  benchmark::RegisterBenchmark("BM_ReadMotion/bvh", read_file, files[0])->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_ReadMotion/gltf", read_file, glb)->Unit(benchmark::kMillisecond);
+  for (std::size_t i = 1; i < files.size(); ++i) {
+    benchmark::RegisterBenchmark(("BM_ReadMotion/" + files[i].filename().string()).c_str(), read_file,
+                                 files[i])
         ->Unit(benchmark::kMillisecond);
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  fs::remove_all(g_dir);
+  fs::remove_all(dir);
   return 0;
 }
