@@ -172,9 +172,8 @@ result<time_list> parse_time_list(std::string_view text, std::string_view source
   time_list out;
   const auto lines = data_lines(text);
   if (lines.empty()) {
-    error e = make_error(error_code::value, "holds no times; expected " + std::string(k_forms));
-    e.file = std::string(source);
-    return e;
+    return with_file(make_error(error_code::value, "holds no times; expected " + std::string(k_forms)),
+                     std::string(source));
   }
   std::size_t time_column = 0, label_column = std::string::npos;
   std::vector<std::string> names;
@@ -232,10 +231,9 @@ result<time_list> parse_time_list(std::string_view text, std::string_view source
     out.lines.push_back(n);
   }
   if (out.times_s.empty()) {
-    error e = make_error(error_code::value, "the " + std::string(time_list_form_name(out.form)) +
-                                                " holds no times; expected " + std::string(k_forms));
-    e.file = std::string(source);
-    return e;
+    return with_file(make_error(error_code::value, "the " + std::string(time_list_form_name(out.form)) +
+                                                       " holds no times; expected " + std::string(k_forms)),
+                     std::string(source));
   }
   return out;
 }
