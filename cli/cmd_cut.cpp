@@ -29,10 +29,17 @@ struct cut_cli {
   std::string segments_path;
   std::int64_t pad = 0;  // --pad
   bool quiet = false;
+  std::string format = "bvh";  // --format
 };
 
 void run_cut(cut_cli& o) {
   o.clips.pad_frames = static_cast<std::size_t>(o.pad);
+  if (o.format != "bvh" && o.format != "gltf" && o.format != "vmd") {
+    die_usage("--format is \"" + o.format + "\"; expected bvh, gltf or vmd");
+  }
+  o.clips.format = o.format == "gltf"  ? motion_format::gltf
+                   : o.format == "vmd" ? motion_format::vmd
+                                       : motion_format::bvh;
   (void)parse_method(o.methods.method_name);  // a bad name fails before the analysis
   const segmented_dance given = analyse_and_segment(o.path, o.analysis, o.tempo, o.methods, o.segments_path);
   const analysed_dance& d = given.dance;
@@ -64,7 +71,9 @@ void run_cut(cut_cli& o) {
 void register_cut(CLI::App& app) {
   auto o = std::make_shared<cut_cli>();
   auto* sub = app.add_subcommand("cut", "Write each segment as its own BVH clip, plus index.json");
-  sub->add_option("file", o->path, "BVH file")->required()->check(CLI::ExistingFile);
+  sub->add_option("file", o->path, "Motion file: BVH, FBX, glTF, Collada, or VMD with --model")
+      ->required()
+      ->check(CLI::ExistingFile);
   add_tempo_options(*sub, o->tempo);
   add_method_options(*sub, o->methods);
   add_analysis_options(*sub, o->analysis);
@@ -78,6 +87,10 @@ void register_cut(CLI::App& app) {
                 "Move each clip to the origin facing +Z (Y up) at its first frame, so clips can be chained");
   sub->add_flag("--include-reference-pose", o->clips.include_reference_pose,
                 "Keep the leading reference pose (T-pose) frame as frame 0 of every clip");
+  sub->add_option("--format", o->format,
+                  "Clip files: bvh, gltf (glTF 2.0 binary .glb, the source skeleton) or vmd (MMD motion, for "
+                  "a VMD input)")
+      ->default_val("bvh");
   sub->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
   sub->callback([o] { run_cut(*o); });
 }

@@ -5,10 +5,9 @@
 #include <memory>
 
 #include "common.h"
-#include "options.h"
-#include "dancecut/bvh/reader.h"
-#include "dancecut/segment/count_grid.h"
 #include "dancecut/quality/dance_quality.h"
+#include "dancecut/segment/count_grid.h"
+#include "options.h"
 #include "tempo_options.h"
 
 namespace dancecut::cli {
@@ -27,7 +26,7 @@ struct score_cli {
 void run_score(const score_cli& o) {
   if (o.format != "text" && o.format != "json") die_usage("unknown --format \"" + o.format + "\"; expected text or json");
   check(o.quality.validate());
-  const motion m = unwrap(read_bvh_file(o.path));
+  const motion m = read_motion(o.path);
   const resolved_tempo tempo = resolve_tempo(o.tempo, m);
   std::vector<double> joins;
   if (!o.joins_path.empty()) joins = unwrap(read_beat_file(o.joins_path));
@@ -52,7 +51,7 @@ void run_score(const score_cli& o) {
 void register_score(CLI::App& app) {
   auto o = std::make_shared<score_cli>();
   auto* sub = app.add_subcommand("score", "Score a dance: beat alignment, foot contact, toe slide, seams at joins");
-  sub->add_option("file", o->path, "BVH file")->required();
+  sub->add_option("file", o->path, "Motion file: BVH, FBX, glTF, Collada, or VMD with --model")->required();
   add_tempo_options(*sub, o->tempo);
   sub->add_option("--joins", o->joins_path, "Join times (one time in seconds per line, e.g. from compose's plan)");
   // A sigma or window over 10 s would span a whole dance's beats: nothing is left to measure.

@@ -34,7 +34,7 @@ void run_trim(const trim_options& o) {
 void register_trim(CLI::App& app) {
   auto o = std::make_shared<trim_options>();
   auto* sub = app.add_subcommand("trim", "Write frames A..B-1 of a BVH file as a new BVH file");
-  sub->add_option("file", o->path, "BVH file")->required();
+  sub->add_option("file", o->path, "Motion file: BVH, FBX, glTF, Collada, or VMD with --model")->required();
   constexpr std::int64_t most = std::int64_t{1} << 53;
   add_whole(*sub, "--from-frame", o->from, 0, most, "", "First frame to keep (0-based)")->required();
   add_whole(*sub, "--to-frame", o->to, 1, most, "", "Frame after the last one to keep (exclusive; default: the end)");

@@ -113,7 +113,9 @@ void register_view(CLI::App& app) {
       "view",
       "Write a self-contained HTML page: the dance in 3D with its counts and segments (--audio SONG "
       "is also embedded and played in sync: song time = capture time + --audio-offset)");
-  sub->add_option("files", o->paths, "BVH files (several dancers are shown side by side on one timeline)")
+  sub->add_option("files", o->paths,
+                  "Motion files: BVH, FBX, glTF, Collada, VMD with --model (several dancers are shown side "
+                  "by side on one timeline)")
       ->required()
       ->check(CLI::ExistingFile);
   add_tempo_options(*sub, o->tempo);

@@ -55,12 +55,15 @@ int main(int argc, char** argv) {
   register_score(app);
   register_compose(app);
   register_library_commands(app);
+  register_positions(app);
 
   // The first word that is not an option names the subcommand; CLI11 would call an unknown one
   // "A subcommand is required" (issue 10, item 14): name the word and the closest command.
   for (int i = 1; i < argc; ++i) {
     const std::string word = argv[i];
-    if (word == "--fps") {  // the one app-wide option with a value (cli/common.cpp add_global_options)
+    if (std::find(std::begin(k_global_value_options), std::end(k_global_value_options), word) !=
+        std::end(k_global_value_options)) {  // the app-wide options with a value (cli/common.cpp
+                                             // add_global_options)
       ++i;
       continue;
     }

@@ -18,6 +18,7 @@
 #include "dancecut/bvh/writer.h"
 #include "dancecut/core/error.h"
 #include "dancecut/export/reroot.h"
+#include "dancecut/io/motion_file.h"
 #include "dancecut/segment/count_grid.h"
 #include "dancecut/segment/segmentation.h"
 #include "dancecut/skeleton/body.h"
@@ -36,6 +37,12 @@ struct clip_options {
   bool include_reference_pose = false;
   // Optional --joints mapping for the body roles (used by reroot to find the hips).
   const joint_mapping* joints = nullptr;
+  // File format of the clips: motion_format::bvh (".bvh"), motion_format::gltf (glTF 2.0 binary,
+  // ".glb", io/motion_export.h) or motion_format::vmd (".vmd", a motion on an MMD skeleton,
+  // io/mmd.h). FBX and Collada are refused (error_code::usage).
+  motion_format format = motion_format::bvh;
+  // VMD clips: the model name they record (at most 20 Shift-JIS bytes).
+  std::string vmd_model_name = "dancecut";
 };
 
 // One clip: where it comes from and what it holds.
