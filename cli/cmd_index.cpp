@@ -53,14 +53,17 @@ extern "C" void on_interrupt(int) {
   std::signal(SIGTERM, SIG_DFL);
 }
 
-bool is_bvh(const fs::path& p) {
+// A motion file by its extension (any case): BVH, FBX, glTF (.gltf/.glb) and Collada. A VMD needs
+// its model (--model), so a folder's .vmd files are left to be named one by one.
+bool is_motion_file(const fs::path& p) {
   std::string e = p.extension().string();
   std::transform(e.begin(), e.end(), e.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e == ".bvh";
+  return e == ".bvh" || e == ".fbx" || e == ".gltf" || e == ".glb" || e == ".dae";
 }
 
-// Every BVH file under the PATHs (a file given by name is taken whatever its extension), sorted, once each.
+// Every motion file under the PATHs (a file given by name is taken whatever its extension),
+// sorted, once each.
 std::vector<std::string> find_takes(const std::vector<std::string>& paths) {
   std::vector<std::string> out;
   for (const std::string& p : paths) {
@@ -70,13 +73,15 @@ std::vector<std::string> find_takes(const std::vector<std::string>& paths) {
       if (ec) die(make_error(error_code::io, p + ": cannot list the folder (" + ec.message() + ")"));
       for (; it != end; it.increment(ec)) {
         if (ec) break;
-        if (it->is_regular_file(ec) && is_bvh(it->path()))
+        if (it->is_regular_file(ec) && is_motion_file(it->path()))
           out.push_back(it->path().lexically_normal().generic_string());
       }
     } else if (fs::exists(p, ec)) {
       out.push_back(fs::path(p).lexically_normal().generic_string());
     } else {
-      die_usage(p + ": no such file or folder; give BVH files or folders of them");
+      die_usage(
+          p +
+          ": no such file or folder; give motion files (BVH, FBX, glTF, Collada, VMD) or folders of them");
     }
   }
   std::sort(out.begin(), out.end());
@@ -544,7 +549,8 @@ void register_index(CLI::App& app) {
   auto* sub = app.add_subcommand("index",
                                  "Cut every take of a folder once into a library of units (one SQLite file)");
   sub->add_option("paths", o->paths,
-                  "BVH files or folders (searched recursively for *.bvh); with --merge: libraries");
+                  "Motion files or folders (searched recursively for .bvh, .fbx, .gltf, .glb, .dae); with "
+                  "--merge: libraries");
   sub->add_option("--db", o->db, "The library file (created when missing)")->required();
   sub->add_option(
       "--manifest", o->manifest,

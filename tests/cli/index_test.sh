@@ -240,4 +240,21 @@ q "$TMP/v1.sqlite" "ALTER TABLE takes DROP COLUMN cut_source; ALTER TABLE takes 
   && [ "$(q "$TMP/v1.sqlite" "SELECT count(*) FROM takes WHERE length(count_times) = 8 * num_counts")" = 2 ] \
   && pass "a version-1 library is read, then upgraded in place" || fail "v1 upgrade: $(cat "$TMP/err")"
 
+# 11. A folder's other motion files are found too (.glb here, from cut --format gltf); a .vmd,
+# which needs its model, is not.
+mkdir -p "$TMP/mixed"
+"$DC" synth -q -o "$TMP/mixed/d.bvh" --seed 5 --bpm 120 --start 1.5 --phrases 3
+if "$DC" cut "$TMP/mixed/d.bvh" --bpm 120 --start 1.5 --format gltf -o "$TMP/mixed/clips" -q; then
+  touch "$TMP/mixed/stray.vmd"
+  "$DC" index "$TMP/mixed" --db "$TMP/mixed.sqlite" --bpm 120 --start 1.5 -q > /dev/null 2>&1
+  n_glb=$(ls "$TMP/mixed/clips"/*.glb | wc -l)
+  [ "$(q "$TMP/mixed.sqlite" "SELECT count(*) FROM takes WHERE path LIKE '%.glb'")" = "$n_glb" ] \
+    && [ "$(q "$TMP/mixed.sqlite" "SELECT count(*) FROM takes WHERE path LIKE '%.vmd'")" = 0 ] \
+    && [ "$(q "$TMP/mixed.sqlite" "SELECT status FROM takes WHERE path LIKE '%d.bvh'")" = ok ] \
+    && pass "a folder's .glb files are indexed beside its .bvh, a .vmd is left to be named" \
+    || fail "mixed folder: $(q "$TMP/mixed.sqlite" "SELECT path, status FROM takes")"
+else
+  fail "cut --format gltf"
+fi
+
 finish
