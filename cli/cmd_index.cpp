@@ -21,6 +21,7 @@
 #include "common.h"
 #include "dancecut/core/content_hash.h"
 #include "dancecut/core/input_file.h"
+#include "dancecut/core/text.h"
 #include "dancecut/library/library_db.h"
 #include "library_pipeline.h"
 #include "options.h"
@@ -56,9 +57,7 @@ extern "C" void on_interrupt(int) {
 // A motion file by its extension (any case): BVH, FBX, glTF (.gltf/.glb) and Collada. A VMD needs
 // its model (--model), so a folder's .vmd files are left to be named one by one.
 bool is_motion_file(const fs::path& p) {
-  std::string e = p.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string e = ascii_lower(p.extension().string());
   return e == ".bvh" || e == ".fbx" || e == ".gltf" || e == ".glb" || e == ".dae";
 }
 

@@ -9,6 +9,7 @@
 
 #include "dancecut/core/format.h"
 #include "dancecut/core/input_file.h"
+#include "dancecut/core/text.h"
 
 namespace dancecut {
 namespace {
@@ -25,12 +26,6 @@ std::string_view trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
   return s;
-}
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
 }
 
 bool parse_number(std::string_view s, double& v) {
@@ -120,7 +115,7 @@ bool looks_csv_header(std::string_view line, std::size_t& time_column, std::vect
   time_column = std::string::npos;
   for (std::string_view want : k_time_columns) {
     for (std::size_t i = 0; i < names.size() && time_column == std::string::npos; ++i) {
-      if (lower(names[i]) == want) time_column = i;
+      if (ascii_lower(names[i]) == want) time_column = i;
     }
     if (time_column != std::string::npos) break;
   }
@@ -161,7 +156,7 @@ bool is_time_table(std::string_view text) {
   constexpr std::array<std::string_view, 9> k_other = {"",      "index",    "label",      "name", "end",
                                                        "end_s", "strength", "confidence", "beat"};
   for (const std::string& n : names) {
-    const std::string l = lower(n);
+    const std::string l = ascii_lower(n);
     const bool time = std::find(k_time_columns.begin(), k_time_columns.end(), l) != k_time_columns.end();
     if (!time && std::find(k_other.begin(), k_other.end(), l) == k_other.end()) return false;
   }
@@ -191,7 +186,7 @@ result<time_list> parse_time_list(std::string_view text, std::string_view source
     }
     out.time_column = names[time_column];
     for (std::size_t i = 0; i < names.size(); ++i) {
-      const std::string n = lower(names[i]);
+      const std::string n = ascii_lower(names[i]);
       if ((n == "label" || n == "name") && label_column == std::string::npos) label_column = i;
     }
     first = 1;

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "dancecut/bvh/reader.h"
+#include "dancecut/core/text.h"
 #include "dancecut/io/mmd.h"
 #include "io/detail/assimp_reader.h"
 
@@ -27,9 +28,7 @@ std::string_view motion_format_name(motion_format f) {
 }
 
 motion_format motion_format_of(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = ascii_lower(path.extension().string());
   if (ext == ".bvh") return motion_format::bvh;
   if (ext == ".fbx") return motion_format::fbx;
   if (ext == ".gltf" || ext == ".glb") return motion_format::gltf;

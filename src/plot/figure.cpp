@@ -1,5 +1,9 @@
 #include "dancecut/plot/figure.h"
 
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -11,12 +15,9 @@
 #include <string_view>
 #include <vector>
 
-#include <cairo-pdf.h>
-#include <cairo-svg.h>
-#include <cairo.h>
-
 #include "dancecut/core/atomic_file.h"
 #include "dancecut/core/format.h"
+#include "dancecut/core/text.h"
 
 namespace dancecut {
 
@@ -38,11 +39,6 @@ constexpr const char* k_font = "DejaVu Sans";
 
 double row_label_height(const figure& fig) { return fig.font_px * 1.5; }
 double time_axis_height(const figure& fig) { return fig.font_px * 2.6; }
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 // A "nice" step (1, 2 or 5 times a power of ten) close to `raw`.
 double nice_step(double raw) {
@@ -608,7 +604,7 @@ error cairo_failure(cairo_status_t s, const char* what) {
 }  // namespace
 
 result<image_format> image_format_from_path(const std::filesystem::path& path) {
-  const std::string ext = lower(path.extension().string());
+  const std::string ext = ascii_lower(path.extension().string());
   if (ext == ".png") return image_format::png;
   if (ext == ".svg") return image_format::svg;
   if (ext == ".pdf") return image_format::pdf;

@@ -4,14 +4,13 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <tuple>
 
 #include "body_structure.h"
-
 #include "dancecut/core/input_file.h"
+#include "dancecut/core/text.h"
 
 namespace dancecut {
 
@@ -183,22 +182,16 @@ const std::vector<side_cores>& sided_cores() {
   return c;
 }
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (auto& ch : out) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return out;
-}
-
 // Index of the first non-End-Site point whose name, without letter case and namespace prefix,
 // is `name` (for --joints values).
 int find_joint(const skeleton& s, std::string_view name) {
-  std::string want = lower(name);
+  std::string want = ascii_lower(name);
   if (const auto c = want.find_last_of(':'); c != std::string::npos) want.erase(0, c + 1);
   for (std::size_t i = 0; i < s.num_points(); ++i) {
     if (s.end_site[i]) continue;
     std::string_view n = s.names[i];
     if (const auto c = n.find_last_of(':'); c != std::string_view::npos) n.remove_prefix(c + 1);
-    if (lower(n) == want) return static_cast<int>(i);
+    if (ascii_lower(n) == want) return static_cast<int>(i);
   }
   return -1;
 }
@@ -223,7 +216,7 @@ role_convention convention_of(const skeleton& s, const std::vector<parsed_name>&
   bool any_jp = false, any_rigify = false, mmd_en = false;
   for (std::size_t i = 0; i < s.num_points(); ++i) {
     const std::string& n = s.names[i];
-    const std::string l = lower(n);
+    const std::string l = ascii_lower(n);
     if (l.find("mixamorig") != std::string::npos) return role_convention::mixamo;
     if (l.find("cc_base_") != std::string::npos) return role_convention::iclone;
     if (l.find("j_bip_") != std::string::npos) return role_convention::vrm;
@@ -242,7 +235,7 @@ role_convention convention_of(const skeleton& s, const std::vector<parsed_name>&
     for (std::size_t i = 0; i < parsed.size(); ++i) {
       if (s.end_site[i]) continue;
       if (exact_case_name) {
-        if (lower(s.names[i]) == lower(name)) return true;
+        if (ascii_lower(s.names[i]) == ascii_lower(name)) return true;
       } else if (parsed[i].side == side && parsed[i].core == core) {
         return true;
       }

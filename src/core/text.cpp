@@ -1,0 +1,12 @@
+#include "dancecut/core/text.h"
+
+namespace dancecut {
+
+std::string ascii_lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return out;
+}
+
+}  // namespace dancecut
