@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -19,6 +20,7 @@
 #include "dancecut/core/input_file.h"
 #include "dancecut/eval/evaluate.h"
 #include "dancecut/eval/kind_recall.h"
+#include "dancecut/eval/take_agreement.h"
 #include "dancecut/eval/truth.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
@@ -40,6 +42,9 @@ struct eval_cli {
   analysis_options analysis;
   method_options methods;
   bool no_trim = false;
+  bool takes = false;                                   // --takes: score the inputs against each other
+  bool keep_phrase_starts = false;                      // --takes: score the phrase starts too
+  std::optional<std::int64_t> first_count, last_count;  // --takes: the counts scored
 };
 
 // One scored prediction.
@@ -299,7 +304,14 @@ void write_json(std::ostream& out, const truth_file& truth, const grid_info& gri
   out << j.dump(2) << "\n";
 }
 
+void run_take_agreement(const eval_cli& o);
+
 void run_eval(const eval_cli& o) {
+  if (o.takes) {
+    run_take_agreement(o);
+    return;
+  }
+  if (o.truth_paths.empty()) die_usage("--truth is required (or --takes to score takes against each other)");
   std::string format = o.format;
   if (format.empty()) format = ends_with(o.output, ".json") ? "json" : "text";
   if (format != "text" && format != "json")
@@ -405,6 +417,224 @@ void run_eval(const eval_cli& o) {
   });
 }
 
+// --takes: two or more takes of one choreography on one count grid, cut by the method (BVH
+// inputs) or read from segments JSON, scored against each other (eval/take_agreement.h).
+struct take_cut {
+  std::string name;
+  std::string method;
+  std::vector<double> times_s;  // the grid's count times
+  take_boundaries cut;
+};
+
+std::string base_name(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// The per-count scores a segments JSON carries in diagnostics.count_scores (empty when absent).
+std::vector<double> json_count_scores(const segments_document& doc) {
+  std::vector<double> out;
+  const auto j = nlohmann::json::parse(doc.text, nullptr, false);
+  if (j.is_discarded() || !j.contains("diagnostics") || !j["diagnostics"].is_object()) return out;
+  const auto& d = j["diagnostics"];
+  if (!d.contains("count_scores") || !d["count_scores"].is_array()) return out;
+  for (const auto& v : d["count_scores"]) out.push_back(v.is_number() ? v.get<double>() : std::nan(""));
+  return out;
+}
+
+std::vector<take_cut> cut_takes(const eval_cli& o, const std::vector<std::string>& inputs,
+                                std::vector<std::int64_t>& phrase_starts) {
+  std::vector<take_cut> out;
+  const bool bvh = looks_like_bvh(inputs.front());
+  for (const std::string& in : inputs)
+    if (looks_like_bvh(in) != bvh)
+      die_usage("mixing BVH and JSON inputs: " + in + "; give takes of one kind");
+  if (bvh && !o.tempo.manual_grid() && o.tempo.beats_path.empty())
+    die_usage(
+        "--takes with BVH inputs needs one count grid for every take: give --bpm and --start, or --beats");
+  const std::vector<method> methods = parse_methods(o.methods.method_name);
+  if (methods.size() != 1) die_usage("--takes scores one method at a time; give --method NAME");
+  phrase_starts.clear();
+  for (const std::string& path : inputs) {
+    take_cut t;
+    t.name = base_name(path);
+    count_grid grid;
+    if (bvh) {
+      const analysed_dance d = analyse_dance(path, o.analysis, o.tempo);
+      segment_options so = o.methods.segment;
+      so.which = methods.front();
+      const segmentation s = unwrap(segment(d.features, d.tempo.grid, so));
+      grid = d.tempo.grid;
+      t.method = std::string(method_name(so.which));
+      for (const boundary& b : s.boundaries) t.cut.counts.push_back(static_cast<std::int64_t>(b.count));
+      t.cut.count_scores = s.count_scores;
+      t.cut.count_cues = s.count_cues;
+      if (t.cut.count_cues.empty()) {  // the fixed-rule methods: the cues of their boundaries
+        t.cut.count_cues.assign(grid.size(), 0);
+        for (const boundary& b : s.boundaries) t.cut.count_cues[b.count] = b.cues;
+      }
+    } else {
+      const segments_document doc = unwrap(read_segments_file(path));
+      const prediction_file p = read_prediction(path, o.tempo);
+      grid = unwrap(count_grid::from_beats(p.grid.times_s, doc.frame_time_s > 0 ? doc.frame_time_s : 0.025,
+                                           doc.frames > 0 ? doc.frames : 1, doc.phrase_length,
+                                           doc.phrase_offset));
+      t.method = p.method;
+      for (const boundary_point& b : p.boundaries) t.cut.counts.push_back(b.count);
+      t.cut.count_scores = json_count_scores(doc);
+      if (t.cut.count_scores.size() < grid.size()) t.cut.count_scores.clear();
+      t.cut.count_cues.assign(grid.size(), 0);
+      for (const segments_boundary& b : doc.boundaries)
+        if (b.count < grid.size()) t.cut.count_cues[b.count] = b.cues;
+    }
+    t.cut.name = t.name;
+    t.times_s = grid.times_s();
+    if (out.empty())
+      for (std::size_t k = 0; k < grid.size(); ++k)
+        if (grid.is_phrase_start(k)) phrase_starts.push_back(static_cast<std::int64_t>(k));
+    out.push_back(std::move(t));
+  }
+  // One grid: every count the takes share within a quarter of a beat.
+  const std::vector<double>& g0 = out.front().times_s;
+  for (const take_cut& t : out) {
+    const std::size_t n = std::min(g0.size(), t.times_s.size());
+    for (std::size_t k = 0; k < n; ++k) {
+      const double beat = k + 1 < n ? g0[k + 1] - g0[k] : g0[k] - g0[k - 1];
+      if (std::abs(t.times_s[k] - g0[k]) > 0.25 * beat)
+        die_usage("the takes are not on one count grid: count " + std::to_string(k) + " is at " +
+                  fixed(g0[k], 3) + " s in " + out.front().name + " but " + fixed(t.times_s[k], 3) +
+                  " s in " + t.name + "; give --bpm/--start or --beats so every take uses the same counts");
+    }
+  }
+  return out;
+}
+
+std::string cue_list(std::uint32_t cues) {
+  std::string s;
+  for (std::string_view c : cue_names(cues)) s += (s.empty() ? "" : "+") + std::string(c);
+  return s.empty() ? "-" : s;
+}
+
+void write_take_agreement_text(std::ostream& out, const std::vector<take_cut>& takes,
+                               const take_agreement& ag) {
+  out << "agreement across " << takes.size() << " takes (method " << takes.front().method << "), counts "
+      << ag.options.first_count << ".." << ag.options.last_count
+      << (ag.options.left_out.empty() ? "" : ", phrase starts left out") << ": " << ag.counts
+      << " counts scored\n";
+  for (std::size_t i = 0; i < takes.size(); ++i)
+    out << "  " << takes[i].name << ": " << ag.boundaries[i] << " boundaries\n";
+  out << "mean pairwise F1: exact count " << fixed(ag.mean_f1_exact, 3) << ", within one count "
+      << fixed(ag.mean_f1_pm1, 3) << "; Fleiss' kappa "
+      << (std::isnan(ag.fleiss_kappa) ? std::string("undefined") : fixed(ag.fleiss_kappa, 3)) << "\n";
+  for (const take_pair_score& p : ag.pairs)
+    out << "  " << takes[p.a].name << " / " << takes[p.b].name << ": F1 " << fixed(p.f1_exact, 3) << " ("
+        << p.exact.hits << " common of " << p.exact.num_reference << " and " << p.exact.num_estimated
+        << "), within one count " << fixed(p.f1_pm1, 3) << "\n";
+  out << "marked by every take:";
+  for (std::int64_t c : ag.agreed) out << " " << c;
+  out << (ag.agreed.empty() ? " none\n" : "\n");
+  out << "disagreements (count, takes that marked it; per take: X marked, ~ marked the count next to it, "
+         ". not; score; cues there):\n";
+  for (const take_disagreement& d : ag.disagreements) {
+    out << "  " << std::setw(4) << d.count << "  " << d.marked << "/" << takes.size();
+    for (std::size_t i = 0; i < d.takes.size(); ++i) {
+      const take_at_count& t = d.takes[i];
+      out << "  " << takes[i].name << " "
+          << (t.marked      ? "X"
+              : t.neighbour ? "~"
+                            : ".")
+          << " " << (std::isnan(t.score) ? std::string("-") : fixed(t.score, 2)) << " " << cue_list(t.cues);
+    }
+    out << "\n";
+  }
+}
+
+void write_take_agreement_json(std::ostream& out, const std::vector<take_cut>& takes,
+                               const take_agreement& ag) {
+  nlohmann::ordered_json j;
+  j["format"] = "dancecut-take-agreement";
+  j["version"] = 1;
+  j["method"] = takes.front().method;
+  auto tk = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < takes.size(); ++i)
+    tk.push_back({{"name", takes[i].name}, {"boundaries", ag.boundaries[i]}});
+  j["takes"] = tk;
+  j["counts"] = {{"first", ag.options.first_count},
+                 {"last", ag.options.last_count},
+                 {"left_out", ag.options.left_out},
+                 {"scored", ag.counts}};
+  auto pairs = nlohmann::ordered_json::array();
+  for (const take_pair_score& p : ag.pairs)
+    pairs.push_back({{"a", takes[p.a].name},
+                     {"b", takes[p.b].name},
+                     {"f1_exact", p.f1_exact},
+                     {"f1_pm1", p.f1_pm1},
+                     {"common_exact", p.exact.hits},
+                     {"common_pm1", p.pm1.hits}});
+  j["pairwise"] = pairs;
+  j["mean_f1_exact"] = ag.mean_f1_exact;
+  j["mean_f1_pm1"] = ag.mean_f1_pm1;
+  j["fleiss_kappa"] =
+      std::isnan(ag.fleiss_kappa) ? nlohmann::ordered_json() : nlohmann::ordered_json(ag.fleiss_kappa);
+  j["agreed_counts"] = ag.agreed;
+  auto dis = nlohmann::ordered_json::array();
+  for (const take_disagreement& d : ag.disagreements) {
+    auto per = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < d.takes.size(); ++i) {
+      const take_at_count& t = d.takes[i];
+      auto cues = nlohmann::ordered_json::array();
+      for (std::string_view c : cue_names(t.cues)) cues.push_back(std::string(c));
+      per.push_back(
+          {{"take", takes[i].name},
+           {"marked", t.marked},
+           {"neighbour_marked", t.neighbour},
+           {"score", std::isnan(t.score) ? nlohmann::ordered_json() : nlohmann::ordered_json(t.score)},
+           {"cues", cues}});
+    }
+    dis.push_back({{"count", d.count}, {"marked_by", d.marked}, {"takes", per}});
+  }
+  j["disagreements"] = dis;
+  j["matching"] =
+      "pairwise: one take's boundaries the reference of the other's, one-to-one maximum matching "
+      "(mir_eval.segment.detection) at the exact count and within one count";
+  out << j.dump(2) << "\n";
+}
+
+void run_take_agreement(const eval_cli& o) {
+  std::string format = o.format;
+  if (format.empty()) format = ends_with(o.output, ".json") ? "json" : "text";
+  if (format != "text" && format != "json")
+    die_usage("unknown --format \"" + format + "\"; expected text or json");
+  if (!o.truth_paths.empty()) die_usage("--takes scores the takes against each other; leave out --truth");
+  if (o.inputs.size() < 2)
+    die_usage("--takes needs at least 2 takes (BVH files, or segments JSON files); got " +
+              std::to_string(o.inputs.size()));
+  std::vector<std::int64_t> phrase_starts;
+  const std::vector<take_cut> takes = cut_takes(o, o.inputs, phrase_starts);
+  std::size_t counts = takes.front().times_s.size();
+  for (const take_cut& t : takes) counts = std::min(counts, t.times_s.size());
+  if (counts < 3) die_usage("the takes share " + std::to_string(counts) + " counts; expected at least 3");
+  take_agreement_options ao;
+  // The shared grid's first and last counts are every cut's ends (as eval's trim).
+  ao.first_count = o.first_count.value_or(o.no_trim ? 0 : 1);
+  ao.last_count = o.last_count.value_or(static_cast<std::int64_t>(counts) - (o.no_trim ? 1 : 2));
+  if (ao.first_count < 0 || ao.last_count >= static_cast<std::int64_t>(counts) ||
+      ao.first_count > ao.last_count)
+    die_usage("--first-count " + std::to_string(ao.first_count) + " / --last-count " +
+              std::to_string(ao.last_count) + ": expected 0 <= first <= last <= " +
+              std::to_string(counts - 1) + " (the counts every take has)");
+  if (!o.keep_phrase_starts) ao.left_out = phrase_starts;
+  std::vector<take_boundaries> cuts;
+  for (const take_cut& t : takes) cuts.push_back(t.cut);
+  const take_agreement ag = unwrap(measure_take_agreement(cuts, ao));
+  write_output(o.output, [&](std::ostream& out) {
+    if (format == "json")
+      write_take_agreement_json(out, takes, ag);
+    else
+      write_take_agreement_text(out, takes, ag);
+  });
+}
+
 }  // namespace
 
 void register_eval(CLI::App& app) {
@@ -417,7 +647,6 @@ void register_eval(CLI::App& app) {
                   "Truth: one count (or a time with an 's' suffix) per line, or a CSV with one 0/1 column "
                   "per annotator. Several files (--truth a.txt b.txt c.txt, or --truth repeated) are "
                   "annotators: merged for --level and their agreement reported")
-      ->required()
       ->expected(1)
       ->allow_extra_args(false)
       ->take_all();
@@ -427,6 +656,18 @@ void register_eval(CLI::App& app) {
   add_method_options(*sub, o->methods);
   add_analysis_options(*sub, o->analysis);
   sub->add_flag("--no-trim", o->no_trim, "Also score the first and last count (left out by default)");
+  sub->add_flag(
+      "--takes", o->takes,
+      "The inputs (BVH files cut with --method on the --bpm/--start or --beats grid, or segments JSON "
+      "files) are takes of one choreography: score their boundaries against each other (pairwise F1 "
+      "exact and within one count, Fleiss' kappa, the counts where they disagree and the cues there)");
+  sub->add_flag(
+      "--keep-phrase-starts", o->keep_phrase_starts,
+      "With --takes: score the phrase starts too (left out by default: rule 1 marks them in every take)");
+  sub->add_option("--first-count", o->first_count,
+                  "With --takes: the first count scored (default 1; 0 with --no-trim)");
+  sub->add_option("--last-count", o->last_count,
+                  "With --takes: the last count scored (default: the last count every take has, less one)");
   sub->add_option("--format", o->format, "text (default) or json (default when -o ends in .json)");
   sub->add_option("-o,--output", o->output, "Output file (default: standard output); written atomically");
   sub->callback([o] { run_eval(*o); });

@@ -273,7 +273,8 @@ result<segmentation> segment(const feature_set& f, const count_grid& grid, const
           is_rhythm[static_cast<std::size_t>(out.landings[i].count)] = 1;
       out.body = compute_body_cues(f, grid, o);
       out.count_scores.assign(K, 0.0);
-      std::vector<std::uint32_t> count_cues(K, 0);
+      out.count_cues.assign(K, 0);
+      std::vector<std::uint32_t>& count_cues = out.count_cues;
       for (std::size_t k = 0; k < K; ++k) {
         const double za = o.novelty_weight * std::max(0.0, arm_z[k]);
         const double zf = o.foot_novelty_weight * std::max(0.0, foot_z[k]);

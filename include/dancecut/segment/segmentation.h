@@ -134,6 +134,7 @@ struct segmentation {
   std::vector<std::size_t> removed_counts;       // candidates removed as inside a segment
   std::vector<landing> landings;                 // rule 3's landings of both feet
   std::vector<double> count_scores;              // dancecut: score per count (empty otherwise)
+  std::vector<std::uint32_t> count_cues;         // dancecut: the cues seen at each count, boundary or not
   body_cue_values body;                          // dancecut: the body cues per count (empty otherwise)
 };
 
