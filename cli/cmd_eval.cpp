@@ -8,16 +8,16 @@
 #include <cstdio>
 #include <iomanip>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "common.h"
 #include "dancecut/bvh/reader.h"
 #include "dancecut/core/content_hash.h"
-#include "dancecut/eval/annotators.h"
 #include "dancecut/core/format.h"
 #include "dancecut/core/input_file.h"
+#include "dancecut/eval/annotators.h"
 #include "dancecut/eval/evaluate.h"
 #include "dancecut/eval/kind_recall.h"
 #include "dancecut/eval/take_agreement.h"
@@ -26,6 +26,7 @@
 #include "dancecut/segment/count_grid.h"
 #include "dancecut/segment/segmentation.h"
 #include "dancecut/segment/segments_json.h"
+#include "options.h"
 #include "tempo_options.h"
 
 namespace dancecut::cli {
@@ -475,9 +476,16 @@ std::vector<take_cut> cut_takes(const eval_cli& o, const std::vector<std::string
       }
     } else {
       const segments_document doc = unwrap(read_segments_file(path));
+      if (doc.frames == 0 || !(doc.frame_time_s > 0.0)) {
+        error e = make_error(
+            error_code::missing,
+            "no input.frames / input.frame_time_s: --takes needs them to put the takes on one grid; "
+            "write the file again with dancecut segment --format json");
+        e.file = path;
+        die(e);
+      }
       const prediction_file p = read_prediction(path, o.tempo);
-      grid = unwrap(count_grid::from_beats(p.grid.times_s, doc.frame_time_s > 0 ? doc.frame_time_s : 0.025,
-                                           doc.frames > 0 ? doc.frames : 1, doc.phrase_length,
+      grid = unwrap(count_grid::from_beats(p.grid.times_s, doc.frame_time_s, doc.frames, doc.phrase_length,
                                            doc.phrase_offset));
       t.method = p.method;
       for (const boundary_point& b : p.boundaries) t.cut.counts.push_back(b.count);
@@ -664,10 +672,10 @@ void register_eval(CLI::App& app) {
   sub->add_flag(
       "--keep-phrase-starts", o->keep_phrase_starts,
       "With --takes: score the phrase starts too (left out by default: rule 1 marks them in every take)");
-  sub->add_option("--first-count", o->first_count,
-                  "With --takes: the first count scored (default 1; 0 with --no-trim)");
-  sub->add_option("--last-count", o->last_count,
-                  "With --takes: the last count scored (default: the last count every take has, less one)");
+  add_whole(*sub, "--first-count", o->first_count, 0, 1000000, "counts",
+            "With --takes: the first count scored (default 1; 0 with --no-trim)");
+  add_whole(*sub, "--last-count", o->last_count, 0, 1000000, "counts",
+            "With --takes: the last count scored (default: the last count every take has, less one)");
   sub->add_option("--format", o->format, "text (default) or json (default when -o ends in .json)");
   sub->add_option("-o,--output", o->output, "Output file (default: standard output); written atomically");
   sub->callback([o] { run_eval(*o); });

@@ -96,6 +96,14 @@ void add_method_options(CLI::App& cmd, method_options& o) {
              "Landing intervals are equal when they differ by at most this many beats");
   add_number(cmd, "--score-threshold", o.segment.score_threshold, {0.0, 100.0, ""},
              "dancecut method: a count becomes a boundary when its score reaches this");
+  add_number(
+      cmd, "--body-cue-weight", o.segment.body_cue_weight, {0.0, 10.0, ""},
+      "dancecut method: score of a body cue (level, turn, travel, isolation, footwork) changing by one "
+      "step; 0 = off (the default), 1.5 as tuned on the synthetic suites (docs/segmentation.md 4)");
+  add_number(
+      cmd, "--lead-switch-weight", o.segment.lead_switch_weight, {0.0, 10.0, ""},
+      "dancecut method: score of a leading-foot switch (the same foot landing twice in a row); 0 = off "
+      "(the default), 1 with the body cues");
 }
 
 method parse_method(const std::string& name) {

@@ -3,6 +3,11 @@
 // the kind of change. Built and run by bench/segment/cue_suite.sh.
 //
 //   bench_cue_suite [tune|heldout|all] [--method NAME] [--misses] [OPTION=VALUE ...]
+//   bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [OPTION=VALUE ...]
+//
+// `takes`: the agreement across takes of one choreography (eval/take_agreement.h) on a grid of
+// BPM from START s, inner counts 1..LAST_COUNT without the phrase starts, over the whole range and
+// over its two halves (choose on one half, report the other), with each take's boundary count.
 //
 // OPTION is a segment_options field (e.g. score_threshold=1.25) so a sweep can try values on the
 // tuning suites without a rebuild; the defaults were chosen that way, on `tune` only.
@@ -13,7 +18,11 @@
 #include <string>
 #include <vector>
 
+#include "dancecut/bvh/reader.h"
 #include "dancecut/eval/synth_suite.h"
+#include "dancecut/eval/take_agreement.h"
+#include "dancecut/features/feature_set.h"
+#include "dancecut/segment/count_grid.h"
 
 using namespace dancecut;
 
@@ -51,6 +60,49 @@ std::vector<synth_suite> suites(const std::string& which) {
   return s;
 }
 
+struct takes_request {
+  double bpm = 0.0, start_s = 0.0;
+  std::int64_t last_count = 0;
+  std::vector<std::string> files;
+};
+
+int run_takes(const takes_request& t, const segment_options& o) {
+  std::vector<take_boundaries> cuts;
+  for (const std::string& path : t.files) {
+    auto m = read_bvh_file(path);
+    if (!m) return std::fprintf(stderr, "%s\n", m.error().describe().c_str()), 2;
+    auto f = extract_features(*m);
+    if (!f) return std::fprintf(stderr, "%s\n", f.error().describe().c_str()), 2;
+    auto g = count_grid::from_tempo(t.bpm, t.start_s, m->frame_time_s, m->num_frames);
+    if (!g) return std::fprintf(stderr, "%s\n", g.error().describe().c_str()), 2;
+    auto s = segment(*f, *g, o);
+    if (!s) return std::fprintf(stderr, "%s\n", s.error().describe().c_str()), 2;
+    take_boundaries c;
+    c.name = path;
+    for (const boundary& b : s->boundaries) c.counts.push_back(static_cast<std::int64_t>(b.count));
+    cuts.push_back(std::move(c));
+  }
+  const auto over = [&](std::int64_t first, std::int64_t last) {
+    take_agreement_options ao;
+    ao.first_count = first;
+    ao.last_count = last;
+    for (std::int64_t c = 0; c <= last; c += 8) ao.left_out.push_back(c);
+    return measure_take_agreement(cuts, ao);
+  };
+  const std::int64_t mid = t.last_count / 2;
+  const auto all = over(1, t.last_count), a = over(1, mid), b = over(mid + 1, t.last_count);
+  if (!all || !a || !b) return std::fprintf(stderr, "agreement: bad count range\n"), 2;
+  std::printf(
+      "counts 1-%lld: mean pairwise F1 exact %.3f, within one count %.3f, kappa %.3f | halves 1-%lld %.3f, "
+      "%lld-%lld %.3f | inner boundaries",
+      static_cast<long long>(t.last_count), all->mean_f1_exact, all->mean_f1_pm1, all->fleiss_kappa,
+      static_cast<long long>(mid), a->mean_f1_exact, static_cast<long long>(mid + 1),
+      static_cast<long long>(t.last_count), b->mean_f1_exact);
+  for (std::size_t n : all->boundaries) std::printf(" %zu", n);
+  std::printf("\n");
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -80,14 +132,24 @@ int main(int argc, char** argv) {
       {"body_cue_weight", &o.body_cue_weight},
       {"body_dead_zone", &o.body_dead_zone},
       {"body_cue_cap", &o.body_cue_cap},
+      {"body_texture_factor", &o.body_texture_factor},
       {"lead_switch_weight", &o.lead_switch_weight},
   };
   std::map<std::string, int*> ints = {{"novelty_window_counts", &o.novelty_window_counts},
                                       {"min_gap_counts", &o.min_gap_counts},
                                       {"body_window_counts", &o.body_window_counts}};
+  takes_request takes;
+  bool takes_mode = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "tune" || a == "heldout" || a == "all")
+    if (a == "takes" && i + 3 < argc) {
+      takes_mode = true;
+      takes.bpm = std::atof(argv[++i]);
+      takes.start_s = std::atof(argv[++i]);
+      takes.last_count = std::atoll(argv[++i]);
+    } else if (takes_mode && a.find('=') == std::string::npos)
+      takes.files.push_back(a);
+    else if (a == "tune" || a == "heldout" || a == "all")
       which = a;
     else if (a == "--misses")
       misses = true;
@@ -107,9 +169,14 @@ int main(int argc, char** argv) {
     } else {
       return std::fprintf(
                  stderr,
-                 "usage: bench_cue_suite [tune|heldout|all] [--method M] [--misses] [OPTION=VALUE ...]\n"),
+                 "usage: bench_cue_suite [tune|heldout|all] [--method M] [--misses] [OPTION=VALUE ...]\n"
+                 "       bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [OPTION=VALUE ...]\n"),
              2;
     }
+  }
+  if (takes_mode) {
+    if (takes.files.size() < 2) return std::fprintf(stderr, "takes: give at least 2 BVH files\n"), 2;
+    return run_takes(takes, o);
   }
   for (const synth_suite& s : suites(which)) {
     const auto r = score_synth_suite(s, o);

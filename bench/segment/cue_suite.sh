@@ -2,6 +2,10 @@
 # Builds bench/segment/cue_suite.cpp against BUILD_DIR/libdancecut.a and prints the tuning and
 # held-out tables of docs/evaluation.md (recall of inner unit starts by kind of change).
 #   bench/segment/cue_suite.sh [BUILD_DIR] [tune|heldout|all] [--method M] [--misses] [OPTION=VALUE ...]
+#   bench/segment/cue_suite.sh [BUILD_DIR] takes BPM START LAST_COUNT A.bvh B.bvh ... [OPTION=VALUE ...]
+# (the agreement across takes of one choreography, docs/evaluation.md "Agreement across takes").
+# Both start from the body cues on (body_cue_weight=1.5 lead_switch_weight=1); pass
+# body_cue_weight=0 lead_switch_weight=0 for the library's defaults.
 set -euo pipefail
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD=${1:-$SRC/build}

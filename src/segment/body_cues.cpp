@@ -97,6 +97,8 @@ status check_body_cue_options(const segment_options& o) {
     return bad("body_cue_weight", o.body_cue_weight, ">= 0");
   if (!(o.body_cue_cap >= 0.0) || !std::isfinite(o.body_cue_cap))
     return bad("body_cue_cap", o.body_cue_cap, ">= 0");
+  if (!(o.body_texture_factor >= 0.0 && o.body_texture_factor <= 100.0))
+    return bad("body_texture_factor", o.body_texture_factor, "0 (off) to 100 times the median change");
   if (!std::isfinite(o.lead_switch_weight))
     return bad("lead_switch_weight", o.lead_switch_weight, "a finite score");
   return ok_status();
@@ -229,6 +231,21 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
         {change(c.kick_leg, k) / o.kick_step_leg, change(activity, k) / o.foot_rhythm_step_leg_per_s,
          cchange(half, k) / o.foot_rhythm_step_leg_per_s, cchange(one, k) / o.foot_rhythm_step_leg_per_s,
          cchange(two, k) / o.foot_rhythm_step_leg_per_s, cchange(lead, k) / o.foot_rhythm_step_leg_per_s});
+  }
+  // A kind the dance changes on most counts is its texture: scale its ratios down by its median.
+  if (o.body_texture_factor > 0.0 && I > 2) {
+    for (std::vector<double>* v :
+         {&c.level_change, &c.turn_change, &c.travel_change, &c.isolation_change, &c.footwork_change}) {
+      std::vector<double> inner(v->begin() + 1, v->begin() + static_cast<std::ptrdiff_t>(I));
+      std::nth_element(inner.begin(), inner.begin() + static_cast<std::ptrdiff_t>(inner.size() / 2),
+                       inner.end());
+      // Only a kind whose median change would score (over the dead zone): the synthetic dancer's
+      // medians are under 0.2 with noise, so its cues are never rescaled.
+      const double median = inner[inner.size() / 2];
+      if (!(median >= o.body_dead_zone)) continue;
+      const double divisor = std::max(1.0, o.body_texture_factor * median);
+      for (double& x : *v) x /= divisor;
+    }
   }
   // Leading-foot switch: a single-foot landing near count k whose previous landing, at most
   // 1.25 counts before, was by the same single foot.

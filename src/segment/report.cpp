@@ -69,6 +69,7 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
     seg["body_cue_weight"] = so.body_cue_weight;
     seg["body_dead_zone"] = so.body_dead_zone;
     seg["body_cue_cap"] = so.body_cue_cap;
+    seg["body_texture_factor"] = so.body_texture_factor;
     seg["lead_switch_weight"] = so.lead_switch_weight;
   }
   return {{"features", features}, {"segment", seg}};

@@ -103,6 +103,11 @@ struct segment_options {
   double body_cue_weight = 0.0;
   double body_dead_zone = 0.5;            // change ratios under this score nothing
   double body_cue_cap = 2.0;              // one cue scores at most this many times the weight
+  // A cue the dance changes all the time is its texture, not a unit boundary: a kind whose median
+  // change ratio over the dance's counts reaches body_dead_zone has its ratios divided by this
+  // times that median (0: off; 4 measured). Synthetic medians stay under 0.2 (never rescaled); the
+  // Perfume dancers' travel median is 2.1-2.3, isolation 0.64-0.69 (docs/segmentation.md 4).
+  double body_texture_factor = 0.0;
   double lead_switch_weight = 0.0;        // the same foot lands twice in a row (a new leading foot); 1 with the body cues
 };
 
