@@ -477,12 +477,11 @@ std::vector<take_cut> cut_takes(const eval_cli& o, const std::vector<std::string
     } else {
       const segments_document doc = unwrap(read_segments_file(path));
       if (doc.frames == 0 || !(doc.frame_time_s > 0.0)) {
-        error e = make_error(
-            error_code::missing,
-            "no input.frames / input.frame_time_s: --takes needs them to put the takes on one grid; "
-            "write the file again with dancecut segment --format json");
-        e.file = path;
-        die(e);
+        die(with_file(
+            make_error(error_code::missing,
+                       "no input.frames / input.frame_time_s: --takes needs them to put the takes on one "
+                       "grid; write the file again with dancecut segment --format json"),
+            path));
       }
       const prediction_file p = read_prediction(path, o.tempo);
       grid = unwrap(count_grid::from_beats(p.grid.times_s, doc.frame_time_s, doc.frames, doc.phrase_length,
