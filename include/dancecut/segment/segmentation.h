@@ -82,7 +82,11 @@ struct segment_options {
   double rhythm_weight = 0.5;           // weight of a change of foot rhythm
   double effort_weight = 0.25;          // weight of a Weight Effort minimum at the count
   double even_penalty = 1.0;            // subtracted when the count is an even-rhythm landing
-  double odd_count_penalty = 0.75;      // subtracted on odd counts of the phrase (2, 4, 6, 8)
+  // Subtracted on the 2nd, 4th, 6th and 8th count of a phrase, score units. 1.5 (was 0.75): chosen
+  // on the Perfume trio's counts 1-59 (take agreement 0.41 -> 0.59; 1.5-2.5 give the same),
+  // reported on counts 60-119 (0.35 -> 0.46) and the held-out synthetic suites (equal or better);
+  // docs/evaluation.md "Agreement across takes".
+  double odd_count_penalty = 1.5;
   double score_threshold = 1.5;         // a count becomes a boundary when its score reaches this
   int min_gap_counts = 2;               // boundaries closer than this keep the stronger one
   // Body cues (segment/body_cues.h, docs/segmentation.md 4): each cue's change from the counts
