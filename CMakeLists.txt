@@ -29,6 +29,8 @@ include(cmake/viewer.cmake OPTIONAL)   # the browser viewer's bundled page (view
 file(GLOB_RECURSE DANCECUT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 add_library(dancecut ${DANCECUT_SOURCES})
 add_library(dancecut::dancecut ALIAS dancecut)
+# Position-independent, so the static library links into shared objects too (the Python module, python/).
+set_target_properties(dancecut PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The batch sine-cosine of forward kinematics is written to be vectorised; GCC's -O2 uses the
 # "very cheap" vectoriser cost model, which gives up on its aliasing check (docs/performance.md).
 set_source_files_properties(src/core/trig.cpp PROPERTIES
@@ -57,6 +59,7 @@ endif()
 if(DANCECUT_BUILD_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+add_subdirectory(python)   # the Python package (DANCECUT_BUILD_PYTHON: ON, OFF or AUTO)
 
 # ---- install and export -----------------------------------------------------
 include(GNUInstallDirs)

@@ -59,21 +59,7 @@ motion read_motion(const std::string& path, std::vector<std::string>* warnings, 
                           format_significant(header, 6) + ")");
     }
   }
-  const body_roles roles = find_body_roles(m);
-  const body_measures body = measure_body(m, roles);
-  if (analyse) {
-    const channel_report ch = inspect_channels(m, body.height);
-    if (ch.world > 0) {
-      pin_world_position_channels(m, ch);
-      warn(std::to_string(ch.world) +
-           " joint(s) have position channels holding world coordinates: ignored, the OFFSETs "
-           "are used so the bones keep their rest lengths");
-    }
-  }
-  if (!g_fps_override) {
-    const frame_rate_check fr = check_frame_rate(m, roles, body);
-    if (fr.suspicious) warn(fr.message);
-  }
+  for (const std::string& w : prepare_for_analysis(m, analyse, !g_fps_override)) warn(w);
   return m;
 }
 

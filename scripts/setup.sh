@@ -28,6 +28,8 @@ packages=(
   chromium                                     # headless browser test of the viewer
   sox                                          # test audio rendering cross-check
   python3 python3-numpy                        # the Python example and its test
+  pybind11-dev python3-dev                     # the Python package (python/, `import dancecut`)
+  python3-pytest python3-venv python3-pandas   # its tests, its venv install test, Segmentation.to_dataframe
   python3-mir-eval                             # eval's scores cross-checked against mir_eval
 )
 # Node.js and npm build the viewer bundle. Take Debian's only if the machine has none:

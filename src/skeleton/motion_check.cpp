@@ -253,4 +253,24 @@ std::size_t pin_world_position_channels(motion& m, const channel_report& report)
   return changed;
 }
 
+std::vector<std::string> prepare_for_analysis(motion& m, bool pin_world_positions, bool check_rate) {
+  std::vector<std::string> warnings;
+  const body_roles roles = find_body_roles(m);
+  const body_measures body = measure_body(m, roles);
+  if (pin_world_positions) {
+    const channel_report ch = inspect_channels(m, body.height);
+    if (ch.world > 0) {
+      pin_world_position_channels(m, ch);
+      warnings.push_back(std::to_string(ch.world) +
+                         " joint(s) have position channels holding world coordinates: ignored, the OFFSETs "
+                         "are used so the bones keep their rest lengths");
+    }
+  }
+  if (check_rate) {
+    const frame_rate_check fr = check_frame_rate(m, roles, body);
+    if (fr.suspicious) warnings.push_back(fr.message);
+  }
+  return warnings;
+}
+
 }  // namespace dancecut

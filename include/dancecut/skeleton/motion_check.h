@@ -77,4 +77,13 @@ channel_report inspect_channels(const motion& m, double height);
 // OFFSET, so forward kinematics keeps the rest lengths. Returns how many joints were changed.
 std::size_t pin_world_position_channels(motion& m, const channel_report& report);
 
+// What every front end does to a motion it has just read, before analysing it (the CLI's read
+// path and the Python package both call this, so both analyse the same numbers): with
+// `pin_world_positions`, position channels holding world coordinates are pinned to their OFFSET
+// (inspect_channels, pin_world_position_channels); with `check_rate` (leave it off when the user
+// gave the frame rate), the header's rate is checked against the body's speeds (check_frame_rate).
+// Returns one sentence per finding, for stderr and the outputs' warnings; empty when all is well.
+std::vector<std::string> prepare_for_analysis(motion& m, bool pin_world_positions = true,
+                                              bool check_rate = true);
+
 }  // namespace dancecut

@@ -1,0 +1,142 @@
+"""dancecut.read and Motion: the channels are the file's numbers, shared without a copy; the
+positions are forward kinematics (bones keep their lengths); errors carry file, line and message."""
+import gc
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import dancecut
+
+from conftest import cli_json
+
+
+def bvh_motion_block(path):
+    """Frames, frame time and the first and last rows of the MOTION block, parsed here by hand."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    at = next(i for i, l in enumerate(lines) if l.strip().startswith("Frames:"))
+    frames = int(lines[at].split(":")[1])
+    frame_time = float(lines[at + 1].split(":")[1])
+    rows = [l for l in lines[at + 2:] if l.strip()]
+    return frames, frame_time, np.array(rows[0].split(), float), np.array(rows[-1].split(), float)
+
+
+def test_read_matches_the_file(example, motion):
+    frames, frame_time, first, last = bvh_motion_block(example)
+    assert motion.num_frames == len(motion) == frames
+    assert motion.frame_time == pytest.approx(frame_time)
+    assert motion.fps == pytest.approx(1.0 / frame_time)
+    assert motion.channels.shape == (frames, first.size)
+    np.testing.assert_allclose(motion.channels[0], first, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(motion.channels[-1], last, rtol=0, atol=1e-12)
+    assert len(motion.channel_names) == first.size
+    assert motion.channel_names[:3] == ["Hips.Xposition", "Hips.Yposition", "Hips.Zposition"]
+
+
+def test_skeleton_agrees_with_cli_info(cli, example, motion):
+    info = cli_json(cli, "info", example, "--json")
+    assert len(motion.joint_names) == info["points"]
+    assert motion.num_frames == info["frames"]
+    assert motion.channels.shape[1] == info["channels"]
+    assert sum(motion.end_sites) == info["end_sites"]
+    parents = motion.parents
+    assert parents[0] == -1 and all(p < i for i, p in enumerate(parents))
+    assert motion.joint_names[0] == "Hips" and "LeftToeBase_End" in motion.joint_names
+
+
+def test_channels_are_a_read_only_view(motion):
+    a, b = motion.channels, motion.channels
+    assert np.shares_memory(a, b)  # both views of the motion's own buffer
+    assert not a.flags.writeable
+    with pytest.raises(ValueError):
+        a[0, 0] = 1.0
+
+
+def test_channels_keep_the_motion_alive(example):
+    ch = dancecut.read(example).channels
+    gc.collect()
+    frames, _, first, _ = bvh_motion_block(example)
+    np.testing.assert_allclose(ch[0], first, rtol=0, atol=1e-12)
+
+
+def test_positions_are_forward_kinematics(motion):
+    p = motion.positions()
+    assert p.shape == (motion.num_frames, len(motion.joint_names), 3)
+    assert p.flags.c_contiguous and p.dtype == np.float64
+    # Root: its position channels plus its OFFSET.
+    np.testing.assert_allclose(p[:, 0, :], motion.channels[:, :3] + motion.offsets[0], atol=1e-9)
+    # Every bone keeps its OFFSET's length in every frame (CMU has no position channels below the root).
+    for i, parent in enumerate(motion.parents):
+        if parent < 0:
+            continue
+        length = np.linalg.norm(p[:, i, :] - p[:, parent, :], axis=1)
+        np.testing.assert_allclose(length, np.linalg.norm(motion.offsets[i]), rtol=1e-9, atol=1e-9)
+
+
+def test_fps_override(example):
+    m = dancecut.read(example, fps=60)
+    assert m.fps == pytest.approx(60.0)
+    assert any("fps=" in w for w in m.warnings)
+
+
+def test_body(motion):
+    b = motion.body
+    assert b["up"] == "y" and b["joint_convention"] == "cmu"
+    assert 0 < b["leg_length"] < b["height"]
+
+
+def test_missing_file_raises_with_the_file(tmp_path):
+    path = tmp_path / "nope.bvh"
+    with pytest.raises(dancecut.Error) as e:
+        dancecut.read(path)
+    assert e.value.code == "io"
+    assert e.value.file == str(path)
+    assert str(path) in str(e.value)
+
+
+def test_syntax_error_carries_file_and_line(tmp_path, example):
+    with open(example) as f:
+        lines = f.read().splitlines()
+    lines[5] = "    OFFSET 0.0 oops 0.0"
+    bad = tmp_path / "bad.bvh"
+    bad.write_text("\n".join(lines) + "\n")
+    with pytest.raises(dancecut.Error) as e:
+        dancecut.read(bad)
+    assert e.value.file == str(bad)
+    assert e.value.line == 6
+    assert e.value.code == "syntax"
+    assert e.value.message and e.value.message in str(e.value)
+    assert str(e.value).startswith("%s:6:" % bad)
+
+
+def test_bad_fps_is_a_value_error(example):
+    with pytest.raises(dancecut.Error) as e:
+        dancecut.read(example, fps=-5)
+    assert e.value.code == "value"
+
+
+def test_gil_is_released_while_reading(example):
+    """While one thread analyses, another runs Python: with the GIL held it could not tick at all."""
+    ticks = []
+    done = threading.Event()
+
+    def work():
+        t0 = time.perf_counter()
+        while time.perf_counter() - t0 < 0.3:
+            dancecut.features(dancecut.read(example))
+        done.set()
+
+    t = threading.Thread(target=work)
+    start = time.perf_counter()
+    t.start()
+    while not done.is_set():
+        ticks.append(time.perf_counter())
+        time.sleep(0.001)
+    t.join()
+    elapsed = time.perf_counter() - start
+    # The main thread ticks about once a millisecond; holding the GIL in C++ would stall it for the
+    # whole analysis (hundreds of ms). Ask for a tenth of the ideal tick count.
+    assert elapsed >= 0.3
+    assert len(ticks) > 0.1 * elapsed / 0.001
