@@ -11,7 +11,8 @@ hits both alike):
               checks: what every analysis starts with), what a script or notebook pays per file;
   process_ms  wall time of the process `python3 -c "import dancecut; dancecut.read(FILE)"`,
               interpreter start and `import dancecut` (numpy) included: the one-off cost;
-  import_ms   `import dancecut` alone in a fresh interpreter (median), for reading process_ms.
+  and, once: `python3 -c pass` and `python3 -c "import dancecut"` (the interpreter's start and the
+              package's import), for reading process_ms.
 The goal (issue 15): read_ms <= 1.10 x info_ms. Prints a markdown table (docs/python.md).
 """
 import argparse
@@ -38,9 +39,12 @@ def main():
 
     env = dict(os.environ)
     py = sys.executable
+    bare = [wall([py, "-c", "pass"], env) for _ in range(a.runs)]
     imports = [wall([py, "-c", "import dancecut"], env) for _ in range(a.runs)]
-    print("python %s, dancecut package %s, %d runs, medians; import dancecut: %.1f ms"
-          % (sys.version.split()[0], os.path.dirname(dancecut.__file__), a.runs, statistics.median(imports)))
+    print("python %s, dancecut package %s, %d runs, medians; `python3 -c pass`: %.1f ms, "
+          "`python3 -c 'import dancecut'`: %.1f ms"
+          % (sys.version.split()[0], os.path.dirname(dancecut.__file__), a.runs, statistics.median(bare),
+             statistics.median(imports)))
     print()
     print("| file | MB | frames | info_ms (CLI) | read_ms (Python) | read / info | process_ms (python3 -c) |")
     print("|---|---:|---:|---:|---:|---:|---:|")

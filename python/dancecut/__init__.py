@@ -18,9 +18,7 @@ from __future__ import annotations
 
 import json
 import os
-from typing import Any, Dict, Optional, Union
-
-import numpy as np
+from typing import TYPE_CHECKING, Any, Dict, Optional, Union
 
 from . import _core
 from ._core import Error, Motion, methods
@@ -29,6 +27,9 @@ from .segmentation import Segmentation
 
 __all__ = ["Error", "Library", "Motion", "Segmentation", "features", "methods", "read", "segment", "tempo"]
 __version__ = "0.1.0"
+
+if TYPE_CHECKING:  # numpy is imported when the first array is made, not by `import dancecut`
+    import numpy as np
 
 PathLike = Union[str, "os.PathLike[str]"]
 

@@ -8,9 +8,10 @@ from __future__ import annotations
 
 import os
 import sqlite3
-from typing import Any, Dict, List, Optional, Union
+from typing import TYPE_CHECKING, Any, Dict, List, Optional, Union
 
-import numpy as np
+if TYPE_CHECKING:
+    import numpy as np
 
 #: The schema version this reader knows (``meta.schema_version``).
 SCHEMA_VERSION = 1
@@ -117,5 +118,6 @@ class Library:
         raise ValueError("table %r: expected 'takes' or 'segments'" % table)
 
 
-def _floats(blob: bytes) -> np.ndarray:
+def _floats(blob: bytes) -> "np.ndarray":
+    import numpy as np
     return np.frombuffer(blob, "<f4")
