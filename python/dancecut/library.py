@@ -13,8 +13,11 @@ from typing import TYPE_CHECKING, Any, Dict, List, Optional, Union
 if TYPE_CHECKING:
     import numpy as np
 
-#: The schema version this reader knows (``meta.schema_version``).
-SCHEMA_VERSION = 1
+#: The schema version ``dancecut index`` writes (``meta.schema_version``).
+SCHEMA_VERSION = 2
+#: The versions this reader reads: version 1 lacks ``takes.cut_source`` and
+#: ``takes.segments_document``; its takes read as ``automatic`` cuts, as the CLI reads them.
+READABLE_SCHEMA_VERSIONS = (1, 2)
 
 # descriptors' float32 blobs and their shapes per row (counts known from the row).
 _POSE_BLOBS = ("pose", "pose_mirror")
@@ -50,10 +53,12 @@ class Library:
             raise ValueError("%s: no dancecut library (meta.format is %r, expected 'dancecut-library')"
                              % (self.path, self.meta.get("format")))
         version = int(self.meta.get("schema_version", "0"))
-        if version != SCHEMA_VERSION:
+        if version not in READABLE_SCHEMA_VERSIONS:
             self._db.close()
-            raise ValueError("%s: library schema version %d, this reader knows %d: use the dancecut that wrote "
-                             "it, or index again into a new file" % (self.path, version, SCHEMA_VERSION))
+            raise ValueError("%s: library schema version %d, this reader reads %s: use the dancecut that wrote "
+                             "it, or index again into a new file"
+                             % (self.path, version, " and ".join(map(str, READABLE_SCHEMA_VERSIONS))))
+        self.schema_version = version
         self.pose_points: List[str] = self.meta.get("pose_points", "").split(",")
 
     def close(self) -> None:
@@ -76,8 +81,14 @@ class Library:
         return [dict(r) for r in self._db.execute(sql, params)]
 
     def takes(self) -> List[Dict[str, Any]]:
-        """Every take, by id: path, frames, fps, body measures, count grid, status..."""
-        return self.query("SELECT * FROM takes ORDER BY id")
+        """Every take, by id: path, frames, fps, body measures, count grid, status, where its cut
+        came from (``cut_source``: automatic, edited, file)..."""
+        rows = self.query("SELECT * FROM takes ORDER BY id")
+        if self.schema_version == 1:
+            for r in rows:
+                r.setdefault("cut_source", "automatic")
+                r.setdefault("segments_document", "")
+        return rows
 
     def segments(self, take_id: Optional[int] = None) -> List[Dict[str, Any]]:
         """Every unit (or one take's), in take then position order, with its take's path."""

@@ -26,6 +26,7 @@ def test_takes_and_segments(library, example):
         assert lib.pose_points[0] == "left_elbow" and len(lib.pose_points) == 10
         takes = lib.takes()
         assert len(takes) == 1 and takes[0]["status"] == "ok" and takes[0]["bpm"] == 125
+        assert lib.schema_version == 2 and takes[0]["cut_source"] == "automatic"
         segs = lib.segments(takes[0]["id"])
         # The same take segmented in-process at the same tempo: the same units.
         s = dancecut.segment(dancecut.read(example), bpm=125, start=0.6)
@@ -47,6 +48,32 @@ def test_descriptor_blobs_decode(library):
             # The mirror is the pose danced left for right: sides swapped, x negated.
             mirrored = r["pose"][:, [5, 6, 7, 8, 9, 0, 1, 2, 3, 4], :] * np.array([-1, 1, 1], np.float32)
             np.testing.assert_allclose(r["pose_mirror"], mirrored, atol=1e-6)
+
+
+def test_reads_a_version_1_file_as_automatic_cuts(library, tmp_path):
+    old = tmp_path / "v1.sqlite"
+    shutil.copy(library, old)
+    db = sqlite3.connect(old)
+    db.execute("ALTER TABLE takes DROP COLUMN cut_source")
+    db.execute("ALTER TABLE takes DROP COLUMN segments_document")
+    db.execute("UPDATE meta SET value = '1' WHERE key = 'schema_version'")
+    db.commit()
+    db.close()
+    with dancecut.Library(old) as lib:
+        assert lib.schema_version == 1
+        assert [t["cut_source"] for t in lib.takes()] == ["automatic"]
+        assert len(lib.segments()) > 0
+
+
+def test_refuses_a_newer_schema(library, tmp_path):
+    new = tmp_path / "v9.sqlite"
+    shutil.copy(library, new)
+    db = sqlite3.connect(new)
+    db.execute("UPDATE meta SET value = '9' WHERE key = 'schema_version'")
+    db.commit()
+    db.close()
+    with pytest.raises(ValueError, match="schema version 9"):
+        dancecut.Library(new)
 
 
 def test_refuses_what_is_no_library(tmp_path):
