@@ -29,8 +29,12 @@ include(cmake/viewer.cmake OPTIONAL)   # the browser viewer's bundled page (view
 file(GLOB_RECURSE DANCECUT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 add_library(dancecut ${DANCECUT_SOURCES})
 add_library(dancecut::dancecut ALIAS dancecut)
-# Position-independent, so the static library links into shared objects too (the Python module, python/).
+# Position-independent, so the static library links into shared objects too (the Python module,
+# python/). -fno-semantic-interposition keeps GCC inlining and calling the library's own functions
+# directly, as in the position-independent executables Debian's GCC builds by default (clang does
+# so already): -fPIC alone would let every exported function be interposed at load time.
 set_target_properties(dancecut PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(dancecut PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 # The batch sine-cosine of forward kinematics is written to be vectorised; GCC's -O2 uses the
 # "very cheap" vectoriser cost model, which gives up on its aliasing check (docs/performance.md).
 set_source_files_properties(src/core/trig.cpp PROPERTIES

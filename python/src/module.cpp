@@ -32,6 +32,7 @@
 #include "dancecut/bvh/reader.h"
 #include "dancecut/core/content_hash.h"
 #include "dancecut/core/error.h"
+#include "dancecut/core/format.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/report.h"
 #include "dancecut/segment/segmentation.h"
@@ -143,17 +144,11 @@ struct py_motion {
   dc::motion m;
   std::optional<dc::joint_mapping> mapping;  // read(..., joints=FILE)
   std::vector<std::string> warnings;         // prepare_for_analysis's, and the fps override's
-  double header_fps = 0.0;                   // the header's rate when fps= replaced it, else 0
 
   const dc::joint_mapping* mapping_or_null() const { return mapping ? &*mapping : nullptr; }
 };
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return dc::format_significant(v, 6); }
 
 std::unique_ptr<py_motion> read_file(const std::filesystem::path& path, std::optional<double> fps,
                                      std::optional<std::filesystem::path> joints) {
@@ -171,7 +166,6 @@ std::unique_ptr<py_motion> read_file(const std::filesystem::path& path, std::opt
   if (fps) {
     const double header = pm->m.fps();
     if (dc::status s = dc::override_frame_rate(pm->m, *fps); !s) raise_error(s.error(), path.string());
-    pm->header_fps = header;
     pm->warnings.push_back("frame rate " + num(*fps) + " fps from fps= (the header says " + num(header) +
                            ")");
   }
