@@ -1,19 +1,17 @@
-// dancecut info FILE.bvh [--json]: what a motion file holds.
+// dancecut info FILE [--json]: what a motion file holds.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "common.h"
-#include "options.h"
-#include "dancecut/bvh/reader.h"
 #include "dancecut/core/format.h"
 #include "dancecut/skeleton/body.h"
 #include "dancecut/skeleton/motion_check.h"
+#include "options.h"
 
 namespace dancecut::cli {
 
@@ -30,9 +28,9 @@ const char* axis_name(axis a) { return a == axis::x ? "x" : a == axis::y ? "y" :
 
 void run_info(const info_options& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  bvh_read_options ro;
-  ro.threads = o.threads;
-  motion m = unwrap(read_bvh_file(o.path, ro));
+  motion_read input = read_motion_file(o.path, o.threads);
+  motion& m = input.m;
+  const motion_file_info& file = input.file;
   const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   joint_mapping mapping;
   if (!o.joints.empty()) {
@@ -43,13 +41,13 @@ void run_info(const info_options& o) {
   const body_roles roles = find_body_roles(m, o.joints.empty() ? nullptr : &mapping);
   const reference_pose ref = detect_reference_pose(m);
   // What the header and channels claim, and what the analysis assumes (skeleton/motion_check.h).
-  const double header_fps = apply_fps_override(m);
+  const double header_fps = input.header_fps;
   const channel_report channels = inspect_channels(m, measure_body(m, roles).height);
   pin_world_position_channels(m, channels);
   const body_measures body = measure_body(m, roles);
   const frame_rate_check rate = check_frame_rate(m, roles, body);
   std::vector<std::string> assumptions = channels.assumptions;
-  {
+  if (file.format == motion_format::bvh) {
     std::ifstream raw(o.path, std::ios::binary);
     std::string head(65536, '\0');
     raw.read(head.data(), static_cast<std::streamsize>(head.size()));
@@ -71,7 +69,15 @@ void run_info(const info_options& o) {
     nlohmann::ordered_json j;
     j["format"] = "dancecut-info";
     j["version"] = 1;
-    j["input"] = {{"path", o.path}, {"read_s", read_s}};
+    j["input"] = {
+        {"path", o.path}, {"read_s", read_s}, {"format", std::string(motion_format_name(file.format))}};
+    nlohmann::ordered_json anims = nlohmann::ordered_json::array();
+    for (const animation_info& a : file.animations) {
+      anims.push_back(
+          {{"name", a.name}, {"duration_s", a.duration_s}, {"key_fps", a.key_fps}, {"channels", a.channels}});
+    }
+    j["animations"] = anims;
+    j["animation"] = file.animation;
     j["joints"] = s.num_joints();
     j["end_sites"] = end_sites;
     j["points"] = s.num_points();
@@ -148,6 +154,17 @@ void run_info(const info_options& o) {
   out << "  channels      " << s.num_channels() << " per frame\n";
   out << "  frames        " << m.num_frames << " at " << format_fixed(m.frame_time_s, 6) << " s ("
       << format_fixed(m.fps(), 3) << " fps), " << format_fixed(m.duration_s(), 2) << " s\n";
+  if (file.format != motion_format::bvh) {
+    out << "  format        " << motion_format_name(file.format) << ", " << file.animations.size()
+        << " animation" << (file.animations.size() == 1 ? "" : "s") << ", read " << file.animation
+        << " sampled at " << format_significant(file.sample_fps, 4) << " fps\n";
+    for (std::size_t i = 0; i < file.animations.size(); ++i) {
+      const animation_info& a = file.animations[i];
+      out << "  animation " << i << (i == file.animation ? "*" : " ") << "  \"" << a.name << "\"  "
+          << format_fixed(a.duration_s, 3) << " s, keys at " << format_significant(a.key_fps, 4) << " fps, "
+          << a.channels << " nodes\n";
+    }
+  }
   out << "  body          height " << format_fixed(body.height, 2) << " " << body.unit_guess;
   if (body.unit_to_m > 0) out << " (" << format_fixed(body.height * body.unit_to_m, 2) << " m)";
   out << ", leg length " << format_fixed(body.leg_length, 2) << ", up axis " << axis_name(body.up)
@@ -201,8 +218,10 @@ void run_info(const info_options& o) {
 
 void register_info(CLI::App& app) {
   auto o = std::make_shared<info_options>();
-  auto* sub = app.add_subcommand("info", "Show what a BVH file holds: joints, channels, frames, body size, roles");
-  sub->add_option("file", o->path, "BVH file")->required();
+  auto* sub = app.add_subcommand(
+      "info",
+      "Show what a motion file holds: joints, channels, frames, body size, roles (and a file's animations)");
+  sub->add_option("file", o->path, "Motion file: BVH, FBX, glTF, Collada, or VMD with --model")->required();
   sub->add_flag("--json", o->json, "Write JSON (format dancecut-info, version 1; see docs/cli.md)");
   sub->add_option("--joints", o->joints, "JSON file mapping roles to joint names, for unknown skeletons");
   add_whole(*sub, "--threads", o->threads, 0u, 64u, "", "Threads for parsing (0 = one per core on large files)");

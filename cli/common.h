@@ -6,6 +6,7 @@
 // error_code::internal).
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
 #include <ostream>
@@ -13,9 +14,8 @@
 #include <utility>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
 #include "dancecut/core/error.h"
+#include "dancecut/io/motion_file.h"
 #include "dancecut/skeleton/motion.h"
 
 namespace dancecut::cli {
@@ -57,14 +57,30 @@ bool stdout_is_terminal();
 void write_output(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 // Options every command takes (registered on the top-level app; the subcommands let them fall
-// through): --fps FPS, the capture's frame rate when the header's Frame Time is wrong.
+// through): --fps FPS, the capture's frame rate when the header's Frame Time is wrong (BVH) or the
+// rate a keyed animation is sampled at (FBX, glTF, Collada); --animation NAME|INDEX, which
+// animation of a multi-animation file; --model FILE.pmx, the model a VMD motion is made for.
 void add_global_options(CLI::App& app);
 
-// How every command reads a motion: the BVH at `path`, the --fps override applied, and a look at
-// what the header and channels claim (skeleton/motion_check.h): a frame rate that makes the body
-// move faster than a dancer does is warned about on stderr; when `analyse` is set, position
-// channels holding world coordinates are pinned to their OFFSET (said on stderr). Each warning is
-// also appended to `warnings` when given, for the JSON outputs.
+// The app-wide options that take a value (main.cpp skips their values when it looks for the command).
+inline constexpr const char* k_global_value_options[] = {"--fps", "--animation", "--model"};
+
+// A motion file read by its file type (dancecut/io/motion_file.h) with the app-wide options.
+struct motion_read {
+  motion m;
+  motion_file_info file;    // the format and animations found
+  double header_fps = 0.0;  // BVH: the header's rate when --fps replaced it, else 0
+};
+// Reads `path` with the reader for its file type: a BVH with --fps replacing its Frame Time, a
+// keyed animation (FBX, glTF, Collada) sampled at --fps (else its key rate) and --animation
+// choosing it, a VMD on --model. No look at the channels or the frame rate (read_motion does that).
+motion_read read_motion_file(const std::string& path, unsigned threads = 0);
+
+// How every command reads a motion: read_motion_file, and a look at what the header and channels
+// claim (skeleton/motion_check.h): a frame rate that makes the body move faster than a dancer does
+// is warned about on stderr; when `analyse` is set, position channels holding world coordinates are
+// pinned to their OFFSET (said on stderr). Each warning is also appended to `warnings` when given,
+// for the JSON outputs.
 motion read_motion(const std::string& path, std::vector<std::string>* warnings = nullptr,
                    bool analyse = true);
 
@@ -88,5 +104,6 @@ void register_plot(CLI::App& app);
 void register_score(CLI::App& app);
 void register_compose(CLI::App& app);
 void register_library_commands(CLI::App& app);  // index, search, library (cmd_index.cpp)
+void register_positions(CLI::App& app);
 
 }  // namespace dancecut::cli

@@ -31,10 +31,14 @@ struct analysis {
 // The steps of cli::analyse_dance, from bytes in memory (the bytes hashed are the bytes analysed).
 analysis analyse(const std::string& path, const std::string& bytes, const take_options& o) {
   analysis a;
-  bvh_read_options ro;
-  ro.threads = o.reader_threads;
-  a.m = unwrap(parse_bvh(bytes, path, ro));
-  apply_fps_override(a.m);
+  if (motion_format_of(path) == motion_format::bvh) {
+    bvh_read_options ro;
+    ro.threads = o.reader_threads;
+    a.m = unwrap(parse_bvh(bytes, path, ro));
+    apply_fps_override(a.m);
+  } else {
+    a.m = read_motion_file(path, o.reader_threads).m;  // FBX, glTF, Collada, VMD: read by their readers
+  }
   joint_mapping storage;
   if (load_mapping(o.analysis, storage) != nullptr) a.mapping = std::move(storage);
   const joint_mapping* mp = a.mapping ? &*a.mapping : nullptr;
@@ -134,6 +138,8 @@ analysed_take analyse_take(const std::string& path, const std::string& bytes, co
     t.count0_s = a.tempo.source.start_s;
     t.phrase_length = g.phrase_length();
     t.num_counts = static_cast<int>(g.size());
+    t.phrase_offset = g.phrase_offset();
+    t.count_times = g.times_s();
     if (g.size() < static_cast<std::size_t>(g.phrase_length()) + 1) {
       std::ostringstream m;
       m << path << ": too short for one phrase: " << g.size() << " counts at " << g.bpm() << " BPM ("

@@ -22,7 +22,8 @@ packages=(
   libcli11-dev nlohmann-json3-dev libeigen3-dev
   libsndfile1-dev libkissfft-dev libcairo2-dev
   libsqlite3-dev sqlite3                       # the unit library (dancecut index) and its shell
-  libassimp-dev                                # test-only: outside check that clips load elsewhere
+  libassimp-dev                                # FBX, glTF 2.0 and Collada in, glTF clips out (BSD-3)
+  assimp-testmodels                            # test-only: assimp's own FBX exports, an outside check of the reader
   clang libclang-rt-14-dev                     # libFuzzer harness
   clang-format                                 # .ci/run's format check (.ci/format-checked.txt)
   chromium                                     # headless browser test of the viewer

@@ -37,7 +37,8 @@ PathLike = Union[str, "os.PathLike[str]"]
 def read(path: PathLike, fps: Optional[float] = None, joints: Optional[PathLike] = None) -> Motion:
     """Read a motion file as every analysing ``dancecut`` command does.
 
-    ``path``: a BVH file. ``fps``: the capture's frame rate, replacing the header's (the CLI's
+    ``path``: a BVH, FBX, glTF (.gltf, .glb) or Collada file (the first animation, at its key
+    rate; docs/formats/motion-files.md). ``fps``: the capture's frame rate, replacing the header's (the CLI's
     ``--fps``). ``joints``: a JSON file mapping body roles to joint names, for skeletons whose
     names dancecut does not know (the CLI's ``--joints``); the analyses of this motion use it.
     Position channels holding world coordinates are pinned to their OFFSET and a frame rate that

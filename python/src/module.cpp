@@ -29,11 +29,11 @@
 
 #include "dancecut/analysis/analysed_motion.h"
 #include "dancecut/analysis/tempo_request.h"
-#include "dancecut/bvh/reader.h"
 #include "dancecut/core/content_hash.h"
 #include "dancecut/core/error.h"
 #include "dancecut/core/format.h"
 #include "dancecut/features/feature_set.h"
+#include "dancecut/io/motion_file.h"
 #include "dancecut/segment/report.h"
 #include "dancecut/segment/segmentation.h"
 #include "dancecut/skeleton/body.h"
@@ -47,9 +47,9 @@ namespace dc = dancecut;
 
 namespace {
 
-// The one place the package reads a motion file. BVH through the library's BVH reader today; when
-// the library's read-by-file-type entry point (FBX, glTF, VMD) lands, this line becomes that call.
-dc::result<dc::motion> read_motion_file(const std::filesystem::path& path) { return dc::read_bvh_file(path); }
+// The one place the package reads a motion file: the library's read-by-file-type entry point
+// (io/motion_file.h: BVH, FBX, glTF, Collada; the first animation at its key rate), as the CLI.
+dc::result<dc::motion> read_motion_file(const std::filesystem::path& path) { return dc::read_motion(path); }
 
 // ---- errors -------------------------------------------------------------------------------
 
@@ -482,7 +482,7 @@ PYBIND11_MODULE(_core, mod) {
       });
 
   mod.def("read", &read_file, py::arg("path"), py::arg("fps") = py::none(), py::arg("joints") = py::none(),
-          "Reads a motion file (BVH) as the CLI's analysing commands do.");
+          "Reads a motion file (BVH, FBX, glTF, Collada) as the CLI's analysing commands do.");
   mod.def("_features", &features, py::arg("motion"), py::arg("options"));
   mod.def("_tempo", &tempo, py::arg("motion").none(true), py::arg("audio"), py::arg("audio_offset"),
           py::arg("bpm"), py::arg("min_bpm"), py::arg("max_bpm"), py::arg("shifts"));

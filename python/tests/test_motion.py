@@ -140,3 +140,18 @@ def test_gil_is_released_while_reading(example):
     # whole analysis (hundreds of ms). Ask for a tenth of the ideal tick count.
     assert elapsed >= 0.3
     assert len(ticks) > 0.1 * elapsed / 0.001
+
+
+def test_reads_gltf_through_the_same_entry_point(cli, example, tmp_path, motion):
+    """The CLI's glTF clips read back by dancecut.read (io/motion_file.h picks the reader)."""
+    import json
+    import os
+    from conftest import run_cli
+    run_cli(cli, "cut", example, "--bpm", "125", "--start", "0.6", "--format", "gltf", "-o", tmp_path / "clips")
+    index = json.loads((tmp_path / "clips" / "index.json").read_text())
+    clips = sorted(p for p in os.listdir(tmp_path / "clips") if p.endswith(".glb"))
+    assert clips, index
+    m = dancecut.read(tmp_path / "clips" / clips[0])
+    assert m.num_frames > 1 and m.fps == pytest.approx(motion.fps, rel=1e-3)
+    assert set(n for n in motion.joint_names if not n.endswith("_End")) <= set(m.joint_names)
+    assert m.positions().shape == (m.num_frames, len(m.joint_names), 3)

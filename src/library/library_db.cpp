@@ -49,7 +49,9 @@ CREATE TABLE IF NOT EXISTS takes(
   error TEXT NOT NULL,
   dancecut_version TEXT NOT NULL,
   cut_source TEXT NOT NULL DEFAULT 'automatic' CHECK (cut_source IN ('automatic', 'edited', 'file')),
-  segments_document TEXT NOT NULL DEFAULT '');
+  segments_document TEXT NOT NULL DEFAULT '',
+  phrase_offset INTEGER NOT NULL DEFAULT 0,
+  count_times BLOB NOT NULL DEFAULT x'');
 CREATE TABLE IF NOT EXISTS segments(
   id INTEGER PRIMARY KEY,
   take_id INTEGER NOT NULL REFERENCES takes(id) ON DELETE CASCADE,
@@ -111,9 +113,7 @@ error db_error(sqlite3* db, const std::filesystem::path& path, std::string what)
     msg += " (the disk is full; the take being written was rolled back, the library holds only whole takes)";
   else if (code == SQLITE_READONLY)
     msg += " (the file or its folder is read-only)";
-  error e = make_error(error_code::io, std::move(msg));
-  e.file = path.string();
-  return e;
+  return with_file(make_error(error_code::io, std::move(msg)), path.string());
 }
 
 // A prepared statement, finalised on scope exit.
@@ -141,7 +141,10 @@ class stmt {
   }
   template <class T>
   void bind_blob(int i, std::span<const T> v) {
-    sqlite3_bind_blob(s_, i, v.data(), static_cast<int>(v.size_bytes()), SQLITE_TRANSIENT);
+    if (v.empty())
+      sqlite3_bind_zeroblob(s_, i, 0);  // a null pointer would bind NULL, not an empty blob
+    else
+      sqlite3_bind_blob(s_, i, v.data(), static_cast<int>(v.size_bytes()), SQLITE_TRANSIENT);
   }
   int step() { return sqlite3_step(s_); }
   void reset() {
@@ -159,6 +162,13 @@ class stmt {
     return t ? std::string(reinterpret_cast<const char*>(t),
                            static_cast<std::size_t>(sqlite3_column_bytes(s_, c)))
              : std::string();
+  }
+  std::vector<double> doubles(int c) const {
+    const void* p = sqlite3_column_blob(s_, c);
+    const std::size_t n = static_cast<std::size_t>(sqlite3_column_bytes(s_, c)) / sizeof(double);
+    std::vector<double> v(n);
+    if (n > 0) std::memcpy(v.data(), p, n * sizeof(double));
+    return v;
   }
   std::vector<float> floats(int c) const {
     const void* p = sqlite3_column_blob(s_, c);
@@ -187,7 +197,7 @@ constexpr const char* k_take_columns =
     "body_height, leg_length, unit_guess, up_axis, bpm, tempo_source, tempo_description, tempo_confidence, "
     "phase_confidence, count0_s, phrase_length, num_counts, parameters, parameters_hash, "
     "analysis_parameters, "
-    "status, error, dancecut_version, cut_source, segments_document";
+    "status, error, dancecut_version, cut_source, segments_document, phrase_offset, count_times";
 // A version-1 file read in place (read-only: it cannot be migrated): its takes' cuts were all made
 // by the method.
 constexpr const char* k_take_columns_v1 =
@@ -195,14 +205,17 @@ constexpr const char* k_take_columns_v1 =
     "body_height, leg_length, unit_guess, up_axis, bpm, tempo_source, tempo_description, tempo_confidence, "
     "phase_confidence, count0_s, phrase_length, num_counts, parameters, parameters_hash, "
     "analysis_parameters, "
-    "status, error, dancecut_version, 'automatic', ''";
+    "status, error, dancecut_version, 'automatic', '', 0, x''";
 
-// Version 1 -> 2: where each take's cut came from, and the segments document of a cut given by
-// file (kept on re-index while the take is unchanged).
+// Version 1 -> 2: where each take's cut came from, the segments document of a cut given by file
+// (kept on re-index while the take is unchanged), and the count grid (for compose --db; a
+// version-1 take has none until it is indexed again).
 constexpr const char* k_migrate_1_to_2 = R"sql(
 ALTER TABLE takes ADD COLUMN cut_source TEXT NOT NULL DEFAULT 'automatic'
   CHECK (cut_source IN ('automatic', 'edited', 'file'));
 ALTER TABLE takes ADD COLUMN segments_document TEXT NOT NULL DEFAULT '';
+ALTER TABLE takes ADD COLUMN phrase_offset INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE takes ADD COLUMN count_times BLOB NOT NULL DEFAULT x'';
 UPDATE meta SET value = '2' WHERE key = 'schema_version';
 )sql";
 
@@ -238,6 +251,8 @@ take_record read_take(const stmt& s) {
   t.dancecut_version = s.text(c++);
   t.cut_source = s.text(c++);
   t.segments_document = s.text(c++);
+  t.phrase_offset = static_cast<int>(s.i64(c++));
+  t.count_times = s.doubles(c++);
   return t;
 }
 
@@ -337,15 +352,14 @@ result<library_db> library_db::open(const std::filesystem::path& path, mode m, i
   lib.take_columns_ = k_take_columns;
   std::error_code ec;
   if (m == mode::read_only && !std::filesystem::exists(path, ec)) {
-    error e = make_error(
-        error_code::io, "no library here; build one with `dancecut index FOLDER --db " + path.string() + "`");
-    e.file = path.string();
-    return e;
+    return with_file(
+        make_error(error_code::io,
+                   "no library here; build one with `dancecut index FOLDER --db " + path.string() + "`"),
+        path.string());
   }
   if (std::filesystem::is_directory(path, ec)) {
-    error e = make_error(error_code::io, "is a folder; --db expects a library file (library.sqlite)");
-    e.file = path.string();
-    return e;
+    return with_file(make_error(error_code::io, "is a folder; --db expects a library file (library.sqlite)"),
+                     path.string());
   }
   const int flags =
       m == mode::read_only ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
@@ -362,10 +376,9 @@ result<library_db> library_db::open(const std::filesystem::path& path, mode m, i
     if (!s.ok()) {
       const int code = sqlite3_errcode(db);
       if (code == SQLITE_NOTADB) {
-        error e =
-            make_error(error_code::io, "is not an SQLite file (is it a library written by dancecut index?)");
-        e.file = path.string();
-        return e;
+        return with_file(
+            make_error(error_code::io, "is not an SQLite file (is it a library written by dancecut index?)"),
+            path.string());
       }
       return db_error(db, path, "cannot read the library");
     }
@@ -376,10 +389,9 @@ result<library_db> library_db::open(const std::filesystem::path& path, mode m, i
     }
     if (rc != SQLITE_DONE) {
       if (sqlite3_errcode(db) == SQLITE_NOTADB) {
-        error e =
-            make_error(error_code::io, "is not an SQLite file (is it a library written by dancecut index?)");
-        e.file = path.string();
-        return e;
+        return with_file(
+            make_error(error_code::io, "is not an SQLite file (is it a library written by dancecut index?)"),
+            path.string());
       }
       return db_error(db, path, "cannot read the library");
     }
@@ -395,12 +407,12 @@ result<library_db> library_db::open(const std::filesystem::path& path, mode m, i
       version = *v;
     }
     if (format != "dancecut-library") {
-      error e = make_error(
-          error_code::value,
-          "is an SQLite file but no dancecut library (no meta table with format dancecut-library); "
-          "give a new file to --db");
-      e.file = path.string();
-      return e;
+      return with_file(
+          make_error(
+              error_code::value,
+              "is an SQLite file but no dancecut library (no meta table with format dancecut-library); "
+              "give a new file to --db"),
+          path.string());
     }
     if (version == "1" && m == mode::read_write) {
       // One step per version, in one transaction: a failed migration leaves the version-1 file.
@@ -417,18 +429,17 @@ result<library_db> library_db::open(const std::filesystem::path& path, mode m, i
       lib.take_columns_ = k_take_columns_v1;  // read as it is; the next index run upgrades it
     } else if (version != std::to_string(k_library_schema_version)) {
       // Any other number comes from another (newer, or unreleased) dancecut.
-      error e =
+      return with_file(
           make_error(error_code::value,
                      "library schema version " + version + ", this dancecut reads versions 1 to " +
                          std::to_string(k_library_schema_version) +
-                         " only; use the dancecut that wrote it, or index the takes again into a new file");
-      e.file = path.string();
-      return e;
+                         " only; use the dancecut that wrote it, or index the takes again into a new file"),
+          path.string());
     }
   } else if (m == mode::read_only) {
-    error e = make_error(error_code::value, "is an empty file, not a library; build one with dancecut index");
-    e.file = path.string();
-    return e;
+    return with_file(
+        make_error(error_code::value, "is an empty file, not a library; build one with dancecut index"),
+        path.string());
   }
   if (m == mode::read_write) {
     if (status s = exec(db, path,
@@ -543,9 +554,9 @@ result<std::int64_t> library_db::write_take(const take_record& t, std::span<cons
     }
   }
   {
-    const std::string sql =
-        std::string("INSERT INTO takes(") + k_take_columns +
-        ") VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)";
+    const std::string sql = std::string("INSERT INTO takes(") + k_take_columns +
+                            ") VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+                            "?, ?, ?, ?, ?, ?, ?, ?)";
     stmt s(db_, sql.c_str());
     if (!s.ok()) return fail("cannot write the take");
     int c = 1;
@@ -582,6 +593,8 @@ result<std::int64_t> library_db::write_take(const take_record& t, std::span<cons
     s.bind(c++, t.dancecut_version);
     s.bind(c++, t.cut_source);
     s.bind(c++, t.segments_document);
+    s.bind(c++, t.phrase_offset);
+    s.bind_blob(c++, std::span<const double>(t.count_times));
     if (s.step() != SQLITE_DONE) return fail("cannot write the take");
     take_id = sqlite3_last_insert_rowid(db_);
   }

@@ -7,17 +7,18 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
-#include <thread>
 #include <optional>
+#include <thread>
 
+#include "dancecut/analysis/analysed_motion.h"
 #include "dancecut/audio/audio_file.h"
+#include "dancecut/audio/onset_strength.h"
 #include "dancecut/core/format.h"
 #include "dancecut/core/time.h"
 #include "dancecut/features/signal.h"
-#include "dancecut/audio/onset_strength.h"
 #include "dancecut/tempo/beat_tracker.h"
-#include "dancecut/analysis/analysed_motion.h"
 #include "dancecut/tempo/motion_novelty.h"
+#include "dancecut/tempo/onset_envelope.h"
 #include "dancecut/tempo/tempo_search.h"
 
 namespace dancecut {
@@ -788,17 +789,17 @@ result<audio_analysis> analyse_audio(const std::filesystem::path& song, const rh
     }
   }
   if (start == lv.size()) {
-    error e = make_error(error_code::value, fmt("the song is silent (95th-percentile level %.1f dBFS)", p95) +
-                                                fmt("; expected music above %.0f dBFS", k_audio_floor_dbfs));
-    e.file = song.string();
-    return e;
+    return with_file(
+        make_error(error_code::value, fmt("the song is silent (95th-percentile level %.1f dBFS)", p95) +
+                                          fmt("; expected music above %.0f dBFS", k_audio_floor_dbfs)),
+        song.string());
   }
   a.music_start_s = a.onsets.onset.time_of(start);
   if (a.duration_s - a.music_start_s < k_min_analysis_s) {
-    error e = make_error(error_code::value, fmt2("the song has %.2f s of music after %.2f s", a.duration_s - a.music_start_s, a.music_start_s) +
-                                                fmt("; expected at least %.0f s", k_min_analysis_s));
-    e.file = song.string();
-    return e;
+    return with_file(make_error(error_code::value, fmt2("the song has %.2f s of music after %.2f s",
+                                                        a.duration_s - a.music_start_s, a.music_start_s) +
+                                                       fmt("; expected at least %.0f s", k_min_analysis_s)),
+                     song.string());
   }
   const double from = std::max(0.0, a.music_start_s - 0.25);
   const novelty_envelope env = crop(a.onsets.onset, from, a.duration_s);
@@ -1207,6 +1208,18 @@ result<rhythm_estimate> estimate_rhythm_combined(const analysed_motion& am, cons
     apply_phrase(e, pm, src);
   }
   return e;
+}
+
+}  // namespace dancecut
+
+namespace dancecut {
+
+result<novelty_envelope> motion_onset_envelope(const analysed_motion& am, const rhythm_options& o) {
+  if (auto s = o.validate(); !s) return s.error();
+  if (!am.signals) return no_signals(am).error();
+  result<motion_analysis> ma = analyse_motion_rhythm(am, o);
+  if (!ma) return std::move(ma).take_error();
+  return std::move(ma->envelope);
 }
 
 }  // namespace dancecut
