@@ -17,13 +17,14 @@
 #include "dancecut/core/content_hash.h"
 #include "dancecut/core/format.h"
 #include "dancecut/core/input_file.h"
+#include "dancecut/core/text.h"
 #include "dancecut/eval/annotators.h"
 #include "dancecut/eval/evaluate.h"
 #include "dancecut/eval/kind_recall.h"
 #include "dancecut/eval/take_agreement.h"
 #include "dancecut/eval/truth.h"
-#include "dancecut/io/annotations.h"
 #include "dancecut/features/feature_set.h"
+#include "dancecut/io/annotations.h"
 #include "dancecut/segment/count_grid.h"
 #include "dancecut/segment/segmentation.h"
 #include "dancecut/segment/segments_json.h"
@@ -69,9 +70,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 }
 
 bool looks_like_bvh(const std::string& path) {
-  std::string lower = path;
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string lower = ascii_lower(path);
   if (ends_with(lower, ".bvh")) return true;
   if (ends_with(lower, ".json")) return false;
   if (motion_format_of(path) != motion_format::bvh) return true;  // FBX, glTF, Collada, VMD

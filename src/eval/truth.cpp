@@ -7,6 +7,7 @@
 #include <set>
 
 #include "dancecut/core/input_file.h"
+#include "dancecut/core/text.h"
 
 namespace dancecut {
 
@@ -16,12 +17,6 @@ std::string_view trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
   return s;
-}
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
 }
 
 error syntax_at(std::string_view source, int line, int column, std::string message) {
@@ -160,7 +155,7 @@ result<truth_file> parse_csv(const std::vector<std::string_view>& lines, std::st
       }
       if (header) {
         for (std::size_t c = 0; c < cells.size(); ++c) {
-          const std::string name = lower(cells[c]);
+          const std::string name = ascii_lower(cells[c]);
           if (name == "count") {
             count_col = static_cast<int>(c);
           } else if (name == "time_s" || name == "time" || name == "label") {

@@ -163,20 +163,17 @@ class stmt {
                            static_cast<std::size_t>(sqlite3_column_bytes(s_, c)))
              : std::string();
   }
-  std::vector<double> doubles(int c) const {
+  // A blob column as little-endian values of T (the library's float32 poses, float64 times).
+  template <class T>
+  std::vector<T> values(int c) const {
     const void* p = sqlite3_column_blob(s_, c);
-    const std::size_t n = static_cast<std::size_t>(sqlite3_column_bytes(s_, c)) / sizeof(double);
-    std::vector<double> v(n);
-    if (n > 0) std::memcpy(v.data(), p, n * sizeof(double));
+    const std::size_t n = static_cast<std::size_t>(sqlite3_column_bytes(s_, c)) / sizeof(T);
+    std::vector<T> v(n);
+    if (n > 0) std::memcpy(v.data(), p, n * sizeof(T));
     return v;
   }
-  std::vector<float> floats(int c) const {
-    const void* p = sqlite3_column_blob(s_, c);
-    const std::size_t n = static_cast<std::size_t>(sqlite3_column_bytes(s_, c)) / sizeof(float);
-    std::vector<float> v(n);
-    if (n > 0) std::memcpy(v.data(), p, n * sizeof(float));
-    return v;
-  }
+  std::vector<double> doubles(int c) const { return values<double>(c); }
+  std::vector<float> floats(int c) const { return values<float>(c); }
 
  private:
   sqlite3_stmt* s_ = nullptr;
