@@ -17,24 +17,6 @@ constexpr std::array<method, 7> k_methods = {method::tempo,     method::symmetry
                                              method::okada2015, method::shiratori,         method::shiratori_landing,
                                              method::dancecut};
 
-status check_options(const segment_options& o) {
-  auto bad = [](const char* what, double v, const char* expected) -> status {
-    return make_error(error_code::value,
-                      std::string("segment option ") + what + " = " + format_number(v) + ": expected " + expected);
-  };
-  if (!(o.beta_beats >= 0.0 && o.beta_beats <= 0.5)) return bad("beta_beats", o.beta_beats, "0 to 0.5 beats");
-  if (!(o.landing_merge_beats >= 0.0 && o.landing_merge_beats < 1.0))
-    return bad("landing_merge_beats", o.landing_merge_beats, "0 to 1 beats");
-  if (!(o.even_tolerance_beats >= 0.0 && o.even_tolerance_beats < 1.0))
-    return bad("even_tolerance_beats", o.even_tolerance_beats, "0 to 1 beats");
-  if (o.novelty_window_counts < 1 || o.novelty_window_counts > 16)
-    return bad("novelty_window_counts", o.novelty_window_counts, "1 to 16 counts");
-  if (o.min_gap_counts < 1 || o.min_gap_counts > 16) return bad("min_gap_counts", o.min_gap_counts, "1 to 16 counts");
-  if (!std::isfinite(o.score_threshold)) return bad("score_threshold", o.score_threshold, "a finite score");
-  if (auto s = check_body_cue_options(o); !s) return s;
-  return ok_status();
-}
-
 // Adds cues to a count -> cues map.
 void add(std::map<std::size_t, std::uint32_t>& m, std::span<const std::size_t> counts, std::uint32_t c) {
   for (std::size_t k : counts) m[k] |= c;
@@ -152,6 +134,26 @@ std::vector<double> robust_z(const std::vector<double>& v) {
 
 }  // namespace
 
+status segment_options::validate() const {
+  const segment_options& o = *this;
+  auto bad = [](const char* what, double v, const char* expected) -> status {
+    return make_error(error_code::value, std::string("segment option ") + what + " = " + format_number(v) +
+                                             ": expected " + expected);
+  };
+  if (!(o.beta_beats >= 0.0 && o.beta_beats <= 0.5)) return bad("beta_beats", o.beta_beats, "0 to 0.5 beats");
+  if (!(o.landing_merge_beats >= 0.0 && o.landing_merge_beats < 1.0))
+    return bad("landing_merge_beats", o.landing_merge_beats, "0 to 1 beats");
+  if (!(o.even_tolerance_beats >= 0.0 && o.even_tolerance_beats < 1.0))
+    return bad("even_tolerance_beats", o.even_tolerance_beats, "0 to 1 beats");
+  if (o.novelty_window_counts < 1 || o.novelty_window_counts > 16)
+    return bad("novelty_window_counts", o.novelty_window_counts, "1 to 16 counts");
+  if (o.min_gap_counts < 1 || o.min_gap_counts > 16)
+    return bad("min_gap_counts", o.min_gap_counts, "1 to 16 counts");
+  if (!std::isfinite(o.score_threshold)) return bad("score_threshold", o.score_threshold, "a finite score");
+  if (auto s = check_body_cue_options(o); !s) return s;
+  return ok_status();
+}
+
 std::string_view method_name(method m) {
   switch (m) {
     case method::tempo: return "tempo";
@@ -207,7 +209,7 @@ std::vector<segment_span> segments_from_boundaries(std::span<const boundary> bou
 }
 
 result<segmentation> segment(const feature_set& f, const count_grid& grid, const segment_options& o) {
-  if (auto s = check_options(o); !s) return s.error();
+  if (auto s = o.validate(); !s) return s.error();
   if (grid.size() < 2)
     return make_error(error_code::usage,
                       "the count grid has " + std::to_string(grid.size()) +

@@ -113,6 +113,9 @@ struct segment_options {
   // Perfume dancers' travel median is 2.1-2.3, isolation 0.64-0.69 (docs/segmentation.md 4).
   double body_texture_factor = 0.0;
   double lead_switch_weight = 0.0;        // the same foot lands twice in a row (a new leading foot); 1 with the body cues
+
+  // ok, or error_code::value naming the first field out of its range (segment() checks it too).
+  status validate() const;
 };
 
 // One boundary: a count of the grid where a segment starts.

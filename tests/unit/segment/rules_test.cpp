@@ -51,6 +51,20 @@ std::vector<std::size_t> counts_of(const segmentation& s) {
   return out;
 }
 
+TEST(rules, segment_options_validate_names_the_field) {
+  EXPECT_TRUE(segment_options{}.validate().ok());
+  segment_options o;
+  o.beta_beats = 0.9;
+  const status s = o.validate();
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().code, error_code::value);
+  EXPECT_NE(s.error().message.find("beta_beats"), std::string::npos) << s.error().message;
+  o = segment_options{};
+  o.min_gap_counts = 0;
+  ASSERT_FALSE(o.validate().ok());
+  EXPECT_NE(o.validate().error().message.find("min_gap_counts"), std::string::npos);
+}
+
 TEST(rules, phrase_starts_every_8_counts) {
   EXPECT_EQ(phrase_start_counts(grid()), (std::vector<std::size_t>{0, 8, 16, 24, 32, 40, 48}));
 }
