@@ -4,8 +4,10 @@
 #include <sqlite3.h>
 
 #include <bit>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <thread>
 #include <utility>
 
 #include "dancecut/core/content_hash.h"
@@ -439,11 +441,19 @@ result<library_db> library_db::open(const std::filesystem::path& path, mode m, i
         path.string());
   }
   if (m == mode::read_write) {
-    if (status s = exec(db, path,
-                        "PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON;",
-                        "cannot set the WAL journal");
-        !s)
-      return std::move(s).take_error();
+    // Switching a new file to WAL takes a lock that SQLite's busy handler does not wait for: a
+    // second writer creating the same file at the same moment gets SQLITE_BUSY at once. Retry
+    // within the busy timeout, as for every other statement.
+    status wal = ok_status();
+    for (int waited_ms = 0;; waited_ms += 20) {
+      wal =
+          exec(db, path, "PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON;",
+               "cannot set the WAL journal");
+      const int code = sqlite3_errcode(db);
+      if (wal || (code != SQLITE_BUSY && code != SQLITE_LOCKED) || waited_ms >= busy_timeout_ms) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    if (!wal) return std::move(wal).take_error();
     if (tables == 0) {
       if (status s = exec(db, path, "BEGIN IMMEDIATE", "cannot start the library"); !s)
         return std::move(s).take_error();

@@ -80,7 +80,7 @@ rm "$TMP/lib/b/broken.bvh"
 mkdir -p "$TMP/big"
 echo "path,bpm,start" > "$TMP/big/takes.csv"
 for s in $(seq 1 12); do
-  "$DC" synth -q -o "$TMP/big/t$s.bvh" --phrases 3 --bpm 120 --fps 100 --start 1.5 --seed "$s"
+  "$DC" synth -q -o "$TMP/big/t$s.bvh" --phrases 12 --bpm 120 --fps 100 --start 1.5 --seed "$s"
   echo "t$s.bvh,120,1.5" >> "$TMP/big/takes.csv"
 done
 whole_takes() {  # every ok take: segments 0..n-1 covering counts 0..num_counts-1, each with descriptors
