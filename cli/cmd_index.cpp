@@ -214,8 +214,6 @@ std::map<std::string, manifest_entry> read_manifest(const std::string& file, con
 struct job {
   std::string path;
   take_options options;
-  std::string parameters;
-  std::string parameters_hash;
 };
 
 struct outcome {
@@ -316,6 +314,265 @@ void run_merge(const index_cli& o) {
     std::cout << "merged " << merged << " takes from " << inputs.size() << " libraries into " << o.db << "\n";
 }
 
+// What a run did, take by take, in list order.
+struct tally {
+  std::size_t indexed = 0, replaced = 0, unchanged = 0;
+  std::vector<take_record> failures;
+  double hours = 0.0;
+  std::size_t written = 0;  // takes written (or skipped as unchanged) in list order
+  std::optional<error> write_error;
+};
+
+// One `dancecut index` run: the takes to do (`work`), the library's known rows, and the given
+// cuts. Workers analyse takes in list order (`analyse_all`); the calling thread writes them in
+// the same order (`write_all`), so the file's rows and ids do not depend on --jobs.
+class index_run {
+ public:
+  index_run(const index_cli& o, std::map<std::string, take_record> known, given_cuts cuts,
+            std::vector<job> work)
+      : o_(o),
+        known_(std::move(known)),
+        cuts_(std::move(cuts)),
+        work_(std::move(work)),
+        done_(work_.size()) {}
+
+  // Starts `jobs` workers (at most one per take).
+  void analyse_all(unsigned jobs) {
+    const auto n = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(work_.size(), 1)));
+    running_ = n;
+    for (unsigned t = 0; t < n; ++t) threads_.emplace_back([this] { worker(); });
+  }
+
+  // Writes each take's rows as soon as it and every take before it are done; stops at the first
+  // write error or when the workers stop early (an interrupt). Joins the workers.
+  tally write_all(library_db& db) {
+    tally out;
+    const bool progress = !o_.quiet && ::isatty(STDERR_FILENO) == 1;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (; out.written < work_.size(); ++out.written) {
+      std::optional<outcome> next = wait_for(out.written);
+      if (!next) break;
+      outcome& r = *next;
+      if (!r.note.empty()) std::cerr << "warning: " << r.note << "\n";
+      if (r.write) {
+        if (result<std::int64_t> w = db.write_take(r.result.take, r.result.segments); !w) {
+          out.write_error = w.error();
+          g_interrupted.store(true);
+          break;
+        }
+      }
+      count(out, r);
+      if (progress) show_progress(out, t0);
+    }
+    // Workers see the flag between takes; one analysing finishes its take first.
+    for (std::thread& t : threads_) t.join();
+    if (progress) std::fprintf(stderr, "\n");
+    return out;
+  }
+
+  std::size_t size() const { return work_.size(); }
+
+  // The --segments files that matched no take.
+  std::vector<const segments_document*> unmatched_cuts() const {
+    std::vector<const segments_document*> out;
+    for (std::size_t d = 0; d < cuts_.docs.size(); ++d)
+      if (cuts_.used[d] == 0) out.push_back(&cuts_.docs[d]);
+    return out;
+  }
+
+ private:
+  void worker() {
+    for (;;) {
+      if (g_interrupted.load()) break;
+      const std::size_t i = next_.fetch_add(1);
+      if (i >= work_.size()) break;
+      outcome r = process(work_[i]);
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        done_[i] = std::move(r);
+      }
+      cv_.notify_all();
+    }
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      --running_;
+    }
+    cv_.notify_all();
+  }
+
+  // Take i once it is done, or nothing when the workers stopped before it.
+  std::optional<outcome> wait_for(std::size_t i) {
+    std::unique_lock<std::mutex> lock(mu_);
+    cv_.wait(lock, [&] { return done_[i].has_value() || running_ == 0; });
+    std::optional<outcome> r = std::move(done_[i]);
+    done_[i].reset();
+    return r;
+  }
+
+  // One take: read, matched to a given or kept cut, skipped when unchanged, else analysed.
+  outcome process(job j) {
+    outcome r;
+    std::string bytes;
+    try {
+      bytes = read_whole_file(j.path);
+    } catch (const command_failed& f) {
+      r.what = outcome::kind::failed;
+      r.result.take.path = j.path;
+      r.result.take.status = "failed";
+      r.result.take.error = f.err.describe();
+      r.result.take.dancecut_version = version_string();
+      set_parameters(r, take_parameters_json(j.options));
+      return r;
+    }
+    const std::string hash = fnv1a64_hex(bytes);
+    auto it = known_.find(j.path);
+    choose_cut(j, r, bytes, hash, it == known_.end() ? nullptr : &it->second);
+    const std::string parameters = take_parameters_json(j.options);
+    set_parameters(r, parameters);
+    // A row upgraded from schema version 1 has no count grid yet: redo it.
+    const bool complete =
+        it != known_.end() && (it->second.status != "ok" || !it->second.count_times.empty());
+    if (it != known_.end() && it->second.content_hash == hash &&
+        it->second.parameters_hash == r.result.take.parameters_hash && complete) {
+      r.write = false;
+      r.what = it->second.status == "ok" ? outcome::kind::unchanged : outcome::kind::failed;
+      r.result.take = it->second;
+      set_parameters(r, parameters);
+      return r;
+    }
+    r.result = analyse_take(j.path, bytes, j.options);
+    set_parameters(r, parameters);
+    r.what = r.result.take.status != "ok" ? outcome::kind::failed
+             : it != known_.end()         ? outcome::kind::replaced
+                                          : outcome::kind::indexed;
+    return r;
+  }
+
+  // A cut given by --segments (found by content hash), or one given earlier and kept while the
+  // take is unchanged (unless --automatic).
+  void choose_cut(job& j, outcome& r, const std::string& bytes, const std::string& hash,
+                  const take_record* known) {
+    if (!j.options.segments && !cuts_.by_hash.empty()) {
+      if (auto h = cuts_.by_hash.find(content_hash(bytes)); h != cuts_.by_hash.end()) {
+        j.options.segments = cuts_.docs[h->second];
+        std::lock_guard<std::mutex> lock(cuts_mu_);
+        cuts_.used[h->second] = 1;
+      }
+    }
+    if (j.options.segments || !known || known->cut_source == k_cut_automatic || o_.automatic) return;
+    if (known->content_hash != hash) {
+      r.note = j.path + ": the file changed since its cut was given by file (" + known->cut_source +
+               "); it is cut by the method again";
+    } else if (result<segments_document> d =
+                   parse_segments_json(known->segments_document, o_.db + ": the kept cut of " + j.path)) {
+      j.options.segments = std::move(*d);
+    } else {
+      r.note = d.error().describe() + "; it is cut by the method again";
+    }
+  }
+
+  // The options that decided the rows (a rerun compares their hash).
+  static void set_parameters(outcome& r, const std::string& parameters) {
+    r.result.take.parameters = parameters;
+    r.result.take.parameters_hash = fnv1a64_hex(parameters);
+  }
+
+  static void count(tally& t, const outcome& r) {
+    switch (r.what) {
+      case outcome::kind::indexed:
+        ++t.indexed;
+        break;
+      case outcome::kind::replaced:
+        ++t.replaced;
+        break;
+      case outcome::kind::unchanged:
+        ++t.unchanged;
+        break;
+      case outcome::kind::failed:
+        t.failures.push_back(r.result.take);
+        break;
+    }
+    t.hours += r.result.take.duration_s / 3600.0;
+  }
+
+  void show_progress(const tally& t, std::chrono::steady_clock::time_point t0) const {
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double rate = el > 0 ? static_cast<double>(t.written + 1) / el : 0.0;
+    const double left = rate > 0 ? static_cast<double>(work_.size() - t.written - 1) / rate : 0.0;
+    std::fprintf(stderr, "\rindex: %zu/%zu takes, %.2f h of motion, %.1f takes/s, %s left   ", t.written + 1,
+                 work_.size(), t.hours, rate, format_hms(left).c_str());
+    std::fflush(stderr);
+  }
+
+  const index_cli& o_;
+  const std::map<std::string, take_record> known_;
+  given_cuts cuts_;
+  std::mutex cuts_mu_;  // guards cuts_.used
+  const std::vector<job> work_;
+  std::vector<std::optional<outcome>> done_;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::atomic<std::size_t> next_{0};
+  unsigned running_ = 0;  // guarded by mu_
+  std::vector<std::thread> threads_;
+};
+
+// The takes to index, each with its options: the command line's, overridden by its manifest row
+// and by a --segments file made for its path.
+std::vector<job> plan_jobs(const index_cli& o, const std::vector<std::string>& files,
+                           const std::map<std::string, manifest_entry>& manifest, given_cuts& cuts,
+                           unsigned jobs) {
+  std::vector<job> work;
+  for (const std::string& f : files) {
+    job j{f, o.take};
+    if (auto it = manifest.find(f); it != manifest.end()) {
+      j.options.tempo = it->second.tempo;
+      if (!it->second.segments.empty()) j.options.segments = unwrap(read_segments_file(it->second.segments));
+    }
+    if (auto it = cuts.by_path.find(f); it != cuts.by_path.end() && !j.options.segments) {
+      j.options.segments = cuts.docs[it->second];
+      cuts.used[it->second] = 1;
+    }
+    j.options.reader_threads = jobs > 1 ? 1 : 0;
+    work.push_back(std::move(j));
+  }
+  return work;
+}
+
+// The summary on stdout, the failures on stderr; exits 130 when interrupted, 1 when a take failed
+// or a --segments file matched none.
+void finish(const index_cli& o, const index_run& run, const tally& t, library_db& db) {
+  const bool interrupted = t.written < run.size();
+  if (!o.quiet) {
+    std::cout << (interrupted ? "interrupted: " : "") << "indexed " << t.indexed << ", replaced "
+              << t.replaced << ", unchanged " << t.unchanged << ", failed " << t.failures.size() << " of "
+              << run.size() << " takes into " << o.db;
+    if (interrupted)
+      std::cout << " (" << run.size() - t.written << " not done; run the same command again to resume)";
+    std::cout << "\n";
+    std::cout.flush();
+  }
+  for (const take_record& f : t.failures) std::cerr << "failed: " << f.path << ": " << f.error << "\n";
+  if (interrupted) {
+    db.close();  // std::exit runs no destructors
+    std::exit(130);
+  }
+  const std::vector<const segments_document*> unmatched = run.unmatched_cuts();
+  for (const segments_document* d : unmatched) {
+    std::cerr << "failed: --segments " << d->path << ": made for " << d->input_path
+              << (d->content_hash.empty() ? "" : " (" + d->content_hash + ")")
+              << ", which is none of the takes indexed; give it with its take\n";
+  }
+  if (!unmatched.empty() && t.failures.empty())
+    die(make_error(error_code::internal,
+                   std::to_string(unmatched.size()) +
+                       " segments file(s) matched no take (listed above); the takes are in " + o.db));
+  if (!t.failures.empty())
+    die(make_error(error_code::internal, std::to_string(t.failures.size()) + " of " +
+                                             std::to_string(run.size()) +
+                                             " takes failed (listed above); the others are in " + o.db));
+}
+
 void run_index(index_cli& o) {
   if (o.merge) return run_merge(o);
   const unsigned jobs =
@@ -332,207 +589,24 @@ void run_index(index_cli& o) {
   const std::vector<std::string> files = shard_of(find_takes(paths), o.shard);
 
   library_db db = unwrap(library_db::open(o.db, library_db::mode::read_write));
-  const std::string global_params = take_parameters_json(o.take);
-  check(db.set_meta("parameters", global_params));
+  check(db.set_meta("parameters", take_parameters_json(o.take)));
   std::map<std::string, take_record> known;
   for (take_record& t : unwrap(db.takes())) known.emplace(t.path, std::move(t));
-
   // Cuts given by file, read before any analysis (a bad file should not cost one): matched to a
   // take by the path they were made from, else by the content hash they record.
   given_cuts cuts = read_given_cuts(o.segments_files, files);
+  std::vector<job> work = plan_jobs(o, files, manifest, cuts, jobs);
 
-  std::vector<job> work;
-  for (const std::string& f : files) {
-    job j{f, o.take, {}, {}};
-    if (auto it = manifest.find(f); it != manifest.end()) {
-      j.options.tempo = it->second.tempo;
-      if (!it->second.segments.empty()) j.options.segments = unwrap(read_segments_file(it->second.segments));
-    }
-    if (auto it = cuts.by_path.find(f); it != cuts.by_path.end() && !j.options.segments) {
-      j.options.segments = cuts.docs[it->second];
-      cuts.used[it->second] = 1;
-    }
-    j.options.reader_threads = jobs > 1 ? 1 : 0;
-    work.push_back(std::move(j));
-  }
-  std::mutex cuts_mu;  // guards cuts.used
-
-  // Workers analyse takes in list order; this thread writes them in the same order, so the file's
-  // rows and ids do not depend on --jobs.
-  std::vector<std::optional<outcome>> done(work.size());
-  std::mutex mu;
-  std::condition_variable cv;
-  std::atomic<std::size_t> next{0};
-  const unsigned num_threads =
-      static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(work.size(), 1)));
-  unsigned running = num_threads;  // guarded by mu
-  const auto worker = [&]() {
-    for (;;) {
-      if (g_interrupted.load()) break;
-      const std::size_t i = next.fetch_add(1);
-      if (i >= work.size()) break;
-      job j = work[i];
-      outcome r;
-      std::string bytes;
-      try {
-        bytes = read_whole_file(j.path);
-      } catch (const command_failed& f) {
-        r.what = outcome::kind::failed;
-        r.result.take.path = j.path;
-        r.result.take.status = "failed";
-        r.result.take.error = f.err.describe();
-        r.result.take.dancecut_version = version_string();
-        j.parameters = take_parameters_json(j.options);
-        j.parameters_hash = fnv1a64_hex(j.parameters);
-      }
-      if (r.what != outcome::kind::failed) {
-        const std::string hash = fnv1a64_hex(bytes);
-        auto it = known.find(j.path);
-        if (!j.options.segments && !cuts.by_hash.empty()) {
-          if (auto h = cuts.by_hash.find(content_hash(bytes)); h != cuts.by_hash.end()) {
-            j.options.segments = cuts.docs[h->second];
-            std::lock_guard<std::mutex> lock(cuts_mu);
-            cuts.used[h->second] = 1;
-          }
-        }
-        // A cut given by file earlier is kept while the take is unchanged (unless --automatic).
-        if (!j.options.segments && it != known.end() && it->second.cut_source != k_cut_automatic &&
-            !o.automatic) {
-          if (it->second.content_hash != hash) {
-            r.note = j.path + ": the file changed since its cut was given by file (" + it->second.cut_source +
-                     "); it is cut by the method again";
-          } else if (result<segments_document> d = parse_segments_json(
-                         it->second.segments_document, o.db + ": the kept cut of " + j.path)) {
-            j.options.segments = std::move(*d);
-          } else {
-            r.note = d.error().describe() + "; it is cut by the method again";
-          }
-        }
-        j.parameters = take_parameters_json(j.options);
-        j.parameters_hash = fnv1a64_hex(j.parameters);
-        // A row upgraded from schema version 1 has no count grid yet: redo it.
-        const bool complete =
-            it != known.end() && (it->second.status != "ok" || !it->second.count_times.empty());
-        if (it != known.end() && it->second.content_hash == hash &&
-            it->second.parameters_hash == j.parameters_hash && complete) {
-          r.write = false;
-          r.what = it->second.status == "ok" ? outcome::kind::unchanged : outcome::kind::failed;
-          r.result.take = it->second;
-        } else {
-          r.result = analyse_take(j.path, bytes, j.options);
-          r.what = r.result.take.status != "ok" ? outcome::kind::failed
-                   : it != known.end()          ? outcome::kind::replaced
-                                                : outcome::kind::indexed;
-        }
-      }
-      r.result.take.parameters = j.parameters;
-      r.result.take.parameters_hash = j.parameters_hash;
-      {
-        std::lock_guard<std::mutex> lock(mu);
-        done[i] = std::move(r);
-      }
-      cv.notify_all();
-    }
-    {
-      std::lock_guard<std::mutex> lock(mu);
-      --running;
-    }
-    cv.notify_all();
-  };
-
+  index_run run(o, std::move(known), std::move(cuts), std::move(work));
   g_interrupted.store(false);
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
-  std::vector<std::thread> threads;
-  for (unsigned t = 0; t < num_threads; ++t) threads.emplace_back(worker);
-
-  const bool progress = !o.quiet && ::isatty(STDERR_FILENO) == 1;
-  const auto t0 = std::chrono::steady_clock::now();
-  std::size_t n_indexed = 0, n_replaced = 0, n_unchanged = 0;
-  std::vector<take_record> failures;
-  double hours = 0.0;
-  std::optional<error> write_error;
-  std::size_t written = 0;
-  for (; written < work.size(); ++written) {
-    outcome r;
-    {
-      std::unique_lock<std::mutex> lock(mu);
-      cv.wait(lock, [&] { return done[written].has_value() || running == 0; });
-      if (!done[written]) break;
-      r = std::move(*done[written]);
-      done[written].reset();
-    }
-    if (!r.note.empty()) std::cerr << "warning: " << r.note << "\n";
-    if (r.write) {
-      result<std::int64_t> w = db.write_take(r.result.take, r.result.segments);
-      if (!w) {
-        write_error = w.error();
-        g_interrupted.store(true);
-        break;
-      }
-    }
-    switch (r.what) {
-      case outcome::kind::indexed:
-        ++n_indexed;
-        break;
-      case outcome::kind::replaced:
-        ++n_replaced;
-        break;
-      case outcome::kind::unchanged:
-        ++n_unchanged;
-        break;
-      case outcome::kind::failed:
-        failures.push_back(r.result.take);
-        break;
-    }
-    hours += r.result.take.duration_s / 3600.0;
-    if (progress) {
-      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const double rate = el > 0 ? static_cast<double>(written + 1) / el : 0.0;
-      const double left = rate > 0 ? static_cast<double>(work.size() - written - 1) / rate : 0.0;
-      std::fprintf(stderr, "\rindex: %zu/%zu takes, %.2f h of motion, %.1f takes/s, %s left   ", written + 1,
-                   work.size(), hours, rate, format_hms(left).c_str());
-      std::fflush(stderr);
-    }
-  }
-  // Workers see the flag between takes; one analysing finishes its take first.
-  for (std::thread& t : threads) t.join();
+  run.analyse_all(jobs);
+  const tally t = run.write_all(db);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  if (progress) std::fprintf(stderr, "\n");
-  if (write_error) die(*write_error);
-  const bool interrupted = written < work.size();
-
-  if (!o.quiet) {
-    std::cout << (interrupted ? "interrupted: " : "") << "indexed " << n_indexed << ", replaced "
-              << n_replaced << ", unchanged " << n_unchanged << ", failed " << failures.size() << " of "
-              << work.size() << " takes into " << o.db;
-    if (interrupted)
-      std::cout << " (" << work.size() - written << " not done; run the same command again to resume)";
-    std::cout << "\n";
-    std::cout.flush();
-  }
-  for (const take_record& f : failures) std::cerr << "failed: " << f.path << ": " << f.error << "\n";
-  std::size_t unmatched = 0;
-  for (std::size_t d = 0; d < cuts.docs.size(); ++d) {
-    if (cuts.used[d] != 0 || interrupted) continue;
-    ++unmatched;
-    std::cerr << "failed: --segments " << cuts.docs[d].path << ": made for " << cuts.docs[d].input_path
-              << (cuts.docs[d].content_hash.empty() ? "" : " (" + cuts.docs[d].content_hash + ")")
-              << ", which is none of the takes indexed; give it with its take\n";
-  }
-  if (interrupted) {
-    db.close();  // std::exit runs no destructors
-    std::exit(130);
-  }
-  if (unmatched > 0 && failures.empty())
-    die(make_error(error_code::internal,
-                   std::to_string(unmatched) +
-                       " segments file(s) matched no take (listed above); the takes are in " + o.db));
-  if (!failures.empty())
-    die(make_error(error_code::internal, std::to_string(failures.size()) + " of " +
-                                             std::to_string(work.size()) +
-                                             " takes failed (listed above); the others are in " + o.db));
+  if (t.write_error) die(*t.write_error);
+  finish(o, run, t, db);
 }
 
 }  // namespace

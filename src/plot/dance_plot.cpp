@@ -173,8 +173,10 @@ std::uint32_t main_cue(std::uint32_t cues) {
   return 0;
 }
 
-result<figure> dance_figure(const feature_set& f, const count_grid* grid, const segmentation* seg,
-                            const dance_plot_options& options) {
+namespace {
+
+// The motion and its count grid must describe the same frames.
+status check_plot_inputs(const feature_set& f, const count_grid* grid) {
   if (f.num_frames < 2 || !(f.frame_time_s > 0.0) || f.left_elbow_deg.size() != f.num_frames) {
     return make_error(error_code::usage, "the features hold " + std::to_string(f.num_frames) +
                                              " frames; expected at least 2 with per-frame signals");
@@ -185,39 +187,34 @@ result<figure> dance_figure(const feature_set& f, const count_grid* grid, const 
                                              std::to_string(f.num_frames) + " frames at " +
                                              fmt(-1, f.frame_time_s) + " s; expected the same motion");
   }
-  if (grid && grid->empty()) grid = nullptr;
+  return ok_status();
+}
+
+// The line under the title: the motion, its grid, the method and the feature thresholds.
+std::string figure_subtitle(const feature_set& f, const count_grid* grid, const segmentation* seg,
+                            double end_s) {
   const double dt = f.frame_time_s;
-  const std::size_t n = f.num_frames;
-  const double end_s = time_at(static_cast<std::int64_t>(n - 1), dt);
-  std::vector<double> t(n);
-  for (std::size_t i = 0; i < n; ++i) t[i] = time_at(static_cast<std::int64_t>(i), dt);
-
-  figure fig;
-  fig.width_px = options.width_px;
-  fig.time_begin_s = 0.0;
-  fig.time_end_s = end_s;
-  const std::string name = f.source.empty() ? std::string("motion") : std::filesystem::path(f.source).filename().string();
-  fig.title = options.title.empty() ? name : options.title;
-  {
-    std::string sub = std::to_string(n) + " frames at " + fmt(-1, 1.0 / dt) + " fps (" + fmt(1, end_s) + " s)";
-    if (f.first_frame > 0) sub += ", frame 0 (reference pose) not analysed";
-    if (grid) {
-      sub += "  |  " + fmt(2, grid->bpm()) + " BPM, count 0 at " + fmt(3, grid->time_s(0)) + " s, phrases of " +
-             std::to_string(grid->phrase_length());
-    }
-    if (seg) {
-      sub += "  |  method " + std::string(method_name(seg->which)) + ": " + std::to_string(seg->boundaries.size()) +
-             " boundaries, " + std::to_string(seg->segments.size()) + " segments, beta " +
-             fmt(-1, seg->options.beta_beats) + " beat";
-    }
-    sub += "  |  symmetric if |L-R| < " + fmt(-1, f.options.symmetry_threshold_deg) + " deg, alpha " +
-           fmt(-1, f.options.alpha_s) + " s; landing < " + fmt(-1, f.options.contact.landing_speed_leg_per_s) +
-           " leg/s, take-off > " + fmt(-1, f.options.contact.takeoff_accel_leg_per_s2) + " leg/s^2, lift " +
-           fmt(-1, f.options.contact.lift_height_leg) + " leg";
-    fig.subtitle = sub;
+  std::string sub =
+      std::to_string(f.num_frames) + " frames at " + fmt(-1, 1.0 / dt) + " fps (" + fmt(1, end_s) + " s)";
+  if (f.first_frame > 0) sub += ", frame 0 (reference pose) not analysed";
+  if (grid) {
+    sub += "  |  " + fmt(2, grid->bpm()) + " BPM, count 0 at " + fmt(3, grid->time_s(0)) + " s, phrases of " +
+           std::to_string(grid->phrase_length());
   }
+  if (seg) {
+    sub += "  |  method " + std::string(method_name(seg->which)) + ": " +
+           std::to_string(seg->boundaries.size()) + " boundaries, " + std::to_string(seg->segments.size()) +
+           " segments, beta " + fmt(-1, seg->options.beta_beats) + " beat";
+  }
+  sub += "  |  symmetric if |L-R| < " + fmt(-1, f.options.symmetry_threshold_deg) + " deg, alpha " +
+         fmt(-1, f.options.alpha_s) + " s; landing < " + fmt(-1, f.options.contact.landing_speed_leg_per_s) +
+         " leg/s, take-off > " + fmt(-1, f.options.contact.takeoff_accel_leg_per_s2) + " leg/s^2, lift " +
+         fmt(-1, f.options.contact.lift_height_leg) + " leg";
+  return sub;
+}
 
-  // ---- rows ----------------------------------------------------------------------------------
+// Rows of whole phrases when there is a grid, else rows of a fixed duration.
+void layout_rows(figure& fig, const count_grid* grid, double end_s, const dance_plot_options& options) {
   const double plot_width = options.width_px - k_figure_margin_left_px - k_figure_margin_right_px;
   if (grid && grid->size() >= 2) {
     const double beat_s = 60.0 / grid->bpm();
@@ -228,166 +225,186 @@ result<figure> dance_figure(const feature_set& f, const count_grid* grid, const 
   } else {
     fig.row_duration_s = options.row_s_without_grid;
   }
+}
 
-  // ---- count grid and phrase labels ------------------------------------------------------------
-  if (grid) {
-    // Counts wide enough for a label of their own (a short dance drawn wide) get their number
-    // within the phrase; phrase starts always get "P.1".
-    const double row_s = fig.row_starts_s.empty() ? end_s : fig.row_starts_s.size() > 1
-                                                                ? fig.row_starts_s[1] - fig.row_starts_s[0]
-                                                                : end_s;
-    const double count_px = plot_width / std::max(row_s, 1e-9) * (60.0 / grid->bpm());
-    const bool label_counts = count_px >= k_count_label_min_px;
-    for (std::size_t k = 0; k < grid->size(); ++k) {
-      vertical_line v;
-      v.time_s = grid->time_s(k);
-      if (grid->is_phrase_start(k)) {
-        v.stroke = k_phrase_line;
-        v.label = grid->label(k);
-        v.bold_label = true;
-      } else {
-        v.stroke = k_count_line;
-        if (label_counts) {
-          const std::string full = grid->label(k);
-          const std::size_t dot = full.rfind('.');
-          v.label = dot == std::string::npos ? full : full.substr(dot + 1);
-        }
+// A line per count; phrase starts bold with "P.1", other counts numbered when wide enough.
+void add_count_lines(figure& fig, const count_grid& grid, double end_s, const dance_plot_options& options) {
+  const double plot_width = options.width_px - k_figure_margin_left_px - k_figure_margin_right_px;
+  const double row_s = fig.row_starts_s.empty()      ? end_s
+                       : fig.row_starts_s.size() > 1 ? fig.row_starts_s[1] - fig.row_starts_s[0]
+                                                     : end_s;
+  const double count_px = plot_width / std::max(row_s, 1e-9) * (60.0 / grid.bpm());
+  const bool label_counts = count_px >= k_count_label_min_px;
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    vertical_line v;
+    v.time_s = grid.time_s(k);
+    if (grid.is_phrase_start(k)) {
+      v.stroke = k_phrase_line;
+      v.label = grid.label(k);
+      v.bold_label = true;
+    } else {
+      v.stroke = k_count_line;
+      if (label_counts) {
+        const std::string full = grid.label(k);
+        const std::size_t dot = full.rfind('.');
+        v.label = dot == std::string::npos ? full : full.substr(dot + 1);
       }
-      fig.grid.push_back(v);
     }
+    fig.grid.push_back(v);
   }
+}
 
-  // ---- 1. elbows -------------------------------------------------------------------------------
+// Panel 1: the two elbow angles over the symmetric spans.
+panel elbow_panel(const feature_set& f, const std::vector<double>& t) {
   panel elbows;
   elbows.title = "elbow angles";
   elbows.y_label = "angle (deg)";
   elbows.height_px = 120.0;
   elbows.y_min = 0.0;
   elbows.y_max = 185.0;
-  add_state_spans(elbows, f.symmetric, f.first_frame, dt, palette::reddish_purple, 0.16, 0.0, 1.0);
+  add_state_spans(elbows, f.symmetric, f.first_frame, f.frame_time_s, palette::reddish_purple, 0.16, 0.0,
+                  1.0);
   elbows.lines.push_back(series("left", t, f.left_elbow_deg, k_left, 1.4));
   elbows.lines.push_back(series("right", t, f.right_elbow_deg, k_right, 1.4));
   elbows.legend.push_back(entry("symmetric", palette::reddish_purple, legend_entry::kind::patch,
                                 marker_shape::circle, 0.35));
-  fig.panels.push_back(std::move(elbows));
+  return elbows;
+}
 
-  // ---- 2. toe speed, 3. toe height -------------------------------------------------------------
-  const auto foot_panel = [&](const std::string& title, const std::string& unit, const std::vector<double>& left,
-                              const std::vector<double>& right, double threshold, const std::string& threshold_text,
-                              double top) {
-    panel p;
-    p.title = title;
-    p.y_label = unit;
-    p.height_px = 95.0;
-    p.y_min = 0.0;
-    p.y_max = top;
-    // Contacts as two bands along the bottom: left below, right above it.
-    add_state_spans(p, f.left_foot.contact, f.first_frame, dt, k_left, 0.45, 0.0, 0.07);
-    add_state_spans(p, f.right_foot.contact, f.first_frame, dt, k_right, 0.45, 0.08, 0.15);
-    p.lines.push_back(level(threshold, 0.0, end_s));
-    p.lines.push_back(series("left", t, left, k_left, 1.2));
-    p.lines.push_back(series("right", t, right, k_right, 1.2));
-    add_landing_markers(p, f.left_foot.landings, left, dt, k_left);
-    add_landing_markers(p, f.right_foot.landings, right, dt, k_right);
-    p.legend.push_back(entry(threshold_text, palette::grey, legend_entry::kind::line));
-    p.legend.push_back(entry("contact (band)", palette::grey, legend_entry::kind::patch, marker_shape::circle, 0.45));
-    p.legend.push_back(entry("landing", palette::grey, legend_entry::kind::marker, marker_shape::triangle_down));
-    return p;
-  };
+// Panels 2 and 3 share a shape: one foot signal per side with its threshold, contacts and landings.
+struct foot_signal {
+  std::string title, unit;
+  const std::vector<double>* left;
+  const std::vector<double>* right;
+  double threshold;
+  std::string threshold_text;
+  double top;
+};
+
+panel foot_panel(const feature_set& f, const std::vector<double>& t, const foot_signal& s) {
+  const double dt = f.frame_time_s;
+  const double end_s = t.back();
+  panel p;
+  p.title = s.title;
+  p.y_label = s.unit;
+  p.height_px = 95.0;
+  p.y_min = 0.0;
+  p.y_max = s.top;
+  // Contacts as two bands along the bottom: left below, right above it.
+  add_state_spans(p, f.left_foot.contact, f.first_frame, dt, k_left, 0.45, 0.0, 0.07);
+  add_state_spans(p, f.right_foot.contact, f.first_frame, dt, k_right, 0.45, 0.08, 0.15);
+  p.lines.push_back(level(s.threshold, 0.0, end_s));
+  p.lines.push_back(series("left", t, *s.left, k_left, 1.2));
+  p.lines.push_back(series("right", t, *s.right, k_right, 1.2));
+  add_landing_markers(p, f.left_foot.landings, *s.left, dt, k_left);
+  add_landing_markers(p, f.right_foot.landings, *s.right, dt, k_right);
+  p.legend.push_back(entry(s.threshold_text, palette::grey, legend_entry::kind::line));
+  p.legend.push_back(
+      entry("contact (band)", palette::grey, legend_entry::kind::patch, marker_shape::circle, 0.45));
+  p.legend.push_back(
+      entry("landing", palette::grey, legend_entry::kind::marker, marker_shape::triangle_down));
+  return p;
+}
+
+void add_foot_panels(figure& fig, const feature_set& f, const std::vector<double>& t) {
+  const contact_thresholds& c = f.options.contact;
   const double speed_top = robust_top(f.left_foot.speed_leg_per_s, f.right_foot.speed_leg_per_s, 99.0,
-                                      3.0 * f.options.contact.landing_speed_leg_per_s);
-  fig.panels.push_back(foot_panel("toe speed", "leg lengths/s", f.left_foot.speed_leg_per_s, f.right_foot.speed_leg_per_s,
-                                  f.options.contact.landing_speed_leg_per_s,
-                                  "landing threshold " + fmt(-1, f.options.contact.landing_speed_leg_per_s), speed_top));
-  const double height_top = robust_top(f.left_foot.height_leg, f.right_foot.height_leg, 99.5,
-                                       3.0 * f.options.contact.lift_height_leg);
-  fig.panels.push_back(foot_panel("toe height above the floor", "leg lengths", f.left_foot.height_leg,
-                                  f.right_foot.height_leg, f.options.contact.lift_height_leg,
-                                  "lift threshold " + fmt(-1, f.options.contact.lift_height_leg), height_top));
+                                      3.0 * c.landing_speed_leg_per_s);
+  fig.panels.push_back(foot_panel(
+      f, t,
+      {"toe speed", "leg lengths/s", &f.left_foot.speed_leg_per_s, &f.right_foot.speed_leg_per_s,
+       c.landing_speed_leg_per_s, "landing threshold " + fmt(-1, c.landing_speed_leg_per_s), speed_top}));
+  const double height_top =
+      robust_top(f.left_foot.height_leg, f.right_foot.height_leg, 99.5, 3.0 * c.lift_height_leg);
+  fig.panels.push_back(foot_panel(
+      f, t,
+      {"toe height above the floor", "leg lengths", &f.left_foot.height_leg, &f.right_foot.height_leg,
+       c.lift_height_leg, "lift threshold " + fmt(-1, c.lift_height_leg), height_top}));
+}
 
-  // ---- 4. Weight Effort ------------------------------------------------------------------------
-  {
-    panel p;
-    p.title = "Weight Effort (sum of joint angular speeds)";
-    p.y_label = "rad/s";
-    p.height_px = 95.0;
-    p.y_min = 0.0;
-    p.y_max = robust_top(f.weight_effort_rad_per_s, f.weight_effort_smooth_rad_per_s, 99.5, 1e-6);
-    p.lines.push_back(series("raw", t, f.weight_effort_rad_per_s, color::hex(0xC4C4C4), 1.0));
-    p.lines.push_back(series("smoothed", t, f.weight_effort_smooth_rad_per_s, color::hex(0x303030), 1.5));
-    for (std::size_t fr : f.effort_minima) {
-      if (fr >= n || !std::isfinite(f.weight_effort_smooth_rad_per_s[fr])) continue;
-      point_marker m;
-      m.time_s = t[fr];
-      m.value = f.weight_effort_smooth_rad_per_s[fr];
-      m.fill = cue_color(cue_effort);
-      m.shape = marker_shape::circle;
-      m.size_px = 8.0;
-      p.markers.push_back(m);
-    }
-    p.legend.push_back(entry("minimum", cue_color(cue_effort), legend_entry::kind::marker));
-    fig.panels.push_back(std::move(p));
+// Panel 4: the Weight Effort, raw and smoothed, with its minima.
+panel effort_panel(const feature_set& f, const std::vector<double>& t) {
+  panel p;
+  p.title = "Weight Effort (sum of joint angular speeds)";
+  p.y_label = "rad/s";
+  p.height_px = 95.0;
+  p.y_min = 0.0;
+  p.y_max = robust_top(f.weight_effort_rad_per_s, f.weight_effort_smooth_rad_per_s, 99.5, 1e-6);
+  p.lines.push_back(series("raw", t, f.weight_effort_rad_per_s, color::hex(0xC4C4C4), 1.0));
+  p.lines.push_back(series("smoothed", t, f.weight_effort_smooth_rad_per_s, color::hex(0x303030), 1.5));
+  for (std::size_t fr : f.effort_minima) {
+    if (fr >= t.size() || !std::isfinite(f.weight_effort_smooth_rad_per_s[fr])) continue;
+    point_marker m;
+    m.time_s = t[fr];
+    m.value = f.weight_effort_smooth_rad_per_s[fr];
+    m.fill = cue_color(cue_effort);
+    m.shape = marker_shape::circle;
+    m.size_px = 8.0;
+    p.markers.push_back(m);
   }
+  p.legend.push_back(entry("minimum", cue_color(cue_effort), legend_entry::kind::marker));
+  return p;
+}
 
-  // ---- 5. boundaries ---------------------------------------------------------------------------
+// Panel 5: each boundary as one coloured band per cue, under its count label, the segments
+// shaded alternately; a thin line through every panel marks it too. Returns the cues seen.
+std::uint32_t add_boundary_panel(figure& fig, const segmentation& seg, const count_grid* grid) {
   std::uint32_t cues_seen = 0;
-  if (seg) {
-    panel p;
-    p.title = "boundaries: " + std::string(method_name(seg->which));
-    p.height_px = 90.0;
-    p.y_min = 0.0;
-    p.y_max = 1.0;
-    p.y_ticks = false;
-    p.highlights = false;  // the bars are the boundaries here; a line over them would darken their colours
-    p.y_label = "cues";
-    for (std::size_t s = 0; s < seg->segments.size(); ++s) {
-      if (s % 2 == 1) {
-        shaded_span sp;
-        sp.begin_s = seg->segments[s].start_s;
-        sp.end_s = seg->segments[s].end_s;
-        sp.fill = k_segment_shade;
-        sp.opacity = 1.0;
-        p.spans.push_back(sp);
-      }
-    }
-    for (const boundary& b : seg->boundaries) {
-      cues_seen |= b.cues;
-      std::vector<std::uint32_t> present;
-      for (std::uint32_t c : k_cues) {
-        if (b.cues & c) present.push_back(c);
-      }
-      if (present.empty()) present.push_back(0);
-      // One band per cue, from the bottom; above them the boundary's count label (two lines of
-      // labels fit between the bars and the panel title).
-      const double usable = k_boundary_bar_top;
-      for (std::size_t i = 0; i < present.size(); ++i) {
-        vertical_line v;
-        v.time_s = b.time_s;
-        v.stroke = cue_color(present[i]);
-        v.width_px = 5.0;
-        v.band_bottom = usable * static_cast<double>(i) / static_cast<double>(present.size());
-        v.band_top = usable * static_cast<double>(i + 1) / static_cast<double>(present.size());
-        p.vlines.push_back(v);
-      }
-      text_note note;
-      note.time_s = b.time_s;
-      note.y_frac = 0.66;
-      note.text = grid ? grid->label(b.count) : std::to_string(b.count);
-      note.c = color::hex(0x333333);
-      note.bold = (b.cues & cue_tempo) != 0;
-      p.notes.push_back(std::move(note));
-      vertical_line h;
-      h.time_s = b.time_s;
-      h.stroke = cue_color(main_cue(b.cues));
-      h.width_px = 1.0;
-      h.opacity = 0.55;
-      fig.highlights.push_back(h);
-    }
-    fig.panels.push_back(std::move(p));
+  panel p;
+  p.title = "boundaries: " + std::string(method_name(seg.which));
+  p.height_px = 90.0;
+  p.y_min = 0.0;
+  p.y_max = 1.0;
+  p.y_ticks = false;
+  p.highlights = false;  // the bars are the boundaries here; a line over them would darken their colours
+  p.y_label = "cues";
+  for (std::size_t s = 1; s < seg.segments.size(); s += 2) {
+    shaded_span sp;
+    sp.begin_s = seg.segments[s].start_s;
+    sp.end_s = seg.segments[s].end_s;
+    sp.fill = k_segment_shade;
+    sp.opacity = 1.0;
+    p.spans.push_back(sp);
   }
+  for (const boundary& b : seg.boundaries) {
+    cues_seen |= b.cues;
+    std::vector<std::uint32_t> present;
+    for (std::uint32_t c : k_cues) {
+      if (b.cues & c) present.push_back(c);
+    }
+    if (present.empty()) present.push_back(0);
+    // One band per cue, from the bottom; above them the boundary's count label (two lines of
+    // labels fit between the bars and the panel title).
+    const double usable = k_boundary_bar_top;
+    for (std::size_t i = 0; i < present.size(); ++i) {
+      vertical_line v;
+      v.time_s = b.time_s;
+      v.stroke = cue_color(present[i]);
+      v.width_px = 5.0;
+      v.band_bottom = usable * static_cast<double>(i) / static_cast<double>(present.size());
+      v.band_top = usable * static_cast<double>(i + 1) / static_cast<double>(present.size());
+      p.vlines.push_back(v);
+    }
+    text_note note;
+    note.time_s = b.time_s;
+    note.y_frac = 0.66;
+    note.text = grid ? grid->label(b.count) : std::to_string(b.count);
+    note.c = color::hex(0x333333);
+    note.bold = (b.cues & cue_tempo) != 0;
+    p.notes.push_back(std::move(note));
+    vertical_line h;
+    h.time_s = b.time_s;
+    h.stroke = cue_color(main_cue(b.cues));
+    h.width_px = 1.0;
+    h.opacity = 0.55;
+    fig.highlights.push_back(h);
+  }
+  fig.panels.push_back(std::move(p));
+  return cues_seen;
+}
 
-  // ---- figure legend ---------------------------------------------------------------------------
-  if (grid) {
+void add_figure_legend(figure& fig, bool with_grid, std::uint32_t cues_seen) {
+  if (with_grid) {
     fig.legend.push_back(entry("count", color::hex(0xBBBBBB), legend_entry::kind::vline));
     fig.legend.push_back(entry("phrase start (P.1)", k_phrase_line, legend_entry::kind::vline));
   }
@@ -396,6 +413,34 @@ result<figure> dance_figure(const feature_set& f, const count_grid* grid, const 
   }
   fig.legend.push_back(entry("left", k_left, legend_entry::kind::line));
   fig.legend.push_back(entry("right", k_right, legend_entry::kind::line));
+}
+
+}  // namespace
+
+result<figure> dance_figure(const feature_set& f, const count_grid* grid, const segmentation* seg,
+                            const dance_plot_options& options) {
+  if (status s = check_plot_inputs(f, grid); !s) return s.error();
+  if (grid && grid->empty()) grid = nullptr;
+  const std::size_t n = f.num_frames;
+  const double end_s = time_at(static_cast<std::int64_t>(n - 1), f.frame_time_s);
+  std::vector<double> t(n);
+  for (std::size_t i = 0; i < n; ++i) t[i] = time_at(static_cast<std::int64_t>(i), f.frame_time_s);
+
+  figure fig;
+  fig.width_px = options.width_px;
+  fig.time_begin_s = 0.0;
+  fig.time_end_s = end_s;
+  const std::string name =
+      f.source.empty() ? std::string("motion") : std::filesystem::path(f.source).filename().string();
+  fig.title = options.title.empty() ? name : options.title;
+  fig.subtitle = figure_subtitle(f, grid, seg, end_s);
+  layout_rows(fig, grid, end_s, options);
+  if (grid) add_count_lines(fig, *grid, end_s, options);
+  fig.panels.push_back(elbow_panel(f, t));
+  add_foot_panels(fig, f, t);
+  fig.panels.push_back(effort_panel(f, t));
+  const std::uint32_t cues_seen = seg ? add_boundary_panel(fig, *seg, grid) : 0;
+  add_figure_legend(fig, grid != nullptr, cues_seen);
   return fig;
 }
 

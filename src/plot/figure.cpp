@@ -288,166 +288,199 @@ bool in_row(const figure_layout::row& r, double t, bool last_row) {
   return t >= r.begin_s && (t < r.end_s || (last_row && t <= r.end_s));
 }
 
-void draw_panel(cairo_t* cr, const figure& fig, const figure_layout& lay, std::size_t row_index,
-                std::size_t panel_index) {
+// One panel in one row: the context every drawing step of draw_panel reads.
+struct panel_canvas {
+  cairo_t* cr;
+  const figure& fig;
+  const figure_layout& lay;
+  const figure_layout::row& row;
+  bool last_row;
+  const panel& p;
+  const figure_layout::rect& rc;
+  y_range yr;
+  double tick_step;
+  std::vector<double> ticks;
+
+  double y_of(double v) const { return rc.y + rc.height - (v - yr.lo) / (yr.hi - yr.lo) * rc.height; }
+  double x_of(double t) const { return lay.plot_left_px + (t - row.begin_s) * lay.px_per_s; }
+  bool shows(double t) const { return in_row(row, t, last_row); }
+};
+
+panel_canvas make_canvas(cairo_t* cr, const figure& fig, const figure_layout& lay, std::size_t row_index,
+                         std::size_t panel_index) {
   const auto& row = lay.rows[row_index];
-  const bool last_row = row_index + 1 == lay.rows.size();
   const auto& p = fig.panels[panel_index];
   const auto& rc = row.panels[panel_index];
   const y_range yr = panel_range(p);
-  const auto y_of = [&](double v) { return rc.y + rc.height - (v - yr.lo) / (yr.hi - yr.lo) * rc.height; };
-  const double t_pad = 2.0 / lay.px_per_s;  // draw series slightly past the row's ends (then clip)
-
   // y ticks: about one per 35 px of height.
   const double step = nice_step((yr.hi - yr.lo) / std::max(2.0, std::floor(rc.height / 35.0)));
   std::vector<double> ticks;
   for (double v = std::ceil(yr.lo / step - 1e-9) * step; v <= yr.hi + step * 1e-9; v += step) ticks.push_back(v);
+  return {cr, fig, lay, row, row_index + 1 == lay.rows.size(), p, rc, yr, step, std::move(ticks)};
+}
 
-  cairo_save(cr);
-  cairo_rectangle(cr, rc.x, rc.y, rc.width, rc.height);
-  cairo_clip(cr);
+// Horizontal guide lines at the y ticks.
+void draw_guides(const panel_canvas& c) {
+  if (!c.p.y_ticks) return;
+  cairo_set_source_rgb(c.cr, 0.93, 0.93, 0.93);
+  for (double v : c.ticks) cairo_rectangle(c.cr, c.rc.x, std::floor(c.y_of(v)), c.rc.width, 1.0);
+  cairo_fill(c.cr);
+}
 
-  // Horizontal guide lines at the y ticks.
-  if (p.y_ticks) {
-    cairo_set_source_rgb(cr, 0.93, 0.93, 0.93);
-    for (double v : ticks) {
-      cairo_rectangle(cr, rc.x, std::floor(y_of(v)), rc.width, 1.0);
-    }
-    cairo_fill(cr);
+void draw_spans(const panel_canvas& c) {
+  for (const auto& s : c.p.spans) {
+    const double b = std::max(s.begin_s, c.row.begin_s), e = std::min(s.end_s, c.row.end_s);
+    if (e <= b && !(s.begin_s == s.end_s && c.shows(s.begin_s))) continue;
+    const double x0 = c.x_of(b);
+    const double x1 = std::max(x0 + 1.0, c.x_of(e));
+    const double y0 = c.rc.y + c.rc.height * (1.0 - s.band_top),
+                 y1 = c.rc.y + c.rc.height * (1.0 - s.band_bottom);
+    set_color(c.cr, s.fill, s.opacity);
+    cairo_rectangle(c.cr, x0, y0, x1 - x0, y1 - y0);
+    cairo_fill(c.cr);
   }
-  // Shaded spans.
-  for (const auto& s : p.spans) {
-    const double b = std::max(s.begin_s, row.begin_s), e = std::min(s.end_s, row.end_s);
-    if (e <= b && !(s.begin_s == s.end_s && in_row(row, s.begin_s, last_row))) continue;
-    const double x0 = lay.plot_left_px + (b - row.begin_s) * lay.px_per_s;
-    const double x1 = std::max(x0 + 1.0, lay.plot_left_px + (e - row.begin_s) * lay.px_per_s);
-    const double y0 = rc.y + rc.height * (1.0 - s.band_top), y1 = rc.y + rc.height * (1.0 - s.band_bottom);
-    set_color(cr, s.fill, s.opacity);
-    cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
-    cairo_fill(cr);
+}
+
+// The figure-level grid, then the panel's own vertical lines (each over its band).
+void draw_vlines(const panel_canvas& c) {
+  for (const auto& v : c.fig.grid) {
+    if (c.shows(v.time_s)) draw_vline(c.cr, c.lay, v, c.rc.y, c.rc.y + c.rc.height);
   }
-  // Figure-level grid, then the panel's own vertical lines.
-  for (const auto& v : fig.grid) {
-    if (in_row(row, v.time_s, last_row)) draw_vline(cr, lay, v, rc.y, rc.y + rc.height);
-  }
-  for (const auto& v : p.vlines) {
-    if (in_row(row, v.time_s, last_row)) {
-      draw_vline(cr, lay, v, rc.y + rc.height * (1.0 - v.band_top), rc.y + rc.height * (1.0 - v.band_bottom));
+  for (const auto& v : c.p.vlines) {
+    if (c.shows(v.time_s)) {
+      draw_vline(c.cr, c.lay, v, c.rc.y + c.rc.height * (1.0 - v.band_top),
+                 c.rc.y + c.rc.height * (1.0 - v.band_bottom));
     }
   }
-  // Series.
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (const auto& s : p.lines) {
-    set_color(cr, s.stroke);
-    cairo_set_line_width(cr, s.width_px);
-    if (s.dashed) {
-      const std::array<double, 2> dash{5.0, 3.0};
-      cairo_set_dash(cr, dash.data(), 2, 0.0);
+}
+
+// A point is drawn when it or a neighbour lies in the row (so the segments that cross the row's
+// ends are drawn, then clipped); a non-finite value breaks the line.
+void draw_one_series(const panel_canvas& c, const line_series& s) {
+  cairo_t* cr = c.cr;
+  set_color(cr, s.stroke);
+  cairo_set_line_width(cr, s.width_px);
+  if (s.dashed) {
+    const std::array<double, 2> dash{5.0, 3.0};
+    cairo_set_dash(cr, dash.data(), 2, 0.0);
+  } else {
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+  }
+  const double t_pad = 2.0 / c.lay.px_per_s;  // draw slightly past the row's ends (then clip)
+  const auto inside = [&](std::size_t i) {
+    return s.time_s[i] >= c.row.begin_s - t_pad && s.time_s[i] <= c.row.end_s + t_pad;
+  };
+  bool pen_down = false;
+  for (std::size_t i = 0; i < s.time_s.size(); ++i) {
+    const double t = s.time_s[i], v = s.value[i];
+    const bool wanted = inside(i) || (i > 0 && inside(i - 1)) || (i + 1 < s.time_s.size() && inside(i + 1));
+    if (!wanted || !std::isfinite(v) || !std::isfinite(t)) {
+      if (pen_down) cairo_stroke(cr);
+      pen_down = false;
+      continue;
+    }
+    if (pen_down) {
+      cairo_line_to(cr, c.x_of(t), c.y_of(v));
     } else {
-      cairo_set_dash(cr, nullptr, 0, 0.0);
-    }
-    // A point is drawn when it or a neighbour lies in the row (so the segments that cross the
-    // row's ends are drawn, then clipped); a non-finite value breaks the line.
-    const auto inside = [&](std::size_t i) {
-      return s.time_s[i] >= row.begin_s - t_pad && s.time_s[i] <= row.end_s + t_pad;
-    };
-    bool pen_down = false;
-    for (std::size_t i = 0; i < s.time_s.size(); ++i) {
-      const double t = s.time_s[i], v = s.value[i];
-      const bool wanted = inside(i) || (i > 0 && inside(i - 1)) || (i + 1 < s.time_s.size() && inside(i + 1));
-      if (!wanted || !std::isfinite(v) || !std::isfinite(t)) {
-        if (pen_down) cairo_stroke(cr);
-        pen_down = false;
-        continue;
-      }
-      const double x = lay.plot_left_px + (t - row.begin_s) * lay.px_per_s;
-      if (pen_down) {
-        cairo_line_to(cr, x, y_of(v));
-      } else {
-        cairo_move_to(cr, x, y_of(v));
-        pen_down = true;
-      }
-    }
-    if (pen_down) cairo_stroke(cr);
-    cairo_new_path(cr);
-  }
-  cairo_set_dash(cr, nullptr, 0, 0.0);
-  // Markers.
-  for (const auto& m : p.markers) {
-    if (!in_row(row, m.time_s, last_row) || !std::isfinite(m.value)) continue;
-    const double x = lay.plot_left_px + (m.time_s - row.begin_s) * lay.px_per_s;
-    marker_path(cr, m.shape, x, y_of(m.value), m.size_px);
-    set_color(cr, m.fill);
-    cairo_fill_preserve(cr);
-    cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
-    cairo_set_line_width(cr, 0.8);
-    cairo_stroke(cr);
-  }
-  // Figure-level highlights on top.
-  for (const auto& v : fig.highlights) {
-    if (p.highlights && in_row(row, v.time_s, last_row)) draw_vline(cr, lay, v, rc.y, rc.y + rc.height);
-  }
-  // Notes: centred on their column; one that would touch the previous note's text (on its line)
-  // goes one line down.
-  {
-    const double note_px = fig.font_px * 0.8;
-    const double line_px = note_px * 1.15;
-    std::vector<double> right_edge;  // per line: where the last note on it ends
-    for (const auto& n : p.notes) {
-      if (!in_row(row, n.time_s, last_row) || n.text.empty()) continue;
-      set_font(cr, note_px, n.bold);
-      const double w = text_width(cr, n.text);
-      // Kept inside the panel (a label at a row's first or last column is not cut in half).
-      const double x = std::clamp(static_cast<double>(lay.column_of(n.time_s)) + 0.5, rc.x + w / 2.0 + 2.0,
-                                  std::max(rc.x + w / 2.0 + 2.0, rc.x + rc.width - w / 2.0 - 2.0));
-      std::size_t line = 0;
-      while (line < right_edge.size() && x - w / 2.0 < right_edge[line] + 3.0) ++line;
-      if (line == right_edge.size()) right_edge.push_back(0.0);
-      right_edge[line] = x + w / 2.0;
-      set_color(cr, n.c);
-      draw_text(cr, n.text, x, rc.y + rc.height * (1.0 - n.y_frac) + static_cast<double>(line) * line_px, h_align::center);
+      cairo_move_to(cr, c.x_of(t), c.y_of(v));
+      pen_down = true;
     }
   }
-  cairo_restore(cr);
+  if (pen_down) cairo_stroke(cr);
+  cairo_new_path(cr);
+}
 
-  // Frame.
+void draw_series(const panel_canvas& c) {
+  cairo_set_line_join(c.cr, CAIRO_LINE_JOIN_ROUND);
+  for (const auto& s : c.p.lines) draw_one_series(c, s);
+  cairo_set_dash(c.cr, nullptr, 0, 0.0);
+}
+
+void draw_markers(const panel_canvas& c) {
+  for (const auto& m : c.p.markers) {
+    if (!c.shows(m.time_s) || !std::isfinite(m.value)) continue;
+    marker_path(c.cr, m.shape, c.x_of(m.time_s), c.y_of(m.value), m.size_px);
+    set_color(c.cr, m.fill);
+    cairo_fill_preserve(c.cr);
+    cairo_set_source_rgb(c.cr, 1.0, 1.0, 1.0);
+    cairo_set_line_width(c.cr, 0.8);
+    cairo_stroke(c.cr);
+  }
+}
+
+// The figure-level highlights, on top of the panel's own drawing.
+void draw_highlights(const panel_canvas& c) {
+  if (!c.p.highlights) return;
+  for (const auto& v : c.fig.highlights) {
+    if (c.shows(v.time_s)) draw_vline(c.cr, c.lay, v, c.rc.y, c.rc.y + c.rc.height);
+  }
+}
+
+// Notes: centred on their column; one that would touch the previous note's text (on its line)
+// goes one line down.
+void draw_notes(const panel_canvas& c) {
+  const double note_px = c.fig.font_px * 0.8;
+  const double line_px = note_px * 1.15;
+  std::vector<double> right_edge;  // per line: where the last note on it ends
+  for (const auto& n : c.p.notes) {
+    if (!c.shows(n.time_s) || n.text.empty()) continue;
+    set_font(c.cr, note_px, n.bold);
+    const double w = text_width(c.cr, n.text);
+    // Kept inside the panel (a label at a row's first or last column is not cut in half).
+    const double x = std::clamp(static_cast<double>(c.lay.column_of(n.time_s)) + 0.5, c.rc.x + w / 2.0 + 2.0,
+                                std::max(c.rc.x + w / 2.0 + 2.0, c.rc.x + c.rc.width - w / 2.0 - 2.0));
+    std::size_t line = 0;
+    while (line < right_edge.size() && x - w / 2.0 < right_edge[line] + 3.0) ++line;
+    if (line == right_edge.size()) right_edge.push_back(0.0);
+    right_edge[line] = x + w / 2.0;
+    set_color(c.cr, n.c);
+    draw_text(c.cr, n.text, x, c.rc.y + c.rc.height * (1.0 - n.y_frac) + static_cast<double>(line) * line_px,
+              h_align::center);
+  }
+}
+
+// The frame, the y ticks with their numbers and the rotated y label, outside the clip.
+void draw_axes(const panel_canvas& c) {
+  cairo_t* cr = c.cr;
+  const figure& fig = c.fig;
   cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
   cairo_set_line_width(cr, 1.0);
-  cairo_rectangle(cr, std::floor(rc.x) - 0.5, std::floor(rc.y) - 0.5, std::ceil(rc.width) + 1.0,
-                  std::ceil(rc.height) + 1.0);
+  cairo_rectangle(cr, std::floor(c.rc.x) - 0.5, std::floor(c.rc.y) - 0.5, std::ceil(c.rc.width) + 1.0,
+                  std::ceil(c.rc.height) + 1.0);
   cairo_stroke(cr);
-
-  // y ticks and numbers.
   set_font(cr, fig.font_px * 0.85);
-  if (p.y_ticks) {
-    for (double v : ticks) {
-      const double y = std::floor(y_of(v)) + 0.5;
+  if (c.p.y_ticks) {
+    for (double v : c.ticks) {
+      const double y = std::floor(c.y_of(v)) + 0.5;
       cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);
-      cairo_move_to(cr, rc.x - 5.0, y);
-      cairo_line_to(cr, rc.x, y);
+      cairo_move_to(cr, c.rc.x - 5.0, y);
+      cairo_line_to(cr, c.rc.x, y);
       cairo_stroke(cr);
       cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-      draw_text(cr, tick_text(v, step), rc.x - 7.0, y + fig.font_px * 0.3, h_align::right);
+      draw_text(cr, tick_text(v, c.tick_step), c.rc.x - 7.0, y + fig.font_px * 0.3, h_align::right);
     }
   }
-  // y label, rotated.
-  if (!p.y_label.empty()) {
+  if (!c.p.y_label.empty()) {
     cairo_save(cr);
     set_font(cr, fig.font_px * 0.85);
     cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-    cairo_translate(cr, rc.x - k_margin_left_px + fig.font_px * 1.1, rc.y + rc.height / 2.0);
+    cairo_translate(cr, c.rc.x - k_margin_left_px + fig.font_px * 1.1, c.rc.y + c.rc.height / 2.0);
     cairo_rotate(cr, -M_PI / 2.0);
-    draw_text(cr, p.y_label, 0.0, 0.0, h_align::center);
+    draw_text(cr, c.p.y_label, 0.0, 0.0, h_align::center);
     cairo_restore(cr);
   }
-  // Title, top-left inside.
-  if (!p.title.empty()) {
+}
+
+// The title top-left inside; the legend (its entries, then one per labelled series) top-right.
+void draw_title_and_legend(const panel_canvas& c) {
+  cairo_t* cr = c.cr;
+  const figure& fig = c.fig;
+  if (!c.p.title.empty()) {
     set_font(cr, fig.font_px, true);
-    draw_boxed_text(cr, p.title, rc.x + 6.0, rc.y + fig.font_px * 1.15, fig.font_px);
+    draw_boxed_text(cr, c.p.title, c.rc.x + 6.0, c.rc.y + fig.font_px * 1.15, fig.font_px);
   }
-  // Legend, top-right inside.
-  std::vector<legend_entry> entries = p.legend;
-  for (const auto& s : p.lines) {
+  std::vector<legend_entry> entries = c.p.legend;
+  for (const auto& s : c.p.lines) {
     if (s.label.empty()) continue;
     legend_entry e;
     e.label = s.label;
@@ -455,24 +488,40 @@ void draw_panel(cairo_t* cr, const figure& fig, const figure_layout& lay, std::s
     e.k = legend_entry::kind::line;
     entries.push_back(e);
   }
-  if (!entries.empty()) {
-    set_font(cr, fig.font_px * 0.9);
-    double w = 0.0;
-    for (const auto& e : entries) w += legend_entry_width(cr, e);
-    double x = rc.x + rc.width - w - 2.0;
-    // On a short last row the legend may not fit: keep it inside the figure, at the row's right.
-    x = std::max(x, rc.x + 6.0);
-    const double y_mid = rc.y + fig.font_px * 0.85;
-    cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.85);
-    cairo_rectangle(cr, x - 4.0, rc.y + 2.0, w, fig.font_px * 1.4);
-    cairo_fill(cr);
-    for (const auto& e : entries) {
-      draw_legend_swatch(cr, e, x, y_mid);
-      cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-      draw_text(cr, e.label, x + 22.0, y_mid + fig.font_px * 0.32);
-      x += legend_entry_width(cr, e);
-    }
+  if (entries.empty()) return;
+  set_font(cr, fig.font_px * 0.9);
+  double w = 0.0;
+  for (const auto& e : entries) w += legend_entry_width(cr, e);
+  // On a short last row the legend may not fit: keep it inside the figure, at the row's right.
+  double x = std::max(c.rc.x + c.rc.width - w - 2.0, c.rc.x + 6.0);
+  const double y_mid = c.rc.y + fig.font_px * 0.85;
+  cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.85);
+  cairo_rectangle(cr, x - 4.0, c.rc.y + 2.0, w, fig.font_px * 1.4);
+  cairo_fill(cr);
+  for (const auto& e : entries) {
+    draw_legend_swatch(cr, e, x, y_mid);
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    draw_text(cr, e.label, x + 22.0, y_mid + fig.font_px * 0.32);
+    x += legend_entry_width(cr, e);
   }
+}
+
+void draw_panel(cairo_t* cr, const figure& fig, const figure_layout& lay, std::size_t row_index,
+                std::size_t panel_index) {
+  const panel_canvas c = make_canvas(cr, fig, lay, row_index, panel_index);
+  cairo_save(cr);
+  cairo_rectangle(cr, c.rc.x, c.rc.y, c.rc.width, c.rc.height);
+  cairo_clip(cr);
+  draw_guides(c);
+  draw_spans(c);
+  draw_vlines(c);
+  draw_series(c);
+  draw_markers(c);
+  draw_highlights(c);
+  draw_notes(c);
+  cairo_restore(cr);
+  draw_axes(c);
+  draw_title_and_legend(c);
 }
 
 void draw_row(cairo_t* cr, const figure& fig, const figure_layout& lay, std::size_t row_index) {
