@@ -26,27 +26,42 @@ for s in $(seq 1 "$TAKES"); do
   "$DC" synth -q -o "$WORK/takes/t$s.bvh" --phrases "$PHRASES" --bpm $bpm --fps "$FPS" --start 1.5 --seed "$s" --jitter 1
   echo "t$s.bvh,$bpm,1.5" >> "$WORK/takes/takes.csv"
 done
-secs() { local t0 t1; t0=$(date +%s.%N); "$@" > /dev/null 2>&1 || true; t1=$(date +%s.%N); echo "$t1 - $t0" | bc -l; }
+# "WALL CPU" seconds of one command (CPU = user + system of it and its threads: what the
+# command costs, whatever else shares the cores; wall time is what --jobs can shorten).
+secs() {
+  /usr/bin/time -o "$WORK/time.txt" -f "%e %U %S" "$@" > /dev/null 2>&1 || true
+  local w u s
+  read -r w u s < <(tail -1 "$WORK/time.txt")
+  echo "$w $(echo "$u + $s" | bc -l)"
+}
+wall() { echo "${1% *}"; }
+cpu() { echo "${1#* }"; }
+echo "load before: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores"
 
 echo "## index throughput ($TAKES takes, $PHRASES phrases each at $FPS fps, tempo from the manifest)"
 for round in 1 2; do
   rm -f "$WORK"/j*.sqlite*
-  t1=$(secs "$DC" index "$WORK/takes" --db "$WORK/j1.sqlite" --manifest "$WORK/takes/takes.csv" --jobs 1 -q)
-  t2=$(secs "$DC" index "$WORK/takes" --db "$WORK/j2.sqlite" --manifest "$WORK/takes/takes.csv" --jobs 2 -q)
-  printf 'round %d: --jobs 1 %.2f s, --jobs 2 %.2f s, speed-up %.2fx\n' $round "$t1" "$t2" "$(echo "$t1 / $t2" | bc -l)"
+  r1=$(secs "$DC" index "$WORK/takes" --db "$WORK/j1.sqlite" --manifest "$WORK/takes/takes.csv" --jobs 1 -q)
+  r2=$(secs "$DC" index "$WORK/takes" --db "$WORK/j2.sqlite" --manifest "$WORK/takes/takes.csv" --jobs 2 -q)
+  t1=$(wall "$r1") t2=$(wall "$r2")
+  printf 'round %d: --jobs 1 %.2f s (CPU %.2f s), --jobs 2 %.2f s (CPU %.2f s), speed-up %.2fx (load %s)\n' $round \
+    "$t1" "$(cpu "$r1")" "$t2" "$(cpu "$r2")" "$(echo "$t1 / $t2" | bc -l)" "$(cut -d' ' -f1 /proc/loadavg)"
 done
 
 echo "## per take: index --jobs 1 vs segment (same tempo options), summed over the takes"
 for round in 1 2; do
-  tseg=0
+  tseg=0 cseg=0
   for s in $(seq 1 "$TAKES"); do
     bpm=$((100 + 3 * s))
-    t=$(secs "$DC" segment "$WORK/takes/t$s.bvh" --bpm $bpm --start 1.5 --format json -o "$WORK/seg.json")
-    tseg=$(echo "$tseg + $t" | bc -l)
+    r=$(secs "$DC" segment "$WORK/takes/t$s.bvh" --bpm $bpm --start 1.5 --format json -o "$WORK/seg.json")
+    tseg=$(echo "$tseg + $(wall "$r")" | bc -l)
+    cseg=$(echo "$cseg + $(cpu "$r")" | bc -l)
   done
   rm -f "$WORK"/j1.sqlite*
-  tidx=$(secs "$DC" index "$WORK/takes" --db "$WORK/j1.sqlite" --manifest "$WORK/takes/takes.csv" --jobs 1 -q)
-  printf 'round %d: segment %.2f s, index %.2f s, index / segment %.3f\n' $round "$tseg" "$tidx" "$(echo "$tidx / $tseg" | bc -l)"
+  r=$(secs "$DC" index "$WORK/takes" --db "$WORK/j1.sqlite" --manifest "$WORK/takes/takes.csv" --jobs 1 -q)
+  tidx=$(wall "$r") cidx=$(cpu "$r")
+  printf 'round %d: segment %.2f s (CPU %.2f s), index %.2f s (CPU %.2f s), index / segment %.3f wall, %.3f CPU\n' \
+    $round "$tseg" "$cseg" "$tidx" "$cidx" "$(echo "$tidx / $tseg" | bc -l)" "$(echo "$cidx / $cseg" | bc -l)"
 done
 
 echo "## database size"
