@@ -663,15 +663,6 @@ result<image_format> image_format_from_path(const std::filesystem::path& path) {
                    path.string());
 }
 
-std::string_view image_format_name(image_format f) {
-  switch (f) {
-    case image_format::png: return "png";
-    case image_format::svg: return "svg";
-    case image_format::pdf: return "pdf";
-  }
-  return "png";
-}
-
 std::size_t figure_layout::row_of(double time_s) const {
   if (rows.empty()) return 0;
   std::size_t r = 0;

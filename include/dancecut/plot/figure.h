@@ -58,8 +58,6 @@ enum class image_format { png, svg, pdf };
 // The format named by a path's extension (.png, .svg, .pdf, any letter case). Fails with
 // error_code::usage, naming the extension found and the three accepted, otherwise.
 result<image_format> image_format_from_path(const std::filesystem::path& path);
-// "png", "svg" or "pdf".
-std::string_view image_format_name(image_format f);
 
 // A polyline through (time_s[i], value[i]). Non-finite values break the line (a gap).
 struct line_series {
