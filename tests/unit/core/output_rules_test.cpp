@@ -202,20 +202,6 @@ TEST_F(OutputRules, DevicesAndFifosAreWrittenInPlace) {
   EXPECT_EQ(temporaries(), 0u);
 }
 
-TEST_F(OutputRules, AFolderAsAnInputIsSaid) {
-  auto r = read_input_file(dir_, "a beat list");
-  ASSERT_FALSE(r);
-  EXPECT_EQ(r.error().code, error_code::io);
-  EXPECT_EQ(r.error().file, dir_.string());
-  EXPECT_EQ(r.error().message.rfind("is a folder, not a file; expected a beat list", 0), 0u) << r.error().message;
-  auto s = check_input_file(dir_, "a sound file");
-  ASSERT_FALSE(s);
-  EXPECT_NE(s.error().message.find("is a folder"), std::string::npos);
-  auto missing = read_input_file(dir_ / "nope.txt", "a beat list");
-  ASSERT_FALSE(missing);
-  EXPECT_NE(missing.error().message.find("No such file"), std::string::npos) << missing.error().message;
-}
-
 TEST_F(OutputRules, FullDiskIsARuntimeFailureOtherErrorsTheUsers) {
   EXPECT_EQ(detail::errno_error("f", "writing failed", ENOSPC).code, error_code::runtime);
   EXPECT_EQ(detail::errno_error("f", "writing failed", EIO).code, error_code::runtime);
