@@ -34,18 +34,28 @@ if TYPE_CHECKING:  # numpy is imported when the first array is made, not by `imp
 PathLike = Union[str, "os.PathLike[str]"]
 
 
-def read(path: PathLike, fps: Optional[float] = None, joints: Optional[PathLike] = None) -> Motion:
+def read(
+    path: PathLike,
+    fps: Optional[float] = None,
+    joints: Optional[PathLike] = None,
+    animation: Union[str, int] = "",
+    model: Optional[PathLike] = None,
+) -> Motion:
     """Read a motion file as every analysing ``dancecut`` command does.
 
-    ``path``: a BVH, FBX, glTF (.gltf, .glb) or Collada file (the first animation, at its key
-    rate; docs/formats/motion-files.md). ``fps``: the capture's frame rate, replacing the header's (the CLI's
+    ``path``: a BVH, FBX, glTF (.gltf, .glb), Collada or MMD VMD file (docs/formats/motion-files.md).
+    ``fps``: for a BVH, the capture's frame rate, replacing the header's; for FBX, glTF and Collada,
+    the rate the keyed animation is sampled at (default: its key rate); refused for a VMD (the CLI's
     ``--fps``). ``joints``: a JSON file mapping body roles to joint names, for skeletons whose
     names dancecut does not know (the CLI's ``--joints``); the analyses of this motion use it.
+    ``animation``: which animation of a multi-animation file, by its name or 0-based index (the
+    CLI's ``--animation``; default the first). ``model``: the PMX model a VMD motion is evaluated
+    on (the CLI's ``--model``; required for .vmd, refused otherwise).
     Position channels holding world coordinates are pinned to their OFFSET and a frame rate that
     makes the body move implausibly fast is reported, as by the CLI: both land in
     ``Motion.warnings``. Raises :class:`Error` (file, line, message) for a file that cannot be read.
     """
-    return _core.read(path, fps, joints)
+    return _core.read(path, fps, joints, str(animation), model)
 
 
 def features(motion: Motion, **options: Union[float, int, bool]) -> Dict[str, np.ndarray]:

@@ -48,8 +48,17 @@ namespace dc = dancecut;
 namespace {
 
 // The one place the package reads a motion file: the library's read-by-file-type entry point
-// (io/motion_file.h: BVH, FBX, glTF, Collada; the first animation at its key rate), as the CLI.
-dc::result<dc::motion> read_motion_file(const std::filesystem::path& path) { return dc::read_motion(path); }
+// (io/motion_file.h: BVH, FBX, glTF, Collada, VMD on its PMX model), as the CLI's read does: a
+// keyed animation is sampled at `fps`; a BVH's frame time is replaced after the read (by the
+// caller); a VMD refuses `fps`.
+dc::result<dc::motion> read_motion_file(const std::filesystem::path& path, std::optional<double> fps,
+                                        const std::string& animation, const std::string& model) {
+  dc::motion_read_options ro;
+  ro.animation = animation;
+  ro.model = model;
+  if (fps && dc::motion_format_of(path) != dc::motion_format::bvh) ro.fps = *fps;
+  return dc::read_motion(path, ro);
+}
 
 // ---- errors -------------------------------------------------------------------------------
 
@@ -151,19 +160,21 @@ struct py_motion {
 std::string num(double v) { return dc::format_significant(v, 6); }
 
 std::unique_ptr<py_motion> read_file(const std::filesystem::path& path, std::optional<double> fps,
-                                     std::optional<std::filesystem::path> joints) {
+                                     std::optional<std::filesystem::path> joints,
+                                     const std::string& animation,
+                                     std::optional<std::filesystem::path> model) {
   auto pm = std::make_unique<py_motion>();
   if (joints) pm->mapping = take(dc::read_joint_mapping(*joints));
   dc::result<dc::motion> r = [&] {
     py::gil_scoped_release nogil;
-    return read_motion_file(path);
+    return read_motion_file(path, fps, animation, model ? model->string() : std::string());
   }();
   pm->m = take(std::move(r), path.string());
   if (pm->mapping) {
     if (dc::status s = dc::check_joint_mapping(pm->m.skeleton, *pm->mapping); !s)
       raise_error(s.error(), path.string());
   }
-  if (fps) {
+  if (fps && dc::motion_format_of(path) == dc::motion_format::bvh) {
     const double header = pm->m.fps();
     if (dc::status s = dc::override_frame_rate(pm->m, *fps); !s) raise_error(s.error(), path.string());
     pm->warnings.push_back("frame rate " + num(*fps) + " fps from fps= (the header says " + num(header) +
@@ -482,7 +493,9 @@ PYBIND11_MODULE(_core, mod) {
       });
 
   mod.def("read", &read_file, py::arg("path"), py::arg("fps") = py::none(), py::arg("joints") = py::none(),
-          "Reads a motion file (BVH, FBX, glTF, Collada) as the CLI's analysing commands do.");
+          py::arg("animation") = "", py::arg("model") = py::none(),
+          "Reads a motion file (BVH, FBX, glTF, Collada, VMD with its model) as the CLI's analysing commands "
+          "do.");
   mod.def("_features", &features, py::arg("motion"), py::arg("options"));
   mod.def("_tempo", &tempo, py::arg("motion").none(true), py::arg("audio"), py::arg("audio_offset"),
           py::arg("bpm"), py::arg("min_bpm"), py::arg("max_bpm"), py::arg("shifts"));

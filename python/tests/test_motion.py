@@ -9,7 +9,7 @@ import pytest
 
 import dancecut
 
-from conftest import cli_json
+from conftest import SOURCE_DIR, cli_json, run_cli
 
 
 def bvh_motion_block(path):
@@ -155,3 +155,37 @@ def test_reads_gltf_through_the_same_entry_point(cli, example, tmp_path, motion)
     assert m.num_frames > 1 and m.fps == pytest.approx(motion.fps, rel=1e-3)
     assert set(n for n in motion.joint_names if not n.endswith("_End")) <= set(m.joint_names)
     assert m.positions().shape == (m.num_frames, len(m.joint_names), 3)
+
+
+MMD = SOURCE_DIR / "tests" / "unit" / "data" / "mmd"
+
+
+def test_a_vmd_reads_on_its_model_as_the_cli_does(cli):
+    vmd, pmx = str(MMD / "dance.vmd"), str(MMD / "model.pmx")
+    info = cli_json(cli, "info", vmd, "--model", pmx, "--json")
+    m = dancecut.read(vmd, model=pmx)
+    assert m.num_frames == info["frames"]
+    assert m.fps == pytest.approx(info["frame_rate"]["header_fps"])
+    assert len(m.joint_names) == info["points"]
+    with pytest.raises(dancecut.Error, match="--model"):
+        dancecut.read(vmd)
+    with pytest.raises(dancecut.Error):
+        dancecut.read(vmd, model=pmx, fps=60.0)  # a VMD's frames are MMD's 30 fps
+
+
+def test_a_keyed_animation_is_sampled_at_fps_and_chosen_by_animation(cli, example, tmp_path):
+    run_cli(cli, "cut", example, "--format", "gltf", "-o", tmp_path / "clips")
+    glb = str(sorted((tmp_path / "clips").glob("*.glb"))[0])
+    info = cli_json(cli, "info", glb, "--json")
+    m = dancecut.read(glb)
+    assert m.num_frames == info["frames"]
+    key_fps = info["animations"][0]["key_fps"]
+    assert m.fps == pytest.approx(key_fps, rel=1e-6)
+    # Sampled at half the key rate: the same duration in about half the frames (not a relabelled rate).
+    half = dancecut.read(glb, fps=key_fps / 2)
+    assert half.fps == pytest.approx(key_fps / 2, rel=1e-6)
+    assert (half.num_frames - 1) / half.fps == pytest.approx((m.num_frames - 1) / m.fps, abs=2.0 / key_fps)
+    assert half.num_frames == cli_json(cli, "info", glb, "--fps", str(key_fps / 2), "--json")["frames"]
+    assert dancecut.read(glb, animation=0).num_frames == m.num_frames
+    with pytest.raises(dancecut.Error, match="animation"):
+        dancecut.read(glb, animation="no such animation")
