@@ -222,16 +222,11 @@ double left_side_score(const skeleton& s, const pose_set& poses, int pelvis, int
   return sum / static_cast<double>(poses.size());
 }
 
-structure_roles find_roles_by_structure(const skeleton& s, const pose_set& poses) {
-  structure_roles out;
-  out.point.fill(-1);
-  out.confidence.fill(0.0);
-  if (s.num_points() < 5 || poses.empty()) {
-    out.note = "too few points for a body";
-    return out;
-  }
-  const tree t(s);
-  // 1. Limb pairs among siblings.
+namespace {
+
+// Step 1: pairs of sibling subtrees of the same shape and reach whose ends are apart in the
+// poses, best (longest reach) first.
+std::vector<limb_pair> find_limb_pairs(const tree& t, const skeleton& s, const pose_set& poses) {
   std::vector<limb_pair> pairs;
   for (std::size_t p = 0; p < s.num_points(); ++p) {
     const auto& c = t.children[p];
@@ -257,145 +252,130 @@ structure_roles find_roles_by_structure(const skeleton& s, const pose_set& poses
   }
   std::sort(pairs.begin(), pairs.end(),
             [](const limb_pair& x, const limb_pair& y) { return x.score > y.score; });
-  if (pairs.empty()) {
-    out.note = "no two mirror-image chains (legs or arms) leave any joint";
-    return out;
-  }
-  const limb_pair p1 = pairs[0];
-  const limb_pair* p2 = nullptr;
+  return pairs;
+}
+
+// The best pair that does not nest in the first one and reaches at least 30 % as far.
+const limb_pair* second_pair(const tree& t, const std::vector<limb_pair>& pairs) {
+  const limb_pair& p1 = pairs[0];
   for (std::size_t k = 1; k < pairs.size(); ++k) {
     const limb_pair& q = pairs[k];
     auto inside = [&](int x, const limb_pair& in) {
       return t.is_ancestor(in.a, x) || t.is_ancestor(in.b, x);
     };
     if (inside(q.parent, p1) || inside(p1.parent, q)) continue;
-    if (q.score < 0.3 * p1.score) break;
-    p2 = &q;
-    break;
+    if (q.score < 0.3 * p1.score) return nullptr;
+    return &q;
   }
-  if (!p2) {
-    out.note = "one pair of limbs only (no second pair of mirror-image chains for the arms or legs)";
-    return out;
-  }
-  // 2. Which pair goes down from the spine: the legs.
-  auto spine_top = [&](const limb_pair& legs, const limb_pair& arms) {
-    if (legs.parent != arms.parent) return arms.parent;
-    // Both pairs at one joint: the spine is its other longest child.
-    int best = -1;
-    for (int c : t.children[static_cast<std::size_t>(legs.parent)]) {
-      if (c == legs.a || c == legs.b || c == arms.a || c == arms.b) continue;
-      if (best < 0 || t.span(c) > t.span(best)) best = c;
-    }
-    return best >= 0 ? t.main_path(best).back() : -1;
-  };
-  auto leg_down = [&](const limb_pair& legs, const limb_pair& arms) {
-    const int top = spine_top(legs, arms);
-    if (top < 0) return -1.0;
-    const int ends[] = {t.main_path(legs.a).back(), t.main_path(legs.b).back()};
-    return downness(poses, legs.parent, top, ends);
-  };
-  const double d1 = leg_down(p1, *p2), d2 = leg_down(*p2, p1);
-  const bool first_legs = d1 >= d2;
-  const limb_pair legs = first_legs ? p1 : *p2;
-  const limb_pair arms = first_legs ? *p2 : p1;
-  const double down = std::max(d1, d2);
-  const double assign_conf = clamp01(std::abs(d1 - d2) / 0.6) * clamp01((down - 0.2) / 0.5);
-  char buf[400];
-  if (down < 0.2) {
-    std::snprintf(buf, sizeof buf, "no pair of limbs goes down from the body (best %.2f as a cosine)", down);
-    out.note = buf;
-    return out;
-  }
-  const int pelvis = legs.parent;
-  const int chest = arms.parent;
-  const int top = spine_top(legs, arms);
-  out.point[static_cast<std::size_t>(role::hips)] = pelvis;
-  out.confidence[static_cast<std::size_t>(role::hips)] = assign_conf;
-  if (chest != pelvis) {
-    out.point[static_cast<std::size_t>(role::chest)] = chest;
-    out.confidence[static_cast<std::size_t>(role::chest)] = assign_conf;
-  }
+  return nullptr;
+}
 
-  // 3. Legs: knee between the two longest bones.
-  struct leg_roles {
-    int hip = -1, knee = -1, ankle = -1, toe = -1, toe_end = -1;
-    double conf = 0.0;
-  };
-  auto find_leg = [&](int from) {
-    leg_roles r;
-    const chain c = significant(t, t.main_path(from));
-    const std::size_t n = c.nodes.size();
-    double best = -1.0;
-    std::size_t k_best = 0;
-    for (std::size_t k = 1; k + 1 < n; ++k) {
-      if (s.end_site[static_cast<std::size_t>(c.nodes[k])]) continue;
-      const double m = std::min(c.bone[k], c.bone[k + 1]);
-      if (m > best) {
-        best = m;
-        k_best = k;
-      }
-    }
-    if (best <= 0.0) return r;
-    r.hip = c.nodes[k_best - 1];
-    r.knee = c.nodes[k_best];
-    r.ankle = c.nodes[k_best + 1];
-    if (k_best + 2 < n) r.toe = c.nodes[k_best + 2];
-    if (k_best + 3 < n) r.toe_end = c.nodes[k_best + 3];
-    const double ratio =
-        std::min(c.bone[k_best], c.bone[k_best + 1]) / std::max(c.bone[k_best], c.bone[k_best + 1]);
-    r.conf = clamp01((ratio - 0.4) / 0.3);
-    return r;
-  };
-  // Arms: wrist where the fingers branch.
-  struct arm_roles {
-    int shoulder = -1, elbow = -1, wrist = -1;
-    double conf = 0.0;
-  };
-  auto find_arm = [&](int from) {
-    arm_roles r;
-    const chain c = significant(t, t.main_path(from));
-    std::vector<int> joints;
-    for (int x : c.nodes) {
-      if (!s.end_site[static_cast<std::size_t>(x)]) joints.push_back(x);
-    }
-    if (joints.size() < 3) return r;
-    std::size_t w = joints.size() - 1;
-    bool branch = false;
-    for (std::size_t k = 2; k < joints.size(); ++k) {
-      if (t.substantive_children(joints[k]) >= 2) {
-        w = k;
-        branch = true;
-        break;
-      }
-    }
-    if (!branch) {
-      // No fingers branch: a short last bone is the hand or a finger, not the forearm.
-      double longest = 0.0;
-      std::vector<double> into(joints.size(), 0.0);
-      for (std::size_t k = 0, j = 0; k < c.nodes.size(); ++k) {
-        if (s.end_site[static_cast<std::size_t>(c.nodes[k])]) continue;
-        into[j++] = c.bone[k];
-      }
-      for (double b : into) longest = std::max(longest, b);
-      while (w > 2 && into[w] < 0.35 * longest) --w;
-    }
-    r.wrist = joints[w];
-    r.elbow = joints[w - 1];
-    r.shoulder = joints[w - 2];
-    const bool ends_in_site = !t.children[static_cast<std::size_t>(joints.back())].empty();
-    r.conf = branch || ends_in_site ? 1.0 : 0.7;
-    return r;
-  };
-  const leg_roles la = find_leg(legs.a), lb = find_leg(legs.b);
-  const arm_roles aa = find_arm(arms.a), ab = find_arm(arms.b);
-  if (la.knee < 0 || lb.knee < 0 || aa.wrist < 0 || ab.wrist < 0) {
-    out.note =
-        "the leg or arm chains are too short (a leg needs hip, knee and ankle; an arm shoulder, elbow and "
-        "wrist)";
-    return out;
+// The top of the spine when `legs` are the legs: the arms' parent, or, both pairs at one joint,
+// the end of that joint's other longest child.
+int spine_top(const tree& t, const limb_pair& legs, const limb_pair& arms) {
+  if (legs.parent != arms.parent) return arms.parent;
+  int best = -1;
+  for (int c : t.children[static_cast<std::size_t>(legs.parent)]) {
+    if (c == legs.a || c == legs.b || c == arms.a || c == arms.b) continue;
+    if (best < 0 || t.span(c) > t.span(best)) best = c;
   }
-  // 5. Sides.
-  const int up_point = chest != pelvis ? chest : top;
+  return best >= 0 ? t.main_path(best).back() : -1;
+}
+
+// Step 2: how much `legs` go down from the spine (a cosine; -1 when there is no spine).
+double leg_down(const tree& t, const pose_set& poses, const limb_pair& legs, const limb_pair& arms) {
+  const int top = spine_top(t, legs, arms);
+  if (top < 0) return -1.0;
+  const int ends[] = {t.main_path(legs.a).back(), t.main_path(legs.b).back()};
+  return downness(poses, legs.parent, top, ends);
+}
+
+struct leg_roles {
+  int hip = -1, knee = -1, ankle = -1, toe = -1, toe_end = -1;
+  double conf = 0.0;
+};
+
+// Step 3, legs: the knee between the two longest bones of the chain.
+leg_roles find_leg(const tree& t, const skeleton& s, int from) {
+  leg_roles r;
+  const chain c = significant(t, t.main_path(from));
+  const std::size_t n = c.nodes.size();
+  double best = -1.0;
+  std::size_t k_best = 0;
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    if (s.end_site[static_cast<std::size_t>(c.nodes[k])]) continue;
+    const double m = std::min(c.bone[k], c.bone[k + 1]);
+    if (m > best) {
+      best = m;
+      k_best = k;
+    }
+  }
+  if (best <= 0.0) return r;
+  r.hip = c.nodes[k_best - 1];
+  r.knee = c.nodes[k_best];
+  r.ankle = c.nodes[k_best + 1];
+  if (k_best + 2 < n) r.toe = c.nodes[k_best + 2];
+  if (k_best + 3 < n) r.toe_end = c.nodes[k_best + 3];
+  const double ratio =
+      std::min(c.bone[k_best], c.bone[k_best + 1]) / std::max(c.bone[k_best], c.bone[k_best + 1]);
+  r.conf = clamp01((ratio - 0.4) / 0.3);
+  return r;
+}
+
+struct arm_roles {
+  int shoulder = -1, elbow = -1, wrist = -1;
+  double conf = 0.0;
+};
+
+// Step 3, arms: the wrist where the fingers branch (else the last joint that is not a short hand
+// or finger bone), the elbow and shoulder the two joints above.
+arm_roles find_arm(const tree& t, const skeleton& s, int from) {
+  arm_roles r;
+  const chain c = significant(t, t.main_path(from));
+  std::vector<int> joints;
+  for (int x : c.nodes) {
+    if (!s.end_site[static_cast<std::size_t>(x)]) joints.push_back(x);
+  }
+  if (joints.size() < 3) return r;
+  std::size_t w = joints.size() - 1;
+  bool branch = false;
+  for (std::size_t k = 2; k < joints.size(); ++k) {
+    if (t.substantive_children(joints[k]) >= 2) {
+      w = k;
+      branch = true;
+      break;
+    }
+  }
+  if (!branch) {
+    // No fingers branch: a short last bone is the hand or a finger, not the forearm.
+    double longest = 0.0;
+    std::vector<double> into(joints.size(), 0.0);
+    for (std::size_t k = 0, j = 0; k < c.nodes.size(); ++k) {
+      if (s.end_site[static_cast<std::size_t>(c.nodes[k])]) continue;
+      into[j++] = c.bone[k];
+    }
+    for (double b : into) longest = std::max(longest, b);
+    while (w > 2 && into[w] < 0.35 * longest) --w;
+  }
+  r.wrist = joints[w];
+  r.elbow = joints[w - 1];
+  r.shoulder = joints[w - 2];
+  const bool ends_in_site = !t.children[static_cast<std::size_t>(joints.back())].empty();
+  r.conf = branch || ends_in_site ? 1.0 : 0.7;
+  return r;
+}
+
+void put(structure_roles& out, role r, int p, double c) {
+  if (p < 0) return;
+  out.point[static_cast<std::size_t>(r)] = p;
+  out.confidence[static_cast<std::size_t>(r)] = c;
+}
+
+// Step 5: left and right from the body (the feet and hips, then each arm with the leg of its
+// side); returns the certainty of the legs' side as a signed score.
+double assign_sides(structure_roles& out, const skeleton& s, const pose_set& poses, int pelvis, int up_point,
+                    const leg_roles& la, const leg_roles& lb, const arm_roles& aa, const arm_roles& ab,
+                    double assign_conf) {
   const double leg_side =
       left_side_score(s, poses, pelvis, up_point, la.hip, lb.hip, la.ankle, lb.ankle, la.toe, lb.toe);
   const bool a_left = leg_side >= 0.0;
@@ -414,27 +394,30 @@ structure_roles find_roles_by_structure(const skeleton& s, const pose_set& poses
   const bool arm_a_left = arm_a_with_leg_a == a_left;
   const arm_roles& left_arm = arm_a_left ? aa : ab;
   const arm_roles& right_arm = arm_a_left ? ab : aa;
-  auto put = [&](role r, int p, double c) {
-    if (p < 0) return;
-    out.point[static_cast<std::size_t>(r)] = p;
-    out.confidence[static_cast<std::size_t>(r)] = c;
-  };
   const double arm_side_conf = std::min(side_conf, clamp01(std::abs(arm_side) / 0.5));
   for (auto [lg, side] : {std::pair{&left_leg, 0}, std::pair{&right_leg, 1}}) {
     const double c = std::min({assign_conf, side_conf, lg->conf});
-    put(side == 0 ? role::left_hip : role::right_hip, lg->hip, c);
-    put(side == 0 ? role::left_knee : role::right_knee, lg->knee, c);
-    put(side == 0 ? role::left_ankle : role::right_ankle, lg->ankle, c);
-    put(side == 0 ? role::left_toe : role::right_toe, lg->toe, c);
-    put(side == 0 ? role::left_toe_end : role::right_toe_end, lg->toe_end, c);
+    put(out, side == 0 ? role::left_hip : role::right_hip, lg->hip, c);
+    put(out, side == 0 ? role::left_knee : role::right_knee, lg->knee, c);
+    put(out, side == 0 ? role::left_ankle : role::right_ankle, lg->ankle, c);
+    put(out, side == 0 ? role::left_toe : role::right_toe, lg->toe, c);
+    put(out, side == 0 ? role::left_toe_end : role::right_toe_end, lg->toe_end, c);
   }
   for (auto [am, side] : {std::pair{&left_arm, 0}, std::pair{&right_arm, 1}}) {
     const double c = std::min({assign_conf, arm_side_conf, am->conf});
-    put(side == 0 ? role::left_shoulder : role::right_shoulder, am->shoulder, c);
-    put(side == 0 ? role::left_elbow : role::right_elbow, am->elbow, c);
-    put(side == 0 ? role::left_wrist : role::right_wrist, am->wrist, c);
+    put(out, side == 0 ? role::left_shoulder : role::right_shoulder, am->shoulder, c);
+    put(out, side == 0 ? role::left_elbow : role::right_elbow, am->elbow, c);
+    put(out, side == 0 ? role::left_wrist : role::right_wrist, am->wrist, c);
   }
-  // 4. Head: the chest's other child reaching highest above it.
+  return leg_side;
+}
+
+// Step 4: the head chain is the chest's other child reaching highest above it; neck = its first
+// joint, head = the first joint below which it branches (or its last). Returns how far the head
+// top is above the chest (a cosine; 0 without a head chain).
+double assign_head(structure_roles& out, const tree& t, const skeleton& s, const pose_set& poses, int chest,
+                   int pelvis, const limb_pair& legs, const limb_pair& arms, double assign_conf,
+                   bool& found) {
   int head_chain = -1;
   double best_up = 0.0;
   for (int c : t.children[static_cast<std::size_t>(chest)]) {
@@ -457,30 +440,82 @@ structure_roles find_roles_by_structure(const skeleton& s, const pose_set& poses
       head_chain = c;
     }
   }
-  double head_up = 0.0;
-  if (head_chain >= 0) {
-    int x = head_chain;
-    for (;;) {
-      if (!t.helper[static_cast<std::size_t>(x)] && t.substantive_children(x) >= 2) break;
-      int next = -1;
-      for (int k : t.children[static_cast<std::size_t>(x)]) {
-        if (s.end_site[static_cast<std::size_t>(k)]) continue;
-        if (next < 0 || t.span(k) > t.span(next)) next = k;
-      }
-      if (next < 0) break;
-      x = next;
+  found = head_chain >= 0;
+  if (!found) return 0.0;
+  int x = head_chain;
+  for (;;) {
+    if (!t.helper[static_cast<std::size_t>(x)] && t.substantive_children(x) >= 2) break;
+    int next = -1;
+    for (int k : t.children[static_cast<std::size_t>(x)]) {
+      if (s.end_site[static_cast<std::size_t>(k)]) continue;
+      if (next < 0 || t.span(k) > t.span(next)) next = k;
     }
-    const int head_end = t.main_path(x).back();
-    head_up =
-        downness(poses, chest, pelvis, std::span<const int>(&head_end, 1));  // the head top above the chest
-    const double c = std::min(assign_conf, clamp01(head_up / 0.5));
-    // A head joint straight on the chest (no neck joint of its own, as in skeletons whose head
-    // bone leaves the collar): the neck's base is the chest point the head chain leaves from.
-    put(role::neck, x != head_chain ? head_chain : chest, c);
-    put(role::head, x, c);
+    if (next < 0) break;
+    x = next;
   }
+  const int head_end = t.main_path(x).back();
+  const double head_up =
+      downness(poses, chest, pelvis, std::span<const int>(&head_end, 1));  // the head top above the chest
+  const double c = std::min(assign_conf, clamp01(head_up / 0.5));
+  // A head joint straight on the chest (no neck joint of its own, as in skeletons whose head
+  // bone leaves the collar): the neck's base is the chest point the head chain leaves from.
+  put(out, role::neck, x != head_chain ? head_chain : chest, c);
+  put(out, role::head, x, c);
+  return head_up;
+}
+
+}  // namespace
+
+structure_roles find_roles_by_structure(const skeleton& s, const pose_set& poses) {
+  structure_roles out;
+  out.point.fill(-1);
+  out.confidence.fill(0.0);
+  if (s.num_points() < 5 || poses.empty()) {
+    out.note = "too few points for a body";
+    return out;
+  }
+  const tree t(s);
+  const std::vector<limb_pair> pairs = find_limb_pairs(t, s, poses);
+  if (pairs.empty()) {
+    out.note = "no two mirror-image chains (legs or arms) leave any joint";
+    return out;
+  }
+  const limb_pair p1 = pairs[0];
+  const limb_pair* p2 = second_pair(t, pairs);
+  if (!p2) {
+    out.note = "one pair of limbs only (no second pair of mirror-image chains for the arms or legs)";
+    return out;
+  }
+  const double d1 = leg_down(t, poses, p1, *p2), d2 = leg_down(t, poses, *p2, p1);
+  const bool first_legs = d1 >= d2;
+  const limb_pair legs = first_legs ? p1 : *p2;
+  const limb_pair arms = first_legs ? *p2 : p1;
+  const double down = std::max(d1, d2);
+  const double assign_conf = clamp01(std::abs(d1 - d2) / 0.6) * clamp01((down - 0.2) / 0.5);
+  char buf[400];
+  if (down < 0.2) {
+    std::snprintf(buf, sizeof buf, "no pair of limbs goes down from the body (best %.2f as a cosine)", down);
+    out.note = buf;
+    return out;
+  }
+  const int pelvis = legs.parent;
+  const int chest = arms.parent;
+  put(out, role::hips, pelvis, assign_conf);
+  if (chest != pelvis) put(out, role::chest, chest, assign_conf);
+  const leg_roles la = find_leg(t, s, legs.a), lb = find_leg(t, s, legs.b);
+  const arm_roles aa = find_arm(t, s, arms.a), ab = find_arm(t, s, arms.b);
+  if (la.knee < 0 || lb.knee < 0 || aa.wrist < 0 || ab.wrist < 0) {
+    out.note =
+        "the leg or arm chains are too short (a leg needs hip, knee and ankle; an arm shoulder, elbow and "
+        "wrist)";
+    return out;
+  }
+  const int up_point = chest != pelvis ? chest : spine_top(t, legs, arms);
+  const double leg_side = assign_sides(out, s, poses, pelvis, up_point, la, lb, aa, ab, assign_conf);
+  bool has_head = false;
+  const double head_up = assign_head(out, t, s, poses, chest, pelvis, legs, arms, assign_conf, has_head);
   out.humanoid = true;
-  out.standing = down > 0.6 && (head_chain < 0 || head_up > 0.5);
+  out.standing = down > 0.6 && (!has_head || head_up > 0.5);
   std::snprintf(buf, sizeof buf,
                 "legs from %s, arms from %s (legs point down %.2f, the other pair %.2f as cosines); "
                 "left/right from the "
