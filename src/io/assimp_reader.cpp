@@ -171,110 +171,78 @@ struct node_point {
   xform rest_world;
 };
 
-}  // namespace
+// Which animation: an exact name first, else a 0-based index; the first when `wanted` is empty.
+result<std::size_t> choose_animation(const std::filesystem::path& path,
+                                     const std::vector<animation_info>& animations,
+                                     const std::string& wanted) {
+  if (wanted.empty()) return std::size_t{0};
+  for (std::size_t a = 0; a < animations.size(); ++a) {
+    if (animations[a].name == wanted) return a;
+  }
+  if (std::all_of(wanted.begin(), wanted.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+      wanted.size() < 10) {
+    const std::size_t i = std::stoul(wanted);
+    if (i < animations.size()) return i;
+  }
+  std::string names;
+  for (std::size_t a = 0; a < animations.size(); ++a) {
+    names += (a ? ", " : "") + std::to_string(a) + " \"" + animations[a].name + "\"";
+  }
+  return file_error(path, error_code::usage,
+                    "--animation \"" + wanted + "\" is not in the file; its animations are " + names);
+}
 
-result<motion> read_with_assimp(const std::filesystem::path& path, const motion_read_options& options,
-                                motion_file_info* info) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    return file_error(
-        path, error_code::io,
-        std::filesystem::exists(path, ec) ? "is not a regular file" : "cannot open: no such file");
-  }
-  if (options.fps != 0.0 && !(options.fps >= 1.0 && options.fps <= 1000.0)) {
-    return file_error(path, error_code::usage,
-                      "--fps is " + std::to_string(options.fps) +
-                          "; expected 1 to 1000 frames per second (0 = the key rate)");
-  }
-  Assimp::Importer importer;
-  // One node per FBX joint, not assimp's "$AssimpFbx$" pivot helpers.
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
-  const aiScene* scene = importer.ReadFile(path.string(), 0);
-  if (scene == nullptr || scene->mRootNode == nullptr) {
-    return file_error(path, error_code::syntax,
-                      std::string("assimp cannot read it: ") + importer.GetErrorString() +
-                          " (expected an FBX, glTF 2.0 or Collada file with a skeletal animation)");
-  }
-  std::vector<animation_info> animations;
-  for (unsigned a = 0; a < scene->mNumAnimations; ++a) animations.push_back(describe(scene->mAnimations[a]));
-  if (animations.empty()) {
-    return file_error(
-        path, error_code::value,
-        "holds no animation (" + std::to_string(scene->mNumMeshes) +
-            " meshes); dancecut needs a skeletal animation: export the take with its animation");
-  }
-  // Which animation: an exact name first, else a 0-based index.
-  std::size_t chosen = 0;
-  if (!options.animation.empty()) {
-    bool found = false;
-    for (std::size_t a = 0; a < animations.size() && !found; ++a) {
-      if (animations[a].name == options.animation) {
-        chosen = a;
-        found = true;
-      }
-    }
-    if (!found &&
-        std::all_of(options.animation.begin(), options.animation.end(),
-                    [](char c) { return c >= '0' && c <= '9'; }) &&
-        options.animation.size() < 10) {
-      const std::size_t i = std::stoul(options.animation);
-      if (i < animations.size()) {
-        chosen = i;
-        found = true;
-      }
-    }
-    if (!found) {
-      std::string names;
-      for (std::size_t a = 0; a < animations.size(); ++a) {
-        names += (a ? ", " : "") + std::to_string(a) + " \"" + animations[a].name + "\"";
-      }
-      return file_error(
-          path, error_code::usage,
-          "--animation \"" + options.animation + "\" is not in the file; its animations are " + names);
-    }
-  }
-  const aiAnimation* anim = scene->mAnimations[chosen];
+// The animated part of the scene: which nodes the animation moves, the skeleton's root (their
+// lowest common ancestor) and the static transform above it.
+struct scene_skeleton {
+  std::set<std::string> not_skeleton;  // cameras and lights are animated nodes, not joints
+  std::map<const aiNode*, const aiNodeAnim*> channel_of;
+  std::set<const aiNode*> animated;
+  const aiNode* root = nullptr;
+  xform above;  // the static transform above the root, baked into it
+};
 
+std::vector<const aiNode*> ancestors_of(const aiNode* n) {
+  std::vector<const aiNode*> chain;
+  for (; n != nullptr; n = n->mParent) chain.push_back(n);
+  std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
+result<scene_skeleton> find_scene_skeleton(const std::filesystem::path& path, const aiScene* scene,
+                                           const aiAnimation* anim, const std::string& anim_name) {
+  scene_skeleton k;
   std::map<std::string, const aiNode*> by_name;
   std::vector<std::string> duplicates;
   index_nodes(scene->mRootNode, by_name, duplicates);
-  std::set<std::string> not_skeleton;  // cameras and lights are animated nodes, not joints
-  for (unsigned i = 0; i < scene->mNumCameras; ++i) not_skeleton.insert(scene->mCameras[i]->mName.C_Str());
-  for (unsigned i = 0; i < scene->mNumLights; ++i) not_skeleton.insert(scene->mLights[i]->mName.C_Str());
-  std::map<const aiNode*, const aiNodeAnim*> channel_of;
-  std::set<const aiNode*> animated;
+  for (unsigned i = 0; i < scene->mNumCameras; ++i) k.not_skeleton.insert(scene->mCameras[i]->mName.C_Str());
+  for (unsigned i = 0; i < scene->mNumLights; ++i) k.not_skeleton.insert(scene->mLights[i]->mName.C_Str());
   for (unsigned c = 0; c < anim->mNumChannels; ++c) {
     const aiNodeAnim* ch = anim->mChannels[c];
     const auto it = by_name.find(ch->mNodeName.C_Str());
-    if (it == by_name.end() || not_skeleton.count(ch->mNodeName.C_Str())) continue;
-    channel_of[it->second] = ch;
-    animated.insert(it->second);
+    if (it == by_name.end() || k.not_skeleton.count(ch->mNodeName.C_Str())) continue;
+    k.channel_of[it->second] = ch;
+    k.animated.insert(it->second);
   }
-  if (animated.empty()) {
+  if (k.animated.empty()) {
     return file_error(path, error_code::value,
-                      "animation \"" + animations[chosen].name +
+                      "animation \"" + anim_name +
                           "\" moves no node of the scene: the file has no skeleton dancecut can read");
   }
-  // The skeleton root: the lowest common ancestor of the animated nodes.
-  auto ancestors = [](const aiNode* n) {
-    std::vector<const aiNode*> chain;
-    for (; n != nullptr; n = n->mParent) chain.push_back(n);
-    std::reverse(chain.begin(), chain.end());
-    return chain;
-  };
-  std::vector<const aiNode*> common = ancestors(*animated.begin());
-  for (const aiNode* n : animated) {
-    const std::vector<const aiNode*> c = ancestors(n);
-    std::size_t k = 0;
-    while (k < common.size() && k < c.size() && common[k] == c[k]) ++k;
-    common.resize(k);
+  std::vector<const aiNode*> common = ancestors_of(*k.animated.begin());
+  for (const aiNode* n : k.animated) {
+    const std::vector<const aiNode*> c = ancestors_of(n);
+    std::size_t i = 0;
+    while (i < common.size() && i < c.size() && common[i] == c[i]) ++i;
+    common.resize(i);
   }
   if (common.empty()) return file_error(path, error_code::internal, "animated nodes share no ancestor");
-  const aiNode* root = common.back();
-  if (root == scene->mRootNode && !animated.count(root)) {
+  k.root = common.back();
+  if (k.root == scene->mRootNode && !k.animated.count(k.root)) {
     std::vector<std::string> tops;
-    for (unsigned i = 0; i < root->mNumChildren; ++i) {
-      if (contains_any(root->mChildren[i], animated)) tops.emplace_back(root->mChildren[i]->mName.C_Str());
+    for (unsigned i = 0; i < k.root->mNumChildren; ++i) {
+      if (contains_any(k.root->mChildren[i], k.animated))
+        tops.emplace_back(k.root->mChildren[i]->mName.C_Str());
     }
     if (tops.size() > 1) {
       std::string list;
@@ -282,7 +250,7 @@ result<motion> read_with_assimp(const std::filesystem::path& path, const motion_
         list += (i ? ", " : "") + ("\"" + tops[i] + "\"");
       if (tops.size() > 6) list += ", ...";
       return file_error(path, error_code::value,
-                        "animation \"" + animations[chosen].name + "\" moves " + std::to_string(tops.size()) +
+                        "animation \"" + anim_name + "\" moves " + std::to_string(tops.size()) +
                             " separate node trees (roots " + list +
                             "); dancecut reads one skeleton with one root: export one character per file");
     }
@@ -292,63 +260,61 @@ result<motion> read_with_assimp(const std::filesystem::path& path, const motion_
                       "two nodes are named \"" + duplicates.front() +
                           "\"; joint names must be unique: rename them and export again");
   }
-  // The static transform above the root, baked into it.
-  xform above;
-  for (std::size_t k = 0; k + 1 < common.size(); ++k) {
-    auto x = decompose(common[k]->mTransformation, path, common[k]->mName.C_Str());
+  for (std::size_t i = 0; i + 1 < common.size(); ++i) {
+    auto x = decompose(common[i]->mTransformation, path, common[i]->mName.C_Str());
     if (!x) return x.error();
-    above = compose(above, *x);
+    k.above = compose(k.above, *x);
   }
+  return k;
+}
 
-  // Flat depth-first order over the kept nodes: animated ones, their ancestors below the root, and
-  // transform-only nodes (no mesh, camera or light).
+// Flat depth-first order over the kept nodes: animated ones, their ancestors below the root, and
+// transform-only nodes (no mesh, camera or light), children in file order.
+result<std::vector<node_point>> flatten_nodes(const std::filesystem::path& path, const scene_skeleton& k) {
   std::vector<node_point> pts;
-  std::vector<std::pair<const aiNode*, int>> stack{{root, -1}};
+  std::vector<std::pair<const aiNode*, int>> stack{{k.root, -1}};
   while (!stack.empty()) {
     auto [n, parent] = stack.back();
     stack.pop_back();
     node_point p;
     p.node = n;
     p.parent = parent;
-    const auto ch = channel_of.find(n);
-    if (ch != channel_of.end()) p.channel = ch->second;
+    const auto ch = k.channel_of.find(n);
+    if (ch != k.channel_of.end()) p.channel = ch->second;
     auto local = decompose(n->mTransformation, path, n->mName.C_Str());
     if (!local) return local.error();
     p.rest_local = *local;
-    p.rest_world = parent < 0 ? compose(above, p.rest_local)
+    p.rest_world = parent < 0 ? compose(k.above, p.rest_local)
                               : compose(pts[static_cast<std::size_t>(parent)].rest_world, p.rest_local);
     const int index = static_cast<int>(pts.size());
     pts.push_back(p);
     std::vector<const aiNode*> kids;
     for (unsigned i = 0; i < n->mNumChildren; ++i) {
       const aiNode* c = n->mChildren[i];
-      const bool plain = c->mNumMeshes == 0 && !not_skeleton.count(c->mName.C_Str());
-      if (plain || contains_any(c, animated)) kids.push_back(c);
+      const bool plain = c->mNumMeshes == 0 && !k.not_skeleton.count(c->mName.C_Str());
+      if (plain || contains_any(c, k.animated)) kids.push_back(c);
     }
     pts.back().leaf = kids.empty() && parent >= 0;
     // Pushed in reverse so children come out in file order.
     for (auto it = kids.rbegin(); it != kids.rend(); ++it) stack.emplace_back(*it, index);
   }
+  return pts;
+}
 
-  // Sampling times.
-  const double tps = ticks_per_second(anim);
-  const std::vector<double> times = key_times(anim);
-  double fps = options.fps > 0 ? options.fps : animations[chosen].key_fps;
-  if (fps == 0.0) fps = 30.0;  // a single pose: one frame, at a nominal 30 fps
-  if (fps > 1000.0) {
-    return file_error(path, error_code::usage,
-                      "animation \"" + animations[chosen].name + "\" has keys " + std::to_string(1.0 / fps) +
-                          " s apart (" + std::to_string(fps) + " fps); give the sample rate with --fps");
-  }
-  const double dt = tps / fps;
-  const double t0 = times.empty() ? 0.0 : times.front();
-  const double span = times.empty() ? 0.0 : times.back() - times.front();
-  const std::size_t num_frames = static_cast<std::size_t>(std::floor(span / dt + 1e-3)) + 1;
+// Per frame and point, the world-aligned local translation and Euler angles (see motion_file.h).
+struct sampled_frames {
+  std::size_t num_frames = 0;
+  std::vector<Vector3d> translation;  // t' per frame and point
+  std::vector<std::array<double, 3>> euler;
+};
 
-  // World transforms per frame, then the world-aligned local values (see motion_file.h).
+result<sampled_frames> sample_frames(const std::filesystem::path& path, const std::vector<node_point>& pts,
+                                     const xform& above, double t0, double dt, std::size_t num_frames) {
   const std::size_t np = pts.size();
-  std::vector<Vector3d> translation(num_frames * np);  // t' per frame and point
-  std::vector<std::array<double, 3>> euler(num_frames * np);
+  sampled_frames out;
+  out.num_frames = num_frames;
+  out.translation.resize(num_frames * np);
+  out.euler.resize(num_frames * np);
   std::vector<xform> world(np);
   std::vector<Quaterniond> aligned(np);
   for (std::size_t f = 0; f < num_frames; ++f) {
@@ -386,13 +352,20 @@ result<motion> read_with_assimp(const std::filesystem::path& path, const motion_
         tr = aligned[q].conjugate() * (world[i].t - world[q].t);
         lq = aligned[q].conjugate() * aligned[i];
       }
-      translation[f * np + i] = tr;
-      const std::array<double, 3> ref = f == 0 ? std::array<double, 3>{0, 0, 0} : euler[(f - 1) * np + i];
-      euler[f * np + i] = euler_from_matrix(lq.normalized().toRotationMatrix(), 2, 0, 1, ref);
+      out.translation[f * np + i] = tr;
+      const std::array<double, 3> ref = f == 0 ? std::array<double, 3>{0, 0, 0} : out.euler[(f - 1) * np + i];
+      out.euler[f * np + i] = euler_from_matrix(lq.normalized().toRotationMatrix(), 2, 0, 1, ref);
     }
   }
+  return out;
+}
 
-  // Rest offsets (world-space bone vectors at rest) and which joints need position channels.
+// The motion: rest offsets (world-space bone vectors at rest), position channels only on joints
+// whose translation moves off their offset (and the root), then the channel values.
+motion build_motion(const std::filesystem::path& path, const std::vector<node_point>& pts,
+                    const sampled_frames& fr, double fps) {
+  const std::size_t np = pts.size();
+  const std::size_t num_frames = fr.num_frames;
   double extent = 0.0;
   std::vector<Vector3d> offset(np, Vector3d::Zero());
   for (std::size_t i = 0; i < np; ++i) {
@@ -418,7 +391,7 @@ result<motion> read_with_assimp(const std::filesystem::path& path, const motion_
     }
     bool moves = p.parent < 0;
     for (std::size_t f = 0; f < num_frames && !moves; ++f)
-      moves = (translation[f * np + i] - offset[i]).norm() > moved_tolerance;
+      moves = (fr.translation[f * np + i] - offset[i]).norm() > moved_tolerance;
     with_position[i] = moves ? 1 : 0;
     // The root's position channels add to its OFFSET (BVH); its OFFSET is 0, the channels carry it.
     const Vector3d o = p.parent < 0 ? Vector3d::Zero() : offset[i];
@@ -433,17 +406,78 @@ result<motion> read_with_assimp(const std::filesystem::path& path, const motion_
       if (pts[i].leaf) continue;
       double* v = row + m.skeleton.channel_begin[i];
       if (with_position[i]) {
-        const Vector3d& tr = translation[f * np + i];
+        const Vector3d& tr = fr.translation[f * np + i];
         *v++ = tr.x();
         *v++ = tr.y();
         *v++ = tr.z();
       }
-      const auto& e = euler[f * np + i];
+      const auto& e = fr.euler[f * np + i];
       *v++ = e[0];
       *v++ = e[1];
       *v++ = e[2];
     }
   }
+  return m;
+}
+
+}  // namespace
+
+result<motion> read_with_assimp(const std::filesystem::path& path, const motion_read_options& options,
+                                motion_file_info* info) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    return file_error(
+        path, error_code::io,
+        std::filesystem::exists(path, ec) ? "is not a regular file" : "cannot open: no such file");
+  }
+  if (options.fps != 0.0 && !(options.fps >= 1.0 && options.fps <= 1000.0)) {
+    return file_error(path, error_code::usage,
+                      "--fps is " + std::to_string(options.fps) +
+                          "; expected 1 to 1000 frames per second (0 = the key rate)");
+  }
+  Assimp::Importer importer;
+  // One node per FBX joint, not assimp's "$AssimpFbx$" pivot helpers.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
+  const aiScene* scene = importer.ReadFile(path.string(), 0);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    return file_error(path, error_code::syntax,
+                      std::string("assimp cannot read it: ") + importer.GetErrorString() +
+                          " (expected an FBX, glTF 2.0 or Collada file with a skeletal animation)");
+  }
+  std::vector<animation_info> animations;
+  for (unsigned a = 0; a < scene->mNumAnimations; ++a) animations.push_back(describe(scene->mAnimations[a]));
+  if (animations.empty()) {
+    return file_error(
+        path, error_code::value,
+        "holds no animation (" + std::to_string(scene->mNumMeshes) +
+            " meshes); dancecut needs a skeletal animation: export the take with its animation");
+  }
+  const result<std::size_t> chosen_or = choose_animation(path, animations, options.animation);
+  if (!chosen_or) return chosen_or.error();
+  const std::size_t chosen = *chosen_or;
+  const aiAnimation* anim = scene->mAnimations[chosen];
+  result<scene_skeleton> k = find_scene_skeleton(path, scene, anim, animations[chosen].name);
+  if (!k) return k.error();
+  result<std::vector<node_point>> pts = flatten_nodes(path, *k);
+  if (!pts) return pts.error();
+
+  // Sampling times: the key rate unless --fps.
+  const double tps = ticks_per_second(anim);
+  const std::vector<double> times = key_times(anim);
+  double fps = options.fps > 0 ? options.fps : animations[chosen].key_fps;
+  if (fps == 0.0) fps = 30.0;  // a single pose: one frame, at a nominal 30 fps
+  if (fps > 1000.0) {
+    return file_error(path, error_code::usage,
+                      "animation \"" + animations[chosen].name + "\" has keys " + std::to_string(1.0 / fps) +
+                          " s apart (" + std::to_string(fps) + " fps); give the sample rate with --fps");
+  }
+  const double dt = tps / fps;
+  const double t0 = times.empty() ? 0.0 : times.front();
+  const double span = times.empty() ? 0.0 : times.back() - times.front();
+  const std::size_t num_frames = static_cast<std::size_t>(std::floor(span / dt + 1e-3)) + 1;
+  result<sampled_frames> frames = sample_frames(path, *pts, k->above, t0, dt, num_frames);
+  if (!frames) return frames.error();
+  motion m = build_motion(path, *pts, *frames, fps);
   if (info != nullptr) {
     info->animations = std::move(animations);
     info->animation = chosen;
