@@ -345,6 +345,116 @@ void library_db::close() {
   db_ = nullptr;
 }
 
+namespace {
+
+error not_sqlite(const std::filesystem::path& path) {
+  return with_file(
+      make_error(error_code::io, "is not an SQLite file (is it a library written by dancecut index?)"),
+      path.string());
+}
+
+error not_a_library(const std::filesystem::path& path) {
+  return with_file(make_error(error_code::value,
+                              "is an SQLite file but no dancecut library (no meta table with format "
+                              "dancecut-library); give a new file to --db"),
+                   path.string());
+}
+
+// The number of tables in the file and whether one is `meta`; a file that is no SQLite database
+// is said as such.
+result<std::pair<int, bool>> list_tables(sqlite3* db, const std::filesystem::path& path) {
+  int tables = 0;
+  bool has_meta = false;
+  stmt s(db, "SELECT name FROM sqlite_master WHERE type = 'table'");
+  if (!s.ok()) {
+    if (sqlite3_errcode(db) == SQLITE_NOTADB) return not_sqlite(path);
+    return db_error(db, path, "cannot read the library");
+  }
+  int rc;
+  while ((rc = s.step()) == SQLITE_ROW) {
+    ++tables;
+    if (s.text(0) == "meta") has_meta = true;
+  }
+  if (rc != SQLITE_DONE) {
+    if (sqlite3_errcode(db) == SQLITE_NOTADB) return not_sqlite(path);
+    return db_error(db, path, "cannot read the library");
+  }
+  return std::pair{tables, has_meta};
+}
+
+// One step per version, in one transaction: a failed migration leaves the version-1 file.
+status migrate_1_to_2(sqlite3* db, const std::filesystem::path& path) {
+  if (status s = exec(db, path, "BEGIN IMMEDIATE", "cannot start upgrading the library"); !s) return s;
+  if (status s = exec(db, path, k_migrate_1_to_2, "cannot upgrade the library from schema version 1"); !s) {
+    sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+    return s;
+  }
+  return exec(db, path, "COMMIT", "cannot upgrade the library from schema version 1");
+}
+
+// Switching a new file to WAL takes a lock that SQLite's busy handler does not wait for: a second
+// writer creating the same file at the same moment gets SQLITE_BUSY at once. Retried within the
+// busy timeout, as for every other statement.
+status set_wal(sqlite3* db, const std::filesystem::path& path, int busy_timeout_ms) {
+  status wal = ok_status();
+  for (int waited_ms = 0;; waited_ms += 20) {
+    wal = exec(db, path, "PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON;",
+               "cannot set the WAL journal");
+    const int code = sqlite3_errcode(db);
+    if (wal || (code != SQLITE_BUSY && code != SQLITE_LOCKED) || waited_ms >= busy_timeout_ms) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return wal;
+}
+
+}  // namespace
+
+// Is it a dancecut library, and which schema? Version 1 is upgraded for writing, read as it is
+// otherwise; any other version is refused.
+status library_db::check_schema(mode m) {
+  const std::filesystem::path& path = path_;
+  result<std::string> f = meta("format");
+  result<std::string> v = meta("schema_version");
+  if (!f) return std::move(f).take_error();
+  if (!v) return std::move(v).take_error();
+  if (*f != "dancecut-library") return not_a_library(path);
+  const std::string& version = *v;
+  if (version == "1" && m == mode::read_write) return migrate_1_to_2(db_, path);
+  if (version == "1") {
+    take_columns_ = k_take_columns_v1;  // read as it is; the next index run upgrades it
+    return ok_status();
+  }
+  if (version != std::to_string(k_library_schema_version)) {
+    // Any other number comes from another (newer, or unreleased) dancecut.
+    return with_file(make_error(error_code::value,
+                                "library schema version " + version + ", this dancecut reads versions 1 to " +
+                                    std::to_string(k_library_schema_version) +
+                                    " only; use the dancecut that wrote it, or index the takes again into "
+                                    "a new file"),
+                     path.string());
+  }
+  return ok_status();
+}
+
+// The tables and the meta rows of a new library, in one transaction.
+status library_db::create_schema() {
+  const std::filesystem::path& path = path_;
+  if (status s = exec(db_, path, "BEGIN IMMEDIATE", "cannot start the library"); !s) return s;
+  if (status s = exec(db_, path, k_schema, "cannot create the library's tables"); !s) return s;
+  std::string points;
+  for (role r : k_descriptor_points) points += (points.empty() ? "" : ",") + std::string(role_name(r));
+  const std::pair<const char*, std::string> rows[] = {
+      {"format", "dancecut-library"},
+      {"schema_version", std::to_string(k_library_schema_version)},
+      {"descriptor_version", std::to_string(k_descriptor_version)},
+      {"pose_points", points},
+      {"pose_samples_per_count", std::to_string(k_samples_per_count)}};
+  for (const auto& [key, value] : rows) {
+    if (status s = set_meta(key, value); !s) return s;
+  }
+  return exec(db_, path, "COMMIT", "cannot create the library");
+}
+
 result<library_db> library_db::open(const std::filesystem::path& path, mode m, int busy_timeout_ms) {
   library_db lib;
   lib.path_ = path;
@@ -365,115 +475,25 @@ result<library_db> library_db::open(const std::filesystem::path& path, mode m, i
   if (sqlite3_open_v2(path.string().c_str(), &lib.db_, flags | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK)
     return db_error(lib.db_, path, "cannot open the library");
   sqlite3_busy_timeout(lib.db_, busy_timeout_ms);
-  sqlite3* db = lib.db_;
 
-  // Is it a dancecut library, and which schema?
-  int tables = 0;
-  bool has_meta = false;
-  {
-    stmt s(db, "SELECT name FROM sqlite_master WHERE type = 'table'");
-    if (!s.ok()) {
-      const int code = sqlite3_errcode(db);
-      if (code == SQLITE_NOTADB) {
-        return with_file(
-            make_error(error_code::io, "is not an SQLite file (is it a library written by dancecut index?)"),
-            path.string());
-      }
-      return db_error(db, path, "cannot read the library");
-    }
-    int rc;
-    while ((rc = s.step()) == SQLITE_ROW) {
-      ++tables;
-      if (s.text(0) == "meta") has_meta = true;
-    }
-    if (rc != SQLITE_DONE) {
-      if (sqlite3_errcode(db) == SQLITE_NOTADB) {
-        return with_file(
-            make_error(error_code::io, "is not an SQLite file (is it a library written by dancecut index?)"),
-            path.string());
-      }
-      return db_error(db, path, "cannot read the library");
-    }
-  }
+  result<std::pair<int, bool>> listed = list_tables(lib.db_, path);
+  if (!listed) return std::move(listed).take_error();
+  const auto [tables, has_meta] = *listed;
+  if (tables > 0 && !has_meta) return not_a_library(path);
   if (tables > 0) {
-    std::string format, version;
-    if (has_meta) {
-      result<std::string> f = lib.meta("format");
-      result<std::string> v = lib.meta("schema_version");
-      if (!f) return std::move(f).take_error();
-      if (!v) return std::move(v).take_error();
-      format = *f;
-      version = *v;
-    }
-    if (format != "dancecut-library") {
-      return with_file(
-          make_error(
-              error_code::value,
-              "is an SQLite file but no dancecut library (no meta table with format dancecut-library); "
-              "give a new file to --db"),
-          path.string());
-    }
-    if (version == "1" && m == mode::read_write) {
-      // One step per version, in one transaction: a failed migration leaves the version-1 file.
-      if (status s = exec(db, path, "BEGIN IMMEDIATE", "cannot start upgrading the library"); !s)
-        return std::move(s).take_error();
-      if (status s = exec(db, path, k_migrate_1_to_2, "cannot upgrade the library from schema version 1");
-          !s) {
-        sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
-        return std::move(s).take_error();
-      }
-      if (status s = exec(db, path, "COMMIT", "cannot upgrade the library from schema version 1"); !s)
-        return std::move(s).take_error();
-    } else if (version == "1") {
-      lib.take_columns_ = k_take_columns_v1;  // read as it is; the next index run upgrades it
-    } else if (version != std::to_string(k_library_schema_version)) {
-      // Any other number comes from another (newer, or unreleased) dancecut.
-      return with_file(
-          make_error(error_code::value,
-                     "library schema version " + version + ", this dancecut reads versions 1 to " +
-                         std::to_string(k_library_schema_version) +
-                         " only; use the dancecut that wrote it, or index the takes again into a new file"),
-          path.string());
-    }
+    if (status s = lib.check_schema(m); !s) return std::move(s).take_error();
   } else if (m == mode::read_only) {
     return with_file(
         make_error(error_code::value, "is an empty file, not a library; build one with dancecut index"),
         path.string());
   }
   if (m == mode::read_write) {
-    // Switching a new file to WAL takes a lock that SQLite's busy handler does not wait for: a
-    // second writer creating the same file at the same moment gets SQLITE_BUSY at once. Retry
-    // within the busy timeout, as for every other statement.
-    status wal = ok_status();
-    for (int waited_ms = 0;; waited_ms += 20) {
-      wal =
-          exec(db, path, "PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON;",
-               "cannot set the WAL journal");
-      const int code = sqlite3_errcode(db);
-      if (wal || (code != SQLITE_BUSY && code != SQLITE_LOCKED) || waited_ms >= busy_timeout_ms) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    if (!wal) return std::move(wal).take_error();
+    if (status s = set_wal(lib.db_, path, busy_timeout_ms); !s) return std::move(s).take_error();
     if (tables == 0) {
-      if (status s = exec(db, path, "BEGIN IMMEDIATE", "cannot start the library"); !s)
-        return std::move(s).take_error();
-      if (status s = exec(db, path, k_schema, "cannot create the library's tables"); !s)
-        return std::move(s).take_error();
-      if (status s = lib.set_meta("format", "dancecut-library"); !s) return std::move(s).take_error();
-      if (status s = lib.set_meta("schema_version", std::to_string(k_library_schema_version)); !s)
-        return std::move(s).take_error();
-      if (status s = lib.set_meta("descriptor_version", std::to_string(k_descriptor_version)); !s)
-        return std::move(s).take_error();
-      std::string points;
-      for (role r : k_descriptor_points) points += (points.empty() ? "" : ",") + std::string(role_name(r));
-      if (status s = lib.set_meta("pose_points", points); !s) return std::move(s).take_error();
-      if (status s = lib.set_meta("pose_samples_per_count", std::to_string(k_samples_per_count)); !s)
-        return std::move(s).take_error();
-      if (status s = exec(db, path, "COMMIT", "cannot create the library"); !s)
-        return std::move(s).take_error();
+      if (status s = lib.create_schema(); !s) return std::move(s).take_error();
     }
   } else {
-    (void)exec(db, path, "PRAGMA foreign_keys = ON;", "");
+    (void)exec(lib.db_, path, "PRAGMA foreign_keys = ON;", "");
   }
   return lib;
 }
@@ -531,6 +551,112 @@ result<std::optional<take_record>> library_db::take_by_id(std::int64_t id) const
   return db_error(db_, path_, "cannot read the takes");
 }
 
+namespace {
+
+// The takes row's values in k_take_columns order; a NULL id lets SQLite choose one.
+void bind_take(stmt& s, const take_record& t, std::int64_t take_id) {
+  int c = 1;
+  if (take_id != 0)
+    s.bind(c, take_id);
+  else
+    sqlite3_bind_null(s.get(), c);
+  ++c;
+  s.bind(c++, t.path);
+  s.bind(c++, t.content_hash);
+  s.bind(c++, t.size_bytes);
+  s.bind(c++, t.frames);
+  s.bind(c++, t.fps);
+  s.bind(c++, t.duration_s);
+  s.bind(c++, t.skeleton_signature);
+  s.bind(c++, t.joint_convention);
+  s.bind(c++, t.body_height);
+  s.bind(c++, t.leg_length);
+  s.bind(c++, t.unit_guess);
+  s.bind(c++, t.up_axis);
+  s.bind(c++, t.bpm);
+  s.bind(c++, t.tempo_source);
+  s.bind(c++, t.tempo_description);
+  s.bind(c++, t.tempo_confidence);
+  s.bind(c++, t.phase_confidence);
+  s.bind(c++, t.count0_s);
+  s.bind(c++, t.phrase_length);
+  s.bind(c++, t.num_counts);
+  s.bind(c++, t.parameters);
+  s.bind(c++, t.parameters_hash);
+  s.bind(c++, t.analysis_parameters);
+  s.bind(c++, t.status);
+  s.bind(c++, t.error);
+  s.bind(c++, t.dancecut_version);
+  s.bind(c++, t.cut_source);
+  s.bind(c++, t.segments_document);
+  s.bind(c++, t.phrase_offset);
+  s.bind_blob(c++, std::span<const double>(t.count_times));
+}
+
+constexpr const char* k_insert_segment =
+    "INSERT INTO segments(take_id, position, start_count, end_count, counts, start_label, end_label, "
+    "start_frame, end_frame, start_s, end_s, cues, score, dancecut_version) "
+    "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)";
+
+void bind_segment(stmt& seg, const segment_record& r, std::int64_t take_id, const std::string& version) {
+  int c = 1;
+  seg.bind(c++, take_id);
+  seg.bind(c++, r.position);
+  seg.bind(c++, r.start_count);
+  seg.bind(c++, r.end_count);
+  seg.bind(c++, r.end_count - r.start_count);
+  seg.bind(c++, r.start_label);
+  seg.bind(c++, r.end_label);
+  seg.bind(c++, r.start_frame);
+  seg.bind(c++, r.end_frame);
+  seg.bind(c++, r.start_s);
+  seg.bind(c++, r.end_s);
+  seg.bind(c++, r.cues);
+  seg.bind(c++, r.score);
+  seg.bind(c++, version);
+}
+
+constexpr const char* k_insert_descriptor =
+    "INSERT INTO descriptors(segment_id, counts, bpm, symmetric_share, left_feet, right_feet, landings, "
+    "steps_per_count, energy, travel, turn_deg, level, pose, pose_mirror, search_key, first_pose, "
+    "first_velocity, first_root_velocity, first_root_height, first_left_planted, first_right_planted, "
+    "last_pose, last_velocity, last_root_velocity, last_root_height, last_left_planted, "
+    "last_right_planted, "
+    "dancecut_version) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+    "?, ?, ?)";
+
+void bind_descriptor(stmt& des, const unit_descriptor& u, std::span<const float> key, std::int64_t segment_id,
+                     const std::string& version) {
+  int c = 1;
+  des.bind(c++, segment_id);
+  des.bind(c++, u.counts);
+  des.bind(c++, u.bpm);
+  des.bind(c++, u.symmetric_share);
+  des.bind(c++, u.left_feet);
+  des.bind(c++, u.right_feet);
+  des.bind(c++, u.landings);
+  des.bind(c++, u.steps_per_count);
+  des.bind(c++, u.energy);
+  des.bind(c++, u.travel);
+  des.bind(c++, u.turn_deg);
+  des.bind(c++, u.level);
+  des.bind_blob<float>(c++, u.pose);
+  des.bind_blob<float>(c++, u.pose_mirror);
+  des.bind_blob<float>(c++, key);
+  for (const join_descriptor* j : {&u.first, &u.last}) {
+    des.bind_blob<float>(c++, j->pose);
+    des.bind_blob<float>(c++, j->velocity);
+    des.bind_blob<float>(c++, std::span<const float>(j->root_velocity));
+    des.bind(c++, static_cast<double>(j->root_height));
+    des.bind(c++, j->left_planted ? 1 : 0);
+    des.bind(c++, j->right_planted ? 1 : 0);
+  }
+  des.bind(c++, version);
+}
+
+}  // namespace
+
+// One transaction: the take's old rows (found by path) go, its new rows come with the same id.
 result<std::int64_t> library_db::write_take(const take_record& t, std::span<const segment_record> segments) {
   if (status s = exec(db_, path_, "BEGIN IMMEDIATE", "cannot start writing a take"); !s)
     return std::move(s).take_error();
@@ -566,105 +692,19 @@ result<std::int64_t> library_db::write_take(const take_record& t, std::span<cons
                             "?, ?, ?, ?, ?, ?, ?, ?)";
     stmt s(db_, sql.c_str());
     if (!s.ok()) return fail("cannot write the take");
-    int c = 1;
-    if (take_id != 0)
-      s.bind(c, take_id);
-    else
-      sqlite3_bind_null(s.get(), c);
-    ++c;
-    s.bind(c++, t.path);
-    s.bind(c++, t.content_hash);
-    s.bind(c++, t.size_bytes);
-    s.bind(c++, t.frames);
-    s.bind(c++, t.fps);
-    s.bind(c++, t.duration_s);
-    s.bind(c++, t.skeleton_signature);
-    s.bind(c++, t.joint_convention);
-    s.bind(c++, t.body_height);
-    s.bind(c++, t.leg_length);
-    s.bind(c++, t.unit_guess);
-    s.bind(c++, t.up_axis);
-    s.bind(c++, t.bpm);
-    s.bind(c++, t.tempo_source);
-    s.bind(c++, t.tempo_description);
-    s.bind(c++, t.tempo_confidence);
-    s.bind(c++, t.phase_confidence);
-    s.bind(c++, t.count0_s);
-    s.bind(c++, t.phrase_length);
-    s.bind(c++, t.num_counts);
-    s.bind(c++, t.parameters);
-    s.bind(c++, t.parameters_hash);
-    s.bind(c++, t.analysis_parameters);
-    s.bind(c++, t.status);
-    s.bind(c++, t.error);
-    s.bind(c++, t.dancecut_version);
-    s.bind(c++, t.cut_source);
-    s.bind(c++, t.segments_document);
-    s.bind(c++, t.phrase_offset);
-    s.bind_blob(c++, std::span<const double>(t.count_times));
+    bind_take(s, t, take_id);
     if (s.step() != SQLITE_DONE) return fail("cannot write the take");
     take_id = sqlite3_last_insert_rowid(db_);
   }
-  stmt seg(db_,
-           "INSERT INTO segments(take_id, position, start_count, end_count, counts, start_label, end_label, "
-           "start_frame, end_frame, start_s, end_s, cues, score, dancecut_version) "
-           "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-  stmt des(
-      db_,
-      "INSERT INTO descriptors(segment_id, counts, bpm, symmetric_share, left_feet, right_feet, landings, "
-      "steps_per_count, energy, travel, turn_deg, level, pose, pose_mirror, search_key, first_pose, "
-      "first_velocity, first_root_velocity, first_root_height, first_left_planted, first_right_planted, "
-      "last_pose, last_velocity, last_root_velocity, last_root_height, last_left_planted, "
-      "last_right_planted, "
-      "dancecut_version) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
-      "?, ?, ?)");
+  stmt seg(db_, k_insert_segment);
+  stmt des(db_, k_insert_descriptor);
   if (!seg.ok() || !des.ok()) return fail("cannot write the segments");
   for (const segment_record& r : segments) {
-    int c = 1;
-    seg.bind(c++, take_id);
-    seg.bind(c++, r.position);
-    seg.bind(c++, r.start_count);
-    seg.bind(c++, r.end_count);
-    seg.bind(c++, r.end_count - r.start_count);
-    seg.bind(c++, r.start_label);
-    seg.bind(c++, r.end_label);
-    seg.bind(c++, r.start_frame);
-    seg.bind(c++, r.end_frame);
-    seg.bind(c++, r.start_s);
-    seg.bind(c++, r.end_s);
-    seg.bind(c++, r.cues);
-    seg.bind(c++, r.score);
-    seg.bind(c++, t.dancecut_version);
+    bind_segment(seg, r, take_id, t.dancecut_version);
     if (seg.step() != SQLITE_DONE) return fail("cannot write a segment");
     seg.reset();
-    const std::int64_t seg_id = sqlite3_last_insert_rowid(db_);
-    const unit_descriptor& u = r.descriptor;
-    const std::vector<float> key = search_key(u.pose, u.counts);
-    c = 1;
-    des.bind(c++, seg_id);
-    des.bind(c++, u.counts);
-    des.bind(c++, u.bpm);
-    des.bind(c++, u.symmetric_share);
-    des.bind(c++, u.left_feet);
-    des.bind(c++, u.right_feet);
-    des.bind(c++, u.landings);
-    des.bind(c++, u.steps_per_count);
-    des.bind(c++, u.energy);
-    des.bind(c++, u.travel);
-    des.bind(c++, u.turn_deg);
-    des.bind(c++, u.level);
-    des.bind_blob<float>(c++, u.pose);
-    des.bind_blob<float>(c++, u.pose_mirror);
-    des.bind_blob<float>(c++, key);
-    for (const join_descriptor* j : {&u.first, &u.last}) {
-      des.bind_blob<float>(c++, j->pose);
-      des.bind_blob<float>(c++, j->velocity);
-      des.bind_blob<float>(c++, std::span<const float>(j->root_velocity));
-      des.bind(c++, static_cast<double>(j->root_height));
-      des.bind(c++, j->left_planted ? 1 : 0);
-      des.bind(c++, j->right_planted ? 1 : 0);
-    }
-    des.bind(c++, t.dancecut_version);
+    const std::vector<float> key = search_key(r.descriptor.pose, r.descriptor.counts);
+    bind_descriptor(des, r.descriptor, key, sqlite3_last_insert_rowid(db_), t.dancecut_version);
     if (des.step() != SQLITE_DONE) return fail("cannot write a descriptor");
     des.reset();
   }

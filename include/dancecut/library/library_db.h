@@ -137,6 +137,8 @@ class library_db {
   sqlite3* handle() const { return db_; }
 
  private:
+  status check_schema(mode m);  // open(): the file's format and schema version (upgrades version 1)
+  status create_schema();       // open(): the tables and meta rows of a new file
   library_db() = default;
   sqlite3* db_ = nullptr;
   std::filesystem::path path_;
