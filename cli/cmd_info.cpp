@@ -26,128 +26,180 @@ struct info_options {
 
 const char* axis_name(axis a) { return a == axis::x ? "x" : a == axis::y ? "y" : "z"; }
 
-void run_info(const info_options& o) {
+// What info reports of a motion: the file, the body found, and what the header and channels claim
+// against what the analysis assumes (skeleton/motion_check.h).
+struct info_facts {
+  motion_read input;
+  double read_s = 0.0;
+  body_roles roles;
+  reference_pose ref;
+  channel_report channels;
+  body_measures body;
+  frame_rate_check rate;
+  std::vector<std::string> assumptions;
+  std::size_t end_sites = 0;
+};
+
+info_facts gather_facts(const info_options& o) {
+  info_facts x;
   const auto t0 = std::chrono::steady_clock::now();
-  motion_read input = read_motion_file(o.path, o.threads);
-  motion& m = input.m;
-  const motion_file_info& file = input.file;
-  const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  x.input = read_motion_file(o.path, o.threads);
+  motion& m = x.input.m;
+  const motion_file_info& file = x.input.file;
+  x.read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   joint_mapping mapping;
   if (!o.joints.empty()) {
     mapping = unwrap(read_joint_mapping(o.joints));
     check_in(check_joint_mapping(m.skeleton, mapping), o.path);
   }
-  const skeleton& s = m.skeleton;
-  const body_roles roles = find_body_roles(m, o.joints.empty() ? nullptr : &mapping);
-  const reference_pose ref = detect_reference_pose(m);
-  // What the header and channels claim, and what the analysis assumes (skeleton/motion_check.h).
-  const double header_fps = input.header_fps;
-  const channel_report channels = inspect_channels(m, measure_body(m, roles).height);
-  pin_world_position_channels(m, channels);
-  const body_measures body = measure_body(m, roles);
-  const frame_rate_check rate = check_frame_rate(m, roles, body);
-  std::vector<std::string> assumptions = channels.assumptions;
+  x.roles = find_body_roles(m, o.joints.empty() ? nullptr : &mapping);
+  x.ref = detect_reference_pose(m);
+  x.channels = inspect_channels(m, measure_body(m, x.roles).height);
+  pin_world_position_channels(m, x.channels);
+  x.body = measure_body(m, x.roles);
+  x.rate = check_frame_rate(m, x.roles, x.body);
+  x.assumptions = x.channels.assumptions;
+  const body_measures& body = x.body;
   if (file.format == motion_format::bvh) {
     std::ifstream raw(o.path, std::ios::binary);
     std::string head(65536, '\0');
     raw.read(head.data(), static_cast<std::streamsize>(head.size()));
     head.resize(static_cast<std::size_t>(raw.gcount()));
-    if (head.find("\r\n") != std::string::npos) assumptions.emplace_back("CRLF line endings: read as line breaks");
+    if (head.find("\r\n") != std::string::npos)
+      x.assumptions.emplace_back("CRLF line endings: read as line breaks");
   }
   if (body.up != axis::y || body.unit_guess != "cm") {
     std::string a = "up axis " + std::string(axis_name(body.up)) + " and unit " + body.unit_guess +
                     " guessed from the body (height " + format_fixed(body.height, 2) + " file units";
     if (body.unit_to_m > 0) a += " = " + format_fixed(body.height * body.unit_to_m, 2) + " m";
     a += "); every threshold is in body units (leg lengths, body heights), so neither changes the analysis";
-    assumptions.push_back(a);
+    x.assumptions.push_back(a);
   }
-  if (rate.suspicious) std::cerr << "dancecut: warning: " << o.path << ": " << rate.message << "\n";
+  if (x.rate.suspicious) std::cerr << "dancecut: warning: " << o.path << ": " << x.rate.message << "\n";
+  for (auto e : m.skeleton.end_site) x.end_sites += e;
+  return x;
+}
 
-  std::size_t end_sites = 0;
-  for (auto e : s.end_site) end_sites += e;
-  if (o.json) {
-    nlohmann::ordered_json j;
-    j["format"] = "dancecut-info";
-    j["version"] = 1;
-    j["input"] = {
-        {"path", o.path}, {"read_s", read_s}, {"format", std::string(motion_format_name(file.format))}};
-    nlohmann::ordered_json anims = nlohmann::ordered_json::array();
-    for (const animation_info& a : file.animations) {
-      anims.push_back(
-          {{"name", a.name}, {"duration_s", a.duration_s}, {"key_fps", a.key_fps}, {"channels", a.channels}});
-    }
-    j["animations"] = anims;
-    j["animation"] = file.animation;
-    j["joints"] = s.num_joints();
-    j["end_sites"] = end_sites;
-    j["points"] = s.num_points();
-    j["channels"] = s.num_channels();
-    j["frames"] = m.num_frames;
-    j["frame_rate"] = {{"source", header_fps > 0.0 ? "--fps" : "header"},
-                       {"header_fps", header_fps > 0.0 ? header_fps : m.fps()},
-                       {"measured", rate.measured},
-                       {"foot_speed_p95_body_heights_per_s", rate.foot_p95_bh_per_s},
-                       {"hips_speed_p95_body_heights_per_s", rate.hips_p95_bh_per_s},
-                       {"limit_body_heights_per_s", rate.limit_bh_per_s},
-                       {"suspicious", rate.suspicious},
-                       {"likely_fps", rate.suspicious ? nlohmann::ordered_json(rate.likely_fps) : nlohmann::ordered_json(nullptr)},
-                       {"warning", rate.message}};
-    nlohmann::ordered_json pj = nlohmann::ordered_json::array();
-    for (const auto& pc : channels.position_joints) {
-      pj.push_back({{"joint", s.names[static_cast<std::size_t>(pc.point)]},
-                    {"holds", std::string(position_channels_name(pc.kind))},
-                    {"median_offset_deviation", pc.deviation}});
-    }
-    j["position_channels"] = pj;
-    j["assumptions"] = assumptions;
-    j["frame_time_s"] = m.frame_time_s;
-    j["fps"] = m.fps();
-    j["duration_s"] = m.duration_s();
-    std::size_t roots = 0;
-    for (auto p : s.parents) roots += p < 0 ? 1u : 0u;
-    j["roots"] = roots;
-    j["body"] = {{"height", body.height}, {"leg_length", body.leg_length}, {"unit_guess", body.unit_guess},
-                 {"unit_to_m", body.unit_to_m}, {"height_m", body.height * body.unit_to_m}, {"up_axis", axis_name(body.up)},
-                 {"measured_on", body.from_rest_pose ? "rest_pose" : "motion"}};
-    nlohmann::ordered_json r = nlohmann::ordered_json::object();
-    std::vector<std::string> missing;
-    for (std::size_t i = 0; i < k_num_roles; ++i) {
-      const int p = roles.point[i];
-      const auto name = std::string(role_name(static_cast<role>(i)));
-      if (p >= 0) r[name] = s.names[static_cast<std::size_t>(p)];
-      else missing.push_back(name);
-    }
-    j["roles"] = r;
-    j["roles_missing"] = missing;
-    j["role_convention"] = std::string(convention_name(roles.convention));
-    nlohmann::ordered_json how = nlohmann::ordered_json::object();
-    for (std::size_t i = 0; i < k_num_roles; ++i) {
-      if (roles.point[i] < 0) continue;
-      how[std::string(role_name(static_cast<role>(i)))] = {{"source", std::string(role_source_name(roles.source[i]))},
-                                                           {"confidence", std::round(roles.confidence[i] * 100.0) / 100.0}};
-    }
-    j["roles_found"] = how;
-    j["structure"] = {{"humanoid", roles.humanoid},
-                      {"judged_on", roles.structure_from_motion ? "motion" : "rest_pose"},
-                      {"sides_from_geometry", roles.sides_from_geometry},
-                      {"note", roles.structure_note}};
-    j["reference_pose"] = {{"present", ref.present}, {"frame", ref.present ? nlohmann::ordered_json(ref.frame) : nlohmann::ordered_json(nullptr)},
-                           {"reason", ref.reason}};
-    nlohmann::ordered_json pts = nlohmann::ordered_json::array();
-    for (std::size_t i = 0; i < s.num_points(); ++i) {
-      nlohmann::ordered_json c = nlohmann::ordered_json::array();
-      for (std::size_t k = 0; k < s.channel_count[i]; ++k) c.push_back(std::string(channel_name(s.channels[s.channel_begin[i] + k])));
-      const auto& off = s.offsets[i];
-      pts.push_back({{"name", s.names[i]},
-                     {"parent", s.parents[i]},
-                     {"end_site", s.end_site[i] != 0},
-                     {"offset", {off[0], off[1], off[2]}},
-                     {"channels", c}});
-    }
-    j["skeleton"] = pts;
-    std::cout << j.dump(2) << "\n";
-    return;
+// The --json document (docs/cli.md, "info").
+void print_info_json(const info_options& o, const info_facts& x) {
+  const motion& m = x.input.m;
+  const motion_file_info& file = x.input.file;
+  const skeleton& s = m.skeleton;
+  const double header_fps = x.input.header_fps;
+  const body_roles& roles = x.roles;
+  const reference_pose& ref = x.ref;
+  const body_measures& body = x.body;
+  const channel_report& channels = x.channels;
+  const frame_rate_check& rate = x.rate;
+  const std::vector<std::string>& assumptions = x.assumptions;
+  const std::size_t end_sites = x.end_sites;
+  const double read_s = x.read_s;
+  nlohmann::ordered_json j;
+  j["format"] = "dancecut-info";
+  j["version"] = 1;
+  j["input"] = {
+      {"path", o.path}, {"read_s", read_s}, {"format", std::string(motion_format_name(file.format))}};
+  nlohmann::ordered_json anims = nlohmann::ordered_json::array();
+  for (const animation_info& a : file.animations) {
+    anims.push_back(
+        {{"name", a.name}, {"duration_s", a.duration_s}, {"key_fps", a.key_fps}, {"channels", a.channels}});
   }
+  j["animations"] = anims;
+  j["animation"] = file.animation;
+  j["joints"] = s.num_joints();
+  j["end_sites"] = end_sites;
+  j["points"] = s.num_points();
+  j["channels"] = s.num_channels();
+  j["frames"] = m.num_frames;
+  j["frame_rate"] = {{"source", header_fps > 0.0 ? "--fps" : "header"},
+                     {"header_fps", header_fps > 0.0 ? header_fps : m.fps()},
+                     {"measured", rate.measured},
+                     {"foot_speed_p95_body_heights_per_s", rate.foot_p95_bh_per_s},
+                     {"hips_speed_p95_body_heights_per_s", rate.hips_p95_bh_per_s},
+                     {"limit_body_heights_per_s", rate.limit_bh_per_s},
+                     {"suspicious", rate.suspicious},
+                     {"likely_fps", rate.suspicious ? nlohmann::ordered_json(rate.likely_fps)
+                                                    : nlohmann::ordered_json(nullptr)},
+                     {"warning", rate.message}};
+  nlohmann::ordered_json pj = nlohmann::ordered_json::array();
+  for (const auto& pc : channels.position_joints) {
+    pj.push_back({{"joint", s.names[static_cast<std::size_t>(pc.point)]},
+                  {"holds", std::string(position_channels_name(pc.kind))},
+                  {"median_offset_deviation", pc.deviation}});
+  }
+  j["position_channels"] = pj;
+  j["assumptions"] = assumptions;
+  j["frame_time_s"] = m.frame_time_s;
+  j["fps"] = m.fps();
+  j["duration_s"] = m.duration_s();
+  std::size_t roots = 0;
+  for (auto p : s.parents) roots += p < 0 ? 1u : 0u;
+  j["roots"] = roots;
+  j["body"] = {{"height", body.height},
+               {"leg_length", body.leg_length},
+               {"unit_guess", body.unit_guess},
+               {"unit_to_m", body.unit_to_m},
+               {"height_m", body.height * body.unit_to_m},
+               {"up_axis", axis_name(body.up)},
+               {"measured_on", body.from_rest_pose ? "rest_pose" : "motion"}};
+  nlohmann::ordered_json r = nlohmann::ordered_json::object();
+  std::vector<std::string> missing;
+  for (std::size_t i = 0; i < k_num_roles; ++i) {
+    const int p = roles.point[i];
+    const auto name = std::string(role_name(static_cast<role>(i)));
+    if (p >= 0)
+      r[name] = s.names[static_cast<std::size_t>(p)];
+    else
+      missing.push_back(name);
+  }
+  j["roles"] = r;
+  j["roles_missing"] = missing;
+  j["role_convention"] = std::string(convention_name(roles.convention));
+  nlohmann::ordered_json how = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < k_num_roles; ++i) {
+    if (roles.point[i] < 0) continue;
+    how[std::string(role_name(static_cast<role>(i)))] = {
+        {"source", std::string(role_source_name(roles.source[i]))},
+        {"confidence", std::round(roles.confidence[i] * 100.0) / 100.0}};
+  }
+  j["roles_found"] = how;
+  j["structure"] = {{"humanoid", roles.humanoid},
+                    {"judged_on", roles.structure_from_motion ? "motion" : "rest_pose"},
+                    {"sides_from_geometry", roles.sides_from_geometry},
+                    {"note", roles.structure_note}};
+  j["reference_pose"] = {
+      {"present", ref.present},
+      {"frame", ref.present ? nlohmann::ordered_json(ref.frame) : nlohmann::ordered_json(nullptr)},
+      {"reason", ref.reason}};
+  nlohmann::ordered_json pts = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < s.num_points(); ++i) {
+    nlohmann::ordered_json c = nlohmann::ordered_json::array();
+    for (std::size_t k = 0; k < s.channel_count[i]; ++k)
+      c.push_back(std::string(channel_name(s.channels[s.channel_begin[i] + k])));
+    const auto& off = s.offsets[i];
+    pts.push_back({{"name", s.names[i]},
+                   {"parent", s.parents[i]},
+                   {"end_site", s.end_site[i] != 0},
+                   {"offset", {off[0], off[1], off[2]}},
+                   {"channels", c}});
+  }
+  j["skeleton"] = pts;
+  std::cout << j.dump(2) << "\n";
+}
+
+// The text report.
+void print_info_text(const info_options& o, const info_facts& x) {
+  const motion& m = x.input.m;
+  const motion_file_info& file = x.input.file;
+  const skeleton& s = m.skeleton;
+  const double header_fps = x.input.header_fps;
+  const body_roles& roles = x.roles;
+  const reference_pose& ref = x.ref;
+  const body_measures& body = x.body;
+  const frame_rate_check& rate = x.rate;
+  const std::vector<std::string>& assumptions = x.assumptions;
+  const std::size_t end_sites = x.end_sites;
+  const double read_s = x.read_s;
   std::ostringstream out;
   out << o.path << "\n";
   out << "  joints        " << s.num_joints() << " (+ " << end_sites << " End Sites = " << s.num_points() << " points)\n";
@@ -212,6 +264,14 @@ void run_info(const info_options& o) {
   out << "  reference     " << (ref.present ? "frame 0 is a reference pose: " : "none: ") << ref.reason << "\n";
   out << "  read in       " << format_fixed(read_s * 1000.0, 3) << " ms\n";
   std::cout << out.str();
+}
+
+void run_info(const info_options& o) {
+  const info_facts x = gather_facts(o);
+  if (o.json)
+    print_info_json(o, x);
+  else
+    print_info_text(o, x);
 }
 
 }  // namespace
