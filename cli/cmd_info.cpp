@@ -38,6 +38,9 @@ struct info_facts {
   frame_rate_check rate;
   std::vector<std::string> assumptions;
   std::size_t end_sites = 0;
+
+  void print_json(const info_options& o) const;  // the --json document (docs/cli.md, "info")
+  void print_text(const info_options& o) const;  // the text report
 };
 
 info_facts gather_facts(const info_options& o) {
@@ -80,20 +83,11 @@ info_facts gather_facts(const info_options& o) {
   return x;
 }
 
-// The --json document (docs/cli.md, "info").
-void print_info_json(const info_options& o, const info_facts& x) {
-  const motion& m = x.input.m;
-  const motion_file_info& file = x.input.file;
+void info_facts::print_json(const info_options& o) const {
+  const motion& m = input.m;
+  const motion_file_info& file = input.file;
   const skeleton& s = m.skeleton;
-  const double header_fps = x.input.header_fps;
-  const body_roles& roles = x.roles;
-  const reference_pose& ref = x.ref;
-  const body_measures& body = x.body;
-  const channel_report& channels = x.channels;
-  const frame_rate_check& rate = x.rate;
-  const std::vector<std::string>& assumptions = x.assumptions;
-  const std::size_t end_sites = x.end_sites;
-  const double read_s = x.read_s;
+  const double header_fps = input.header_fps;
   nlohmann::ordered_json j;
   j["format"] = "dancecut-info";
   j["version"] = 1;
@@ -187,19 +181,11 @@ void print_info_json(const info_options& o, const info_facts& x) {
   std::cout << j.dump(2) << "\n";
 }
 
-// The text report.
-void print_info_text(const info_options& o, const info_facts& x) {
-  const motion& m = x.input.m;
-  const motion_file_info& file = x.input.file;
+void info_facts::print_text(const info_options& o) const {
+  const motion& m = input.m;
+  const motion_file_info& file = input.file;
   const skeleton& s = m.skeleton;
-  const double header_fps = x.input.header_fps;
-  const body_roles& roles = x.roles;
-  const reference_pose& ref = x.ref;
-  const body_measures& body = x.body;
-  const frame_rate_check& rate = x.rate;
-  const std::vector<std::string>& assumptions = x.assumptions;
-  const std::size_t end_sites = x.end_sites;
-  const double read_s = x.read_s;
+  const double header_fps = input.header_fps;
   std::ostringstream out;
   out << o.path << "\n";
   out << "  joints        " << s.num_joints() << " (+ " << end_sites << " End Sites = " << s.num_points() << " points)\n";
@@ -269,9 +255,9 @@ void print_info_text(const info_options& o, const info_facts& x) {
 void run_info(const info_options& o) {
   const info_facts x = gather_facts(o);
   if (o.json)
-    print_info_json(o, x);
+    x.print_json(o);
   else
-    print_info_text(o, x);
+    x.print_text(o);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dancecut/core/format.h"
@@ -254,14 +255,20 @@ void add_count_lines(figure& fig, const count_grid& grid, double end_s, const da
   }
 }
 
+// An empty panel: its title, y axis label and range (from 0), and height in pixels.
+panel make_panel(std::string title, std::string y_label, double height_px, double y_max) {
+  panel p;
+  p.title = std::move(title);
+  p.y_label = std::move(y_label);
+  p.height_px = height_px;
+  p.y_min = 0.0;
+  p.y_max = y_max;
+  return p;
+}
+
 // Panel 1: the two elbow angles over the symmetric spans.
 panel elbow_panel(const feature_set& f, const std::vector<double>& t) {
-  panel elbows;
-  elbows.title = "elbow angles";
-  elbows.y_label = "angle (deg)";
-  elbows.height_px = 120.0;
-  elbows.y_min = 0.0;
-  elbows.y_max = 185.0;
+  panel elbows = make_panel("elbow angles", "angle (deg)", 120.0, 185.0);
   add_state_spans(elbows, f.symmetric, f.first_frame, f.frame_time_s, palette::reddish_purple, 0.16, 0.0,
                   1.0);
   elbows.lines.push_back(series("left", t, f.left_elbow_deg, k_left, 1.4));
@@ -284,12 +291,7 @@ struct foot_signal {
 panel foot_panel(const feature_set& f, const std::vector<double>& t, const foot_signal& s) {
   const double dt = f.frame_time_s;
   const double end_s = t.back();
-  panel p;
-  p.title = s.title;
-  p.y_label = s.unit;
-  p.height_px = 95.0;
-  p.y_min = 0.0;
-  p.y_max = s.top;
+  panel p = make_panel(s.title, s.unit, 95.0, s.top);
   // Contacts as two bands along the bottom: left below, right above it.
   add_state_spans(p, f.left_foot.contact, f.first_frame, dt, k_left, 0.45, 0.0, 0.07);
   add_state_spans(p, f.right_foot.contact, f.first_frame, dt, k_right, 0.45, 0.08, 0.15);
@@ -324,12 +326,8 @@ void add_foot_panels(figure& fig, const feature_set& f, const std::vector<double
 
 // Panel 4: the Weight Effort, raw and smoothed, with its minima.
 panel effort_panel(const feature_set& f, const std::vector<double>& t) {
-  panel p;
-  p.title = "Weight Effort (sum of joint angular speeds)";
-  p.y_label = "rad/s";
-  p.height_px = 95.0;
-  p.y_min = 0.0;
-  p.y_max = robust_top(f.weight_effort_rad_per_s, f.weight_effort_smooth_rad_per_s, 99.5, 1e-6);
+  panel p = make_panel("Weight Effort (sum of joint angular speeds)", "rad/s", 95.0,
+                       robust_top(f.weight_effort_rad_per_s, f.weight_effort_smooth_rad_per_s, 99.5, 1e-6));
   p.lines.push_back(series("raw", t, f.weight_effort_rad_per_s, color::hex(0xC4C4C4), 1.0));
   p.lines.push_back(series("smoothed", t, f.weight_effort_smooth_rad_per_s, color::hex(0x303030), 1.5));
   for (std::size_t fr : f.effort_minima) {
@@ -350,14 +348,9 @@ panel effort_panel(const feature_set& f, const std::vector<double>& t) {
 // shaded alternately; a thin line through every panel marks it too. Returns the cues seen.
 std::uint32_t add_boundary_panel(figure& fig, const segmentation& seg, const count_grid* grid) {
   std::uint32_t cues_seen = 0;
-  panel p;
-  p.title = "boundaries: " + std::string(method_name(seg.which));
-  p.height_px = 90.0;
-  p.y_min = 0.0;
-  p.y_max = 1.0;
+  panel p = make_panel("boundaries: " + std::string(method_name(seg.which)), "cues", 90.0, 1.0);
   p.y_ticks = false;
   p.highlights = false;  // the bars are the boundaries here; a line over them would darken their colours
-  p.y_label = "cues";
   for (std::size_t s = 1; s < seg.segments.size(); s += 2) {
     shaded_span sp;
     sp.begin_s = seg.segments[s].start_s;
