@@ -276,6 +276,99 @@ struct fd_closer {
   }
 };
 
+// Refuses a clip name that is taken by a file the earlier cut (its index.json) did not write, or
+// by anything but a regular file.
+status check_names_are_ours(const std::filesystem::path& dir, const std::vector<clip>& planned,
+                            const std::set<std::string>& earlier) {
+  std::set<std::string> wanted{k_index_name};
+  for (const clip& c : planned) wanted.insert(c.file_name);
+  for (const std::string& name : wanted) {
+    const auto p = dir / name;
+    struct stat st {};
+    if (::lstat(p.c_str(), &st) != 0) continue;
+    if (name != k_index_name && earlier.count(name) == 0) {
+      return folder_error(
+          error_code::usage, p,
+          "exists and is not listed in the folder's index.json; cut replaces only files it wrote. "
+          "Move it away or cut into another folder");
+    }
+    if (!S_ISREG(st.st_mode))
+      return folder_error(error_code::usage, p, "is not a regular file; cut replaces only files it wrote");
+  }
+  return ok_status();
+}
+
+// The earlier cut's files still there (and its index), to be moved aside on commit; an input of
+// this run among them is refused.
+result<std::vector<std::string>> files_to_replace(const std::filesystem::path& dir,
+                                                  const std::set<std::string>& earlier) {
+  std::error_code ec;
+  std::vector<std::string> replaced;
+  for (const std::string& name : earlier) {
+    const auto p = dir / name;
+    if (!std::filesystem::exists(std::filesystem::symlink_status(p, ec))) continue;
+    if (const auto input = input_file_at(p)) {
+      return folder_error(
+          error_code::usage, p,
+          "is the input " + *input + "; the cut would replace or remove it. Cut into another folder");
+    }
+    replaced.push_back(name);
+  }
+  if (std::filesystem::exists(std::filesystem::symlink_status(dir / k_index_name, ec)))
+    replaced.push_back(k_index_name);
+  return replaced;
+}
+
+// Every clip (extract_clip completes its record) and the index written into the staging folder;
+// errors name the final path in `dir`.
+status stage_clips(const std::filesystem::path& dir, const std::filesystem::path& staging, const motion& m,
+                   const count_grid& grid, const segmentation& segments, std::vector<clip>& planned,
+                   const clip_options& options, const clip_source_info& info) {
+  for (clip& c : planned) {
+    auto cm = extract_clip(m, c, options);
+    if (!cm) return cm.error();
+    const auto staged = staging / c.file_name;
+    const frame_range all{0, cm->num_frames};
+    const status s =
+        options.format == motion_format::gltf  ? write_motion_assimp(staged, *cm, all, motion_format::gltf)
+        : options.format == motion_format::vmd ? write_vmd_clip(staged, *cm, all, options.vmd_model_name)
+                                               : write_bvh_file(staged, *cm, all);
+    if (!s) return with_file(s.error(), (dir / c.file_name).string());
+  }
+  if (auto s = write_file_atomically(staging / k_index_name,
+                                     clips_index_json(m, grid, segments, planned, options, info));
+      !s)
+    return with_file(s.error(), (dir / k_index_name).string());
+  return ok_status();
+}
+
+// The swap: the earlier cut's files aside into the staging folder, the new ones in, the index
+// last; with SIGINT/SIGTERM held until done, so an interrupt leaves the old set or the new one,
+// never a mix. A failed rename undoes the ones before it.
+status swap_into_place(const std::filesystem::path& dir, const std::filesystem::path& staging,
+                       const std::vector<std::string>& replaced, const std::vector<clip>& planned) {
+  const detail::signals_blocked hold;
+  std::vector<std::pair<std::filesystem::path, std::filesystem::path>> done;  // (from, to), for undoing
+  const auto move = [&](const std::filesystem::path& from, const std::filesystem::path& to) {
+    if (::rename(from.c_str(), to.c_str()) != 0) return false;
+    done.emplace_back(from, to);
+    return true;
+  };
+  bool moved = true;
+  for (const std::string& name : replaced) {
+    if (!(moved = move(dir / name, staging / (".old-" + name)))) break;
+  }
+  for (const clip& c : planned) {
+    if (!moved) break;
+    moved = move(staging / c.file_name, dir / c.file_name);
+  }
+  if (moved) moved = move(staging / k_index_name, dir / k_index_name);
+  if (moved) return ok_status();
+  const int err = errno;
+  for (auto it = done.rbegin(); it != done.rend(); ++it) ::rename(it->second.c_str(), it->first.c_str());
+  return detail::errno_error(dir, "cannot move the finished clips into place", err);
+}
+
 }  // namespace
 
 result<std::vector<clip>> write_clips(const std::filesystem::path& dir, const motion& m, const count_grid& grid,
@@ -313,37 +406,9 @@ result<std::vector<clip>> write_clips(const std::filesystem::path& dir, const mo
   // What is ours to replace or remove: the files the earlier cut's index lists, and the index.
   auto earlier = clips_of_earlier_cut(dir);
   if (!earlier) return fail(std::move(earlier).take_error());
-  std::set<std::string> wanted{k_index_name};
-  for (const clip& c : *planned) wanted.insert(c.file_name);
-  for (const std::string& name : wanted) {
-    const auto p = dir / name;
-    struct stat st {};
-    if (::lstat(p.c_str(), &st) != 0) continue;
-    if (name != k_index_name && earlier->count(name) == 0) {
-      return fail(folder_error(
-          error_code::usage, p,
-          "exists and is not listed in the folder's index.json; cut replaces only files it wrote. "
-          "Move it away or cut into another folder"));
-    }
-    if (!S_ISREG(st.st_mode)) {
-      return fail(
-          folder_error(error_code::usage, p, "is not a regular file; cut replaces only files it wrote"));
-    }
-  }
-  std::vector<std::string>
-      replaced;  // existing files of the earlier cut (and its index), moved aside on commit
-  for (const std::string& name : *earlier) {
-    const auto p = dir / name;
-    if (!std::filesystem::exists(std::filesystem::symlink_status(p, ec))) continue;
-    if (const auto input = input_file_at(p)) {
-      return fail(folder_error(
-          error_code::usage, p,
-          "is the input " + *input + "; the cut would replace or remove it. Cut into another folder"));
-    }
-    replaced.push_back(name);
-  }
-  if (std::filesystem::exists(std::filesystem::symlink_status(dir / k_index_name, ec)))
-    replaced.push_back(k_index_name);
+  if (status s = check_names_are_ours(dir, *planned, *earlier); !s) return fail(s.error());
+  auto replaced = files_to_replace(dir, *earlier);
+  if (!replaced) return fail(std::move(replaced).take_error());
 
   // Build the whole set in a temporary folder inside `dir` (same file system: renames only).
   const auto staging = detail::temp_path_in(dir, "cut");
@@ -357,57 +422,12 @@ result<std::vector<clip>> write_clips(const std::filesystem::path& dir, const mo
     guard.release();
     return fail(std::move(e));
   };
-  for (clip& c : *planned) {
-    auto cm = extract_clip(m, c, options);
-    if (!cm) return discard(cm.error());
-    const auto staged = staging / c.file_name;
-    const frame_range all{0, cm->num_frames};
-    const status s =
-        options.format == motion_format::gltf  ? write_motion_assimp(staged, *cm, all, motion_format::gltf)
-        : options.format == motion_format::vmd ? write_vmd_clip(staged, *cm, all, options.vmd_model_name)
-                                               : write_bvh_file(staged, *cm, all);
-    if (!s) {
-      error e = s.error();
-      e.file = (dir / c.file_name).string();
-      return discard(std::move(e));
-    }
-  }
-  if (auto s = write_file_atomically(staging / k_index_name,
-                                     clips_index_json(m, grid, segments, *planned, options, info));
-      !s) {
-    error e = s.error();
-    e.file = (dir / k_index_name).string();
-    return discard(std::move(e));
-  }
-
-  // Swap: the earlier cut's files aside, the new ones in, the index last; with SIGINT/SIGTERM held
-  // until done, so an interrupt leaves the old set or the new one, never a mix.
-  {
-    const detail::signals_blocked hold;
-    std::vector<std::pair<std::filesystem::path, std::filesystem::path>> done;  // (from, to), for undoing
-    const auto move = [&](const std::filesystem::path& from, const std::filesystem::path& to) {
-      if (::rename(from.c_str(), to.c_str()) != 0) return false;
-      done.emplace_back(from, to);
-      return true;
-    };
-    bool moved = true;
-    for (const std::string& name : replaced) {
-      if (!(moved = move(dir / name, staging / (".old-" + name)))) break;
-    }
-    for (const clip& c : *planned) {
-      if (!moved) break;
-      moved = move(staging / c.file_name, dir / c.file_name);
-    }
-    if (moved) moved = move(staging / k_index_name, dir / k_index_name);
-    if (!moved) {
-      const int err = errno;
-      for (auto it = done.rbegin(); it != done.rend(); ++it) ::rename(it->second.c_str(), it->first.c_str());
-      return discard(detail::errno_error(dir, "cannot move the finished clips into place", err));
-    }
-    detail::remove_folder_of_files(staging.c_str());  // the earlier cut's files
-    guard.release();
-    created.release();
-  }
+  if (status s = stage_clips(dir, staging, m, grid, segments, *planned, options, info); !s)
+    return discard(s.error());
+  if (status s = swap_into_place(dir, staging, *replaced, *planned); !s) return discard(s.error());
+  detail::remove_folder_of_files(staging.c_str());  // the earlier cut's files
+  guard.release();
+  created.release();
   return planned;
 }
 
