@@ -11,6 +11,7 @@
 //
 // OPTION is a segment_options field (e.g. score_threshold=1.25) so a sweep can try values on the
 // tuning suites without a rebuild; the defaults were chosen that way, on `tune` only.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -99,6 +100,11 @@ int run_takes(const takes_request& t, const segment_options& o) {
       static_cast<long long>(mid), a->mean_f1_exact, static_cast<long long>(mid + 1),
       static_cast<long long>(t.last_count), b->mean_f1_exact);
   for (std::size_t n : all->boundaries) std::printf(" %zu", n);
+  // What MethodsOnPerfume bounds (at 32): every boundary on counts 1-111, phrase starts included.
+  std::printf(" | on counts 1-111 (phrase starts too)");
+  for (const take_boundaries& c : cuts)
+    std::printf(" %lld", static_cast<long long>(std::count_if(c.counts.begin(), c.counts.end(),
+                                                              [](std::int64_t k) { return k >= 1 && k <= 111; })));
   std::printf("\n");
   return 0;
 }
@@ -134,10 +140,17 @@ int main(int argc, char** argv) {
       {"body_cue_cap", &o.body_cue_cap},
       {"body_texture_factor", &o.body_texture_factor},
       {"lead_switch_weight", &o.lead_switch_weight},
+      {"arm_shape_step_leg", &o.arm_shape_step_leg},
+      {"foot_pattern_step_leg", &o.foot_pattern_step_leg},
+      {"arm_shape_weight", &o.arm_shape_weight},
+      {"foot_pattern_weight", &o.foot_pattern_weight},
+      {"pose_texture_factor", &o.pose_texture_factor},
   };
   std::map<std::string, int*> ints = {{"novelty_window_counts", &o.novelty_window_counts},
                                       {"min_gap_counts", &o.min_gap_counts},
-                                      {"body_window_counts", &o.body_window_counts}};
+                                      {"body_window_counts", &o.body_window_counts},
+                                      {"pose_window_counts", &o.pose_window_counts},
+                                      {"pose_samples_per_count", &o.pose_samples_per_count}};
   takes_request takes;
   bool takes_mode = false;
   for (int i = 1; i < argc; ++i) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "dancecut/features/pose_trajectory.h"
 #include "dancecut/segment/segmentation.h"
 
 namespace dancecut {
@@ -60,6 +61,30 @@ double window_mean(const std::vector<double>& v, std::size_t from, std::size_t t
   return n ? s / static_cast<double>(n) : k_nan;
 }
 
+// The pose trajectories' changes (features/pose_trajectory.h) and their ratios to the step, or to
+// pose_texture_factor times the dance's median change when that is larger.
+void add_pose_changes(const feature_set& f, const count_grid& grid, const segment_options& o, body_cue_values& c) {
+  pose_trajectory_options po;
+  po.window_counts = o.pose_window_counts;
+  po.samples_per_count = o.pose_samples_per_count;
+  pose_trajectory_changes p = pose_trajectory_change(f, grid, po);
+  const auto ratios = [&](const std::vector<double>& leg, double step, std::vector<double>& ratio) {
+    double used = step;
+    if (o.pose_texture_factor > 0.0 && leg.size() > 2) {
+      std::vector<double> inner(leg.begin() + 1, leg.end() - 1);
+      std::nth_element(inner.begin(), inner.begin() + static_cast<std::ptrdiff_t>(inner.size() / 2), inner.end());
+      used = std::max(step, o.pose_texture_factor * inner[inner.size() / 2]);
+    }
+    ratio.resize(leg.size());
+    for (std::size_t k = 0; k < leg.size(); ++k) ratio[k] = leg[k] / used;
+    return used;
+  };
+  c.arm_shape_step_used_leg = ratios(p.arm_change_leg, o.arm_shape_step_leg, c.arm_shape_change);
+  c.foot_pattern_step_used_leg = ratios(p.foot_change_leg, o.foot_pattern_step_leg, c.foot_pattern_change);
+  c.arm_shape_leg = std::move(p.arm_change_leg);
+  c.foot_pattern_leg = std::move(p.foot_change_leg);
+}
+
 }  // namespace
 
 std::uint32_t body_cue_bits(const body_cue_values& c, std::size_t k) {
@@ -70,6 +95,8 @@ std::uint32_t body_cue_bits(const body_cue_values& c, std::size_t k) {
   if (c.travel_change[k] >= 1.0) bits |= cue_travel;
   if (c.isolation_change[k] >= 1.0) bits |= cue_isolation;
   if (c.footwork_change[k] >= 1.0 || c.lead_switch[k]) bits |= cue_footwork;
+  if (k < c.arm_shape_change.size() && c.arm_shape_change[k] >= 1.0) bits |= cue_arm_shape;
+  if (k < c.foot_pattern_change.size() && c.foot_pattern_change[k] >= 1.0) bits |= cue_foot_pattern;
   return bits;
 }
 
@@ -80,6 +107,10 @@ status check_body_cue_options(const segment_options& o) {
   };
   if (o.body_window_counts < 1 || o.body_window_counts > 16)
     return bad("body_window_counts", o.body_window_counts, "1 to 16 counts");
+  if (o.pose_window_counts < 1 || o.pose_window_counts > 16)
+    return bad("pose_window_counts", o.pose_window_counts, "1 to 16 counts");
+  if (o.pose_samples_per_count < 1 || o.pose_samples_per_count > 32)
+    return bad("pose_samples_per_count", o.pose_samples_per_count, "1 to 32 samples a count");
   const std::pair<const char*, double> steps[] = {
       {"level_step_leg", o.level_step_leg},
       {"turn_step_deg", o.turn_step_deg},
@@ -88,7 +119,9 @@ status check_body_cue_options(const segment_options& o) {
       {"twist_step_deg", o.twist_step_deg},
       {"tilt_step_deg", o.tilt_step_deg},
       {"kick_step_leg", o.kick_step_leg},
-      {"foot_rhythm_step_leg_per_s", o.foot_rhythm_step_leg_per_s}};
+      {"foot_rhythm_step_leg_per_s", o.foot_rhythm_step_leg_per_s},
+      {"arm_shape_step_leg", o.arm_shape_step_leg},
+      {"foot_pattern_step_leg", o.foot_pattern_step_leg}};
   for (const auto& [name, v] : steps)
     if (!(v > 0.0) || !std::isfinite(v)) return bad(name, v, "a step > 0 in its unit");
   if (!(o.body_dead_zone >= 0.0 && o.body_dead_zone < 1.0))
@@ -101,6 +134,12 @@ status check_body_cue_options(const segment_options& o) {
     return bad("body_texture_factor", o.body_texture_factor, "0 (off) to 100 times the median change");
   if (!std::isfinite(o.lead_switch_weight))
     return bad("lead_switch_weight", o.lead_switch_weight, "a finite score");
+  if (!(o.arm_shape_weight >= 0.0) || !std::isfinite(o.arm_shape_weight))
+    return bad("arm_shape_weight", o.arm_shape_weight, ">= 0");
+  if (!(o.foot_pattern_weight >= 0.0) || !std::isfinite(o.foot_pattern_weight))
+    return bad("foot_pattern_weight", o.foot_pattern_weight, ">= 0");
+  if (!(o.pose_texture_factor >= 0.0 && o.pose_texture_factor <= 100.0))
+    return bad("pose_texture_factor", o.pose_texture_factor, "0 (off) to 100 times the median change");
   return ok_status();
 }
 
@@ -112,8 +151,8 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
   for (auto* v : {&c.level_leg, &c.heading_deg, &c.travel_a_body, &c.travel_b_body, &c.sway_leg, &c.twist_deg,
                   &c.tilt_deg, &c.kick_leg, &c.step_beat_leg_per_s, &c.step_phase_deg})
     v->assign(I, k_nan);
-  for (auto* v :
-       {&c.level_change, &c.turn_change, &c.travel_change, &c.isolation_change, &c.footwork_change, &c.score})
+  for (auto* v : {&c.level_change, &c.turn_change, &c.travel_change, &c.isolation_change, &c.footwork_change,
+                  &c.arm_shape_leg, &c.foot_pattern_leg, &c.arm_shape_change, &c.foot_pattern_change, &c.score})
     v->assign(K, 0.0);
   c.lead_switch.assign(K, 0);
   const body_signals& s = f.body_motion;
@@ -258,14 +297,17 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
       continue;
     c.lead_switch[static_cast<std::size_t>(nearest)] = 1;
   }
-  const auto part = [&](double ratio) {
-    return o.body_cue_weight *
-           std::clamp((ratio - o.body_dead_zone) / (1.0 - o.body_dead_zone), 0.0, o.body_cue_cap);
+  add_pose_changes(f, grid, o, c);
+  const auto part = [&](double ratio, double weight) {
+    return weight * std::clamp((ratio - o.body_dead_zone) / (1.0 - o.body_dead_zone), 0.0, o.body_cue_cap);
   };
+  const double w = o.body_cue_weight;
   for (std::size_t k = 0; k < K; ++k) {
-    c.score[k] = part(c.level_change[k]) + part(c.turn_change[k]) + part(c.travel_change[k]) +
-                 part(c.isolation_change[k]) + part(c.footwork_change[k]) +
-                 (c.lead_switch[k] ? o.lead_switch_weight : 0.0);
+    c.score[k] = part(c.level_change[k], w) + part(c.turn_change[k], w) + part(c.travel_change[k], w) +
+                 part(c.isolation_change[k], w) + part(c.footwork_change[k], w) +
+                 (c.lead_switch[k] ? o.lead_switch_weight : 0.0) +
+                 part(c.arm_shape_change[k], o.arm_shape_weight) +
+                 part(c.foot_pattern_change[k], o.foot_pattern_weight);
   }
   return c;
 }

@@ -71,6 +71,17 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
     seg["body_cue_cap"] = so.body_cue_cap;
     seg["body_texture_factor"] = so.body_texture_factor;
     seg["lead_switch_weight"] = so.lead_switch_weight;
+    seg["pose_window_counts"] = so.pose_window_counts;
+    seg["pose_samples_per_count"] = so.pose_samples_per_count;
+    seg["arm_shape_step_leg"] = so.arm_shape_step_leg;
+    seg["foot_pattern_step_leg"] = so.foot_pattern_step_leg;
+    seg["arm_shape_weight"] = so.arm_shape_weight;
+    seg["foot_pattern_weight"] = so.foot_pattern_weight;
+    seg["pose_texture_factor"] = so.pose_texture_factor;
+    if (!s.body.score.empty()) {
+      seg["arm_shape_step_used_leg"] = s.body.arm_shape_step_used_leg;
+      seg["foot_pattern_step_used_leg"] = s.body.foot_pattern_step_used_leg;
+    }
   }
   return {{"features", features}, {"segment", seg}};
 }

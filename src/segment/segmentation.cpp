@@ -177,9 +177,9 @@ std::optional<method> method_from_name(std::string_view name) {
 std::span<const method> all_methods() { return k_methods; }
 
 std::vector<std::string_view> cue_names(std::uint32_t cues) {
-  static constexpr std::array<std::string_view, 11> names = {"tempo",   "symmetry", "landing", "effort",
-                                                              "novelty", "rhythm",   "level",   "turn",
-                                                              "travel",  "isolation", "footwork"};
+  static constexpr std::array<std::string_view, 13> names = {
+      "tempo", "symmetry", "landing", "effort",    "novelty",  "rhythm",      "level",
+      "turn",  "travel",   "isolation", "footwork", "arm_shape", "foot_pattern"};
   std::vector<std::string_view> out;
   for (std::size_t i = 0; i < names.size(); ++i)
     if (cues & (1u << i)) out.push_back(names[i]);

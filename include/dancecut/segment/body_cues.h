@@ -16,6 +16,11 @@
 // is no change), divided by that cue's step: a change of one step is what one kind of change
 // must show to make a boundary on its own. Steps are in segment_options (and the parameter block).
 // A leading-foot switch (the same foot landing twice in a row on consecutive steps) is an event.
+// Two more kinds compare pose trajectories sampled on the count phase (features/pose_trajectory.h,
+// after Foote's self-similarity novelty): the arm shape (both wrists in the hips' frame, leg
+// lengths: a new figure of the same symmetry) and the foot pattern (toe heights, leg lengths: a
+// new step pattern under the same arms), each divided by its step, or by `pose_texture_factor`
+// times the dance's median change when that is larger (a dance whose arms never repeat).
 #pragma once
 
 #include <cstddef>
@@ -37,14 +42,20 @@ struct body_cue_values {
       kick_leg, step_beat_leg_per_s, step_phase_deg;
   // Per count k (size = counts): the change ratios (value change / step) and the events.
   std::vector<double> level_change, turn_change, travel_change, isolation_change, footwork_change;
+  // Per count k: the pose trajectories' change (features/pose_trajectory.h), leg lengths, and its
+  // ratio to the step in use (arm_shape_step_leg / foot_pattern_step_leg or the texture step).
+  std::vector<double> arm_shape_leg, foot_pattern_leg, arm_shape_change, foot_pattern_change;
   std::vector<std::uint8_t> lead_switch;  // 1: the foot landing at k also made the step before
+  // The steps the pose ratios were divided by, leg lengths (the option, or the texture step).
+  double arm_shape_step_used_leg = 0.0, foot_pattern_step_used_leg = 0.0;
   // The score each count gets from the body cues (segment_options::body_cue_weight times the
-  // ratios above their dead zone, summed, plus the lead-switch weight).
+  // ratios above their dead zone, summed, plus the lead-switch weight, plus arm_shape_weight and
+  // foot_pattern_weight times the pose ratios above the dead zone).
   std::vector<double> score;
 };
 
-// The boundary cue bits (segmentation.h: cue_level ... cue_footwork) of count k: each kind whose
-// change reaches one step (the lead switch counts as footwork).
+// The boundary cue bits (segmentation.h: cue_level ... cue_foot_pattern) of count k: each kind
+// whose change reaches one step (the lead switch counts as footwork).
 std::uint32_t body_cue_bits(const body_cue_values& c, std::size_t k);
 
 // Fails with error_code::value naming the option when a body cue option is out of range (steps

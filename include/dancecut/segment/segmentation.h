@@ -58,9 +58,12 @@ enum cue : std::uint32_t {
   cue_travel = 1u << 8,    // dancecut: the travel across the floor starts, stops or turns
   cue_isolation = 1u << 9, // dancecut: a hip sway, chest twist or head tilt starts or stops
   cue_footwork = 1u << 10, // dancecut: kicks, syncopation, half counts or the leading foot change
+  cue_arm_shape = 1u << 11,    // dancecut: the arms' trajectory over the counts changes shape
+  cue_foot_pattern = 1u << 12, // dancecut: the feet's pattern over the counts changes
 };
 // Names of the cues set in `cues`, in bit order: "tempo", "symmetry", "landing", "effort",
-// "novelty", "rhythm", "level", "turn", "travel", "isolation", "footwork".
+// "novelty", "rhythm", "level", "turn", "travel", "isolation", "footwork", "arm_shape",
+// "foot_pattern".
 std::vector<std::string_view> cue_names(std::uint32_t cues);
 
 // Every parameter of the segmentation, with its unit (docs/segmentation.md justifies the defaults).
@@ -113,6 +116,25 @@ struct segment_options {
   // Perfume dancers' travel median is 2.1-2.3, isolation 0.64-0.69 (docs/segmentation.md 4).
   double body_texture_factor = 0.0;
   double lead_switch_weight = 0.0;        // the same foot lands twice in a row (a new leading foot); 1 with the body cues
+  // Pose trajectories on the count phase (features/pose_trajectory.h; docs/segmentation.md 4):
+  // the change of the arm shape and of the foot pattern from the counts before a count to the
+  // counts after it, divided by a step (about half the smallest change of figure / of step
+  // pattern on the tuning suites, and 2-4x the same measure inside a unit), scored like the body
+  // cues (dead zone body_dead_zone, cap body_cue_cap) with their own weights.
+  int pose_window_counts = 2;             // counts in one trajectory (one 2-count figure)
+  int pose_samples_per_count = 8;         // samples on the count phase
+  double arm_shape_step_leg = 0.4;        // wrists' RMS trajectory distance, leg lengths
+  double foot_pattern_step_leg = 0.08;    // toe heights' RMS trajectory distance, leg lengths
+  // Score of a change of one step (under the threshold alone: with a neighbouring cue or on an
+  // odd count). 1.25 with pose_texture_factor 2.25: chosen on the Perfume trio's counts 1-59
+  // under the cap of 32 boundaries on counts 1-111 (agreement 0.646; reported on counts 60-119,
+  // 0.561, and the held-out synthetic suites, F1 0.70 -> 0.78 wide noisy); docs/evaluation.md.
+  double arm_shape_weight = 1.25;
+  double foot_pattern_weight = 1.25;
+  // A dance whose arms (or feet) change shape on most counts: the step becomes this times the
+  // dance's median change when that is larger (0: off). The Perfume dancers' arm median is
+  // 0.65-0.68 leg lengths (the synthetic dancer's 0.15-0.63), so their step is about 1.5 leg lengths.
+  double pose_texture_factor = 2.25;
 
   // ok, or error_code::value naming the first field out of its range (segment() checks it too).
   status validate() const;
