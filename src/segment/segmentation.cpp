@@ -208,8 +208,10 @@ std::vector<segment_span> segments_from_boundaries(std::span<const boundary> bou
   return out;
 }
 
-result<segmentation> segment(const feature_set& f, const count_grid& grid, const segment_options& o) {
-  if (auto s = o.validate(); !s) return s.error();
+namespace {
+
+// Fails when the grid cannot carry a segmentation of these features.
+status check_grid(const feature_set& f, const count_grid& grid) {
   if (grid.size() < 2)
     return make_error(error_code::usage,
                       "the count grid has " + std::to_string(grid.size()) +
@@ -220,116 +222,152 @@ result<segmentation> segment(const feature_set& f, const count_grid& grid, const
                                              format_number(grid.frame_time_s()) +
                                              " s) was not built for these features (" + std::to_string(f.num_frames) +
                                              " frames of " + format_number(f.frame_time_s) + " s)");
-  segmentation out;
-  out.which = o.which;
-  out.options = o;
-  const std::vector<std::size_t> phrase = phrase_start_counts(grid);
+  return ok_status();
+}
+
+// The rules' events on counts, shared by every method.
+struct rule_events {
+  std::vector<std::size_t> phrase;          // rule 1: phrase starts
+  std::vector<std::size_t> even;            // rule 3: counts of even-rhythm landings
+  std::vector<std::size_t> landing_counts;  // every landing's count, sorted, unique
+  std::vector<std::size_t> effort;          // Weight Effort minima moved to the nearest count
+};
+
+// Fills out.symmetry_candidates and out.landings and returns the other events.
+rule_events find_rule_events(const feature_set& f, const count_grid& grid, const segment_options& o,
+                             segmentation& out) {
+  rule_events ev;
+  ev.phrase = phrase_start_counts(grid);
   out.symmetry_candidates = snap_frames_to_counts(f.symmetry_switches, grid, o.beta_beats);
   out.landings = rhythm_landings(f.left_foot.landings, f.right_foot.landings, grid, o.beta_beats,
                                  o.landing_merge_beats, o.even_tolerance_beats);
-  const std::vector<std::size_t> even = even_rhythm_counts(out.landings);
-  std::vector<std::size_t> landing_counts;
+  ev.even = even_rhythm_counts(out.landings);
   for (const landing& l : out.landings)
-    if (l.count >= 0) landing_counts.push_back(static_cast<std::size_t>(l.count));
-  std::sort(landing_counts.begin(), landing_counts.end());
-  landing_counts.erase(std::unique(landing_counts.begin(), landing_counts.end()), landing_counts.end());
-  const std::vector<std::size_t> effort = nearest_counts(f.effort_minima, grid);
+    if (l.count >= 0) ev.landing_counts.push_back(static_cast<std::size_t>(l.count));
+  std::sort(ev.landing_counts.begin(), ev.landing_counts.end());
+  ev.landing_counts.erase(std::unique(ev.landing_counts.begin(), ev.landing_counts.end()), ev.landing_counts.end());
+  ev.effort = nearest_counts(f.effort_minima, grid);
+  return ev;
+}
 
-  std::map<std::size_t, std::uint32_t> cues;
-  switch (o.which) {
-    case method::tempo: add(cues, phrase, cue_tempo); break;
+// Adds `counts` to the removed list when they are even-rhythm counts (rule 3's removals).
+void note_even_removals(std::span<const std::size_t> counts, const rule_events& ev, segmentation& out) {
+  for (std::size_t k : counts)
+    if (std::binary_search(ev.even.begin(), ev.even.end(), k)) out.removed_counts.push_back(k);
+}
+
+// The fixed-rule methods (every method but dancecut): their cues per count.
+void apply_fixed_rules(method which, const rule_events& ev, segmentation& out,
+                       std::map<std::size_t, std::uint32_t>& cues) {
+  switch (which) {
+    case method::tempo: add(cues, ev.phrase, cue_tempo); break;
     case method::symmetry:
-      add(cues, phrase, cue_tempo);
+      add(cues, ev.phrase, cue_tempo);
       add(cues, out.symmetry_candidates, cue_symmetry);
       break;
     case method::landing:
-      add(cues, phrase, cue_tempo);
-      add(cues, landing_counts, cue_landing);
+      add(cues, ev.phrase, cue_tempo);
+      add(cues, ev.landing_counts, cue_landing);
       break;
-    case method::okada2015: {
-      add(cues, phrase, cue_tempo);
-      const auto kept = remove_counts(out.symmetry_candidates, even);
-      for (std::size_t k : out.symmetry_candidates)
-        if (std::binary_search(even.begin(), even.end(), k)) out.removed_counts.push_back(k);
-      add(cues, kept, cue_symmetry);
+    case method::okada2015:
+      add(cues, ev.phrase, cue_tempo);
+      note_even_removals(out.symmetry_candidates, ev, out);
+      add(cues, remove_counts(out.symmetry_candidates, ev.even), cue_symmetry);
       break;
-    }
-    case method::shiratori: add(cues, effort, cue_effort); break;
-    case method::shiratori_landing: {
-      const auto kept = remove_counts(effort, even);
-      for (std::size_t k : effort)
-        if (std::binary_search(even.begin(), even.end(), k)) out.removed_counts.push_back(k);
-      add(cues, kept, cue_effort);
+    case method::shiratori: add(cues, ev.effort, cue_effort); break;
+    case method::shiratori_landing:
+      note_even_removals(ev.effort, ev, out);
+      add(cues, remove_counts(ev.effort, ev.even), cue_effort);
       break;
-    }
-    case method::dancecut: {
-      const std::size_t K = grid.size();
-      const auto desc = count_descriptors(f, grid);
-      // Robust z-scores of the arm and the foot novelty over the counts.
-      const std::vector<double> arm_z = robust_z(novelty_per_count(desc, K, o.novelty_window_counts, false));
-      const std::vector<double> foot_z = robust_z(novelty_per_count(desc, K, o.novelty_window_counts, true));
-      std::vector<std::uint8_t> is_sym(K, 0), is_even(K, 0), is_rhythm(K, 0), is_effort(K, 0);
-      for (std::size_t k : out.symmetry_candidates) is_sym[k] = 1;
-      for (std::size_t k : even) is_even[k] = 1;
-      for (std::size_t k : effort) is_effort[k] = 1;
-      for (std::size_t i = 1; i + 1 < out.landings.size(); ++i)
-        if (out.landings[i].count >= 0 && !out.landings[i].even)
-          is_rhythm[static_cast<std::size_t>(out.landings[i].count)] = 1;
-      out.body = compute_body_cues(f, grid, o);
-      out.count_scores.assign(K, 0.0);
-      out.count_cues.assign(K, 0);
-      std::vector<std::uint32_t>& count_cues = out.count_cues;
-      for (std::size_t k = 0; k < K; ++k) {
-        const double za = o.novelty_weight * std::max(0.0, arm_z[k]);
-        const double zf = o.foot_novelty_weight * std::max(0.0, foot_z[k]);
-        double s = za + zf;
-        std::uint32_t c = 0;
-        if (za >= 0.5 * o.score_threshold) c |= cue_novelty;
-        if (zf >= 0.5 * o.score_threshold) c |= cue_rhythm;
-        if (is_sym[k] && !is_even[k]) s += o.symmetry_weight, c |= cue_symmetry;
-        if (is_rhythm[k]) s += o.rhythm_weight, c |= cue_rhythm;
-        if (is_effort[k]) s += o.effort_weight, c |= cue_effort;
-        if (is_even[k]) s -= o.even_penalty;
-        if (grid.count_in_phrase(k) % 2 == 1) s -= o.odd_count_penalty;
-        s += out.body.score[k];
-        c |= body_cue_bits(out.body, k);
-        out.count_scores[k] = s;
-        count_cues[k] = c;
-      }
-      // Rule 1 first, then candidates by decreasing score, each kept only when no kept boundary
-      // lies closer than min_gap_counts.
-      std::vector<std::uint8_t> taken(K, 0);
-      const auto gap = static_cast<std::size_t>(o.min_gap_counts);
-      auto free_at = [&](std::size_t k) {
-        for (std::size_t j = (k >= gap - 1 ? k - (gap - 1) : 0); j <= std::min(K - 1, k + gap - 1); ++j)
-          if (taken[j] && j != k) return false;
-        return true;
-      };
-      for (std::size_t k : phrase) {
-        taken[k] = 1;
-        cues[k] |= cue_tempo | count_cues[k];
-      }
-      std::vector<std::size_t> order;
-      for (std::size_t k = 0; k < K; ++k)
-        if (!taken[k] && out.count_scores[k] >= o.score_threshold) order.push_back(k);
-      std::stable_sort(order.begin(), order.end(),
-                       [&](std::size_t a, std::size_t b) { return out.count_scores[a] > out.count_scores[b]; });
-      for (std::size_t k : order) {
-        if (!free_at(k)) {
-          if (is_sym[k]) out.removed_counts.push_back(k);
-          continue;
-        }
-        taken[k] = 1;
-        cues[k] |= count_cues[k] ? count_cues[k] : cue_novelty;
-      }
-      for (std::size_t k : out.symmetry_candidates)
-        if (is_even[k]) out.removed_counts.push_back(k);
-      std::sort(out.removed_counts.begin(), out.removed_counts.end());
-      out.removed_counts.erase(std::unique(out.removed_counts.begin(), out.removed_counts.end()),
-                               out.removed_counts.end());
-      break;
-    }
+    case method::dancecut: break;
   }
+}
+
+// Per-count flags of the rule events, for the dancecut score.
+struct count_flags {
+  std::vector<std::uint8_t> sym, even, rhythm, effort;
+};
+
+count_flags flag_counts(std::size_t K, const rule_events& ev, const segmentation& out) {
+  count_flags fl{std::vector<std::uint8_t>(K, 0), std::vector<std::uint8_t>(K, 0), std::vector<std::uint8_t>(K, 0),
+                 std::vector<std::uint8_t>(K, 0)};
+  for (std::size_t k : out.symmetry_candidates) fl.sym[k] = 1;
+  for (std::size_t k : ev.even) fl.even[k] = 1;
+  for (std::size_t k : ev.effort) fl.effort[k] = 1;
+  for (std::size_t i = 1; i + 1 < out.landings.size(); ++i)
+    if (out.landings[i].count >= 0 && !out.landings[i].even)
+      fl.rhythm[static_cast<std::size_t>(out.landings[i].count)] = 1;
+  return fl;
+}
+
+// dancecut: the score and the cues seen at every count (out.count_scores, out.count_cues, out.body).
+void score_counts(const feature_set& f, const count_grid& grid, const segment_options& o, const count_flags& fl,
+                  segmentation& out) {
+  const std::size_t K = grid.size();
+  const auto desc = count_descriptors(f, grid);
+  // Robust z-scores of the arm and the foot novelty over the counts.
+  const std::vector<double> arm_z = robust_z(novelty_per_count(desc, K, o.novelty_window_counts, false));
+  const std::vector<double> foot_z = robust_z(novelty_per_count(desc, K, o.novelty_window_counts, true));
+  out.body = compute_body_cues(f, grid, o);
+  out.count_scores.assign(K, 0.0);
+  out.count_cues.assign(K, 0);
+  for (std::size_t k = 0; k < K; ++k) {
+    const double za = o.novelty_weight * std::max(0.0, arm_z[k]);
+    const double zf = o.foot_novelty_weight * std::max(0.0, foot_z[k]);
+    double s = za + zf;
+    std::uint32_t c = 0;
+    if (za >= 0.5 * o.score_threshold) c |= cue_novelty;
+    if (zf >= 0.5 * o.score_threshold) c |= cue_rhythm;
+    if (fl.sym[k] && !fl.even[k]) s += o.symmetry_weight, c |= cue_symmetry;
+    if (fl.rhythm[k]) s += o.rhythm_weight, c |= cue_rhythm;
+    if (fl.effort[k]) s += o.effort_weight, c |= cue_effort;
+    if (fl.even[k]) s -= o.even_penalty;
+    if (grid.count_in_phrase(k) % 2 == 1) s -= o.odd_count_penalty;
+    s += out.body.score[k];
+    c |= body_cue_bits(out.body, k);
+    out.count_scores[k] = s;
+    out.count_cues[k] = c;
+  }
+}
+
+// dancecut: rule 1 first, then candidates by decreasing score, each kept only when no kept
+// boundary lies closer than min_gap_counts.
+void pick_boundaries(const segment_options& o, const rule_events& ev, const count_flags& fl, segmentation& out,
+                     std::map<std::size_t, std::uint32_t>& cues) {
+  const std::size_t K = out.count_scores.size();
+  std::vector<std::uint8_t> taken(K, 0);
+  const auto gap = static_cast<std::size_t>(o.min_gap_counts);
+  auto free_at = [&](std::size_t k) {
+    for (std::size_t j = (k >= gap - 1 ? k - (gap - 1) : 0); j <= std::min(K - 1, k + gap - 1); ++j)
+      if (taken[j] && j != k) return false;
+    return true;
+  };
+  for (std::size_t k : ev.phrase) {
+    taken[k] = 1;
+    cues[k] |= cue_tempo | out.count_cues[k];
+  }
+  std::vector<std::size_t> order;
+  for (std::size_t k = 0; k < K; ++k)
+    if (!taken[k] && out.count_scores[k] >= o.score_threshold) order.push_back(k);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return out.count_scores[a] > out.count_scores[b]; });
+  for (std::size_t k : order) {
+    if (!free_at(k)) {
+      if (fl.sym[k]) out.removed_counts.push_back(k);
+      continue;
+    }
+    taken[k] = 1;
+    cues[k] |= out.count_cues[k] ? out.count_cues[k] : cue_novelty;
+  }
+  for (std::size_t k : out.symmetry_candidates)
+    if (fl.even[k]) out.removed_counts.push_back(k);
+  std::sort(out.removed_counts.begin(), out.removed_counts.end());
+  out.removed_counts.erase(std::unique(out.removed_counts.begin(), out.removed_counts.end()), out.removed_counts.end());
+}
+
+// The boundaries (sorted by count) and the segments between them.
+void emit_boundaries(const std::map<std::size_t, std::uint32_t>& cues, const count_grid& grid,
+                     const segment_options& o, segmentation& out) {
   for (const auto& [k, c] : cues) {
     boundary b;
     b.count = k;
@@ -342,6 +380,26 @@ result<segmentation> segment(const feature_set& f, const count_grid& grid, const
     out.boundaries.push_back(b);
   }
   out.segments = segments_from_boundaries(out.boundaries, grid);
+}
+
+}  // namespace
+
+result<segmentation> segment(const feature_set& f, const count_grid& grid, const segment_options& o) {
+  if (auto s = o.validate(); !s) return s.error();
+  if (auto s = check_grid(f, grid); !s) return s.error();
+  segmentation out;
+  out.which = o.which;
+  out.options = o;
+  const rule_events ev = find_rule_events(f, grid, o, out);
+  std::map<std::size_t, std::uint32_t> cues;
+  if (o.which == method::dancecut) {
+    const count_flags fl = flag_counts(grid.size(), ev, out);
+    score_counts(f, grid, o, fl, out);
+    pick_boundaries(o, ev, fl, out, cues);
+  } else {
+    apply_fixed_rules(o.which, ev, out, cues);
+  }
+  emit_boundaries(cues, grid, o, out);
   return out;
 }
 
