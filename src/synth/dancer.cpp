@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <sstream>
 
 #include <Eigen/Geometry>
@@ -380,15 +381,8 @@ std::string label(std::int64_t count) {
   return std::to_string(count / 8 + 1) + "." + std::to_string(count % 8 + 1);
 }
 
-}  // namespace
-
-result<synth_dance> synthesize_dance(const synth_options& o) {
-  result<choreography> plan = plan_choreography(o.choreography);
-  if (!plan) return std::move(plan).take_error();
-  return render_dance(o, std::move(*plan));
-}
-
-result<synth_dance> render_dance(const synth_options& o, choreography plan) {
+// Fails when an option or the plan is out of range.
+status check_render_inputs(const synth_options& o, const choreography& plan) {
   auto bad = [](std::string what, double v, std::string expected) {
     return make_error(error_code::value, what + " is " + fmt(v, 4) + "; expected " + expected);
   };
@@ -412,7 +406,197 @@ result<synth_dance> render_dance(const synth_options& o, choreography plan) {
   if (plan.units.empty() || next != plan.num_counts)
     return make_error(error_code::value, "the plan's units cover " + std::to_string(next) + " counts; expected " +
                                              std::to_string(plan.num_counts));
+  return ok_status();
+}
 
+// The dancer's clock: dancer count x happens at music time start + x * beat + lag + wobble(x).
+class dancer_clock {
+ public:
+  explicit dancer_clock(const synth_options& o) : o_(o), beat_s_(60.0 / o.bpm) {
+    synth_rng rng(o.choreography.seed * 0x2545F4914F6CDD1Dull + 17);
+    phase1_ = 2.0 * k_pi * rng.uniform();
+    phase2_ = 2.0 * k_pi * rng.uniform();
+  }
+  double wobble_s(double x) const {
+    return o_.wobble_beats * beat_s_ *
+           (0.6 * std::sin(2.0 * k_pi * x / 13.0 + phase1_) + 0.4 * std::sin(2.0 * k_pi * x / 5.3 + phase2_));
+  }
+  double time_s(double x) const { return o_.start_s + x * beat_s_ + o_.behind_beat_s + wobble_s(x); }
+  double count_at(double t) const {
+    // Fixed point of x = (t - start - lag - wobble(x)) / beat: a contraction, |wobble'| <= 0.19 beat.
+    double x = (t - o_.start_s - o_.behind_beat_s) / beat_s_;
+    for (int i = 0; i < 30; ++i) x = (t - o_.start_s - o_.behind_beat_s - wobble_s(x)) / beat_s_;
+    return x;
+  }
+
+ private:
+  const synth_options& o_;
+  double beat_s_;
+  double phase1_ = 0.0, phase2_ = 0.0;
+};
+
+// The skeleton's joints and the constants the pose needs (bone lengths, rest directions, where
+// the feet stand at home, the T-pose root height).
+struct rig {
+  skeleton_ids id{};
+  std::array<int, 2> shoulder{}, elbow{}, wrist{}, hip{}, knee{}, ankle{};
+  std::array<Vector3d, 2> hip_off, home;
+  std::array<double, 2> thigh_len{}, shin_len{};
+  std::array<Vector3d, 2> rest_thigh, rest_shin, rest_upper, rest_fore;
+  double tpose_root_y = 0.0;
+};
+
+rig make_rig(const skeleton& s) {
+  rig r;
+  r.id = skeleton_ids{s.find("Hips"),      s.find("LeftShoulder"), s.find("LeftElbow"),  s.find("LeftWrist"),
+                      s.find("RightShoulder"), s.find("RightElbow"), s.find("RightWrist"), s.find("LeftHip"),
+                      s.find("LeftKnee"),  s.find("LeftAnkle"),   s.find("RightHip"),   s.find("RightKnee"),
+                      s.find("RightAnkle"), s.find("Chest"), s.find("Chest2"), s.find("Chest3"),
+                      s.find("Neck"),      s.find("Head")};
+  const skeleton_ids& id = r.id;
+  r.shoulder = {id.l_shoulder, id.r_shoulder};
+  r.elbow = {id.l_elbow, id.r_elbow};
+  r.wrist = {id.l_wrist, id.r_wrist};
+  r.hip = {id.l_hip, id.r_hip};
+  r.knee = {id.l_knee, id.r_knee};
+  r.ankle = {id.l_ankle, id.r_ankle};
+  const int l_toe = s.find("LeftToe");
+  const Vector3d toe_off = offset_of(s, l_toe), toe_end_off = offset_of(s, l_toe + 1);
+  const double ankle_floor_y = -(toe_off.y() + toe_end_off.y());  // flat foot: toe tip on y = 0
+  for (std::size_t i = 0; i < 2; ++i) {
+    r.hip_off[i] = offset_of(s, r.hip[i]);
+    const Vector3d k_off = offset_of(s, r.knee[i]), a_off = offset_of(s, r.ankle[i]);
+    r.thigh_len[i] = k_off.norm();
+    r.shin_len[i] = a_off.norm();
+    r.rest_thigh[i] = k_off.normalized();
+    r.rest_shin[i] = a_off.normalized();
+    r.rest_upper[i] = offset_of(s, r.elbow[i]).normalized();
+    r.rest_fore[i] = offset_of(s, r.wrist[i]).normalized();
+    r.home[i] = Vector3d(r.hip_off[i].x(), ankle_floor_y, r.hip_off[i].z() + k_off.z() + a_off.z());
+  }
+  r.tpose_root_y =
+      ankle_floor_y - (r.hip_off[0].y() + offset_of(s, r.knee[0]).y() + offset_of(s, r.ankle[0]).y());
+  return r;
+}
+
+// The arms at dancer count u: the unit's pattern, cross-faded over +-k_blend_counts around every
+// boundary j (the start of unit j; j = units.size() is the end), from unit j-1 (neutral before
+// the first) to unit j (neutral after the last).
+arms_state arms_at(const std::vector<synth_unit>& units, double u, double nc) {
+  auto unit_arms = [&](int i) {
+    if (i < 0 || i >= static_cast<int>(units.size())) return neutral_arms();
+    const synth_unit& un = units[static_cast<std::size_t>(i)];
+    return pattern_arms(un.arms, un.lead_side, u - un.first_count);
+  };
+  int ui = -1;
+  for (std::size_t i = 0; i < units.size(); ++i) {
+    if (u >= units[i].first_count) ui = static_cast<int>(i);
+  }
+  if (u >= nc) ui = static_cast<int>(units.size());
+  arms_state arms = unit_arms(ui);
+  for (std::size_t j = 0; j <= units.size(); ++j) {
+    const double b = j < units.size() ? units[j].first_count : nc;
+    if (std::fabs(u - b) < k_blend_counts) {
+      const double w = smoothstep((u - b + k_blend_counts) / (2.0 * k_blend_counts));
+      arms = blend(unit_arms(static_cast<int>(j) - 1), unit_arms(static_cast<int>(j)), w);
+      break;
+    }
+  }
+  return arms;
+}
+
+// Where the root (hips) and the two ankles are at dancer count u, in the body's own frame.
+struct body_frame {
+  double heading = 0.0;
+  Quaterniond turn = Quaterniond::Identity();
+  Vector3d travel = Vector3d::Zero(), root = Vector3d::Zero();
+  std::array<Vector3d, 2> foot = {Vector3d::Zero(), Vector3d::Zero()};
+};
+
+body_frame body_at(const body_path& path, const std::vector<foot_event>& events, double u, double env) {
+  body_frame b;
+  b.heading = path.heading_rad(u);
+  b.turn = Quaterniond(Eigen::AngleAxisd(b.heading, Vector3d::UnitY()));
+  b.travel = path.travel_cm(u);
+  const double sway = k_sway_cm + k_hip_sway_cm * path.iso_amount(u, isolation::hip_sway);
+  b.root = Vector3d(sway * std::sin(k_pi * u) * env, k_stand_root_y_cm, 0.0);
+  b.root.y() -= k_groove_cm * (0.5 + 0.5 * std::cos(2.0 * k_pi * u)) * env;
+  b.root.y() -= k_crouch_cm * path.level(u) * env;
+  for (std::size_t i = 0; i < 2; ++i) b.foot[i] = path.foot_cm(static_cast<int>(i), u, b.turn);
+  for (const foot_event& e : events) {
+    if (e.foot != 2) continue;
+    if (u > e.lift_u && u < e.land_u) {
+      b.root.y() += e.height_cm * sin2((u - e.lift_u) / (e.land_u - e.lift_u));
+    } else if (u >= e.land_u && u < e.land_u + 0.6) {
+      b.root.y() -= k_jump_dip_cm * std::sin(k_pi * (u - e.land_u) / 0.6);
+    }
+  }
+  for (std::size_t i = 0; i < 2; ++i) b.foot[i] = b.turn.conjugate() * (b.foot[i] - b.travel);
+  return b;
+}
+
+// Writes one frame's channels: the root, the isolations, the arms and the legs (two-bone IK).
+void pose_frame(const skeleton& s, const rig& r, const body_path& path, const arms_state& arms, const body_frame& b,
+                double u, double env, std::span<double> row) {
+  // Root channels: position (the travel plus the turned sway), heading.
+  const Vector3d root_world = b.travel + b.turn * b.root;
+  row[0] = root_world.x();
+  row[1] = root_world.y();
+  row[2] = root_world.z();
+  row[3] = deg(b.heading);
+  auto set_rot = [&](int point, const Quaterniond& q) {
+    const auto e = euler_yxz_deg(q);
+    const std::size_t c = s.channel_begin[static_cast<std::size_t>(point)];
+    row[c] = e[0];
+    row[c + 1] = e[1];
+    row[c + 2] = e[2];
+  };
+  // Isolations: the chest twists about the spine (spread over three joints), the head tilts.
+  const double twist = rad(k_chest_twist_deg) * path.iso_amount(u, isolation::chest_twist) * std::sin(k_pi * u) * env;
+  const double tilt = rad(k_head_tilt_deg) * path.iso_amount(u, isolation::head_tilt) * std::sin(k_pi * u) * env;
+  if (twist != 0.0)
+    for (int p : {r.id.chest, r.id.chest2, r.id.chest3})
+      set_rot(p, Quaterniond(Eigen::AngleAxisd(twist / 3.0, Vector3d::UnitY())));
+  if (tilt != 0.0) set_rot(r.id.neck, Quaterniond(Eigen::AngleAxisd(tilt, Vector3d::UnitZ())));
+  for (std::size_t i = 0; i < 2; ++i) {
+    // Arm: shoulder turns the upper arm, elbow the forearm (parents have no rotation).
+    const Quaterniond q_sh = Quaterniond::FromTwoVectors(r.rest_upper[i], arms.arm[i].upper);
+    const Vector3d fore_local = q_sh.conjugate() * forearm_dir(arms.arm[i]);
+    const Quaterniond q_el = Quaterniond::FromTwoVectors(r.rest_fore[i], fore_local);
+    set_rot(r.shoulder[i], q_sh);
+    set_rot(r.elbow[i], q_el);
+    // Leg: two-bone IK in the plane of hip->ankle and the forward axis (knees bend forward).
+    const Vector3d h = b.root + r.hip_off[i];
+    Vector3d to_ankle = b.foot[i] - h;
+    const double l1 = r.thigh_len[i], l2 = r.shin_len[i];
+    const double dist = std::clamp(to_ankle.norm(), std::fabs(l1 - l2) + 1e-3, (l1 + l2) * 0.99999);
+    const Vector3d dir = to_ankle.normalized();
+    Vector3d fwd = Vector3d(0, 0, 1) - dir.z() * dir;
+    fwd.normalize();
+    const double cos_a = std::clamp((l1 * l1 + dist * dist - l2 * l2) / (2.0 * l1 * dist), -1.0, 1.0);
+    const double sin_a = std::sqrt(1.0 - cos_a * cos_a);
+    const Vector3d thigh = cos_a * dir + sin_a * fwd;
+    const Vector3d knee_pos = h + l1 * thigh;
+    const Vector3d shin = (h + dist * dir - knee_pos).normalized();
+    const Quaterniond q_hip = Quaterniond::FromTwoVectors(r.rest_thigh[i], thigh);
+    const Quaterniond q_knee = Quaterniond::FromTwoVectors(r.rest_shin[i], q_hip.conjugate() * shin);
+    set_rot(r.hip[i], q_hip);
+    set_rot(r.knee[i], q_knee);
+    set_rot(r.ankle[i], (q_hip * q_knee).conjugate());  // the foot stays flat
+  }
+}
+
+}  // namespace
+
+result<synth_dance> synthesize_dance(const synth_options& o) {
+  result<choreography> plan = plan_choreography(o.choreography);
+  if (!plan) return std::move(plan).take_error();
+  return render_dance(o, std::move(*plan));
+}
+
+result<synth_dance> render_dance(const synth_options& o, choreography plan) {
+  if (auto st = check_render_inputs(o, plan); !st) return st.error();
+  const double beat_s = 60.0 / o.bpm;
   synth_dance d;
   d.plan = std::move(plan);
   const int n_counts = d.plan.num_counts;
@@ -420,56 +604,16 @@ result<synth_dance> render_dance(const synth_options& o, choreography plan) {
   d.boundary_counts = d.plan.boundary_counts();
   for (std::int64_t b : d.boundary_counts) d.boundary_times_s.push_back(d.count_times_s[static_cast<std::size_t>(b)]);
 
-  // ---- the dancer's clock: dancer count x happens at music time start + x*beat + lag + wobble(x)
-  synth_rng rng(o.choreography.seed * 0x2545F4914F6CDD1Dull + 17);
-  const double wob_phase1 = 2.0 * k_pi * rng.uniform(), wob_phase2 = 2.0 * k_pi * rng.uniform();
-  auto wobble_s = [&](double x) {
-    return o.wobble_beats * beat_s *
-           (0.6 * std::sin(2.0 * k_pi * x / 13.0 + wob_phase1) + 0.4 * std::sin(2.0 * k_pi * x / 5.3 + wob_phase2));
-  };
-  auto dancer_time_s = [&](double x) { return o.start_s + x * beat_s + o.behind_beat_s + wobble_s(x); };
-  auto dancer_count = [&](double t) {
-    // Fixed point of x = (t - start - lag - wobble(x)) / beat: a contraction, |wobble'| <= 0.19 beat.
-    double x = (t - o.start_s - o.behind_beat_s) / beat_s;
-    for (int i = 0; i < 30; ++i) x = (t - o.start_s - o.behind_beat_s - wobble_s(x)) / beat_s;
-    return x;
-  };
-
-  // ---- skeleton and its constants
+  const dancer_clock clock(o);
   motion& m = d.dance;
   m.skeleton = perfume_like_skeleton();
   const skeleton& s = m.skeleton;
-  const skeleton_ids id{s.find("Hips"),      s.find("LeftShoulder"), s.find("LeftElbow"),  s.find("LeftWrist"),
-                        s.find("RightShoulder"), s.find("RightElbow"), s.find("RightWrist"), s.find("LeftHip"),
-                        s.find("LeftKnee"),  s.find("LeftAnkle"),   s.find("RightHip"),   s.find("RightKnee"),
-                        s.find("RightAnkle"), s.find("Chest"), s.find("Chest2"), s.find("Chest3"),
-                        s.find("Neck"),      s.find("Head")};
-  const std::array<int, 2> shoulder = {id.l_shoulder, id.r_shoulder}, elbow = {id.l_elbow, id.r_elbow},
-                           wrist = {id.l_wrist, id.r_wrist}, hip = {id.l_hip, id.r_hip},
-                           knee = {id.l_knee, id.r_knee}, ankle = {id.l_ankle, id.r_ankle};
-  const int l_toe = s.find("LeftToe");
-  const Vector3d toe_off = offset_of(s, l_toe), toe_end_off = offset_of(s, l_toe + 1);
-  const double ankle_floor_y = -(toe_off.y() + toe_end_off.y());  // flat foot: toe tip on y = 0
-  std::array<Vector3d, 2> hip_off, home;
-  std::array<double, 2> thigh_len, shin_len;
-  std::array<Vector3d, 2> rest_thigh, rest_shin, rest_upper, rest_fore;
-  for (std::size_t i = 0; i < 2; ++i) {
-    hip_off[i] = offset_of(s, hip[i]);
-    const Vector3d k_off = offset_of(s, knee[i]), a_off = offset_of(s, ankle[i]);
-    thigh_len[i] = k_off.norm();
-    shin_len[i] = a_off.norm();
-    rest_thigh[i] = k_off.normalized();
-    rest_shin[i] = a_off.normalized();
-    rest_upper[i] = offset_of(s, elbow[i]).normalized();
-    rest_fore[i] = offset_of(s, wrist[i]).normalized();
-    home[i] = Vector3d(hip_off[i].x(), ankle_floor_y, hip_off[i].z() + k_off.z() + a_off.z());
-  }
-  const double tpose_root_y = ankle_floor_y - (hip_off[0].y() + offset_of(s, knee[0]).y() + offset_of(s, ankle[0]).y());
+  const rig r = make_rig(s);
 
   const std::vector<foot_event> events = plan_feet(d.plan);
   for (const foot_event& e : events) {
     for (int f = 0; f < 2; ++f) {
-      if (e.foot == f || e.foot == 2) d.landing_times_s[f].push_back(dancer_time_s(e.land_u));
+      if (e.foot == f || e.foot == 2) d.landing_times_s[f].push_back(clock.time_s(e.land_u));
     }
   }
 
@@ -488,109 +632,19 @@ result<synth_dance> render_dance(const synth_options& o, choreography plan) {
   m.source = "synth:seed=" + std::to_string(o.choreography.seed);
 
   const std::vector<synth_unit>& units = d.plan.units;
-  const body_path path(units, events, home, static_cast<double>(n_counts));
-  auto unit_arms = [&](int i, double u) {
-    if (i < 0 || i >= static_cast<int>(units.size())) return neutral_arms();
-    const synth_unit& un = units[static_cast<std::size_t>(i)];
-    return pattern_arms(un.arms, un.lead_side, u - un.first_count);
-  };
+  const body_path path(units, events, r.home, static_cast<double>(n_counts));
   const double nc = static_cast<double>(n_counts);
-
   for (std::size_t f = 0; f < m.num_frames; ++f) {
     std::span<double> row = m.frame(f);
     const double t = time_at(static_cast<std::int64_t>(f), m.frame_time_s);
     if (f == 0 && o.t_pose) {
-      row[1] = tpose_root_y;  // all rotations zero: the T-pose
+      row[1] = r.tpose_root_y;  // all rotations zero: the T-pose
       continue;
     }
-    const double u = dancer_count(t);
+    const double u = clock.count_at(t);
     // Dance envelope: 0 in the still lead-in and after the end, 1 while dancing.
     const double env = smoothstep((u + 0.5) / 0.5) * (1.0 - smoothstep((u - nc) / 0.5));
-
-    // Arms: the unit's pattern, cross-faded over +-k_blend_counts around every boundary j (the
-    // start of unit j; j = units.size() is the end), from unit j-1 (neutral before the first) to
-    // unit j (neutral after the last).
-    int ui = -1;
-    for (std::size_t i = 0; i < units.size(); ++i) {
-      if (u >= units[i].first_count) ui = static_cast<int>(i);
-    }
-    if (u >= nc) ui = static_cast<int>(units.size());
-    arms_state arms = unit_arms(ui, u);
-    for (std::size_t j = 0; j <= units.size(); ++j) {
-      const double b = j < units.size() ? units[j].first_count : nc;
-      if (std::fabs(u - b) < k_blend_counts) {
-        const double w = smoothstep((u - b + k_blend_counts) / (2.0 * k_blend_counts));
-        arms = blend(unit_arms(static_cast<int>(j) - 1, u), unit_arms(static_cast<int>(j), u), w);
-        break;
-      }
-    }
-
-    // Feet and root, in the body's own frame (translated by the travel, turned by the heading).
-    const double heading = path.heading_rad(u);
-    const Quaterniond turn(Eigen::AngleAxisd(heading, Vector3d::UnitY()));
-    const Vector3d travel = path.travel_cm(u);
-    const double sway = k_sway_cm + k_hip_sway_cm * path.iso_amount(u, isolation::hip_sway);
-    Vector3d root(sway * std::sin(k_pi * u) * env, k_stand_root_y_cm, 0.0);
-    root.y() -= k_groove_cm * (0.5 + 0.5 * std::cos(2.0 * k_pi * u)) * env;
-    root.y() -= k_crouch_cm * path.level(u) * env;
-    std::array<Vector3d, 2> foot;
-    for (std::size_t i = 0; i < 2; ++i) foot[i] = path.foot_cm(static_cast<int>(i), u, turn);
-    for (const foot_event& e : events) {
-      if (e.foot != 2) continue;
-      if (u > e.lift_u && u < e.land_u) {
-        root.y() += e.height_cm * sin2((u - e.lift_u) / (e.land_u - e.lift_u));
-      } else if (u >= e.land_u && u < e.land_u + 0.6) {
-        root.y() -= k_jump_dip_cm * std::sin(k_pi * (u - e.land_u) / 0.6);
-      }
-    }
-    for (std::size_t i = 0; i < 2; ++i) foot[i] = turn.conjugate() * (foot[i] - travel);
-
-    // Root channels: position (the travel plus the turned sway), heading.
-    const Vector3d root_world = travel + turn * root;
-    row[0] = root_world.x();
-    row[1] = root_world.y();
-    row[2] = root_world.z();
-    row[3] = deg(heading);
-    auto set_rot = [&](int point, const Quaterniond& q) {
-      const auto e = euler_yxz_deg(q);
-      const std::size_t c = s.channel_begin[static_cast<std::size_t>(point)];
-      row[c] = e[0];
-      row[c + 1] = e[1];
-      row[c + 2] = e[2];
-    };
-    // Isolations: the chest twists about the spine (spread over three joints), the head tilts.
-    const double twist = rad(k_chest_twist_deg) * path.iso_amount(u, isolation::chest_twist) * std::sin(k_pi * u) * env;
-    const double tilt = rad(k_head_tilt_deg) * path.iso_amount(u, isolation::head_tilt) * std::sin(k_pi * u) * env;
-    if (twist != 0.0)
-      for (int p : {id.chest, id.chest2, id.chest3}) set_rot(p, Quaterniond(Eigen::AngleAxisd(twist / 3.0, Vector3d::UnitY())));
-    if (tilt != 0.0)
-      set_rot(id.neck, Quaterniond(Eigen::AngleAxisd(tilt, Vector3d::UnitZ())));
-    for (std::size_t i = 0; i < 2; ++i) {
-      // Arm: shoulder turns the upper arm, elbow the forearm (parents have no rotation).
-      const Quaterniond q_sh = Quaterniond::FromTwoVectors(rest_upper[i], arms.arm[i].upper);
-      const Vector3d fore_local = q_sh.conjugate() * forearm_dir(arms.arm[i]);
-      const Quaterniond q_el = Quaterniond::FromTwoVectors(rest_fore[i], fore_local);
-      set_rot(shoulder[i], q_sh);
-      set_rot(elbow[i], q_el);
-      // Leg: two-bone IK in the plane of hip->ankle and the forward axis (knees bend forward).
-      const Vector3d h = root + hip_off[i];
-      Vector3d to_ankle = foot[i] - h;
-      const double l1 = thigh_len[i], l2 = shin_len[i];
-      const double dist = std::clamp(to_ankle.norm(), std::fabs(l1 - l2) + 1e-3, (l1 + l2) * 0.99999);
-      const Vector3d dir = to_ankle.normalized();
-      Vector3d fwd = Vector3d(0, 0, 1) - dir.z() * dir;
-      fwd.normalize();
-      const double cos_a = std::clamp((l1 * l1 + dist * dist - l2 * l2) / (2.0 * l1 * dist), -1.0, 1.0);
-      const double sin_a = std::sqrt(1.0 - cos_a * cos_a);
-      const Vector3d thigh = cos_a * dir + sin_a * fwd;
-      const Vector3d knee_pos = h + l1 * thigh;
-      const Vector3d shin = (h + dist * dir - knee_pos).normalized();
-      const Quaterniond q_hip = Quaterniond::FromTwoVectors(rest_thigh[i], thigh);
-      const Quaterniond q_knee = Quaterniond::FromTwoVectors(rest_shin[i], q_hip.conjugate() * shin);
-      set_rot(hip[i], q_hip);
-      set_rot(knee[i], q_knee);
-      set_rot(ankle[i], (q_hip * q_knee).conjugate());  // the foot stays flat
-    }
+    pose_frame(s, r, path, arms_at(units, u, nc), body_at(path, events, u, env), u, env, row);
     if (o.jitter_deg > 0.0) {
       for (std::size_t c = 0; c < n_ch; ++c) {
         if (is_rotation(s.channels[c])) row[c] += jitter[c].at(t);
