@@ -279,6 +279,21 @@ synth_unit changed_unit(synth_rng& rng, const family_moves& mv, const synth_unit
   return u;
 }
 
+// Appends u as the next unit (from `count`, `length` counts), with what changed from the unit
+// before it, and moves `count` on.
+void append_unit(choreography& c, synth_unit u, int length, int& count) {
+  u.first_count = count;
+  u.num_counts = length;
+  if (!c.units.empty()) {
+    const synth_unit& prev = c.units.back();
+    u.symmetry_switch = is_symmetric(prev.arms) != is_symmetric(u.arms);
+    u.rhythm_change = landing_period_counts(prev.feet) != landing_period_counts(u.feet);
+    u.changes = unit_changes(prev, u);
+  }
+  c.units.push_back(u);
+  count += length;
+}
+
 }  // namespace
 
 result<choreography> plan_choreography(const choreography_options& o) {
@@ -299,16 +314,8 @@ result<choreography> plan_choreography(const choreography_options& o) {
       const partition& part = pick_partition(rng);
       for (std::size_t i = 0; i < part.lengths.size(); ++i) {
         const synth_unit* prev = c.units.empty() ? nullptr : &c.units.back();
-        synth_unit u = (prev == nullptr || i == 0) ? fresh_unit(rng, mv, prev) : changed_unit(rng, mv, *prev);
-        u.first_count = count;
-        u.num_counts = part.lengths[i];
-        if (prev != nullptr) {
-          u.symmetry_switch = is_symmetric(prev->arms) != is_symmetric(u.arms);
-          u.rhythm_change = landing_period_counts(prev->feet) != landing_period_counts(u.feet);
-          u.changes = unit_changes(*prev, u);
-        }
-        c.units.push_back(u);
-        count += u.num_counts;
+        append_unit(c, (prev == nullptr || i == 0) ? fresh_unit(rng, mv, prev) : changed_unit(rng, mv, *prev),
+                    part.lengths[i], count);
       }
     }
     return c;
@@ -317,8 +324,6 @@ result<choreography> plan_choreography(const choreography_options& o) {
     const partition& part = pick_partition(rng);
     for (std::size_t i = 0; i < part.lengths.size(); ++i) {
       synth_unit u;
-      u.first_count = count;
-      u.num_counts = part.lengths[i];
       const synth_unit* prev = c.units.empty() ? nullptr : &c.units.back();
       const bool inside_phrase = i > 0;
       if (prev == nullptr || !inside_phrase) {
@@ -354,13 +359,7 @@ result<choreography> plan_choreography(const choreography_options& o) {
       } else {
         u.lead_side = rng.below(2);
       }
-      if (prev != nullptr) {
-        u.symmetry_switch = is_symmetric(prev->arms) != is_symmetric(u.arms);
-        u.rhythm_change = landing_period_counts(prev->feet) != landing_period_counts(u.feet);
-        u.changes = unit_changes(*prev, u);
-      }
-      c.units.push_back(u);
-      count += u.num_counts;
+      append_unit(c, u, part.lengths[i], count);
     }
   }
   return c;
