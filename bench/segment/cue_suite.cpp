@@ -2,8 +2,8 @@
 // any method) on synthetic suites, count-exact P / R / F1 and the recall of inner unit starts by
 // the kind of change. Built and run by bench/segment/cue_suite.sh.
 //
-//   bench_cue_suite [tune|heldout|all] [--method NAME] [--misses] [OPTION=VALUE ...]
-//   bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [OPTION=VALUE ...]
+//   bench_cue_suite [tune|heldout|all] [--defaults] [--method NAME] [--misses] [OPTION=VALUE ...]
+//   bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] [OPTION=VALUE ...]
 //
 // `takes`: the agreement across takes of one choreography (eval/take_agreement.h) on a grid of
 // BPM from START s, inner counts 1..LAST_COUNT without the phrase starts, over the whole range and
@@ -114,9 +114,20 @@ int run_takes(const takes_request& t, const segment_options& o) {
 int main(int argc, char** argv) {
   std::string which = "all";
   bool misses = false;
+  // The tables start from every cue on (the body cues are off by default, segmentation.md 4):
+  // the body cues at 1.5 / 1 with texture 4, the pose cues at 1.5 with pose texture 1.5 (chosen
+  // on `tune`). --defaults starts from the library's defaults instead.
   segment_options o;
-  o.body_cue_weight = 1.5;  // the tables are of the body cues on (off by default, segmentation.md 4)
-  o.lead_switch_weight = 1.0;
+  bool defaults = false;
+  for (int i = 1; i < argc; ++i) defaults = defaults || std::strcmp(argv[i], "--defaults") == 0;
+  if (!defaults) {
+    o.body_cue_weight = 1.5;
+    o.lead_switch_weight = 1.0;
+    o.body_texture_factor = 4.0;
+    o.arm_shape_weight = 1.5;
+    o.foot_pattern_weight = 1.5;
+    o.pose_texture_factor = 1.5;
+  }
   std::map<std::string, double*> dbl = {
       {"beta_beats", &o.beta_beats},
       {"novelty_weight", &o.novelty_weight},
@@ -166,6 +177,8 @@ int main(int argc, char** argv) {
       which = a;
     else if (a == "--misses")
       misses = true;
+    else if (a == "--defaults")
+      continue;
     else if (a == "--method" && i + 1 < argc) {
       const auto m = method_from_name(argv[++i]);
       if (!m) return std::fprintf(stderr, "unknown method %s\n", argv[i]), 2;
@@ -182,8 +195,8 @@ int main(int argc, char** argv) {
     } else {
       return std::fprintf(
                  stderr,
-                 "usage: bench_cue_suite [tune|heldout|all] [--method M] [--misses] [OPTION=VALUE ...]\n"
-                 "       bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [OPTION=VALUE ...]\n"),
+                 "usage: bench_cue_suite [tune|heldout|all] [--defaults] [--method M] [--misses] [OPTION=VALUE ...]\n"
+                 "       bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] [OPTION=VALUE ...]\n"),
              2;
     }
   }

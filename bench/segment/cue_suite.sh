@@ -1,11 +1,12 @@
 #!/bin/bash
 # Builds bench/segment/cue_suite.cpp against BUILD_DIR/libdancecut.a and prints the tuning and
 # held-out tables of docs/evaluation.md (recall of inner unit starts by kind of change).
-#   bench/segment/cue_suite.sh [BUILD_DIR] [tune|heldout|all] [--method M] [--misses] [OPTION=VALUE ...]
-#   bench/segment/cue_suite.sh [BUILD_DIR] takes BPM START LAST_COUNT A.bvh B.bvh ... [OPTION=VALUE ...]
+#   bench/segment/cue_suite.sh [BUILD_DIR] [tune|heldout|all] [--defaults] [--method M] [--misses] [OPTION=VALUE ...]
+#   bench/segment/cue_suite.sh [BUILD_DIR] takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] [OPTION=VALUE ...]
 # (the agreement across takes of one choreography, docs/evaluation.md "Agreement across takes").
-# Both start from the body cues on (body_cue_weight=1.5 lead_switch_weight=1); pass
-# body_cue_weight=0 lead_switch_weight=0 for the library's defaults.
+# Both start from every cue on (body_cue_weight=1.5 lead_switch_weight=1 body_texture_factor=4
+# arm_shape_weight=1.5 foot_pattern_weight=1.5 pose_texture_factor=1.5); --defaults starts from
+# the library's defaults (body cues off).
 set -euo pipefail
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD=${1:-$SRC/build}

@@ -6,6 +6,7 @@
 
 #include "dancecut/core/format.h"
 #include "dancecut/core/time.h"
+#include "dancecut/features/pose_trajectory.h"
 
 namespace dancecut {
 
@@ -30,7 +31,20 @@ void write_features_csv(std::ostream& out, const feature_set& f, const count_gri
          ",left_toe_speed_leg_per_s,left_toe_accel_leg_per_s2,left_toe_height_leg,left_contact,left_landing"
          ",right_toe_speed_leg_per_s,right_toe_accel_leg_per_s2,right_toe_height_leg,right_contact,right_landing"
          ",weight_effort_rad_per_s,weight_effort_smooth_rad_per_s,effort_minimum"
-         ",symmetry_switch,left_takeoff,right_takeoff\n";
+         ",symmetry_switch,left_takeoff,right_takeoff";
+  if (grid) out << ",arm_shape_change_leg,foot_pattern_change_leg";
+  out << '\n';
+  // Per count (with a grid): the pose trajectories' change at the count (features/pose_trajectory.h).
+  const pose_trajectory_changes pose = grid ? pose_trajectory_change(f, *grid) : pose_trajectory_changes{};
+  const auto put_count_cues = [&](std::string& line, std::int64_t k) {
+    if (!grid) return;
+    if (k < 0) {
+      line += ",,";
+      return;
+    }
+    put(line, pose.arm_change_leg[static_cast<std::size_t>(k)], 4);
+    put(line, pose.foot_change_leg[static_cast<std::size_t>(k)], 4);
+  };
   std::vector<std::uint8_t> lland(f.num_frames, 0), rland(f.num_frames, 0), emin(f.num_frames, 0);
   std::vector<std::uint8_t> sw(f.num_frames, 0), ltake(f.num_frames, 0), rtake(f.num_frames, 0);
   for (std::size_t s : f.symmetry_switches) sw[s] = 1;
@@ -63,6 +77,7 @@ void write_features_csv(std::ostream& out, const feature_set& f, const count_gri
     put_int(line, analysed ? 1 : 0);
     if (!analysed) {
       line.append(21, ',');
+      if (grid) line += ",,";
       line += '\n';
       out << line;
       continue;
@@ -86,6 +101,7 @@ void write_features_csv(std::ostream& out, const feature_set& f, const count_gri
     put_int(line, sw[i]);
     put_int(line, ltake[i]);
     put_int(line, rtake[i]);
+    put_count_cues(line, count_of[i]);
     line += '\n';
     out << line;
   }

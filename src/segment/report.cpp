@@ -203,6 +203,10 @@ void write_segmentation_json(std::ostream& out, const segmentation& s, const fea
       {"landings", lands},
   };
   if (!s.count_scores.empty()) diag["count_scores"] = s.count_scores;
+  if (!s.body.arm_shape_leg.empty()) {
+    diag["arm_shape_change_leg"] = s.body.arm_shape_leg;
+    diag["foot_pattern_change_leg"] = s.body.foot_pattern_leg;
+  }
   j["diagnostics"] = diag;
   out << j.dump(2) << "\n";
 }

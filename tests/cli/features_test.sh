@@ -22,6 +22,14 @@ awk -F, 'NR>1 && $13==1 && $12!=1 {bad=1} NR>1 && $13==1 {n++} END{exit (bad || 
 # With a tempo: count and label columns, count 8 labelled 2.1.
 expect_exit 0 "$DC" features "$TMP/d.bvh" --csv --bpm 120 --start 1.5 -o "$TMP/g.csv" \
   && awk -F, 'NR>1 && $3==8 && $4=="2.1" {ok=1} END{exit !ok}' "$TMP/g.csv" && pass "counts with --bpm" || fail "counts"
+# With a tempo: the pose-trajectory cues on count frames only (blank elsewhere), in leg lengths,
+# somewhere above zero (the synthetic dance changes figure inside its phrases).
+head -1 "$TMP/g.csv" | tr ',' '\n' | grep -qx arm_shape_change_leg && pass "arm_shape column" || fail "arm_shape column"
+awk -F, 'NR==1{for(i=1;i<=NF;i++) if($i=="arm_shape_change_leg") a=i; n=NF}
+         NR>1 && NF!=n {bad=1}
+         NR>1 && $3=="" && $a!="" {bad=1}
+         NR>1 && $3!="" && $a>0.2 {hi=1}
+         END{exit (bad || !hi)}' "$TMP/g.csv" && pass "arm_shape on counts" || fail "arm_shape on counts"
 expect_exit 2 "$DC" features "$TMP/d.bvh" --csv --symmetry-threshold -5 && grep -q "symmetry" "$TMP/err" && pass "bad threshold"
 expect_exit 2 "$DC" features "$TMP/nope.bvh" --csv && pass "missing file"
 finish

@@ -27,11 +27,16 @@ synth_suite suite(move_family f, std::uint64_t first, int n, double jitter, doub
   return s;
 }
 
-// The body cues on, as on the tuning suites (off by default until tuned on real dance).
+// Every cue on, as bench/segment/cue_suite chose them on the tuning suites: the body cues (off by
+// default: too many boundaries on the Perfume takes) and the pose cues at their tuned weights.
 segment_options with_body_cues() {
   segment_options o;
   o.body_cue_weight = 1.5;
   o.lead_switch_weight = 1.0;
+  o.body_texture_factor = 4.0;
+  o.arm_shape_weight = 1.5;
+  o.foot_pattern_weight = 1.5;
+  o.pose_texture_factor = 1.5;
   return o;
 }
 
@@ -43,9 +48,9 @@ std::string describe(const suite_score& r) {
   return out;
 }
 
-// The kinds the body cues find (segment/body_cues.h) are held to kind_floor. Feet-only and
-// figure-only changes are held to the lower `weak_floor`: the 0.85 is not reached yet
-// (docs/evaluation.md, "Wider vocabulary": 0.26-0.41 feet, 0.53-0.69 figure on held-out seeds).
+// Every kind of change is held to kind_floor, feet-only and figure-only changes to `weak_floor`
+// (on the held-out family wide_b they stay under the 0.85: 0.71 feet, 0.81 figure;
+// docs/evaluation.md, "Wider vocabulary").
 void expect_floors(const synth_suite& s, double kind_floor, double weak_floor, double f1_floor) {
   const result<suite_score> r = score_synth_suite(s, with_body_cues());
   ASSERT_TRUE(r) << r.error().describe();
@@ -66,19 +71,21 @@ void expect_floors(const synth_suite& s, double kind_floor, double weak_floor, d
 }
 
 TEST(CuesOnSynth, HeldOutSeedsFindEveryKindOfChange) {
-  expect_floors(suite(move_family::wide, 1, 24, 1.0, 0.05, 0.0), 0.75, 0.15, 0.85);
+  // The floors: every kind >= 0.85, F1 >= 0.92 (measured: feet 0.87, figure 0.91, F1 0.949).
+  expect_floors(suite(move_family::wide, 1, 24, 1.0, 0.05, 0.0), 0.85, 0.85, 0.92);
 }
 
 TEST(CuesOnSynth, HeldOutMoveFamilyFindsEveryKindOfChange) {
-  expect_floors(suite(move_family::wide_b, 1, 24, 1.0, 0.05, 0.0), 0.75, 0.15, 0.83);
+  // Measured: F1 0.911, feet 0.71, figure 0.81, every other kind >= 0.95.
+  expect_floors(suite(move_family::wide_b, 1, 24, 1.0, 0.05, 0.0), 0.85, 0.65, 0.88);
 }
 
 TEST(CuesOnSynth, HeavyNoiseKeepsF1) {
   for (move_family f : {move_family::wide, move_family::wide_b}) {
-    const result<suite_score> r = score_synth_suite(suite(f, 101, 16, 1.5, 0.1, 0.04), with_body_cues());
+    const result<suite_score> r = score_synth_suite(suite(f, 101, 24, 1.5, 0.1, 0.04), with_body_cues());
     ASSERT_TRUE(r) << r.error().describe();
-    // The floor is 0.85; measured 0.864 (wide) and 0.822 (wide_b) on 24 seeds.
-    EXPECT_GE(r->exact.f1, 0.78) << move_family_name(f) << ": " << describe(*r);
+    // The floor, 0.85; measured 0.881 (wide) and 0.859 (wide_b) on these 24 seeds.
+    EXPECT_GE(r->exact.f1, 0.85) << move_family_name(f) << ": " << describe(*r);
   }
 }
 
