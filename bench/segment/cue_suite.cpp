@@ -166,6 +166,7 @@ int main(int argc, char** argv) {
   bool takes_mode = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a == "--defaults") continue;  // read above
     if (a == "takes" && i + 3 < argc) {
       takes_mode = true;
       takes.bpm = std::atof(argv[++i]);
@@ -177,8 +178,7 @@ int main(int argc, char** argv) {
       which = a;
     else if (a == "--misses")
       misses = true;
-    else if (a == "--defaults")
-      continue;
+
     else if (a == "--method" && i + 1 < argc) {
       const auto m = method_from_name(argv[++i]);
       if (!m) return std::fprintf(stderr, "unknown method %s\n", argv[i]), 2;
