@@ -16,8 +16,10 @@
 //   shiratori          Weight Effort minima moved to the nearest count (Shiratori et al. 2006).
 //   shiratori+landing  the same minus the counts of even-rhythm landings.
 //   dancecut           okada2015's cues plus arm and foot novelty scores per count (the movement of
-//                      the count before vs the count after), adjacent boundaries resolved by score
-//                      (the paper's own suggestion), rule 1 kept.
+//                      the count before vs the count after), the arm shape and foot pattern over
+//                      2-count pose trajectories (features/pose_trajectory.h, after Foote 2000),
+//                      optional body cues (segment/body_cues.h), adjacent boundaries resolved by
+//                      score (the paper's own suggestion), rule 1 kept.
 #pragma once
 
 #include <cstddef>
