@@ -103,8 +103,9 @@ int run_takes(const takes_request& t, const segment_options& o) {
   // What MethodsOnPerfume bounds (at 32): every boundary on counts 1-111, phrase starts included.
   std::printf(" | on counts 1-111 (phrase starts too)");
   for (const take_boundaries& c : cuts)
-    std::printf(" %lld", static_cast<long long>(std::count_if(c.counts.begin(), c.counts.end(),
-                                                              [](std::int64_t k) { return k >= 1 && k <= 111; })));
+    std::printf(" %lld",
+                static_cast<long long>(std::count_if(c.counts.begin(), c.counts.end(),
+                                                     [](std::int64_t k) { return k >= 1 && k <= 111; })));
   std::printf("\n");
   return 0;
 }
@@ -117,17 +118,9 @@ int main(int argc, char** argv) {
   // The tables start from every cue on (the body cues are off by default, segmentation.md 4):
   // the body cues at 1.5 / 1 with texture 4, the pose cues at 1.5 with pose texture 1.5 (chosen
   // on `tune`). --defaults starts from the library's defaults instead.
-  segment_options o;
   bool defaults = false;
   for (int i = 1; i < argc; ++i) defaults = defaults || std::strcmp(argv[i], "--defaults") == 0;
-  if (!defaults) {
-    o.body_cue_weight = 1.5;
-    o.lead_switch_weight = 1.0;
-    o.body_texture_factor = 4.0;
-    o.arm_shape_weight = 1.5;
-    o.foot_pattern_weight = 1.5;
-    o.pose_texture_factor = 1.5;
-  }
+  segment_options o = defaults ? segment_options{} : every_cue_options();
   std::map<std::string, double*> dbl = {
       {"beta_beats", &o.beta_beats},
       {"novelty_weight", &o.novelty_weight},
@@ -193,10 +186,11 @@ int main(int argc, char** argv) {
       else
         return std::fprintf(stderr, "unknown option %s\n", k.c_str()), 2;
     } else {
-      return std::fprintf(
-                 stderr,
-                 "usage: bench_cue_suite [tune|heldout|all] [--defaults] [--method M] [--misses] [OPTION=VALUE ...]\n"
-                 "       bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] [OPTION=VALUE ...]\n"),
+      return std::fprintf(stderr,
+                          "usage: bench_cue_suite [tune|heldout|all] [--defaults] [--method M] [--misses] "
+                          "[OPTION=VALUE ...]\n"
+                          "       bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] "
+                          "[OPTION=VALUE ...]\n"),
              2;
     }
   }

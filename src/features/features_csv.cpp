@@ -29,7 +29,8 @@ void write_features_csv(std::ostream& out, const feature_set& f, const count_gri
   if (grid) out << ",count,label";
   out << ",analysed,left_elbow_deg,right_elbow_deg,elbow_diff_deg,symmetric_raw,symmetric"
          ",left_toe_speed_leg_per_s,left_toe_accel_leg_per_s2,left_toe_height_leg,left_contact,left_landing"
-         ",right_toe_speed_leg_per_s,right_toe_accel_leg_per_s2,right_toe_height_leg,right_contact,right_landing"
+         ",right_toe_speed_leg_per_s,right_toe_accel_leg_per_s2,right_toe_height_leg,right_contact,right_"
+         "landing"
          ",weight_effort_rad_per_s,weight_effort_smooth_rad_per_s,effort_minimum"
          ",symmetry_switch,left_takeoff,right_takeoff";
   if (grid) out << ",arm_shape_change_leg,foot_pattern_change_leg";

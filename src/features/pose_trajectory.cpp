@@ -78,7 +78,9 @@ pose_trajectory_changes pose_trajectory_change(const feature_set& f, const count
     const auto j = std::min(static_cast<std::size_t>(u), I - 1);
     const double t = grid.time_s(j) + (u - static_cast<double>(j)) * (grid.time_s(j + 1) - grid.time_s(j));
     const std::int64_t fr = frame_at(t, f.frame_time_s);
-    return fr < static_cast<std::int64_t>(f.first_frame) || fr >= static_cast<std::int64_t>(f.num_frames) ? -1 : fr;
+    return fr < static_cast<std::int64_t>(f.first_frame) || fr >= static_cast<std::int64_t>(f.num_frames)
+               ? -1
+               : fr;
   };
   for (std::size_t k = 0; k < I; ++k)
     for (std::size_t s = 0; s < S; ++s) {

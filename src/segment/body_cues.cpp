@@ -63,7 +63,8 @@ double window_mean(const std::vector<double>& v, std::size_t from, std::size_t t
 
 // The pose trajectories' changes (features/pose_trajectory.h) and their ratios to the step, or to
 // pose_texture_factor times the dance's median change when that is larger.
-void add_pose_changes(const feature_set& f, const count_grid& grid, const segment_options& o, body_cue_values& c) {
+void add_pose_changes(const feature_set& f, const count_grid& grid, const segment_options& o,
+                      body_cue_values& c) {
   pose_trajectory_options po;
   po.window_counts = o.pose_window_counts;
   po.samples_per_count = o.pose_samples_per_count;
@@ -72,7 +73,8 @@ void add_pose_changes(const feature_set& f, const count_grid& grid, const segmen
     double used = step;
     if (o.pose_texture_factor > 0.0 && leg.size() > 2) {
       std::vector<double> inner(leg.begin() + 1, leg.end() - 1);
-      std::nth_element(inner.begin(), inner.begin() + static_cast<std::ptrdiff_t>(inner.size() / 2), inner.end());
+      std::nth_element(inner.begin(), inner.begin() + static_cast<std::ptrdiff_t>(inner.size() / 2),
+                       inner.end());
       used = std::max(step, o.pose_texture_factor * inner[inner.size() / 2]);
     }
     ratio.resize(leg.size());
@@ -151,8 +153,9 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
   for (auto* v : {&c.level_leg, &c.heading_deg, &c.travel_a_body, &c.travel_b_body, &c.sway_leg, &c.twist_deg,
                   &c.tilt_deg, &c.kick_leg, &c.step_beat_leg_per_s, &c.step_phase_deg})
     v->assign(I, k_nan);
-  for (auto* v : {&c.level_change, &c.turn_change, &c.travel_change, &c.isolation_change, &c.footwork_change,
-                  &c.arm_shape_leg, &c.foot_pattern_leg, &c.arm_shape_change, &c.foot_pattern_change, &c.score})
+  for (auto* v :
+       {&c.level_change, &c.turn_change, &c.travel_change, &c.isolation_change, &c.footwork_change,
+        &c.arm_shape_leg, &c.foot_pattern_leg, &c.arm_shape_change, &c.foot_pattern_change, &c.score})
     v->assign(K, 0.0);
   c.lead_switch.assign(K, 0);
   const body_signals& s = f.body_motion;

@@ -154,6 +154,17 @@ status segment_options::validate() const {
   return ok_status();
 }
 
+segment_options every_cue_options() {
+  segment_options o;
+  o.body_cue_weight = 1.5;
+  o.lead_switch_weight = 1.0;
+  o.body_texture_factor = 4.0;
+  o.arm_shape_weight = 1.5;
+  o.foot_pattern_weight = 1.5;
+  o.pose_texture_factor = 1.5;
+  return o;
+}
+
 std::string_view method_name(method m) {
   switch (m) {
     case method::tempo: return "tempo";
@@ -178,7 +189,7 @@ std::span<const method> all_methods() { return k_methods; }
 
 std::vector<std::string_view> cue_names(std::uint32_t cues) {
   static constexpr std::array<std::string_view, 13> names = {
-      "tempo", "symmetry", "landing", "effort",    "novelty",  "rhythm",      "level",
+      "tempo", "symmetry", "landing",   "effort",   "novelty",   "rhythm",      "level",
       "turn",  "travel",   "isolation", "footwork", "arm_shape", "foot_pattern"};
   std::vector<std::string_view> out;
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -245,7 +256,8 @@ rule_events find_rule_events(const feature_set& f, const count_grid& grid, const
   for (const landing& l : out.landings)
     if (l.count >= 0) ev.landing_counts.push_back(static_cast<std::size_t>(l.count));
   std::sort(ev.landing_counts.begin(), ev.landing_counts.end());
-  ev.landing_counts.erase(std::unique(ev.landing_counts.begin(), ev.landing_counts.end()), ev.landing_counts.end());
+  ev.landing_counts.erase(std::unique(ev.landing_counts.begin(), ev.landing_counts.end()),
+                          ev.landing_counts.end());
   ev.effort = nearest_counts(f.effort_minima, grid);
   return ev;
 }
@@ -260,7 +272,9 @@ void note_even_removals(std::span<const std::size_t> counts, const rule_events& 
 void apply_fixed_rules(method which, const rule_events& ev, segmentation& out,
                        std::map<std::size_t, std::uint32_t>& cues) {
   switch (which) {
-    case method::tempo: add(cues, ev.phrase, cue_tempo); break;
+    case method::tempo:
+      add(cues, ev.phrase, cue_tempo);
+      break;
     case method::symmetry:
       add(cues, ev.phrase, cue_tempo);
       add(cues, out.symmetry_candidates, cue_symmetry);
@@ -274,12 +288,15 @@ void apply_fixed_rules(method which, const rule_events& ev, segmentation& out,
       note_even_removals(out.symmetry_candidates, ev, out);
       add(cues, remove_counts(out.symmetry_candidates, ev.even), cue_symmetry);
       break;
-    case method::shiratori: add(cues, ev.effort, cue_effort); break;
+    case method::shiratori:
+      add(cues, ev.effort, cue_effort);
+      break;
     case method::shiratori_landing:
       note_even_removals(ev.effort, ev, out);
       add(cues, remove_counts(ev.effort, ev.even), cue_effort);
       break;
-    case method::dancecut: break;
+    case method::dancecut:
+      break;
   }
 }
 
@@ -289,8 +306,8 @@ struct count_flags {
 };
 
 count_flags flag_counts(std::size_t K, const rule_events& ev, const segmentation& out) {
-  count_flags fl{std::vector<std::uint8_t>(K, 0), std::vector<std::uint8_t>(K, 0), std::vector<std::uint8_t>(K, 0),
-                 std::vector<std::uint8_t>(K, 0)};
+  count_flags fl{std::vector<std::uint8_t>(K, 0), std::vector<std::uint8_t>(K, 0),
+                 std::vector<std::uint8_t>(K, 0), std::vector<std::uint8_t>(K, 0)};
   for (std::size_t k : out.symmetry_candidates) fl.sym[k] = 1;
   for (std::size_t k : ev.even) fl.even[k] = 1;
   for (std::size_t k : ev.effort) fl.effort[k] = 1;
@@ -301,8 +318,8 @@ count_flags flag_counts(std::size_t K, const rule_events& ev, const segmentation
 }
 
 // dancecut: the score and the cues seen at every count (out.count_scores, out.count_cues, out.body).
-void score_counts(const feature_set& f, const count_grid& grid, const segment_options& o, const count_flags& fl,
-                  segmentation& out) {
+void score_counts(const feature_set& f, const count_grid& grid, const segment_options& o,
+                  const count_flags& fl, segmentation& out) {
   const std::size_t K = grid.size();
   const auto desc = count_descriptors(f, grid);
   // Robust z-scores of the arm and the foot novelty over the counts.
@@ -332,8 +349,8 @@ void score_counts(const feature_set& f, const count_grid& grid, const segment_op
 
 // dancecut: rule 1 first, then candidates by decreasing score, each kept only when no kept
 // boundary lies closer than min_gap_counts.
-void pick_boundaries(const segment_options& o, const rule_events& ev, const count_flags& fl, segmentation& out,
-                     std::map<std::size_t, std::uint32_t>& cues) {
+void pick_boundaries(const segment_options& o, const rule_events& ev, const count_flags& fl,
+                     segmentation& out, std::map<std::size_t, std::uint32_t>& cues) {
   const std::size_t K = out.count_scores.size();
   std::vector<std::uint8_t> taken(K, 0);
   const auto gap = static_cast<std::size_t>(o.min_gap_counts);
@@ -362,7 +379,8 @@ void pick_boundaries(const segment_options& o, const rule_events& ev, const coun
   for (std::size_t k : out.symmetry_candidates)
     if (fl.even[k]) out.removed_counts.push_back(k);
   std::sort(out.removed_counts.begin(), out.removed_counts.end());
-  out.removed_counts.erase(std::unique(out.removed_counts.begin(), out.removed_counts.end()), out.removed_counts.end());
+  out.removed_counts.erase(std::unique(out.removed_counts.begin(), out.removed_counts.end()),
+                           out.removed_counts.end());
 }
 
 // The boundaries (sorted by count) and the segments between them.

@@ -1,5 +1,6 @@
 #include "dancecut/synth/dancer.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -8,8 +9,6 @@
 #include <numbers>
 #include <span>
 #include <sstream>
-
-#include <Eigen/Geometry>
 
 #include "dancecut/core/format.h"
 #include "dancecut/core/time.h"
@@ -448,11 +447,12 @@ struct rig {
 
 rig make_rig(const skeleton& s) {
   rig r;
-  r.id = skeleton_ids{s.find("Hips"),      s.find("LeftShoulder"), s.find("LeftElbow"),  s.find("LeftWrist"),
-                      s.find("RightShoulder"), s.find("RightElbow"), s.find("RightWrist"), s.find("LeftHip"),
-                      s.find("LeftKnee"),  s.find("LeftAnkle"),   s.find("RightHip"),   s.find("RightKnee"),
-                      s.find("RightAnkle"), s.find("Chest"), s.find("Chest2"), s.find("Chest3"),
-                      s.find("Neck"),      s.find("Head")};
+  r.id =
+      skeleton_ids{s.find("Hips"),          s.find("LeftShoulder"), s.find("LeftElbow"),  s.find("LeftWrist"),
+                   s.find("RightShoulder"), s.find("RightElbow"),   s.find("RightWrist"), s.find("LeftHip"),
+                   s.find("LeftKnee"),      s.find("LeftAnkle"),    s.find("RightHip"),   s.find("RightKnee"),
+                   s.find("RightAnkle"),    s.find("Chest"),        s.find("Chest2"),     s.find("Chest3"),
+                   s.find("Neck"),          s.find("Head")};
   const skeleton_ids& id = r.id;
   r.shoulder = {id.l_shoulder, id.r_shoulder};
   r.elbow = {id.l_elbow, id.r_elbow};
@@ -536,8 +536,8 @@ body_frame body_at(const body_path& path, const std::vector<foot_event>& events,
 }
 
 // Writes one frame's channels: the root, the isolations, the arms and the legs (two-bone IK).
-void pose_frame(const skeleton& s, const rig& r, const body_path& path, const arms_state& arms, const body_frame& b,
-                double u, double env, std::span<double> row) {
+void pose_frame(const skeleton& s, const rig& r, const body_path& path, const arms_state& arms,
+                const body_frame& b, double u, double env, std::span<double> row) {
   // Root channels: position (the travel plus the turned sway), heading.
   const Vector3d root_world = b.travel + b.turn * b.root;
   row[0] = root_world.x();
@@ -552,8 +552,10 @@ void pose_frame(const skeleton& s, const rig& r, const body_path& path, const ar
     row[c + 2] = e[2];
   };
   // Isolations: the chest twists about the spine (spread over three joints), the head tilts.
-  const double twist = rad(k_chest_twist_deg) * path.iso_amount(u, isolation::chest_twist) * std::sin(k_pi * u) * env;
-  const double tilt = rad(k_head_tilt_deg) * path.iso_amount(u, isolation::head_tilt) * std::sin(k_pi * u) * env;
+  const double twist =
+      rad(k_chest_twist_deg) * path.iso_amount(u, isolation::chest_twist) * std::sin(k_pi * u) * env;
+  const double tilt =
+      rad(k_head_tilt_deg) * path.iso_amount(u, isolation::head_tilt) * std::sin(k_pi * u) * env;
   if (twist != 0.0)
     for (int p : {r.id.chest, r.id.chest2, r.id.chest3})
       set_rot(p, Quaterniond(Eigen::AngleAxisd(twist / 3.0, Vector3d::UnitY())));

@@ -49,19 +49,19 @@ std::span<const method> all_methods();
 
 // Why a count is a boundary: a bit set.
 enum cue : std::uint32_t {
-  cue_tempo = 1u << 0,     // rule 1: a phrase start
-  cue_symmetry = 1u << 1,  // rule 2: an arm symmetry switch near this count
-  cue_landing = 1u << 2,   // a foot landing moved onto this count
-  cue_effort = 1u << 3,    // a Weight Effort minimum nearest this count
-  cue_novelty = 1u << 4,   // dancecut: the movement before and after this count differs
-  cue_rhythm = 1u << 5,    // dancecut: the foot rhythm changes at this count
-  cue_level = 1u << 6,     // dancecut: the hips' height changes (segment/body_cues.h)
-  cue_turn = 1u << 7,      // dancecut: the facing direction changes
-  cue_travel = 1u << 8,    // dancecut: the travel across the floor starts, stops or turns
-  cue_isolation = 1u << 9, // dancecut: a hip sway, chest twist or head tilt starts or stops
-  cue_footwork = 1u << 10, // dancecut: kicks, syncopation, half counts or the leading foot change
-  cue_arm_shape = 1u << 11,    // dancecut: the arms' trajectory over the counts changes shape
-  cue_foot_pattern = 1u << 12, // dancecut: the feet's pattern over the counts changes
+  cue_tempo = 1u << 0,          // rule 1: a phrase start
+  cue_symmetry = 1u << 1,       // rule 2: an arm symmetry switch near this count
+  cue_landing = 1u << 2,        // a foot landing moved onto this count
+  cue_effort = 1u << 3,         // a Weight Effort minimum nearest this count
+  cue_novelty = 1u << 4,        // dancecut: the movement before and after this count differs
+  cue_rhythm = 1u << 5,         // dancecut: the foot rhythm changes at this count
+  cue_level = 1u << 6,          // dancecut: the hips' height changes (segment/body_cues.h)
+  cue_turn = 1u << 7,           // dancecut: the facing direction changes
+  cue_travel = 1u << 8,         // dancecut: the travel across the floor starts, stops or turns
+  cue_isolation = 1u << 9,      // dancecut: a hip sway, chest twist or head tilt starts or stops
+  cue_footwork = 1u << 10,      // dancecut: kicks, syncopation, half counts or the leading foot change
+  cue_arm_shape = 1u << 11,     // dancecut: the arms' trajectory over the counts changes shape
+  cue_foot_pattern = 1u << 12,  // dancecut: the feet's pattern over the counts changes
 };
 // Names of the cues set in `cues`, in bit order: "tempo", "symmetry", "landing", "effort",
 // "novelty", "rhythm", "level", "turn", "travel", "isolation", "footwork", "arm_shape",
@@ -123,10 +123,10 @@ struct segment_options {
   // counts after it, divided by a step (about half the smallest change of figure / of step
   // pattern on the tuning suites, and 2-4x the same measure inside a unit), scored like the body
   // cues (dead zone body_dead_zone, cap body_cue_cap) with their own weights.
-  int pose_window_counts = 2;             // counts in one trajectory (one 2-count figure)
-  int pose_samples_per_count = 8;         // samples on the count phase
-  double arm_shape_step_leg = 0.4;        // wrists' RMS trajectory distance, leg lengths
-  double foot_pattern_step_leg = 0.08;    // toe heights' RMS trajectory distance, leg lengths
+  int pose_window_counts = 2;           // counts in one trajectory (one 2-count figure)
+  int pose_samples_per_count = 8;       // samples on the count phase
+  double arm_shape_step_leg = 0.4;      // wrists' RMS trajectory distance, leg lengths
+  double foot_pattern_step_leg = 0.08;  // toe heights' RMS trajectory distance, leg lengths
   // Score of a change of one step (under the threshold alone: with a neighbouring cue or on an
   // odd count). 1.25 with pose_texture_factor 2.25: chosen on the Perfume trio's counts 1-59
   // under the cap of 32 boundaries on counts 1-111 (agreement 0.646; reported on counts 60-119,
@@ -141,6 +141,12 @@ struct segment_options {
   // ok, or error_code::value naming the first field out of its range (segment() checks it too).
   status validate() const;
 };
+
+// The defaults with every cue on, as chosen on the synthetic tuning suites (docs/evaluation.md,
+// "Wider vocabulary"): the body cues at body_cue_weight 1.5, lead_switch_weight 1, texture 4, the
+// pose cues at weight 1.5 with pose texture 1.5. Best on the synthetic dancer; on the Perfume
+// takes it makes 47-48 boundaries on counts 1-111 (the defaults: 30), hence not the default.
+segment_options every_cue_options();
 
 // One boundary: a count of the grid where a segment starts.
 struct boundary {

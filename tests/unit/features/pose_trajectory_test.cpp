@@ -1,12 +1,12 @@
 // Pose trajectories on the count phase (features/pose_trajectory.h) on hand-made signals whose
 // figures and step patterns are known: a repeating figure is no change, a new figure is.
-#include <cmath>
-#include <functional>
-#include <numbers>
+#include "dancecut/features/pose_trajectory.h"
 
 #include <gtest/gtest.h>
 
-#include "dancecut/features/pose_trajectory.h"
+#include <cmath>
+#include <functional>
+#include <numbers>
 
 namespace dancecut {
 namespace {
@@ -59,7 +59,8 @@ TEST(PoseTrajectory, NewFigureOfTheSamePeriodIsAChangeAndARepeatIsNot) {
 
 TEST(PoseTrajectory, AFourCountFigureRepeatsAndIsNoChange) {
   // Period 4 counts: the 2 counts after k differ from the 2 before but equal the 2 before those.
-  const take t = make_take([](double u) { return Vector3d(0.3 * std::sin(k_pi * u / 2.0), 0.1, 0.0); }, no_steps);
+  const take t =
+      make_take([](double u) { return Vector3d(0.3 * std::sin(k_pi * u / 2.0), 0.1, 0.0); }, no_steps);
   const pose_trajectory_changes c = pose_trajectory_change(t.f, t.grid);
   EXPECT_GT(c.arm_change_leg[2], 0.2) << "without 4 counts before it, a 4-count figure is new";
   for (std::size_t k = 4; k <= 31; ++k) EXPECT_LT(c.arm_change_leg[k], 1e-3) << "count " << k;

@@ -29,16 +29,7 @@ synth_suite suite(move_family f, std::uint64_t first, int n, double jitter, doub
 
 // Every cue on, as bench/segment/cue_suite chose them on the tuning suites: the body cues (off by
 // default: too many boundaries on the Perfume takes) and the pose cues at their tuned weights.
-segment_options with_body_cues() {
-  segment_options o;
-  o.body_cue_weight = 1.5;
-  o.lead_switch_weight = 1.0;
-  o.body_texture_factor = 4.0;
-  o.arm_shape_weight = 1.5;
-  o.foot_pattern_weight = 1.5;
-  o.pose_texture_factor = 1.5;
-  return o;
-}
+segment_options with_body_cues() { return every_cue_options(); }
 
 std::string describe(const suite_score& r) {
   std::string out = "P " + std::to_string(r.exact.precision) + " R " + std::to_string(r.exact.recall) +
