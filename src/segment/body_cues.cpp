@@ -68,6 +68,7 @@ void add_pose_changes(const feature_set& f, const count_grid& grid, const segmen
   pose_trajectory_options po;
   po.window_counts = o.pose_window_counts;
   po.samples_per_count = o.pose_samples_per_count;
+  po.foot_phase_offset_counts = o.foot_phase_offset_counts;
   pose_trajectory_changes p = pose_trajectory_change(f, grid, po);
   const auto ratios = [&](const std::vector<double>& leg, double step, std::vector<double>& ratio) {
     double used = step;
@@ -113,6 +114,8 @@ status check_body_cue_options(const segment_options& o) {
     return bad("pose_window_counts", o.pose_window_counts, "1 to 16 counts");
   if (o.pose_samples_per_count < 1 || o.pose_samples_per_count > 32)
     return bad("pose_samples_per_count", o.pose_samples_per_count, "1 to 32 samples a count");
+  if (!(o.foot_phase_offset_counts >= -1.0 && o.foot_phase_offset_counts <= 1.0))
+    return bad("foot_phase_offset_counts", o.foot_phase_offset_counts, "-1 to 1 counts");
   const std::pair<const char*, double> steps[] = {
       {"level_step_leg", o.level_step_leg},
       {"turn_step_deg", o.turn_step_deg},

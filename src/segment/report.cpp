@@ -73,6 +73,7 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
     seg["lead_switch_weight"] = so.lead_switch_weight;
     seg["pose_window_counts"] = so.pose_window_counts;
     seg["pose_samples_per_count"] = so.pose_samples_per_count;
+    seg["foot_phase_offset_counts"] = so.foot_phase_offset_counts;
     seg["arm_shape_step_leg"] = so.arm_shape_step_leg;
     seg["foot_pattern_step_leg"] = so.foot_pattern_step_leg;
     seg["arm_shape_weight"] = so.arm_shape_weight;

@@ -125,6 +125,9 @@ struct segment_options {
   // cues (dead zone body_dead_zone, cap body_cue_cap) with their own weights.
   int pose_window_counts = 2;           // counts in one trajectory (one 2-count figure)
   int pose_samples_per_count = 8;       // samples on the count phase
+  // Where a count's foot samples start, counts from the count (a step lifts up to 3/4 count
+  // before it lands on the count; from the count itself the change showed up to 2 counts early).
+  double foot_phase_offset_counts = -0.5;
   double arm_shape_step_leg = 0.4;      // wrists' RMS trajectory distance, leg lengths
   double foot_pattern_step_leg = 0.08;  // toe heights' RMS trajectory distance, leg lengths
   // Score of a change of one step (under the threshold alone: with a neighbouring cue or on an

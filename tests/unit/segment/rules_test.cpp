@@ -63,6 +63,20 @@ TEST(rules, segment_options_validate_names_the_field) {
   o.min_gap_counts = 0;
   ASSERT_FALSE(o.validate().ok());
   EXPECT_NE(o.validate().error().message.find("min_gap_counts"), std::string::npos);
+  // The pose cues' options too.
+  EXPECT_TRUE(every_cue_options().validate().ok());
+  o = segment_options{};
+  o.arm_shape_weight = -1.0;
+  ASSERT_FALSE(o.validate().ok());
+  EXPECT_NE(o.validate().error().message.find("arm_shape_weight"), std::string::npos);
+  o = segment_options{};
+  o.foot_phase_offset_counts = 2.0;
+  ASSERT_FALSE(o.validate().ok());
+  EXPECT_NE(o.validate().error().message.find("foot_phase_offset_counts"), std::string::npos);
+  o = segment_options{};
+  o.pose_samples_per_count = 0;
+  ASSERT_FALSE(o.validate().ok());
+  EXPECT_NE(o.validate().error().message.find("pose_samples_per_count"), std::string::npos);
 }
 
 TEST(rules, phrase_starts_every_8_counts) {
