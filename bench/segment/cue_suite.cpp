@@ -2,8 +2,8 @@
 // any method) on synthetic suites, count-exact P / R / F1 and the recall of inner unit starts by
 // the kind of change. Built and run by bench/segment/cue_suite.sh.
 //
-//   bench_cue_suite [tune|heldout|all] [--method NAME] [--misses] [OPTION=VALUE ...]
-//   bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [OPTION=VALUE ...]
+//   bench_cue_suite [tune|heldout|all] [--defaults] [--method NAME] [--misses] [OPTION=VALUE ...]
+//   bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] [OPTION=VALUE ...]
 //
 // `takes`: the agreement across takes of one choreography (eval/take_agreement.h) on a grid of
 // BPM from START s, inner counts 1..LAST_COUNT without the phrase starts, over the whole range and
@@ -11,6 +11,7 @@
 //
 // OPTION is a segment_options field (e.g. score_threshold=1.25) so a sweep can try values on the
 // tuning suites without a rebuild; the defaults were chosen that way, on `tune` only.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -99,6 +100,12 @@ int run_takes(const takes_request& t, const segment_options& o) {
       static_cast<long long>(mid), a->mean_f1_exact, static_cast<long long>(mid + 1),
       static_cast<long long>(t.last_count), b->mean_f1_exact);
   for (std::size_t n : all->boundaries) std::printf(" %zu", n);
+  // What MethodsOnPerfume bounds (at 32): every boundary on counts 1-111, phrase starts included.
+  std::printf(" | on counts 1-111 (phrase starts too)");
+  for (const take_boundaries& c : cuts)
+    std::printf(" %lld",
+                static_cast<long long>(std::count_if(c.counts.begin(), c.counts.end(),
+                                                     [](std::int64_t k) { return k >= 1 && k <= 111; })));
   std::printf("\n");
   return 0;
 }
@@ -108,9 +115,12 @@ int run_takes(const takes_request& t, const segment_options& o) {
 int main(int argc, char** argv) {
   std::string which = "all";
   bool misses = false;
-  segment_options o;
-  o.body_cue_weight = 1.5;  // the tables are of the body cues on (off by default, segmentation.md 4)
-  o.lead_switch_weight = 1.0;
+  // The tables start from every cue on (the body cues are off by default, segmentation.md 4):
+  // the body cues at 1.5 / 1 with texture 4, the pose cues at 1.5 with pose texture 1.5 (chosen
+  // on `tune`). --defaults starts from the library's defaults instead.
+  bool defaults = false;
+  for (int i = 1; i < argc; ++i) defaults = defaults || std::strcmp(argv[i], "--defaults") == 0;
+  segment_options o = defaults ? segment_options{} : every_cue_options();
   std::map<std::string, double*> dbl = {
       {"beta_beats", &o.beta_beats},
       {"novelty_weight", &o.novelty_weight},
@@ -134,14 +144,22 @@ int main(int argc, char** argv) {
       {"body_cue_cap", &o.body_cue_cap},
       {"body_texture_factor", &o.body_texture_factor},
       {"lead_switch_weight", &o.lead_switch_weight},
+      {"arm_shape_step_leg", &o.arm_shape_step_leg},
+      {"foot_pattern_step_leg", &o.foot_pattern_step_leg},
+      {"arm_shape_weight", &o.arm_shape_weight},
+      {"foot_pattern_weight", &o.foot_pattern_weight},
+      {"pose_texture_factor", &o.pose_texture_factor},
   };
   std::map<std::string, int*> ints = {{"novelty_window_counts", &o.novelty_window_counts},
                                       {"min_gap_counts", &o.min_gap_counts},
-                                      {"body_window_counts", &o.body_window_counts}};
+                                      {"body_window_counts", &o.body_window_counts},
+                                      {"pose_window_counts", &o.pose_window_counts},
+                                      {"pose_samples_per_count", &o.pose_samples_per_count}};
   takes_request takes;
   bool takes_mode = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a == "--defaults") continue;  // read above
     if (a == "takes" && i + 3 < argc) {
       takes_mode = true;
       takes.bpm = std::atof(argv[++i]);
@@ -153,6 +171,7 @@ int main(int argc, char** argv) {
       which = a;
     else if (a == "--misses")
       misses = true;
+
     else if (a == "--method" && i + 1 < argc) {
       const auto m = method_from_name(argv[++i]);
       if (!m) return std::fprintf(stderr, "unknown method %s\n", argv[i]), 2;
@@ -167,10 +186,11 @@ int main(int argc, char** argv) {
       else
         return std::fprintf(stderr, "unknown option %s\n", k.c_str()), 2;
     } else {
-      return std::fprintf(
-                 stderr,
-                 "usage: bench_cue_suite [tune|heldout|all] [--method M] [--misses] [OPTION=VALUE ...]\n"
-                 "       bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [OPTION=VALUE ...]\n"),
+      return std::fprintf(stderr,
+                          "usage: bench_cue_suite [tune|heldout|all] [--defaults] [--method M] [--misses] "
+                          "[OPTION=VALUE ...]\n"
+                          "       bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] "
+                          "[OPTION=VALUE ...]\n"),
              2;
     }
   }
