@@ -104,6 +104,14 @@ void add_method_options(CLI::App& cmd, method_options& o) {
       cmd, "--lead-switch-weight", o.segment.lead_switch_weight, {0.0, 10.0, ""},
       "dancecut method: score of a leading-foot switch (the same foot landing twice in a row); 0 = off "
       "(the default), 1 with the body cues");
+  add_number(
+      cmd, "--arm-shape-weight", o.segment.arm_shape_weight, {0.0, 10.0, ""},
+      "dancecut method: score of the arms' 2-count trajectory changing by one step (a new figure of the "
+      "same symmetry); 0 = off, the default chosen on the Perfume trio's counts 1-59 (docs/segmentation.md)");
+  add_number(
+      cmd, "--foot-pattern-weight", o.segment.foot_pattern_weight, {0.0, 10.0, ""},
+      "dancecut method: score of the feet's 2-count stepping pattern changing by one step; 0 = off, the "
+      "default chosen with --arm-shape-weight");
 }
 
 method parse_method(const std::string& name) {
