@@ -433,17 +433,6 @@ std::string base_name(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-// The per-count scores a segments JSON carries in diagnostics.count_scores (empty when absent).
-std::vector<double> json_count_scores(const segments_document& doc) {
-  std::vector<double> out;
-  const auto j = nlohmann::json::parse(doc.text, nullptr, false);
-  if (j.is_discarded() || !j.contains("diagnostics") || !j["diagnostics"].is_object()) return out;
-  const auto& d = j["diagnostics"];
-  if (!d.contains("count_scores") || !d["count_scores"].is_array()) return out;
-  for (const auto& v : d["count_scores"]) out.push_back(v.is_number() ? v.get<double>() : std::nan(""));
-  return out;
-}
-
 std::vector<take_cut> cut_takes(const eval_cli& o, const std::vector<std::string>& inputs,
                                 std::vector<std::int64_t>& phrase_starts) {
   std::vector<take_cut> out;
@@ -489,7 +478,7 @@ std::vector<take_cut> cut_takes(const eval_cli& o, const std::vector<std::string
                                            doc.phrase_offset));
       t.method = p.method;
       for (const boundary_point& b : p.boundaries) t.cut.counts.push_back(b.count);
-      t.cut.count_scores = json_count_scores(doc);
+      t.cut.count_scores = doc.count_scores;
       if (t.cut.count_scores.size() < grid.size()) t.cut.count_scores.clear();
       t.cut.count_cues.assign(grid.size(), 0);
       for (const segments_boundary& b : doc.boundaries)

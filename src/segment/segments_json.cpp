@@ -133,6 +133,12 @@ result<segments_document> parse_segments_json(std::string_view text, std::string
     d.automatic_boundaries = d.boundaries;
   }
   d.parameters_json = j.contains("parameters") ? j["parameters"].dump() : "{}";
+  // The dancecut method's per-count scores (diagnostics.count_scores); a non-number reads as NaN.
+  if (j.contains("diagnostics") && j["diagnostics"].is_object() &&
+      j["diagnostics"].contains("count_scores") && j["diagnostics"]["count_scores"].is_array()) {
+    for (const json& v : j["diagnostics"]["count_scores"])
+      d.count_scores.push_back(v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN());
+  }
   d.text = j.dump();
   return d;
 }

@@ -55,6 +55,8 @@ struct segments_document {
   std::vector<segments_boundary> boundaries;            // the ones to use (edited, for an edited file)
   std::vector<segments_boundary> automatic_boundaries;  // the method's own (= boundaries when automatic)
   std::string parameters_json;                          // the "parameters" object, compact ("{}" when absent)
+  std::vector<double>
+      count_scores;  // diagnostics.count_scores: the dancecut method's score per count, or empty
   std::string text;                                     // the whole document, compact, for re-embedding it
 
   bool edited() const { return origin == k_segments_source_edited; }

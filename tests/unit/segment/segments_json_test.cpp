@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -70,6 +71,24 @@ TEST(segments_json, round_trip_gives_the_same_boundaries_segments_and_grid) {
     EXPECT_EQ(seg->segments[i].start_count, w.d.seg.segments[i].start_count);
     EXPECT_EQ(seg->segments[i].end_count, w.d.seg.segments[i].end_count);
   }
+}
+
+TEST(segments_json, count_scores_read_back_as_written) {
+  const written w = write_synth();
+  auto doc = parse_segments_json(w.text, "dance.json");
+  ASSERT_TRUE(doc) << doc.error().describe();
+  ASSERT_FALSE(w.d.seg.count_scores.empty());
+  ASSERT_EQ(doc->count_scores.size(), w.d.seg.count_scores.size());
+  for (std::size_t k = 0; k < doc->count_scores.size(); ++k)
+    EXPECT_NEAR(doc->count_scores[k], w.d.seg.count_scores[k],
+                1e-9 * (1.0 + std::abs(w.d.seg.count_scores[k])))
+        << k;
+  // A file without diagnostics (an older or hand-made one) has none.
+  nlohmann::json j = nlohmann::json::parse(w.text);
+  j.erase("diagnostics");
+  auto bare = parse_segments_json(j.dump(), "bare.json");
+  ASSERT_TRUE(bare) << bare.error().describe();
+  EXPECT_TRUE(bare->count_scores.empty());
 }
 
 TEST(segments_json, edited_file_uses_the_edited_boundaries_and_keeps_the_automatic_ones) {
