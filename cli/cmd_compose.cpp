@@ -8,11 +8,16 @@
 #include <optional>
 
 #include "common.h"
+#include "dancecut/audio/audio_file.h"
+#include "dancecut/bvh/reader.h"
 #include "dancecut/bvh/writer.h"
 #include "dancecut/compose/compose.h"
+#include "dancecut/compose/song_phrases.h"
 #include "dancecut/core/atomic_file.h"
+#include "dancecut/io/motion_file.h"
 #include "dancecut/library/library_db.h"
 #include "dancecut/tempo/rhythm.h"
+#include "dancecut/view/report.h"
 #include "library_pipeline.h"
 #include "options.h"
 #include "tempo_options.h"
@@ -29,6 +34,10 @@ struct compose_cli {
   std::string plan;
   std::string audio;
   bool naive = false;
+  bool no_mirror = false;
+  bool repeat_structure = false;
+  phrase_repeat_options repeats;
+  std::string view;
   bool quiet = false;
   tempo_options take_tempo;  // how each take's counts are found (as for segment)
   analysis_options analysis;
@@ -58,15 +67,9 @@ std::vector<compose_take> library_takes(const compose_cli& o, std::vector<std::s
       if (t.status == "ok") chosen.push_back(std::move(t));
   } else {
     for (const std::string& k : o.db_takes) {
-      std::optional<take_record> r = unwrap(db.take_by_path(k));
-      char* end = nullptr;
-      const long long id = std::strtoll(k.c_str(), &end, 10);
-      if (!r && end != k.c_str() && *end == '\0') r = unwrap(db.take_by_id(id));
-      if (!r)
-        die_usage(o.db + " has no take \"" + k +
-                  "\" (give its id or path as `dancecut library list` shows them)");
-      if (r->status != "ok") die_usage(o.db + ": take " + k + " failed when indexed: " + r->error);
-      chosen.push_back(std::move(*r));
+      take_record r = find_take(db, k);
+      if (r.status != "ok") die_usage(o.db + ": take " + k + " failed when indexed: " + r.error);
+      chosen.push_back(std::move(r));
     }
   }
   if (chosen.empty())
@@ -81,7 +84,13 @@ std::vector<compose_take> library_takes(const compose_cli& o, std::vector<std::s
       die_usage(t.path + ": the file changed since it was indexed into " + o.db + "; index it again first");
     compose_take c;
     c.name = t.path;
-    c.dance = read_motion(t.path);
+    // The bytes hashed are the bytes composed from (read once), as index analysed them.
+    if (motion_format_of(t.path) == motion_format::bvh) {
+      c.dance = unwrap(parse_bvh(bytes, t.path));
+      apply_fps_override(c.dance);
+    } else {
+      c.dance = read_motion_file(t.path).m;
+    }
     c.grid = unwrap_in(count_grid::from_beats(t.count_times, c.dance.frame_time_s, c.dance.num_frames,
                                               t.phrase_length, t.phrase_offset),
                        t.path);
@@ -104,6 +113,50 @@ std::vector<compose_take> library_takes(const compose_cli& o, std::vector<std::s
   return out;
 }
 
+// The viewer page of a composed dance: the dance, its target counts, its units as the timeline's
+// blocks (each named by its take, segment and mirror), and the song when there is one.
+void write_compose_view(const std::string& path, const composed_dance& d, std::span<const compose_take> takes,
+                        const std::string& song) {
+  const count_grid grid =
+      unwrap(count_grid::from_beats(d.count_times_s, d.dance.frame_time_s, d.dance.num_frames, 8, 0));
+  segmentation units;
+  for (const compose_slot& s : d.slots) {
+    segment_span sp;
+    sp.start_count = s.target_first_count;
+    sp.end_count = s.target_first_count + s.num_counts;
+    sp.start_frame = s.target_first_frame;
+    sp.end_frame = s.target_end_frame;
+    sp.start_s = d.count_times_s[sp.start_count];
+    sp.end_s = d.count_times_s[std::min(sp.end_count, d.count_times_s.size() - 1)];
+    units.segments.push_back(sp);
+  }
+  std::vector<std::string> labels;
+  for (const compose_slot& s : d.slots) {
+    std::string name =
+        s.take < takes.size() ? std::filesystem::path(takes[s.take].name).stem().string() : "?";
+    name += " #" + std::to_string(s.segment);
+    if (s.take < takes.size() && s.segment < takes[s.take].library_ids.size())
+      name = "segment " + std::to_string(takes[s.take].library_ids[s.segment]) + " (" + name + ")";
+    if (s.mirrored) name += ", mirrored";
+    if (s.repeats_phrase >= 0) name += ", repeats phrase " + std::to_string(s.repeats_phrase + 1);
+    labels.push_back(std::move(name));
+  }
+  view_dancer v;
+  v.name = "composed";
+  v.source_motion = &d.dance;
+  v.grid = &grid;
+  v.segments = &units;
+  v.segment_labels = labels;
+  v.tempo_source = "target " + std::to_string(d.options.bpm) + " BPM";
+  std::unique_ptr<view_audio> audio;
+  if (!song.empty()) audio = std::make_unique<view_audio>(unwrap(read_view_audio(song, 0.0)));
+  view_page_options po;
+  po.title = "dancecut compose: " + std::filesystem::path(path).stem().string();
+  po.generator = std::string("dancecut ") + version_string() + " compose";
+  const std::string page = unwrap(render_view_page(std::span<const view_dancer>(&v, 1), audio.get(), po));
+  write_output(path, [&](std::ostream& out) { out << page; });
+}
+
 void run_compose(compose_cli& o) {
   if (o.output.empty()) die_usage("compose needs -o OUT.bvh");
   if (!o.audio.empty()) {
@@ -114,7 +167,16 @@ void run_compose(compose_cli& o) {
     const std::size_t beats = e.beat_times_s.size() > 0 ? e.beat_times_s.size() - 1 : 0;
     o.options.counts = beats / 8 * 8;
     if (o.options.counts == 0) die_usage(o.audio + ": the song holds less than one 8-count phrase after count 0");
+    if (o.repeat_structure) {
+      const audio_clip song = unwrap(read_audio(o.audio));
+      o.options.repeat_of =
+          unwrap_in(find_repeated_phrases(song, e.beat_times_s, o.options.counts / 8, o.repeats), o.audio);
+      o.options.repeat_min_correlation = o.repeats.min_correlation;
+    }
+  } else if (o.repeat_structure) {
+    die_usage("--repeat-structure finds the song's repeated phrases: give --song too");
   }
+  o.options.mirror = !o.no_mirror;
   if (o.db.empty()) o.options.exclude = o.exclude;  // with --db: library segment ids, mapped below
   if (o.audio.empty()) o.options.counts = static_cast<std::size_t>(o.counts);
   o.options.alternatives = static_cast<std::size_t>(o.alternatives);
@@ -147,6 +209,7 @@ void run_compose(compose_cli& o) {
     if (!o.plan.empty()) {
       write_output(alternative_path(o.plan, i), [&](std::ostream& s) { s << composed_plan_json(d, takes) << "\n"; });
     }
+    if (!o.view.empty()) write_compose_view(alternative_path(o.view, i), d, takes, o.audio);
     if (!o.quiet) {
       std::cerr << "dancecut compose: " << out << ": " << d.slots.size() << " units, " << o.options.counts << " counts at "
                 << o.options.bpm << " BPM from " << o.options.start_s << " s, join cost " << d.total_cost << "\n";
@@ -180,6 +243,12 @@ void register_compose(CLI::App& app) {
   sub->add_option("--exclude-segment", o->exclude,
                   "Units never to use: unit ids from a plan, or with --db the library's segment ids");
   sub->add_flag("--naive", o->naive, "The baseline: random units, hard cuts, no alignment, no retiming");
+  sub->add_flag("--no-mirror", o->no_mirror, "Leave out the units' left-right mirror images");
+  sub->add_flag("--repeat-structure", o->repeat_structure,
+                "Where the song repeats a phrase, repeat the unit sequence too (needs --song)");
+  add_number(*sub, "--repeat-correlation", o->repeats.min_correlation, {0.0, 1.0, "", true},
+             "Phrase descriptors correlated at least this much are a repeat (with --repeat-structure)");
+  sub->add_option("--view", o->view, "Also write the viewer page: the dance, the song, its units as blocks");
   sub->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
   add_tempo_options(*sub, o->take_tempo);
   add_analysis_options(*sub, o->analysis);

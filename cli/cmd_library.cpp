@@ -29,19 +29,6 @@ struct library_cli {
   bool reroot = false;
 };
 
-take_record find_take(const library_db& db, const std::string& t) {
-  std::optional<take_record> r = unwrap(db.take_by_path(t));
-  if (!r) {
-    char* end = nullptr;
-    const long long id = std::strtoll(t.c_str(), &end, 10);
-    if (end != t.c_str() && *end == '\0') r = unwrap(db.take_by_id(id));
-  }
-  if (!r)
-    die_usage("the library has no take \"" + t +
-              "\" (give its id or path as `dancecut library list` shows them)");
-  return *r;
-}
-
 void run_list(const library_cli& o, const library_db& db, bool json) {
   const std::vector<take_record> takes = unwrap(db.takes());
   const library_db::totals tot = unwrap(db.count());

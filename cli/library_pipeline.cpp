@@ -195,4 +195,17 @@ unit_descriptor analyse_query(const std::string& path, const take_options& o) {
   return unwrap(describe_span(a.m, a.roles, a.features, g, 0, g.size() - 1));
 }
 
+take_record find_take(const library_db& db, const std::string& t) {
+  std::optional<take_record> r = unwrap(db.take_by_path(t));
+  if (!r) {
+    char* end = nullptr;
+    const long long id = std::strtoll(t.c_str(), &end, 10);
+    if (end != t.c_str() && *end == '\0') r = unwrap(db.take_by_id(id));
+  }
+  if (!r)
+    die_usage("the library has no take \"" + t +
+              "\" (give its id or path as `dancecut library list` shows them)");
+  return *r;
+}
+
 }  // namespace dancecut::cli

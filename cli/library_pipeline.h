@@ -54,6 +54,10 @@ void register_index(CLI::App& app);
 void register_search(CLI::App& app);
 void register_library(CLI::App& app);
 
+// The take `t` names in the library: a path as `dancecut library list` shows it, else an id.
+// Dies (exit 2) saying how to name a take when there is none.
+take_record find_take(const library_db& db, const std::string& t);
+
 // Reads a whole file; dies (exit 2) naming it when it cannot be read.
 std::string read_whole_file(const std::string& path);
 

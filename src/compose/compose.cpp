@@ -1,15 +1,17 @@
 // Composing a dance from cut units (include/dancecut/compose/compose.h, docs/compose.md).
 #include "dancecut/compose/compose.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <set>
 
-#include <Eigen/Geometry>
-#include <nlohmann/json.hpp>
-
+#include "dancecut/compose/mirror.h"
 #include "dancecut/core/time.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/skeleton/body.h"
@@ -96,6 +98,8 @@ Eigen::Vector3d facing_of(const take_analysis& a, std::size_t frame, int up) {
 // A unit and its join descriptors (docs/compose.md).
 struct unit_info {
   std::size_t take = 0, segment = 0, id = 0;
+  std::size_t source = 0;  // index into prepared::sources (a take or a take's mirror image)
+  bool mirrored = false;
   std::size_t first_count = 0, num_counts = 0;
   std::size_t first_frame = 0, last_frame = 0;  // source frames of its first and last count
   std::vector<double> start_pose, end_pose, start_vel, end_vel;  // body frame, body heights (/s)
@@ -107,6 +111,7 @@ struct unit_info {
 compose_slot slot_of(const unit_info& u, std::size_t count) {
   compose_slot slot;
   slot.take = u.take;
+  slot.mirrored = u.mirrored;
   slot.segment = u.segment;
   slot.unit_id = u.id;
   slot.target_first_count = count;
@@ -152,56 +157,91 @@ double mean_sq(const std::vector<double>& a, const std::vector<double>& b, doubl
 }
 
 struct prepared {
-  std::vector<take_analysis> takes;
+  std::vector<const compose_take*> sources;  // the takes, then the mirror images of those that mirror
+  std::vector<std::size_t> source_take;      // per source, the index of its take
+  std::vector<std::unique_ptr<compose_take>> mirror_images;  // owned
+  std::vector<take_analysis> takes;                          // per source
   std::vector<unit_info> units;
   std::vector<std::string> notes;
   int up = 1;
 };
 
+// The analysis a source needs (world positions, toe contact, body); `note` says why it failed.
+result<take_analysis> analyse_take(const compose_take& take) {
+  take_analysis a;
+  a.roles = find_body_roles(take.dance.skeleton);
+  result<feature_set> f = extract_features(take.dance, feature_options{}, &a.roles);
+  if (!f) return std::move(f).take_error();
+  a.body = f->body;
+  a.planted[0] = f->left_foot.contact;
+  a.planted[1] = f->right_foot.contact;
+  fk_options fo;
+  fo.rotations = false;
+  result<poses> p = forward_kinematics(take.dance, fo);
+  if (!p) return std::move(p).take_error();
+  a.fk = std::move(*p);
+  a.usable = true;
+  return a;
+}
+
 result<prepared> prepare(std::span<const compose_take> takes, const compose_options& o) {
   prepared out;
   if (takes.empty()) return make_error(error_code::missing, "no takes to compose from");
   const skeleton& ref = takes[0].dance.skeleton;
-  out.takes.resize(takes.size());
   const std::set<std::size_t> excluded(o.exclude.begin(), o.exclude.end());
   for (std::size_t t = 0; t < takes.size(); ++t) {
     const compose_take& take = takes[t];
-    take_analysis& a = out.takes[t];
+    out.sources.push_back(&take);
+    out.source_take.push_back(t);
+    out.takes.emplace_back();
     if (!same_skeleton(take.dance.skeleton, ref)) {
       out.notes.push_back(take.name + ": left out, its skeleton differs from " + takes[0].name +
                           "'s (units are not retargeted)");
       continue;
     }
-    a.roles = find_body_roles(take.dance.skeleton);
-    result<feature_set> f = extract_features(take.dance, feature_options{}, &a.roles);
-    if (!f) {
-      out.notes.push_back(take.name + ": left out (" + f.error().message + ")");
+    result<take_analysis> a = analyse_take(take);
+    if (!a) {
+      out.notes.push_back(take.name + ": left out (" + a.error().message + ")");
       continue;
     }
-    a.body = f->body;
-    a.planted[0] = f->left_foot.contact;
-    a.planted[1] = f->right_foot.contact;
-    fk_options fo;
-    fo.rotations = false;
-    result<poses> p = forward_kinematics(take.dance, fo);
-    if (!p) return std::move(p).take_error();
-    a.fk = std::move(*p);
-    a.usable = true;
-    if (t == 0) out.up = up_index(a.body.up);
+    out.takes.back() = std::move(*a);
+    if (t == 0) out.up = up_index(out.takes.back().body.up);
   }
   if (!out.takes[0].usable) return make_error(error_code::missing, takes[0].name + ": " + out.notes.front());
-  const double dt0 = takes[0].dance.frame_time_s;
-  for (std::size_t t = 0; t < takes.size(); ++t) {
-    const take_analysis& a = out.takes[t];
+  if (o.mirror) {
+    for (std::size_t t = 0; t < takes.size(); ++t) {
+      if (!out.takes[t].usable) continue;
+      result<mirror_map> map = find_mirror_map(takes[t].dance.skeleton, out.takes[t].roles);
+      if (!map) {
+        out.notes.push_back(takes[t].name + ": no mirrored units (" + map.error().message + ")");
+        continue;
+      }
+      auto image = std::make_unique<compose_take>(takes[t]);
+      image->dance = mirror_motion(takes[t].dance, *map);
+      result<take_analysis> a = analyse_take(*image);
+      if (!a) {
+        out.notes.push_back(takes[t].name + ": no mirrored units (" + a.error().message + ")");
+        continue;
+      }
+      out.sources.push_back(image.get());
+      out.source_take.push_back(t);
+      out.takes.push_back(std::move(*a));
+      out.mirror_images.push_back(std::move(image));
+    }
+  }
+  for (std::size_t src = 0; src < out.sources.size(); ++src) {
+    const take_analysis& a = out.takes[src];
     if (!a.usable) continue;
-    const compose_take& take = takes[t];
+    const compose_take& take = *out.sources[src];
+    const std::size_t t = out.source_take[src];
     for (std::size_t s = 0; s < take.segments.size(); ++s) {
       const segment_span& seg = take.segments[s];
       const std::size_t len = seg.end_count - seg.start_count;
-      if (len < 1 || len > k_phrase || seg.end_count >= take.grid.size() + 1) continue;
-      if (seg.end_count >= take.grid.size()) continue;
+      if (len < 1 || len > k_phrase || seg.end_count >= take.grid.size()) continue;
       unit_info u;
       u.take = t;
+      u.source = src;
+      u.mirrored = src >= takes.size();
       u.segment = s;
       u.id = compose_unit_id(t, s);
       if (excluded.count(u.id)) continue;
@@ -226,7 +266,6 @@ result<prepared> prepare(std::span<const compose_take> takes, const compose_opti
       out.units.push_back(std::move(u));
     }
   }
-  (void)dt0;
   if (out.units.empty())
     return make_error(error_code::missing, "the takes hold no unit of 1 to 8 counts to compose from (after exclusions)");
   return out;
@@ -296,8 +335,30 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
     std::vector<beam_state>().swap(cand);
     if (pos == n) break;
     const std::size_t room = k_phrase - pos % k_phrase;
+    const std::size_t phrase = pos / k_phrase;
+    const int repeats = phrase < o.repeat_of.size() ? o.repeat_of[phrase] : -1;
     for (std::int64_t si : kept[pos]) {
       const beam_state& s = arena[static_cast<std::size_t>(si)];
+      if (repeats >= 0) {
+        // A repeated phrase: the unit that started at the same count of the phrase it repeats,
+        // on this path (the same tiling by induction), at no variety cost.
+        const std::size_t want = static_cast<std::size_t>(repeats) * k_phrase + pos % k_phrase;
+        std::int64_t k = si;
+        while (k >= 0 && arena[static_cast<std::size_t>(k)].position -
+                                 p.units[arena[static_cast<std::size_t>(k)].unit].num_counts !=
+                             want)
+          k = arena[static_cast<std::size_t>(k)].parent;
+        if (k < 0) continue;
+        const std::uint32_t u = arena[static_cast<std::size_t>(k)].unit;
+        beam_state next;
+        next.join = join[s.unit * nu + u];
+        next.cost = s.cost + next.join + jitter_scale * hash_unit(o.seed, pos, u * 131 + s.unit);
+        next.parent = si;
+        next.unit = u;
+        next.position = static_cast<std::uint32_t>(pos + p.units[u].num_counts);
+        pending[next.position].push_back(std::move(next));
+        continue;
+      }
       for (std::size_t u = 0; u < nu; ++u) {
         const std::size_t len = p.units[u].num_counts;
         if (len > room || u == s.unit || pos + len > n) continue;
@@ -455,10 +516,11 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
   std::vector<std::pair<std::size_t, int>> locks;  // join frame, planted side mask
   for (std::size_t i = 0; i < seq.size(); ++i) {
     const unit_info& u = p.units[seq[i]];
-    const compose_take& take = takes[u.take];
-    const take_analysis& a = p.takes[u.take];
+    const compose_take& take = *p.sources[u.source];
+    const take_analysis& a = p.takes[u.source];
     compose_slot slot = slot_of(u, count);
     slot.join_cost = i < joins.size() && i > 0 ? joins[i] : 0.0;
+    if (count / k_phrase < o.repeat_of.size()) slot.repeats_phrase = o.repeat_of[count / k_phrase];
     const std::size_t f_begin = i == 0 ? 0 : static_cast<std::size_t>(frame_at(out.count_times_s[count], dt, rounding::nearest));
     const std::size_t f_end = i + 1 == seq.size()
                                   ? b.num_frames
@@ -520,7 +582,9 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
     // Blend the difference at the join out over the blend window: the previous unit continued
     // at its last velocity minus the new unit gives an offset and its rate at the join; a cubic
     // Hermite curve takes both to zero by the end of the window (inertialization after Bollo
-    // 2016, with a cubic instead of his quintic), so position AND velocity are continuous.
+    // 2016, with a cubic instead of his quintic: his acceleration-matched quintic, measured,
+    // gave rougher seams, 2.64 against 2.37, docs/compose.md), so position and velocity are
+    // continuous at the join.
     if (i > 0 && f_begin > 1 && blend_frames > 0 && f_begin + 1 < f_end) {
       const std::size_t j = f_begin;
       const std::size_t nb = std::min(blend_frames, f_end - j);
@@ -615,6 +679,15 @@ status compose_options::validate() const {
   if (counts < k_phrase || counts % k_phrase != 0 || counts > 100000 * k_phrase)
     return value_error("counts must be a multiple of 8 between 8 and 800000, found " + std::to_string(counts));
   if (beam < 1 || beam > 100000) return value_error("beam must be in [1, 100000], found " + std::to_string(beam));
+  if (!repeat_of.empty()) {
+    if (repeat_of.size() != counts / k_phrase)
+      return value_error("repeat_of must hold one entry per phrase (" + std::to_string(counts / k_phrase) +
+                         "), found " + std::to_string(repeat_of.size()));
+    for (std::size_t k = 0; k < repeat_of.size(); ++k)
+      if (repeat_of[k] < -1 || repeat_of[k] >= static_cast<int>(k))
+        return value_error("repeat_of[" + std::to_string(k) + "] must be -1 or an earlier phrase, found " +
+                           std::to_string(repeat_of[k]));
+  }
   if (alternatives < 1 || alternatives > 100)
     return value_error("alternatives must be in [1, 100], found " + std::to_string(alternatives));
   return ok_status();
@@ -641,7 +714,8 @@ result<composed_dance> compose_naive(std::span<const compose_take> takes, const 
   if (!pr) return std::move(pr).take_error();
   const prepared& p = *pr;
   std::map<std::size_t, std::vector<std::size_t>> by_length;
-  for (std::size_t u = 0; u < p.units.size(); ++u) by_length[p.units[u].num_counts].push_back(u);
+  for (std::size_t u = 0; u < p.units.size(); ++u)
+    if (!p.units[u].mirrored) by_length[p.units[u].num_counts].push_back(u);
   const motion& first = takes[0].dance;
   const double fps = o.fps > 0.0 ? o.fps : first.fps();
   const double dt = 1.0 / fps;
@@ -666,7 +740,7 @@ result<composed_dance> compose_naive(std::span<const compose_take> takes, const 
     if (fits.empty()) return make_error(error_code::missing, "no unit fits the rest of a phrase");
     const std::size_t pick = fits[static_cast<std::size_t>(hash_unit(o.seed, draw++, 7) * static_cast<double>(fits.size()))];
     const unit_info& u = p.units[pick];
-    const motion& src = takes[u.take].dance;
+    const motion& src = p.sources[u.source]->dance;
     const std::size_t f_begin = count == 0 ? 0 : static_cast<std::size_t>(frame_at(out.count_times_s[count], dt, rounding::nearest));
     const std::size_t f_end = count + u.num_counts >= o.counts
                                   ? out.dance.num_frames
@@ -692,12 +766,21 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
   j["format"] = "dancecut-compose-plan";
   j["version"] = 1;
   const compose_options& o = d.options;
-  j["parameters"] = {{"bpm", o.bpm},           {"counts", o.counts},
-                     {"start_s", o.start_s},   {"fps", o.fps > 0.0 ? o.fps : d.dance.fps()},
-                     {"seed", o.seed},         {"variety", o.variety},
-                     {"jitter", o.jitter},     {"beam", o.beam},
-                     {"blend_beats", o.blend_beats}, {"velocity_weight_s2", o.velocity_weight},
-                     {"alternatives", o.alternatives}, {"exclude", o.exclude}};
+  j["parameters"] = {{"bpm", o.bpm},
+                     {"counts", o.counts},
+                     {"start_s", o.start_s},
+                     {"fps", o.fps > 0.0 ? o.fps : d.dance.fps()},
+                     {"seed", o.seed},
+                     {"variety", o.variety},
+                     {"jitter", o.jitter},
+                     {"beam", o.beam},
+                     {"blend_beats", o.blend_beats},
+                     {"velocity_weight_s2", o.velocity_weight},
+                     {"alternatives", o.alternatives},
+                     {"exclude", o.exclude},
+                     {"mirror", o.mirror},
+                     {"repeat_of", o.repeat_of},
+                     {"repeat_min_correlation", o.repeat_min_correlation}};
   j["frames"] = d.dance.num_frames;
   j["duration_s"] = d.dance.duration_s();
   j["total_cost"] = d.total_cost;
@@ -715,7 +798,8 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"target_frames", {s.target_first_frame, s.target_end_frame}},
                      {"start_s", d.count_times_s[s.target_first_count]},
                      {"join_cost", s.join_cost},
-                     {"mirrored", false},
+                     {"mirrored", s.mirrored},
+                     {"repeats_phrase", s.repeats_phrase},
                      {"foot_lock", s.foot_lock}});
     if (s.take < takes.size() && s.segment < takes[s.take].library_ids.size())
       slots.back()["library_segment"] = takes[s.take].library_ids[s.segment];

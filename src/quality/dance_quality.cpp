@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
-#include <sstream>
-
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "dancecut/features/feature_set.h"
 #include "dancecut/features/signal.h"
@@ -186,8 +186,18 @@ result<dance_quality> score_dance(const motion& m, std::span<const double> music
     std::sort(joins.begin(), joins.end());
     double at = 0.0, away = 0.0;
     std::size_t n_at = 0, n_away = 0;
+    // Only the frames the units cover: between the first and the last music beat when beats are
+    // given (a composed dance's lead-in before count 0 holds still, and its jerk-free frames would
+    // count as "inside the units" and inflate the ratio).
+    double from_s = -std::numeric_limits<double>::infinity(), to_s = std::numeric_limits<double>::infinity();
+    if (!music_beats_s.empty()) {
+      const auto [lo, hi] = std::minmax_element(music_beats_s.begin(), music_beats_s.end());
+      from_s = *lo;
+      to_s = *hi;
+    }
     for (std::size_t i = 2; i + 2 < n; ++i) {
       const double t = t0 + static_cast<double>(i) * dt;
+      if (t < from_s || t > to_s) continue;
       const auto it = std::lower_bound(joins.begin(), joins.end(), t);
       double d = std::numeric_limits<double>::infinity();
       if (it != joins.end()) d = std::min(d, *it - t);

@@ -158,6 +158,8 @@ result<json> dancer_json(const view_dancer& d) {
                       {"end_s", sp.end_s},
                       {"cues", cue_list(sp.cues)},
                       {"score", score}});
+      const std::size_t si = segs.size() - 1;
+      if (si < d.segment_labels.size()) segs.back()["label"] = d.segment_labels[si];
     }
   }
   j["segments"] = segs;

@@ -46,6 +46,56 @@ fi
 expect_exit 0 "$DC" compose lib/t0.bvh lib/t1.bvh --bpm 120 --start 1.5 --target-bpm 120 --counts 16 -o fromtakes.bvh --plan ft.json -q \
   && plan ft.json "any('library_segment' in s for s in j['slots'])" | grep -q False && pass "compose from takes" || fail "compose from takes"
 
+# Mirrored units: the plan marks them, --no-mirror leaves them out.
+if expect_exit 0 "$DC" compose --db lib.sqlite --target-bpm 125 --counts 64 -o m.bvh --plan m.json -q; then
+  [ "$(plan m.json "j['parameters']['mirror']")" = True ] && pass "mirroring is on by default (in the parameters)" || fail "mirror parameter"
+  plan m.json "all(isinstance(s['mirrored'], bool) for s in j['slots'])" | grep -q True && pass "every slot says whether it is mirrored" \
+    || fail "mirrored field"
+fi
+expect_exit 0 "$DC" compose --db lib.sqlite --target-bpm 125 --counts 64 -o nm.bvh --plan nm.json -q --no-mirror \
+  && plan nm.json "not any(s['mirrored'] for s in j['slots']) and not j['parameters']['mirror']" | grep -q True \
+  && pass "--no-mirror: no mirrored unit" || fail "--no-mirror"
+
+# A song whose phrases go A B A B (tones per beat, 120 BPM, count 0 at 1 s): with --repeat-structure
+# phrases 3 and 4 dance the units of 1 and 2; the viewer page shows the song and the units.
+/usr/bin/python3 - song.wav <<'PY'
+import sys, wave, numpy as np
+sr = 22050
+A = [440, 550, 660, 440, 880, 660, 550, 440]; B = [300, 300, 1200, 1200, 300, 1200, 300, 1200]
+out = [np.zeros(sr)]
+rng = np.random.default_rng(1)
+for ph in (A, B, A, B):
+    for f in ph:
+        t = np.arange(int(0.5 * sr)) / sr
+        out.append(0.5 * np.exp(-8 * t) * np.sin(2 * np.pi * f * t) + 0.01 * rng.standard_normal(t.size))
+out.append(np.zeros(sr))
+x = (np.clip(np.concatenate(out), -1, 1) * 32000).astype('<i2')
+w = wave.open(sys.argv[1], 'wb'); w.setnchannels(1); w.setsampwidth(2); w.setframerate(sr); w.writeframes(x.tobytes()); w.close()
+PY
+if expect_exit 0 "$DC" compose --db lib.sqlite --song song.wav --repeat-structure -o rs.bvh --plan rs.json --view rs.html -q; then
+  [ "$(plan rs.json "j['parameters']['repeat_of']")" = "[-1, -1, 0, 1]" ] && pass "the song's repeated phrases are found" \
+    || fail "repeat_of: $(plan rs.json "j['parameters']['repeat_of']")"
+  plan rs.json "[(s['unit'], s['mirrored'], s['counts']) for s in j['slots'] if s['target_first_count'] // 8 == 2] == [(s['unit'], s['mirrored'], s['counts']) for s in j['slots'] if s['target_first_count'] // 8 == 0]" \
+    | grep -q True && pass "a repeated phrase dances the same units" || fail "repeat: $(plan rs.json "[(s['target_first_count'], s['unit']) for s in j['slots']]")"
+  /usr/bin/python3 - rs.html rs.json <<'PY' && pass "--view: the page holds the song, the dance and its units as labelled blocks" || fail "--view page"
+import base64, json, re, sys
+page = open(sys.argv[1]).read()
+plan = json.load(open(sys.argv[2]))
+m = re.search(r'<script type="application/json" id="dancecut-data">(.*?)</script>', page, re.S)
+d = json.loads(m.group(1))
+assert d['audio'] and d['audio']['mime'] == 'audio/wav', d.get('audio', {}).keys()
+dancer = d['dancers'][0]
+segs = dancer['segments']
+assert len(segs) == len(plan['slots']), (len(segs), len(plan['slots']))
+for s, slot in zip(segs, plan['slots']):
+    assert s['start_count'] == slot['target_first_count'] and s['end_count'] == slot['target_first_count'] + slot['counts']
+    assert ('segment %d' % slot['library_segment']) in s['label'], s['label']
+    assert ('mirrored' in s['label']) == slot['mirrored']
+PY
+fi
+expect_exit 2 "$DC" compose --db lib.sqlite --target-bpm 120 --counts 16 --repeat-structure -o x.bvh && grep -q -- "--song" "$TMP/err" \
+  && pass "--repeat-structure without a song is refused" || fail "repeat without song"
+
 # Refusals, each with what to do.
 expect_exit 2 "$DC" compose --db lib.sqlite lib/t0.bvh --target-bpm 120 --counts 16 -o x.bvh && grep -q "not both" "$TMP/err" \
   && pass "takes and --db together are refused" || fail "both"

@@ -62,10 +62,11 @@ export class timeline {
       b.dataset.endS = String(s.end_s);
       b.dataset.startCount = String(s.start_count);
       b.style.background = segment_colour(si);
-      b.title = `${d.name}: segment ${si + 1}, counts ${s.start_label} to ${s.end_label} ` +
+      const unit = s.label ? ` (${s.label})` : '';
+      b.title = `${d.name}: segment ${si + 1}${unit}, counts ${s.start_label} to ${s.end_label} ` +
         `(c${s.start_count}-c${s.end_count}), ${s.start_s.toFixed(2)}-${s.end_s.toFixed(2)} s` +
         (s.cues && s.cues.length ? `, cues: ${s.cues.join(', ')}` : '');
-      b.textContent = String(si + 1);
+      b.textContent = s.label ? `${si + 1} ${s.label}` : String(si + 1);
       b.addEventListener('click', (e) => { e.stopPropagation(); this.on_segment(di, si); });
       lane.appendChild(b);
       row.push(b);

@@ -58,13 +58,22 @@ struct compose_options {
   double variety = 0.5;        // cost added per earlier use of the same unit in the dance (join-cost units, >= 0)
   double jitter = 0.05;        // seeded random share added to each join cost, 0..1 (0 = pure minimum cost)
   std::size_t beam = 64;       // states kept per count position, 1..100000
-  double blend_beats = 0.5;    // join blend length, beats (0..2): an eighth note (docs/compose.md: 0.25 -> 0.5
-                               // lowered the seam jerk ratio 3.38 -> 2.83 on the synthetic library, 1.0 gave 2.66 but
-                               // slid the feet twice as much)
-  double velocity_weight = 0.05;  // weight of the velocity term of the join cost (s^2: velocities
-                                  // are body heights per second, poses body heights)
+  double blend_beats = 0.5;    // join blend length, beats (0..2): an eighth note (docs/compose.md: on the
+                               // tuning library 0.25 / 0.5 / 0.75 / 1 beat gave seam ratios 3.78 / 2.64 /
+                               // 2.51 / 2.67, toe slide 0.0007 / 0.0015 / 0.0043 / 0.0060 leg/s)
+  double velocity_weight = 0.0;      // weight of the velocity term of the join cost (s^2: velocities are body
+                                     // heights per second, poses body heights). 0: the inertialized blend
+                                     // matches velocities, and any weight > 0 let the velocity term (median
+                                     // 1.4 (height/s)^2 against 0.004 height^2 for poses) choose worse seams
+                                     // (docs/compose.md: seam ratio 2.64 at 0, 3.19-3.25 at 0.0002-1)
   std::vector<std::size_t> exclude;  // unit ids (compose_unit_id) never used
   std::size_t alternatives = 1;      // how many different dances to return, best first (1..100)
+  // Per 8-count phrase: -1, or an earlier phrase whose unit sequence this one repeats (where the
+  // song repeats a phrase: compose/song_phrases.h); empty = no repeats. Repeats cost no variety.
+  std::vector<int> repeat_of;
+  double repeat_min_correlation =
+      0.0;             // the song_phrases threshold that found repeat_of, for the plan (0: given)
+  bool mirror = true;  // also offer every unit's left-right mirror image (compose/mirror.h) as a unit
 
   // Fails (error_code::value) naming the field when a value is out of its range.
   status validate() const;
@@ -81,6 +90,8 @@ struct compose_slot {
   std::int64_t source_first_frame = 0, source_end_frame = 0;
   std::int64_t target_first_frame = 0, target_end_frame = 0;
   double join_cost = 0.0;          // of the join into this unit (0 for the first)
+  bool mirrored = false;           // the unit's left-right mirror image is danced
+  int repeats_phrase = -1;         // the phrase whose units this phrase repeats (options.repeat_of), or -1
   std::string foot_lock;           // "left", "right", "both" or "" (the foot kept planted through the blend)
 };
 
@@ -94,7 +105,8 @@ struct composed_dance {
   compose_options options;
 };
 
-// Unit ids: take index and segment index packed (take << 20 | segment).
+// Unit ids: take index and segment index packed (take << 20 | segment). A unit and its mirror
+// image share the id (the slot's `mirrored` tells them apart; excluding an id excludes both).
 std::size_t compose_unit_id(std::size_t take, std::size_t segment);
 
 // Composes `options.alternatives` dances (best first, each with a different unit sequence). Fails

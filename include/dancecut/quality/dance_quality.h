@@ -18,8 +18,10 @@
 //   Toe slide: the mean horizontal speed of a toe while it is planted (features/foot_contact.h),
 //     leg lengths per second.
 //   Seam jerk ratio: the mean jerk (third time derivative of the joint positions, body heights per
-//     s^3, averaged over the points) in the frames within `join_window_s` of each join, over the
-//     mean jerk in all other frames. 1 means the joins cannot be told from the inside of the units.
+//     s^3, averaged over the joints) in the frames within `join_window_s` of each join, over the
+//     mean jerk in all other frames inside the units (between the first and the last music beat,
+//     when beats are given: a lead-in held still is not inside a unit). 1 means the joins cannot be
+//     told from the inside of the units.
 #pragma once
 
 #include <cstddef>

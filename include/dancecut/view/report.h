@@ -52,6 +52,7 @@ struct view_dancer {
   const dancecut::motion* source_motion = nullptr;   // required
   const count_grid* grid = nullptr;                  // optional: no count grid when null
   const segmentation* segments = nullptr;            // optional: no segments when null
+  std::vector<std::string> segment_labels;           // optional: a name per segment (compose: its unit)
   std::string tempo_source;                          // how the tempo was obtained, shown in the header
   const joint_mapping* joints = nullptr;             // optional --joints mapping for the body roles
   std::string content_hash;                          // the take's content hash (core/content_hash.h), optional

@@ -79,7 +79,10 @@ TEST(Compose, FourPhrasesReadBackLastTheSongAndTilePhrases) {
     next += s.num_counts;
   }
   EXPECT_EQ(next, 32u);
-  for (std::size_t i = 1; i < d.slots.size(); ++i) EXPECT_NE(d.slots[i].unit_id, d.slots[i - 1].unit_id);
+  // Never the same unit twice in a row (a unit then its mirror image is "the other side": allowed).
+  for (std::size_t i = 1; i < d.slots.size(); ++i)
+    EXPECT_FALSE(d.slots[i].unit_id == d.slots[i - 1].unit_id &&
+                 d.slots[i].mirrored == d.slots[i - 1].mirrored);
 }
 
 TEST(Compose, SameSeedSameDanceAndAlternativesDiffer) {

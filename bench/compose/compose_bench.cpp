@@ -1,0 +1,259 @@
+// compose_bench: the composer's quality and speed (docs/compose.md, "Measured").
+//
+//   compose_bench quality LIB_SEED0 COMPOSE_SEED0 [BLEND_BEATS [VELOCITY_WEIGHT_S2]]
+//     A library of 6 synthetic takes (library seeds LIB_SEED0..+5, 100-135 BPM, 4 phrases, 60 fps,
+//     units from the dancer's plan) and 4 target songs (104, 116, 124, 132 BPM, 8 phrases each,
+//     count 0 at 1 s). For each song and 3 compose seeds (COMPOSE_SEED0..+2): the naive baseline
+//     (random units of the right length, hard cuts, no alignment, no retiming) and compose, side by
+//     side, scored with the same code (quality/dance_quality.h); the source takes scored on their own
+//     counts with their own unit starts as joins. Prints one row per kind: the means.
+//   compose_bench profile LIB_SEED0 [BLEND_BEATS]
+//     The mean joint jerk frame by frame around the joins of one composed dance (120 BPM, 8
+//     phrases) and around the source takes' own unit starts.
+//   compose_bench speed [UNITS...]
+//     The time to compose a 3-minute dance (120 BPM, 360 counts) from libraries of UNITS units
+//     (default 250 500 1000 2000): analysis of the takes (forward kinematics, join descriptors), the
+//     search and the rendering, one core, median of 3.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "dancecut/compose/compose.h"
+#include "dancecut/features/feature_set.h"
+#include "dancecut/quality/dance_quality.h"
+#include "dancecut/skeleton/forward_kinematics.h"
+#include "dancecut/synth/dancer.h"
+
+using namespace dancecut;
+
+namespace {
+
+compose_take synthetic_take(std::uint64_t seed, double bpm, int phrases) {
+  synth_options o;
+  o.bpm = bpm;
+  o.fps = 60.0;
+  o.start_s = 1.0;
+  o.choreography.seed = seed;
+  o.choreography.num_phrases = phrases;
+  result<synth_dance> d = synthesize_dance(o);
+  if (!d) {
+    std::fprintf(stderr, "synth: %s\n", d.error().describe().c_str());
+    std::exit(1);
+  }
+  compose_take t;
+  t.name = "synth_" + std::to_string(seed);
+  t.grid = *count_grid::from_tempo(bpm, o.start_s, d->dance.frame_time_s, d->dance.num_frames);
+  for (const synth_unit& u : d->plan.units) {
+    segment_span s;
+    s.start_count = static_cast<std::size_t>(u.first_count);
+    s.end_count = static_cast<std::size_t>(u.first_count + u.num_counts);
+    t.segments.push_back(s);
+  }
+  t.dance = std::move(d->dance);
+  return t;
+}
+
+struct row {
+  double bas = 0, bas_music = 0, pfc = 0, slide = 0, seam = 0;
+  int n = 0;
+  void add(const dance_quality& q) {
+    bas += q.beat_align_score;
+    bas_music += q.beat_align_score_music;
+    pfc += q.physical_foot_contact;
+    slide += q.toe_slide_leg_per_s;
+    seam += q.seam_jerk_ratio;
+    ++n;
+  }
+  void print(const char* name) const {
+    const double k = n > 0 ? 1.0 / n : 0.0;
+    std::printf("| %-28s | %2d | %.3f | %.3f | %.2e | %.4f | %.2f |\n", name, n, bas * k, bas_music * k,
+                pfc * k, slide * k, seam * k);
+  }
+};
+
+dance_quality score_or_die(const motion& m, std::span<const double> beats, std::span<const double> joins) {
+  result<dance_quality> q = score_dance(m, beats, joins);
+  if (!q) {
+    std::fprintf(stderr, "score: %s\n", q.error().describe().c_str());
+    std::exit(1);
+  }
+  return *q;
+}
+
+int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, double velocity_weight) {
+  std::vector<compose_take> takes;
+  for (std::uint64_t i = 0; i < 6; ++i)
+    takes.push_back(synthetic_take(lib_seed + i, 100.0 + 7.0 * static_cast<double>(i), 4));
+  row sources, naive, composed;
+  std::size_t natural_joins = 0, all_joins = 0;
+  for (const compose_take& t : takes) {
+    std::vector<double> own;
+    for (const segment_span& s : t.segments)
+      if (s.start_count > 0) own.push_back(t.grid.time_s(s.start_count));
+    sources.add(score_or_die(t.dance, t.grid.times_s(), own));
+  }
+  for (double bpm : {104.0, 116.0, 124.0, 132.0}) {
+    for (std::uint64_t s = compose_seed; s < compose_seed + 3; ++s) {
+      compose_options o;
+      o.bpm = bpm;
+      o.counts = 64;
+      o.start_s = 1.0;
+      o.seed = s;
+      o.blend_beats = blend;
+      if (velocity_weight >= 0.0) o.velocity_weight = velocity_weight;
+      result<composed_dance> n = compose_naive(takes, o);
+      result<std::vector<composed_dance>> c = compose_dances(takes, o);
+      if (!n || !c) {
+        std::fprintf(stderr, "compose: %s\n", (!n ? n.error() : c.error()).describe().c_str());
+        return 1;
+      }
+      naive.add(score_or_die(n->dance, n->count_times_s, n->join_times_s));
+      const composed_dance& d = c->front();
+      composed.add(score_or_die(d.dance, d.count_times_s, d.join_times_s));
+      // The joins that are no join: the next unit is the one that followed in its take.
+      for (std::size_t i = 1; i < d.slots.size(); ++i) {
+        const compose_slot &a = d.slots[i - 1], &b = d.slots[i];
+        const bool natural = a.take == b.take && a.mirrored == b.mirrored &&
+                             b.source_first_count == a.source_first_count + a.num_counts;
+        natural_joins += natural ? 1 : 0;
+        ++all_joins;
+      }
+    }
+  }
+  std::printf("library seeds %llu-%llu, compose seeds %llu-%llu, blend %.2f beats\n",
+              static_cast<unsigned long long>(lib_seed), static_cast<unsigned long long>(lib_seed + 5),
+              static_cast<unsigned long long>(compose_seed),
+              static_cast<unsigned long long>(compose_seed + 2), blend);
+  std::printf(
+      "| dance | n | Beat Align (kinematic) | Beat Align (music) | PFC leg^2/s^2 | toe slide leg/s | seam "
+      "ratio |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  sources.print("source takes (own counts)");
+  naive.print("naive baseline");
+  composed.print("dancecut compose");
+  std::printf("%zu of %zu joins of compose continue the unit's own take\n", natural_joins, all_joins);
+  return 0;
+}
+
+// Mean joint jerk (body heights / s^3) per frame offset from the joins, -span..span frames.
+std::vector<double> jerk_profile(const motion& m, std::span<const double> joins_s, int span,
+                                 std::vector<int>& n) {
+  result<poses> p = forward_kinematics(m, fk_options{0, static_cast<std::size_t>(-1), false});
+  const body_roles roles = find_body_roles(m.skeleton);
+  result<feature_set> f = extract_features(m, {}, &roles);
+  if (!p || !f) std::exit(1);
+  const double r3 = std::pow(m.fps(), 3.0) / f->body.height;
+  std::vector<double> out(static_cast<std::size_t>(2 * span + 1), 0.0);
+  n.assign(out.size(), 0);
+  for (double t : joins_s) {
+    const auto j = static_cast<std::int64_t>(std::llround(t / m.frame_time_s));
+    for (int k = -span; k <= span; ++k) {
+      const std::int64_t fr = j + k;
+      if (fr < 2 || fr + 2 >= static_cast<std::int64_t>(p->num_frames)) continue;
+      const auto i = static_cast<std::size_t>(fr);
+      double sum = 0.0;
+      std::size_t np = 0;
+      for (std::size_t q = 0; q < m.skeleton.num_points(); ++q) {
+        if (m.skeleton.end_site[q]) continue;
+        const Eigen::Vector3d d = p->position(i + 2, q) - 2.0 * p->position(i + 1, q) +
+                                  2.0 * p->position(i - 1, q) - p->position(i - 2, q);
+        sum += 0.5 * d.norm() * r3;
+        ++np;
+      }
+      out[static_cast<std::size_t>(k + span)] += sum / static_cast<double>(np);
+      n[static_cast<std::size_t>(k + span)] += 1;
+    }
+  }
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] /= std::max(1, n[k]);
+  return out;
+}
+
+int profile(std::uint64_t lib_seed, double blend) {
+  std::vector<compose_take> takes;
+  for (std::uint64_t i = 0; i < 6; ++i)
+    takes.push_back(synthetic_take(lib_seed + i, 100.0 + 7.0 * static_cast<double>(i), 4));
+  std::vector<int> n;
+  std::vector<double> src(25, 0.0), comp(25, 0.0);
+  for (const compose_take& t : takes) {
+    std::vector<double> own;
+    for (const segment_span& s : t.segments)
+      if (s.start_count > 0) own.push_back(t.grid.time_s(s.start_count));
+    const std::vector<double> j = jerk_profile(t.dance, own, 12, n);
+    for (std::size_t k = 0; k < j.size(); ++k) src[k] += j[k] / 6.0;
+  }
+  compose_options o;
+  o.bpm = 120.0;
+  o.counts = 64;
+  o.blend_beats = blend;
+  result<std::vector<composed_dance>> c = compose_dances(takes, o);
+  if (!c) return 1;
+  comp = jerk_profile(c->front().dance, c->front().join_times_s, 12, n);
+  std::printf("| frame from join | sources at their unit starts | composed at its joins |\n|---|---|---|\n");
+  for (int k = -12; k <= 12; ++k)
+    std::printf("| %d | %.1f | %.1f |\n", k, src[static_cast<std::size_t>(k + 12)],
+                comp[static_cast<std::size_t>(k + 12)]);
+  return 0;
+}
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+int speed(std::vector<std::size_t> sizes) {
+  if (sizes.empty()) sizes = {250, 500, 1000, 2000};
+  std::printf("| units | takes | compose 3 min (360 counts), s |\n|---|---|---|\n");
+  for (std::size_t want : sizes) {
+    std::vector<compose_take> takes;
+    std::size_t units = 0;
+    for (std::uint64_t seed = 1; units < want; ++seed) {
+      takes.push_back(synthetic_take(seed, 100.0 + static_cast<double>(seed % 8) * 5.0, 8));
+      units += takes.back().segments.size();
+    }
+    // Trim the last take's segments to hit the size exactly.
+    takes.back().segments.resize(takes.back().segments.size() - (units - want));
+    compose_options o;
+    o.bpm = 120.0;
+    o.counts = 360;
+    o.start_s = 1.0;
+    std::vector<double> times;
+    for (int r = 0; r < 3; ++r) {
+      const double t0 = now_s();
+      result<std::vector<composed_dance>> c = compose_dances(takes, o);
+      times.push_back(now_s() - t0);
+      if (!c) {
+        std::fprintf(stderr, "compose: %s\n", c.error().describe().c_str());
+        return 1;
+      }
+    }
+    std::sort(times.begin(), times.end());
+    std::printf("| %zu | %zu | %.2f |\n", want, takes.size(), times[1]);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string mode = argc > 1 ? argv[1] : "";
+  if (mode == "quality" && argc >= 4)
+    return quality(std::strtoull(argv[2], nullptr, 10), std::strtoull(argv[3], nullptr, 10),
+                   argc > 4 ? std::strtod(argv[4], nullptr) : compose_options{}.blend_beats,
+                   argc > 5 ? std::strtod(argv[5], nullptr) : -1.0);
+  if (mode == "profile" && argc >= 3)
+    return profile(std::strtoull(argv[2], nullptr, 10),
+                   argc > 3 ? std::strtod(argv[3], nullptr) : compose_options{}.blend_beats);
+  if (mode == "speed") {
+    std::vector<std::size_t> sizes;
+    for (int i = 2; i < argc; ++i) sizes.push_back(std::strtoull(argv[i], nullptr, 10));
+    return speed(sizes);
+  }
+  std::fprintf(stderr,
+               "usage: compose_bench quality LIB_SEED0 COMPOSE_SEED0 [BLEND_BEATS [VELOCITY_WEIGHT_S2]] | "
+               "compose_bench profile LIB_SEED0 [BLEND_BEATS] | compose_bench speed [UNITS...]\n");
+  return 2;
+}
