@@ -22,40 +22,15 @@
 #include <string>
 #include <vector>
 
+#include "compose/synthetic_takes.h"
 #include "dancecut/compose/compose.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/quality/dance_quality.h"
 #include "dancecut/skeleton/forward_kinematics.h"
-#include "dancecut/synth/dancer.h"
 
 using namespace dancecut;
 
 namespace {
-
-compose_take synthetic_take(std::uint64_t seed, double bpm, int phrases) {
-  synth_options o;
-  o.bpm = bpm;
-  o.fps = 60.0;
-  o.start_s = 1.0;
-  o.choreography.seed = seed;
-  o.choreography.num_phrases = phrases;
-  result<synth_dance> d = synthesize_dance(o);
-  if (!d) {
-    std::fprintf(stderr, "synth: %s\n", d.error().describe().c_str());
-    std::exit(1);
-  }
-  compose_take t;
-  t.name = "synth_" + std::to_string(seed);
-  t.grid = *count_grid::from_tempo(bpm, o.start_s, d->dance.frame_time_s, d->dance.num_frames);
-  for (const synth_unit& u : d->plan.units) {
-    segment_span s;
-    s.start_count = static_cast<std::size_t>(u.first_count);
-    s.end_count = static_cast<std::size_t>(u.first_count + u.num_counts);
-    t.segments.push_back(s);
-  }
-  t.dance = std::move(d->dance);
-  return t;
-}
 
 struct row {
   double bas = 0, bas_music = 0, pfc = 0, slide = 0, seam = 0;
@@ -87,7 +62,7 @@ dance_quality score_or_die(const motion& m, std::span<const double> beats, std::
 int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, double velocity_weight) {
   std::vector<compose_take> takes;
   for (std::uint64_t i = 0; i < 6; ++i)
-    takes.push_back(synthetic_take(lib_seed + i, 100.0 + 7.0 * static_cast<double>(i), 4));
+    takes.push_back(testing::synthetic_compose_take(lib_seed + i, 100.0 + 7.0 * static_cast<double>(i), 4));
   row sources, naive, composed;
   std::size_t natural_joins = 0, all_joins = 0;
   for (const compose_take& t : takes) {
@@ -175,7 +150,7 @@ std::vector<double> jerk_profile(const motion& m, std::span<const double> joins_
 int profile(std::uint64_t lib_seed, double blend) {
   std::vector<compose_take> takes;
   for (std::uint64_t i = 0; i < 6; ++i)
-    takes.push_back(synthetic_take(lib_seed + i, 100.0 + 7.0 * static_cast<double>(i), 4));
+    takes.push_back(testing::synthetic_compose_take(lib_seed + i, 100.0 + 7.0 * static_cast<double>(i), 4));
   std::vector<int> n;
   std::vector<double> src(25, 0.0), comp(25, 0.0);
   for (const compose_take& t : takes) {
@@ -210,7 +185,7 @@ int speed(std::vector<std::size_t> sizes) {
     std::vector<compose_take> takes;
     std::size_t units = 0;
     for (std::uint64_t seed = 1; units < want; ++seed) {
-      takes.push_back(synthetic_take(seed, 100.0 + static_cast<double>(seed % 8) * 5.0, 8));
+      takes.push_back(testing::synthetic_compose_take(seed, 100.0 + static_cast<double>(seed % 8) * 5.0, 8));
       units += takes.back().segments.size();
     }
     // Trim the last take's segments to hit the size exactly.

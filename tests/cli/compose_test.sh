@@ -28,6 +28,12 @@ want = 1.0 + 32 * 60 / 125
 assert abs(d["duration_s"] - want) < 0.6, (d["duration_s"], want)
 PY
 fi
+# The composed dance carries the target's rhythm: dancecut tempo recovers 125 BPM within 1 BPM
+# and count 0 (1 s) within a quarter beat.
+if expect_exit 0 "$DC" tempo new.bvh --format json -o tempo.json; then
+  plan tempo.json "abs(j['bpm'] - 125) <= 1 and abs(((j['count0_s'] - 1.0) / 0.48 + 0.5) % 1 - 0.5) <= 0.25" | grep -q True \
+    && pass "tempo of the composed dance: the target's" || fail "tempo: $(plan tempo.json "(j['bpm'], j['count0_s'])")"
+fi
 # The same seed, the same dance.
 expect_exit 0 "$DC" compose --db lib.sqlite --target-bpm 125 --counts 32 --target-start 1 -o again.bvh -q \
   && cmp -s new.bvh again.bvh && pass "the same seed gives the same dance" || fail "seeded compose differs"

@@ -2,47 +2,25 @@
 // whose units are known (the synthetic dancer's plan), at several tempi.
 #include "dancecut/compose/compose.h"
 
+#include <gtest/gtest.h>
+
 #include <set>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 #include "dancecut/bvh/reader.h"
 #include "dancecut/bvh/writer.h"
 #include "dancecut/quality/dance_quality.h"
-#include "dancecut/synth/dancer.h"
+#include "synthetic_takes.h"
 
 namespace dancecut {
 namespace {
 
-compose_take synthetic_take(std::uint64_t seed, double bpm) {
-  synth_options o;
-  o.bpm = bpm;
-  o.fps = 60.0;
-  o.start_s = 1.0;
-  o.choreography.seed = seed;
-  o.choreography.num_phrases = 3;
-  result<synth_dance> d = synthesize_dance(o);
-  if (!d) throw std::runtime_error(d.error().describe());
-  compose_take t;
-  t.name = "synth_" + std::to_string(seed) + "_" + std::to_string(static_cast<int>(bpm));
-  t.grid = *count_grid::from_tempo(bpm, o.start_s, d->dance.frame_time_s, d->dance.num_frames);
-  for (const synth_unit& u : d->plan.units) {
-    segment_span s;
-    s.start_count = static_cast<std::size_t>(u.first_count);
-    s.end_count = static_cast<std::size_t>(u.first_count + u.num_counts);
-    t.segments.push_back(s);
-  }
-  t.dance = std::move(d->dance);
-  return t;
-}
-
 const std::vector<compose_take>& library() {
   static const std::vector<compose_take> takes = [] {
     std::vector<compose_take> v;
-    v.push_back(synthetic_take(11, 110.0));
-    v.push_back(synthetic_take(12, 120.0));
-    v.push_back(synthetic_take(13, 135.0));
+    v.push_back(testing::synthetic_compose_take(11, 110.0));
+    v.push_back(testing::synthetic_compose_take(12, 120.0));
+    v.push_back(testing::synthetic_compose_take(13, 135.0));
     return v;
   }();
   return takes;

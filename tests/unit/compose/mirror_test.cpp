@@ -9,25 +9,13 @@
 
 #include "dancecut/compose/compose.h"
 #include "dancecut/skeleton/forward_kinematics.h"
-#include "dancecut/synth/dancer.h"
+#include "synthetic_takes.h"
 
 namespace dancecut {
 namespace {
 
-motion synthetic(std::uint64_t seed, double bpm = 120.0) {
-  synth_options o;
-  o.bpm = bpm;
-  o.fps = 60.0;
-  o.start_s = 1.0;
-  o.choreography.seed = seed;
-  o.choreography.num_phrases = 2;
-  result<synth_dance> d = synthesize_dance(o);
-  if (!d) throw std::runtime_error(d.error().describe());
-  return std::move(d->dance);
-}
-
 TEST(Mirror, LeftAndRightExchangeAndPositionsReflect) {
-  const motion m = synthetic(4);
+  const motion m = testing::synthetic_compose_take(4, 120.0, 2).dance;
   const body_roles roles = find_body_roles(m.skeleton);
   result<mirror_map> map = find_mirror_map(m.skeleton, roles);
   ASSERT_TRUE(map) << map.error().describe();
@@ -53,7 +41,7 @@ TEST(Mirror, LeftAndRightExchangeAndPositionsReflect) {
 }
 
 TEST(Mirror, RefusesAnAsymmetricSkeleton) {
-  motion m = synthetic(4);
+  motion m = testing::synthetic_compose_take(4, 120.0, 2).dance;
   const body_roles roles = find_body_roles(m.skeleton);
   const auto knee = static_cast<std::size_t>(roles[role::left_knee]);
   m.skeleton.offsets[knee][1] *= 1.5;  // a left thigh half as long again as the right
@@ -65,10 +53,8 @@ TEST(Mirror, RefusesAnAsymmetricSkeleton) {
 // A take with one 8-count unit cannot fill two phrases alone (the same unit twice in a row is
 // never allowed); its mirror image can take the second, and what is danced there is the mirror.
 TEST(Mirror, ComposeUsesTheMirrorImageAndMarksIt) {
-  compose_take t;
-  t.name = "one_unit";
-  t.dance = synthetic(6, 120.0);
-  t.grid = *count_grid::from_tempo(120.0, 1.0, t.dance.frame_time_s, t.dance.num_frames);
+  compose_take t = testing::synthetic_compose_take(6, 120.0, 2);
+  t.segments.clear();
   segment_span s;
   s.start_count = 0;
   s.end_count = 8;

@@ -10,7 +10,7 @@
 #include <tuple>
 
 #include "dancecut/compose/compose.h"
-#include "dancecut/synth/dancer.h"
+#include "synthetic_takes.h"
 
 namespace dancecut {
 namespace {
@@ -63,30 +63,9 @@ TEST(SongPhrases, RefusesTooFewBeats) {
   EXPECT_FALSE(find_repeated_phrases(s, beats, 1, o));
 }
 
-compose_take take(std::uint64_t seed, double bpm) {
-  synth_options o;
-  o.bpm = bpm;
-  o.fps = 60.0;
-  o.start_s = 1.0;
-  o.choreography.seed = seed;
-  o.choreography.num_phrases = 3;
-  result<synth_dance> d = synthesize_dance(o);
-  if (!d) throw std::runtime_error(d.error().describe());
-  compose_take t;
-  t.name = "synth";
-  t.grid = *count_grid::from_tempo(bpm, o.start_s, d->dance.frame_time_s, d->dance.num_frames);
-  for (const synth_unit& u : d->plan.units) {
-    segment_span sp;
-    sp.start_count = static_cast<std::size_t>(u.first_count);
-    sp.end_count = static_cast<std::size_t>(u.first_count + u.num_counts);
-    t.segments.push_back(sp);
-  }
-  t.dance = std::move(d->dance);
-  return t;
-}
-
 TEST(ComposeRepeat, RepeatedPhrasesDanceTheSameUnits) {
-  const std::vector<compose_take> takes{take(21, 115.0), take(22, 125.0)};
+  const std::vector<compose_take> takes{testing::synthetic_compose_take(21, 115.0),
+                                        testing::synthetic_compose_take(22, 125.0)};
   compose_options o;
   o.bpm = 120.0;
   o.counts = 40;
