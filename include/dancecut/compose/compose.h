@@ -5,13 +5,15 @@
 // 2003 (rhythmic motion synthesis on motion beats), Shiratori et al. 2006 (dancing to music) and
 // ChoreoMaster (Chen et al. 2021), on dancecut's units and counts:
 //
-//   1. Every 8-count phrase of the target is tiled by units whose lengths in counts add up to 8.
+//   1. Every 8-count phrase of the target is tiled by units whose lengths in counts add up to 8;
+//      every unit's left-right mirror image (compose/mirror.h) is a candidate too (`mirror`).
 //   2. A beam search over counts picks the units: the cost of each join is the distance between
 //      the pose and velocity at the end of one unit and at the start of the next (joint positions
 //      in the root's heading frame, body heights; velocities after retiming to the target tempo),
 //      plus a variety cost (the same unit twice in a row is never allowed; each reuse within the
 //      dance costs `variety`). A seeded jitter of the costs makes `seed` choose among near-equal
-//      dances, repeatably.
+//      dances, repeatably. Where the song repeats a phrase (`repeat_of`, from
+//      compose/song_phrases.h) the phrase repeats the earlier phrase's units.
 //   3. Each unit is retimed count by count: the source time of a target time is the same fraction
 //      of the same count interval, so the unit's accents land on the target's counts; frames are
 //      resampled with quaternion slerp of every local rotation (never Euler interpolation) and
@@ -20,8 +22,8 @@
 //      where the previous unit ended and with its planted foot (or its hips, when no foot is
 //      planted at both sides of the join) where the previous one left it; the difference of
 //      local rotations and root position at the join, and its rate, are blended out over
-//      `blend_beats` (inertialization, Bollo 2016, with a cubic Hermite decay), and a foot planted across the join is locked on the
-//      floor through the blend by moving the root under it.
+//      `blend_beats` (inertialization, Bollo 2016, with a cubic Hermite decay), and a foot planted
+//      across the join is locked on the floor through the blend by moving the root under it.
 // Units from takes whose skeleton differs from the first take's are left out (retargeting is not
 // done), and the plan says so.
 #pragma once

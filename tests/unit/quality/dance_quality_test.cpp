@@ -110,6 +110,30 @@ TEST(ScoreDance, HardCutsShowInTheSeamRatioAndTheirAbsenceDoesNot) {
   EXPECT_LT(none->seam_jerk_ratio, 2.0);
 }
 
+// The seam ratio compares the joins with the inside of the units: a still lead-in before the
+// first beat is no unit, so holding the first pose for 4 s more changes the ratio by under 1 %.
+TEST(ScoreDance, AStillLeadInIsNotInsideTheUnits) {
+  const synth_dance a = make_dance(7);
+  const std::size_t nc = a.dance.skeleton.num_channels();
+  const auto extra = static_cast<std::size_t>(std::llround(4.0 / a.dance.frame_time_s));
+  motion longer = a.dance;
+  longer.num_frames += extra;
+  longer.values.assign(a.dance.values.begin(), a.dance.values.begin() + static_cast<std::ptrdiff_t>(nc));
+  for (std::size_t f = 1; f < extra; ++f)
+    longer.values.insert(longer.values.end(), a.dance.values.begin(),
+                         a.dance.values.begin() + static_cast<std::ptrdiff_t>(nc));
+  longer.values.insert(longer.values.end(), a.dance.values.begin(), a.dance.values.end());
+  const double shift = static_cast<double>(extra) * a.dance.frame_time_s;
+  const std::vector<double> joins{a.boundary_times_s[2], a.boundary_times_s[4]};
+  quality_options o;
+  o.join_window_s = 0.16;  // not a whole number of frames: no frame sits on the window's edge
+  result<dance_quality> q = score_dance(a.dance, a.count_times_s, joins, o);
+  result<dance_quality> ql = score_dance(longer, shifted(a.count_times_s, shift), shifted(joins, shift), o);
+  ASSERT_TRUE(q && ql);
+  ASSERT_GT(q->seam_jerk_ratio, 0.0);
+  EXPECT_NEAR(ql->seam_jerk_ratio / q->seam_jerk_ratio, 1.0, 0.01);
+}
+
 TEST(ScoreDance, RefusesBadInput) {
   const synth_dance d = make_dance(1);
   quality_options o;
