@@ -239,6 +239,8 @@ void register_compose(CLI::App& app) {
   add_whole(*sub, "--alternatives", o->alternatives, 1, 100, "dances", "Write this many different dances, best first");
   add_number(*sub, "--variety", o->options.variety, {0.0, 1e6, ""}, "Cost of each reuse of a unit within the dance");
   add_number(*sub, "--blend", o->options.blend_beats, {0.0, 2.0, "beats"}, "Join blend length");
+  add_number(*sub, "--continuation-cost", o->options.continuation_cost, {0.0, 1e6, ""},
+             "Cost of playing on into the unit that followed in the same take (0: replaying is free)");
   add_whole(*sub, "--beam", o->beam, 1, 100000, "states", "States kept per count in the search");
   sub->add_option("--exclude-segment", o->exclude,
                   "Units never to use: unit ids from a plan, or with --db the library's segment ids");

@@ -7,6 +7,7 @@
 //     (random units of the right length, hard cuts, no alignment, no retiming) and compose, side by
 //     side, scored with the same code (quality/dance_quality.h); the source takes scored on their own
 //     counts with their own unit starts as joins. Prints one row per kind: the means.
+//     CONTINUATION_COST in the environment overrides that option.
 //   compose_bench profile LIB_SEED0 [BLEND_BEATS]
 //     The mean joint jerk frame by frame around the joins of one composed dance (120 BPM, 8
 //     phrases) and around the source takes' own unit starts.
@@ -80,6 +81,7 @@ int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, do
       o.seed = s;
       o.blend_beats = blend;
       if (velocity_weight >= 0.0) o.velocity_weight = velocity_weight;
+      if (const char* c = std::getenv("CONTINUATION_COST")) o.continuation_cost = std::strtod(c, nullptr);
       result<composed_dance> n = compose_naive(takes, o);
       result<std::vector<composed_dance>> c = compose_dances(takes, o);
       if (!n || !c) {

@@ -364,7 +364,11 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
         if (len > room || u == s.unit || pos + len > n) continue;
         const double j = join[s.unit * nu + u];
         const auto uses = std::equal_range(s.used.begin(), s.used.end(), static_cast<std::uint32_t>(u));
-        const double reuse = o.variety * static_cast<double>(uses.second - uses.first);
+        const unit_info &from = p.units[s.unit], &to = p.units[u];
+        const bool continues =
+            from.source == to.source && to.first_count == from.first_count + from.num_counts;
+        const double reuse = o.variety * static_cast<double>(uses.second - uses.first) +
+                             (continues ? o.continuation_cost : 0.0);
         beam_state next;
         next.join = j;
         next.cost = s.cost + j + reuse + jitter_scale * hash_unit(o.seed, pos, u * 131 + s.unit);
@@ -669,9 +673,11 @@ status compose_options::validate() const {
     return value_error(std::string(name) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " +
                        (std::isnan(v) ? std::string("nan") : std::to_string(v)));
   };
-  for (const status& s : {range("bpm", bpm, 30.0, 300.0), range("start_s", start_s, 0.0, 60.0),
-                          range("variety", variety, 0.0, 1e6), range("jitter", jitter, 0.0, 1.0),
-                          range("blend_beats", blend_beats, 0.0, 2.0), range("velocity_weight", velocity_weight, 0.0, 1e3)})
+  for (const status& s :
+       {range("bpm", bpm, 30.0, 300.0), range("start_s", start_s, 0.0, 60.0),
+        range("variety", variety, 0.0, 1e6), range("continuation_cost", continuation_cost, 0.0, 1e6),
+        range("jitter", jitter, 0.0, 1.0), range("blend_beats", blend_beats, 0.0, 2.0),
+        range("velocity_weight", velocity_weight, 0.0, 1e3)})
     if (!s) return s;
   if (fps != 0.0) {
     if (status s = range("fps", fps, 1.0, 480.0); !s) return s;
@@ -773,6 +779,7 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"seed", o.seed},
                      {"variety", o.variety},
                      {"jitter", o.jitter},
+                     {"continuation_cost", o.continuation_cost},
                      {"beam", o.beam},
                      {"blend_beats", o.blend_beats},
                      {"velocity_weight_s2", o.velocity_weight},

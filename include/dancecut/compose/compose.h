@@ -58,6 +58,11 @@ struct compose_options {
   double fps = 0.0;            // output frame rate; 0 = the first take's (1..480)
   std::uint64_t seed = 1;      // the same seed gives the same dance
   double variety = 0.5;        // cost added per earlier use of the same unit in the dance (join-cost units, >= 0)
+  // Cost of a join into the unit that followed in the same take (join-cost units, >= 0): such a
+  // join costs nothing otherwise, and on real takes the cheapest dance replays a take. 0.05 (12
+  // times the median join of the synthetic library; 0.02-0.5 all remove every continuation there,
+  // docs/compose.md); 0 lets a dance replay its sources.
+  double continuation_cost = 0.05;
   double jitter = 0.05;        // seeded random share added to each join cost, 0..1 (0 = pure minimum cost)
   std::size_t beam = 64;       // states kept per count position, 1..100000
   double blend_beats = 0.5;    // join blend length, beats (0..2): an eighth note (docs/compose.md: on the

@@ -123,6 +123,29 @@ TEST(Compose, SeamsAndFeetMatchTheSourcesAndBeatTheNaiveBaseline) {
   EXPECT_LE(q->toe_slide_leg_per_s, source_slide + 0.01);
 }
 
+// The unit that followed in the same take joins its predecessor at no join cost; the
+// continuation cost keeps the dance from replaying its sources.
+TEST(Compose, TheContinuationCostKeepsTheDanceFromReplayingATake) {
+  const auto continuations = [](const composed_dance& d) {
+    std::size_t n = 0;
+    for (std::size_t i = 1; i < d.slots.size(); ++i) {
+      const compose_slot &a = d.slots[i - 1], &b = d.slots[i];
+      if (a.take == b.take && a.mirrored == b.mirrored &&
+          b.source_first_count == a.source_first_count + a.num_counts)
+        ++n;
+    }
+    return n;
+  };
+  compose_options o = four_phrases(4);
+  o.counts = 64;
+  result<std::vector<composed_dance>> with = compose_dances(library(), o);
+  o.continuation_cost = 0.0;
+  result<std::vector<composed_dance>> without = compose_dances(library(), o);
+  ASSERT_TRUE(with && without);
+  EXPECT_EQ(continuations(with->front()), 0u);
+  EXPECT_GT(continuations(without->front()), 2u);
+}
+
 TEST(Compose, RefusesBadOptionsAndEmptyLibraries) {
   compose_options o = four_phrases();
   o.counts = 12;
