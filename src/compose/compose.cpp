@@ -301,6 +301,16 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
                    sorted_join.end());
   const double jitter_scale = o.jitter * std::max(1e-9, sorted_join[sorted_join.size() / 2]);
 
+  // Per unit, the unit that followed it in its take (the same source), if any.
+  std::vector<std::size_t> successor(nu, nu);
+  {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> by_start;  // (source, first count) -> unit
+    for (std::size_t u = 0; u < nu; ++u) by_start[{p.units[u].source, p.units[u].first_count}] = u;
+    for (std::size_t u = 0; u < nu; ++u) {
+      const auto it = by_start.find({p.units[u].source, p.units[u].first_count + p.units[u].num_counts});
+      if (it != by_start.end()) successor[u] = it->second;
+    }
+  }
   const std::size_t n = o.counts;
   std::vector<beam_state> arena;
   std::vector<std::vector<beam_state>> pending(n + 1);
@@ -364,11 +374,8 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
         if (len > room || u == s.unit || pos + len > n) continue;
         const double j = join[s.unit * nu + u];
         const auto uses = std::equal_range(s.used.begin(), s.used.end(), static_cast<std::uint32_t>(u));
-        const unit_info &from = p.units[s.unit], &to = p.units[u];
-        const bool continues =
-            from.source == to.source && to.first_count == from.first_count + from.num_counts;
         const double reuse = o.variety * static_cast<double>(uses.second - uses.first) +
-                             (continues ? o.continuation_cost : 0.0);
+                             (successor[s.unit] == u ? o.continuation_cost : 0.0);
         beam_state next;
         next.join = j;
         next.cost = s.cost + j + reuse + jitter_scale * hash_unit(o.seed, pos, u * 131 + s.unit);
