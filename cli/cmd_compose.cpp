@@ -14,6 +14,7 @@
 #include "dancecut/compose/compose.h"
 #include "dancecut/compose/song_phrases.h"
 #include "dancecut/core/atomic_file.h"
+#include "dancecut/core/format.h"
 #include "dancecut/io/motion_file.h"
 #include "dancecut/library/library_db.h"
 #include "dancecut/tempo/rhythm.h"
@@ -147,7 +148,7 @@ void write_compose_view(const std::string& path, const composed_dance& d, std::s
   v.grid = &grid;
   v.segments = &units;
   v.segment_labels = labels;
-  v.tempo_source = "target " + std::to_string(d.options.bpm) + " BPM";
+  v.tempo_source = "target " + format_significant(d.options.bpm, 6) + " BPM";
   std::unique_ptr<view_audio> audio;
   if (!song.empty()) audio = std::make_unique<view_audio>(unwrap(read_view_audio(song, 0.0)));
   view_page_options po;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The viewer page driven for real in headless Chromium (registered as ctest browser.view by
 # cmake/viewer.cmake): two synthetic dancers side by side with an embedded song, checked by
-# tests/browser/view_browser_test.mjs (playwright-core, pointed at the system Chromium).
+# tests/browser/view_browser_test.mjs (playwright-core, pointed at the system Chromium); then the
+# page of compose --view, checked by tests/browser/compose_browser_test.mjs.
 #
 #   bash tests/browser/view_browser_test.sh path/to/dancecut
 #
@@ -71,5 +72,15 @@ fi
 node "$SRC/tests/browser/view_browser_test.mjs" --chromium "$CHROMIUM" --page "$OUT/view.html" \
   --playwright "$SRC/viewer/node_modules/playwright-core/index.mjs" --out "$OUT" 2>&1 | tee "$OUT/checks.log"
 rc=${PIPESTATUS[0]}
-echo "artifacts: $OUT (view.html, view_browser.png, segment_clicked.png, checks.log)"
+# The page of compose --view: the composed dance of the two dancers' units on the same song.
+if "$DC" compose "$TMP/dancer1.bvh" "$TMP/dancer2.bvh" --bpm 120 --start 2 --song "$TMP/song.wav" \
+  -o "$TMP/composed.bvh" --plan "$OUT/compose_plan.json" --view "$OUT/compose.html" -q 2> "$TMP/compose.err"; then
+  node "$SRC/tests/browser/compose_browser_test.mjs" --chromium "$CHROMIUM" --page "$OUT/compose.html" \
+    --playwright "$SRC/viewer/node_modules/playwright-core/index.mjs" --out "$OUT" 2>&1 | tee -a "$OUT/checks.log"
+  [ "${PIPESTATUS[0]}" -eq 0 ] || rc=1
+else
+  echo "FAIL: dancecut compose --view: $(head -c 600 "$TMP/compose.err")" >&2
+  rc=1
+fi
+echo "artifacts: $OUT (view.html, view_browser.png, segment_clicked.png, compose.html, compose_view.png, checks.log)"
 exit "$rc"

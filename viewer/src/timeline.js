@@ -7,6 +7,11 @@ const k_lane_h = 34;       // px, matches .lane in style.css
 const k_pad_px = 12;       // px of empty timeline before 0 s and after the end
 const k_max_width_px = 30000;
 
+// A block's text: its number, and the segment's label when the page names its segments (compose).
+function block_text(s, si) {
+  return s.label ? `${si + 1} ${s.label}` : String(si + 1);
+}
+
 export class timeline {
   // `on_seek(t_s)` is called for a click on the ruler or an empty part of a lane;
   // `on_segment(dancer, index)` for a click on a segment block.
@@ -66,7 +71,7 @@ export class timeline {
       b.title = `${d.name}: segment ${si + 1}${unit}, counts ${s.start_label} to ${s.end_label} ` +
         `(c${s.start_count}-c${s.end_count}), ${s.start_s.toFixed(2)}-${s.end_s.toFixed(2)} s` +
         (s.cues && s.cues.length ? `, cues: ${s.cues.join(', ')}` : '');
-      b.textContent = s.label ? `${si + 1} ${s.label}` : String(si + 1);
+      b.textContent = block_text(s, si);
       b.addEventListener('click', (e) => { e.stopPropagation(); this.on_segment(di, si); });
       lane.appendChild(b);
       row.push(b);
@@ -183,7 +188,7 @@ export class timeline {
         const x0 = this.x_of_time(s.start_s), x1 = this.x_of_time(s.end_s);
         b.style.left = `${x0}px`;
         b.style.width = `${Math.max(2, x1 - x0 - 1)}px`;
-        b.textContent = x1 - x0 > 18 ? String(si + 1) : '';
+        b.textContent = x1 - x0 > 18 ? block_text(s, si) : '';
       });
       if (this.edit_rows) {
         const ct = d.counts.times_s;
