@@ -5,13 +5,15 @@
 // 2003 (rhythmic motion synthesis on motion beats), Shiratori et al. 2006 (dancing to music) and
 // ChoreoMaster (Chen et al. 2021), on dancecut's units and counts:
 //
-//   1. Every 8-count phrase of the target is tiled by units whose lengths in counts add up to 8.
+//   1. Every 8-count phrase of the target is tiled by units whose lengths in counts add up to 8;
+//      every unit's left-right mirror image (compose/mirror.h) is a candidate too (`mirror`).
 //   2. A beam search over counts picks the units: the cost of each join is the distance between
 //      the pose and velocity at the end of one unit and at the start of the next (joint positions
 //      in the root's heading frame, body heights; velocities after retiming to the target tempo),
 //      plus a variety cost (the same unit twice in a row is never allowed; each reuse within the
 //      dance costs `variety`). A seeded jitter of the costs makes `seed` choose among near-equal
-//      dances, repeatably.
+//      dances, repeatably. Where the song repeats a phrase (`repeat_of`, from
+//      compose/song_phrases.h) the phrase repeats the earlier phrase's units.
 //   3. Each unit is retimed count by count: the source time of a target time is the same fraction
 //      of the same count interval, so the unit's accents land on the target's counts; frames are
 //      resampled with quaternion slerp of every local rotation (never Euler interpolation) and
@@ -20,8 +22,8 @@
 //      where the previous unit ended and with its planted foot (or its hips, when no foot is
 //      planted at both sides of the join) where the previous one left it; the difference of
 //      local rotations and root position at the join, and its rate, are blended out over
-//      `blend_beats` (inertialization, Bollo 2016, with a cubic Hermite decay), and a foot planted across the join is locked on the
-//      floor through the blend by moving the root under it.
+//      `blend_beats` (inertialization, Bollo 2016, with a cubic Hermite decay), and a foot planted
+//      across the join is locked on the floor through the blend by moving the root under it.
 // Units from takes whose skeleton differs from the first take's are left out (retargeting is not
 // done), and the plan says so.
 #pragma once
@@ -56,15 +58,29 @@ struct compose_options {
   double fps = 0.0;            // output frame rate; 0 = the first take's (1..480)
   std::uint64_t seed = 1;      // the same seed gives the same dance
   double variety = 0.5;        // cost added per earlier use of the same unit in the dance (join-cost units, >= 0)
+  // Cost of a join into the unit that followed in the same take (join-cost units, >= 0): such a
+  // join costs nothing otherwise, and on real takes the cheapest dance replays a take. 0.05 (12
+  // times the median join of the synthetic library; 0.02-0.5 all remove every continuation there,
+  // docs/compose.md); 0 lets a dance replay its sources.
+  double continuation_cost = 0.05;
   double jitter = 0.05;        // seeded random share added to each join cost, 0..1 (0 = pure minimum cost)
   std::size_t beam = 64;       // states kept per count position, 1..100000
-  double blend_beats = 0.5;    // join blend length, beats (0..2): an eighth note (docs/compose.md: 0.25 -> 0.5
-                               // lowered the seam jerk ratio 3.38 -> 2.83 on the synthetic library, 1.0 gave 2.66 but
-                               // slid the feet twice as much)
-  double velocity_weight = 0.05;  // weight of the velocity term of the join cost (s^2: velocities
-                                  // are body heights per second, poses body heights)
+  double blend_beats = 0.5;    // join blend length, beats (0..2): an eighth note (docs/compose.md: on the
+                               // tuning library 0.25 / 0.5 / 0.75 / 1 beat gave seam ratios 3.78 / 2.64 /
+                               // 2.51 / 2.67, toe slide 0.0007 / 0.0015 / 0.0043 / 0.0060 leg/s)
+  double velocity_weight = 0.0;      // weight of the velocity term of the join cost (s^2: velocities are body
+                                     // heights per second, poses body heights). 0: the inertialized blend
+                                     // matches velocities, and any weight > 0 let the velocity term (median
+                                     // 1.4 (height/s)^2 against 0.004 height^2 for poses) choose worse seams
+                                     // (docs/compose.md: seam ratio 2.64 at 0, 3.19-3.25 at 0.0002-1)
   std::vector<std::size_t> exclude;  // unit ids (compose_unit_id) never used
   std::size_t alternatives = 1;      // how many different dances to return, best first (1..100)
+  // Per 8-count phrase: -1, or an earlier phrase whose unit sequence this one repeats (where the
+  // song repeats a phrase: compose/song_phrases.h); empty = no repeats. Repeats cost no variety.
+  std::vector<int> repeat_of;
+  double repeat_min_correlation =
+      0.0;             // the song_phrases threshold that found repeat_of, for the plan (0: given)
+  bool mirror = true;  // also offer every unit's left-right mirror image (compose/mirror.h) as a unit
 
   // Fails (error_code::value) naming the field when a value is out of its range.
   status validate() const;
@@ -81,6 +97,8 @@ struct compose_slot {
   std::int64_t source_first_frame = 0, source_end_frame = 0;
   std::int64_t target_first_frame = 0, target_end_frame = 0;
   double join_cost = 0.0;          // of the join into this unit (0 for the first)
+  bool mirrored = false;           // the unit's left-right mirror image is danced
+  int repeats_phrase = -1;         // the phrase whose units this phrase repeats (options.repeat_of), or -1
   std::string foot_lock;           // "left", "right", "both" or "" (the foot kept planted through the blend)
 };
 
@@ -94,7 +112,8 @@ struct composed_dance {
   compose_options options;
 };
 
-// Unit ids: take index and segment index packed (take << 20 | segment).
+// Unit ids: take index and segment index packed (take << 20 | segment). A unit and its mirror
+// image share the id (the slot's `mirrored` tells them apart; excluding an id excludes both).
 std::size_t compose_unit_id(std::size_t take, std::size_t segment);
 
 // Composes `options.alternatives` dances (best first, each with a different unit sequence). Fails

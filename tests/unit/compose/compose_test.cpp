@@ -2,47 +2,25 @@
 // whose units are known (the synthetic dancer's plan), at several tempi.
 #include "dancecut/compose/compose.h"
 
+#include <gtest/gtest.h>
+
 #include <set>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 #include "dancecut/bvh/reader.h"
 #include "dancecut/bvh/writer.h"
 #include "dancecut/quality/dance_quality.h"
-#include "dancecut/synth/dancer.h"
+#include "synthetic_takes.h"
 
 namespace dancecut {
 namespace {
 
-compose_take synthetic_take(std::uint64_t seed, double bpm) {
-  synth_options o;
-  o.bpm = bpm;
-  o.fps = 60.0;
-  o.start_s = 1.0;
-  o.choreography.seed = seed;
-  o.choreography.num_phrases = 3;
-  result<synth_dance> d = synthesize_dance(o);
-  if (!d) throw std::runtime_error(d.error().describe());
-  compose_take t;
-  t.name = "synth_" + std::to_string(seed) + "_" + std::to_string(static_cast<int>(bpm));
-  t.grid = *count_grid::from_tempo(bpm, o.start_s, d->dance.frame_time_s, d->dance.num_frames);
-  for (const synth_unit& u : d->plan.units) {
-    segment_span s;
-    s.start_count = static_cast<std::size_t>(u.first_count);
-    s.end_count = static_cast<std::size_t>(u.first_count + u.num_counts);
-    t.segments.push_back(s);
-  }
-  t.dance = std::move(d->dance);
-  return t;
-}
-
 const std::vector<compose_take>& library() {
   static const std::vector<compose_take> takes = [] {
     std::vector<compose_take> v;
-    v.push_back(synthetic_take(11, 110.0));
-    v.push_back(synthetic_take(12, 120.0));
-    v.push_back(synthetic_take(13, 135.0));
+    v.push_back(testing::synthetic_compose_take(11, 110.0));
+    v.push_back(testing::synthetic_compose_take(12, 120.0));
+    v.push_back(testing::synthetic_compose_take(13, 135.0));
     return v;
   }();
   return takes;
@@ -79,7 +57,10 @@ TEST(Compose, FourPhrasesReadBackLastTheSongAndTilePhrases) {
     next += s.num_counts;
   }
   EXPECT_EQ(next, 32u);
-  for (std::size_t i = 1; i < d.slots.size(); ++i) EXPECT_NE(d.slots[i].unit_id, d.slots[i - 1].unit_id);
+  // Never the same unit twice in a row (a unit then its mirror image is "the other side": allowed).
+  for (std::size_t i = 1; i < d.slots.size(); ++i)
+    EXPECT_FALSE(d.slots[i].unit_id == d.slots[i - 1].unit_id &&
+                 d.slots[i].mirrored == d.slots[i - 1].mirrored);
 }
 
 TEST(Compose, SameSeedSameDanceAndAlternativesDiffer) {
@@ -140,6 +121,29 @@ TEST(Compose, SeamsAndFeetMatchTheSourcesAndBeatTheNaiveBaseline) {
   EXPECT_LE(q->seam_jerk_ratio, 1.2 * source_seam);
   EXPECT_LT(q->seam_jerk_ratio, 0.5 * qn->seam_jerk_ratio);
   EXPECT_LE(q->toe_slide_leg_per_s, source_slide + 0.01);
+}
+
+// The unit that followed in the same take joins its predecessor at no join cost; the
+// continuation cost keeps the dance from replaying its sources.
+TEST(Compose, TheContinuationCostKeepsTheDanceFromReplayingATake) {
+  const auto continuations = [](const composed_dance& d) {
+    std::size_t n = 0;
+    for (std::size_t i = 1; i < d.slots.size(); ++i) {
+      const compose_slot &a = d.slots[i - 1], &b = d.slots[i];
+      if (a.take == b.take && a.mirrored == b.mirrored &&
+          b.source_first_count == a.source_first_count + a.num_counts)
+        ++n;
+    }
+    return n;
+  };
+  compose_options o = four_phrases(4);
+  o.counts = 64;
+  result<std::vector<composed_dance>> with = compose_dances(library(), o);
+  o.continuation_cost = 0.0;
+  result<std::vector<composed_dance>> without = compose_dances(library(), o);
+  ASSERT_TRUE(with && without);
+  EXPECT_EQ(continuations(with->front()), 0u);
+  EXPECT_GT(continuations(without->front()), 2u);
 }
 
 TEST(Compose, RefusesBadOptionsAndEmptyLibraries) {
