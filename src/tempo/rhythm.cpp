@@ -43,6 +43,8 @@ constexpr double k_hip_alone_ratio = -0.1;        // or the hips alone: their pr
 constexpr double k_feet_agree_ratio = 0.35;       // ... and the feet agree (odd-beat landings <= 35 % of the even ones)
 constexpr std::size_t k_half_step_min_count = 3;  // steps half a beat apart: at least this many ...
 constexpr double k_half_step_fraction = 0.15;    // ... and this fraction of all steps: tempo x2
+constexpr double k_support_fraction = 0.9;       // the tempi a salience supports: within 90 % of its peak
+constexpr double k_octave_peak_tolerance = 0.03;  // an octave change moves to the salience's peak within 3 %
 constexpr double k_landing_parity_ratio = 0.15;   // landings on odd beats <= 15 % of those on even beats (>= 6): tempo x1/2
 
 std::string fmt(const char* f, double a) {
@@ -91,6 +93,8 @@ void add_common_parameters(rhythm_estimate& e, const rhythm_options& o) {
   e.parameters.emplace_back("half_step_fraction", k_half_step_fraction);
   e.parameters.emplace_back("hip_alone_ratio", k_hip_alone_ratio);
   e.parameters.emplace_back("feet_agree_ratio", k_feet_agree_ratio);
+  e.parameters.emplace_back("support_fraction", k_support_fraction);
+  e.parameters.emplace_back("octave_peak_tolerance", k_octave_peak_tolerance);
   e.parameters.emplace_back("audio_offset_s", o.audio_offset_s);
 }
 
@@ -148,6 +152,13 @@ result<machinery_result> run_machinery(const novelty_envelope& env, std::span<co
   }
   if (chosen > 0.0) {
     const double from = r.tempo.bpm;
+    // The multiple of a tempo read at the other octave carries that octave's error (twice it,
+    // doubling); the salience's own peak near it is where the signals put the new beat.
+    const tempo_support near = supported_tempi(grid, salience, chosen, k_support_fraction);
+    if (near.found && std::abs(near.peak_bpm / chosen - 1.0) <= k_octave_peak_tolerance) {
+      why += fmt2(" (at the salience's peak near %.2f: %.2f BPM)", chosen, near.peak_bpm);
+      chosen = near.peak_bpm;
+    }
     result<beat_track> tracked_alt = track_beats(env, chosen, bo);
     if (!tracked_alt) return std::move(tracked_alt).take_error();
     beat_track& alt = *tracked_alt;
@@ -555,14 +566,26 @@ comb_best comb_search(const std::vector<double>& sm, const novelty_envelope& env
 
 // Refines the line (a, p) to the grid (period within +-2 % in 0.02 BPM steps, any phase) that
 // maximises the mean of the envelope (Gaussian-smoothed, sigma 50 ms) at its beats from from_s on.
-// Long takes search the two halves of the periods on two threads; the halves' winners are compared
-// in the order one search would meet them, so the result is the same.
-void comb_refine(const novelty_envelope& env, double from_s, double end_s, double& a, double& p) {
+// The comb's maximum over periods is jagged (grids a few per cent off still meet many hits at
+// their best phase), so the periods stay within `support`, the tempi the envelope's salience
+// supports (supported_tempi); when the line lies outside it, the +-2 % go around the salience's
+// peak instead. Long takes search the two halves of the periods on two threads; the halves'
+// winners are compared in the order one search would meet them, so the result is the same.
+void comb_refine(const novelty_envelope& env, double from_s, double end_s, const tempo_support& support,
+                 double& a, double& p) {
   std::vector<double> sm(env.values.size());
   gaussian_smooth(env.values, 0.05 * env.rate_hz, sm);
   std::vector<double> periods;
   const double bpm0 = 60.0 / p;
-  for (double bpm = bpm0 * 0.98; bpm <= bpm0 * 1.02; bpm += 0.02) periods.push_back(60.0 / bpm);
+  double lo = bpm0 * 0.98, hi = bpm0 * 1.02;
+  if (support.found) {
+    lo = std::max(std::min(bpm0, support.peak_bpm) * 0.98, support.low_bpm);
+    hi = std::min(std::max(bpm0, support.peak_bpm) * 1.02, support.high_bpm);
+  } else {
+    lo = hi = bpm0;  // no salience near the tempo: nothing to move the period to, the phase only
+  }
+  for (double bpm = lo; bpm <= hi; bpm += 0.02) periods.push_back(60.0 / bpm);
+  if (periods.empty()) return;
   constexpr double k_thread_beats = 400.0;  // beats per comb from which a second thread pays
   const bool two = std::thread::hardware_concurrency() > 1 && (end_s - from_s) / p >= k_thread_beats && periods.size() > 1;
   comb_best best;
@@ -586,7 +609,8 @@ void comb_refine(const novelty_envelope& env, double from_s, double end_s, doubl
 // within [from_s, end_s].
 // With a known tempo the period stays 60 / known_bpm and only the phase is fitted (the median
 // of the tracked beats' offsets from the grid): given means given.
-void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_envelope& env, double from_s, double end_s,
+void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_envelope& env, double from_s,
+                      double end_s, const tempo_support& support,
                       std::optional<double> known_bpm = std::nullopt) {
   const std::vector<double>& t = b.times_s;
   if (t.size() < 4) return;
@@ -603,7 +627,7 @@ void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_env
     use.assign(t.size(), true);
   } else {
     if (!robust_line(t, a, p, use)) return;
-    if (env.values.size() > 8) comb_refine(env, from_s, end_s, a, p);
+    if (env.values.size() > 8) comb_refine(env, from_s, end_s, support, a, p);
   }
   grid_beats(e, a, p, from_s, end_s, t, b.strength);
   std::size_t inliers = 0;
@@ -846,6 +870,10 @@ struct motion_context {
   // The grid's beats may be moved (no count 0 given) and the tempo changed (no tempo given).
   bool may_rephase() const { return !o.known_count0_s && e.beat_times_s.size() >= 8; }
   bool may_change_octave() const { return may_rephase() && !o.known_bpm; }
+  // The tempi the motion's summed salience supports near `bpm` (tempo_search.h).
+  tempo_support support_near(double bpm) const {
+    return supported_tempi(a.machinery.tempo.grid_bpm, a.machinery.tempo.salience, bpm, k_support_fraction);
+  }
 };
 
 void add_motion_parameters(motion_context& c) {
@@ -879,7 +907,8 @@ status stage_track(motion_context& c) {
 // Regularise: motion hits scatter around the music's beats (+-50 ms on the Perfume takes); the
 // music under a capture keeps its tempo, so the beats become the robust constant-tempo grid.
 void stage_regularise(motion_context& c) {
-  regularise_beats(c.e, c.a.machinery.beats, c.a.envelope, c.count0_min, c.end_s, c.o.known_bpm);
+  regularise_beats(c.e, c.a.machinery.beats, c.a.envelope, c.count0_min, c.end_s,
+                   c.support_near(c.a.machinery.tempo.bpm), c.o.known_bpm);
 }
 
 // Down phase: motion hits come on the count, on the "and" and between (arm accents), but dancers
@@ -1016,7 +1045,7 @@ void stage_octave_up(motion_context& c) {
   beat_track doubled;
   doubled.times_s = e.beat_times_s;
   doubled.strength = e.beat_strength;
-  regularise_beats(e, doubled, c.a.envelope, c.count0_min, c.end_s);
+  regularise_beats(e, doubled, c.a.envelope, c.count0_min, c.end_s, c.support_near(e.bpm));
   e.notes.push_back(fmt("period refined on the doubled beat: %.2f BPM", e.bpm));
   stage_down_phase(c, false);  // the down's phase again, on the new beat (it was measured on beats twice as long)
   e.bpm_origin.confidence *= 0.8;

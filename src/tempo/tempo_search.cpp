@@ -206,6 +206,40 @@ double periodicity_at(const novelty_envelope& e, double bpm) {
   return std::clamp(a.acf[0], 0.0, 1.0);
 }
 
+tempo_support supported_tempi(std::span<const double> grid, std::span<const double> salience, double bpm,
+                              double fraction) {
+  tempo_support out;
+  if (grid.empty() || salience.size() != grid.size() || !(bpm >= grid.front() && bpm <= grid.back()))
+    return out;
+  std::size_t g = static_cast<std::size_t>(std::lower_bound(grid.begin(), grid.end(), bpm) - grid.begin());
+  if (g > 0 && (g == grid.size() || bpm - grid[g - 1] < grid[g] - bpm)) --g;
+  for (;;) {  // climb to the local maximum
+    if (g + 1 < grid.size() && salience[g + 1] > salience[g]) {
+      ++g;
+    } else if (g > 0 && salience[g - 1] > salience[g]) {
+      --g;
+    } else {
+      break;
+    }
+  }
+  const double top = salience[g];
+  if (!(top > 0.0)) return out;
+  out.found = true;
+  out.peak_bpm = grid[g];
+  if (g > 0 && g + 1 < grid.size()) {
+    const double y0 = salience[g - 1], y1 = top, y2 = salience[g + 1];
+    const double den = y0 - 2.0 * y1 + y2;
+    if (den < 0.0) out.peak_bpm += std::clamp(0.5 * (y0 - y2) / den, -0.5, 0.5) * (grid[g + 1] - grid[g]);
+  }
+  const double floor_value = fraction * top;
+  std::size_t lo = g, hi = g;
+  while (lo > 0 && salience[lo - 1] >= floor_value) --lo;
+  while (hi + 1 < grid.size() && salience[hi + 1] >= floor_value) ++hi;
+  out.low_bpm = std::min(grid[lo], out.peak_bpm);
+  out.high_bpm = std::max(grid[hi], out.peak_bpm);
+  return out;
+}
+
 tempo_search_result pick_tempo(std::span<const double> grid_bpm, std::span<const double> salience,
                                double periodicity, const tempo_search_options& o) {
   tempo_search_result out;

@@ -74,6 +74,22 @@ std::vector<double> tempo_grid(const tempo_search_options& options);
 tempo_search_result pick_tempo(std::span<const double> grid_bpm, std::span<const double> salience,
                                double periodicity, const tempo_search_options& options);
 
+// The tempi a salience supports around a tempo: climbing the salience (no prior) from the grid
+// point nearest `bpm` to its local maximum (parabolic refinement between grid points), and the
+// contiguous range around that maximum where the salience stays at or above `fraction` (0..1) of
+// it. A salience peak is as wide as its windows are short (8 s windows: about +-2 % at 160 BPM),
+// so the range is where the envelope's periodicity cannot tell tempi apart, and a tempo outside
+// it is one the signals do not support. `found` is false when the grid is empty, `bpm` lies
+// outside it or the salience is 0 there.
+struct tempo_support {
+  bool found = false;
+  double peak_bpm = 0.0;  // the local maximum, BPM
+  double low_bpm = 0.0;   // the range, BPM (low_bpm <= peak_bpm <= high_bpm)
+  double high_bpm = 0.0;
+};
+tempo_support supported_tempi(std::span<const double> grid_bpm, std::span<const double> salience, double bpm,
+                              double fraction);
+
 // Normalised autocorrelation (0..1, clamped) of `e` at the period of `bpm`, interpolated.
 double periodicity_at(const novelty_envelope& e, double bpm);
 
