@@ -13,8 +13,9 @@ if expect_exit 0 "$DC" info "$EX"; then
   grep -q "probably wrong" "$TMP/out" "$TMP/err" && fail "the example's frame rate is called wrong: $(cat "$TMP/err")"
   grep -q "speeds        feet" "$TMP/out" && pass "speeds reported" || fail "no speeds line: $(cat "$TMP/out")"
 fi
-# The same frames declared at 360 fps: warned on stderr, in info and with the way out.
-sed 's/^Frame Time: .*/Frame Time: 0.00277778/' "$EX" > "$TMP/fast.bvh"
+# The same frames declared at 480 fps (feet 5.7 body heights/s; at 360 fps they read 4.25, under
+# the 4.5 limit: a slow take is not caught at 3x): warned on stderr, in info and with the way out.
+sed 's/^Frame Time: .*/Frame Time: 0.00208333/' "$EX" > "$TMP/fast.bvh"
 if expect_exit 0 "$DC" info "$TMP/fast.bvh"; then
   grep -q "probably wrong" "$TMP/err" && grep -q -- "--fps" "$TMP/err" && pass "wrong frame rate warned on stderr" \
     || fail "no frame-rate warning: $(cat "$TMP/err")"

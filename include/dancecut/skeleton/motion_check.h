@@ -22,11 +22,13 @@
 namespace dancecut {
 
 struct frame_rate_options {
-  // Typical fast speed of a dancing foot: the 95th percentile over the take of the faster foot's
-  // speed, in body heights per second. Above this the header's rate is suspicious. The shared
-  // takes measure 0.9-1.7 BH/s at their true rates (docs/conventions.md); 3.0 BH/s is about
-  // 5 m/s for a 1.65 m dancer, a sprinter's foot speed sustained over 5 % of a dance.
-  double max_foot_p95_bh_per_s = 3.0;
+  // Fast speed of a dancing foot: the 95th percentile over the take of the faster foot's speed,
+  // in body heights per second. Above this the header's rate is suspicious. The shared takes
+  // measure 0.53-4.07 BH/s at their true rates (4.07: CMU 05_06's cartwheel) and 1.00-7.86 at
+  // twice them (docs/conventions.md, "Frame rate"); 4.5 BH/s (7.4 m/s for a 1.65 m dancer, the
+  // pace of a fast runner's body, over 5 % of the dance) is the fastest true take with a 10 %
+  // margin: no take at its true rate warns.
+  double max_foot_p95_bh_per_s = 4.5;
   // Speeds are measured over this window (seconds), so capture noise at 120 fps does not count.
   double window_s = 0.05;
 };

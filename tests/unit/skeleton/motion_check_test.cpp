@@ -71,15 +71,22 @@ TEST(FrameRate, FeetFasterThanADancerAreSuspicious) {
   EXPECT_NEAR(a.hips_p95_bh_per_s, 140.0 / 170.0, 0.01);
   EXPECT_FALSE(a.suspicious) << a.message;
   EXPECT_TRUE(a.message.empty());
-  // The same frames declared at 240 fps: 5.6 m/s, 3.3 body heights/s, sustained.
-  auto fast = parse_bvh(walking_figure(140.0 / 60.0, 240.0, 200));
+  // The same frames declared at 240 fps: 5.6 m/s, 3.3 body heights/s, sustained: fast, but the
+  // shared takes' feet reach 4.07 at their true rates (a cartwheel), so not suspicious.
+  auto quick = parse_bvh(walking_figure(140.0 / 60.0, 240.0, 200));
+  ASSERT_TRUE(quick);
+  const frame_rate_check q = check(*quick);
+  EXPECT_NEAR(q.foot_p95_bh_per_s, 4.0 * 140.0 / 170.0, 0.02);
+  EXPECT_FALSE(q.suspicious) << q.message;
+  // Declared at 360 fps: 8.4 m/s, 4.9 body heights/s, sustained: over the 4.5 limit.
+  auto fast = parse_bvh(walking_figure(140.0 / 60.0, 360.0, 300));
   ASSERT_TRUE(fast);
   const frame_rate_check b = check(*fast);
   EXPECT_TRUE(b.suspicious);
-  EXPECT_NEAR(b.foot_p95_bh_per_s, 4.0 * 140.0 / 170.0, 0.02);
+  EXPECT_NEAR(b.foot_p95_bh_per_s, 6.0 * 140.0 / 170.0, 0.03);
   EXPECT_NE(b.message.find("--fps"), std::string::npos) << b.message;
   EXPECT_GT(b.likely_fps, 0.0);
-  EXPECT_LT(b.likely_fps, 240.0);
+  EXPECT_LT(b.likely_fps, 360.0);
   // --fps puts it right.
   motion fixed = *fast;
   ASSERT_TRUE(override_frame_rate(fixed, 60.0));
@@ -102,21 +109,43 @@ TEST(FrameRate, NotMeasuredWithoutFeet) {
 }
 
 TEST(FrameRate, SharedTakesAtTheirHeaderRatesAreFine) {
-  for (const char* rel : {"perfume/A_test.bvh", "cmu_dance/05_02.bvh", "cmu_dance/05_18.bvh",
-                          "bandai_namco/dataset-1_dance-short_normal_001.bvh"}) {
-    DANCECUT_REQUIRE_SHARED(path, rel);
+  // Every shared take, its feet's statistic at the header's rate and at twice and three times it
+  // (docs/conventions.md, "Frame rate"): none warns at its true rate; the fastest ones warn at 2x,
+  // most at 3x; a slow take does not (the check flags speeds no dancing foot reaches, not every
+  // wrong header).
+  struct take {
+    const char* rel;
+    bool warns_at_2x, warns_at_3x;
+  };
+  const take takes[] = {{"perfume/A_test.bvh", false, false},
+                        {"perfume/B_test.bvh", false, false},
+                        {"perfume/C_test.bvh", false, false},
+                        {"perfume/aachan.bvh", false, true},
+                        {"perfume/kashiyuka.bvh", false, true},
+                        {"perfume/nocchi.bvh", false, true},
+                        {"bandai_namco/dataset-1_dance-short_normal_001.bvh", true, true},
+                        {"cmu_dance/05_02.bvh", false, false},
+                        {"cmu_dance/05_06.bvh", true, true},
+                        {"cmu_dance/05_12.bvh", false, false},
+                        {"cmu_dance/05_18.bvh", true, true}};
+  for (const take& t : takes) {
+    DANCECUT_REQUIRE_SHARED(path, t.rel);
     auto m = read_bvh_file(path);
     ASSERT_TRUE(m);
     const frame_rate_check c = check(*m);
-    ASSERT_TRUE(c.measured) << rel;
-    EXPECT_FALSE(c.suspicious) << rel << ": " << c.message;
-    // Declared at three times their rate (a 40 fps take written as 120), the feet are too fast.
-    motion wrong = *m;
-    ASSERT_TRUE(override_frame_rate(wrong, 3.0 * m->fps()));
-    const frame_rate_check w = check(wrong);
-    // The measure scales with the declared rate (a slow take at 3x may still be under the
-    // threshold: the check flags speeds no dancing foot reaches, not every wrong header).
-    EXPECT_NEAR(w.foot_p95_bh_per_s / c.foot_p95_bh_per_s, 3.0, 0.3) << rel << ": feet " << w.foot_p95_bh_per_s;
+    ASSERT_TRUE(c.measured) << t.rel;
+    EXPECT_FALSE(c.suspicious) << t.rel << ": " << c.message;
+    for (const double factor : {2.0, 3.0}) {
+      motion wrong = *m;
+      ASSERT_TRUE(override_frame_rate(wrong, factor * m->fps()));
+      const frame_rate_check w = check(wrong);
+      // The measure scales with the declared rate (within 15 %: the 50 ms window spans more of the motion at
+      // a higher declared rate, smoothing it).
+      EXPECT_NEAR(w.foot_p95_bh_per_s / c.foot_p95_bh_per_s, factor, 0.15 * factor)
+          << t.rel << ": feet " << w.foot_p95_bh_per_s;
+      EXPECT_EQ(w.suspicious, factor == 2.0 ? t.warns_at_2x : t.warns_at_3x)
+          << t.rel << " at " << factor << "x: feet " << w.foot_p95_bh_per_s;
+    }
   }
 }
 
