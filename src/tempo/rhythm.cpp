@@ -519,45 +519,57 @@ struct comb_best {
 
 // The comb search over periods[begin, end): per period, every phase in 5 ms steps; the grid whose
 // beats from from_s to end_s have the largest mean of `sm` (sampled linearly, rate and start of
-// `env`). Four phases at a time: each keeps its own sum in its own order (the same numbers as one
-// phase at a time, compared in the same order), the four dependency chains overlap in the CPU.
+// `env`). Eight phases at a time: each keeps its own sum in its own order (the same numbers as one
+// phase at a time, compared in the same order), the eight dependency chains overlap in the CPU.
+// The lanes' beat times grow with the lane (rounding is monotone), so while the last lane's beat
+// is within end_s every lane's is: that stretch runs without a test per lane.
 comb_best comb_search(const std::vector<double>& sm, const novelty_envelope& env, const std::vector<double>& periods,
                       std::size_t begin, std::size_t end, double from_s, double end_s) {
+  const double last = static_cast<double>(sm.size() - 1);
+  const double* const v = sm.data();
   auto value_at = [&](double time_s) {
     const double x = (time_s - env.start_s) * env.rate_hz;
-    if (x < 0.0 || x > static_cast<double>(sm.size() - 1)) return 0.0;
+    if (x < 0.0 || x > last) return 0.0;
     const auto i0 = static_cast<std::size_t>(x);
     const std::size_t i1 = std::min(sm.size() - 1, i0 + 1);
     const double w = x - static_cast<double>(i0);
-    return (1.0 - w) * sm[i0] + w * sm[i1];
+    return (1.0 - w) * v[i0] + w * v[i1];
   };
   comb_best best;
-  constexpr std::size_t k_lanes = 4;
+  constexpr std::size_t k_lanes = 8;
   for (std::size_t q = begin; q < end; ++q) {
     const double pp = periods[q];
     double ph = 0.0;
     while (ph < pp) {
-      double phs[k_lanes], tk[k_lanes], acc[k_lanes] = {0.0, 0.0, 0.0, 0.0};
-      std::size_t cnt[k_lanes] = {0, 0, 0, 0}, lanes = 0;
+      double phs[k_lanes], tk[k_lanes], acc[k_lanes];
+      std::size_t cnt[k_lanes], lanes = 0;
       for (; lanes < k_lanes && ph < pp; ++lanes, ph += 0.005) {
         phs[lanes] = ph;
         tk[lanes] = from_s + ph;
+        acc[lanes] = 0.0;
+        cnt[lanes] = 0;
       }
-      bool any = true;
-      while (any) {
-        any = false;
-        for (std::size_t k = 0; k < lanes; ++k) {
-          if (tk[k] <= end_s) {
+      if (lanes == k_lanes) {
+        std::size_t common = 0;
+        while (tk[k_lanes - 1] <= end_s) {
+          for (std::size_t k = 0; k < k_lanes; ++k) {
             acc[k] += value_at(tk[k]);
-            ++cnt[k];
             tk[k] += pp;
-            any = true;
           }
+          ++common;
+        }
+        for (std::size_t k = 0; k < k_lanes; ++k) cnt[k] = common;
+      }
+      for (std::size_t k = 0; k < lanes; ++k) {
+        while (tk[k] <= end_s) {
+          acc[k] += value_at(tk[k]);
+          ++cnt[k];
+          tk[k] += pp;
         }
       }
       for (std::size_t k = 0; k < lanes; ++k) {
-        const double v = cnt[k] > 0 ? acc[k] / static_cast<double>(cnt[k]) : 0.0;
-        if (v > best.value) best = {v, pp, from_s + phs[k]};
+        const double mean = cnt[k] > 0 ? acc[k] / static_cast<double>(cnt[k]) : 0.0;
+        if (mean > best.value) best = {mean, pp, from_s + phs[k]};
       }
     }
   }
