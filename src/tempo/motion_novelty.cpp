@@ -39,58 +39,58 @@ result<motion_signals> compute_motion_signals(const motion& m, const joint_mappi
   return detail::signals_from_pass(m, roles, measure_body(m, roles), ref, pass, o);
 }
 
-result<motion_signals> detail::signals_from_pass(const motion& m, const body_roles& roles, const body_measures& body,
-                                                 const reference_pose& ref, const pose_pass& p,
-                                                 const motion_signal_options& o) {
-  if (m.num_frames < 8 || m.frame_time_s <= 0.0) {
-    return with_file(make_error(error_code::value, "the motion has " + std::to_string(m.num_frames) +
-                                                       " frames; tempo estimation expects at least 8"),
-                     m.source);
-  }
-  const role needed[] = {role::hips, role::left_wrist, role::right_wrist, role::left_ankle, role::right_ankle};
-  if (status s = require_roles(m.skeleton, roles, needed); !s) return std::move(s).take_error();
-  motion_signals out;
-  out.frame_rate_hz = m.fps();
-  out.first_frame = ref.present ? ref.frame + 1 : 0;
-  if (ref.present) out.notes.push_back("skipped the reference pose at frame " + std::to_string(ref.frame) + " (" + ref.reason + ")");
-  const std::size_t off = out.first_frame - p.first_frame;  // pass frame of signal frame 0
-  const std::size_t n = m.num_frames - out.first_frame;
-  const double rate = out.frame_rate_hz, dt = m.frame_time_s;
-  double height = body.height > 0.0 ? body.height : 1.0;
-  out.height = height;
-  const int up = body.up == axis::x ? 0 : body.up == axis::z ? 2 : 1;
-  const double leg = body.leg_length > 0.0 ? body.leg_length : 0.5 * height;
-  const double sigma = o.smooth_s * rate;
-  const double t0 = time_at(static_cast<std::int64_t>(out.first_frame), m.frame_time_s);
-  const auto raw = [&](std::size_t j, int a) { return p.axis(j, a).subspan(off, n); };
+namespace {
 
-  std::vector<role> effectors = {role::left_wrist, role::right_wrist, role::left_ankle, role::right_ankle};
-  for (role r : {role::head, role::left_elbow, role::right_elbow, role::left_knee, role::right_knee}) {
-    if (roles.has(r)) effectors.push_back(r);
-  }
-  const role toes[2] = {roles.has(role::left_toe) ? role::left_toe : role::left_ankle,
-                        roles.has(role::right_toe) ? role::right_toe : role::right_ankle};
+// What every step of the motion signals reads: the pass, the body and the frames analysed.
+struct signal_context {
+  const body_roles& roles;
+  const detail::pose_pass& pass;
+  const motion_signal_options& o;
+  std::size_t off = 0;  // pass frame of signal frame 0
+  std::size_t n = 0;    // frames analysed
+  double rate = 0.0, dt = 0.0, height = 1.0, leg = 0.5, sigma = 0.0, t0 = 0.0;
+  int up = 1;
+  std::vector<role> effectors;  // wrists, ankles, then head, elbows, knees when present
+  role toes[2] = {role::left_toe, role::right_toe};
+  std::vector<std::array<std::vector<double>, 3>> traj;  // smoothed trajectories kept (effectors, hips, toes)
+  std::vector<std::vector<double>> speeds;               // speeds kept (effectors), body heights / s
 
-  // Every point's smoothed trajectory and speed, one point at a time: the body speed and the
-  // displacement from the opening pose (mean of the first 0.25 s) average all of them; only the
-  // trajectories and speeds read below are kept.
-  const std::size_t np = m.skeleton.num_points();
-  std::vector<std::uint8_t> keep_traj(np, 0), keep_speed(np, 0);
-  for (role r : effectors) keep_traj[static_cast<std::size_t>(roles[r])] = keep_speed[static_cast<std::size_t>(roles[r])] = 1;
-  for (role r : {role::hips, toes[0], toes[1]}) keep_traj[static_cast<std::size_t>(roles[r])] = 1;
-  std::vector<std::array<std::vector<double>, 3>> traj(np);
-  std::vector<std::vector<double>> speeds(np);
+  std::span<const double> raw(std::size_t j, int a) const { return pass.axis(j, a).subspan(off, n); }
+  const std::vector<double>& height_of(role r) const {
+    return traj[static_cast<std::size_t>(roles[r])][static_cast<std::size_t>(up)];
+  }
+  const std::vector<double>& speed_of(role r) const { return speeds[static_cast<std::size_t>(roles[r])]; }
+};
+
+// Every point's smoothed trajectory and speed, one point at a time (the buffers reused): the body
+// speed and the displacement from the opening pose (mean of the first 0.25 s) average all of them;
+// only the trajectories and speeds read by the later steps are kept.
+void point_trajectories(signal_context& c, std::size_t num_points, motion_signals& out) {
+  const std::size_t n = c.n;
+  std::vector<std::uint8_t> keep_traj(num_points, 0), keep_speed(num_points, 0);
+  for (role r : c.effectors)
+    keep_traj[static_cast<std::size_t>(c.roles[r])] = keep_speed[static_cast<std::size_t>(c.roles[r])] = 1;
+  for (role r : {role::hips, c.toes[0], c.toes[1]}) keep_traj[static_cast<std::size_t>(c.roles[r])] = 1;
+  c.traj.assign(num_points, {});
+  c.speeds.assign(num_points, {});
   out.body_speed_height_per_s.assign(n, 0.0);
   std::vector<double> distance_sum(n, 0.0);
-  const std::size_t k_open = std::max<std::size_t>(1, std::min(n, static_cast<std::size_t>(std::round(0.25 * rate))));
-  for (std::size_t j = 0; j < np; ++j) {
-    std::array<std::vector<double>, 3> tj;
-    for (int a = 0; a < 3; ++a) tj[static_cast<std::size_t>(a)] = smoothed(raw(j, a), sigma);
-    std::array<std::vector<double>, 3> v;
-    for (std::size_t a = 0; a < 3; ++a) v[a] = derivative_of(tj[a], dt);
-    std::vector<double> sp(n);
-    for (std::size_t f = 0; f < n; ++f) sp[f] = std::sqrt(v[0][f] * v[0][f] + v[1][f] * v[1][f] + v[2][f] * v[2][f]) / height;
-    for (std::size_t f = 0; f < n; ++f) out.body_speed_height_per_s[f] += sp[f] / static_cast<double>(np);
+  const std::size_t k_open =
+      std::max<std::size_t>(1, std::min(n, static_cast<std::size_t>(std::round(0.25 * c.rate))));
+  std::array<std::vector<double>, 3> tj, v;
+  std::vector<double> sp;
+  for (std::size_t j = 0; j < num_points; ++j) {
+    for (std::size_t a = 0; a < 3; ++a) {
+      tj[a].resize(n);
+      v[a].resize(n);
+      gaussian_smooth(c.raw(j, static_cast<int>(a)), c.sigma, tj[a]);
+      derivative(tj[a], c.dt, v[a]);
+    }
+    sp.resize(n);
+    for (std::size_t f = 0; f < n; ++f)
+      sp[f] = std::sqrt(v[0][f] * v[0][f] + v[1][f] * v[1][f] + v[2][f] * v[2][f]) / c.height;
+    for (std::size_t f = 0; f < n; ++f)
+      out.body_speed_height_per_s[f] += sp[f] / static_cast<double>(num_points);
     std::array<double, 3> open_pose = {0.0, 0.0, 0.0};
     for (std::size_t a = 0; a < 3; ++a) {
       for (std::size_t f = 0; f < k_open; ++f) open_pose[a] += tj[a][f] / static_cast<double>(k_open);
@@ -100,107 +100,170 @@ result<motion_signals> detail::signals_from_pass(const motion& m, const body_rol
       for (std::size_t a = 0; a < 3; ++a) d2 += (tj[a][f] - open_pose[a]) * (tj[a][f] - open_pose[a]);
       distance_sum[f] += std::sqrt(d2);
     }
-    if (keep_traj[j]) traj[j] = std::move(tj);
-    if (keep_speed[j]) speeds[j] = std::move(sp);
+    if (keep_traj[j]) c.traj[j] = tj;
+    if (keep_speed[j]) c.speeds[j] = sp;
   }
   out.displacement_height.assign(n, 0.0);
-  for (std::size_t f = 0; f < n; ++f) out.displacement_height[f] = distance_sum[f] / static_cast<double>(np) / height;
+  for (std::size_t f = 0; f < n; ++f)
+    out.displacement_height[f] = distance_sum[f] / static_cast<double>(num_points) / c.height;
+}
 
-  auto make_env = [&](std::vector<double> v, const char* name, bool already_events) {
-    novelty_envelope e;
-    e.rate_hz = rate;
-    e.start_s = t0;
-    e.name = name;
-    if (!already_events) {
-      // "Minima" channels: invert, so that the minima become peaks of the highpassed signal.
-      for (double& x : v) x = -x;
-    }
-    highpass_rectify_normalise(v, rate, o.highpass_s);
-    e.values = std::move(v);
-    return e;
-  };
+// One envelope channel: "minima" channels are inverted first (their minima become peaks), then
+// high-passed, rectified and normalised.
+novelty_envelope make_channel(const signal_context& c, std::vector<double> v, const char* name,
+                              bool already_events) {
+  novelty_envelope e;
+  e.rate_hz = c.rate;
+  e.start_s = c.t0;
+  e.name = name;
+  if (!already_events) {
+    for (double& x : v) x = -x;
+  }
+  highpass_rectify_normalise(v, c.rate, c.o.highpass_s);
+  e.values = std::move(v);
+  return e;
+}
 
-  // Deceleration hits: sum over effectors of max(0, -d|v|/dt).
-  {
-    std::vector<double> acc(n, 0.0);
-    for (role r : effectors) {
-      const std::vector<double> d = derivative_of(speeds[static_cast<std::size_t>(roles[r])], dt);
-      for (std::size_t f = 0; f < n; ++f) acc[f] += std::max(0.0, -d[f]);
+// Deceleration hits: sum over effectors of max(0, -d|v|/dt).
+novelty_envelope deceleration_channel(const signal_context& c) {
+  std::vector<double> acc(c.n, 0.0);
+  for (role r : c.effectors) {
+    const std::vector<double> d = derivative_of(c.speed_of(r), c.dt);
+    for (std::size_t f = 0; f < c.n; ++f) acc[f] += std::max(0.0, -d[f]);
+  }
+  return make_channel(c, std::move(acc), "deceleration", true);
+}
+
+// Speed minima of the effectors' mean speed.
+novelty_envelope speed_minima_channel(const signal_context& c) {
+  std::vector<double> s(c.n, 0.0);
+  for (role r : c.effectors) {
+    const auto& sp = c.speed_of(r);
+    for (std::size_t f = 0; f < c.n; ++f) s[f] += sp[f] / static_cast<double>(c.effectors.size());
+  }
+  return make_channel(c, std::move(s), "speed_minima", false);
+}
+
+// Weight Effort minima (Shiratori et al. 2006: sum of joint angular speeds, features/weight_effort.h)
+// from the pass, with the body's turning (the roots' rotation) counted too and each frame taking
+// the step that arrives at it: the channel's definition since it was introduced (docs/tempo.md).
+novelty_envelope weight_effort_channel(const signal_context& c) {
+  std::vector<double> we(c.n, 0.0);
+  for (std::size_t f = 1; f < c.n; ++f)
+    we[f] = c.pass.forward_root_turn[c.off + f - 1] + c.pass.forward_effort[c.off + f - 1];
+  if (c.n > 1) we[0] = we[1];
+  return make_channel(c, smoothed(we, c.sigma), "weight_effort_minima", false);
+}
+
+// Foot landings: upward acceleration of an ankle near the floor.
+novelty_envelope foot_landing_channel(const signal_context& c) {
+  std::vector<double> acc(c.n, 0.0);
+  for (role r : {role::left_ankle, role::right_ankle}) {
+    const auto& h = c.height_of(r);
+    const double floor_h = quantile_nearest_rank(h, 0.05);
+    const std::vector<double> a = derivative_of(derivative_of(h, c.dt), c.dt);
+    for (std::size_t f = 0; f < c.n; ++f) {
+      if (h[f] <= floor_h + c.o.foot_floor_leg * c.leg) acc[f] += std::max(0.0, a[f]) / c.height;
     }
-    out.channels.push_back(make_env(std::move(acc), "deceleration", true));
   }
-  // Speed minima of the effectors' mean speed.
-  {
-    std::vector<double> s(n, 0.0);
-    for (role r : effectors) {
-      const auto& sp = speeds[static_cast<std::size_t>(roles[r])];
-      for (std::size_t f = 0; f < n; ++f) s[f] += sp[f] / static_cast<double>(effectors.size());
-    }
-    out.channels.push_back(make_env(std::move(s), "speed_minima", false));
+  return make_channel(c, std::move(acc), "foot_landing", true);
+}
+
+// Hip bounce: minima of the hip height.
+novelty_envelope hip_bounce_channel(const signal_context& c) {
+  return make_channel(c, c.height_of(role::hips), "hip_bounce", false);
+}
+
+// Toe landings (Okada et al.'s landing rule with its default thresholds, features/foot_contact.h),
+// on the toes when the skeleton has them, else the ankles; capture seconds, sorted.
+std::vector<double> toe_landings(const signal_context& c) {
+  const std::size_t n = c.n;
+  std::vector<double> heights;
+  for (role r : c.toes) {
+    const auto& h = c.height_of(r);
+    heights.insert(heights.end(), h.begin(), h.end());
   }
-  // Weight Effort minima (Shiratori et al. 2006: sum of joint angular speeds, features/weight_effort.h)
-  // from the pass, with the body's turning (the roots' rotation) counted too and each frame taking
-  // the step that arrives at it: the channel's definition since it was introduced (docs/tempo.md).
-  {
-    std::vector<double> we(n, 0.0);
-    for (std::size_t f = 1; f < n; ++f) we[f] = p.forward_root_turn[off + f - 1] + p.forward_effort[off + f - 1];
-    if (n > 1) we[0] = we[1];
-    out.channels.push_back(make_env(smoothed(we, sigma), "weight_effort_minima", false));
+  const double floor_h = quantile_nearest_rank(heights, 0.05);
+  std::vector<double> sp(n), ac(n), ht(n), times;
+  std::vector<std::uint8_t> contact(n);
+  contact_thresholds th;
+  th.landing_max_height_leg = c.o.landing_max_height_leg;
+  for (role r : c.toes) {
+    const auto j = static_cast<std::size_t>(c.roles[r]);
+    std::array<std::vector<double>, 3> xyz;
+    for (int a = 0; a < 3; ++a)
+      xyz[static_cast<std::size_t>(a)] = smoothed(c.raw(j, a), c.o.toe_smooth_s * c.rate);
+    std::vector<Eigen::Vector3d> toe(n);
+    for (std::size_t f = 0; f < n; ++f) toe[f] = Eigen::Vector3d(xyz[0][f], xyz[1][f], xyz[2][f]);
+    toe_kinematics(toe, c.dt, c.leg, c.up, floor_h, 0.0, sp, ac, ht);
+    const contact_events ev = detect_contacts(sp, ac, ht, th, contact);
+    for (std::size_t l : ev.landings) times.push_back(c.t0 + time_at(static_cast<std::int64_t>(l), c.dt));
   }
-  // Foot landings: upward acceleration of an ankle near the floor.
-  {
-    std::vector<double> acc(n, 0.0);
-    for (role r : {role::left_ankle, role::right_ankle}) {
-      const auto& h = traj[static_cast<std::size_t>(roles[r])][static_cast<std::size_t>(up)];
-      const double floor_h = quantile_nearest_rank(h, 0.05);
-      const std::vector<double> a = derivative_of(derivative_of(h, dt), dt);
-      for (std::size_t f = 0; f < n; ++f) {
-        if (h[f] <= floor_h + o.foot_floor_leg * leg) acc[f] += std::max(0.0, a[f]) / height;
-      }
-    }
-    out.channels.push_back(make_env(std::move(acc), "foot_landing", true));
-  }
-  // Hip bounce: minima of the hip height.
-  {
-    const auto& h = traj[static_cast<std::size_t>(roles[role::hips])][static_cast<std::size_t>(up)];
-    out.channels.push_back(make_env(h, "hip_bounce", false));
-  }
-  // Toe landings (Okada et al.'s landing rule with its default thresholds, features/foot_contact.h),
-  // on the toes when the skeleton has them, else the ankles.
-  {
-    std::vector<double> heights;
-    for (role r : toes) {
-      for (std::size_t f = 0; f < n; ++f) heights.push_back(traj[static_cast<std::size_t>(roles[r])][static_cast<std::size_t>(up)][f]);
-    }
-    const double floor_h = quantile_nearest_rank(heights, 0.05);
-    std::vector<double> sp(n), ac(n), ht(n);
-    std::vector<std::uint8_t> contact(n);
-    contact_thresholds th;
-    th.landing_max_height_leg = o.landing_max_height_leg;
-    for (role r : toes) {
-      const auto j = static_cast<std::size_t>(roles[r]);
-      std::array<std::vector<double>, 3> xyz;
-      for (int a = 0; a < 3; ++a) xyz[static_cast<std::size_t>(a)] = smoothed(raw(j, a), o.toe_smooth_s * rate);
-      std::vector<Eigen::Vector3d> toe(n);
-      for (std::size_t f = 0; f < n; ++f) toe[f] = Eigen::Vector3d(xyz[0][f], xyz[1][f], xyz[2][f]);
-      toe_kinematics(toe, dt, leg, up, floor_h, 0.0, sp, ac, ht);
-      const contact_events ev = detect_contacts(sp, ac, ht, th, contact);
-      for (std::size_t l : ev.landings) out.landing_times_s.push_back(t0 + time_at(static_cast<std::int64_t>(l), dt));
-    }
-    std::sort(out.landing_times_s.begin(), out.landing_times_s.end());
-  }
-  // Pose features: root-relative positions of the effectors, in body heights.
-  const auto hips = static_cast<std::size_t>(roles[role::hips]);
-  out.pose_dim = 3 * effectors.size();
-  out.pose.assign(n * out.pose_dim, 0.0);
-  for (std::size_t f = 0; f < n; ++f) {
-    for (std::size_t k = 0; k < effectors.size(); ++k) {
-      const auto j = static_cast<std::size_t>(roles[effectors[k]]);
+  std::sort(times.begin(), times.end());
+  return times;
+}
+
+// Pose features: root-relative positions of the effectors, in body heights, per frame.
+void effector_pose(const signal_context& c, motion_signals& out) {
+  const auto hips = static_cast<std::size_t>(c.roles[role::hips]);
+  out.pose_dim = 3 * c.effectors.size();
+  out.pose.assign(c.n * out.pose_dim, 0.0);
+  for (std::size_t f = 0; f < c.n; ++f) {
+    for (std::size_t k = 0; k < c.effectors.size(); ++k) {
+      const auto j = static_cast<std::size_t>(c.roles[c.effectors[k]]);
       for (std::size_t a = 0; a < 3; ++a) {
-        out.pose[f * out.pose_dim + 3 * k + a] = (traj[j][a][f] - traj[hips][a][f]) / height;
+        out.pose[f * out.pose_dim + 3 * k + a] = (c.traj[j][a][f] - c.traj[hips][a][f]) / c.height;
       }
     }
   }
+}
+
+}  // namespace
+
+result<motion_signals> detail::signals_from_pass(const motion& m, const body_roles& roles,
+                                                 const body_measures& body, const reference_pose& ref,
+                                                 const pose_pass& p, const motion_signal_options& o) {
+  if (m.num_frames < 8 || m.frame_time_s <= 0.0) {
+    return with_file(make_error(error_code::value, "the motion has " + std::to_string(m.num_frames) +
+                                                       " frames; tempo estimation expects at least 8"),
+                     m.source);
+  }
+  const role needed[] = {role::hips, role::left_wrist, role::right_wrist, role::left_ankle,
+                         role::right_ankle};
+  if (status s = require_roles(m.skeleton, roles, needed); !s) return std::move(s).take_error();
+  motion_signals out;
+  out.frame_rate_hz = m.fps();
+  out.first_frame = ref.present ? ref.frame + 1 : 0;
+  if (ref.present)
+    out.notes.push_back("skipped the reference pose at frame " + std::to_string(ref.frame) + " (" +
+                        ref.reason + ")");
+  signal_context c{roles, p, o, 0, 0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 1, {}, {role::left_toe, role::right_toe},
+                   {},    {}};
+  c.off = out.first_frame - p.first_frame;
+  c.n = m.num_frames - out.first_frame;
+  c.rate = out.frame_rate_hz;
+  c.dt = m.frame_time_s;
+  c.height = body.height > 0.0 ? body.height : 1.0;
+  out.height = c.height;
+  c.up = body.up == axis::x ? 0 : body.up == axis::z ? 2 : 1;
+  c.leg = body.leg_length > 0.0 ? body.leg_length : 0.5 * c.height;
+  c.sigma = o.smooth_s * c.rate;
+  c.t0 = time_at(static_cast<std::int64_t>(out.first_frame), m.frame_time_s);
+  c.effectors = {role::left_wrist, role::right_wrist, role::left_ankle, role::right_ankle};
+  for (role r : {role::head, role::left_elbow, role::right_elbow, role::left_knee, role::right_knee}) {
+    if (roles.has(r)) c.effectors.push_back(r);
+  }
+  c.toes[0] = roles.has(role::left_toe) ? role::left_toe : role::left_ankle;
+  c.toes[1] = roles.has(role::right_toe) ? role::right_toe : role::right_ankle;
+
+  point_trajectories(c, m.skeleton.num_points(), out);
+  out.channels.push_back(deceleration_channel(c));
+  out.channels.push_back(speed_minima_channel(c));
+  out.channels.push_back(weight_effort_channel(c));
+  out.channels.push_back(foot_landing_channel(c));
+  out.channels.push_back(hip_bounce_channel(c));
+  out.landing_times_s = toe_landings(c);
+  effector_pose(c, out);
   return out;
 }
 
