@@ -414,28 +414,33 @@ std::vector<double> audio_phrase_evidence(const onset_analysis& a, const std::ve
 // The phrase grid from per-beat evidence; when the evidence does not pick a phase clearly
 // (confidence < k_phrase_min_confidence), count 0 is taken as count 1 (dances start on 1) and only
 // the 4-count shifts are searched.
-phrase_result decide_phrase(const std::vector<double>& ev, const rhythm_options& o, const std::vector<double>& times,
-                            std::string& source) {
+phrase_result decide_phrase(const std::vector<double>& ev, const rhythm_options& o,
+                            const std::vector<double>& times, estimate_origin& origin) {
   phrase_result p = phrase_viterbi(ev, o.detect_phrase_shifts, o.shift_penalty, 1.0, times);
   if (p.confidence < k_phrase_min_confidence && p.offset != 0) {
     const double c = p.confidence;
     p = phrase_viterbi(ev, o.detect_phrase_shifts, o.shift_penalty, 1.0, times, 0);
     p.confidence = c;
-    source = "prior: count 0 taken as count 1 (" + source + fmt(" evidence weak, confidence %.2f)", c);
+    origin = {c, estimate_source::prior,
+              ": count 0 taken as count 1 (" + estimate_origin_text(origin) +
+                  fmt(" evidence weak, confidence %.2f)", c)};
   }
   return p;
 }
 
-void apply_phrase(rhythm_estimate& e, const phrase_result& p, const std::string& source) {
+void apply_phrase(rhythm_estimate& e, const phrase_result& p, estimate_origin origin) {
   e.phrase_offset_beats = p.offset;
   e.phrase_start_beats = p.starts;
   e.shifts = p.shifts;
-  e.phrase_origin = {p.confidence, source};
+  origin.confidence = p.confidence;
+  e.phrase_origin = std::move(origin);
 }
 
-void fill_tempo(rhythm_estimate& e, const machinery_result& r, const std::string& source, bool given) {
+void fill_tempo(rhythm_estimate& e, const machinery_result& r, estimate_source source,
+                const std::string& detail, bool given) {
   e.bpm = r.beats.bpm > 0.0 && !given ? r.beats.bpm : r.tempo.bpm;
-  e.bpm_origin = {r.tempo.confidence, given ? "given" : source};
+  e.bpm_origin = given ? estimate_origin{r.tempo.confidence, estimate_source::given, ""}
+                       : estimate_origin{r.tempo.confidence, source, detail};
   e.tempo_candidates_bpm.clear();
   e.tempo_candidate_scores.clear();
   for (const tempo_candidate& c : r.tempo.candidates) {
@@ -906,9 +911,10 @@ void add_motion_parameters(motion_context& c) {
 status stage_track(motion_context& c) {
   rhythm_estimate& e = c.e;
   e.notes = c.a.notes;
-  fill_tempo(e, c.a.machinery, "motion", c.o.known_bpm.has_value());
+  fill_tempo(e, c.a.machinery, estimate_source::motion, "", c.o.known_bpm.has_value());
   e.dance_start_s = c.a.dance_start_s;
-  e.dance_start_origin = {c.a.dance_start_confidence, "motion: body speed leaves the still lead-in"};
+  e.dance_start_origin = {c.a.dance_start_confidence, estimate_source::motion,
+                          ": body speed leaves the still lead-in"};
   const double period = c.period();
   c.count0_min = c.o.known_count0_s ? *c.o.known_count0_s - 0.25 * period : c.a.dance_start_s - k_count0_early_beats * period;
   set_beats(e, c.a.machinery.beats, c.count0_min, c.end_s, 0.0);
@@ -1023,7 +1029,7 @@ void stage_octave_down(motion_context& c) {
   e.notes.push_back(fmt2("tempo %.2f -> %.2f BPM: the feet land on every other beat only", e.bpm, e.bpm / 2.0));
   e.bpm /= 2.0;
   e.bpm_origin.confidence *= 0.8;
-  e.bpm_origin.source += " (halved by the feet octave check)";
+  e.bpm_origin.detail += " (halved by the feet octave check)";
   e.tempo_candidates_bpm.insert(e.tempo_candidates_bpm.begin(), e.bpm);
   e.tempo_candidate_scores.insert(e.tempo_candidate_scores.begin(),
                                   e.tempo_candidate_scores.empty() ? 0.0 : e.tempo_candidate_scores.front());
@@ -1061,7 +1067,7 @@ void stage_octave_up(motion_context& c) {
   e.notes.push_back(fmt("period refined on the doubled beat: %.2f BPM", e.bpm));
   stage_down_phase(c, false);  // the down's phase again, on the new beat (it was measured on beats twice as long)
   e.bpm_origin.confidence *= 0.8;
-  e.bpm_origin.source += " (doubled by the feet)";
+  e.bpm_origin.detail += " (doubled by the feet)";
 }
 
 // Phrase: count 0's confidence, then the 8-count phase and its 4-count shifts from the pose novelty.
@@ -1069,10 +1075,13 @@ void stage_phrase(motion_context& c) {
   rhythm_estimate& e = c.e;
   double mean_strength = 0.0;
   for (std::size_t i = 0; i < std::min<std::size_t>(4, e.beat_strength.size()); ++i) mean_strength += e.beat_strength[i] / 4.0;
-  e.count0_origin = {c.o.known_count0_s ? 1.0 : std::clamp(c.a.dance_start_confidence * (0.5 + mean_strength), 0.0, 1.0),
-                     c.o.known_count0_s ? "given" : "motion: first tracked beat after the dance start"};
+  e.count0_origin = {
+      c.o.known_count0_s ? 1.0 : std::clamp(c.a.dance_start_confidence * (0.5 + mean_strength), 0.0, 1.0),
+      c.o.known_count0_s ? estimate_source::given : estimate_source::motion,
+      c.o.known_count0_s ? "" : ": first tracked beat after the dance start"};
   const std::vector<double> ev = motion_phrase_evidence(c.a.signals(), e.beat_times_s);
-  std::string src = "motion: pose novelty at 4- and 8-beat scales, count 0 favoured as count 1";
+  estimate_origin src{0.0, estimate_source::motion,
+                      ": pose novelty at 4- and 8-beat scales, count 0 favoured as count 1"};
   const phrase_result p = decide_phrase(ev, c.o, e.beat_times_s, src);
   apply_phrase(e, p, src);
 }
@@ -1143,17 +1152,17 @@ result<rhythm_estimate> estimate_rhythm_from_audio(const std::filesystem::path& 
   result<audio_analysis> aa = analyse_audio(song, o, e.notes);
   if (!aa) return std::move(aa).take_error();
   const audio_analysis& a = *aa;
-  fill_tempo(e, a.machinery, "audio", o.known_bpm.has_value());
+  fill_tempo(e, a.machinery, estimate_source::audio, "", o.known_bpm.has_value());
   e.dance_start_s = a.music_start_s - o.audio_offset_s;
-  e.dance_start_origin = {0.5, "audio: the music starts (no motion given)"};
+  e.dance_start_origin = {0.5, estimate_source::audio, ": the music starts (no motion given)"};
   const double period = 60.0 / e.bpm;
   set_beats(e, a.machinery.beats, e.dance_start_s - k_count0_early_beats * period, a.duration_s, o.audio_offset_s);
   if (e.beat_times_s.empty()) return make_error(error_code::value, "no beats were found in the song");
-  e.count0_origin = {0.5, "audio: first beat after the music starts"};
+  e.count0_origin = {0.5, estimate_source::audio, ": first beat after the music starts"};
   std::vector<double> song_beats;
   for (double t : e.beat_times_s) song_beats.push_back(t + o.audio_offset_s);
   const std::vector<double> ev = audio_phrase_evidence(a.onsets, song_beats);
-  std::string src = "audio: band-level novelty and beat accents";
+  estimate_origin src{0.0, estimate_source::audio, ": band-level novelty and beat accents"};
   const phrase_result p = decide_phrase(ev, o, e.beat_times_s, src);
   apply_phrase(e, p, src);
   return e;
@@ -1185,14 +1194,16 @@ result<rhythm_estimate> estimate_rhythm_combined(const analysed_motion& am, cons
   if (!aa) return std::move(aa).take_error();
   const motion_analysis& mo = *ma;
   const audio_analysis& au = *aa;
-  fill_tempo(e, au.machinery, "audio (beats win on timing)", o.known_bpm.has_value());
+  fill_tempo(e, au.machinery, estimate_source::audio, " (beats win on timing)", o.known_bpm.has_value());
   e.dance_start_s = mo.dance_start_s;
-  e.dance_start_origin = {mo.dance_start_confidence, "motion: body speed leaves the still lead-in"};
+  e.dance_start_origin = {mo.dance_start_confidence, estimate_source::motion,
+                          ": body speed leaves the still lead-in"};
   const double period = 60.0 / e.bpm;
   const double count0_min = o.known_count0_s ? *o.known_count0_s - 0.25 * period : mo.dance_start_s - k_count0_early_beats * period;
   set_beats(e, au.machinery.beats, count0_min, am.duration_s, o.audio_offset_s);
   if (e.beat_times_s.empty()) return make_error(error_code::value, "no audio beats fall within the capture after its lead-in");
-  e.count0_origin = {mo.dance_start_confidence, "audio beat nearest after the motion's dance start"};
+  e.count0_origin = {mo.dance_start_confidence, estimate_source::audio,
+                     " beat nearest after the motion's dance start"};
 
   // Sync check: the motion's own beats against the audio's (capture time).
   audio_sync& sy = e.sync;
@@ -1239,12 +1250,15 @@ result<rhythm_estimate> estimate_rhythm_combined(const analysed_motion& am, cons
   const std::vector<double> aev = audio_phrase_evidence(au.onsets, song_beats);
   const phrase_result pa = phrase_viterbi(aev, o.detect_phrase_shifts, o.shift_penalty, 1.0, e.beat_times_s);
   if (pa.confidence >= k_audio_phrase_decisive) {
-    apply_phrase(e, pa, "audio: band-level novelty and beat accents (clear)");
+    apply_phrase(e, pa, {0.0, estimate_source::audio, ": band-level novelty and beat accents (clear)"});
   } else {
     std::vector<double> mev = motion_phrase_evidence(mo.signals(), e.beat_times_s);
     for (std::size_t k = 0; k < mev.size() && k < aev.size(); ++k) mev[k] += 0.5 * aev[k];
     zscore(mev);
-    std::string src = fmt("motion (audio phrase evidence ambiguous, confidence %.2f) with the audio's evidence added", pa.confidence);
+    estimate_origin src{
+        0.0, estimate_source::motion,
+        fmt(" (audio phrase evidence ambiguous, confidence %.2f) with the audio's evidence added",
+            pa.confidence)};
     const phrase_result pm = decide_phrase(mev, o, e.beat_times_s, src);
     apply_phrase(e, pm, src);
   }

@@ -16,11 +16,29 @@ double round_to(double v, double step) { return std::round(v / step) * step; }
 nlohmann::ordered_json origin_json(const estimate_origin& o) {
   nlohmann::ordered_json j;
   j["confidence"] = round_to(o.confidence, 1e-3);
-  j["source"] = o.source;
+  j["source"] = estimate_origin_text(o);
   return j;
 }
 
 }  // namespace
+
+std::string_view estimate_source_name(estimate_source s) {
+  switch (s) {
+    case estimate_source::motion:
+      return "motion";
+    case estimate_source::audio:
+      return "audio";
+    case estimate_source::given:
+      return "given";
+    case estimate_source::prior:
+      return "prior";
+  }
+  return "motion";
+}
+
+std::string estimate_origin_text(const estimate_origin& o) {
+  return std::string(estimate_source_name(o.source)) + o.detail;
+}
 
 std::string rhythm_estimate_json(const rhythm_estimate& e, int indent) {
   nlohmann::ordered_json j;
@@ -83,14 +101,14 @@ std::string rhythm_estimate_json(const rhythm_estimate& e, int indent) {
 std::string rhythm_estimate_text(const rhythm_estimate& e) {
   std::ostringstream out;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "tempo        %.2f BPM  (confidence %.2f, %s)\n", e.bpm, e.bpm_origin.confidence,
-                e.bpm_origin.source.c_str());
+  std::snprintf(buf, sizeof buf, "tempo        %.2f BPM  (confidence %.2f, %s)\n", e.bpm,
+                e.bpm_origin.confidence, estimate_origin_text(e.bpm_origin).c_str());
   out << buf;
   std::snprintf(buf, sizeof buf, "dance start  %.3f s  (confidence %.2f, %s)\n", e.dance_start_s,
-                e.dance_start_origin.confidence, e.dance_start_origin.source.c_str());
+                e.dance_start_origin.confidence, estimate_origin_text(e.dance_start_origin).c_str());
   out << buf;
-  std::snprintf(buf, sizeof buf, "count 0      %.3f s  (confidence %.2f, %s)\n", e.count0_s, e.count0_origin.confidence,
-                e.count0_origin.source.c_str());
+  std::snprintf(buf, sizeof buf, "count 0      %.3f s  (confidence %.2f, %s)\n", e.count0_s,
+                e.count0_origin.confidence, estimate_origin_text(e.count0_origin).c_str());
   out << buf;
   std::snprintf(buf, sizeof buf, "phrase       count 1 at beat %zu", e.phrase_offset_beats);
   out << buf;
@@ -98,7 +116,8 @@ std::string rhythm_estimate_text(const rhythm_estimate& e) {
     std::snprintf(buf, sizeof buf, " (%.3f s)", e.beat_times_s[e.phrase_offset_beats]);
     out << buf;
   }
-  std::snprintf(buf, sizeof buf, "  (confidence %.2f, %s)\n", e.phrase_origin.confidence, e.phrase_origin.source.c_str());
+  std::snprintf(buf, sizeof buf, "  (confidence %.2f, %s)\n", e.phrase_origin.confidence,
+                estimate_origin_text(e.phrase_origin).c_str());
   out << buf;
   if (e.shifts.empty()) {
     out << "4-count shift none\n";

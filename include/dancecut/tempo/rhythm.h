@@ -23,6 +23,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -33,11 +34,25 @@
 
 namespace dancecut {
 
+// Where an estimate came from.
+enum class estimate_source {
+  motion,  // the motion's signals
+  audio,   // the song's onsets (with motion too: the audio's beats, the motion's start)
+  given,   // the user's value (--bpm, --start)
+  prior,   // a default the evidence was too weak to overrule (count 0 taken as count 1)
+};
+// The source as text: "motion", "audio", "given", "prior".
+std::string_view estimate_source_name(estimate_source s);
+
 // How sure an estimate is and where it came from.
 struct estimate_origin {
   double confidence = 0.0;  // 0 = a guess, 1 = unambiguous evidence; see docs/tempo.md per field
-  std::string source;       // "motion", "audio", "audio+motion", "given", "prior", ... with a short reason
+  estimate_source source = estimate_source::motion;
+  std::string detail;  // the reason, as it follows the source's name in text (": ...", " (...)"), or ""
 };
+// The origin as one line of text: the source's name then the detail ("motion: body speed leaves
+// the still lead-in", "given"): the JSON's "source" field and the text report's.
+std::string estimate_origin_text(const estimate_origin& o);
 
 // A 4-count (half-phrase) shift of the 8-count grid: from beat `beat_index` on, phrases start 4
 // counts later (or earlier) than the grid before it would have put them.

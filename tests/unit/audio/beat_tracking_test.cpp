@@ -198,7 +198,7 @@ TEST(rhythm_from_audio, crash_on_count_one_gives_the_phrase_offset) {
   ASSERT_TRUE(r) << r.error().message;
   ASSERT_GE(r->beat_times_s.size(), 16u);
   ASSERT_NEAR(r->beat_times_s.front(), s.beats_s.front(), 0.07);
-  EXPECT_EQ(r->phrase_offset_beats, 3u) << r->phrase_origin.source;
+  EXPECT_EQ(r->phrase_offset_beats, 3u) << estimate_origin_text(r->phrase_origin);
   EXPECT_GE(r->phrase_origin.confidence, 0.5);
   EXPECT_TRUE(r->shifts.empty());
 }

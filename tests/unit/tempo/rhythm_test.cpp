@@ -147,7 +147,8 @@ TEST(rhythm_from_motion, given_tempo_is_kept_and_tracked) {
   result<rhythm_estimate> r = estimate_rhythm(d->dance, o);
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_NEAR(r->bpm, 115.0, 0.5);
-  EXPECT_EQ(r->bpm_origin.source, "given");
+  EXPECT_EQ(r->bpm_origin.source, estimate_source::given);
+  EXPECT_EQ(estimate_origin_text(r->bpm_origin), "given");
 }
 
 TEST(rhythm_from_motion, too_short_a_dance_is_a_value_error) {
