@@ -1056,6 +1056,10 @@ void stage_octave_up(motion_context& c) {
   e.notes.push_back(fmt2("feet double check: %.0f of %.0f steps are half a beat apart", static_cast<double>(half_steps),
                          static_cast<double>(steps)));
   if (half_steps < k_half_step_min_count || static_cast<double>(half_steps) < k_half_step_fraction * static_cast<double>(steps)) return;
+  if (!c.support_near(2.0 * e.bpm).found) {
+    e.notes.push_back(fmt("tempo kept: no channel's salience supports %.2f BPM", 2.0 * e.bpm));
+    return;
+  }
   e.notes.push_back(fmt2("tempo %.2f -> %.2f BPM: the feet step half a beat apart", e.bpm, e.bpm * 2.0));
   regrid(e, e.beat_times_s.front(), 0.5 * p, c.count0_min, c.end_s);
   // The period came from the hits' grid at half the tempo, where half as many beats fixed it:

@@ -207,16 +207,18 @@ INSTANTIATE_TEST_SUITE_P(takes, real_dance,
                            return n;
                          });
 
-// Fast dances (skipped without ../shared): a ~130 BPM take played faster, by dividing its frame
-// time, is a dance at 130 x the factor. nocchi at 150-165 BPM was read 4.2 % fast (160 -> 166.7):
-// the off-beat check doubled a half tempo read 2.7 % fast, and the comb searched +-2 % around it.
+// Time-stretched takes (skipped without ../shared): a ~130 BPM take played faster or slower, by
+// dividing its frame time, is a dance at 130 x the factor. nocchi at 150-165 BPM was read 4.2 %
+// fast (160 -> 166.7): the off-beat check doubled a half tempo read 2.7 % fast, and the comb
+// searched +-2 % around it. kashiyuka at 90 and 100 BPM was doubled by the feet (runs of steps
+// half a beat apart) to a tempo no channel's salience supports.
 struct stretched_take {
   const char* path;
   double bpm;  // the target tempo; the take dances at 130 BPM
 };
 void PrintTo(const stretched_take& t, std::ostream* os) { *os << t.path << " at " << t.bpm << " BPM"; }
-class fast_dance : public ::testing::TestWithParam<stretched_take> {};
-TEST_P(fast_dance, time_stretched_take_is_read_at_its_tempo) {
+class stretched_dance : public ::testing::TestWithParam<stretched_take> {};
+TEST_P(stretched_dance, time_stretched_take_is_read_at_its_tempo) {
   DANCECUT_REQUIRE_SHARED(path, GetParam().path);
   result<motion> m = read_bvh_file(path);
   ASSERT_TRUE(m) << m.error().message;
@@ -225,11 +227,13 @@ TEST_P(fast_dance, time_stretched_take_is_read_at_its_tempo) {
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_NEAR(r->bpm, GetParam().bpm, 0.005 * GetParam().bpm);
 }
-INSTANTIATE_TEST_SUITE_P(takes, fast_dance,
+INSTANTIATE_TEST_SUITE_P(takes, stretched_dance,
                          ::testing::Values(stretched_take{"perfume/nocchi.bvh", 150.0},
                                            stretched_take{"perfume/nocchi.bvh", 160.0},
                                            stretched_take{"perfume/nocchi.bvh", 165.0},
                                            stretched_take{"perfume/aachan.bvh", 160.0},
+                                           stretched_take{"perfume/kashiyuka.bvh", 90.0},
+                                           stretched_take{"perfume/kashiyuka.bvh", 100.0},
                                            stretched_take{"bandai_namco/dataset-1_dance-short_normal_001.bvh",
                                                           160.0}),
                          [](const ::testing::TestParamInfo<stretched_take>& i) {
