@@ -110,12 +110,12 @@ void point_trajectories(signal_context& c, std::size_t num_points, motion_signal
 
 // One envelope channel: "minima" channels are inverted first (their minima become peaks), then
 // high-passed, rectified and normalised.
-novelty_envelope make_channel(const signal_context& c, std::vector<double> v, const char* name,
+novelty_envelope make_channel(const signal_context& c, std::vector<double> v, motion_channel kind,
                               bool already_events) {
   novelty_envelope e;
   e.rate_hz = c.rate;
   e.start_s = c.t0;
-  e.name = name;
+  e.name = motion_channel_name(kind);
   if (!already_events) {
     for (double& x : v) x = -x;
   }
@@ -131,7 +131,7 @@ novelty_envelope deceleration_channel(const signal_context& c) {
     const std::vector<double> d = derivative_of(c.speed_of(r), c.dt);
     for (std::size_t f = 0; f < c.n; ++f) acc[f] += std::max(0.0, -d[f]);
   }
-  return make_channel(c, std::move(acc), "deceleration", true);
+  return make_channel(c, std::move(acc), motion_channel::deceleration, true);
 }
 
 // Speed minima of the effectors' mean speed.
@@ -141,7 +141,7 @@ novelty_envelope speed_minima_channel(const signal_context& c) {
     const auto& sp = c.speed_of(r);
     for (std::size_t f = 0; f < c.n; ++f) s[f] += sp[f] / static_cast<double>(c.effectors.size());
   }
-  return make_channel(c, std::move(s), "speed_minima", false);
+  return make_channel(c, std::move(s), motion_channel::speed_minima, false);
 }
 
 // Weight Effort minima (Shiratori et al. 2006: sum of joint angular speeds, features/weight_effort.h)
@@ -152,7 +152,7 @@ novelty_envelope weight_effort_channel(const signal_context& c) {
   for (std::size_t f = 1; f < c.n; ++f)
     we[f] = c.pass.forward_root_turn[c.off + f - 1] + c.pass.forward_effort[c.off + f - 1];
   if (c.n > 1) we[0] = we[1];
-  return make_channel(c, smoothed(we, c.sigma), "weight_effort_minima", false);
+  return make_channel(c, smoothed(we, c.sigma), motion_channel::weight_effort_minima, false);
 }
 
 // Foot landings: upward acceleration of an ankle near the floor.
@@ -166,12 +166,12 @@ novelty_envelope foot_landing_channel(const signal_context& c) {
       if (h[f] <= floor_h + c.o.foot_floor_leg * c.leg) acc[f] += std::max(0.0, a[f]) / c.height;
     }
   }
-  return make_channel(c, std::move(acc), "foot_landing", true);
+  return make_channel(c, std::move(acc), motion_channel::foot_landing, true);
 }
 
 // Hip bounce: minima of the hip height.
 novelty_envelope hip_bounce_channel(const signal_context& c) {
-  return make_channel(c, c.height_of(role::hips), "hip_bounce", false);
+  return make_channel(c, c.height_of(role::hips), motion_channel::hip_bounce, false);
 }
 
 // Toe landings (Okada et al.'s landing rule with its default thresholds, features/foot_contact.h),
@@ -219,6 +219,22 @@ void effector_pose(const signal_context& c, motion_signals& out) {
 }
 
 }  // namespace
+
+std::string_view motion_channel_name(motion_channel k) {
+  switch (k) {
+    case motion_channel::deceleration:
+      return "deceleration";
+    case motion_channel::speed_minima:
+      return "speed_minima";
+    case motion_channel::weight_effort_minima:
+      return "weight_effort_minima";
+    case motion_channel::foot_landing:
+      return "foot_landing";
+    case motion_channel::hip_bounce:
+      return "hip_bounce";
+  }
+  return "deceleration";
+}
 
 result<motion_signals> detail::signals_from_pass(const motion& m, const body_roles& roles,
                                                  const body_measures& body, const reference_pose& ref,

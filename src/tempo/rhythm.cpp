@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <numeric>
 #include <optional>
+#include <span>
 #include <thread>
 
 #include "dancecut/analysis/analysed_motion.h"
@@ -690,8 +692,8 @@ std::size_t bin_of(double t, double a, double p, std::size_t bins, double cycle)
   return std::min(bins - 1, static_cast<std::size_t>(frac * static_cast<double>(bins)));
 }
 
-down_profile fold_down(const std::vector<novelty_envelope>& parts, const std::vector<double>& landings, double a, double p,
-                       double cycle, double from_s, double end_s) {
+down_profile fold_down(std::span<const novelty_envelope* const> cues, const std::vector<double>& landings,
+                       double a, double p, double cycle, double from_s, double end_s) {
   down_profile out;
   const auto bins = static_cast<std::size_t>(std::lround(cycle * static_cast<double>(k_down_bins_per_beat)));
   const double sigma = k_down_smooth_beats * static_cast<double>(k_down_bins_per_beat);
@@ -705,8 +707,8 @@ down_profile fold_down(const std::vector<novelty_envelope>& parts, const std::ve
   if (out.landings > 0) {
     add_relative(out.total, hist, std::min(1.0, static_cast<double>(out.landings) / k_down_full_landings), sigma);
   }
-  for (const novelty_envelope& e : parts) {
-    if (e.name != "foot_landing" && e.name != "hip_bounce") continue;
+  for (const novelty_envelope* cue : cues) {
+    const novelty_envelope& e = *cue;
     std::vector<double> acc(bins, 0.0), cnt(bins, 0.0);
     for (std::size_t i = 0; i < e.values.size(); ++i) {
       const double t = e.time_of(i);
@@ -731,6 +733,10 @@ struct motion_analysis {
   double dance_start_confidence = 0.0;
   std::vector<double> channel_weights;
   std::vector<novelty_envelope> parts;  // the channels at k_motion_rate_hz, from the dance start
+  const novelty_envelope& part(motion_channel k) const {
+    assert(parts.size() == k_motion_channel_count);
+    return parts[static_cast<std::size_t>(k)];
+  }
 };
 
 result<motion_analysis> analyse_motion_rhythm(const analysed_motion& am, const rhythm_options& o) {
@@ -935,7 +941,10 @@ void stage_regularise(motion_context& c) {
 void stage_down_phase(motion_context& c, bool report) {
   rhythm_estimate& e = c.e;
   const double p = c.period();
-  const down_profile d = fold_down(c.a.parts, c.a.signals().landing_times_s, e.beat_times_s.front(), p, 1.0, c.a.dance_start_s, c.end_s);
+  const novelty_envelope* const cues[] = {&c.a.part(motion_channel::foot_landing),
+                                          &c.a.part(motion_channel::hip_bounce)};
+  const down_profile d = fold_down(cues, c.a.signals().landing_times_s, e.beat_times_s.front(), p, 1.0,
+                                   c.a.dance_start_s, c.end_s);
   const auto best = static_cast<std::size_t>(std::max_element(d.total.begin(), d.total.end()) - d.total.begin());
   double shift = (static_cast<double>(best) + 0.5) / static_cast<double>(d.total.size());
   if (shift > 0.5) shift -= 1.0;
@@ -984,10 +993,7 @@ landing_parity count_landing_parity(const motion_context& c) {
 // The hips' profile over two beats on the feet's other beats over on their beats: the groove
 // bottoms out on every count, so at the double of the tempo it has its low on one beat only.
 double hip_parity_ratio(motion_context& c, std::size_t strong) {
-  std::vector<novelty_envelope> hips;
-  for (const novelty_envelope& ch : c.a.parts) {
-    if (ch.name == "hip_bounce") hips.push_back(ch);
-  }
+  const novelty_envelope* const hips[] = {&c.a.part(motion_channel::hip_bounce)};
   const down_profile two = fold_down(hips, {}, c.e.beat_times_s.front(), c.period(), 2.0, c.a.dance_start_s, c.end_s);
   auto peak_near = [](const std::vector<double>& v, double at_beats) {
     const auto n = static_cast<std::ptrdiff_t>(v.size());

@@ -11,7 +11,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dancecut/core/error.h"
@@ -34,6 +36,18 @@ struct motion_signal_options {
   double landing_max_height_leg = 0.05;
 };
 
+// The motion's novelty channels, in the order motion_signals::channels holds them.
+enum class motion_channel : std::uint8_t {
+  deceleration,          // limb deceleration hits
+  speed_minima,          // minima of the effectors' mean speed
+  weight_effort_minima,  // minima of the Weight Effort (Shiratori et al. 2006)
+  foot_landing,          // upward acceleration of an ankle near the floor
+  hip_bounce,            // minima of the hip height
+};
+inline constexpr std::size_t k_motion_channel_count = 5;
+// The channel as text: "deceleration", "speed_minima", "weight_effort_minima", "foot_landing", "hip_bounce".
+std::string_view motion_channel_name(motion_channel c);
+
 struct motion_signals {
   double frame_rate_hz = 0.0;
   std::size_t first_frame = 0;                // frame after a leading reference pose (0 if none)
@@ -41,7 +55,8 @@ struct motion_signals {
   std::vector<double> body_speed_height_per_s;  // per frame from first_frame: mean point speed / height
   std::vector<double> displacement_height;      // per frame: mean point distance from the opening pose / height
   std::vector<double> landing_times_s;          // toe landings of both feet (features/foot_contact.h), capture s, sorted
-  std::vector<novelty_envelope> channels;     // at the motion frame rate, start = time of first_frame
+  std::vector<novelty_envelope> channels;       // at the motion frame rate, start = time of first_frame;
+                                           // channels[i] is motion_channel(i), named by motion_channel_name
   std::vector<double> pose;                   // per frame: root-relative positions / height, row-major
   std::size_t pose_dim = 0;
   std::vector<std::string> notes;
