@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <numeric>
 #include <optional>
+#include <span>
 #include <thread>
 
 #include "dancecut/analysis/analysed_motion.h"
@@ -43,6 +45,8 @@ constexpr double k_hip_alone_ratio = -0.1;        // or the hips alone: their pr
 constexpr double k_feet_agree_ratio = 0.35;       // ... and the feet agree (odd-beat landings <= 35 % of the even ones)
 constexpr std::size_t k_half_step_min_count = 3;  // steps half a beat apart: at least this many ...
 constexpr double k_half_step_fraction = 0.15;    // ... and this fraction of all steps: tempo x2
+constexpr double k_support_fraction = 0.9;       // the tempi a salience supports: within 90 % of its peak
+constexpr double k_octave_peak_tolerance = 0.03;  // an octave change moves to the salience's peak within 3 %
 constexpr double k_landing_parity_ratio = 0.15;   // landings on odd beats <= 15 % of those on even beats (>= 6): tempo x1/2
 
 std::string fmt(const char* f, double a) {
@@ -91,6 +95,8 @@ void add_common_parameters(rhythm_estimate& e, const rhythm_options& o) {
   e.parameters.emplace_back("half_step_fraction", k_half_step_fraction);
   e.parameters.emplace_back("hip_alone_ratio", k_hip_alone_ratio);
   e.parameters.emplace_back("feet_agree_ratio", k_feet_agree_ratio);
+  e.parameters.emplace_back("support_fraction", k_support_fraction);
+  e.parameters.emplace_back("octave_peak_tolerance", k_octave_peak_tolerance);
   e.parameters.emplace_back("audio_offset_s", o.audio_offset_s);
 }
 
@@ -148,6 +154,13 @@ result<machinery_result> run_machinery(const novelty_envelope& env, std::span<co
   }
   if (chosen > 0.0) {
     const double from = r.tempo.bpm;
+    // The multiple of a tempo read at the other octave carries that octave's error (twice it,
+    // doubling); the salience's own peak near it is where the signals put the new beat.
+    const tempo_support near = supported_tempi(grid, salience, chosen, k_support_fraction);
+    if (near.found && std::abs(near.peak_bpm / chosen - 1.0) <= k_octave_peak_tolerance) {
+      why += fmt2(" (at the salience's peak near %.2f: %.2f BPM)", chosen, near.peak_bpm);
+      chosen = near.peak_bpm;
+    }
     result<beat_track> tracked_alt = track_beats(env, chosen, bo);
     if (!tracked_alt) return std::move(tracked_alt).take_error();
     beat_track& alt = *tracked_alt;
@@ -403,28 +416,33 @@ std::vector<double> audio_phrase_evidence(const onset_analysis& a, const std::ve
 // The phrase grid from per-beat evidence; when the evidence does not pick a phase clearly
 // (confidence < k_phrase_min_confidence), count 0 is taken as count 1 (dances start on 1) and only
 // the 4-count shifts are searched.
-phrase_result decide_phrase(const std::vector<double>& ev, const rhythm_options& o, const std::vector<double>& times,
-                            std::string& source) {
+phrase_result decide_phrase(const std::vector<double>& ev, const rhythm_options& o,
+                            const std::vector<double>& times, estimate_origin& origin) {
   phrase_result p = phrase_viterbi(ev, o.detect_phrase_shifts, o.shift_penalty, 1.0, times);
   if (p.confidence < k_phrase_min_confidence && p.offset != 0) {
     const double c = p.confidence;
     p = phrase_viterbi(ev, o.detect_phrase_shifts, o.shift_penalty, 1.0, times, 0);
     p.confidence = c;
-    source = "prior: count 0 taken as count 1 (" + source + fmt(" evidence weak, confidence %.2f)", c);
+    origin = {c, estimate_source::prior,
+              ": count 0 taken as count 1 (" + estimate_origin_text(origin) +
+                  fmt(" evidence weak, confidence %.2f)", c)};
   }
   return p;
 }
 
-void apply_phrase(rhythm_estimate& e, const phrase_result& p, const std::string& source) {
+void apply_phrase(rhythm_estimate& e, const phrase_result& p, estimate_origin origin) {
   e.phrase_offset_beats = p.offset;
   e.phrase_start_beats = p.starts;
   e.shifts = p.shifts;
-  e.phrase_origin = {p.confidence, source};
+  origin.confidence = p.confidence;
+  e.phrase_origin = std::move(origin);
 }
 
-void fill_tempo(rhythm_estimate& e, const machinery_result& r, const std::string& source, bool given) {
+void fill_tempo(rhythm_estimate& e, const machinery_result& r, estimate_source source,
+                const std::string& detail, bool given) {
   e.bpm = r.beats.bpm > 0.0 && !given ? r.beats.bpm : r.tempo.bpm;
-  e.bpm_origin = {r.tempo.confidence, given ? "given" : source};
+  e.bpm_origin = given ? estimate_origin{r.tempo.confidence, estimate_source::given, ""}
+                       : estimate_origin{r.tempo.confidence, source, detail};
   e.tempo_candidates_bpm.clear();
   e.tempo_candidate_scores.clear();
   for (const tempo_candidate& c : r.tempo.candidates) {
@@ -508,45 +526,57 @@ struct comb_best {
 
 // The comb search over periods[begin, end): per period, every phase in 5 ms steps; the grid whose
 // beats from from_s to end_s have the largest mean of `sm` (sampled linearly, rate and start of
-// `env`). Four phases at a time: each keeps its own sum in its own order (the same numbers as one
-// phase at a time, compared in the same order), the four dependency chains overlap in the CPU.
+// `env`). Eight phases at a time: each keeps its own sum in its own order (the same numbers as one
+// phase at a time, compared in the same order), the eight dependency chains overlap in the CPU.
+// The lanes' beat times grow with the lane (rounding is monotone), so while the last lane's beat
+// is within end_s every lane's is: that stretch runs without a test per lane.
 comb_best comb_search(const std::vector<double>& sm, const novelty_envelope& env, const std::vector<double>& periods,
                       std::size_t begin, std::size_t end, double from_s, double end_s) {
+  const double last = static_cast<double>(sm.size() - 1);
+  const double* const v = sm.data();
   auto value_at = [&](double time_s) {
     const double x = (time_s - env.start_s) * env.rate_hz;
-    if (x < 0.0 || x > static_cast<double>(sm.size() - 1)) return 0.0;
+    if (x < 0.0 || x > last) return 0.0;
     const auto i0 = static_cast<std::size_t>(x);
     const std::size_t i1 = std::min(sm.size() - 1, i0 + 1);
     const double w = x - static_cast<double>(i0);
-    return (1.0 - w) * sm[i0] + w * sm[i1];
+    return (1.0 - w) * v[i0] + w * v[i1];
   };
   comb_best best;
-  constexpr std::size_t k_lanes = 4;
+  constexpr std::size_t k_lanes = 8;
   for (std::size_t q = begin; q < end; ++q) {
     const double pp = periods[q];
     double ph = 0.0;
     while (ph < pp) {
-      double phs[k_lanes], tk[k_lanes], acc[k_lanes] = {0.0, 0.0, 0.0, 0.0};
-      std::size_t cnt[k_lanes] = {0, 0, 0, 0}, lanes = 0;
+      double phs[k_lanes], tk[k_lanes], acc[k_lanes];
+      std::size_t cnt[k_lanes], lanes = 0;
       for (; lanes < k_lanes && ph < pp; ++lanes, ph += 0.005) {
         phs[lanes] = ph;
         tk[lanes] = from_s + ph;
+        acc[lanes] = 0.0;
+        cnt[lanes] = 0;
       }
-      bool any = true;
-      while (any) {
-        any = false;
-        for (std::size_t k = 0; k < lanes; ++k) {
-          if (tk[k] <= end_s) {
+      if (lanes == k_lanes) {
+        std::size_t common = 0;
+        while (tk[k_lanes - 1] <= end_s) {
+          for (std::size_t k = 0; k < k_lanes; ++k) {
             acc[k] += value_at(tk[k]);
-            ++cnt[k];
             tk[k] += pp;
-            any = true;
           }
+          ++common;
+        }
+        for (std::size_t k = 0; k < k_lanes; ++k) cnt[k] = common;
+      }
+      for (std::size_t k = 0; k < lanes; ++k) {
+        while (tk[k] <= end_s) {
+          acc[k] += value_at(tk[k]);
+          ++cnt[k];
+          tk[k] += pp;
         }
       }
       for (std::size_t k = 0; k < lanes; ++k) {
-        const double v = cnt[k] > 0 ? acc[k] / static_cast<double>(cnt[k]) : 0.0;
-        if (v > best.value) best = {v, pp, from_s + phs[k]};
+        const double mean = cnt[k] > 0 ? acc[k] / static_cast<double>(cnt[k]) : 0.0;
+        if (mean > best.value) best = {mean, pp, from_s + phs[k]};
       }
     }
   }
@@ -555,14 +585,26 @@ comb_best comb_search(const std::vector<double>& sm, const novelty_envelope& env
 
 // Refines the line (a, p) to the grid (period within +-2 % in 0.02 BPM steps, any phase) that
 // maximises the mean of the envelope (Gaussian-smoothed, sigma 50 ms) at its beats from from_s on.
-// Long takes search the two halves of the periods on two threads; the halves' winners are compared
-// in the order one search would meet them, so the result is the same.
-void comb_refine(const novelty_envelope& env, double from_s, double end_s, double& a, double& p) {
+// The comb's maximum over periods is jagged (grids a few per cent off still meet many hits at
+// their best phase), so the periods stay within `support`, the tempi the envelope's salience
+// supports (supported_tempi); when the line lies outside it, the +-2 % go around the salience's
+// peak instead. Long takes search the two halves of the periods on two threads; the halves'
+// winners are compared in the order one search would meet them, so the result is the same.
+void comb_refine(const novelty_envelope& env, double from_s, double end_s, const tempo_support& support,
+                 double& a, double& p) {
   std::vector<double> sm(env.values.size());
   gaussian_smooth(env.values, 0.05 * env.rate_hz, sm);
   std::vector<double> periods;
   const double bpm0 = 60.0 / p;
-  for (double bpm = bpm0 * 0.98; bpm <= bpm0 * 1.02; bpm += 0.02) periods.push_back(60.0 / bpm);
+  double lo = bpm0 * 0.98, hi = bpm0 * 1.02;
+  if (support.found) {
+    lo = std::max(std::min(bpm0, support.peak_bpm) * 0.98, support.low_bpm);
+    hi = std::min(std::max(bpm0, support.peak_bpm) * 1.02, support.high_bpm);
+  } else {
+    lo = hi = bpm0;  // no salience near the tempo: nothing to move the period to, the phase only
+  }
+  for (double bpm = lo; bpm <= hi; bpm += 0.02) periods.push_back(60.0 / bpm);
+  if (periods.empty()) return;
   constexpr double k_thread_beats = 400.0;  // beats per comb from which a second thread pays
   const bool two = std::thread::hardware_concurrency() > 1 && (end_s - from_s) / p >= k_thread_beats && periods.size() > 1;
   comb_best best;
@@ -586,7 +628,8 @@ void comb_refine(const novelty_envelope& env, double from_s, double end_s, doubl
 // within [from_s, end_s].
 // With a known tempo the period stays 60 / known_bpm and only the phase is fitted (the median
 // of the tracked beats' offsets from the grid): given means given.
-void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_envelope& env, double from_s, double end_s,
+void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_envelope& env, double from_s,
+                      double end_s, const tempo_support& support,
                       std::optional<double> known_bpm = std::nullopt) {
   const std::vector<double>& t = b.times_s;
   if (t.size() < 4) return;
@@ -603,7 +646,7 @@ void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_env
     use.assign(t.size(), true);
   } else {
     if (!robust_line(t, a, p, use)) return;
-    if (env.values.size() > 8) comb_refine(env, from_s, end_s, a, p);
+    if (env.values.size() > 8) comb_refine(env, from_s, end_s, support, a, p);
   }
   grid_beats(e, a, p, from_s, end_s, t, b.strength);
   std::size_t inliers = 0;
@@ -649,8 +692,8 @@ std::size_t bin_of(double t, double a, double p, std::size_t bins, double cycle)
   return std::min(bins - 1, static_cast<std::size_t>(frac * static_cast<double>(bins)));
 }
 
-down_profile fold_down(const std::vector<novelty_envelope>& parts, const std::vector<double>& landings, double a, double p,
-                       double cycle, double from_s, double end_s) {
+down_profile fold_down(std::span<const novelty_envelope* const> cues, const std::vector<double>& landings,
+                       double a, double p, double cycle, double from_s, double end_s) {
   down_profile out;
   const auto bins = static_cast<std::size_t>(std::lround(cycle * static_cast<double>(k_down_bins_per_beat)));
   const double sigma = k_down_smooth_beats * static_cast<double>(k_down_bins_per_beat);
@@ -664,8 +707,8 @@ down_profile fold_down(const std::vector<novelty_envelope>& parts, const std::ve
   if (out.landings > 0) {
     add_relative(out.total, hist, std::min(1.0, static_cast<double>(out.landings) / k_down_full_landings), sigma);
   }
-  for (const novelty_envelope& e : parts) {
-    if (e.name != "foot_landing" && e.name != "hip_bounce") continue;
+  for (const novelty_envelope* cue : cues) {
+    const novelty_envelope& e = *cue;
     std::vector<double> acc(bins, 0.0), cnt(bins, 0.0);
     for (std::size_t i = 0; i < e.values.size(); ++i) {
       const double t = e.time_of(i);
@@ -690,6 +733,10 @@ struct motion_analysis {
   double dance_start_confidence = 0.0;
   std::vector<double> channel_weights;
   std::vector<novelty_envelope> parts;  // the channels at k_motion_rate_hz, from the dance start
+  const novelty_envelope& part(motion_channel k) const {
+    assert(parts.size() == k_motion_channel_count);
+    return parts[static_cast<std::size_t>(k)];
+  }
 };
 
 result<motion_analysis> analyse_motion_rhythm(const analysed_motion& am, const rhythm_options& o) {
@@ -846,6 +893,10 @@ struct motion_context {
   // The grid's beats may be moved (no count 0 given) and the tempo changed (no tempo given).
   bool may_rephase() const { return !o.known_count0_s && e.beat_times_s.size() >= 8; }
   bool may_change_octave() const { return may_rephase() && !o.known_bpm; }
+  // The tempi the motion's summed salience supports near `bpm` (tempo_search.h).
+  tempo_support support_near(double bpm) const {
+    return supported_tempi(a.machinery.tempo.grid_bpm, a.machinery.tempo.salience, bpm, k_support_fraction);
+  }
 };
 
 void add_motion_parameters(motion_context& c) {
@@ -866,9 +917,10 @@ void add_motion_parameters(motion_context& c) {
 status stage_track(motion_context& c) {
   rhythm_estimate& e = c.e;
   e.notes = c.a.notes;
-  fill_tempo(e, c.a.machinery, "motion", c.o.known_bpm.has_value());
+  fill_tempo(e, c.a.machinery, estimate_source::motion, "", c.o.known_bpm.has_value());
   e.dance_start_s = c.a.dance_start_s;
-  e.dance_start_origin = {c.a.dance_start_confidence, "motion: body speed leaves the still lead-in"};
+  e.dance_start_origin = {c.a.dance_start_confidence, estimate_source::motion,
+                          ": body speed leaves the still lead-in"};
   const double period = c.period();
   c.count0_min = c.o.known_count0_s ? *c.o.known_count0_s - 0.25 * period : c.a.dance_start_s - k_count0_early_beats * period;
   set_beats(e, c.a.machinery.beats, c.count0_min, c.end_s, 0.0);
@@ -879,7 +931,8 @@ status stage_track(motion_context& c) {
 // Regularise: motion hits scatter around the music's beats (+-50 ms on the Perfume takes); the
 // music under a capture keeps its tempo, so the beats become the robust constant-tempo grid.
 void stage_regularise(motion_context& c) {
-  regularise_beats(c.e, c.a.machinery.beats, c.a.envelope, c.count0_min, c.end_s, c.o.known_bpm);
+  regularise_beats(c.e, c.a.machinery.beats, c.a.envelope, c.count0_min, c.end_s,
+                   c.support_near(c.a.machinery.tempo.bpm), c.o.known_bpm);
 }
 
 // Down phase: motion hits come on the count, on the "and" and between (arm accents), but dancers
@@ -888,7 +941,10 @@ void stage_regularise(motion_context& c) {
 void stage_down_phase(motion_context& c, bool report) {
   rhythm_estimate& e = c.e;
   const double p = c.period();
-  const down_profile d = fold_down(c.a.parts, c.a.signals().landing_times_s, e.beat_times_s.front(), p, 1.0, c.a.dance_start_s, c.end_s);
+  const novelty_envelope* const cues[] = {&c.a.part(motion_channel::foot_landing),
+                                          &c.a.part(motion_channel::hip_bounce)};
+  const down_profile d = fold_down(cues, c.a.signals().landing_times_s, e.beat_times_s.front(), p, 1.0,
+                                   c.a.dance_start_s, c.end_s);
   const auto best = static_cast<std::size_t>(std::max_element(d.total.begin(), d.total.end()) - d.total.begin());
   double shift = (static_cast<double>(best) + 0.5) / static_cast<double>(d.total.size());
   if (shift > 0.5) shift -= 1.0;
@@ -937,10 +993,7 @@ landing_parity count_landing_parity(const motion_context& c) {
 // The hips' profile over two beats on the feet's other beats over on their beats: the groove
 // bottoms out on every count, so at the double of the tempo it has its low on one beat only.
 double hip_parity_ratio(motion_context& c, std::size_t strong) {
-  std::vector<novelty_envelope> hips;
-  for (const novelty_envelope& ch : c.a.parts) {
-    if (ch.name == "hip_bounce") hips.push_back(ch);
-  }
+  const novelty_envelope* const hips[] = {&c.a.part(motion_channel::hip_bounce)};
   const down_profile two = fold_down(hips, {}, c.e.beat_times_s.front(), c.period(), 2.0, c.a.dance_start_s, c.end_s);
   auto peak_near = [](const std::vector<double>& v, double at_beats) {
     const auto n = static_cast<std::ptrdiff_t>(v.size());
@@ -982,7 +1035,7 @@ void stage_octave_down(motion_context& c) {
   e.notes.push_back(fmt2("tempo %.2f -> %.2f BPM: the feet land on every other beat only", e.bpm, e.bpm / 2.0));
   e.bpm /= 2.0;
   e.bpm_origin.confidence *= 0.8;
-  e.bpm_origin.source += " (halved by the feet octave check)";
+  e.bpm_origin.detail += " (halved by the feet octave check)";
   e.tempo_candidates_bpm.insert(e.tempo_candidates_bpm.begin(), e.bpm);
   e.tempo_candidate_scores.insert(e.tempo_candidate_scores.begin(),
                                   e.tempo_candidate_scores.empty() ? 0.0 : e.tempo_candidate_scores.front());
@@ -1009,6 +1062,10 @@ void stage_octave_up(motion_context& c) {
   e.notes.push_back(fmt2("feet double check: %.0f of %.0f steps are half a beat apart", static_cast<double>(half_steps),
                          static_cast<double>(steps)));
   if (half_steps < k_half_step_min_count || static_cast<double>(half_steps) < k_half_step_fraction * static_cast<double>(steps)) return;
+  if (!c.support_near(2.0 * e.bpm).found) {
+    e.notes.push_back(fmt("tempo kept: no channel's salience supports %.2f BPM", 2.0 * e.bpm));
+    return;
+  }
   e.notes.push_back(fmt2("tempo %.2f -> %.2f BPM: the feet step half a beat apart", e.bpm, e.bpm * 2.0));
   regrid(e, e.beat_times_s.front(), 0.5 * p, c.count0_min, c.end_s);
   // The period came from the hits' grid at half the tempo, where half as many beats fixed it:
@@ -1016,11 +1073,11 @@ void stage_octave_up(motion_context& c) {
   beat_track doubled;
   doubled.times_s = e.beat_times_s;
   doubled.strength = e.beat_strength;
-  regularise_beats(e, doubled, c.a.envelope, c.count0_min, c.end_s);
+  regularise_beats(e, doubled, c.a.envelope, c.count0_min, c.end_s, c.support_near(e.bpm));
   e.notes.push_back(fmt("period refined on the doubled beat: %.2f BPM", e.bpm));
   stage_down_phase(c, false);  // the down's phase again, on the new beat (it was measured on beats twice as long)
   e.bpm_origin.confidence *= 0.8;
-  e.bpm_origin.source += " (doubled by the feet)";
+  e.bpm_origin.detail += " (doubled by the feet)";
 }
 
 // Phrase: count 0's confidence, then the 8-count phase and its 4-count shifts from the pose novelty.
@@ -1028,10 +1085,13 @@ void stage_phrase(motion_context& c) {
   rhythm_estimate& e = c.e;
   double mean_strength = 0.0;
   for (std::size_t i = 0; i < std::min<std::size_t>(4, e.beat_strength.size()); ++i) mean_strength += e.beat_strength[i] / 4.0;
-  e.count0_origin = {c.o.known_count0_s ? 1.0 : std::clamp(c.a.dance_start_confidence * (0.5 + mean_strength), 0.0, 1.0),
-                     c.o.known_count0_s ? "given" : "motion: first tracked beat after the dance start"};
+  e.count0_origin = {
+      c.o.known_count0_s ? 1.0 : std::clamp(c.a.dance_start_confidence * (0.5 + mean_strength), 0.0, 1.0),
+      c.o.known_count0_s ? estimate_source::given : estimate_source::motion,
+      c.o.known_count0_s ? "" : ": first tracked beat after the dance start"};
   const std::vector<double> ev = motion_phrase_evidence(c.a.signals(), e.beat_times_s);
-  std::string src = "motion: pose novelty at 4- and 8-beat scales, count 0 favoured as count 1";
+  estimate_origin src{0.0, estimate_source::motion,
+                      ": pose novelty at 4- and 8-beat scales, count 0 favoured as count 1"};
   const phrase_result p = decide_phrase(ev, c.o, e.beat_times_s, src);
   apply_phrase(e, p, src);
 }
@@ -1102,17 +1162,17 @@ result<rhythm_estimate> estimate_rhythm_from_audio(const std::filesystem::path& 
   result<audio_analysis> aa = analyse_audio(song, o, e.notes);
   if (!aa) return std::move(aa).take_error();
   const audio_analysis& a = *aa;
-  fill_tempo(e, a.machinery, "audio", o.known_bpm.has_value());
+  fill_tempo(e, a.machinery, estimate_source::audio, "", o.known_bpm.has_value());
   e.dance_start_s = a.music_start_s - o.audio_offset_s;
-  e.dance_start_origin = {0.5, "audio: the music starts (no motion given)"};
+  e.dance_start_origin = {0.5, estimate_source::audio, ": the music starts (no motion given)"};
   const double period = 60.0 / e.bpm;
   set_beats(e, a.machinery.beats, e.dance_start_s - k_count0_early_beats * period, a.duration_s, o.audio_offset_s);
   if (e.beat_times_s.empty()) return make_error(error_code::value, "no beats were found in the song");
-  e.count0_origin = {0.5, "audio: first beat after the music starts"};
+  e.count0_origin = {0.5, estimate_source::audio, ": first beat after the music starts"};
   std::vector<double> song_beats;
   for (double t : e.beat_times_s) song_beats.push_back(t + o.audio_offset_s);
   const std::vector<double> ev = audio_phrase_evidence(a.onsets, song_beats);
-  std::string src = "audio: band-level novelty and beat accents";
+  estimate_origin src{0.0, estimate_source::audio, ": band-level novelty and beat accents"};
   const phrase_result p = decide_phrase(ev, o, e.beat_times_s, src);
   apply_phrase(e, p, src);
   return e;
@@ -1144,14 +1204,16 @@ result<rhythm_estimate> estimate_rhythm_combined(const analysed_motion& am, cons
   if (!aa) return std::move(aa).take_error();
   const motion_analysis& mo = *ma;
   const audio_analysis& au = *aa;
-  fill_tempo(e, au.machinery, "audio (beats win on timing)", o.known_bpm.has_value());
+  fill_tempo(e, au.machinery, estimate_source::audio, " (beats win on timing)", o.known_bpm.has_value());
   e.dance_start_s = mo.dance_start_s;
-  e.dance_start_origin = {mo.dance_start_confidence, "motion: body speed leaves the still lead-in"};
+  e.dance_start_origin = {mo.dance_start_confidence, estimate_source::motion,
+                          ": body speed leaves the still lead-in"};
   const double period = 60.0 / e.bpm;
   const double count0_min = o.known_count0_s ? *o.known_count0_s - 0.25 * period : mo.dance_start_s - k_count0_early_beats * period;
   set_beats(e, au.machinery.beats, count0_min, am.duration_s, o.audio_offset_s);
   if (e.beat_times_s.empty()) return make_error(error_code::value, "no audio beats fall within the capture after its lead-in");
-  e.count0_origin = {mo.dance_start_confidence, "audio beat nearest after the motion's dance start"};
+  e.count0_origin = {mo.dance_start_confidence, estimate_source::audio,
+                     " beat nearest after the motion's dance start"};
 
   // Sync check: the motion's own beats against the audio's (capture time).
   audio_sync& sy = e.sync;
@@ -1198,12 +1260,15 @@ result<rhythm_estimate> estimate_rhythm_combined(const analysed_motion& am, cons
   const std::vector<double> aev = audio_phrase_evidence(au.onsets, song_beats);
   const phrase_result pa = phrase_viterbi(aev, o.detect_phrase_shifts, o.shift_penalty, 1.0, e.beat_times_s);
   if (pa.confidence >= k_audio_phrase_decisive) {
-    apply_phrase(e, pa, "audio: band-level novelty and beat accents (clear)");
+    apply_phrase(e, pa, {0.0, estimate_source::audio, ": band-level novelty and beat accents (clear)"});
   } else {
     std::vector<double> mev = motion_phrase_evidence(mo.signals(), e.beat_times_s);
     for (std::size_t k = 0; k < mev.size() && k < aev.size(); ++k) mev[k] += 0.5 * aev[k];
     zscore(mev);
-    std::string src = fmt("motion (audio phrase evidence ambiguous, confidence %.2f) with the audio's evidence added", pa.confidence);
+    estimate_origin src{
+        0.0, estimate_source::motion,
+        fmt(" (audio phrase evidence ambiguous, confidence %.2f) with the audio's evidence added",
+            pa.confidence)};
     const phrase_result pm = decide_phrase(mev, o, e.beat_times_s, src);
     apply_phrase(e, pm, src);
   }

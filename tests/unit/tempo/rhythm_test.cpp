@@ -147,7 +147,8 @@ TEST(rhythm_from_motion, given_tempo_is_kept_and_tracked) {
   result<rhythm_estimate> r = estimate_rhythm(d->dance, o);
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_NEAR(r->bpm, 115.0, 0.5);
-  EXPECT_EQ(r->bpm_origin.source, "given");
+  EXPECT_EQ(r->bpm_origin.source, estimate_source::given);
+  EXPECT_EQ(estimate_origin_text(r->bpm_origin), "given");
 }
 
 TEST(rhythm_from_motion, too_short_a_dance_is_a_value_error) {
@@ -197,10 +198,49 @@ INSTANTIATE_TEST_SUITE_P(takes, real_dance,
                          ::testing::Values(real_take{"perfume/aachan.bvh", 129.0, 131.0},
                                            real_take{"perfume/kashiyuka.bvh", 129.0, 131.0},
                                            real_take{"perfume/nocchi.bvh", 129.0, 131.0},
-                                           real_take{"bandai_namco/dataset-1_dance-short_normal_001.bvh", 126.0, 132.0}),
+                                           real_take{"bandai_namco/dataset-1_dance-short_normal_001.bvh",
+                                                     126.0, 132.0}),
                          [](const ::testing::TestParamInfo<real_take>& i) {
                            std::string n = std::filesystem::path(i.param.path).stem().string();
-                           for (char& ch : n) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+
+// Time-stretched takes (skipped without ../shared): a ~130 BPM take played faster or slower, by
+// dividing its frame time, is a dance at 130 x the factor. nocchi at 150-165 BPM was read 4.2 %
+// fast (160 -> 166.7): the off-beat check doubled a half tempo read 2.7 % fast, and the comb
+// searched +-2 % around it. kashiyuka at 90 and 100 BPM was doubled by the feet (runs of steps
+// half a beat apart) to a tempo no channel's salience supports.
+struct stretched_take {
+  const char* path;
+  double bpm;  // the target tempo; the take dances at 130 BPM
+};
+void PrintTo(const stretched_take& t, std::ostream* os) { *os << t.path << " at " << t.bpm << " BPM"; }
+class stretched_dance : public ::testing::TestWithParam<stretched_take> {};
+TEST_P(stretched_dance, time_stretched_take_is_read_at_its_tempo) {
+  DANCECUT_REQUIRE_SHARED(path, GetParam().path);
+  result<motion> m = read_bvh_file(path);
+  ASSERT_TRUE(m) << m.error().message;
+  m->frame_time_s /= GetParam().bpm / 130.0;
+  result<rhythm_estimate> r = estimate_rhythm(*m);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_NEAR(r->bpm, GetParam().bpm, 0.005 * GetParam().bpm);
+}
+INSTANTIATE_TEST_SUITE_P(takes, stretched_dance,
+                         ::testing::Values(stretched_take{"perfume/nocchi.bvh", 150.0},
+                                           stretched_take{"perfume/nocchi.bvh", 160.0},
+                                           stretched_take{"perfume/nocchi.bvh", 165.0},
+                                           stretched_take{"perfume/aachan.bvh", 160.0},
+                                           stretched_take{"perfume/kashiyuka.bvh", 90.0},
+                                           stretched_take{"perfume/kashiyuka.bvh", 100.0},
+                                           stretched_take{"bandai_namco/dataset-1_dance-short_normal_001.bvh",
+                                                          160.0}),
+                         [](const ::testing::TestParamInfo<stretched_take>& i) {
+                           std::string n = std::filesystem::path(i.param.path).stem().string() + "_" +
+                                           std::to_string(static_cast<int>(i.param.bpm));
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return n;
                          });
 
