@@ -424,9 +424,10 @@ class index_run {
       set_parameters(r, take_parameters_json(j.options));
       return r;
     }
-    const std::string hash = fnv1a64_hex(bytes);
+    const std::string full_hash = content_hash(bytes);  // "fnv1a64:" + hex, once per take
+    const std::string hash = full_hash.substr(full_hash.find(':') + 1);
     auto it = known_.find(j.path);
-    choose_cut(j, r, bytes, hash, it == known_.end() ? nullptr : &it->second);
+    choose_cut(j, r, full_hash, hash, it == known_.end() ? nullptr : &it->second);
     const std::string parameters = take_parameters_json(j.options);
     set_parameters(r, parameters);
     // A row upgraded from schema version 1 has no count grid yet: redo it.
@@ -440,7 +441,7 @@ class index_run {
       set_parameters(r, parameters);
       return r;
     }
-    r.result = analyse_take(j.path, bytes, j.options);
+    r.result = analyse_take(j.path, bytes, full_hash, j.options);
     set_parameters(r, parameters);
     r.what = r.result.take.status != "ok" ? outcome::kind::failed
              : it != known_.end()         ? outcome::kind::replaced
@@ -450,10 +451,10 @@ class index_run {
 
   // A cut given by --segments (found by content hash), or one given earlier and kept while the
   // take is unchanged (unless --automatic).
-  void choose_cut(job& j, outcome& r, const std::string& bytes, const std::string& hash,
+  void choose_cut(job& j, outcome& r, const std::string& full_hash, const std::string& hash,
                   const take_record* known) {
     if (!j.options.segments && !cuts_.by_hash.empty()) {
-      if (auto h = cuts_.by_hash.find(content_hash(bytes)); h != cuts_.by_hash.end()) {
+      if (auto h = cuts_.by_hash.find(full_hash); h != cuts_.by_hash.end()) {
         j.options.segments = cuts_.docs[h->second];
         std::lock_guard<std::mutex> lock(cuts_mu_);
         cuts_.used[h->second] = 1;
@@ -533,9 +534,13 @@ std::vector<job> plan_jobs(const index_cli& o, const std::vector<std::string>& f
       j.options.segments = cuts.docs[it->second];
       cuts.used[it->second] = 1;
     }
-    j.options.reader_threads = jobs > 1 ? 1 : 0;
     work.push_back(std::move(j));
   }
+  // --jobs bounds the threads of the whole run (a batch slot of N cores gets N): the workers share
+  // them, and a worker's BVH parser gets the ones left over when there are fewer takes than jobs.
+  const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(jobs, work.size()));
+  for (job& j : work)
+    j.options.reader_threads = static_cast<unsigned>(std::max<std::size_t>(1, jobs / workers));
   return work;
 }
 
@@ -629,7 +634,8 @@ void register_index(CLI::App& app) {
       "--manifest", o->manifest,
       "CSV with a header: path, and any of bpm, start, beats, audio, audio_offset, phrase, phrase_offset, "
       "segments (per-take tempo or cut; paths relative to the manifest)");
-  add_whole(*sub, "--jobs", o->jobs, 0, 256, "takes", "Takes analysed in parallel (0 = one per core)");
+  add_whole(*sub, "--jobs", o->jobs, 0, 256, "takes",
+            "Threads: takes analysed in parallel, at most one thread each (0 = one per core)");
   sub->add_option("--shard", o->shard, "I/N: index only the I-th of N slices of the sorted take list");
   sub->add_option(
       "--segments", o->segments_files,

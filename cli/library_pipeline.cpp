@@ -28,8 +28,10 @@ struct analysis {
   resolved_tempo tempo;
 };
 
-// The steps of cli::analyse_dance, from bytes in memory (the bytes hashed are the bytes analysed).
-analysis analyse(const std::string& path, const std::string& bytes, const take_options& o) {
+// The steps of cli::analyse_dance, from bytes in memory (the bytes hashed are the bytes analysed);
+// `hash` is content_hash(bytes), computed once by the caller.
+analysis analyse(const std::string& path, const std::string& bytes, const std::string& hash,
+                 const take_options& o) {
   analysis a;
   if (motion_format_of(path) == motion_format::bvh) {
     bvh_read_options ro;
@@ -47,7 +49,7 @@ analysis analyse(const std::string& path, const std::string& bytes, const take_o
   if (o.segments) {
     // The cut and its counts come from the file: no tempo to estimate.
     const segments_document& doc = *o.segments;
-    check_in(check_segments_take(doc, a.m.num_frames, a.m.frame_time_s, content_hash(bytes), path), path);
+    check_in(check_segments_take(doc, a.m.num_frames, a.m.frame_time_s, hash, path), path);
     ao.want_tempo_signals = false;
     analysed_motion am = unwrap_in(analyse_motion(a.m, ao, mp), a.m.source);
     a.roles = am.roles;
@@ -105,11 +107,12 @@ std::string take_parameters_json(const take_options& o) {
   return j.dump();
 }
 
-analysed_take analyse_take(const std::string& path, const std::string& bytes, const take_options& o) {
+analysed_take analyse_take(const std::string& path, const std::string& bytes, const std::string& hash,
+                           const take_options& o) {
   analysed_take out;
   take_record& t = out.take;
   t.path = path;
-  t.content_hash = fnv1a64_hex(bytes);
+  t.content_hash = hash.substr(hash.find(':') + 1);  // the library stores the hex digits
   t.size_bytes = static_cast<std::int64_t>(bytes.size());
   t.dancecut_version = version_string();
   const auto fail = [&](std::string message) {
@@ -119,7 +122,7 @@ analysed_take analyse_take(const std::string& path, const std::string& bytes, co
     return out;
   };
   try {
-    const analysis a = analyse(path, bytes, o);
+    const analysis a = analyse(path, bytes, hash, o);
     const count_grid& g = a.tempo.grid;
     t.frames = static_cast<std::int64_t>(a.m.num_frames);
     t.fps = a.m.fps();
@@ -189,7 +192,8 @@ analysed_take analyse_take(const std::string& path, const std::string& bytes, co
 }
 
 unit_descriptor analyse_query(const std::string& path, const take_options& o) {
-  const analysis a = analyse(path, read_whole_file(path), o);
+  const std::string bytes = read_whole_file(path);
+  const analysis a = analyse(path, bytes, content_hash(bytes), o);
   const count_grid& g = a.tempo.grid;
   if (g.size() < 2) die(make_error(error_code::missing, path + ": the clip spans less than one count"));
   return unwrap(describe_span(a.m, a.roles, a.features, g, 0, g.size() - 1));

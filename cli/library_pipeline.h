@@ -40,10 +40,12 @@ struct analysed_take {
   unit_descriptor whole;                 // only from analyse_query: the clip as one unit
 };
 
-// Analyses the take whose bytes are `bytes`, read from `path`. Never throws for a bad take: the
-// record says "failed" and why (the reader's, the analysis's or the tempo's message). A take
+// Analyses the take whose bytes are `bytes`, read from `path`; `hash` is content_hash(bytes)
+// (core/content_hash.h), computed once by the caller (it is a tenth of a take's analysis). Never throws for a
+// bad take: the record says "failed" and why (the reader's, the analysis's or the tempo's message). A take
 // shorter than one phrase of counts fails too. take.parameters is left to the caller.
-analysed_take analyse_take(const std::string& path, const std::string& bytes, const take_options& o);
+analysed_take analyse_take(const std::string& path, const std::string& bytes, const std::string& hash,
+                           const take_options& o);
 
 // Analyses a query clip: the span of its whole count grid described as one unit (the clip is the
 // unit the user cut). Dies (exit 2) with the reason when the clip cannot be analysed.
