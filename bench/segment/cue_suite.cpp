@@ -100,7 +100,7 @@ int run_takes(const takes_request& t, const segment_options& o) {
       static_cast<long long>(mid), a->mean_f1_exact, static_cast<long long>(mid + 1),
       static_cast<long long>(t.last_count), b->mean_f1_exact);
   for (std::size_t n : all->boundaries) std::printf(" %zu", n);
-  // What MethodsOnPerfume bounds (at 32): every boundary on counts 1-111, phrase starts included.
+  // What methods_on_perfume bounds (at 32): every boundary on counts 1-111, phrase starts included.
   std::printf(" | on counts 1-111 (phrase starts too)");
   for (const take_boundaries& c : cuts)
     std::printf(" %lld",

@@ -46,7 +46,7 @@ error parse_error(const std::string& text) {
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
-TEST(BvhReader, ReadsASmallFile) {
+TEST(bvh_reader, reads_a_small_file) {
   auto r = parse_bvh(small_bvh("Frames: 2", k_two_rows), "t.bvh");
   ASSERT_TRUE(r) << r.error().describe();
   const motion& m = *r;
@@ -74,7 +74,7 @@ TEST(BvhReader, ReadsASmallFile) {
   }
 }
 
-TEST(BvhReader, KeywordsInAnyLetterCase) {
+TEST(bvh_reader, keywords_in_any_letter_case) {
   const std::string text =
       "hierarchy\nroot Hips\n{\n offset 0 0 0\n channels 3 XPOSITION yposition ZPosition\n"
       " joint A\n {\n  OFFSET 1 0 0\n  CHANNELS 1 xROTATION\n  end site\n  {\n   OFFSET 1 0 0\n  }\n }\n"
@@ -89,7 +89,7 @@ TEST(BvhReader, KeywordsInAnyLetterCase) {
   EXPECT_EQ(r->frame(0)[3], 4.0);
 }
 
-TEST(BvhReader, SeveralRoots) {
+TEST(bvh_reader, several_roots) {
   const std::string text =
       "HIERARCHY\nROOT A\n{\n OFFSET 1 0 0\n CHANNELS 1 Xposition\n End Site\n {\n  OFFSET 0 1 0\n }\n}\n"
       "ROOT B\n{\n OFFSET 2 0 0\n CHANNELS 2 Yposition Zrotation\n JOINT C\n {\n  OFFSET 0 0 1\n  CHANNELS 0\n }\n}\n"
@@ -104,7 +104,7 @@ TEST(BvhReader, SeveralRoots) {
   EXPECT_EQ(r->frame(1)[2], 6.0);
 }
 
-TEST(BvhReader, ZeroToSixChannelsInAnyOrderOnAnyJoint) {
+TEST(bvh_reader, zero_to_six_channels_in_any_order_on_any_joint) {
   // Every joint carries a different count and order; position channels on non-root joints, as
   // in the Bandai Namco files (6 on every joint); rotation orders mixed in one file.
   const std::string text =
@@ -130,7 +130,7 @@ TEST(BvhReader, ZeroToSixChannelsInAnyOrderOnAnyJoint) {
   EXPECT_EQ(r->frame(0)[17], 18.0);
 }
 
-TEST(BvhReader, AnyFloatSyntax) {
+TEST(bvh_reader, any_float_syntax) {
   const std::string rows = "1e2 +1.5 .5 -.5 5. 1E-3 +.25e+1 -0 0.000000 1.7976931348623157e308\n"
                            "123456789012345678901234567890 0.1 -2.5e-3 4.9e-324 0.30000000000000004 1e-310 "
                            "12345.678901234567 +0 00012 -7\n";
@@ -153,7 +153,7 @@ TEST(BvhReader, AnyFloatSyntax) {
   EXPECT_TRUE(std::signbit(r->frame(0)[7]));  // "-0" keeps its sign
 }
 
-TEST(BvhReader, FastPathAgreesWithFromChars) {
+TEST(bvh_reader, fast_path_agrees_with_from_chars) {
   // Plain decimals take a fast path; it must give the correctly rounded double every time.
   std::uint64_t state = 88172645463325252ull;
   auto next = [&] {
@@ -187,7 +187,7 @@ TEST(BvhReader, FastPathAgreesWithFromChars) {
   }
 }
 
-TEST(BvhReader, CrlfBomTabsBlankAndTrailingLines) {
+TEST(bvh_reader, crlf_bom_tabs_blank_and_trailing_lines) {
   std::string text = "\xEF\xBB\xBFHIERARCHY\r\n\r\nROOT\tHips\r\n{\r\n\tOFFSET\t0\t0\t0\t\r\n"
                      "\tCHANNELS 3\tXposition Yposition\tZposition \r\n\r\n\tEnd Site\r\n\t{\r\n\t\tOFFSET 0 1 0\r\n\t}\r\n"
                      "}\r\n   \r\nMOTION\r\nFrames:\t2\r\nFrame Time:\t0.0333333\r\n\t1\t2 3 \r\n\r\n  4 5\t6\r\n\r\n  \r\n\t\n";
@@ -204,7 +204,7 @@ TEST(BvhReader, CrlfBomTabsBlankAndTrailingLines) {
   EXPECT_EQ(r2->frame(1)[8], -9.0);
 }
 
-TEST(BvhReader, NamesWithColonsAndSpaces) {
+TEST(bvh_reader, names_with_colons_and_spaces) {
   const std::string text =
       "HIERARCHY\nROOT mixamorig:Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xrotation Yrotation Zrotation\n"
       " JOINT Left Upper Arm (twist)  \n {\n  OFFSET 1 0 0\n  CHANNELS 1 Zrotation\n }\n"
@@ -217,7 +217,7 @@ TEST(BvhReader, NamesWithColonsAndSpaces) {
   EXPECT_EQ(r->skeleton.find("Left Upper Arm (twist)"), 1);
 }
 
-TEST(BvhReader, ZeroFramesReadsFine) {
+TEST(bvh_reader, zero_frames_reads_fine) {
   auto r = parse_bvh(small_bvh("Frames: 0", ""), "t.bvh");
   ASSERT_TRUE(r) << r.error().describe();
   EXPECT_EQ(r->num_frames, 0u);
@@ -230,7 +230,7 @@ TEST(BvhReader, ZeroFramesReadsFine) {
   EXPECT_EQ(r2->num_frames, 0u);
 }
 
-TEST(BvhReader, ParallelParseGivesIdenticalValuesAndErrors) {
+TEST(bvh_reader, parallel_parse_gives_identical_values_and_errors) {
   std::string rows;
   const int n = 4000;
   for (int f = 0; f < n; ++f) {
@@ -263,7 +263,7 @@ TEST(BvhReader, ParallelParseGivesIdenticalValuesAndErrors) {
   EXPECT_TRUE(contains(e1.error().message, "frame 3999")) << e1.error().message;
 }
 
-TEST(BvhReader, ReadsAFileFromDisk) {
+TEST(bvh_reader, reads_a_file_from_disk) {
   auto r = read_bvh_file(testing::test_data("perfume_like.bvh"));
   ASSERT_TRUE(r) << r.error().describe();
   EXPECT_EQ(r->skeleton.num_points(), 25u);  // 20 joints + 5 End Sites
@@ -278,7 +278,7 @@ TEST(BvhReader, ReadsAFileFromDisk) {
   EXPECT_TRUE(contains(folder.error().message, "folder"));
 }
 
-TEST(BvhReader, SharedFilesReadWithTheirFrameCounts) {
+TEST(bvh_reader, shared_files_read_with_their_frame_counts) {
   struct want {
     const char* path;
     std::size_t frames;
@@ -303,7 +303,7 @@ TEST(BvhReader, SharedFilesReadWithTheirFrameCounts) {
 
 // ---- errors ---------------------------------------------------------------------------------
 
-TEST(BvhReaderErrors, EmptyFile) {
+TEST(bvh_reader_errors, empty_file) {
   for (const std::string& text : {std::string(), std::string("\xEF\xBB\xBF"), std::string("  \n\n\t\r\n")}) {
     const error e = parse_error(text);
     EXPECT_EQ(e.file, "t.bvh");
@@ -313,7 +313,7 @@ TEST(BvhReaderErrors, EmptyFile) {
   }
 }
 
-TEST(BvhReaderErrors, BinaryJunk) {
+TEST(bvh_reader_errors, binary_junk) {
   std::string junk;
   for (int i = 0; i < 512; ++i) junk += static_cast<char>((i * 131 + 7) % 256);
   const error e = parse_error(junk);
@@ -332,7 +332,7 @@ TEST(BvhReaderErrors, BinaryJunk) {
   EXPECT_EQ(e3.column, 6);
 }
 
-TEST(BvhReaderErrors, TruncatedHierarchy) {
+TEST(bvh_reader_errors, truncated_hierarchy) {
   const std::string full = small_bvh("Frames: 2", k_two_rows);
   // Cut in the middle of the Spine block (after line 8, its OFFSET).
   std::size_t cut = 0;
@@ -365,7 +365,7 @@ TEST(BvhReaderErrors, TruncatedHierarchy) {
   EXPECT_TRUE(contains(e.message, "no OFFSET")) << e.message;
 }
 
-TEST(BvhReaderErrors, UnbalancedBraces) {
+TEST(bvh_reader_errors, unbalanced_braces) {
   // One '}' too few: MOTION arrives with Spine still open.
   std::string text = small_bvh("Frames: 2", k_two_rows);
   text.erase(text.find("  }\n}\nMOTION"), 4);
@@ -387,7 +387,7 @@ TEST(BvhReaderErrors, UnbalancedBraces) {
   EXPECT_EQ(e.column, 2);
 }
 
-TEST(BvhReaderErrors, UnknownChannel) {
+TEST(bvh_reader_errors, unknown_channel) {
   std::string text = small_bvh("Frames: 2", k_two_rows);
   text.replace(text.find("CHANNELS 3 Zrotation Xrotation"), 30, "CHANNELS 3 Zrotation Xrotaton");
   const error e = parse_error(text);
@@ -397,7 +397,7 @@ TEST(BvhReaderErrors, UnknownChannel) {
   EXPECT_TRUE(contains(e.message, "expected Xposition")) << e.message;
 }
 
-TEST(BvhReaderErrors, ChannelsCountMismatch) {
+TEST(bvh_reader_errors, channels_count_mismatch) {
   std::string text = small_bvh("Frames: 2", k_two_rows);
   text.replace(text.find("CHANNELS 3"), 10, "CHANNELS 4");
   error e = parse_error(text);
@@ -414,7 +414,7 @@ TEST(BvhReaderErrors, ChannelsCountMismatch) {
   EXPECT_TRUE(contains(e.message, "listed twice")) << e.message;
 }
 
-TEST(BvhReaderErrors, FramesCountDiffersFromRows) {
+TEST(bvh_reader_errors, frames_count_differs_from_rows) {
   error e = parse_error(small_bvh("Frames: 3", k_two_rows));
   EXPECT_EQ(e.line, 17);
   EXPECT_TRUE(contains(e.message, "Frames: 3")) << e.message;
@@ -434,7 +434,7 @@ TEST(BvhReaderErrors, FramesCountDiffersFromRows) {
   EXPECT_EQ(e.line, 17);
 }
 
-TEST(BvhReaderErrors, ShortAndLongRows) {
+TEST(bvh_reader_errors, short_and_long_rows) {
   error e = parse_error(small_bvh("Frames: 2", "1 2 3 4 5 6 7 8 9\n1 2 3 4 5 6 7 8\n"));
   EXPECT_EQ(e.line, 20);
   EXPECT_TRUE(contains(e.message, "frame 1 has 8 value(s), expected 9")) << e.message;
@@ -461,7 +461,7 @@ TEST(BvhReaderErrors, ShortAndLongRows) {
   }
 }
 
-TEST(BvhReaderErrors, NanAndInf) {
+TEST(bvh_reader_errors, nan_and_inf) {
   for (const char* bad : {"nan", "NaN", "inf", "-inf", "Infinity", "1e999", "-1e400"}) {
     error e = parse_error(small_bvh("Frames: 2", std::string("1 2 3 4 5 6 7 8 9\n1 2 3 ") + bad + " 5 6 7 8 9\n"));
     EXPECT_EQ(e.code, error_code::value) << bad;
@@ -480,7 +480,7 @@ TEST(BvhReaderErrors, NanAndInf) {
   EXPECT_EQ(r->frame(0)[0], 0.0);
 }
 
-TEST(BvhReaderErrors, FrameTimeNotPositive) {
+TEST(bvh_reader_errors, frame_time_not_positive) {
   for (const char* bad : {"0", "-0.04", "0.0", "nan", "inf", "", "fast"}) {
     std::string text = small_bvh("Frames: 2", k_two_rows);
     text.replace(text.find("0.04"), 4, bad);
@@ -496,7 +496,7 @@ TEST(BvhReaderErrors, FrameTimeNotPositive) {
   EXPECT_TRUE(contains(e.message, "positive")) << e.message;
 }
 
-TEST(BvhReaderErrors, ChannelsWithoutJointsAcceptNoValues) {
+TEST(bvh_reader_errors, channels_without_joints_accept_no_values) {
   // A hierarchy without any channel has empty rows; values there are an error, not ignored.
   const std::string head = "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n}\nMOTION\nFrames: 2\nFrame Time: 0.1\n";
   auto ok = parse_bvh(head + "\n\n");
@@ -507,7 +507,7 @@ TEST(BvhReaderErrors, ChannelsWithoutJointsAcceptNoValues) {
   EXPECT_TRUE(contains(e.message, "expected 0")) << e.message;
 }
 
-TEST(BvhReaderErrors, OtherStructureMistakes) {
+TEST(bvh_reader_errors, other_structure_mistakes) {
   error e = parse_error("HIERARCHY\nJOINT A\n{\n OFFSET 0 0 0\n}\nMOTION\n");
   EXPECT_EQ(e.line, 2);
   EXPECT_TRUE(contains(e.message, "outside any ROOT")) << e.message;
@@ -539,7 +539,7 @@ std::string with_frame_time(const std::string& ft) {
   return text.replace(at, 16, "Frame Time: " + ft);
 }
 
-TEST(BvhReaderLimits, FrameTimeOutsideItsRangeIsRefusedAtItsLine) {
+TEST(bvh_reader_limits, frame_time_outside_its_range_is_refused_at_its_line) {
   for (const char* ft : {"1e-9", "1e300", "1000000", "0.00049", "2.0001"}) {
     const error e = parse_error(with_frame_time(ft));
     EXPECT_EQ(e.line, 18) << ft;
@@ -552,7 +552,7 @@ TEST(BvhReaderLimits, FrameTimeOutsideItsRangeIsRefusedAtItsLine) {
   EXPECT_DOUBLE_EQ(k_bvh_max_frame_time_s, 2.0);
 }
 
-TEST(BvhReaderLimits, AnyBlanksBetweenFrameAndTime) {
+TEST(bvh_reader_limits, any_blanks_between_frame_and_time) {
   for (const char* line : {"Frame\tTime: 0.04", "Frame   Time: 0.04", "frame \t time:0.04"}) {
     std::string text = small_bvh("Frames: 2", k_two_rows);
     text.replace(text.find("Frame Time: 0.04"), 16, line);
@@ -565,7 +565,7 @@ TEST(BvhReaderLimits, AnyBlanksBetweenFrameAndTime) {
   EXPECT_TRUE(contains(parse_error(glued).message, "expected 'Frame Time:'"));
 }
 
-TEST(BvhReaderLimits, DuplicateJointNamesAreRefused) {
+TEST(bvh_reader_limits, duplicate_joint_names_are_refused) {
   std::string text = small_bvh("Frames: 2", k_two_rows);
   text.replace(text.find("JOINT Spine"), 11, "JOINT Hips");
   const error e = parse_error(text);
@@ -574,7 +574,7 @@ TEST(BvhReaderLimits, DuplicateJointNamesAreRefused) {
   EXPECT_TRUE(contains(e.message, "'Hips' is already used at line 2")) << e.message;
 }
 
-TEST(BvhReaderLimits, LongJointNamesAreRefusedInLinearTime) {
+TEST(bvh_reader_limits, long_joint_names_are_refused_in_linear_time) {
   std::string text = small_bvh("Frames: 2", k_two_rows);
   const std::string name(k_bvh_max_name_bytes + 1, 'n');
   text.replace(text.find("JOINT Spine"), 11, "JOINT " + name);
@@ -586,7 +586,7 @@ TEST(BvhReaderLimits, LongJointNamesAreRefusedInLinearTime) {
   EXPECT_TRUE(parse_bvh(text));
 }
 
-TEST(BvhReaderLimits, ValuesOverTheLimitAreRefusedBeforeAllocating) {
+TEST(bvh_reader_limits, values_over_the_limit_are_refused_before_allocating) {
   // 9 channels: 2^30 / 9 + 1 frames is over the limit, and refused at the Frames line.
   const std::size_t frames = k_bvh_max_values / 9 + 1;
   const error e = parse_error(small_bvh("Frames: " + std::to_string(frames), k_two_rows));
@@ -594,7 +594,7 @@ TEST(BvhReaderLimits, ValuesOverTheLimitAreRefusedBeforeAllocating) {
   EXPECT_TRUE(contains(e.message, "is more than 1073741824 values")) << e.message;
 }
 
-TEST(BvhReaderLimits, NoChannelsMeansOneLinePerFrame) {
+TEST(bvh_reader_limits, no_channels_means_one_line_per_frame) {
   const std::string head = "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 0\n}\nMOTION\n";
   EXPECT_TRUE(parse_bvh(head + "Frames: 3\nFrame Time: 0.1\n\n\n\n"));
   const error e = parse_error(head + "Frames: 2000000000\nFrame Time: 0.1\n\n");

@@ -82,7 +82,7 @@ motion awkward_motion() {
   return m;
 }
 
-TEST(BvhWriter, RoundTripIsExact) {
+TEST(bvh_writer, round_trip_is_exact) {
   const motion m = awkward_motion();
   auto text = to_bvh_string(m, {0, m.num_frames});
   ASSERT_TRUE(text) << text.error().describe();
@@ -96,7 +96,7 @@ TEST(BvhWriter, RoundTripIsExact) {
   EXPECT_EQ(*again, *text);
 }
 
-TEST(BvhWriter, WritesARangeOfFrames) {
+TEST(bvh_writer, writes_a_range_of_frames) {
   const motion m = awkward_motion();
   for (auto [b, e] : {std::pair<std::size_t, std::size_t>{0, 1}, {10, 20}, {49, 50}, {0, 50}, {7, 7}}) {
     auto text = to_bvh_string(m, {b, e});
@@ -109,7 +109,7 @@ TEST(BvhWriter, WritesARangeOfFrames) {
   }
 }
 
-TEST(BvhWriter, RefusesARangeOutsideTheMotion) {
+TEST(bvh_writer, refuses_a_range_outside_the_motion) {
   const motion m = awkward_motion();
   for (auto [b, e] : {std::pair<std::size_t, std::size_t>{0, 51}, {20, 10}, {60, 70}}) {
     auto text = to_bvh_string(m, {b, e});
@@ -119,7 +119,7 @@ TEST(BvhWriter, RefusesARangeOutsideTheMotion) {
   }
 }
 
-TEST(BvhWriter, FileIsWrittenAtomically) {
+TEST(bvh_writer, file_is_written_atomically) {
   const motion m = awkward_motion();
   const auto dir = std::filesystem::temp_directory_path() / ("dancecut_writer_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -144,7 +144,7 @@ TEST(BvhWriter, FileIsWrittenAtomically) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(BvhWriter, SharedFilesRoundTrip) {
+TEST(bvh_writer, shared_files_round_trip) {
   for (const char* rel : {"perfume/A_test.bvh", "cmu_dance/05_06.bvh", "bandai_namco/dataset-1_dance-short_normal_001.bvh"}) {
     const auto p = testing::shared_data(rel);
     if (p.empty()) GTEST_SKIP() << "shared data " << rel << " absent under " DANCECUT_SHARED_DATA_DIR;

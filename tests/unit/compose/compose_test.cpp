@@ -35,7 +35,7 @@ compose_options four_phrases(std::uint64_t seed = 1) {
   return o;
 }
 
-TEST(Compose, FourPhrasesReadBackLastTheSongAndTilePhrases) {
+TEST(compose, four_phrases_read_back_last_the_song_and_tile_phrases) {
   result<std::vector<composed_dance>> r = compose_dances(library(), four_phrases());
   ASSERT_TRUE(r) << r.error().describe();
   ASSERT_EQ(r->size(), 1u);
@@ -63,7 +63,7 @@ TEST(Compose, FourPhrasesReadBackLastTheSongAndTilePhrases) {
                  d.slots[i].mirrored == d.slots[i - 1].mirrored);
 }
 
-TEST(Compose, SameSeedSameDanceAndAlternativesDiffer) {
+TEST(compose, same_seed_same_dance_and_alternatives_differ) {
   compose_options o = four_phrases(5);
   o.alternatives = 3;
   result<std::vector<composed_dance>> a = compose_dances(library(), o);
@@ -81,7 +81,7 @@ TEST(Compose, SameSeedSameDanceAndAlternativesDiffer) {
   EXPECT_LE((*a)[0].total_cost, (*a)[1].total_cost);
 }
 
-TEST(Compose, ExcludedUnitsNeverAppear) {
+TEST(compose, excluded_units_never_appear) {
   compose_options o = four_phrases(2);
   result<std::vector<composed_dance>> first = compose_dances(library(), o);
   ASSERT_TRUE(first);
@@ -98,7 +98,7 @@ TEST(Compose, ExcludedUnitsNeverAppear) {
 // ratio is within 20 % of theirs, and must beat hard cuts of random units by far. The sources'
 // feet never slide (their legs are solved on the floor), so toe slide is held to an absolute
 // margin: under 1 % of a leg length per second more than the sources.
-TEST(Compose, SeamsAndFeetMatchTheSourcesAndBeatTheNaiveBaseline) {
+TEST(compose, seams_and_feet_match_the_sources_and_beat_the_naive_baseline) {
   const compose_options o = four_phrases(3);
   result<std::vector<composed_dance>> r = compose_dances(library(), o);
   result<composed_dance> naive = compose_naive(library(), o);
@@ -125,7 +125,7 @@ TEST(Compose, SeamsAndFeetMatchTheSourcesAndBeatTheNaiveBaseline) {
 
 // The unit that followed in the same take joins its predecessor at no join cost; the
 // continuation cost keeps the dance from replaying its sources.
-TEST(Compose, TheContinuationCostKeepsTheDanceFromReplayingATake) {
+TEST(compose, the_continuation_cost_keeps_the_dance_from_replaying_a_take) {
   const auto continuations = [](const composed_dance& d) {
     std::size_t n = 0;
     for (std::size_t i = 1; i < d.slots.size(); ++i) {
@@ -146,7 +146,7 @@ TEST(Compose, TheContinuationCostKeepsTheDanceFromReplayingATake) {
   EXPECT_GT(continuations(without->front()), 2u);
 }
 
-TEST(Compose, RefusesBadOptionsAndEmptyLibraries) {
+TEST(compose, refuses_bad_options_and_empty_libraries) {
   compose_options o = four_phrases();
   o.counts = 12;
   result<std::vector<composed_dance>> r = compose_dances(library(), o);

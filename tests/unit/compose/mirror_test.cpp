@@ -14,7 +14,7 @@
 namespace dancecut {
 namespace {
 
-TEST(Mirror, LeftAndRightExchangeAndPositionsReflect) {
+TEST(mirror, left_and_right_exchange_and_positions_reflect) {
   const motion m = testing::synthetic_compose_take(4, 120.0, 2).dance;
   const body_roles roles = find_body_roles(m.skeleton);
   result<mirror_map> map = find_mirror_map(m.skeleton, roles);
@@ -40,7 +40,7 @@ TEST(Mirror, LeftAndRightExchangeAndPositionsReflect) {
   EXPECT_GT(moved, 5.0);   // and the mirror is not the dance itself
 }
 
-TEST(Mirror, RefusesAnAsymmetricSkeleton) {
+TEST(mirror, refuses_an_asymmetric_skeleton) {
   motion m = testing::synthetic_compose_take(4, 120.0, 2).dance;
   const body_roles roles = find_body_roles(m.skeleton);
   const auto knee = static_cast<std::size_t>(roles[role::left_knee]);
@@ -52,7 +52,7 @@ TEST(Mirror, RefusesAnAsymmetricSkeleton) {
 
 // A take with one 8-count unit cannot fill two phrases alone (the same unit twice in a row is
 // never allowed); its mirror image can take the second, and what is danced there is the mirror.
-TEST(Mirror, ComposeUsesTheMirrorImageAndMarksIt) {
+TEST(mirror, compose_uses_the_mirror_image_and_marks_it) {
   compose_take t = testing::synthetic_compose_take(6, 120.0, 2);
   t.segments.clear();
   segment_span s;

@@ -44,7 +44,7 @@ audio_clip song(const std::vector<std::array<double, 8>>& phrases, std::vector<d
   return c;
 }
 
-TEST(SongPhrases, ARepeatedPhraseIsFoundAndOthersAreNot) {
+TEST(song_phrases, a_repeated_phrase_is_found_and_others_are_not) {
   const std::array<double, 8> a{440, 550, 660, 440, 880, 660, 550, 440},
       b{300, 300, 1200, 1200, 300, 1200, 300, 1200}, c{700, 350, 900, 250, 1500, 200, 1000, 600};
   std::vector<double> beats;
@@ -54,7 +54,7 @@ TEST(SongPhrases, ARepeatedPhraseIsFoundAndOthersAreNot) {
   EXPECT_EQ(*r, (std::vector<int>{-1, -1, 0, -1, 1}));
 }
 
-TEST(SongPhrases, RefusesTooFewBeats) {
+TEST(song_phrases, refuses_too_few_beats) {
   std::vector<double> beats;
   const audio_clip s = song({{440, 440, 440, 440, 440, 440, 440, 440}}, beats);
   EXPECT_FALSE(find_repeated_phrases(s, beats, 2));
@@ -63,7 +63,7 @@ TEST(SongPhrases, RefusesTooFewBeats) {
   EXPECT_FALSE(find_repeated_phrases(s, beats, 1, o));
 }
 
-TEST(ComposeRepeat, RepeatedPhrasesDanceTheSameUnits) {
+TEST(compose_repeat, repeated_phrases_dance_the_same_units) {
   const std::vector<compose_take> takes{testing::synthetic_compose_take(21, 115.0),
                                         testing::synthetic_compose_take(22, 125.0)};
   compose_options o;

@@ -14,7 +14,7 @@
 namespace dancecut {
 namespace {
 
-class AtomicFile : public ::testing::Test {
+class atomic_file : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() / ("dancecut_core_test_" + std::to_string(::getpid()));
@@ -35,7 +35,7 @@ class AtomicFile : public ::testing::Test {
   std::filesystem::path dir_;
 };
 
-TEST_F(AtomicFile, WritesAndReplaces) {
+TEST_F(atomic_file, writes_and_replaces) {
   const auto p = dir_ / "out.txt";
   ASSERT_TRUE(write_file_atomically(p, "first"));
   EXPECT_EQ(read(p), "first");
@@ -44,7 +44,7 @@ TEST_F(AtomicFile, WritesAndReplaces) {
   EXPECT_EQ(files(), 1u);
 }
 
-TEST_F(AtomicFile, AFailedWriteLeavesTheOldFileAndNoTemporary) {
+TEST_F(atomic_file, a_failed_write_leaves_the_old_file_and_no_temporary) {
   const auto p = dir_ / "out.txt";
   ASSERT_TRUE(write_file_atomically(p, "kept"));
   auto st = write_file_atomically(p, [](std::ostream& out) -> status {
@@ -64,7 +64,7 @@ TEST_F(AtomicFile, AFailedWriteLeavesTheOldFileAndNoTemporary) {
   EXPECT_EQ(files(), 1u);
 }
 
-TEST_F(AtomicFile, MissingFolderIsAnIoError) {
+TEST_F(atomic_file, missing_folder_is_an_io_error) {
   const auto p = dir_ / "missing" / "out.txt";
   auto st = write_file_atomically(p, "x");
   ASSERT_FALSE(st);
@@ -73,7 +73,7 @@ TEST_F(AtomicFile, MissingFolderIsAnIoError) {
   EXPECT_NE(st.error().message.find("folder"), std::string::npos) << st.error().message;
 }
 
-TEST_F(AtomicFile, TargetIsAFolder) {
+TEST_F(atomic_file, target_is_a_folder) {
   const auto p = dir_ / "sub";
   std::filesystem::create_directories(p / "inner");
   auto st = write_file_atomically(p, "x");

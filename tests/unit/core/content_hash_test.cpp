@@ -11,14 +11,14 @@
 namespace dancecut {
 namespace {
 
-TEST(ContentHash, MatchesTheFnvReferenceVectors) {
+TEST(content_hash, matches_the_fnv_reference_vectors) {
   // The published FNV-1a 64 test vectors (Fowler, Noll and Vo's test suite).
   EXPECT_EQ(content_hash(""), "fnv1a64:cbf29ce484222325");
   EXPECT_EQ(content_hash("a"), "fnv1a64:af63dc4c8601ec8c");
   EXPECT_EQ(content_hash("foobar"), "fnv1a64:85944171f73967e8");
 }
 
-TEST(ContentHash, AFileHashesAsItsBytesAcrossReadBuffers) {
+TEST(content_hash, a_file_hashes_as_its_bytes_across_read_buffers) {
   const auto p = std::filesystem::temp_directory_path() / ("dancecut_hash_" + std::to_string(::getpid()));
   // Longer than the 64 KiB read buffer, with a byte that differs past it.
   std::string bytes(200000, 'x');

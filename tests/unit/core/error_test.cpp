@@ -9,7 +9,7 @@
 namespace dancecut {
 namespace {
 
-TEST(Error, DescribeLeavesOutUnknownParts) {
+TEST(error, describe_leaves_out_unknown_parts) {
   error e = make_error(error_code::syntax, "bad thing");
   EXPECT_EQ(e.describe(), "bad thing");
   e.file = "a.bvh";
@@ -22,7 +22,7 @@ TEST(Error, DescribeLeavesOutUnknownParts) {
   EXPECT_EQ(e.describe(), "a.bvh: bad thing");  // a column without a line says nothing
 }
 
-TEST(Error, ResultHoldsAValueOrAnError) {
+TEST(error, result_holds_a_value_or_an_error) {
   result<int> ok = 5;
   ASSERT_TRUE(ok);
   EXPECT_EQ(*ok, 5);

@@ -28,7 +28,7 @@ bool printable(const std::string& s) {
   return true;
 }
 
-TEST(Format, ShortestRoundTrips) {
+TEST(format, shortest_round_trips) {
   for (double v : {0.0, 0.1, -0.1, 1.0 / 3.0, 1e70, -1e300, 5e-324, 1.7976931348623157e308, 12345.678}) {
     const std::string s = format_number(v);
     EXPECT_EQ(read_back(s), v) << s;
@@ -38,7 +38,7 @@ TEST(Format, ShortestRoundTrips) {
   EXPECT_EQ(format_number(1e70), "1e+70");
 }
 
-TEST(Format, FixedRoundsAndNeverRunsLong) {
+TEST(format, fixed_rounds_and_never_runs_long) {
   EXPECT_EQ(format_fixed(12.34, 3), "12.340");
   EXPECT_EQ(format_fixed(2.5, 0), "2");  // round half to even, as printf
   EXPECT_EQ(format_fixed(-0.0001, 3), "0.000");
@@ -55,14 +55,14 @@ TEST(Format, FixedRoundsAndNeverRunsLong) {
   EXPECT_EQ(format_fixed(1e300, 4), "1e+300");
 }
 
-TEST(Format, SignificantIsPrintfG) {
+TEST(format, significant_is_printf_g) {
   EXPECT_EQ(format_significant(0.25, 6), "0.25");
   EXPECT_EQ(format_significant(15000000.0, 6), "1.5e+07");
   EXPECT_EQ(format_significant(1.0 / 3.0, 3), "0.333");
   EXPECT_LE(format_significant(-1.7976931348623157e308, 99).size(), k_max_number_chars);
 }
 
-TEST(Format, NonFinitePolicyIsExplicit) {
+TEST(format, non_finite_policy_is_explicit) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_EQ(format_number(nan), "nan");

@@ -11,7 +11,7 @@
 namespace dancecut {
 namespace {
 
-class InputFile : public ::testing::Test {
+class input_file : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() / ("dancecut_input_test_" + std::to_string(::getpid()));
@@ -24,7 +24,7 @@ class InputFile : public ::testing::Test {
   std::filesystem::path dir_;
 };
 
-TEST_F(InputFile, ReadsTheWholeFileWithItsBytes) {
+TEST_F(input_file, reads_the_whole_file_with_its_bytes) {
   const auto p = dir_ / "beats.txt";
   const std::string bytes = std::string("0.5\r\n1.0\n") + std::string(1, '\0') + "tail";
   {
@@ -37,7 +37,7 @@ TEST_F(InputFile, ReadsTheWholeFileWithItsBytes) {
   EXPECT_TRUE(check_input_file(p, "a beat list"));
 }
 
-TEST_F(InputFile, AFolderAsAnInputIsSaid) {
+TEST_F(input_file, a_folder_as_an_input_is_said) {
   auto r = read_input_file(dir_, "a beat list");
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().code, error_code::io);

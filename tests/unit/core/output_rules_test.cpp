@@ -24,7 +24,7 @@
 namespace dancecut {
 namespace {
 
-class OutputRules : public ::testing::Test {
+class output_rules : public ::testing::Test {
  protected:
   void SetUp() override {
     // A folder of its own per test: the stale clean-up runs once per folder per process.
@@ -61,7 +61,7 @@ class OutputRules : public ::testing::Test {
   std::filesystem::path dir_;
 };
 
-TEST_F(OutputRules, TemporaryNamesFitNameMaxAndAreRecognised) {
+TEST_F(output_rules, temporary_names_fit_name_max_and_are_recognised) {
   for (std::size_t len : {1u, 50u, 200u, 230u, 250u, 255u}) {
     const std::string name(len, 'a');
     const auto tmp = detail::temp_path_in(dir_, name);
@@ -75,7 +75,7 @@ TEST_F(OutputRules, TemporaryNamesFitNameMaxAndAreRecognised) {
   EXPECT_FALSE(detail::is_temp_name(".out.json"));
 }
 
-TEST_F(OutputRules, NamesUpTo255CharactersCanBeWritten) {
+TEST_F(output_rules, names_up_to255_characters_can_be_written) {
   for (std::size_t len : {246u, 250u, 255u}) {
     const auto p = dir_ / std::string(len, 'n');
     ASSERT_TRUE(write_file_atomically(p, "x")) << len;
@@ -84,7 +84,7 @@ TEST_F(OutputRules, NamesUpTo255CharactersCanBeWritten) {
   EXPECT_EQ(temporaries(), 0u);
 }
 
-TEST_F(OutputRules, StaleTemporariesOfDeadWritersAreRemovedOthersKept) {
+TEST_F(output_rules, stale_temporaries_of_dead_writers_are_removed_others_kept) {
   const pid_t gone = dead_pid();
   const auto stale = dir_ / (".a.json.tmp-dancecut-" + std::to_string(gone) + "-0-ab12");
   const auto old_style = dir_ / (".b.json.tmp-" + std::to_string(gone) + "-3-12345");
@@ -121,7 +121,7 @@ TEST_F(OutputRules, StaleTemporariesOfDeadWritersAreRemovedOthersKept) {
   EXPECT_TRUE(std::filesystem::exists(locked));
 }
 
-TEST_F(OutputRules, SigtermDuringAWriteRemovesTheTemporary) {
+TEST_F(output_rules, sigterm_during_a_write_removes_the_temporary) {
   const auto p = dir_ / "out.txt";
   ASSERT_TRUE(write_file_atomically(p, "kept"));
   int ready[2];
@@ -152,7 +152,7 @@ TEST_F(OutputRules, SigtermDuringAWriteRemovesTheTemporary) {
   EXPECT_EQ(read(p), "kept");
 }
 
-TEST_F(OutputRules, AnInputIsNeverReplaced) {
+TEST_F(output_rules, an_input_is_never_replaced) {
   const auto in = dir_ / "take.bvh";
   ASSERT_TRUE(write_file_atomically(in, "HIERARCHY"));
   ASSERT_TRUE(read_input_file(in, "a BVH file"));
@@ -172,7 +172,7 @@ TEST_F(OutputRules, AnInputIsNeverReplaced) {
   EXPECT_EQ(read(in), "{}");
 }
 
-TEST_F(OutputRules, DevicesAndFifosAreWrittenInPlace) {
+TEST_F(output_rules, devices_and_fifos_are_written_in_place) {
   // As root, a private null device: a regression must not replace the system's /dev/null.
   std::filesystem::path null_device = "/dev/null";
   if (::geteuid() == 0 && ::mknod((dir_ / "null").c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0)
@@ -202,7 +202,7 @@ TEST_F(OutputRules, DevicesAndFifosAreWrittenInPlace) {
   EXPECT_EQ(temporaries(), 0u);
 }
 
-TEST_F(OutputRules, FullDiskIsARuntimeFailureOtherErrorsTheUsers) {
+TEST_F(output_rules, full_disk_is_a_runtime_failure_other_errors_the_users) {
   EXPECT_EQ(detail::errno_error("f", "writing failed", ENOSPC).code, error_code::runtime);
   EXPECT_EQ(detail::errno_error("f", "writing failed", EIO).code, error_code::runtime);
   EXPECT_EQ(detail::errno_error("f", "cannot create", EACCES).code, error_code::io);

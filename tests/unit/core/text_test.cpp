@@ -5,7 +5,7 @@
 namespace dancecut {
 namespace {
 
-TEST(AsciiLower, LowersAsciiLettersOnly) {
+TEST(ascii_lower, lowers_ascii_letters_only) {
   EXPECT_EQ(ascii_lower("LeftForeArm_01.BVH"), "leftforearm_01.bvh");
   EXPECT_EQ(ascii_lower(""), "");
   // UTF-8 bytes (MMD's "左ひじ") and punctuation are kept as they are.

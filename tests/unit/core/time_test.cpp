@@ -10,7 +10,7 @@
 namespace dancecut {
 namespace {
 
-TEST(Time, FrameZeroIsTimeZero) {
+TEST(time, frame_zero_is_time_zero) {
   EXPECT_EQ(frame_at(0.0, 0.025), 0);
   EXPECT_EQ(time_at(0, 0.025), 0.0);
   // 2 frames at 40 fps are at 0 s and 0.025 s.
@@ -18,7 +18,7 @@ TEST(Time, FrameZeroIsTimeZero) {
   EXPECT_EQ(frame_at(0.025, 0.025), 1);
 }
 
-TEST(Time, QuotientsNextToAWholeFrameSnap) {
+TEST(time, quotients_next_to_a_whole_frame_snap) {
   // 2.8 / 0.025 is 111.99999999999999 in doubles; it is frame 112 under every rule.
   ASSERT_LT(2.8 / 0.025, 112.0);
   for (rounding r : {rounding::nearest, rounding::floor, rounding::ceil}) {
@@ -38,7 +38,7 @@ TEST(Time, QuotientsNextToAWholeFrameSnap) {
   EXPECT_EQ(frame_at(time_at(1123, 0.0083333), 0.0083333, rounding::ceil), 1123);
 }
 
-TEST(Time, RoundingRules) {
+TEST(time, rounding_rules) {
   const double ft = 0.025;
   // Exactly half way (0.0125 / 0.025 = 0.5 exactly): nearest goes to the later frame.
   EXPECT_EQ(frame_at(0.0125, ft, rounding::nearest), 1);

@@ -7,7 +7,7 @@
 namespace dancecut {
 namespace {
 
-TEST(BoundaryMatch, ExactHitsAndMisses) {
+TEST(boundary_match, exact_hits_and_misses) {
   const std::vector<double> ref = {8, 12, 16, 24};
   const std::vector<double> est = {8, 13, 16, 20};
   const detection_score s = score_detection(ref, est, 0.0);
@@ -22,7 +22,7 @@ TEST(BoundaryMatch, ExactHitsAndMisses) {
   EXPECT_DOUBLE_EQ(s1.recall, 0.75);
 }
 
-TEST(BoundaryMatch, OneToOne) {
+TEST(boundary_match, one_to_one) {
   // Two estimates next to one reference: only one may count.
   const std::vector<double> ref = {10};
   const std::vector<double> est = {9, 10, 11};
@@ -33,7 +33,7 @@ TEST(BoundaryMatch, OneToOne) {
   EXPECT_DOUBLE_EQ(s.f1, 0.5);
 }
 
-TEST(BoundaryMatch, MaximalNotGreedyByDistance) {
+TEST(boundary_match, maximal_not_greedy_by_distance) {
   // Nearest-first pairing would pair ref 2 with est 2.9 (distance 0.9 < 1.0 would pair ref 3 ... )
   // and leave ref 3 alone; the maximum matching pairs 1<->2 ... here: ref {2, 3}, est {1.2, 2.9}
   // with window 1: pairing 2<->2.9 (closest) leaves 3 unmatched and 1.2 unmatched (|3-1.2|>1);
@@ -46,7 +46,7 @@ TEST(BoundaryMatch, MaximalNotGreedyByDistance) {
   EXPECT_EQ(pairs[1], (std::pair<std::size_t, std::size_t>{1, 1}));
 }
 
-TEST(BoundaryMatch, UnsortedInputsAndIndices) {
+TEST(boundary_match, unsorted_inputs_and_indices) {
   const std::vector<double> ref = {30.0, 10.0, 20.0};
   const std::vector<double> est = {20.4, 29.0};
   const auto pairs = match_boundaries(ref, est, 0.5);
@@ -55,14 +55,14 @@ TEST(BoundaryMatch, UnsortedInputsAndIndices) {
   EXPECT_EQ(pairs[0].second, 0u);  // est 20.4
 }
 
-TEST(BoundaryMatch, WindowIsInclusive) {
+TEST(boundary_match, window_is_inclusive) {
   const std::vector<double> ref = {1.0};
   const std::vector<double> est = {1.5};
   EXPECT_EQ(score_detection(ref, est, 0.5).hits, 1u);
   EXPECT_EQ(score_detection(ref, est, 0.4999).hits, 0u);
 }
 
-TEST(BoundaryMatch, EmptySetsScoreZeroLikeMirEval) {
+TEST(boundary_match, empty_sets_score_zero_like_mir_eval) {
   const std::vector<double> none;
   const std::vector<double> some = {1.0, 2.0};
   const detection_score a = score_detection(none, some, 0.5);
@@ -74,7 +74,7 @@ TEST(BoundaryMatch, EmptySetsScoreZeroLikeMirEval) {
   EXPECT_DOUBLE_EQ(b.recall, 0.0);
 }
 
-TEST(BoundaryMatch, F1Formula) {
+TEST(boundary_match, f1_formula) {
   const detection_score s = make_detection_score(3, 4, 6);
   EXPECT_DOUBLE_EQ(s.precision, 0.5);
   EXPECT_DOUBLE_EQ(s.recall, 0.75);

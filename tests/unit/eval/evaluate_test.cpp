@@ -28,7 +28,7 @@ const tolerance_result& find(const boundary_evaluation& e, const std::string& na
   return e.results.front();
 }
 
-TEST(Evaluate, HandMadeCaseAllTolerances) {
+TEST(evaluate, hand_made_case_all_tolerances) {
   // Truth 0, 8, 12, 16, 22, 24, 32; prediction 0, 8, 13, 16, 20, 24, 28, 32.
   // Counts 0 and 32 are the grid ends and are left out of both.
   const auto truth = on_grid({0, 8, 12, 16, 22, 24, 32});
@@ -58,7 +58,7 @@ TEST(Evaluate, HandMadeCaseAllTolerances) {
   EXPECT_EQ(e.extra, (std::vector<std::int64_t>{13, 20, 28}));
 }
 
-TEST(Evaluate, NoTrimKeepsEnds) {
+TEST(evaluate, no_trim_keeps_ends) {
   const auto truth = on_grid({0, 8, 32});
   const auto pred = on_grid({0, 32});
   eval_tolerances tol;
@@ -72,7 +72,7 @@ TEST(Evaluate, NoTrimKeepsEnds) {
   EXPECT_DOUBLE_EQ(trimmed.results[0].score.f1, 0.0);
 }
 
-TEST(Evaluate, TimeMatchingUsesTimesNotCounts) {
+TEST(evaluate, time_matching_uses_times_not_counts) {
   // A predicted boundary on count 9 but with its own time close to count 8.
   std::vector<boundary_point> truth = on_grid({8});
   std::vector<boundary_point> pred = {{9, 6.1}};
@@ -81,7 +81,7 @@ TEST(Evaluate, TimeMatchingUsesTimesNotCounts) {
   EXPECT_EQ(find(e, "time_0.5s").score.hits, 1u);  // |6.1 - 6.0| <= 0.5
 }
 
-TEST(Evaluate, ResolveTruthOnGrid) {
+TEST(evaluate, resolve_truth_on_grid) {
   const auto g = grid();
   std::vector<truth_entry> entries(3);
   entries[0].count = 8;
@@ -97,7 +97,7 @@ TEST(Evaluate, ResolveTruthOnGrid) {
   EXPECT_EQ((*r)[2].count, 13);
 }
 
-TEST(Evaluate, ResolveTruthErrorsNameLine) {
+TEST(evaluate, resolve_truth_errors_name_line) {
   const auto g = grid();
   std::vector<truth_entry> entries(1);
   entries[0].count = 40;
@@ -114,7 +114,7 @@ TEST(Evaluate, ResolveTruthErrorsNameLine) {
   EXPECT_NE(r.error().describe().find("t.txt:7"), std::string::npos);
 }
 
-TEST(Evaluate, NearestCount) {
+TEST(evaluate, nearest_count) {
   const auto g = grid();
   EXPECT_EQ(nearest_count(g, 0.0), 0);
   EXPECT_EQ(nearest_count(g, 100.0), 32);
@@ -122,7 +122,7 @@ TEST(Evaluate, NearestCount) {
   EXPECT_EQ(nearest_count(g, 2.76), 2);
 }
 
-TEST(Evaluate, Names) {
+TEST(evaluate, names) {
   EXPECT_EQ(count_tolerance_name(0), "count_exact");
   EXPECT_EQ(count_tolerance_name(1), "count_pm1");
   EXPECT_EQ(time_window_name(0.5), "time_0.5s");

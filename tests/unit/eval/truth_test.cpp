@@ -5,7 +5,7 @@
 namespace dancecut {
 namespace {
 
-TEST(TruthList, CountsTimesCommentsAndDuplicates) {
+TEST(truth_list, counts_times_comments_and_duplicates) {
   const auto t = parse_truth("# truth\n8\n\n 12 # 2.5\n9.75s\n10.5 s\n8\r\n", "t.txt");
   ASSERT_TRUE(t) << t.error().describe();
   EXPECT_FALSE(t->annotated);
@@ -19,7 +19,7 @@ TEST(TruthList, CountsTimesCommentsAndDuplicates) {
   EXPECT_EQ(t->entries[3].line, 6);
 }
 
-TEST(TruthList, ErrorsNameFileLineAndExpectation) {
+TEST(truth_list, errors_name_file_line_and_expectation) {
   auto t = parse_truth("8\n12.5\n", "x.txt");
   ASSERT_FALSE(t);
   EXPECT_EQ(t.error().code, error_code::syntax);
@@ -44,7 +44,7 @@ TEST(TruthList, ErrorsNameFileLineAndExpectation) {
   EXPECT_NE(t.error().describe().find("e.txt"), std::string::npos);
 }
 
-TEST(TruthCsv, HeaderWithCountColumnAndLevels) {
+TEST(truth_csv, header_with_count_column_and_levels) {
   const char* text =
       "count,d1,d2,d3\n"
       "0,1,1,1\n"
@@ -67,7 +67,7 @@ TEST(TruthCsv, HeaderWithCountColumnAndLevels) {
   EXPECT_EQ(t->boundaries(truth_level::majority)[1].line, 4);
 }
 
-TEST(TruthCsv, NoHeaderRowIndexIsCount) {
+TEST(truth_csv, no_header_row_index_is_count) {
   const auto t = parse_truth("0,0\n1,1\n1,0\n", "b.csv");
   ASSERT_TRUE(t) << t.error().describe();
   ASSERT_EQ(t->annotators.size(), 2u);
@@ -81,7 +81,7 @@ TEST(TruthCsv, NoHeaderRowIndexIsCount) {
   EXPECT_EQ(t->boundaries(truth_level::majority).size(), 1u);
 }
 
-TEST(TruthCsv, TimeColumnIgnored) {
+TEST(truth_csv, time_column_ignored) {
   const auto t = parse_truth("count,time_s,a,b\n5,3.1,1,1\n6,3.6,0,1\n", "c.csv");
   ASSERT_TRUE(t) << t.error().describe();
   EXPECT_EQ(t->annotators.size(), 2u);
@@ -89,7 +89,7 @@ TEST(TruthCsv, TimeColumnIgnored) {
   EXPECT_EQ(t->boundaries(truth_level::all)[0].count, 5);
 }
 
-TEST(TruthCsv, Errors) {
+TEST(truth_csv, errors) {
   auto t = parse_truth("count,a,b\n0,1,2\n", "v.csv");
   ASSERT_FALSE(t);
   EXPECT_EQ(t.error().line, 2);
@@ -116,13 +116,13 @@ TEST(TruthCsv, Errors) {
   EXPECT_NE(t.error().message.find("annotator"), std::string::npos);
 }
 
-TEST(TruthLevel, Names) {
+TEST(truth_level, names) {
   EXPECT_EQ(truth_level_name(truth_level::majority), "majority");
   EXPECT_EQ(truth_level_from_name("any"), truth_level::any);
   EXPECT_FALSE(truth_level_from_name("most"));
 }
 
-TEST(TruthFile, MissingFileIsIoError) {
+TEST(truth_file, missing_file_is_io_error) {
   const auto t = read_truth_file("/nonexistent/dir/truth.txt");
   ASSERT_FALSE(t);
   EXPECT_EQ(t.error().code, error_code::io);

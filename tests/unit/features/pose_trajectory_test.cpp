@@ -43,7 +43,7 @@ Vector3d figure_a(double u) { return {0.3 * std::sin(k_pi * u), 0.3 * std::cos(k
 Vector3d figure_b(double u) { return {0.0, 0.3 * std::cos(k_pi * u), 0.3 * std::sin(k_pi * u)}; }
 double no_steps(double) { return 0.0; }
 
-TEST(PoseTrajectory, NewFigureOfTheSamePeriodIsAChangeAndARepeatIsNot) {
+TEST(pose_trajectory, new_figure_of_the_same_period_is_a_change_and_a_repeat_is_not) {
   const take t = make_take([](double u) { return u < 16.0 ? figure_a(u) : figure_b(u); }, no_steps);
   const pose_trajectory_changes c = pose_trajectory_change(t.f, t.grid);
   ASSERT_EQ(c.arm_change_leg.size(), t.grid.size());
@@ -57,7 +57,7 @@ TEST(PoseTrajectory, NewFigureOfTheSamePeriodIsAChangeAndARepeatIsNot) {
   EXPECT_EQ(c.arm_change_leg[33], 0.0);
 }
 
-TEST(PoseTrajectory, AFourCountFigureRepeatsAndIsNoChange) {
+TEST(pose_trajectory, a_four_count_figure_repeats_and_is_no_change) {
   // Period 4 counts: the 2 counts after k differ from the 2 before but equal the 2 before those.
   const take t =
       make_take([](double u) { return Vector3d(0.3 * std::sin(k_pi * u / 2.0), 0.1, 0.0); }, no_steps);
@@ -66,7 +66,7 @@ TEST(PoseTrajectory, AFourCountFigureRepeatsAndIsNoChange) {
   for (std::size_t k = 4; k <= 31; ++k) EXPECT_LT(c.arm_change_leg[k], 1e-3) << "count " << k;
 }
 
-TEST(PoseTrajectory, NewStepPatternUnderTheSameArmsIsAFootChange) {
+TEST(pose_trajectory, new_step_pattern_under_the_same_arms_is_a_foot_change) {
   // A step lifting the toe 0.1 leg lengths late in every count, then only in every other count.
   const auto toe = [](double u) {
     const double phase = u - std::floor(u);
@@ -84,7 +84,7 @@ TEST(PoseTrajectory, NewStepPatternUnderTheSameArmsIsAFootChange) {
   for (std::size_t k = 2; k <= 31; ++k) EXPECT_LT(c.arm_change_leg[k], 1e-3) << "count " << k;
 }
 
-TEST(PoseTrajectory, WhichFootStepsDoesNotMatter) {
+TEST(pose_trajectory, which_foot_steps_does_not_matter) {
   // Steps alternating feet (left on even counts, right on odd) are the same pattern every count.
   take t = make_take(figure_a, no_steps);
   for (std::size_t i = 0; i < t.f.num_frames; ++i) {

@@ -31,7 +31,7 @@ double median_inner(const std::vector<double>& v) {
   return inner[inner.size() / 2];
 }
 
-TEST(BodyTexture, ACueTheDanceChangesOnMostCountsIsScaledByItsMedian) {
+TEST(body_texture, a_cue_the_dance_changes_on_most_counts_is_scaled_by_its_median) {
   DANCECUT_REQUIRE_SHARED(path, "perfume/aachan.bvh");
   auto m = read_bvh_file(path);
   ASSERT_TRUE(m) << m.error().describe();
@@ -51,7 +51,7 @@ TEST(BodyTexture, ACueTheDanceChangesOnMostCountsIsScaledByItsMedian) {
   EXPECT_LT(on->boundaries.size(), off->boundaries.size());
 }
 
-TEST(BodyTexture, LeavesTheSyntheticDancerAsItWas) {
+TEST(body_texture, leaves_the_synthetic_dancer_as_it_was) {
   synth_suite s;
   s.family = move_family::wide;
   s.jitter_deg = 1.5;

@@ -61,17 +61,17 @@ void expect_floors(const synth_suite& s, double kind_floor, double weak_floor, d
   }
 }
 
-TEST(CuesOnSynth, HeldOutSeedsFindEveryKindOfChange) {
+TEST(cues_on_synth, held_out_seeds_find_every_kind_of_change) {
   // The floors: every kind >= 0.85, F1 >= 0.92 (measured: feet 0.87, figure 0.91, F1 0.949).
   expect_floors(suite(move_family::wide, 1, 24, 1.0, 0.05, 0.0), 0.85, 0.85, 0.92);
 }
 
-TEST(CuesOnSynth, HeldOutMoveFamilyFindsEveryKindOfChange) {
+TEST(cues_on_synth, held_out_move_family_finds_every_kind_of_change) {
   // Measured: F1 0.911, feet 0.71, figure 0.81, every other kind >= 0.95.
   expect_floors(suite(move_family::wide_b, 1, 24, 1.0, 0.05, 0.0), 0.85, 0.65, 0.88);
 }
 
-TEST(CuesOnSynth, HeavyNoiseKeepsF1) {
+TEST(cues_on_synth, heavy_noise_keeps_f1) {
   for (move_family f : {move_family::wide, move_family::wide_b}) {
     const result<suite_score> r = score_synth_suite(suite(f, 101, 24, 1.5, 0.1, 0.04), with_body_cues());
     ASSERT_TRUE(r) << r.error().describe();
@@ -84,7 +84,7 @@ TEST(CuesOnSynth, HeavyNoiseKeepsF1) {
 // phrases cut into 4-count units that change nothing, with noise: no boundary but the phrase starts.
 // DISABLED: a known failure of the default method, with and without the body cues: one extra
 // boundary at count 18, from the foot novelty ("rhythm"); reported in docs/evaluation.md.
-TEST(CuesOnSynth, DISABLED_SteadyNoisyFigureIsNoBoundary) {
+TEST(cues_on_synth, DISABLED_steady_noisy_figure_is_no_boundary) {
   synth_options o;
   o.bpm = 124.0;
   o.fps = 40.0;
@@ -114,7 +114,7 @@ TEST(CuesOnSynth, DISABLED_SteadyNoisyFigureIsNoBoundary) {
     EXPECT_EQ(b.count % 8, 0u) << "a boundary inside a steady figure at count " << b.count;
 }
 
-TEST(CuesOnSynth, RenderRejectsAPlanWithAGap) {
+TEST(cues_on_synth, render_rejects_a_plan_with_a_gap) {
   choreography plan;
   plan.num_counts = 8;
   synth_unit a;

@@ -73,12 +73,12 @@ detection_score pooled(method which, double noise, std::uint64_t first_seed, int
   return make_detection_score(hits, nref, nest);
 }
 
-TEST(MethodsOnSynth, DancecutRecoversCleanUnits) {
+TEST(methods_on_synth, dancecut_recovers_clean_units) {
   const detection_score s = pooled(method::dancecut, 0.0, 1, 6);
   EXPECT_GE(s.f1, 0.95) << "P " << s.precision << " R " << s.recall << " over " << s.num_reference << " boundaries";
 }
 
-TEST(MethodsOnSynth, DancecutBeatsOkada2015) {
+TEST(methods_on_synth, dancecut_beats_okada2015) {
   // The default method must be better than the paper's on the same dances, clean and noisy (the
   // defaults were chosen on other seeds, 201-220 and 301-320; docs/segmentation.md).
   for (double noise : {0.0, 1.0}) {
@@ -89,13 +89,13 @@ TEST(MethodsOnSynth, DancecutBeatsOkada2015) {
   }
 }
 
-TEST(MethodsOnSynth, DancecutUnderNoise) {
+TEST(methods_on_synth, dancecut_under_noise) {
   // jitter 1 deg, wobble 0.05 beat, 30 ms behind the beat.
   const detection_score s = pooled(method::dancecut, 1.0, 101, 6);
   EXPECT_GE(s.f1, 0.85) << "P " << s.precision << " R " << s.recall << " over " << s.num_reference << " boundaries";
 }
 
-TEST(MethodsOnSynth, Rule1HasRecallOneOnPhraseStarts) {
+TEST(methods_on_synth, rule1_has_recall_one_on_phrase_starts) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     for (method which : {method::tempo, method::okada2015}) {
       const run_result r = run(dance_options(seed, 1.0), which);
@@ -108,7 +108,7 @@ TEST(MethodsOnSynth, Rule1HasRecallOneOnPhraseStarts) {
   }
 }
 
-TEST(MethodsOnSynth, TempoAloneIsExactlyThePhraseStarts) {
+TEST(methods_on_synth, tempo_alone_is_exactly_the_phrase_starts) {
   const run_result r = run(dance_options(4, 0.0), method::tempo);
   std::vector<std::int64_t> counts;
   for (const auto& p : r.predicted) counts.push_back(p.count);
@@ -121,7 +121,7 @@ TEST(MethodsOnSynth, TempoAloneIsExactlyThePhraseStarts) {
   EXPECT_EQ(inner, inner_expected);
 }
 
-TEST(MethodsOnSynth, Okada2015FindsSymmetrySwitchesWithRhythmChanges) {
+TEST(methods_on_synth, okada2015_finds_symmetry_switches_with_rhythm_changes) {
   // Every boundary inside a phrase switches symmetry and changes the foot period: the paper's
   // rules 1-3 should find nearly all of them.
   std::size_t found = 0, total = 0;
@@ -141,7 +141,7 @@ TEST(MethodsOnSynth, Okada2015FindsSymmetrySwitchesWithRhythmChanges) {
   EXPECT_GE(static_cast<double>(found) / static_cast<double>(total), 0.9) << found << " of " << total;
 }
 
-TEST(MethodsOnSynth, EvenLandingsRemoveSymmetryCandidates) {
+TEST(methods_on_synth, even_landings_remove_symmetry_candidates) {
   // Arms switch symmetry but the feet keep their rhythm across the boundary: rule 3 sees even
   // landing intervals there and removes the candidate, so okada2015 finds fewer of these
   // boundaries than symmetry (rules 1 + 2) does.
@@ -170,7 +170,7 @@ namespace {
 
 // The paper's known truth on the real dance (tests/unit/data/perfume/, docs/perfume-results.md):
 // every method with rule 1 recalls all of it, and okada2015 removes few candidates (the paper: 1).
-TEST(MethodsOnPerfume, PhraseStartTruthIsRecalled) {
+TEST(methods_on_perfume, phrase_start_truth_is_recalled) {
   DANCECUT_REQUIRE_SHARED(path, "perfume/aachan.bvh");
   auto m = read_bvh_file(path);
   ASSERT_TRUE(m) << m.error().describe();

@@ -126,7 +126,7 @@ struct library {
   }
 };
 
-TEST(LibrarySearch, NearestUnitOfAnotherTakeIsTheSameMoveAcrossTempiFrameRatesAndBodies) {
+TEST(library_search, nearest_unit_of_another_take_is_the_same_move_across_tempi_frame_rates_and_bodies) {
   // 3 tempi x 3 frame rates x 3 body sizes (a Latin square: each pair of values appears once),
   // two seeds each: 18 takes.
   const double bpms[3] = {96.0, 120.0, 150.0};
@@ -180,7 +180,7 @@ TEST(LibrarySearch, NearestUnitOfAnotherTakeIsTheSameMoveAcrossTempiFrameRatesAn
   EXPECT_GE(share, 0.95) << right << " of " << queries << " queries found their move; wrong: " << wrong;
 }
 
-TEST(LibrarySearch, MirrorSearchFindsTheMirroredCopyFirst) {
+TEST(library_search, mirror_search_finds_the_mirrored_copy_first) {
   synth_options so;
   so.bpm = 124.0;
   so.fps = 50.0;
@@ -222,7 +222,7 @@ TEST(LibrarySearch, MirrorSearchFindsTheMirroredCopyFirst) {
   }
 }
 
-TEST(LibraryDescriptor, PoseDoesNotDependOnPlaceOrFacing) {
+TEST(library_descriptor, pose_does_not_depend_on_place_or_facing) {
   synth_options so;
   so.choreography.num_phrases = 2;
   result<synth_dance> d = synthesize_dance(so);

@@ -30,7 +30,7 @@ std::vector<double> shifted(const std::vector<double>& v, double by) {
   return out;
 }
 
-TEST(BeatAlignScore, HandComputed) {
+TEST(beat_align_score, hand_computed) {
   const double kin[] = {0.0, 1.05};
   const double music[] = {0.0, 1.0, 2.0};
   // 0.0 sits on a beat (1); 1.05 is 0.05 s = one sigma from 1.0 (exp(-1/2)).
@@ -42,7 +42,7 @@ TEST(BeatAlignScore, HandComputed) {
 
 // A body that holds one pose and travels along X with speed A (1 - cos(2 pi t / T)): its speed
 // stops exactly on the beats t = k T, so its kinematic beats are the music's.
-TEST(ScoreDance, KinematicBeatsOnTheBeatScoreHighAndOffBeatLow) {
+TEST(score_dance, kinematic_beats_on_the_beat_score_high_and_off_beat_low) {
   const synth_dance d = make_dance(3);
   motion pulse = d.dance;
   const std::size_t nc = pulse.skeleton.num_channels();
@@ -66,7 +66,7 @@ TEST(ScoreDance, KinematicBeatsOnTheBeatScoreHighAndOffBeatLow) {
 
 // The Perfume dance scored on its own counts (130 BPM from 2.8 s) against the same grid half a
 // beat late: real dancers stop on the beat.
-TEST(ScoreDance, PerfumeOnItsCountsBeatsHalfABeatOff) {
+TEST(score_dance, perfume_on_its_counts_beats_half_a_beat_off) {
   DANCECUT_REQUIRE_SHARED(path, "perfume/aachan.bvh");
   result<motion> m = read_bvh_file(path);
   ASSERT_TRUE(m);
@@ -78,7 +78,7 @@ TEST(ScoreDance, PerfumeOnItsCountsBeatsHalfABeatOff) {
   EXPECT_GT(on->beat_align_score, off->beat_align_score + 0.1);
 }
 
-TEST(ScoreDance, SlidingFeetUnderAnAcceleratingRootScoreWorse) {
+TEST(score_dance, sliding_feet_under_an_accelerating_root_score_worse) {
   const synth_dance d = make_dance(5);
   motion sliding = d.dance;
   // Drag the whole body along X with a growing speed: the feet slide with the root.
@@ -94,7 +94,7 @@ TEST(ScoreDance, SlidingFeetUnderAnAcceleratingRootScoreWorse) {
   EXPECT_GT(slid->toe_slide_leg_per_s, 5.0 * still->toe_slide_leg_per_s);
 }
 
-TEST(ScoreDance, HardCutsShowInTheSeamRatioAndTheirAbsenceDoesNot) {
+TEST(score_dance, hard_cuts_show_in_the_seam_ratio_and_their_absence_does_not) {
   const synth_dance a = make_dance(7), b = make_dance(8);
   // Splice b's second half onto a's first half at the same frame: a hard cut between poses.
   motion spliced = a.dance;
@@ -112,7 +112,7 @@ TEST(ScoreDance, HardCutsShowInTheSeamRatioAndTheirAbsenceDoesNot) {
 
 // The seam ratio compares the joins with the inside of the units: a still lead-in before the
 // first beat is no unit, so holding the first pose for 4 s more changes the ratio by under 1 %.
-TEST(ScoreDance, AStillLeadInIsNotInsideTheUnits) {
+TEST(score_dance, a_still_lead_in_is_not_inside_the_units) {
   const synth_dance a = make_dance(7);
   const std::size_t nc = a.dance.skeleton.num_channels();
   const auto extra = static_cast<std::size_t>(std::llround(4.0 / a.dance.frame_time_s));
@@ -134,7 +134,7 @@ TEST(ScoreDance, AStillLeadInIsNotInsideTheUnits) {
   EXPECT_NEAR(ql->seam_jerk_ratio / q->seam_jerk_ratio, 1.0, 0.01);
 }
 
-TEST(ScoreDance, RefusesBadInput) {
+TEST(score_dance, refuses_bad_input) {
   const synth_dance d = make_dance(1);
   quality_options o;
   o.beat_sigma_s = 0.0;
@@ -149,7 +149,7 @@ TEST(ScoreDance, RefusesBadInput) {
   EXPECT_FALSE(score_dance(tiny, d.count_times_s));
 }
 
-TEST(ScoreDance, JsonCarriesEveryParameter) {
+TEST(score_dance, json_carries_every_parameter) {
   const synth_dance d = make_dance(2);
   result<dance_quality> q = score_dance(d.dance, d.count_times_s);
   ASSERT_TRUE(q);

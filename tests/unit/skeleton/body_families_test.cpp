@@ -391,7 +391,7 @@ void expect_family_roles(const family& f, const motion& m, const body_roles& r, 
   EXPECT_TRUE(r.has(role::left_toe_end) && r.has(role::right_toe_end)) << f.label;
 }
 
-TEST(BodyFamilies, NameTablesFindEveryFamily) {
+TEST(body_families, name_tables_find_every_family) {
   for (const family& f : families()) {
     const motion m = build(f);
     const body_roles r = find_body_roles(m);
@@ -403,7 +403,7 @@ TEST(BodyFamilies, NameTablesFindEveryFamily) {
   }
 }
 
-TEST(BodyFamilies, StructureAloneFindsTheSameRoles) {
+TEST(body_families, structure_alone_finds_the_same_roles) {
   for (const family& f : families()) {
     motion m = build(f);
     const body_roles named = find_body_roles(m);
@@ -444,7 +444,7 @@ void mirror_x(motion& m) {
   }
 }
 
-TEST(BodyFamilies, MirroredSkeletonTakesItsSidesFromTheBody) {
+TEST(body_families, mirrored_skeleton_takes_its_sides_from_the_body) {
   for (const family& f : families()) {
     motion m = build(f);
     const body_roles before = find_body_roles(m);
@@ -457,7 +457,7 @@ TEST(BodyFamilies, MirroredSkeletonTakesItsSidesFromTheBody) {
   }
 }
 
-TEST(BodyFamilies, NotHumanoid) {
+TEST(body_families, not_humanoid) {
   // A snake: one chain. And a quadruped-like star with four equal legs pointing down from a body
   // line is still not given arms from nowhere; the snake has no limb pairs at all.
   motion m;
@@ -493,7 +493,7 @@ bool on_spine(const skeleton& s, int hips, int chest, int p) {
 const char* k_shared_takes[] = {"perfume/A_test.bvh", "cmu_dance/05_02.bvh", "cmu_dance/05_18.bvh",
                                 "bandai_namco/dataset-1_dance-short_normal_001.bvh"};
 
-TEST(BodyFamilies, RenamedSharedTakes) {
+TEST(body_families, renamed_shared_takes) {
   for (const char* rel : k_shared_takes) {
     DANCECUT_REQUIRE_SHARED(path, rel);
     auto read = read_bvh_file(path);

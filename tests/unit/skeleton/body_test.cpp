@@ -41,7 +41,7 @@ std::array<role, k_num_roles> all_roles() {
   return a;
 }
 
-TEST(BodyRoles, RoleNamesRoundTrip) {
+TEST(body_roles, role_names_round_trip) {
   for (role r : all_roles()) {
     auto back = role_from_name(role_name(r));
     ASSERT_TRUE(back.has_value()) << role_name(r);
@@ -51,7 +51,7 @@ TEST(BodyRoles, RoleNamesRoundTrip) {
   EXPECT_EQ(role_name(role::right_toe_end), "right_toe_end");
 }
 
-TEST(BodyRoles, PerfumeNames) {
+TEST(body_roles, perfume_names) {
   const motion m = load(testing::test_data("perfume_like.bvh"));
   const body_roles roles = find_body_roles(m.skeleton);
   EXPECT_EQ(roles.convention, role_convention::perfume);
@@ -75,7 +75,7 @@ TEST(BodyRoles, PerfumeNames) {
   EXPECT_TRUE(require_roles(m.skeleton, roles, all_roles()));
 }
 
-TEST(BodyRoles, CmuNames) {
+TEST(body_roles, cmu_names) {
   // CMU / cgspeed: LeftShoulder is the clavicle; the upper arm is LeftArm.
   const motion m = load(testing::test_data("cmu_like.bvh"));
   const body_roles roles = find_body_roles(m.skeleton);
@@ -100,7 +100,7 @@ TEST(BodyRoles, CmuNames) {
   EXPECT_TRUE(require_roles(m.skeleton, roles, all_roles()));
 }
 
-TEST(BodyRoles, BandaiNamcoNames) {
+TEST(body_roles, bandai_namco_names) {
   const motion m = load(testing::test_data("bandai_namco_like.bvh"));
   const body_roles roles = find_body_roles(m.skeleton);
   EXPECT_EQ(roles.convention, role_convention::bandai_namco);
@@ -124,7 +124,7 @@ TEST(BodyRoles, BandaiNamcoNames) {
   EXPECT_TRUE(require_roles(m.skeleton, roles, all_roles()));
 }
 
-TEST(BodyRoles, MixamoNames) {
+TEST(body_roles, mixamo_names) {
   const motion m = load(testing::test_data("mixamo_like.bvh"));
   const body_roles roles = find_body_roles(m.skeleton);
   EXPECT_EQ(roles.convention, role_convention::mixamo);
@@ -145,7 +145,7 @@ TEST(BodyRoles, MixamoNames) {
   EXPECT_TRUE(require_roles(m.skeleton, roles, all_roles()));
 }
 
-TEST(BodyRoles, SharedFiles) {
+TEST(body_roles, shared_files) {
   struct c {
     const char* path;
     const char* convention;
@@ -171,7 +171,7 @@ TEST(BodyRoles, SharedFiles) {
   }
 }
 
-class MappingFile : public ::testing::Test {
+class mapping_file : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() / ("dancecut_body_test_" + std::to_string(::getpid()));
@@ -186,7 +186,7 @@ class MappingFile : public ::testing::Test {
   std::filesystem::path dir_;
 };
 
-TEST_F(MappingFile, MapsUnknownNames) {
+TEST_F(mapping_file, maps_unknown_names) {
   const motion m = load(testing::test_data("custom_zup_inch.bvh"));
   // No name table knows these names: the structure finds the body (Z up, facing -Y, left at +X).
   const body_roles found = find_body_roles(m.skeleton);
@@ -232,7 +232,7 @@ TEST_F(MappingFile, MapsUnknownNames) {
   EXPECT_TRUE(require_roles(m.skeleton, roles, all_roles()));
 }
 
-TEST_F(MappingFile, MappingWinsOverNames) {
+TEST_F(mapping_file, mapping_wins_over_names) {
   const motion m = load(testing::test_data("perfume_like.bvh"));
   auto mapping =
       read_joint_mapping(write("m.json", R"({"left_elbow": "LeftWrist", "left_toe_end": "LeftAnkle"})"));
@@ -243,7 +243,7 @@ TEST_F(MappingFile, MappingWinsOverNames) {
   EXPECT_EQ(role_joint(m, roles, role::right_elbow), "RightElbow");  // the rest still by name
 }
 
-TEST_F(MappingFile, BadMappingFiles) {
+TEST_F(mapping_file, bad_mapping_files) {
   auto e = read_joint_mapping(dir_ / "absent.json");
   ASSERT_FALSE(e);
   EXPECT_EQ(e.error().code, error_code::io);
@@ -264,7 +264,7 @@ TEST_F(MappingFile, BadMappingFiles) {
   EXPECT_NE(e.error().message.find("string"), std::string::npos);
 }
 
-TEST(BodyMeasures, HeightLegLengthUnitsAndUpAxis) {
+TEST(body_measures, height_leg_length_units_and_up_axis) {
   struct c {
     const char* file;
     double height;
@@ -297,7 +297,7 @@ TEST(BodyMeasures, HeightLegLengthUnitsAndUpAxis) {
   }
 }
 
-TEST(BodyMeasures, ZUpInInches) {
+TEST(body_measures, z_up_in_inches) {
   const motion m = load(testing::test_data("custom_zup_inch.bvh"));
   joint_mapping mapping;
   mapping.entries = {{role::head, "Skull"},
@@ -315,7 +315,7 @@ TEST(BodyMeasures, ZUpInInches) {
   EXPECT_EQ(b2.up, axis::z);
 }
 
-TEST(BodyMeasures, UnknownUnit) {
+TEST(body_measures, unknown_unit) {
   auto r = parse_bvh(
       "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n End Site\n {\n  OFFSET 0 7 0\n }\n}\nMOTION\nFrames: 0\nFrame "
       "Time: 1\n");
@@ -326,7 +326,7 @@ TEST(BodyMeasures, UnknownUnit) {
   EXPECT_NEAR(b.height, 7.0, 1e-12);
 }
 
-TEST(BodyMeasures, SharedFiles) {
+TEST(body_measures, shared_files) {
   struct c {
     const char* path;
     const char* unit;
@@ -353,7 +353,7 @@ TEST(BodyMeasures, SharedFiles) {
   }
 }
 
-TEST(ReferencePose, DetectedWhenFrameZeroIsABindPose) {
+TEST(reference_pose, detected_when_frame_zero_is_a_bind_pose) {
   const motion m = load(testing::test_data("perfume_like.bvh"));
   const reference_pose ref = detect_reference_pose(m);
   EXPECT_TRUE(ref.present) << ref.reason;
@@ -361,7 +361,7 @@ TEST(ReferencePose, DetectedWhenFrameZeroIsABindPose) {
   EXPECT_FALSE(ref.reason.empty());
 }
 
-TEST(ReferencePose, NotDetectedInContinuousMotion) {
+TEST(reference_pose, not_detected_in_continuous_motion) {
   motion m = load(testing::test_data("perfume_like.bvh"));
   // Drop frame 0: the rest is a smooth wave with no reference pose.
   const std::size_t nch = m.skeleton.num_channels();
@@ -383,7 +383,7 @@ TEST(ReferencePose, NotDetectedInContinuousMotion) {
   EXPECT_FALSE(detect_reference_pose(two).present);
 }
 
-TEST(ReferencePose, NonZeroPoseThatJumps) {
+TEST(reference_pose, non_zero_pose_that_jumps) {
   // Frame 0 a pose far from the motion that follows, not all zeros.
   motion m = load(testing::test_data("perfume_like.bvh"));
   const std::size_t nch = m.skeleton.num_channels();
@@ -392,7 +392,7 @@ TEST(ReferencePose, NonZeroPoseThatJumps) {
   EXPECT_TRUE(ref.present) << ref.reason;
 }
 
-TEST(ReferencePose, SharedFiles) {
+TEST(reference_pose, shared_files) {
   for (const char* rel : {"perfume/A_test.bvh", "perfume/aachan.bvh", "perfume/kashiyuka.bvh"}) {
     const auto p = testing::shared_data(rel);
     if (p.empty()) GTEST_SKIP() << "shared data " << rel << " absent under " DANCECUT_SHARED_DATA_DIR;

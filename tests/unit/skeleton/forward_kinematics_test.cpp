@@ -31,7 +31,7 @@ std::string one_joint(const std::string& order, const std::string& row) {
          "\n End Site\n {\n  OFFSET 1 2 3\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n" + row + "\n";
 }
 
-TEST(ForwardKinematics, NinetyDegreesInEachOfTheSixOrders) {
+TEST(forward_kinematics, ninety_degrees_in_each_of_the_six_orders) {
   // Worked by hand. Rotations compose in file order, R = R1 * R2 * R3 on column vectors, so the
   // last channel listed acts first. With 90 degrees about each axis:
   //   Rx90 (x,y,z) = (x,-z,y)   Ry90 (x,y,z) = (z,y,-x)   Rz90 (x,y,z) = (-y,x,z)
@@ -61,7 +61,7 @@ TEST(ForwardKinematics, NinetyDegreesInEachOfTheSixOrders) {
   }
 }
 
-TEST(ForwardKinematics, SingleAxisRotations) {
+TEST(forward_kinematics, single_axis_rotations) {
   // 90 degrees about one axis at a time, the other two channels at 0; v = (1,2,3).
   const std::string order = "Zrotation Xrotation Yrotation";
   struct c {
@@ -80,7 +80,7 @@ TEST(ForwardKinematics, SingleAxisRotations) {
   }
 }
 
-TEST(ForwardKinematics, ChainOfThree) {
+TEST(forward_kinematics, chain_of_three) {
   // R at (5,0,0) turned 90 about Z; A one unit along X, turned 90 about Z again; B one unit along
   // X with no channels; B's End Site one more unit along X. By hand:
   //   A = (5,0,0) + Rz90 (1,0,0) = (5,1,0);  A's world rotation is Rz180
@@ -103,7 +103,7 @@ TEST(ForwardKinematics, ChainOfThree) {
               0.0, 1e-9);
 }
 
-TEST(ForwardKinematics, PositionChannels) {
+TEST(forward_kinematics, position_channels) {
   // Root turned 90 about Z; child J with offset (0,1,0) and channels Xposition Yposition Zposition
   // Zrotation = 1 2 3 90. On a non-root joint the position channels are its translation and
   // replace the OFFSET, so its local translation is (1,2,3), and by hand:
@@ -126,7 +126,7 @@ TEST(ForwardKinematics, PositionChannels) {
   expect_near(p->position(2, 2), {1, 6, 0}, "End at rest");
 }
 
-TEST(ForwardKinematics, OnlySomePositionChannels) {
+TEST(forward_kinematics, only_some_position_channels) {
   // A joint with only Yposition keeps its OFFSET's X and Z.
   const motion m = parse_or_die(
       "HIERARCHY\nROOT R\n{\n OFFSET 0 0 0\n CHANNELS 0\n JOINT J\n {\n  OFFSET 4 1 2\n  CHANNELS 1 Yposition\n }\n}\n"
@@ -136,7 +136,7 @@ TEST(ForwardKinematics, OnlySomePositionChannels) {
   expect_near(p->position(0, 1), {4, -3, 2}, "J");
 }
 
-TEST(ForwardKinematics, RangesAndOptions) {
+TEST(forward_kinematics, ranges_and_options) {
   const motion m = parse_or_die(one_joint("Zrotation Xrotation Yrotation", "0 0 0"));
   motion many = m;
   many.num_frames = 10;
@@ -171,7 +171,7 @@ TEST(ForwardKinematics, RangesAndOptions) {
   EXPECT_NEAR(local.angularDistance(all->rotation(7, 0)), 0.0, 1e-12);
 }
 
-TEST(ForwardKinematics, LongRangesSplitOverThreadsGiveTheSameResult) {
+TEST(forward_kinematics, long_ranges_split_over_threads_give_the_same_result) {
   // Over 2048 frames per core the pass runs on several threads; every frame must equal the
   // one-frame function's result bit for bit.
   motion m = parse_or_die(
@@ -195,7 +195,7 @@ TEST(ForwardKinematics, LongRangesSplitOverThreadsGiveTheSameResult) {
   }
 }
 
-TEST(ForwardKinematics, PartialPlanPosesOnlyTheKeptPointsAndEveryLocalRotation) {
+TEST(forward_kinematics, partial_plan_poses_only_the_kept_points_and_every_local_rotation) {
   // Two branches off the root: keep the tip of one (and so its ancestors), not the other.
   motion m = parse_or_die(
       "HIERARCHY\nROOT R\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
@@ -229,7 +229,7 @@ TEST(ForwardKinematics, PartialPlanPosesOnlyTheKeptPointsAndEveryLocalRotation) 
   EXPECT_NEAR((full_rot[0].conjugate() * (full_pos[4] - full_pos[0])).x(), 5.0, 1e-12);
 }
 
-TEST(ForwardKinematics, SkeletonsWithHundredsOfChannels) {
+TEST(forward_kinematics, skeletons_with_hundreds_of_channels) {
   // 120 joints in a chain (363 channels: past the per-frame sin/cos table kept on the stack). The
   // root turns 90 deg about Z and every joint 0 except the last, which turns 90 deg about Z too.
   std::string text = "HIERARCHY\nROOT J0\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
@@ -250,7 +250,7 @@ TEST(ForwardKinematics, SkeletonsWithHundredsOfChannels) {
   expect_near(p->position(0, static_cast<std::size_t>(n)), Eigen::Vector3d(-(n - 1), -1, 0), "End Site");
 }
 
-TEST(ForwardKinematics, PerfumeFrameZeroIsTheTPose) {
+TEST(forward_kinematics, perfume_frame_zero_is_the_t_pose) {
   DANCECUT_REQUIRE_SHARED(path, "perfume/A_test.bvh");
   auto m = read_bvh_file(path);
   ASSERT_TRUE(m) << m.error().describe();
@@ -293,7 +293,7 @@ TEST(ForwardKinematics, PerfumeFrameZeroIsTheTPose) {
   expect_near(at("RightElbow"), {-43.06, 130.89, -0.12}, "RightElbow", 0.01);
 }
 
-TEST(ForwardKinematics, BandaiNamcoStandsUp) {
+TEST(forward_kinematics, bandai_namco_stands_up) {
   // 6 channels on every joint, the position channels repeating the OFFSETs: the head must come out
   // at a person's height above the toes, not twice it.
   DANCECUT_REQUIRE_SHARED(path, "bandai_namco/dataset-1_dance-short_normal_001.bvh");

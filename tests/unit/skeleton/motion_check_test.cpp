@@ -61,7 +61,7 @@ frame_rate_check check(const motion& m) {
   return check_frame_rate(m, roles, measure_body(m, roles));
 }
 
-TEST(FrameRate, FeetFasterThanADancerAreSuspicious) {
+TEST(frame_rate, feet_faster_than_a_dancer_are_suspicious) {
   // 1.4 m/s (a walk, 0.82 body heights/s) at 60 fps: fine.
   auto slow = parse_bvh(walking_figure(140.0 / 60.0, 60.0, 200));
   ASSERT_TRUE(slow) << slow.error().describe();
@@ -97,7 +97,7 @@ TEST(FrameRate, FeetFasterThanADancerAreSuspicious) {
   EXPECT_FALSE(override_frame_rate(fixed, -30.0));
 }
 
-TEST(FrameRate, NotMeasuredWithoutFeet) {
+TEST(frame_rate, not_measured_without_feet) {
   auto r = parse_bvh(
       "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n End Site\n {\n  "
       "OFFSET 0 7 0\n }\n}\n"
@@ -108,7 +108,7 @@ TEST(FrameRate, NotMeasuredWithoutFeet) {
   EXPECT_FALSE(c.suspicious);
 }
 
-TEST(FrameRate, SharedTakesAtTheirHeaderRatesAreFine) {
+TEST(frame_rate, shared_takes_at_their_header_rates_are_fine) {
   // Every shared take, its feet's statistic at the header's rate and at twice and three times it
   // (docs/conventions.md, "Frame rate"): none warns at its true rate; the fastest ones warn at 2x,
   // most at 3x; a slow take does not (the check flags speeds no dancing foot reaches, not every
@@ -171,7 +171,7 @@ std::string six_channel_chain(bool world) {
   return b.str();
 }
 
-TEST(PositionChannels, RepeatingTheOffsetKeepsRestLengths) {
+TEST(position_channels, repeating_the_offset_keeps_rest_lengths) {
   auto m = parse_bvh(six_channel_chain(false));
   ASSERT_TRUE(m) << m.error().describe();
   const channel_report r = inspect_channels(*m, 95.0);
@@ -187,7 +187,7 @@ TEST(PositionChannels, RepeatingTheOffsetKeepsRestLengths) {
   EXPECT_NEAR((p->position(5, 1) - p->position(5, 0)).norm(), 40.0, 1e-9);
 }
 
-TEST(PositionChannels, WorldCoordinatesAreIgnored) {
+TEST(position_channels, world_coordinates_are_ignored) {
   auto m = parse_bvh(six_channel_chain(true));
   ASSERT_TRUE(m) << m.error().describe();
   const channel_report r = inspect_channels(*m, 95.0);
@@ -209,7 +209,7 @@ TEST(PositionChannels, WorldCoordinatesAreIgnored) {
   }
 }
 
-TEST(PositionChannels, MovingTranslationUnderAStaticRootIsKept) {
+TEST(position_channels, moving_translation_under_a_static_root_is_kept) {
   // Bandai Namco's Hips carry the body's travel below a joint_Root that stays put.
   DANCECUT_REQUIRE_SHARED(path, "bandai_namco/dataset-1_dance-short_normal_001.bvh");
   auto m = read_bvh_file(path);
@@ -221,7 +221,7 @@ TEST(PositionChannels, MovingTranslationUnderAStaticRootIsKept) {
   EXPECT_EQ(m->skeleton.names[static_cast<std::size_t>(r.position_joints[0].point)], "Hips");
 }
 
-TEST(Channels, RotationOnlyRootAndLeafJoints) {
+TEST(channels, rotation_only_root_and_leaf_joints) {
   // three.js' pirouette.bvh style: a root with 3 rotation channels; a leaf joint with channels
   // and no End Site.
   auto m = parse_bvh(

@@ -34,7 +34,7 @@ synth_options short_dance(std::uint64_t seed) {
   return o;
 }
 
-TEST(PerfumeSkeleton, LayoutLikeThePerfumeFiles) {
+TEST(perfume_skeleton, layout_like_the_perfume_files) {
   const skeleton s = perfume_like_skeleton();
   EXPECT_EQ(s.num_points(), 28u);
   EXPECT_EQ(s.num_joints(), 23u);
@@ -53,7 +53,7 @@ TEST(PerfumeSkeleton, LayoutLikeThePerfumeFiles) {
   EXPECT_DOUBLE_EQ(s.offsets[static_cast<std::size_t>(s.find("LeftElbow"))][0], 26.359998);
 }
 
-TEST(PerfumeSkeleton, SameHierarchyAsAachan) {
+TEST(perfume_skeleton, same_hierarchy_as_aachan) {
   DANCECUT_REQUIRE_SHARED(path, "perfume/aachan.bvh");
   const auto m = read_bvh_file(path);
   ASSERT_TRUE(m) << m.error().describe();
@@ -67,7 +67,7 @@ TEST(PerfumeSkeleton, SameHierarchyAsAachan) {
   EXPECT_EQ(m->skeleton.channels, s.channels);
 }
 
-TEST(Synth, DeterministicFromSeed) {
+TEST(synth, deterministic_from_seed) {
   const auto a = synthesize_dance(short_dance(7));
   const auto b = synthesize_dance(short_dance(7));
   const auto c = synthesize_dance(short_dance(8));
@@ -77,7 +77,7 @@ TEST(Synth, DeterministicFromSeed) {
   EXPECT_NE(a->dance.values, c->dance.values);
 }
 
-TEST(Synth, TimelineAndTruth) {
+TEST(synth, timeline_and_truth) {
   const synth_options o = short_dance(3);
   const auto d = synthesize_dance(o);
   ASSERT_TRUE(d) << d.error().describe();
@@ -110,7 +110,7 @@ TEST(Synth, TimelineAndTruth) {
   EXPECT_NEAR(tt->entries[1].time_s, d->boundary_times_s[1], 1e-6);
 }
 
-TEST(Synth, RejectsBadOptions) {
+TEST(synth, rejects_bad_options) {
   synth_options o = short_dance(1);
   o.bpm = 20;
   auto d = synthesize_dance(o);
@@ -126,7 +126,7 @@ TEST(Synth, RejectsBadOptions) {
 }
 
 // Reads the written BVH back and checks what forward kinematics shows.
-TEST(Synth, FkVisiblePropertiesAfterRoundTrip) {
+TEST(synth, fk_visible_properties_after_round_trip) {
   const synth_options o = short_dance(11);
   const auto d = synthesize_dance(o);
   ASSERT_TRUE(d);
@@ -185,7 +185,7 @@ TEST(Synth, FkVisiblePropertiesAfterRoundTrip) {
   }
 }
 
-TEST(Synth, TempoAndFrameRateRange) {
+TEST(synth, tempo_and_frame_rate_range) {
   // The tempo engineer's range: 70-180 BPM at 30/40/60/120 fps.
   for (double bpm : {70.0, 180.0}) {
     for (double fps : {30.0, 40.0, 60.0, 120.0}) {
@@ -202,7 +202,7 @@ TEST(Synth, TempoAndFrameRateRange) {
   }
 }
 
-TEST(Synth, NoiseChangesMotionNotTruth) {
+TEST(synth, noise_changes_motion_not_truth) {
   synth_options o = short_dance(4);
   const auto clean = synthesize_dance(o);
   o.jitter_deg = 1.0;
