@@ -6,7 +6,7 @@
 #      first count, after one second of silence (sox);
 #   3. dancecut compose: the song's tempo, count 0 and phrases from the audio, every phrase filled with
 #      units retimed onto its counts; the dance, its plan, and a page to watch it with the song;
-#   4. dancecut score: beat alignment, foot contact and seams of the new dance.
+#   4. dancecut score: beat alignment (on the song's counts), foot contact and seams of the new dance.
 # Open OUT_DIR/dance.html in a browser afterwards.
 set -euo pipefail
 export LC_ALL=C
@@ -35,8 +35,13 @@ sox "$tmp/one.wav" "$tmp"/beat.wav "$tmp"/beat.wav "$tmp"/beat.wav "$tmp"/beat.w
 sox -n -r 22050 -b 16 "$tmp/intro.wav" trim 0 1.0
 sox "$tmp/intro.wav" $(for _ in 1 2 3 4 5 6 7 8; do echo "$tmp/phrase.wav"; done) song.wav
 
-"$dc" compose --db library.sqlite --song song.wav -o dance.bvh --plan plan.json
-# The join times from the plan, one per line, for score's seam measure.
-python3 -c 'import json; print("\n".join(str(t) for t in json.load(open("plan.json"))["join_times_s"]))' > joins.txt
-"$dc" score dance.bvh --audio song.wav --joins joins.txt
+"$dc" compose --db library.sqlite --song song.wav -o dance.bvh --plan plan.json --view dance.html
+# The plan's join times and the song's counts, one time per line, for score's seam and beat measures.
+python3 - <<'PY'
+import json
+plan = json.load(open("plan.json"))
+open("joins.txt", "w").write("".join("%r\n" % t for t in plan["join_times_s"]))
+open("counts.txt", "w").write("".join("%r\n" % t for t in plan["count_times_s"]))
+PY
+"$dc" score dance.bvh --beats counts.txt --joins joins.txt
 echo "compose_demo.sh: open $out/dance.html to watch the new dance with its song"
