@@ -48,6 +48,19 @@ for round in 1 2; do
     "$t1" "$(cpu "$r1")" "$t2" "$(cpu "$r2")" "$(echo "$t1 / $t2" | bc -l)" "$(cut -d' ' -f1 /proc/loadavg)"
 done
 
+echo "## the machine's own scaling: the same takes as two --jobs 1 processes of half the takes each, at once"
+for round in 1 2; do
+  rm -f "$WORK"/h*.sqlite*
+  t0=$(date +%s.%N)
+  "$DC" index "$WORK/takes" --db "$WORK/h0.sqlite" --manifest "$WORK/takes/takes.csv" --jobs 1 --shard 0/2 -q &
+  "$DC" index "$WORK/takes" --db "$WORK/h1.sqlite" --manifest "$WORK/takes/takes.csv" --jobs 1 --shard 1/2 -q &
+  wait
+  t1=$(date +%s.%N)
+  r1=$(secs "$DC" index "$WORK/takes" --db "$WORK/h2.sqlite" --manifest "$WORK/takes/takes.csv" --jobs 1 -q)
+  printf 'round %d: one process %.2f s, two processes at once %.2f s, speed-up %.2fx\n' $round "$(wall "$r1")" \
+    "$(echo "$t1 - $t0" | bc -l)" "$(echo "$(wall "$r1") / ($t1 - $t0)" | bc -l)"
+done
+
 echo "## per take: index --jobs 1 vs segment (same tempo options), summed over the takes"
 for round in 1 2; do
   tseg=0 cseg=0
