@@ -96,16 +96,23 @@ whole_takes() {  # every ok take: segments 0..n-1 covering counts 0..num_counts-
 "$DC" index "$TMP/big" --db "$TMP/full.sqlite" --manifest "$TMP/big/takes.csv" -q --jobs 2 || fail "full index"
 for sig in INT KILL; do
   K="$TMP/kill_$sig.sqlite"
-  "$DC" index "$TMP/big" --db "$K" --manifest "$TMP/big/takes.csv" --jobs 1 > "$TMP/kill_out" 2>&1 &
-  pid=$!
-  for _ in $(seq 1 200); do  # until a few takes are in
-    n=$(sqlite3 "$K" "SELECT COUNT(*) FROM takes" 2> /dev/null || echo 0)
-    [ "${n:-0}" -ge 3 ] && break
-    sleep 0.02
+  # The signal must land mid-run: a run that finished before it (a fast machine, a slow poll) is
+  # started again from scratch, up to three times.
+  for attempt in 1 2 3; do
+    rm -f "$K" "$K-wal" "$K-shm"
+    "$DC" index "$TMP/big" --db "$K" --manifest "$TMP/big/takes.csv" --jobs 1 > "$TMP/kill_out" 2>&1 &
+    pid=$!
+    for _ in $(seq 1 400); do  # until a few takes are in
+      n=$(sqlite3 "$K" "SELECT COUNT(*) FROM takes" 2> /dev/null || echo 0)
+      [ "${n:-0}" -ge 2 ] && break
+      sleep 0.01
+    done
+    killed=0
+    kill -$sig $pid 2> /dev/null && killed=1
+    wait $pid
+    rc=$?
+    [ $killed -eq 1 ] && [ "$(q "$K" "SELECT COUNT(*) FROM takes")" -lt 12 ] && break
   done
-  kill -$sig $pid
-  wait $pid
-  rc=$?
   n=$(q "$K" "SELECT COUNT(*) FROM takes")
   if [ "$sig" = INT ]; then
     [ $rc -eq 130 ] && grep -q "interrupted: .*run the same command again" "$TMP/kill_out" && pass "SIGINT: exit 130 and a resume hint" \
