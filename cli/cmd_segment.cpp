@@ -1,5 +1,6 @@
 // dancecut segment FILE.bvh [tempo options] [--method M] [--format text|json|csv|audacity] [-o OUT]:
 // choreography boundaries on the music's counts (docs/cli/segment.md, docs/segmentation.md).
+#include <future>
 #include <memory>
 
 #include "common.h"
@@ -38,11 +39,18 @@ void run_segment(const segment_cli& o) {
   if (format != "text" && format != "json" && format != "csv" && format != "audacity")
     die_usage("unknown --format \"" + format + "\"; expected text, json, csv or audacity");
   (void)parse_method(o.methods.method_name);  // a bad name fails before the analysis
+  // The content hash the JSON and text reports carry, on a thread of its own while the motion is
+  // analysed (FNV-1a is one byte at a time: 15 ms of a 10-minute take's 130 ms with the tempo given).
+  const bool reports_hash = format == "json" || format == "text";
+  std::future<result<std::string>> hash;
+  if (reports_hash)
+    hash = std::async(std::launch::async, [path = o.path] { return file_content_hash(path); });
   const analysed_dance d = analyse_dance(o.path, o.analysis, o.tempo);
   const segmentation s = segment_dance(d, o.methods);
   const feature_set& f = d.features;
   const resolved_tempo& tempo = d.tempo;
-  const report_context ctx{o.path, tempo.source, unwrap(file_content_hash(o.path)), d.warnings};
+  const report_context ctx{o.path, tempo.source, reports_hash ? unwrap(hash.get()) : std::string(),
+                           d.warnings};
   write_output(o.output, [&](std::ostream& out) {
     if (format == "json") write_segmentation_json(out, s, f, tempo.grid, ctx);
     else if (format == "csv") write_segmentation_csv(out, s, tempo.grid);
