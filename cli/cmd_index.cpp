@@ -425,7 +425,7 @@ class index_run {
       return r;
     }
     const std::string full_hash = content_hash(bytes);  // "fnv1a64:" + hex, once per take
-    const std::string hash = full_hash.substr(full_hash.find(':') + 1);
+    const std::string hash(content_hash_digits(full_hash));
     auto it = known_.find(j.path);
     choose_cut(j, r, full_hash, hash, it == known_.end() ? nullptr : &it->second);
     const std::string parameters = take_parameters_json(j.options);

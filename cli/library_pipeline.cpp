@@ -112,7 +112,7 @@ analysed_take analyse_take(const std::string& path, const std::string& bytes, co
   analysed_take out;
   take_record& t = out.take;
   t.path = path;
-  t.content_hash = hash.substr(hash.find(':') + 1);  // the library stores the hex digits
+  t.content_hash = content_hash_digits(hash);
   t.size_bytes = static_cast<std::int64_t>(bytes.size());
   t.dancecut_version = version_string();
   const auto fail = [&](std::string message) {

@@ -29,6 +29,11 @@ std::string format_hash(std::uint64_t h) {
 
 std::string content_hash(std::string_view bytes) { return format_hash(fnv1a(k_fnv_offset, bytes)); }
 
+std::string_view content_hash_digits(std::string_view hash) {
+  const std::size_t colon = hash.find(':');
+  return colon == std::string_view::npos ? hash : hash.substr(colon + 1);
+}
+
 result<std::string> file_content_hash(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return error{error_code::io, path.string(), 0, 0, "cannot open the file to hash its content"};

@@ -313,7 +313,7 @@ segment_record read_segment(const stmt& s, bool with_descriptors) {
 
 std::string fnv1a64_hex(std::string_view bytes) {
   // The digits of core's content hash (one FNV-1a), without its "fnv1a64:" prefix.
-  return content_hash(bytes).substr(std::string_view("fnv1a64:").size());
+  return std::string(content_hash_digits(content_hash(bytes)));
 }
 
 std::string skeleton_signature(const skeleton& s) {

@@ -19,6 +19,10 @@ namespace dancecut {
 // "fnv1a64:" + 16 hex digits of the 64-bit FNV-1a hash of `bytes`.
 std::string content_hash(std::string_view bytes);
 
+// The digits of a content hash, without its algorithm name ("fnv1a64:"): what the unit library
+// stores (library/library_db.h). A string without a name is returned whole.
+std::string_view content_hash_digits(std::string_view hash);
+
 // The content hash of the file at `path` (error_code::io when it cannot be read).
 result<std::string> file_content_hash(const std::filesystem::path& path);
 

@@ -18,6 +18,11 @@ TEST(content_hash, matches_the_fnv_reference_vectors) {
   EXPECT_EQ(content_hash("foobar"), "fnv1a64:85944171f73967e8");
 }
 
+TEST(content_hash, digits_leave_out_the_algorithm_name) {
+  EXPECT_EQ(content_hash_digits(content_hash("a")), "af63dc4c8601ec8c");
+  EXPECT_EQ(content_hash_digits("af63dc4c8601ec8c"), "af63dc4c8601ec8c");
+}
+
 TEST(content_hash, a_file_hashes_as_its_bytes_across_read_buffers) {
   const auto p = std::filesystem::temp_directory_path() / ("dancecut_hash_" + std::to_string(::getpid()));
   // Longer than the 64 KiB read buffer, with a byte that differs past it.
