@@ -111,6 +111,8 @@ void info_facts::print_json(const info_options& o) const {
                      {"foot_speed_p95_body_heights_per_s", rate.foot_p95_bh_per_s},
                      {"hips_speed_p95_body_heights_per_s", rate.hips_p95_bh_per_s},
                      {"limit_body_heights_per_s", rate.limit_bh_per_s},
+                     {"centre_fall_p99_g", rate.centre_fall_p99_g},
+                     {"centre_fall_limit_g", rate.fall_limit_g},
                      {"suspicious", rate.suspicious},
                      {"likely_fps", rate.suspicious ? nlohmann::ordered_json(rate.likely_fps)
                                                     : nlohmann::ordered_json(nullptr)},
@@ -244,6 +246,9 @@ void info_facts::print_text(const info_options& o) const {
     out << "  speeds        feet " << format_fixed(rate.foot_p95_bh_per_s, 2) << ", hips "
         << format_fixed(rate.hips_p95_bh_per_s, 2) << " body heights/s (95th percentile; feet above "
         << format_fixed(rate.limit_bh_per_s, 1) << " mean a wrong frame rate)\n";
+    out << "  falls         centre " << format_fixed(rate.centre_fall_p99_g, 2)
+        << " g (99th percentile of its downward acceleration; above " << format_fixed(rate.fall_limit_g, 1)
+        << " g the frame rate is wrong)\n";
   }
   if (rate.suspicious) out << "  WARNING       " << rate.message << "\n";
   for (const auto& a : assumptions) out << "  assumes       " << a << "\n";

@@ -13,35 +13,79 @@ namespace {
 
 // Common capture and animation rates, for the rate a suspicious take most likely has.
 constexpr double k_common_fps[] = {24, 25, 30, 40, 48, 50, 60, 90, 100, 120, 240};
+// Standard gravity (CGPM 1901), m/s^2.
+constexpr double k_standard_gravity_m_per_s2 = 9.80665;
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   return percentile(v, 50.0);
 }
 
+// The body's centre of mass from the role points, after the segment masses and centre positions of
+// de Leva (1996, "Adjustments to Zatsiorsky-Seluyanov's segment inertia parameters", J. Biomech.
+// 29(9), table 4, male): head 6.9 %, trunk 43.5 % (its centre 0.44 of the way from the hips to the
+// neck), upper arm 2.7 %, forearm with hand 2.2 %, thigh 14.2 %, shank 4.3 %, foot 1.4 %. A role
+// that is missing takes its parent's place; the weights are renormalised over what is found.
+struct centre_model {
+  struct part {
+    int a = -1, b = -1;  // points; the segment's centre lies at a + t (b - a)
+    double t = 0.5, mass = 0.0;
+  };
+  std::vector<part> parts;
+  std::vector<std::size_t> points;  // every point the parts use
+};
+
+centre_model make_centre_model(const body_roles& roles) {
+  centre_model c;
+  auto add = [&](role a, role b, double t, double mass) {
+    if (!roles.has(a)) return;
+    const int pa = roles[a], pb = roles.has(b) ? roles[b] : pa;
+    c.parts.push_back({pa, pb, t, mass});
+    c.points.push_back(static_cast<std::size_t>(pa));
+    c.points.push_back(static_cast<std::size_t>(pb));
+  };
+  const role top = roles.has(role::neck) ? role::neck : role::chest;
+  add(role::hips, top, 0.44, 43.5);
+  add(role::head, role::head, 0.0, 6.9);
+  for (bool left : {true, false}) {
+    const auto r = [&](role l, role rr) { return left ? l : rr; };
+    add(r(role::left_shoulder, role::right_shoulder), r(role::left_elbow, role::right_elbow), 0.58, 2.7);
+    add(r(role::left_elbow, role::right_elbow), r(role::left_wrist, role::right_wrist), 0.55, 2.2);
+    add(r(role::left_hip, role::right_hip), r(role::left_knee, role::right_knee), 0.41, 14.2);
+    add(r(role::left_knee, role::right_knee), r(role::left_ankle, role::right_ankle), 0.44, 4.3);
+    add(r(role::left_ankle, role::right_ankle), r(role::left_toe, role::right_toe), 0.44, 1.4);
+  }
+  return c;
+}
+
+Eigen::Vector3d centre_of(const centre_model& c, const std::vector<Eigen::Vector3d>& pos) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double mass = 0.0;
+  for (const auto& p : c.parts) {
+    const Eigen::Vector3d& a = pos[static_cast<std::size_t>(p.a)];
+    sum += p.mass * (a + p.t * (pos[static_cast<std::size_t>(p.b)] - a));
+    mass += p.mass;
+  }
+  return sum / mass;
+}
+
 }  // namespace
 
-frame_rate_check check_frame_rate(const motion& m, const body_roles& roles, const body_measures& body,
-                                  const frame_rate_options& options) {
-  frame_rate_check out;
-  out.limit_bh_per_s = options.max_foot_p95_bh_per_s;
+namespace {
+
+// The faster foot's and the hips' speeds over `window_s`, 95th percentiles, in body heights per
+// second (at most 4000 windows spread over the take).
+void measure_speeds(const motion& m, const body_roles& roles, const body_measures& body, double window_s,
+                    frame_rate_check& out) {
   const skeleton& s = m.skeleton;
-  std::vector<int> feet;
-  for (role r : {role::left_ankle, role::right_ankle}) {
-    if (roles.has(r)) feet.push_back(roles[r]);
-  }
   const double dt = m.frame_time_s;
-  const auto k = static_cast<std::size_t>(std::max(1.0, std::round(options.window_s / std::max(dt, 1e-9))));
-  if (feet.size() < 2 || !roles.has(role::hips) || !(body.height > 0.0) || !(dt > 0.0) ||
-      m.num_frames < k + 2)
-    return out;
-  std::vector<std::size_t> wanted = {static_cast<std::size_t>(feet[0]), static_cast<std::size_t>(feet[1]),
-                                     static_cast<std::size_t>(roles[role::hips])};
-  const std::vector<std::uint8_t> keep = points_with_ancestors(s, wanted);
-  const fk_plan plan(s, keep, false);
+  const auto k = static_cast<std::size_t>(std::max(1.0, std::round(window_s / dt)));
+  const std::vector<std::size_t> wanted = {static_cast<std::size_t>(roles[role::left_ankle]),
+                                           static_cast<std::size_t>(roles[role::right_ankle]),
+                                           static_cast<std::size_t>(roles[role::hips])};
+  const fk_plan plan(s, points_with_ancestors(s, wanted), false);
   std::vector<Eigen::Vector3d> pos(s.num_points()), later(s.num_points());
   std::vector<Eigen::Quaterniond> rot(s.num_points());
-  // At most 4000 windows spread over the take: enough for a 95th percentile.
   const std::size_t windows = m.num_frames - k;
   const std::size_t step = std::max<std::size_t>(1, windows / 4000);
   std::vector<double> foot, hips;
@@ -55,39 +99,121 @@ frame_rate_check check_frame_rate(const motion& m, const body_roles& roles, cons
     foot.push_back(fastest);
     hips.push_back((later[wanted[2]] - pos[wanted[2]]).norm() * scale);
   }
-  out.measured = true;
   out.foot_p95_bh_per_s = percentile(foot, 95.0);
   out.hips_p95_bh_per_s = percentile(hips, 95.0);
-  if (out.foot_p95_bh_per_s > out.limit_bh_per_s) {
-    out.suspicious = true;
-    // The common rate that brings the feet to the middle of the shared takes' range (1.3 BH/s).
-    const double fps = m.fps();
-    double best = 0.0, miss = 1e9;
-    for (double c : k_common_fps) {
-      if (c >= fps) continue;
-      const double speed = out.foot_p95_bh_per_s * c / fps;
-      const double d = std::abs(std::log(speed / 1.3));
-      if (d < miss) {
-        miss = d;
-        best = c;
-      }
+}
+
+// Metres per file unit: the unit guess when it gives a human height, else the assumed height.
+double metres_per_unit(const body_measures& body, double assumed_height_m) {
+  const double h = body.height * body.unit_to_m;
+  if (body.unit_to_m > 0.0 && h >= 1.2 && h <= 2.2) return body.unit_to_m;
+  return assumed_height_m / body.height;
+}
+
+// The body centre's downward acceleration, second difference over +-window_s, 99th percentile,
+// in g (at most 4000 samples spread over the take). 0 when the take is too short.
+double measure_centre_fall(const motion& m, const body_roles& roles, const body_measures& body,
+                           const frame_rate_options& options) {
+  const skeleton& s = m.skeleton;
+  const double dt = m.frame_time_s;
+  const auto k = static_cast<std::size_t>(std::max(1.0, std::round(options.window_s / dt)));
+  if (m.num_frames < 2 * k + 2) return 0.0;
+  const centre_model cm = make_centre_model(roles);
+  const fk_plan plan(s, points_with_ancestors(s, cm.points), false);
+  std::vector<Eigen::Vector3d> p0(s.num_points()), p1(s.num_points()), p2(s.num_points());
+  std::vector<Eigen::Quaterniond> rot(s.num_points());
+  const auto up = static_cast<Eigen::Index>(body.up);
+  const double to_g = metres_per_unit(body, options.assumed_height_m) /
+                      (std::pow(static_cast<double>(k) * dt, 2) * k_standard_gravity_m_per_s2);
+  const std::size_t n = m.num_frames - 2 * k;
+  const std::size_t step = std::max<std::size_t>(1, n / 4000);
+  std::vector<double> fall;
+  for (std::size_t f = 0; f < n; f += step) {
+    plan.run(m.frame(f), p0, rot);
+    plan.run(m.frame(f + k), p1, rot);
+    plan.run(m.frame(f + 2 * k), p2, rot);
+    const double accel = centre_of(cm, p0)[up] - 2.0 * centre_of(cm, p1)[up] + centre_of(cm, p2)[up];
+    fall.push_back(-accel * to_g);
+  }
+  return percentile(fall, 99.0);
+}
+
+// The rate a suspicious take most likely has, among the common rates under the header's at which
+// both measures are inside their limits (speeds scale with the rate, accelerations with its
+// square): half the header's when that is one (the commonest mistake: CMU's 120 fps declared for
+// 60 fps capture), else the one putting the feet nearest the middle of the shared takes' range
+// (1.3 BH/s); 0 when there is none.
+double likely_frame_rate(double fps, const frame_rate_check& c) {
+  const auto fits = [&](double rate) {
+    const double r = rate / fps;
+    return c.foot_p95_bh_per_s * r <= c.limit_bh_per_s && c.centre_fall_p99_g * r * r <= c.fall_limit_g;
+  };
+  for (double rate : k_common_fps) {
+    if (std::abs(rate - fps / 2.0) < 0.01 * rate && fits(rate)) return rate;
+  }
+  double best = 0.0, miss = 1e9;
+  for (double rate : k_common_fps) {
+    if (rate >= fps || !fits(rate)) continue;
+    const double d = std::abs(std::log(c.foot_p95_bh_per_s * rate / fps / 1.3));
+    if (d < miss) {
+      miss = d;
+      best = rate;
     }
-    out.likely_fps = best;
-    char buf[400];
+  }
+  return best;
+}
+
+std::string frame_rate_message(double fps, const frame_rate_check& c) {
+  char buf[400];
+  std::string msg;
+  if (c.foot_p95_bh_per_s > c.limit_bh_per_s) {
     std::snprintf(buf, sizeof buf,
                   "the feet move at %.2f body heights per second (95th percentile; a dancing foot stays "
-                  "under %.1f) at the "
-                  "header's %.6g fps: the declared frame rate is probably wrong%s",
-                  out.foot_p95_bh_per_s, out.limit_bh_per_s, fps,
-                  best > 0.0 ? "" : " (too fast at any common rate)");
-    out.message = buf;
-    if (best > 0.0) {
-      std::snprintf(
-          buf, sizeof buf,
-          "; at %.6g fps they would move at %.2f: rerun with --fps %.6g if that is the capture rate", best,
-          out.foot_p95_bh_per_s * best / fps, best);
-      out.message += buf;
-    }
+                  "under %.1f)",
+                  c.foot_p95_bh_per_s, c.limit_bh_per_s);
+    msg = buf;
+  }
+  if (c.centre_fall_p99_g > c.fall_limit_g) {
+    std::snprintf(buf, sizeof buf,
+                  "%sthe body's centre falls at %.2f g (99th percentile of its downward acceleration; a body "
+                  "falls no faster than gravity, %.1f g allowing for the estimate)",
+                  msg.empty() ? "" : " and ", c.centre_fall_p99_g, c.fall_limit_g);
+    msg += buf;
+  }
+  std::snprintf(buf, sizeof buf, " at the header's %.6g fps: the declared frame rate is probably wrong%s",
+                fps, c.likely_fps > 0.0 ? "" : " (too fast at any common rate)");
+  msg += buf;
+  if (c.likely_fps > 0.0) {
+    const double r = c.likely_fps / fps;
+    std::snprintf(buf, sizeof buf,
+                  "; at %.6g fps the feet would move at %.2f and the centre fall at %.2f g: rerun with --fps "
+                  "%.6g if that is the capture rate",
+                  c.likely_fps, c.foot_p95_bh_per_s * r, c.centre_fall_p99_g * r * r, c.likely_fps);
+    msg += buf;
+  }
+  return msg;
+}
+
+}  // namespace
+
+frame_rate_check check_frame_rate(const motion& m, const body_roles& roles, const body_measures& body,
+                                  const frame_rate_options& options) {
+  frame_rate_check out;
+  out.limit_bh_per_s = options.max_foot_p95_bh_per_s;
+  out.fall_limit_g = options.max_centre_fall_g;
+  const double dt = m.frame_time_s;
+  if (!roles.has(role::left_ankle) || !roles.has(role::right_ankle) || !roles.has(role::hips) ||
+      !(body.height > 0.0) || !(dt > 0.0))
+    return out;
+  const auto k = static_cast<std::size_t>(std::max(1.0, std::round(options.window_s / dt)));
+  if (m.num_frames < k + 2) return out;
+  out.measured = true;
+  measure_speeds(m, roles, body, options.window_s, out);
+  out.centre_fall_p99_g = measure_centre_fall(m, roles, body, options);
+  out.suspicious = out.foot_p95_bh_per_s > out.limit_bh_per_s || out.centre_fall_p99_g > out.fall_limit_g;
+  if (out.suspicious) {
+    out.likely_fps = likely_frame_rate(m.fps(), out);
+    out.message = frame_rate_message(m.fps(), out);
   }
   return out;
 }

@@ -29,8 +29,20 @@ struct frame_rate_options {
   // pace of a fast runner's body, over 5 % of the dance) is the fastest true take with a 10 %
   // margin: no take at its true rate warns.
   double max_foot_p95_bh_per_s = 4.5;
-  // Speeds are measured over this window (seconds), so capture noise at 120 fps does not count.
+  // Speeds and accelerations are measured over this window (seconds), so capture noise at 120 fps
+  // does not count.
   double window_s = 0.05;
+  // How fast the body's centre of mass falls: the 99th percentile over the take of its downward
+  // acceleration (a second difference over +-window_s), in g. Nothing pulls a body down but
+  // gravity, so a centre falling much faster than 1 g means time runs too fast, however slow the
+  // feet are. The centre is estimated from the role points with de Leva's (1996) segment masses,
+  // so a take at its true rate reads over 1 g in a leap or a cartwheel: the shared takes measure
+  // 0.14-1.49 g at their true rates and 0.42-4.51 at twice them (docs/conventions.md, "Frame
+  // rate"); 1.8 g lies between the fastest true take (1.49) and the slowest doubled one it catches (2.22).
+  double max_centre_fall_g = 1.8;
+  // Metres per body height when the file's unit is not known (a 1.7 m dancer): the acceleration
+  // in g needs metres. A known unit (cm, m, inch, CMU's) giving a 1.2-2.2 m body is used instead.
+  double assumed_height_m = 1.7;
 };
 
 struct frame_rate_check {
@@ -38,12 +50,15 @@ struct frame_rate_check {
   double foot_p95_bh_per_s = 0.0;  // see frame_rate_options
   double hips_p95_bh_per_s = 0.0;  // the same statistic for the hips (reported, not judged)
   double limit_bh_per_s = 0.0;
-  bool suspicious = false;
+  double centre_fall_p99_g = 0.0;  // see frame_rate_options::max_centre_fall_g
+  double fall_limit_g = 0.0;
+  bool suspicious = false;  // either measure over its limit
   double likely_fps = 0.0;  // when suspicious: the common rate at which the speeds are typical
   std::string message;      // one line for stderr / info; empty when measured and fine
 };
 
-// Measures the body's speeds at the header's rate (needs feet roles and a height > 0).
+// Measures the body's speeds and how fast its centre falls at the header's rate (needs the hips,
+// both ankles and a height > 0).
 frame_rate_check check_frame_rate(const motion& m, const body_roles& roles, const body_measures& body,
                                   const frame_rate_options& options = {});
 

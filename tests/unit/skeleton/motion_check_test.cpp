@@ -16,8 +16,10 @@ namespace dancecut {
 namespace {
 
 // A stick figure in cm (height 170) whose root moves along X at `speed_cm_per_frame`, its feet
-// with it, at `fps` declared.
-std::string walking_figure(double speed_cm_per_frame, double fps, int frames) {
+// with it, at `fps` declared; with a bounce, the root also moves up and down by `bounce_cm`,
+// `bounce_per_frame` cycles per frame.
+std::string walking_figure(double speed_cm_per_frame, double fps, int frames, double bounce_cm = 0.0,
+                           double bounce_per_frame = 0.0) {
   std::ostringstream b;
   b << "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation "
        "Xrotation Yrotation\n";
@@ -49,7 +51,8 @@ std::string walking_figure(double speed_cm_per_frame, double fps, int frames) {
   b << " }\n}\nMOTION\nFrames: " << frames << "\nFrame Time: " << 1.0 / fps << "\n";
   const int channels = 6 + 2 * 4 * 3 + 3 * 3 + 2 * 3 * 3;
   for (int f = 0; f < frames; ++f) {
-    b << f * speed_cm_per_frame << " 93 0";
+    b << f * speed_cm_per_frame << " " << 93.0 + bounce_cm * std::sin(2.0 * M_PI * bounce_per_frame * f)
+      << " 0";
     for (int c = 3; c < channels; ++c) b << " 0";
     b << "\n";
   }
@@ -97,6 +100,30 @@ TEST(frame_rate, feet_faster_than_a_dancer_are_suspicious) {
   EXPECT_FALSE(override_frame_rate(fixed, -30.0));
 }
 
+TEST(frame_rate, a_centre_falling_faster_than_gravity_is_suspicious) {
+  // A slow walk that bounces 4 cm at 2 Hz, captured at 60 fps: the centre's downward
+  // acceleration peaks at 0.04 (4 pi)^2 = 6.3 m/s^2 = 0.64 g (0.62 through the 50 ms second
+  // difference): a dancer's bounce.
+  const double per_frame = 2.0 / 60.0;
+  auto real = parse_bvh(walking_figure(50.0 / 60.0, 60.0, 240, 4.0, per_frame));
+  ASSERT_TRUE(real) << real.error().describe();
+  const frame_rate_check a = check(*real);
+  ASSERT_TRUE(a.measured);
+  EXPECT_NEAR(a.centre_fall_p99_g, 0.62, 0.04);
+  EXPECT_FALSE(a.suspicious) << a.message;
+  // The same frames declared at 120 fps: the feet stay slow (well under the speed limit), but the
+  // centre now falls at 4 x 0.64 g (2.2 through the window): faster than anything but a push down.
+  auto doubled = parse_bvh(walking_figure(50.0 / 60.0, 120.0, 240, 4.0, per_frame));
+  ASSERT_TRUE(doubled);
+  const frame_rate_check b = check(*doubled);
+  EXPECT_LT(b.foot_p95_bh_per_s, 0.5 * b.limit_bh_per_s);
+  EXPECT_NEAR(b.centre_fall_p99_g, 2.2, 0.1);
+  EXPECT_TRUE(b.suspicious);
+  EXPECT_NE(b.message.find("centre falls"), std::string::npos) << b.message;
+  EXPECT_EQ(b.message.find("feet move"), std::string::npos) << b.message;
+  EXPECT_DOUBLE_EQ(b.likely_fps, 60.0) << b.message;
+}
+
 TEST(frame_rate, not_measured_without_feet) {
   auto r = parse_bvh(
       "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n End Site\n {\n  "
@@ -110,21 +137,21 @@ TEST(frame_rate, not_measured_without_feet) {
 
 TEST(frame_rate, shared_takes_at_their_header_rates_are_fine) {
   // Every shared take, its feet's statistic at the header's rate and at twice and three times it
-  // (docs/conventions.md, "Frame rate"): none warns at its true rate; the fastest ones warn at 2x,
-  // most at 3x; a slow take does not (the check flags speeds no dancing foot reaches, not every
-  // wrong header).
+  // (docs/conventions.md, "Frame rate"): none warns at its true rate; most warn at 2x and 3x
+  // (the feet too fast, or the centre falling faster than gravity); the calmest takes do not (the
+  // check flags motion no dancer makes, not every wrong header).
   struct take {
     const char* rel;
     bool warns_at_2x, warns_at_3x;
   };
-  const take takes[] = {{"perfume/A_test.bvh", false, false},
-                        {"perfume/B_test.bvh", false, false},
+  const take takes[] = {{"perfume/A_test.bvh", true, true},
+                        {"perfume/B_test.bvh", true, true},
                         {"perfume/C_test.bvh", false, false},
-                        {"perfume/aachan.bvh", false, true},
-                        {"perfume/kashiyuka.bvh", false, true},
-                        {"perfume/nocchi.bvh", false, true},
+                        {"perfume/aachan.bvh", true, true},
+                        {"perfume/kashiyuka.bvh", true, true},
+                        {"perfume/nocchi.bvh", true, true},
                         {"bandai_namco/dataset-1_dance-short_normal_001.bvh", true, true},
-                        {"cmu_dance/05_02.bvh", false, false},
+                        {"cmu_dance/05_02.bvh", false, true},
                         {"cmu_dance/05_06.bvh", true, true},
                         {"cmu_dance/05_12.bvh", false, false},
                         {"cmu_dance/05_18.bvh", true, true}};
@@ -143,8 +170,15 @@ TEST(frame_rate, shared_takes_at_their_header_rates_are_fine) {
       // a higher declared rate, smoothing it).
       EXPECT_NEAR(w.foot_p95_bh_per_s / c.foot_p95_bh_per_s, factor, 0.15 * factor)
           << t.rel << ": feet " << w.foot_p95_bh_per_s;
+      // Accelerations scale with its square (0.55-1.15 of it: the window smooths more at 3x).
+      const double fall = w.centre_fall_p99_g / c.centre_fall_p99_g;
+      EXPECT_GT(fall, 0.55 * factor * factor)
+          << t.rel << " at " << factor << "x: fall " << w.centre_fall_p99_g;
+      EXPECT_LT(fall, 1.15 * factor * factor)
+          << t.rel << " at " << factor << "x: fall " << w.centre_fall_p99_g;
       EXPECT_EQ(w.suspicious, factor == 2.0 ? t.warns_at_2x : t.warns_at_3x)
-          << t.rel << " at " << factor << "x: feet " << w.foot_p95_bh_per_s;
+          << t.rel << " at " << factor << "x: feet " << w.foot_p95_bh_per_s << ", fall "
+          << w.centre_fall_p99_g;
     }
   }
 }
