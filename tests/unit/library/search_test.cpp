@@ -1,8 +1,7 @@
-// The library's descriptors and search on synthetic dances whose units carry their move labels
-// (the synthetic dancer's plan: arm pattern, lead side, foot rhythm): the nearest unit of another
-// take is the same move for >= 95 % of queries, across tempi, frame rates and body sizes; a
-// mirrored copy of a take is found first with mirror search; the mirror is exact and the pose
-// does not depend on where the dancer stands or faces.
+// The library's search on synthetic dances whose units carry their move labels (the synthetic
+// dancer's plan: arm pattern, lead side, foot rhythm): the nearest unit of another take is the
+// same move for >= 95 % of queries, across tempi, frame rates and body sizes; a mirrored copy of
+// a take is found first with mirror search. The descriptors themselves: descriptor_test.cpp.
 #include "dancecut/library/search.h"
 
 #include <gtest/gtest.h>
@@ -18,21 +17,10 @@
 #include "dancecut/segment/count_grid.h"
 #include "dancecut/segment/segmentation.h"
 #include "dancecut/synth/dancer.h"
+#include "library_test_support.h"
 
 namespace dancecut {
 namespace {
-
-struct labelled_unit {
-  std::int64_t id = 0, take = 0;
-  std::string label;
-  unit_descriptor d;
-};
-
-std::string move_label(const synth_unit& u) {
-  std::string l = std::string(arm_pattern_name(u.arms));
-  if (!is_symmetric(u.arms)) l += u.lead_side == 0 ? "/left" : "/right";
-  return l + "+" + std::string(foot_rhythm_name(u.feet));
-}
 
 // Scales the body (every OFFSET and the root's position channels): a smaller or taller dancer.
 void scale_body(motion& m, double s) {
@@ -70,39 +58,6 @@ motion mirror_motion(const motion& in) {
     }
   }
   return m;
-}
-
-struct take_units {
-  std::vector<labelled_unit> units;
-};
-
-// Describes the dance's true units (the plan's), so every unit has one known label.
-std::vector<labelled_unit> describe_take(const motion& m, const synth_dance& d, const synth_options& so,
-                                         std::int64_t take, std::int64_t& next_id) {
-  const body_roles roles = find_body_roles(m.skeleton);
-  result<feature_set> f = extract_features(m, {}, &roles);
-  EXPECT_TRUE(f) << f.error().describe();
-  result<count_grid> g = count_grid::from_tempo(so.bpm, so.start_s, m.frame_time_s, m.num_frames);
-  EXPECT_TRUE(g) << g.error().describe();
-  segmentation s;
-  std::vector<boundary> b;
-  for (const synth_unit& u : d.plan.units) {
-    boundary x;
-    x.count = static_cast<std::size_t>(u.first_count);
-    x.frame = g->frame(x.count);
-    x.time_s = g->time_s(x.count);
-    b.push_back(x);
-  }
-  s.boundaries = b;
-  s.segments = segments_from_boundaries(b, *g);
-  result<std::vector<unit_descriptor>> units = describe_units(m, roles, *f, *g, s);
-  EXPECT_TRUE(units) << units.error().describe();
-  std::vector<labelled_unit> out;
-  for (std::size_t i = 0; i < units->size() && i < d.plan.units.size(); ++i) {
-    out.push_back({next_id++, take, move_label(d.plan.units[i]), std::move((*units)[i])});
-    EXPECT_EQ(out.back().d.counts, d.plan.units[i].num_counts);
-  }
-  return out;
 }
 
 struct library {
@@ -219,37 +174,6 @@ TEST(library_search, mirror_search_finds_the_mirrored_copy_first) {
     ASSERT_EQ(hits.size(), 1u);
     EXPECT_EQ(hits[0].segment_id, mirrored[i].id) << "unit " << i << " (" << original[i].label << ")";
     EXPECT_TRUE(hits[0].mirrored || is_symmetric(d->plan.units[i].arms));
-  }
-}
-
-TEST(library_descriptor, pose_does_not_depend_on_place_or_facing) {
-  synth_options so;
-  so.choreography.num_phrases = 2;
-  result<synth_dance> d = synthesize_dance(so);
-  ASSERT_TRUE(d);
-  motion moved = d->dance;
-  // Hips channels: X Y Z position, then Y X Z rotation. Move 3 m along x and turn 90 degrees.
-  const std::size_t nc = moved.skeleton.num_channels();
-  for (std::size_t f = 0; f < moved.num_frames; ++f) {
-    double* v = &moved.values[f * nc];
-    const double x = v[0], z = v[2];
-    v[0] = z + 300.0;
-    v[2] = -x;
-    v[3] += 90.0;
-  }
-  std::int64_t id = 1;
-  const std::vector<labelled_unit> a = describe_take(d->dance, *d, so, 1, id);
-  const std::vector<labelled_unit> b = describe_take(moved, *d, so, 2, id);
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_LT(pose_distance(a[i].d.pose, b[i].d.pose), 1e-3);
-    EXPECT_NEAR(a[i].d.travel, b[i].d.travel, 1e-6);
-    EXPECT_NEAR(a[i].d.symmetric_share, b[i].d.symmetric_share, 1e-9);
-    EXPECT_EQ(a[i].d.left_feet, b[i].d.left_feet);
-    EXPECT_EQ(a[i].d.left_feet.size(), static_cast<std::size_t>(2 * a[i].d.counts));
-    EXPECT_EQ(a[i].d.first.pose.size(), k_pose_floats);
-    EXPECT_EQ(a[i].d.pose.size(),
-              static_cast<std::size_t>(a[i].d.counts * k_samples_per_count) * k_pose_floats);
   }
 }
 
