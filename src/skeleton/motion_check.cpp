@@ -138,11 +138,13 @@ double measure_centre_fall(const motion& m, const body_roles& roles, const body_
   return percentile(fall, 99.0);
 }
 
-// The rate a suspicious take most likely has, among the common rates under the header's at which
-// both measures are inside their limits (speeds scale with the rate, accelerations with its
-// square): half the header's when that is one (the commonest mistake: CMU's 120 fps declared for
-// 60 fps capture), else the one putting the feet nearest the middle of the shared takes' range
-// (1.3 BH/s); 0 when there is none.
+// The rate a suspicious take most likely has. Half the header's when both measures are inside
+// their limits there: the commonest mistake, CMU's conversions declaring 120 fps for 60 fps
+// capture (every shared take declared at twice its rate gets its own rate back). Otherwise the common rate
+// nearest the one both measures point to: each says by how much time runs fast against the shared takes'
+// medians at their true rates (feet 1.81 BH/s, fall 0.93 g; speeds scale with the rate,
+// accelerations with its square), and the two ratios are averaged on a log scale. Only rates
+// under the header's at which both measures are inside their limits; 0 when there is none.
 double likely_frame_rate(double fps, const frame_rate_check& c) {
   const auto fits = [&](double rate) {
     const double r = rate / fps;
@@ -151,10 +153,13 @@ double likely_frame_rate(double fps, const frame_rate_check& c) {
   for (double rate : k_common_fps) {
     if (std::abs(rate - fps / 2.0) < 0.01 * rate && fits(rate)) return rate;
   }
+  const double from_feet = std::log(1.81 / std::max(c.foot_p95_bh_per_s, 1e-9));
+  const double from_fall = 0.5 * std::log(0.93 / std::max(c.centre_fall_p99_g, 1e-9));
+  const double target = std::log(fps) + 0.5 * (from_feet + from_fall);
   double best = 0.0, miss = 1e9;
   for (double rate : k_common_fps) {
     if (rate >= fps || !fits(rate)) continue;
-    const double d = std::abs(std::log(c.foot_p95_bh_per_s * rate / fps / 1.3));
+    const double d = std::abs(std::log(rate) - target);
     if (d < miss) {
       miss = d;
       best = rate;

@@ -13,8 +13,8 @@ if expect_exit 0 "$DC" info "$EX"; then
   grep -q "probably wrong" "$TMP/out" "$TMP/err" && fail "the example's frame rate is called wrong: $(cat "$TMP/err")"
   grep -q "speeds        feet" "$TMP/out" && pass "speeds reported" || fail "no speeds line: $(cat "$TMP/out")"
 fi
-# The same frames declared at 480 fps (feet 5.7 body heights/s; at 360 fps they read 4.25, under
-# the 4.5 limit: a slow take is not caught at 3x): warned on stderr, in info and with the way out.
+# The same frames declared at 480 fps (feet 5.6 body heights/s, over the 4.5 limit; the centre
+# falls at 3.9 g, over 1.8): warned on stderr, in info and with the way out.
 sed 's/^Frame Time: .*/Frame Time: 0.00208333/' "$EX" > "$TMP/fast.bvh"
 if expect_exit 0 "$DC" info "$TMP/fast.bvh"; then
   grep -q "probably wrong" "$TMP/err" && grep -q -- "--fps" "$TMP/err" && pass "wrong frame rate warned on stderr" \
@@ -23,7 +23,11 @@ if expect_exit 0 "$DC" info "$TMP/fast.bvh"; then
 fi
 if [ $have_python = 1 ] && expect_exit 0 "$DC" info --json "$TMP/fast.bvh"; then
   [ "$(json "$TMP/out" "d['frame_rate']['suspicious']")" = True ] && pass "info --json: suspicious" || fail "frame_rate: $(json "$TMP/out" "d['frame_rate']")"
-  near "$(json "$TMP/out" "d['frame_rate']['likely_fps']")" 120 1e-9 && pass "likely 120 fps" || fail "likely fps $(json "$TMP/out" "d['frame_rate']['likely_fps']")"
+  # Half the header's rate is offered (both measures are inside their limits there: feet 2.8,
+  # fall 1.0 g), the commonest mistake being a doubled rate.
+  near "$(json "$TMP/out" "d['frame_rate']['likely_fps']")" 240 1e-9 && pass "likely 240 fps" || fail "likely fps $(json "$TMP/out" "d['frame_rate']['likely_fps']")"
+  [ "$(json "$TMP/out" "d['frame_rate']['centre_fall_p99_g'] > d['frame_rate']['centre_fall_limit_g']")" = True ] \
+    && pass "the centre falls faster than the limit" || fail "fall: $(json "$TMP/out" "d['frame_rate']")"
 fi
 # --fps fixes it, before or after the subcommand, and reaches the JSON.
 if [ $have_python = 1 ] && expect_exit 0 "$DC" info --json "$TMP/fast.bvh" --fps 120; then
