@@ -147,9 +147,17 @@ status export_scene(const aiScene& scene, const std::filesystem::path& path, mot
 status write_motion_assimp(const std::filesystem::path& path, const motion& m, frame_range range,
                            motion_format format) {
   if (format == motion_format::bvh || format == motion_format::vmd) {
-    return error{
-        error_code::usage, path.string(), 0, 0,
-        "write_motion_assimp writes glTF, FBX or Collada; BVH is write_bvh_file's, VMD write_vmd_clip's"};
+    return error{error_code::usage, path.string(), 0, 0,
+                 "write_motion_assimp writes glTF; BVH is write_bvh_file's, VMD write_vmd_clip's"};
+  }
+  if (format == motion_format::fbx || format == motion_format::collada) {
+    // Measured (tests/unit/io/motion_export_test.cpp): assimp 5.2's own importer refuses what its
+    // FBX exporter writes for a skeleton ("FBX-Tokenize ... block offset is out of range") and
+    // its Collada exporter's animation ("Unable to resolve library reference ..._matrix-input").
+    return error{error_code::usage, path.string(), 0, 0,
+                 std::string("assimp's ") + (format == motion_format::fbx ? "FBX" : "Collada") +
+                     " exporter writes skeleton animations that assimp itself cannot read back; write glTF "
+                     "(.glb, which Blender, three.js and Unity read) or BVH"};
   }
   if (range.begin >= range.end || range.end > m.num_frames) {
     return error{error_code::range, path.string(), 0, 0,

@@ -1,4 +1,4 @@
-// Writing a motion as glTF 2.0 binary (.glb), FBX or Collada through assimp's exporters.
+// Writing a motion as glTF 2.0 binary (.glb) through assimp's exporter.
 //
 // The scene written is the motion's skeleton as a node tree (End Sites included, as leaf nodes
 // named as in the skeleton), each node's rest transform its OFFSET (no rotation: BVH's rest
@@ -8,8 +8,9 @@
 // other joints' replacing it on their axes, as forward kinematics does). No mesh and no skin: a
 // skeleton-only scene (docs/clips.md says how tools open it). Reading the file back with
 // read_motion (io/motion_file.h) gives the same joint positions, within float rounding (assimp
-// and glTF store floats). FBX is for tests and tools that read assimp's FBX: three.js' FBXLoader
-// reads assimp's FBX animation with the wrong duration (docs/clips.md), so clips are not written as FBX.
+// and glTF store floats). FBX and Collada are refused: assimp 5.2 (Debian 12) cannot read back the
+// skeleton animations its own FBX and Collada exporters write, and three.js' FBXLoader reads
+// assimp's FBX animation with the wrong duration (docs/clips.md).
 #pragma once
 
 #include <filesystem>
@@ -21,9 +22,9 @@
 
 namespace dancecut {
 
-// Writes frames [range.begin, range.end) of `m` to `path` as `format` (gltf: glTF 2.0 binary;
-// fbx: binary FBX; collada: .dae), atomically (a temporary file renamed into place). Fails with
-// error_code::usage for motion_format::bvh (use write_bvh_file), error_code::range for a bad range,
+// Writes frames [range.begin, range.end) of `m` to `path` as glTF 2.0 binary (`format` gltf),
+// atomically (a temporary file renamed into place). Fails with error_code::usage for any other
+// format (bvh: use write_bvh_file; fbx and collada: see above), error_code::range for a bad range,
 // error_code::io when assimp's exporter fails or the file cannot be written.
 status write_motion_assimp(const std::filesystem::path& path, const motion& m, frame_range range,
                            motion_format format);

@@ -10,7 +10,6 @@
 #include <string>
 
 #include "dancecut/audio/audio_file.h"
-#include "dancecut/audio/onset_strength.h"
 #include "dancecut/synth/dancer.h"
 #include "dancecut/tempo/rhythm.h"
 #include "render_test_audio.h"
@@ -51,49 +50,17 @@ TEST_P(rendered_song_case, beats_within_70_ms_and_tempo_within_half_a_bpm) {
   EXPECT_NEAR(r->count0_s, s.beats_s.front(), 0.07) << "count 0 is the first beat after the intro";
 }
 
-testing::test_song song(double bpm, double duration_s) {
-  testing::test_song s;
-  s.bpm_start = s.bpm_end = bpm;
-  s.duration_s = duration_s;
-  return s;
-}
-testing::test_song with(testing::test_song s, double intro_s, double swing, double drift_to, bool drums, double noise) {
-  s.intro_s = intro_s;
-  s.swing = swing;
-  if (drift_to > 0.0) s.bpm_end = drift_to;
-  s.drums = drums;
-  s.noise = noise;
-  return s;
-}
-
 INSTANTIATE_TEST_SUITE_P(
     songs, rendered_song_case,
-    ::testing::Values(song_case{"drums_120", song(120, 20)}, song_case{"drums_72", song(72, 24)},
-                      song_case{"drums_96", song(96, 20)}, song_case{"drums_174", song(174, 20)},
-                      song_case{"clicks_130", with(song(130, 20), 0.0, 0.5, 0.0, false, 0.0)},
-                      song_case{"swing_110", with(song(110, 20), 0.0, 0.667, 0.0, true, 0.0)},
-                      song_case{"drift_118_to_126", with(song(118, 30), 0.0, 0.5, 126.0, true, 0.0)},
-                      song_case{"intro_3s_140", with(song(140, 20), 3.0, 0.5, 0.0, true, 0.0)},
-                      song_case{"noisy_100", with(song(100, 20), 1.0, 0.5, 0.0, true, 0.05)}),
+    ::testing::Values(
+        song_case{"drums_120", testing::song(120, 20)}, song_case{"drums_72", testing::song(72, 24)},
+        song_case{"drums_96", testing::song(96, 20)}, song_case{"drums_174", testing::song(174, 20)},
+        song_case{"clicks_130", testing::with(testing::song(130, 20), 0.0, 0.5, 0.0, false, 0.0)},
+        song_case{"swing_110", testing::with(testing::song(110, 20), 0.0, 0.667, 0.0, true, 0.0)},
+        song_case{"drift_118_to_126", testing::with(testing::song(118, 30), 0.0, 0.5, 126.0, true, 0.0)},
+        song_case{"intro_3s_140", testing::with(testing::song(140, 20), 3.0, 0.5, 0.0, true, 0.0)},
+        song_case{"noisy_100", testing::with(testing::song(100, 20), 1.0, 0.5, 0.0, true, 0.05)}),
     [](const ::testing::TestParamInfo<song_case>& i) { return std::string(i.param.name); });
-
-TEST(audio_file, missing_file_is_an_io_error_naming_the_file) {
-  result<audio_clip> a = read_audio(scratch("does_not_exist.wav"));
-  ASSERT_FALSE(a);
-  EXPECT_EQ(a.error().code, error_code::io);
-  EXPECT_NE(a.error().file.find("does_not_exist.wav"), std::string::npos);
-}
-
-TEST(audio_file, wav_round_trip_keeps_rate_and_samples) {
-  testing::rendered_song s = testing::render_test_song(song(120, 2));
-  const std::filesystem::path p = scratch("round_trip.wav");
-  ASSERT_TRUE(write_wav(p, s.clip));
-  result<audio_clip> a = read_audio(p);
-  ASSERT_TRUE(a) << a.error().message;
-  EXPECT_EQ(a->sample_rate_hz, s.clip.sample_rate_hz);
-  ASSERT_EQ(a->samples.size(), s.clip.samples.size());
-  for (std::size_t i = 0; i < a->samples.size(); i += 97) EXPECT_NEAR(a->samples[i], s.clip.samples[i], 1.0 / 16384.0);
-}
 
 TEST(rhythm_from_audio, silent_song_is_a_value_error) {
   audio_clip silent;
@@ -107,30 +74,11 @@ TEST(rhythm_from_audio, silent_song_is_a_value_error) {
   EXPECT_NE(r.error().message.find("silent"), std::string::npos) << r.error().message;
 }
 
-TEST(onset_strength, peaks_at_the_clicks) {
-  testing::test_song t = with(song(120, 6), 0.5, 0.5, 0.0, false, 0.0);
-  const testing::rendered_song s = testing::render_test_song(t);
-  const onset_analysis a = analyse_onsets(s.clip);
-  ASSERT_GT(a.onset.values.size(), 100u);
-  // The envelope's maximum within +-100 ms of each click is within 20 ms of the click.
-  for (double b : s.beats_s) {
-    double best_v = -1.0, best_t = 0.0;
-    for (std::size_t i = 0; i < a.onset.values.size(); ++i) {
-      const double ti = a.onset.time_of(i);
-      if (std::abs(ti - b) <= 0.1 && a.onset.values[i] > best_v) {
-        best_v = a.onset.values[i];
-        best_t = ti;
-      }
-    }
-    EXPECT_NEAR(best_t, b, 0.02);
-  }
-}
-
 // Combined: a synthetic dance and a click track on its counts. In sync, the audio beats are used
 // and the sync check agrees; with the song 0.15 s late, the disagreement is reported with the
 // offset that fixes it.
 testing::rendered_song song_for(const synth_dance& d, double bpm, double late_s) {
-  testing::test_song t = song(bpm, d.dance.duration_s() + late_s);
+  testing::test_song t = testing::song(bpm, d.dance.duration_s() + late_s);
   const double p = 60.0 / bpm;
   t.intro_s = std::fmod(d.count_times_s.front() + late_s, p);
   t.drums = true;
@@ -189,7 +137,7 @@ namespace {
 // Phrase starts from the audio: a crash cymbal on count 1 of every 8-count, the first one on the
 // 4th beat of the song (beat index 3), so the phrase offset is 3.
 TEST(rhythm_from_audio, crash_on_count_one_gives_the_phrase_offset) {
-  testing::test_song t = song(124, 40);
+  testing::test_song t = testing::song(124, 40);
   for (int b = 3; b < 90; b += 8) t.crash_beats.push_back(b);
   const testing::rendered_song s = testing::render_test_song(t);
   const std::filesystem::path p = scratch("crash_phrases.wav");

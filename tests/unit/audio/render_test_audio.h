@@ -32,6 +32,23 @@ struct rendered_song {
   std::vector<double> beats_s;  // the true beat times
 };
 
+// A song at a constant tempo, `duration_s` long, the renderer's defaults otherwise.
+inline test_song song(double bpm, double duration_s) {
+  test_song s;
+  s.bpm_start = s.bpm_end = bpm;
+  s.duration_s = duration_s;
+  return s;
+}
+// `s` with an intro, a swing, a drift to another tempo (when > 0), drums or clicks, and noise.
+inline test_song with(test_song s, double intro_s, double swing, double drift_to, bool drums, double noise) {
+  s.intro_s = intro_s;
+  s.swing = swing;
+  if (drift_to > 0.0) s.bpm_end = drift_to;
+  s.drums = drums;
+  s.noise = noise;
+  return s;
+}
+
 inline rendered_song render_test_song(const test_song& s) {
   rendered_song out;
   out.clip.sample_rate_hz = s.sample_rate_hz;

@@ -4,17 +4,16 @@
 // songs are recognised by their bytes.
 #include "dancecut/view/report.h"
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "dancecut/features/feature_set.h"
 #include "dancecut/skeleton/forward_kinematics.h"
@@ -54,7 +53,9 @@ std::vector<float> decode_f32(const std::string& b64) {
   std::vector<float> out(bytes.size() / 4);
   for (std::size_t i = 0; i < out.size(); ++i) {
     std::uint32_t u = 0;
-    for (int b = 0; b < 4; ++b) u |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i * 4 + static_cast<std::size_t>(b)])) << (8 * b);
+    for (int b = 0; b < 4; ++b)
+      u |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i * 4 + static_cast<std::size_t>(b)]))
+           << (8 * b);
     std::memcpy(&out[i], &u, 4);
   }
   return out;
@@ -84,7 +85,8 @@ TEST(view_data, positions_are_the_dance_in_metres_on_the_floor) {
     for (std::size_t p = 0; p < np; ++p) {
       const Eigen::Vector3d q = fk->position(f, p);
       const float* v = &xyz[(f * np + p) * 3];
-      max_err = std::max({max_err, std::abs(static_cast<double>(v[0]) - q.x() * to_m), std::abs(static_cast<double>(v[2]) - q.z() * to_m)});
+      max_err = std::max({max_err, std::abs(static_cast<double>(v[0]) - q.x() * to_m),
+                          std::abs(static_cast<double>(v[2]) - q.z() * to_m)});
       lowest = std::min(lowest, static_cast<double>(v[1]));
     }
   }
@@ -137,7 +139,8 @@ TEST(view_data, a_grid_of_another_motion_is_refused) {
 }
 
 TEST(view_page, is_self_contained_and_the_data_cannot_close_its_script) {
-  if (!view_page_available()) GTEST_SKIP() << "this build has no bundled viewer page (viewer/node_modules absent)";
+  if (!view_page_available())
+    GTEST_SKIP() << "this build has no bundled viewer page (viewer/node_modules absent)";
   const dancer_input a = make_dancer(1);
   view_dancer v = as_view(a, "</script><script>alert(1)</script> & <!--");
   const std::vector<view_dancer> ds = {v};
@@ -150,7 +153,8 @@ TEST(view_page, is_self_contained_and_the_data_cannot_close_its_script) {
   ASSERT_TRUE(page) << page.error().message;
   // Exactly the template's own script elements: the hostile name did not open or close one.
   std::size_t closes = 0;
-  for (std::size_t at = page->find("</script"); at != std::string::npos; at = page->find("</script", at + 1)) ++closes;
+  for (std::size_t at = page->find("</script"); at != std::string::npos; at = page->find("</script", at + 1))
+    ++closes;
   EXPECT_EQ(closes, 2u);
   EXPECT_EQ(page->find("<!--"), std::string::npos);
   EXPECT_EQ(page->find("__DANCECUT_DATA__"), std::string::npos);
