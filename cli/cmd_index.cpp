@@ -324,8 +324,9 @@ struct tally {
 };
 
 // One `dancecut index` run: the takes to do (`work`), the library's known rows, and the given
-// cuts. Workers analyse takes in list order (`analyse_all`); the calling thread writes them in
-// the same order (`write_all`), so the file's rows and ids do not depend on --jobs.
+// cuts. Workers and the calling thread analyse takes in list order (`analyse_all`, `write_all`);
+// the calling thread writes them in the same order, so the file's rows and ids do not depend on
+// --jobs, and --jobs N runs N threads.
 class index_run {
  public:
   index_run(const index_cli& o, std::map<std::string, take_record> known, given_cuts cuts,
@@ -336,21 +337,25 @@ class index_run {
         work_(std::move(work)),
         done_(work_.size()) {}
 
-  // Starts `jobs` workers (at most one per take).
+  // Starts `jobs` - 1 workers (at most one per take after the first): the calling thread is the
+  // last of the `jobs` threads (write_all), so --jobs 1 runs on one thread.
   void analyse_all(unsigned jobs) {
-    const auto n = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(work_.size(), 1)));
-    running_ = n;
-    for (unsigned t = 0; t < n; ++t) threads_.emplace_back([this] { worker(); });
+    const std::size_t n = std::min<std::size_t>(jobs, std::max<std::size_t>(work_.size(), 1)) - 1;
+    running_ = static_cast<unsigned>(n);
+    for (std::size_t t = 0; t < n; ++t) threads_.emplace_back([this] { worker(); });
   }
 
-  // Writes each take's rows as soon as it and every take before it are done; stops at the first
-  // write error or when the workers stop early (an interrupt). Joins the workers.
+  // Writes each take's rows as soon as it and every take before it are done, analysing takes
+  // itself whenever the next one to write is not ready; stops at the first write error or when
+  // the analysis stops early (an interrupt). Joins the workers.
   tally write_all(library_db& db) {
     tally out;
     const bool progress = !o_.quiet && ::isatty(STDERR_FILENO) == 1;
     const auto t0 = std::chrono::steady_clock::now();
     for (; out.written < work_.size(); ++out.written) {
-      std::optional<outcome> next = wait_for(out.written);
+      std::optional<outcome> next = take_if_done(out.written);
+      while (!next && analyse_one()) next = take_if_done(out.written);
+      if (!next) next = wait_for(out.written);
       if (!next) break;
       outcome& r = *next;
       if (!r.note.empty()) std::cerr << "warning: " << r.note << "\n";
@@ -381,23 +386,36 @@ class index_run {
   }
 
  private:
+  // Analyses the next take no thread has taken yet; false when none is left or on an interrupt.
+  bool analyse_one() {
+    if (g_interrupted.load()) return false;
+    const std::size_t i = next_.fetch_add(1);
+    if (i >= work_.size()) return false;
+    outcome r = process(work_[i]);
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      done_[i] = std::move(r);
+    }
+    cv_.notify_all();
+    return true;
+  }
+
   void worker() {
-    for (;;) {
-      if (g_interrupted.load()) break;
-      const std::size_t i = next_.fetch_add(1);
-      if (i >= work_.size()) break;
-      outcome r = process(work_[i]);
-      {
-        std::lock_guard<std::mutex> lock(mu_);
-        done_[i] = std::move(r);
-      }
-      cv_.notify_all();
+    while (analyse_one()) {
     }
     {
       std::lock_guard<std::mutex> lock(mu_);
       --running_;
     }
     cv_.notify_all();
+  }
+
+  // Take i when it is done, else nothing (without waiting).
+  std::optional<outcome> take_if_done(std::size_t i) {
+    std::lock_guard<std::mutex> lock(mu_);
+    std::optional<outcome> r = std::move(done_[i]);
+    done_[i].reset();
+    return r;
   }
 
   // Take i once it is done, or nothing when the workers stopped before it.
