@@ -335,7 +335,8 @@ class index_run {
         known_(std::move(known)),
         cuts_(std::move(cuts)),
         work_(std::move(work)),
-        done_(work_.size()) {}
+        done_(work_.size()),
+        order_(largest_first(work_)) {}
 
   // Starts `jobs` - 1 workers (at most one per take after the first): the calling thread is the
   // last of the `jobs` threads (write_all), so --jobs 1 runs on one thread.
@@ -386,11 +387,29 @@ class index_run {
   }
 
  private:
+  // The takes' analysis order: the largest files first (ties in list order), so the run does not
+  // end with one thread on a long take while the others wait. The rows are still written in list
+  // order.
+  static std::vector<std::size_t> largest_first(const std::vector<job>& work) {
+    std::vector<std::uintmax_t> size(work.size(), 0);
+    for (std::size_t i = 0; i < work.size(); ++i) {
+      std::error_code ec;
+      const std::uintmax_t n = std::filesystem::file_size(work[i].path, ec);
+      size[i] = ec ? 0 : n;
+    }
+    std::vector<std::size_t> order(work.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return size[a] > size[b]; });
+    return order;
+  }
+
   // Analyses the next take no thread has taken yet; false when none is left or on an interrupt.
   bool analyse_one() {
     if (g_interrupted.load()) return false;
-    const std::size_t i = next_.fetch_add(1);
-    if (i >= work_.size()) return false;
+    const std::size_t k = next_.fetch_add(1);
+    if (k >= work_.size()) return false;
+    const std::size_t i = order_[k];
     outcome r = process(work_[i]);
     {
       std::lock_guard<std::mutex> lock(mu_);
@@ -531,7 +550,8 @@ class index_run {
   std::vector<std::optional<outcome>> done_;
   std::mutex mu_;
   std::condition_variable cv_;
-  std::atomic<std::size_t> next_{0};
+  const std::vector<std::size_t> order_;  // analysis order (largest_first): indices into work_
+  std::atomic<std::size_t> next_{0};      // the next place in order_ to analyse
   unsigned running_ = 0;  // guarded by mu_
   std::vector<std::thread> threads_;
 };
