@@ -10,6 +10,7 @@
 
 #include "dancecut/bvh/reader.h"
 #include "dancecut/skeleton/forward_kinematics.h"
+#include "dancecut/synth/dancer.h"
 #include "test_support.h"
 
 namespace dancecut {
@@ -101,27 +102,54 @@ TEST(frame_rate, feet_faster_than_a_dancer_are_suspicious) {
 }
 
 TEST(frame_rate, a_centre_falling_faster_than_gravity_is_suspicious) {
-  // A slow walk that bounces 4 cm at 2 Hz, captured at 60 fps: the centre's downward
-  // acceleration peaks at 0.04 (4 pi)^2 = 6.3 m/s^2 = 0.64 g (0.62 through the 50 ms second
-  // difference): a dancer's bounce.
+  // A walk at 1.2 m/s (0.71 body heights/s) that bounces 4 cm at 2 Hz, captured at 60 fps: the
+  // centre's downward acceleration peaks at 0.04 (4 pi)^2 = 6.3 m/s^2 = 0.64 g (0.62 through the
+  // 50 ms second difference): a dancer's bounce.
   const double per_frame = 2.0 / 60.0;
-  auto real = parse_bvh(walking_figure(50.0 / 60.0, 60.0, 240, 4.0, per_frame));
+  auto real = parse_bvh(walking_figure(120.0 / 60.0, 60.0, 240, 4.0, per_frame));
   ASSERT_TRUE(real) << real.error().describe();
   const frame_rate_check a = check(*real);
   ASSERT_TRUE(a.measured);
   EXPECT_NEAR(a.centre_fall_p99_g, 0.62, 0.04);
   EXPECT_FALSE(a.suspicious) << a.message;
-  // The same frames declared at 120 fps: the feet stay slow (well under the speed limit), but the
-  // centre now falls at 4 x 0.64 g (2.2 through the window): faster than anything but a push down.
-  auto doubled = parse_bvh(walking_figure(50.0 / 60.0, 120.0, 240, 4.0, per_frame));
+  // The same frames declared at 120 fps: the feet (1.4 BH/s) stay well under their own limit,
+  // but the centre now falls at 4 x 0.64 g (2.2 through the window): faster than gravity.
+  auto doubled = parse_bvh(walking_figure(120.0 / 60.0, 120.0, 240, 4.0, per_frame));
   ASSERT_TRUE(doubled);
   const frame_rate_check b = check(*doubled);
   EXPECT_LT(b.foot_p95_bh_per_s, 0.5 * b.limit_bh_per_s);
+  EXPECT_GT(b.foot_p95_bh_per_s, b.fall_min_foot_bh_per_s);
   EXPECT_NEAR(b.centre_fall_p99_g, 2.2, 0.1);
   EXPECT_TRUE(b.suspicious);
   EXPECT_NE(b.message.find("centre falls"), std::string::npos) << b.message;
   EXPECT_EQ(b.message.find("feet move"), std::string::npos) << b.message;
   EXPECT_DOUBLE_EQ(b.likely_fps, 60.0) << b.message;
+  // A slow walk whose bounce breaks gravity at its own rate (12 cm at 2 Hz: 1.9 g), as a
+  // keyframed jump or dancecut's synthetic dancer does: the feet, at 0.3 BH/s, do not say time
+  // runs fast, so the header is not called wrong.
+  auto drawn = parse_bvh(walking_figure(50.0 / 60.0, 60.0, 240, 12.0, per_frame));
+  ASSERT_TRUE(drawn);
+  const frame_rate_check c = check(*drawn);
+  EXPECT_GT(c.centre_fall_p99_g, c.fall_limit_g);
+  EXPECT_LT(c.foot_p95_bh_per_s, c.fall_min_foot_bh_per_s);
+  EXPECT_FALSE(c.suspicious) << c.message;
+}
+
+TEST(frame_rate, the_synthetic_dancer_is_not_called_wrong_at_its_rate) {
+  for (const double bpm : {100.0, 130.0, 160.0}) {
+    synth_options so;
+    so.bpm = bpm;
+    so.choreography.num_phrases = 4;
+    so.choreography.seed = static_cast<std::uint64_t>(bpm);
+    result<synth_dance> d = synthesize_dance(so);
+    ASSERT_TRUE(d) << d.error().message;
+    const frame_rate_check c = check(d->dance);
+    EXPECT_FALSE(c.suspicious) << bpm << " BPM: " << c.message;
+    // At twice its rate: caught from 130 BPM; at 100 BPM its doubled feet still walk (1.1 BH/s).
+    motion wrong = d->dance;
+    ASSERT_TRUE(override_frame_rate(wrong, 2.0 * d->dance.fps()));
+    EXPECT_EQ(check(wrong).suspicious, bpm > 120.0) << bpm << " BPM at twice its rate";
+  }
 }
 
 TEST(frame_rate, not_measured_without_feet) {
@@ -144,7 +172,7 @@ TEST(frame_rate, shared_takes_at_their_header_rates_are_fine) {
     const char* rel;
     bool warns_at_2x, warns_at_3x;
   };
-  const take takes[] = {{"perfume/A_test.bvh", true, true},
+  const take takes[] = {{"perfume/A_test.bvh", false, true},
                         {"perfume/B_test.bvh", true, true},
                         {"perfume/C_test.bvh", false, false},
                         {"perfume/aachan.bvh", true, true},
