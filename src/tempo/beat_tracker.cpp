@@ -133,7 +133,9 @@ refined_beats refine_to_peaks(const std::vector<double>& onset, const std::vecto
     }
     out.times.push_back(envelope_start_s + (first + pos) * dt);
     out.local_max.push_back(best_v);
-    out.strength.push_back(p95 > 0.0 ? std::min(1.0, best_v / p95) : 0.0);
+    // A sparse envelope (an impulse train: 95 % of it zero) has p95 = 0: any beat on an event is
+    // then as strong as can be.
+    out.strength.push_back(p95 > 0.0 ? std::min(1.0, best_v / p95) : (best_v > 0.0 ? 1.0 : 0.0));
   }
   return out;
 }
