@@ -42,6 +42,7 @@ TEST(track_beats, follows_an_impulse_train_at_its_tempo) {
   }
   EXPECT_NEAR(t->bpm, 120.0, 0.1);
   EXPECT_NEAR(fit_bpm(t->times_s), t->bpm, 1e-9);
+  EXPECT_GT(t->score, 0.9);           // every beat on an impulse (the envelope's 95th percentile is 0)
   EXPECT_LT(t->offbeat_ratio, 0.05);  // nothing between the beats
   EXPECT_NEAR(t->parity_ratio, 1.0, 0.05);
   ASSERT_EQ(t->strength.size(), t->times_s.size());
