@@ -11,7 +11,7 @@
 
 namespace dancecut {
 
-// The Perfume-like skeleton: 28 points (23 joints + 5 End Sites), 69 channels.
+// The Perfume-like skeleton: 28 points (23 joints + 5 End Sites), 72 channels.
 skeleton perfume_like_skeleton();
 
 }  // namespace dancecut
