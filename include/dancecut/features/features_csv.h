@@ -6,7 +6,9 @@
 //   left_toe_speed_leg_per_s, left_toe_accel_leg_per_s2, left_toe_height_leg, left_contact,
 //   left_landing, (the same for right), weight_effort_rad_per_s, weight_effort_smooth_rad_per_s,
 //   effort_minimum, symmetry_switch (1 on the first frame of a new cleaned state), left_takeoff,
-//   right_takeoff. Documented in docs/formats/features-csv.md.
+//   right_takeoff, and with a grid arm_shape_change_leg, foot_pattern_change_leg (the pose
+//   trajectories' change at each count, features/pose_trajectory.h; blank away from counts).
+//   Documented in docs/formats/features-csv.md.
 // Values of frames not analysed are empty.
 #pragma once
 
