@@ -5,10 +5,12 @@
 #include <complex>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <string>
 #include <utility>
 
 #include "dancecut/features/pose_trajectory.h"
+#include "dancecut/features/signal.h"
 #include "dancecut/segment/segmentation.h"
 
 namespace dancecut {
@@ -73,10 +75,8 @@ void add_pose_changes(const feature_set& f, const count_grid& grid, const segmen
   const auto ratios = [&](const std::vector<double>& leg, double step, std::vector<double>& ratio) {
     double used = step;
     if (o.pose_texture_factor > 0.0 && leg.size() > 2) {
-      std::vector<double> inner(leg.begin() + 1, leg.end() - 1);
-      std::nth_element(inner.begin(), inner.begin() + static_cast<std::ptrdiff_t>(inner.size() / 2),
-                       inner.end());
-      used = std::max(step, o.pose_texture_factor * inner[inner.size() / 2]);
+      const std::span<const double> inner(leg.begin() + 1, leg.end() - 1);
+      used = std::max(step, o.pose_texture_factor * percentile(inner, o.pose_texture_percentile));
     }
     ratio.resize(leg.size());
     for (std::size_t k = 0; k < leg.size(); ++k) ratio[k] = leg[k] / used;
@@ -131,6 +131,14 @@ status check_body_cue_options(const segment_options& o) {
     if (!(v > 0.0) || !std::isfinite(v)) return bad(name, v, "a step > 0 in its unit");
   if (!(o.body_dead_zone >= 0.0 && o.body_dead_zone < 1.0))
     return bad("body_dead_zone", o.body_dead_zone, "0 to 1 (exclusive)");
+  if (!(o.pose_dead_zone >= 0.0 && o.pose_dead_zone < 1.0))
+    return bad("pose_dead_zone", o.pose_dead_zone, "0 to 1 (exclusive)");
+  if (!(o.pose_texture_percentile >= 0.0 && o.pose_texture_percentile <= 100.0))
+    return bad("pose_texture_percentile", o.pose_texture_percentile, "0 to 100 (percent of the counts)");
+  if (!(o.body_persistence >= 0.0 && o.body_persistence <= 1.0))
+    return bad("body_persistence", o.body_persistence, "0 to 1");
+  if (!(o.footwork_weight >= 0.0) || !std::isfinite(o.footwork_weight))
+    return bad("footwork_weight", o.footwork_weight, ">= 0");
   if (!(o.body_cue_weight >= 0.0) || !std::isfinite(o.body_cue_weight))
     return bad("body_cue_weight", o.body_cue_weight, ">= 0");
   if (!(o.body_cue_cap >= 0.0) || !std::isfinite(o.body_cue_cap))
@@ -251,10 +259,30 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
 
   // Changes: the window before count k against the window after it.
   const auto W = static_cast<std::size_t>(std::max(1, o.body_window_counts));
-  const auto change = [&](const std::vector<double>& v, std::size_t k) {
-    const std::size_t from = k >= W ? k - W : 0;
-    const double a = window_mean(v, from, k), b = window_mean(v, k, std::min(I, k + W));
-    return std::isfinite(a) && std::isfinite(b) ? std::abs(b - a) : 0.0;
+  // The change of a cue at k: |mean after - mean before|, blended (body_persistence) with how far
+  // every count after lies beyond every count before (0 when the windows overlap: a state that
+  // drifts or wanders across the count, rather than one held before and another held after).
+  const auto change2 = [&](const std::vector<double>& va, const std::vector<double>* vb, std::size_t k,
+                           double hold) {
+    const std::size_t from = k >= W ? k - W : 0, to = std::min(I, k + W);
+    const double a0 = window_mean(va, from, k), a1 = window_mean(va, k, to);
+    const double b0 = vb ? window_mean(*vb, from, k) : 0.0, b1 = vb ? window_mean(*vb, k, to) : 0.0;
+    if (!std::isfinite(a0) || !std::isfinite(a1) || !std::isfinite(b0) || !std::isfinite(b1)) return 0.0;
+    const double mean_change = std::hypot(a1 - a0, b1 - b0);
+    if (hold <= 0.0 || mean_change <= 0.0) return mean_change;
+    // Each count's value along the direction of the mean change.
+    const double ua = (a1 - a0) / mean_change, ub = (b1 - b0) / mean_change;
+    double before_hi = -std::numeric_limits<double>::infinity(), after_lo = -before_hi;
+    for (std::size_t i = from; i < to; ++i) {
+      const double x = va[i] * ua + (vb ? (*vb)[i] * ub : 0.0);
+      if (!std::isfinite(x)) continue;
+      if (i < k)
+        before_hi = std::max(before_hi, x);
+      else
+        after_lo = std::min(after_lo, x);
+    }
+    const double held = std::max(0.0, after_lo - before_hi);
+    return (1.0 - hold) * mean_change + hold * held;
   };
   const auto cchange = [&](const std::vector<std::complex<double>>& v, std::size_t k) {
     const std::size_t from = k >= W ? k - W : 0, to = std::min(I, k + W);
@@ -264,24 +292,38 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
     for (std::size_t i = k; i < to; ++i) b += v[i];
     return std::abs(b / static_cast<double>(to - k) - a / static_cast<double>(k - from));
   };
-  for (std::size_t k = 1; k < I; ++k) {
-    c.level_change[k] = change(c.level_leg, k) / o.level_step_leg;
-    c.turn_change[k] = change(c.heading_deg, k) / o.turn_step_deg;
-    const double ta = change(c.travel_a_body, k), tb = change(c.travel_b_body, k);
-    c.travel_change[k] = std::hypot(ta, tb) / o.travel_step_body_per_count;
-    c.isolation_change[k] =
-        std::max({change(c.sway_leg, k) / o.sway_step_leg, change(c.twist_deg, k) / o.twist_step_deg,
-                  change(c.tilt_deg, k) / o.tilt_step_deg});
-    c.footwork_change[k] = std::max(
-        {change(c.kick_leg, k) / o.kick_step_leg, change(activity, k) / o.foot_rhythm_step_leg_per_s,
-         cchange(half, k) / o.foot_rhythm_step_leg_per_s, cchange(one, k) / o.foot_rhythm_step_leg_per_s,
-         cchange(two, k) / o.foot_rhythm_step_leg_per_s, cchange(lead, k) / o.foot_rhythm_step_leg_per_s});
-  }
+  // The ratios of one kind of change at every count, with the windows' blend `held`.
+  const auto ratios_at = [&](double held, std::vector<double>* out[5]) {
+    for (std::size_t k = 1; k < I; ++k) {
+      const auto ch = [&](const std::vector<double>& v) { return change2(v, nullptr, k, held); };
+      (*out[0])[k] = ch(c.level_leg) / o.level_step_leg;
+      (*out[1])[k] = ch(c.heading_deg) / o.turn_step_deg;
+      (*out[2])[k] = change2(c.travel_a_body, &c.travel_b_body, k, held) / o.travel_step_body_per_count;
+      (*out[3])[k] = std::max({ch(c.sway_leg) / o.sway_step_leg, ch(c.twist_deg) / o.twist_step_deg,
+                               ch(c.tilt_deg) / o.tilt_step_deg});
+      (*out[4])[k] = std::max(
+          {ch(c.kick_leg) / o.kick_step_leg, ch(activity) / o.foot_rhythm_step_leg_per_s,
+           cchange(half, k) / o.foot_rhythm_step_leg_per_s, cchange(one, k) / o.foot_rhythm_step_leg_per_s,
+           cchange(two, k) / o.foot_rhythm_step_leg_per_s, cchange(lead, k) / o.foot_rhythm_step_leg_per_s});
+    }
+  };
+  std::vector<double>* kinds[5] = {&c.level_change, &c.turn_change, &c.travel_change, &c.isolation_change,
+                                   &c.footwork_change};
+  // The texture (below) is measured on the change of the window means, whatever the persistence:
+  // it says how much the dance changes a kind over the take, held or not.
+  std::vector<double> mean_ratio[5];
+  std::vector<double>* mean_kinds[5];
+  for (int i = 0; i < 5; ++i) mean_ratio[i].assign(K, 0.0), mean_kinds[i] = &mean_ratio[i];
+  ratios_at(0.0, mean_kinds);
+  if (o.body_persistence > 0.0)
+    ratios_at(o.body_persistence, kinds);
+  else
+    for (int i = 0; i < 5; ++i) *kinds[i] = mean_ratio[i];
   // A kind the dance changes on most counts is its texture: scale its ratios down by its median.
   if (o.body_texture_factor > 0.0 && I > 2) {
-    for (std::vector<double>* v :
-         {&c.level_change, &c.turn_change, &c.travel_change, &c.isolation_change, &c.footwork_change}) {
-      std::vector<double> inner(v->begin() + 1, v->begin() + static_cast<std::ptrdiff_t>(I));
+    for (int i = 0; i < 5; ++i) {
+      std::vector<double> inner(mean_ratio[i].begin() + 1,
+                                mean_ratio[i].begin() + static_cast<std::ptrdiff_t>(I));
       std::nth_element(inner.begin(), inner.begin() + static_cast<std::ptrdiff_t>(inner.size() / 2),
                        inner.end());
       // Only a kind whose median change would score (over the dead zone): the synthetic dancer's
@@ -289,7 +331,7 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
       const double median = inner[inner.size() / 2];
       if (!(median >= o.body_dead_zone)) continue;
       const double divisor = std::max(1.0, o.body_texture_factor * median);
-      for (double& x : *v) x /= divisor;
+      for (double& x : *kinds[i]) x /= divisor;
     }
   }
   // Leading-foot switch: a single-foot landing near count k whose previous landing, at most
@@ -304,16 +346,17 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
     c.lead_switch[static_cast<std::size_t>(nearest)] = 1;
   }
   add_pose_changes(f, grid, o, c);
-  const auto part = [&](double ratio, double weight) {
-    return weight * std::clamp((ratio - o.body_dead_zone) / (1.0 - o.body_dead_zone), 0.0, o.body_cue_cap);
+  const auto part = [&](double ratio, double weight, double dead_zone) {
+    return weight * std::clamp((ratio - dead_zone) / (1.0 - dead_zone), 0.0, o.body_cue_cap);
   };
-  const double w = o.body_cue_weight;
+  const double w = o.body_cue_weight, dz = o.body_dead_zone, pz = o.pose_dead_zone;
   for (std::size_t k = 0; k < K; ++k) {
-    c.score[k] = part(c.level_change[k], w) + part(c.turn_change[k], w) + part(c.travel_change[k], w) +
-                 part(c.isolation_change[k], w) + part(c.footwork_change[k], w) +
+    c.score[k] = part(c.level_change[k], w, dz) + part(c.turn_change[k], w, dz) +
+                 part(c.travel_change[k], w, dz) + part(c.isolation_change[k], w, dz) +
+                 part(c.footwork_change[k], o.footwork_weight, dz) +
                  (c.lead_switch[k] ? o.lead_switch_weight : 0.0) +
-                 part(c.arm_shape_change[k], o.arm_shape_weight) +
-                 part(c.foot_pattern_change[k], o.foot_pattern_weight);
+                 part(c.arm_shape_change[k], o.arm_shape_weight, pz) +
+                 part(c.foot_pattern_change[k], o.foot_pattern_weight, pz);
   }
   return c;
 }

@@ -68,6 +68,8 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
     seg["foot_rhythm_step_leg_per_s"] = so.foot_rhythm_step_leg_per_s;
     seg["body_cue_weight"] = so.body_cue_weight;
     seg["body_dead_zone"] = so.body_dead_zone;
+    seg["footwork_weight"] = so.footwork_weight;
+    seg["body_persistence"] = so.body_persistence;
     seg["body_cue_cap"] = so.body_cue_cap;
     seg["body_texture_factor"] = so.body_texture_factor;
     seg["lead_switch_weight"] = so.lead_switch_weight;
@@ -79,6 +81,8 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
     seg["arm_shape_weight"] = so.arm_shape_weight;
     seg["foot_pattern_weight"] = so.foot_pattern_weight;
     seg["pose_texture_factor"] = so.pose_texture_factor;
+    seg["pose_dead_zone"] = so.pose_dead_zone;
+    seg["pose_texture_percentile"] = so.pose_texture_percentile;
     if (!s.body.score.empty()) {
       seg["arm_shape_step_used_leg"] = s.body.arm_shape_step_used_leg;
       seg["foot_pattern_step_used_leg"] = s.body.foot_pattern_step_used_leg;

@@ -111,6 +111,15 @@ struct segment_options {
   // (1.5 on the synthetic suites made the Perfume takes 50 boundaries; docs/segmentation.md 4).
   double body_cue_weight = 0.0;
   double body_dead_zone = 0.5;            // change ratios under this score nothing
+  // Score of the footwork kind (kicks, the foot rhythm's Fourier components) changing by one step:
+  // 0 (off) by default: it adds nothing on the tuning suites and fires on the Perfume dancers'
+  // natural variation (docs/evaluation.md "Body cues by default"); body_cue_weight gave it before.
+  double footwork_weight = 0.0;
+  // How much of a body cue's change must be held (0..1): 0 takes the change of the window means;
+  // 1 takes only how far every count after the count lies beyond every count before it (a state
+  // held before and another held after; a drift or a wandering value across the count gives
+  // less). The synthetic changes are held; the Perfume dancers' turns and sways mostly drift.
+  double body_persistence = 0.0;
   double body_cue_cap = 2.0;              // one cue scores at most this many times the weight
   // A cue the dance changes all the time is its texture, not a unit boundary: a kind whose median
   // change ratio over the dance's counts reaches body_dead_zone has its ratios divided by this
@@ -122,7 +131,7 @@ struct segment_options {
   // the change of the arm shape and of the foot pattern from the counts before a count to the
   // counts after it, divided by a step (about half the smallest change of figure / of step
   // pattern on the tuning suites, and 2-4x the same measure inside a unit), scored like the body
-  // cues (dead zone body_dead_zone, cap body_cue_cap) with their own weights.
+  // cues (dead zone pose_dead_zone, cap body_cue_cap) with their own weights.
   int pose_window_counts = 2;           // counts in one trajectory (one 2-count figure)
   int pose_samples_per_count = 8;       // samples on the count phase
   // Where a count's foot samples start, counts from the count (a step lifts up to 3/4 count
@@ -140,6 +149,11 @@ struct segment_options {
   // dance's median change when that is larger (0: off). The Perfume dancers' arm median is
   // 0.65-0.68 leg lengths (the synthetic dancer's 0.15-0.63), so their step is about 1.5 leg lengths.
   double pose_texture_factor = 2.25;
+  // Which percentile of the dance's changes (over its counts, percent) the pose texture takes.
+  double pose_texture_percentile = 50.0;
+  // Pose change ratios under this score nothing (the body cues' dead zone before the two were
+  // separated; the pose weights and texture were chosen with 0.5).
+  double pose_dead_zone = 0.5;
 
   // ok, or error_code::value naming the first field out of its range (segment() checks it too).
   status validate() const;
