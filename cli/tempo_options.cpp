@@ -96,18 +96,16 @@ void add_method_options(CLI::App& cmd, method_options& o) {
              "Landing intervals are equal when they differ by at most this many beats");
   add_number(cmd, "--score-threshold", o.segment.score_threshold, {0.0, 100.0, ""},
              "dancecut method: a count becomes a boundary when its score reaches this");
-  add_number(
-      cmd, "--body-cue-weight", o.segment.body_cue_weight, {0.0, 10.0, ""},
-      "dancecut method: score of a body cue (level, turn, travel, isolation, footwork) changing by one "
-      "step; 0 = off (the default), 1.5 as tuned on the synthetic suites (docs/segmentation.md 4)");
-  add_number(
-      cmd, "--lead-switch-weight", o.segment.lead_switch_weight, {0.0, 10.0, ""},
-      "dancecut method: score of a leading-foot switch (the same foot landing twice in a row); 0 = off "
-      "(the default), 1 with the body cues");
+  add_number(cmd, "--body-cue-weight", o.segment.body_cue_weight, {0.0, 10.0, ""},
+             "dancecut method: score of a body cue (level, turn, travel, isolation) changing by one step; "
+             "0 = off (docs/segmentation.md 4)");
+  add_number(cmd, "--lead-switch-weight", o.segment.lead_switch_weight, {0.0, 10.0, ""},
+             "dancecut method: score of a leading-foot switch (the same foot landing twice in a row after "
+             "alternating feet); 0 = off");
   add_number(
       cmd, "--arm-shape-weight", o.segment.arm_shape_weight, {0.0, 10.0, ""},
       "dancecut method: score of the arms' 2-count trajectory changing by one step (a new figure of the "
-      "same symmetry); 0 = off, the default chosen on the Perfume trio's counts 1-59 (docs/segmentation.md)");
+      "same symmetry); 0 = off (docs/segmentation.md 4)");
   add_number(
       cmd, "--foot-pattern-weight", o.segment.foot_pattern_weight, {0.0, 10.0, ""},
       "dancecut method: score of the feet's 2-count stepping pattern changing by one step; 0 = off, the "

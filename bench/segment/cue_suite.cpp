@@ -115,9 +115,8 @@ int run_takes(const takes_request& t, const segment_options& o) {
 int main(int argc, char** argv) {
   std::string which = "all";
   bool misses = false;
-  // The tables start from every cue on (the body cues are off by default, segmentation.md 4):
-  // the body cues at 1.5 / 1 with texture 4, the pose cues at 1.5 with pose texture 1.5 (chosen
-  // on `tune`). --defaults starts from the library's defaults instead.
+  // The tables start from every cue on (the defaults plus the footwork cue, which they leave
+  // off; every_cue_options()). --defaults starts from the library's defaults instead.
   bool defaults = false;
   for (int i = 1; i < argc; ++i) defaults = defaults || std::strcmp(argv[i], "--defaults") == 0;
   segment_options o = defaults ? segment_options{} : every_cue_options();
@@ -141,10 +140,10 @@ int main(int argc, char** argv) {
       {"foot_rhythm_step_leg_per_s", &o.foot_rhythm_step_leg_per_s},
       {"body_cue_weight", &o.body_cue_weight},
       {"body_dead_zone", &o.body_dead_zone},
-      {"pose_dead_zone", &o.pose_dead_zone},
       {"footwork_weight", &o.footwork_weight},
       {"body_persistence", &o.body_persistence},
       {"pose_texture_percentile", &o.pose_texture_percentile},
+      {"lead_switch_max_counts", &o.lead_switch_max_counts},
       {"body_cue_cap", &o.body_cue_cap},
       {"body_texture_factor", &o.body_texture_factor},
       {"lead_switch_weight", &o.lead_switch_weight},

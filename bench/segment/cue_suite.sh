@@ -4,9 +4,8 @@
 #   bench/segment/cue_suite.sh [BUILD_DIR] [tune|heldout|all] [--defaults] [--method M] [--misses] [OPTION=VALUE ...]
 #   bench/segment/cue_suite.sh [BUILD_DIR] takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] [OPTION=VALUE ...]
 # (the agreement across takes of one choreography, docs/evaluation.md "Agreement across takes").
-# Both start from every cue on (body_cue_weight=1.5 lead_switch_weight=1 body_texture_factor=4
-# arm_shape_weight=1.5 foot_pattern_weight=1.5 pose_texture_factor=1.5); --defaults starts from
-# the library's defaults (body cues off).
+# Both start from every cue on (the defaults plus the footwork cue, every_cue_options());
+# --defaults starts from the library's defaults.
 set -euo pipefail
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD=${1:-$SRC/build}

@@ -131,10 +131,10 @@ status check_body_cue_options(const segment_options& o) {
     if (!(v > 0.0) || !std::isfinite(v)) return bad(name, v, "a step > 0 in its unit");
   if (!(o.body_dead_zone >= 0.0 && o.body_dead_zone < 1.0))
     return bad("body_dead_zone", o.body_dead_zone, "0 to 1 (exclusive)");
-  if (!(o.pose_dead_zone >= 0.0 && o.pose_dead_zone < 1.0))
-    return bad("pose_dead_zone", o.pose_dead_zone, "0 to 1 (exclusive)");
   if (!(o.pose_texture_percentile >= 0.0 && o.pose_texture_percentile <= 100.0))
     return bad("pose_texture_percentile", o.pose_texture_percentile, "0 to 100 (percent of the counts)");
+  if (!(o.lead_switch_max_counts > 0.0 && o.lead_switch_max_counts <= 8.0))
+    return bad("lead_switch_max_counts", o.lead_switch_max_counts, "over 0 up to 8 counts");
   if (!(o.body_persistence >= 0.0 && o.body_persistence <= 1.0))
     return bad("body_persistence", o.body_persistence, "0 to 1");
   if (!(o.footwork_weight >= 0.0) || !std::isfinite(o.footwork_weight))
@@ -334,29 +334,34 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
       for (double& x : *kinds[i]) x /= divisor;
     }
   }
-  // Leading-foot switch: a single-foot landing near count k whose previous landing, at most
-  // 1.25 counts before, was by the same single foot.
-  for (std::size_t i = 1; i < merged.size(); ++i) {
+  // Leading-foot switch: a single-foot landing whose previous landing, at most
+  // lead_switch_max_counts before, was by the same single foot, after feet that alternated (the
+  // two landings before differ), so it is a new leading foot and not a foot that always steps
+  // twice. It marks the count it lands on (within beta), or the count before a landing between
+  // counts (a syncopated step lands on the "and" after its unit's first count).
+  for (std::size_t i = 2; i < merged.size(); ++i) {
     const hit& h = merged[i];
     const hit& p = merged[i - 1];
-    if (h.foot == 2 || p.foot != h.foot || h.at - p.at > 1.25) continue;
+    const hit& q = merged[i - 2];
+    if (h.foot == 2 || p.foot != h.foot || h.at - p.at > o.lead_switch_max_counts) continue;
+    if (q.foot == 2 || q.foot == p.foot) continue;
     const double nearest = std::round(h.at);
-    if (std::abs(h.at - nearest) > o.beta_beats || nearest < 0.0 || nearest >= static_cast<double>(K))
-      continue;
-    c.lead_switch[static_cast<std::size_t>(nearest)] = 1;
+    const double at = std::abs(h.at - nearest) <= o.beta_beats ? nearest : std::floor(h.at);
+    if (at < 0.0 || at >= static_cast<double>(K)) continue;
+    c.lead_switch[static_cast<std::size_t>(at)] = 1;
   }
   add_pose_changes(f, grid, o, c);
   const auto part = [&](double ratio, double weight, double dead_zone) {
     return weight * std::clamp((ratio - dead_zone) / (1.0 - dead_zone), 0.0, o.body_cue_cap);
   };
-  const double w = o.body_cue_weight, dz = o.body_dead_zone, pz = o.pose_dead_zone;
+  const double w = o.body_cue_weight, dz = o.body_dead_zone;
   for (std::size_t k = 0; k < K; ++k) {
     c.score[k] = part(c.level_change[k], w, dz) + part(c.turn_change[k], w, dz) +
                  part(c.travel_change[k], w, dz) + part(c.isolation_change[k], w, dz) +
                  part(c.footwork_change[k], o.footwork_weight, dz) +
                  (c.lead_switch[k] ? o.lead_switch_weight : 0.0) +
-                 part(c.arm_shape_change[k], o.arm_shape_weight, pz) +
-                 part(c.foot_pattern_change[k], o.foot_pattern_weight, pz);
+                 part(c.arm_shape_change[k], o.arm_shape_weight, dz) +
+                 part(c.foot_pattern_change[k], o.foot_pattern_weight, dz);
   }
   return c;
 }

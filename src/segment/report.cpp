@@ -73,6 +73,7 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
     seg["body_cue_cap"] = so.body_cue_cap;
     seg["body_texture_factor"] = so.body_texture_factor;
     seg["lead_switch_weight"] = so.lead_switch_weight;
+    seg["lead_switch_max_counts"] = so.lead_switch_max_counts;
     seg["pose_window_counts"] = so.pose_window_counts;
     seg["pose_samples_per_count"] = so.pose_samples_per_count;
     seg["foot_phase_offset_counts"] = so.foot_phase_offset_counts;
@@ -81,7 +82,6 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
     seg["arm_shape_weight"] = so.arm_shape_weight;
     seg["foot_pattern_weight"] = so.foot_pattern_weight;
     seg["pose_texture_factor"] = so.pose_texture_factor;
-    seg["pose_dead_zone"] = so.pose_dead_zone;
     seg["pose_texture_percentile"] = so.pose_texture_percentile;
     if (!s.body.score.empty()) {
       seg["arm_shape_step_used_leg"] = s.body.arm_shape_step_used_leg;

@@ -156,13 +156,7 @@ status segment_options::validate() const {
 
 segment_options every_cue_options() {
   segment_options o;
-  o.body_cue_weight = 1.5;
-  o.footwork_weight = 1.5;
-  o.lead_switch_weight = 1.0;
-  o.body_texture_factor = 4.0;
-  o.arm_shape_weight = 1.5;
-  o.foot_pattern_weight = 1.5;
-  o.pose_texture_factor = 1.5;
+  o.footwork_weight = o.body_cue_weight;
   return o;
 }
 

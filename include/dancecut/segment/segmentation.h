@@ -92,7 +92,10 @@ struct segment_options {
   // reported on counts 60-119 (0.35 -> 0.46) and the held-out synthetic suites (equal or better);
   // docs/evaluation.md "Agreement across takes".
   double odd_count_penalty = 1.5;
-  double score_threshold = 1.5;         // a count becomes a boundary when its score reaches this
+  // A count becomes a boundary when its score reaches this, score units. 2 (was 1.5), with the
+  // body and pose cues on: chosen on the synthetic tuning suites under the cap of 32 boundaries on
+  // the Perfume takes' counts 1-111 (docs/evaluation.md "The defaults of 2026-12-18").
+  double score_threshold = 2.0;
   int min_gap_counts = 2;               // boundaries closer than this keep the stronger one
   // Body cues (segment/body_cues.h, docs/segmentation.md 4): each cue's change from the counts
   // before a count to the counts after it, divided by its step; a change of one step scores
@@ -107,31 +110,40 @@ struct segment_options {
   double tilt_step_deg = 10.0;            // head tilt peak-to-peak, degrees
   double kick_step_leg = 0.25;            // highest toe in a count, leg lengths
   double foot_rhythm_step_leg_per_s = 3.0;  // toe speed's rhythm components (1/2, 1, 2 a count), leg lengths/s
-  // Score of a change of one step: 0 (off) by default until the cues are tuned on real dance
-  // (1.5 on the synthetic suites made the Perfume takes 50 boundaries; docs/segmentation.md 4).
-  double body_cue_weight = 0.0;
+  // Score of a level, turn, travel or isolation change of one step, score units (0 = off). 2.5
+  // (was 0): on by default since the persistence and texture rules below hold them on the Perfume
+  // takes; chosen with score_threshold (docs/evaluation.md "The defaults of 2026-12-18").
+  double body_cue_weight = 2.5;
   double body_dead_zone = 0.5;            // change ratios under this score nothing
   // Score of the footwork kind (kicks, the foot rhythm's Fourier components) changing by one step:
-  // 0 (off) by default: it adds nothing on the tuning suites and fires on the Perfume dancers'
-  // natural variation (docs/evaluation.md "Body cues by default"); body_cue_weight gave it before.
+  // 0 (off) by default: it adds nothing on the tuning suites (the same tables with and without)
+  // and fires on the Perfume dancers' natural variation (docs/evaluation.md).
   double footwork_weight = 0.0;
   // How much of a body cue's change must be held (0..1): 0 takes the change of the window means;
   // 1 takes only how far every count after the count lies beyond every count before it (a state
   // held before and another held after; a drift or a wandering value across the count gives
-  // less). The synthetic changes are held; the Perfume dancers' turns and sways mostly drift.
-  double body_persistence = 0.0;
+  // less). 1: the synthetic changes are held (tune F1 up), the Perfume dancers' turns and sways
+  // mostly drift (their boundaries 40-41 -> 33-35 on counts 1-111 at the old threshold).
+  double body_persistence = 1.0;
   double body_cue_cap = 2.0;              // one cue scores at most this many times the weight
   // A cue the dance changes all the time is its texture, not a unit boundary: a kind whose median
-  // change ratio over the dance's counts reaches body_dead_zone has its ratios divided by this
-  // times that median (0: off; 4 measured). Synthetic medians stay under 0.2 (never rescaled); the
-  // Perfume dancers' travel median is 2.1-2.3, isolation 0.64-0.69 (docs/segmentation.md 4).
-  double body_texture_factor = 0.0;
-  double lead_switch_weight = 0.0;        // the same foot lands twice in a row (a new leading foot); 1 with the body cues
+  // change ratio over the dance's counts (of the window means, whatever the persistence) reaches
+  // body_dead_zone has its ratios divided by this times that median (0: off). Synthetic medians
+  // stay under 0.2 (never rescaled); the Perfume dancers' travel median is 2.1-2.6, isolation
+  // 0.70-0.75. 6 (4 and 8 give the same tuning tables; 6 keeps the Perfume takes under the cap).
+  double body_texture_factor = 6.0;
+  // Score of a leading-foot switch (the same foot lands twice in a row after alternating feet),
+  // score units: 2.5 like the other cues (tune wide noisy F1 0.954 -> 0.961).
+  double lead_switch_weight = 2.5;
+  // The longest interval between the same foot's two landings that is a leading-foot switch, counts
+  // (1.25: a step on every count; 2.25, which also takes steps on every other count, put the
+  // Perfume takes over the cap).
+  double lead_switch_max_counts = 1.25;
   // Pose trajectories on the count phase (features/pose_trajectory.h; docs/segmentation.md 4):
   // the change of the arm shape and of the foot pattern from the counts before a count to the
   // counts after it, divided by a step (about half the smallest change of figure / of step
   // pattern on the tuning suites, and 2-4x the same measure inside a unit), scored like the body
-  // cues (dead zone pose_dead_zone, cap body_cue_cap) with their own weights.
+  // cues (dead zone body_dead_zone, cap body_cue_cap) with their own weights.
   int pose_window_counts = 2;           // counts in one trajectory (one 2-count figure)
   int pose_samples_per_count = 8;       // samples on the count phase
   // Where a count's foot samples start, counts from the count (a step lifts up to 3/4 count
@@ -139,30 +151,26 @@ struct segment_options {
   double foot_phase_offset_counts = -0.5;
   double arm_shape_step_leg = 0.4;      // wrists' RMS trajectory distance, leg lengths
   double foot_pattern_step_leg = 0.08;  // toe heights' RMS trajectory distance, leg lengths
-  // Score of a change of one step (under the threshold alone: with a neighbouring cue or on an
-  // odd count). 1.25 with pose_texture_factor 2.25: chosen on the Perfume trio's counts 1-59
-  // under the cap of 32 boundaries on counts 1-111 (agreement 0.646; reported on counts 60-119,
-  // 0.561, and the held-out synthetic suites, F1 0.70 -> 0.78 wide noisy); docs/evaluation.md.
-  double arm_shape_weight = 1.25;
-  double foot_pattern_weight = 1.25;
+  // Score of a change of one step, score units: 2.5 (was 1.25), enough for a boundary alone, like
+  // the body cues; chosen with score_threshold (docs/evaluation.md "The defaults of 2026-12-18").
+  double arm_shape_weight = 2.5;
+  double foot_pattern_weight = 2.5;
   // A dance whose arms (or feet) change shape on most counts: the step becomes this times the
-  // dance's median change when that is larger (0: off). The Perfume dancers' arm median is
-  // 0.65-0.68 leg lengths (the synthetic dancer's 0.15-0.63), so their step is about 1.5 leg lengths.
-  double pose_texture_factor = 2.25;
-  // Which percentile of the dance's changes (over its counts, percent) the pose texture takes.
-  double pose_texture_percentile = 50.0;
-  // Pose change ratios under this score nothing (the body cues' dead zone before the two were
-  // separated; the pose weights and texture were chosen with 0.5).
-  double pose_dead_zone = 0.5;
+  // pose_texture_percentile-th percentile of the dance's changes when that is larger (0: off).
+  // The 25th percentile separates real from synthetic dance better than the median: the Perfume
+  // dancers' arm changes are 0.50-0.52 leg lengths at p25 (0.65-0.68 at p50), the synthetic
+  // dancer's at most 0.26 (0.63 at p50); so the Perfume arm step is about 2.3 leg lengths and a
+  // synthetic one 0.4-1.2. 4.5 / 25 (were 2.25 / 50): chosen with score_threshold.
+  double pose_texture_factor = 4.5;
+  double pose_texture_percentile = 25.0;  // percent of the counts
 
   // ok, or error_code::value naming the first field out of its range (segment() checks it too).
   status validate() const;
 };
 
-// The defaults with every cue on, as chosen on the synthetic tuning suites (docs/evaluation.md,
-// "Wider vocabulary"): the body cues at body_cue_weight 1.5, lead_switch_weight 1, texture 4, the
-// pose cues at weight 1.5 with pose texture 1.5. Best on the synthetic dancer; on the Perfume
-// takes it makes 47-48 boundaries on counts 1-111 (the defaults: 30), hence not the default.
+// The defaults with the one cue they leave off, the footwork (footwork_weight = body_cue_weight):
+// it changes nothing on the synthetic suites and adds boundaries on the Perfume takes (2-3 more
+// on counts 1-111; docs/evaluation.md).
 segment_options every_cue_options();
 
 // One boundary: a count of the grid where a segment starts.

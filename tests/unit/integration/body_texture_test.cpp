@@ -1,10 +1,13 @@
 // The body cues' texture rule (segment_options::body_texture_factor, docs/segmentation.md 4): a
 // kind of body change the dance shows on most counts (the Perfume dancers travel all the time) is
 // scaled down by its median, and a dance that changes a kind at a few counts (the synthetic
-// dancer, even with noise) is left exactly as it was.
+// dancer, even with noise) is left exactly as it was. And the persistence rule
+// (segment_options::body_persistence): a held change counts, a drift across the count does not.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "dancecut/bvh/reader.h"
@@ -12,16 +15,20 @@
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
 #include "dancecut/segment/segmentation.h"
+#include "dancecut/synth/dancer.h"
 #include "test_support.h"
 
 namespace dancecut {
 namespace {
 
+// The body cues on the window means' change (persistence 0), so the ratios are the ones the
+// texture is measured on.
 segment_options cues_on(double texture) {
   segment_options o;
   o.body_cue_weight = 1.5;
   o.lead_switch_weight = 1.0;
   o.body_texture_factor = texture;
+  o.body_persistence = 0.0;
   return o;
 }
 
@@ -71,6 +78,90 @@ TEST(body_texture, leaves_the_synthetic_dancer_as_it_was) {
     EXPECT_EQ(on->body.score, off->body.score) << "seed " << seed;
     EXPECT_EQ(on->count_scores, off->count_scores) << "seed " << seed;
   }
+}
+
+// The texture is measured on the window means' change whatever the persistence: with persistence 1
+// a kind is divided by the same divisor (texture x its mean-change median) as with persistence 0.
+TEST(body_texture, is_measured_on_the_mean_change_whatever_the_persistence) {
+  DANCECUT_REQUIRE_SHARED(path, "perfume/aachan.bvh");
+  auto m = read_bvh_file(path);
+  ASSERT_TRUE(m) << m.error().describe();
+  auto f = extract_features(*m);
+  ASSERT_TRUE(f) << f.error().describe();
+  auto g = count_grid::from_tempo(130.0, 2.8, m->frame_time_s, m->num_frames);
+  ASSERT_TRUE(g) << g.error().describe();
+  segment_options held = cues_on(0.0);
+  held.body_persistence = 1.0;
+  segment_options held_textured = held;
+  held_textured.body_texture_factor = 6.0;
+  auto mean_off = segment(*f, *g, cues_on(0.0));
+  auto off = segment(*f, *g, held);
+  auto on = segment(*f, *g, held_textured);
+  ASSERT_TRUE(mean_off && off && on);
+  const double median = median_inner(mean_off->body.travel_change);
+  ASSERT_GE(median, 0.5);
+  for (std::size_t k = 1; k + 1 < off->body.travel_change.size(); ++k)
+    EXPECT_NEAR(on->body.travel_change[k], off->body.travel_change[k] / (6.0 * median), 1e-9)
+        << "count " << k;
+}
+
+// Persistence (segment_options::body_persistence): a change held before and after the count keeps
+// most of its ratio (the synthetic dancer's level, turn and travel changes keep >= 0.85 of it),
+// while the Perfume dancers' turns and sways, which drift across the counts, lose most of theirs.
+TEST(body_persistence, keeps_held_changes_and_drops_drifting_ones) {
+  segment_options mean_change = cues_on(0.0);
+  segment_options held = mean_change;
+  held.body_persistence = 1.0;
+  synth_suite s;
+  s.family = move_family::wide;
+  s.jitter_deg = 1.0;
+  s.wobble_beats = 0.05;
+  std::size_t checked = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const synth_options so = suite_dance_options(s, seed);
+    auto d = synthesize_dance(so);
+    ASSERT_TRUE(d) << d.error().describe();
+    auto f = extract_features(d->dance);
+    ASSERT_TRUE(f) << f.error().describe();
+    auto g = count_grid::from_tempo(so.bpm, so.start_s, d->dance.frame_time_s, d->dance.num_frames);
+    ASSERT_TRUE(g) << g.error().describe();
+    auto a = segment(*f, *g, mean_change);
+    auto b = segment(*f, *g, held);
+    ASSERT_TRUE(a && b);
+    for (std::size_t i = 1; i < d->plan.units.size(); ++i) {
+      const synth_unit& u = d->plan.units[i];
+      const auto k = static_cast<std::size_t>(u.first_count);
+      const std::pair<std::uint32_t, const std::vector<double> body_cue_values::*> kinds[] = {
+          {change_level, &body_cue_values::level_change},
+          {change_direction, &body_cue_values::turn_change},
+          {change_travel, &body_cue_values::travel_change}};
+      for (const auto& [bit, field] : kinds) {
+        if (u.changes != bit) continue;
+        ++checked;
+        EXPECT_GE((b->body.*field)[k], 0.85 * (a->body.*field)[k]) << "seed " << seed << " count " << k;
+        EXPECT_GE((b->body.*field)[k], 1.0) << "seed " << seed << " count " << k;
+      }
+    }
+  }
+  EXPECT_GE(checked, 6u);
+}
+
+TEST(body_persistence, drops_the_perfume_dancers_drifting_turns_and_sways) {
+  DANCECUT_REQUIRE_SHARED(path, "perfume/aachan.bvh");
+  auto m = read_bvh_file(path);
+  ASSERT_TRUE(m) << m.error().describe();
+  auto f = extract_features(*m);
+  ASSERT_TRUE(f) << f.error().describe();
+  auto g = count_grid::from_tempo(130.0, 2.8, m->frame_time_s, m->num_frames);
+  ASSERT_TRUE(g) << g.error().describe();
+  segment_options held = cues_on(0.0);
+  held.body_persistence = 1.0;
+  auto a = segment(*f, *g, cues_on(0.0));
+  auto b = segment(*f, *g, held);
+  ASSERT_TRUE(a && b);
+  // Measured: turn 0.20 -> 0.05, isolation 0.64 -> 0.21.
+  EXPECT_LE(median_inner(b->body.turn_change), 0.5 * median_inner(a->body.turn_change));
+  EXPECT_LE(median_inner(b->body.isolation_change), 0.5 * median_inner(a->body.isolation_change));
 }
 
 }  // namespace

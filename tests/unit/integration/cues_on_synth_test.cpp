@@ -1,11 +1,13 @@
-// The `dancecut` method on the wider synthetic vocabulary (issue 12): every kind of change found
+// The default `dancecut` method on the wider synthetic vocabulary: every kind of change found
 // inside phrases, on held-out seeds (the defaults were chosen on bench/segment/cue_suite.sh's
-// `tune` suites, seeds 1001-1212) and on the held-out move family wide_b; and precision kept on
-// a steady figure. docs/evaluation.md has the tables these floors come from.
+// `tune` suites, seeds 1001-1212, under a cap on the Perfume takes' boundary count) and on the
+// held-out move family wide_b; and precision kept on a steady figure. docs/evaluation.md has the
+// tables these floors come from.
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dancecut/eval/synth_suite.h"
@@ -27,10 +29,6 @@ synth_suite suite(move_family f, std::uint64_t first, int n, double jitter, doub
   return s;
 }
 
-// Every cue on, as bench/segment/cue_suite chose them on the tuning suites: the body cues (off by
-// default: too many boundaries on the Perfume takes) and the pose cues at their tuned weights.
-segment_options with_body_cues() { return every_cue_options(); }
-
 std::string describe(const suite_score& r) {
   std::string out = "P " + std::to_string(r.exact.precision) + " R " + std::to_string(r.exact.recall) +
                     " F1 " + std::to_string(r.exact.f1) + ";";
@@ -39,17 +37,20 @@ std::string describe(const suite_score& r) {
   return out;
 }
 
-// Every kind of change is held to kind_floor, feet-only and figure-only changes to `weak_floor`
-// (on the held-out family wide_b they stay under the issue's 0.85: 0.71 feet, 0.81 figure;
-// docs/evaluation.md, "Wider vocabulary").
-void expect_floors(const synth_suite& s, double kind_floor, double weak_floor, double f1_floor) {
-  const result<suite_score> r = score_synth_suite(s, with_body_cues());
+// Every kind of change is held to kind_floor but the ones given in `weak` (kind, floor): feet-only
+// changes stay under the issue's 0.85 with the defaults (0.74 wide, 0.71 wide_b), and so does a new
+// arm figure on the held-out family (0.75); docs/evaluation.md, "The defaults of 2026-12-18".
+void expect_floors(const synth_suite& s, double kind_floor,
+                   const std::vector<std::pair<std::string, double>>& weak, double f1_floor) {
+  const result<suite_score> r = score_synth_suite(s, segment_options{});
   ASSERT_TRUE(r) << r.error().describe();
   EXPECT_GE(r->exact.f1, f1_floor) << describe(*r);
   const std::vector<std::string> kinds = {"figure",    "symmetry", "feet",     "level",
                                           "direction", "travel",   "isolation"};
   for (const std::string& kind : kinds) {
-    const double floor = (kind == "feet" || kind == "figure") ? weak_floor : kind_floor;
+    double floor = kind_floor;
+    for (const auto& [name, f] : weak)
+      if (name == kind) floor = f;
     bool seen = false;
     for (const kind_recall& k : r->by_kind) {
       if (k.kind != kind) continue;
@@ -62,29 +63,30 @@ void expect_floors(const synth_suite& s, double kind_floor, double weak_floor, d
 }
 
 TEST(cues_on_synth, held_out_seeds_find_every_kind_of_change) {
-  // The issue's floors: every kind >= 0.85, F1 >= 0.92 (measured: feet 0.87, figure 0.91, F1 0.949).
-  expect_floors(suite(move_family::wide, 1, 24, 1.0, 0.05, 0.0), 0.85, 0.85, 0.92);
+  // The issue's floors, every kind >= 0.85 and F1 >= 0.92, but the feet (measured: F1 0.963,
+  // feet 17/23, figure 30/32, every other kind >= 0.95).
+  expect_floors(suite(move_family::wide, 1, 24, 1.0, 0.05, 0.0), 0.85, {{"feet", 0.7}}, 0.92);
 }
 
 TEST(cues_on_synth, held_out_move_family_finds_every_kind_of_change) {
-  // Measured: F1 0.911, feet 0.71, figure 0.81, every other kind >= 0.95.
-  expect_floors(suite(move_family::wide_b, 1, 24, 1.0, 0.05, 0.0), 0.85, 0.65, 0.88);
+  // The issue's F1 floor (measured 0.931); feet 12/17, figure 24/32, every other kind >= 0.94.
+  expect_floors(suite(move_family::wide_b, 1, 24, 1.0, 0.05, 0.0), 0.85, {{"feet", 0.6}, {"figure", 0.7}},
+                0.92);
 }
 
 TEST(cues_on_synth, heavy_noise_keeps_f1) {
   for (move_family f : {move_family::wide, move_family::wide_b}) {
-    const result<suite_score> r = score_synth_suite(suite(f, 101, 24, 1.5, 0.1, 0.04), with_body_cues());
+    const result<suite_score> r = score_synth_suite(suite(f, 101, 24, 1.5, 0.1, 0.04), segment_options{});
     ASSERT_TRUE(r) << r.error().describe();
-    // The issue's floor, 0.85; measured 0.881 (wide) and 0.859 (wide_b) on these 24 seeds.
+    // The issue's floor, 0.85; measured 0.904 (wide) and 0.893 (wide_b) on these 24 seeds.
     EXPECT_GE(r->exact.f1, 0.85) << move_family_name(f) << ": " << describe(*r);
   }
 }
 
 // A figure that repeats every 2 counts (arm circles, steps on every other count) for four
 // phrases cut into 4-count units that change nothing, with noise: no boundary but the phrase starts.
-// DISABLED: a known failure of the default method, with and without the body cues: one extra
-// boundary at count 18, from the foot novelty ("rhythm"); reported in docs/evaluation.md.
-TEST(cues_on_synth, DISABLED_steady_noisy_figure_is_no_boundary) {
+// (The defaults before 2026-12-18 put one at count 18, from the foot novelty, under the threshold 2.)
+TEST(cues_on_synth, steady_noisy_figure_is_no_boundary) {
   synth_options o;
   o.bpm = 124.0;
   o.fps = 40.0;

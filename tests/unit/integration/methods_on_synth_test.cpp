@@ -1,13 +1,15 @@
 // The full segmentation methods on synthetic dances with known boundaries (docs/evaluation.md has
 // the measured tables these thresholds come from).
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <set>
+#include <utility>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "dancecut/bvh/reader.h"
 #include "dancecut/eval/evaluate.h"
+#include "dancecut/eval/take_agreement.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
 #include "dancecut/segment/segmentation.h"
@@ -205,6 +207,39 @@ TEST(methods_on_perfume, phrase_start_truth_is_recalled) {
       EXPECT_GE(e.predicted.size(), 15u);
       EXPECT_LE(e.predicted.size(), 32u);
     }
+  }
+}
+
+// The three Perfume dancers perform one choreography together: the default method's inner
+// boundaries (phrase starts left out) agree across them with a mean pairwise F1 of at least 0.6
+// (the floor) over counts 1-119 and over each half, 1-59 and 60-119. The defaults were
+// chosen on the synthetic tuning suites under the 32-boundary cap above, not on this agreement;
+// measured 0.731 (halves 0.734 / 0.725), docs/evaluation.md "Agreement across takes".
+TEST(methods_on_perfume, the_trio_agrees_on_the_default_cuts) {
+  std::vector<take_boundaries> cuts;
+  for (const char* name : {"perfume/aachan.bvh", "perfume/kashiyuka.bvh", "perfume/nocchi.bvh"}) {
+    DANCECUT_REQUIRE_SHARED(path, name);
+    auto m = read_bvh_file(path);
+    ASSERT_TRUE(m) << m.error().describe();
+    auto f = extract_features(*m);
+    ASSERT_TRUE(f) << f.error().describe();
+    auto g = count_grid::from_tempo(130.0, 2.8, m->frame_time_s, m->num_frames);
+    ASSERT_TRUE(g) << g.error().describe();
+    auto s = segment(*f, *g, segment_options{});
+    ASSERT_TRUE(s) << s.error().describe();
+    take_boundaries c;
+    c.name = name;
+    for (const boundary& b : s->boundaries) c.counts.push_back(static_cast<std::int64_t>(b.count));
+    cuts.push_back(std::move(c));
+  }
+  for (const auto& [first, last] : {std::pair<std::int64_t, std::int64_t>{1, 119}, {1, 59}, {60, 119}}) {
+    take_agreement_options o;
+    o.first_count = first;
+    o.last_count = last;
+    for (std::int64_t c = 0; c <= last; c += 8) o.left_out.push_back(c);
+    auto a = measure_take_agreement(cuts, o);
+    ASSERT_TRUE(a) << a.error().describe();
+    EXPECT_GE(a->mean_f1_exact, 0.6) << "counts " << first << "-" << last;
   }
 }
 
