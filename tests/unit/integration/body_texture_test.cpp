@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "dancecut/bvh/reader.h"
+#include "analysed_take.h"
 #include "dancecut/eval/synth_suite.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
@@ -32,6 +32,13 @@ segment_options cues_on(double texture) {
   return o;
 }
 
+// The same with persistence 1: only the held part of a change counts.
+segment_options held_cues() {
+  segment_options o = cues_on(0.0);
+  o.body_persistence = 1.0;
+  return o;
+}
+
 double median_inner(const std::vector<double>& v) {
   std::vector<double> inner(v.begin() + 1, v.end() - 1);  // counts 1 .. K - 2 (the changes' range)
   std::nth_element(inner.begin(), inner.begin() + static_cast<std::ptrdiff_t>(inner.size() / 2), inner.end());
@@ -40,14 +47,9 @@ double median_inner(const std::vector<double>& v) {
 
 TEST(body_texture, a_cue_the_dance_changes_on_most_counts_is_scaled_by_its_median) {
   DANCECUT_REQUIRE_SHARED(path, "perfume/aachan.bvh");
-  auto m = read_bvh_file(path);
-  ASSERT_TRUE(m) << m.error().describe();
-  auto f = extract_features(*m);
-  ASSERT_TRUE(f) << f.error().describe();
-  auto g = count_grid::from_tempo(130.0, 2.8, m->frame_time_s, m->num_frames);
-  ASSERT_TRUE(g) << g.error().describe();
-  auto off = segment(*f, *g, cues_on(0.0));
-  auto on = segment(*f, *g, cues_on(4.0));
+  const testing::analysed_take t = testing::perfume_take(path);
+  auto off = segment(t.f, t.grid, cues_on(0.0));
+  auto on = segment(t.f, t.grid, cues_on(4.0));
   ASSERT_TRUE(off && on);
   // The travel changes by more than the dead zone on most counts: its median becomes 1/4.
   ASSERT_GE(median_inner(off->body.travel_change), 0.5);
@@ -65,15 +67,9 @@ TEST(body_texture, leaves_the_synthetic_dancer_as_it_was) {
   s.wobble_beats = 0.1;
   s.behind_beat_s = 0.04;
   for (std::uint64_t seed : {101u, 102u}) {
-    const synth_options so = suite_dance_options(s, seed);
-    auto d = synthesize_dance(so);
-    ASSERT_TRUE(d) << d.error().describe();
-    auto f = extract_features(d->dance);
-    ASSERT_TRUE(f) << f.error().describe();
-    auto g = count_grid::from_tempo(so.bpm, so.start_s, d->dance.frame_time_s, d->dance.num_frames);
-    ASSERT_TRUE(g) << g.error().describe();
-    auto off = segment(*f, *g, cues_on(0.0));
-    auto on = segment(*f, *g, cues_on(4.0));
+    const testing::analysed_synth_take t = testing::suite_take(s, seed);
+    auto off = segment(t.f, t.grid, cues_on(0.0));
+    auto on = segment(t.f, t.grid, cues_on(4.0));
     ASSERT_TRUE(off && on);
     EXPECT_EQ(on->body.score, off->body.score) << "seed " << seed;
     EXPECT_EQ(on->count_scores, off->count_scores) << "seed " << seed;
@@ -84,19 +80,13 @@ TEST(body_texture, leaves_the_synthetic_dancer_as_it_was) {
 // a kind is divided by the same divisor (texture x its mean-change median) as with persistence 0.
 TEST(body_texture, is_measured_on_the_mean_change_whatever_the_persistence) {
   DANCECUT_REQUIRE_SHARED(path, "perfume/aachan.bvh");
-  auto m = read_bvh_file(path);
-  ASSERT_TRUE(m) << m.error().describe();
-  auto f = extract_features(*m);
-  ASSERT_TRUE(f) << f.error().describe();
-  auto g = count_grid::from_tempo(130.0, 2.8, m->frame_time_s, m->num_frames);
-  ASSERT_TRUE(g) << g.error().describe();
-  segment_options held = cues_on(0.0);
-  held.body_persistence = 1.0;
+  const testing::analysed_take t = testing::perfume_take(path);
+  const segment_options held = held_cues();
   segment_options held_textured = held;
   held_textured.body_texture_factor = 6.0;
-  auto mean_off = segment(*f, *g, cues_on(0.0));
-  auto off = segment(*f, *g, held);
-  auto on = segment(*f, *g, held_textured);
+  auto mean_off = segment(t.f, t.grid, cues_on(0.0));
+  auto off = segment(t.f, t.grid, held);
+  auto on = segment(t.f, t.grid, held_textured);
   ASSERT_TRUE(mean_off && off && on);
   const double median = median_inner(mean_off->body.travel_change);
   ASSERT_GE(median, 0.5);
@@ -109,27 +99,19 @@ TEST(body_texture, is_measured_on_the_mean_change_whatever_the_persistence) {
 // most of its ratio (the synthetic dancer's level, turn and travel changes keep >= 0.85 of it),
 // while the Perfume dancers' turns and sways, which drift across the counts, lose most of theirs.
 TEST(body_persistence, keeps_held_changes_and_drops_drifting_ones) {
-  segment_options mean_change = cues_on(0.0);
-  segment_options held = mean_change;
-  held.body_persistence = 1.0;
+  const segment_options mean_change = cues_on(0.0), held = held_cues();
   synth_suite s;
   s.family = move_family::wide;
   s.jitter_deg = 1.0;
   s.wobble_beats = 0.05;
   std::size_t checked = 0;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-    const synth_options so = suite_dance_options(s, seed);
-    auto d = synthesize_dance(so);
-    ASSERT_TRUE(d) << d.error().describe();
-    auto f = extract_features(d->dance);
-    ASSERT_TRUE(f) << f.error().describe();
-    auto g = count_grid::from_tempo(so.bpm, so.start_s, d->dance.frame_time_s, d->dance.num_frames);
-    ASSERT_TRUE(g) << g.error().describe();
-    auto a = segment(*f, *g, mean_change);
-    auto b = segment(*f, *g, held);
+    const testing::analysed_synth_take t = testing::suite_take(s, seed);
+    auto a = segment(t.f, t.grid, mean_change);
+    auto b = segment(t.f, t.grid, held);
     ASSERT_TRUE(a && b);
-    for (std::size_t i = 1; i < d->plan.units.size(); ++i) {
-      const synth_unit& u = d->plan.units[i];
+    for (std::size_t i = 1; i < t.dance.plan.units.size(); ++i) {
+      const synth_unit& u = t.dance.plan.units[i];
       const auto k = static_cast<std::size_t>(u.first_count);
       const std::pair<std::uint32_t, const std::vector<double> body_cue_values::*> kinds[] = {
           {change_level, &body_cue_values::level_change},
@@ -148,16 +130,9 @@ TEST(body_persistence, keeps_held_changes_and_drops_drifting_ones) {
 
 TEST(body_persistence, drops_the_perfume_dancers_drifting_turns_and_sways) {
   DANCECUT_REQUIRE_SHARED(path, "perfume/aachan.bvh");
-  auto m = read_bvh_file(path);
-  ASSERT_TRUE(m) << m.error().describe();
-  auto f = extract_features(*m);
-  ASSERT_TRUE(f) << f.error().describe();
-  auto g = count_grid::from_tempo(130.0, 2.8, m->frame_time_s, m->num_frames);
-  ASSERT_TRUE(g) << g.error().describe();
-  segment_options held = cues_on(0.0);
-  held.body_persistence = 1.0;
-  auto a = segment(*f, *g, cues_on(0.0));
-  auto b = segment(*f, *g, held);
+  const testing::analysed_take t = testing::perfume_take(path);
+  auto a = segment(t.f, t.grid, cues_on(0.0));
+  auto b = segment(t.f, t.grid, held_cues());
   ASSERT_TRUE(a && b);
   // Measured: turn 0.20 -> 0.05, isolation 0.64 -> 0.21.
   EXPECT_LE(median_inner(b->body.turn_change), 0.5 * median_inner(a->body.turn_change));

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "analysed_take.h"
 #include "dancecut/bvh/reader.h"
 #include "dancecut/eval/evaluate.h"
 #include "dancecut/eval/take_agreement.h"
@@ -219,13 +220,8 @@ TEST(methods_on_perfume, the_trio_agrees_on_the_default_cuts) {
   std::vector<take_boundaries> cuts;
   for (const char* name : {"perfume/aachan.bvh", "perfume/kashiyuka.bvh", "perfume/nocchi.bvh"}) {
     DANCECUT_REQUIRE_SHARED(path, name);
-    auto m = read_bvh_file(path);
-    ASSERT_TRUE(m) << m.error().describe();
-    auto f = extract_features(*m);
-    ASSERT_TRUE(f) << f.error().describe();
-    auto g = count_grid::from_tempo(130.0, 2.8, m->frame_time_s, m->num_frames);
-    ASSERT_TRUE(g) << g.error().describe();
-    auto s = segment(*f, *g, segment_options{});
+    const testing::analysed_take t = testing::perfume_take(path);
+    auto s = segment(t.f, t.grid, segment_options{});
     ASSERT_TRUE(s) << s.error().describe();
     take_boundaries c;
     c.name = name;
