@@ -130,7 +130,9 @@ struct segment_options {
   // change ratio over the dance's counts (of the window means, whatever the persistence) reaches
   // body_dead_zone has its ratios divided by this times that median (0: off). Synthetic medians
   // stay under 0.2 (never rescaled); the Perfume dancers' travel median is 2.1-2.6, isolation
-  // 0.70-0.75. 6 (4 and 8 give the same tuning tables; 6 keeps the Perfume takes under the cap).
+  // 0.70-0.75. 6: chosen in the sweep (docs/evaluation.md) as the value that kept the Perfume
+  // takes under the cap; with the final defaults 4 scores one more tuning hit and puts one take
+  // on the cap.
   double body_texture_factor = 6.0;
   // Score of a leading-foot switch (the same foot lands twice in a row after alternating feet),
   // score units: 2.5 like the other cues (tune wide noisy F1 0.954 -> 0.961).
