@@ -8,9 +8,9 @@
 //     side, scored with the same code (quality/dance_quality.h); the source takes scored on their own
 //     counts with their own unit starts as joins. Prints one row per kind: the means.
 //     CONTINUATION_COST in the environment overrides that option.
-//   compose_bench profile LIB_SEED0 [BLEND_BEATS]
-//     The mean joint jerk frame by frame around the joins of one composed dance (120 BPM, 8
-//     phrases) and around the source takes' own unit starts.
+//   compose_bench profile LIB_SEED0 COMPOSE_SEED0 [BLEND_BEATS]
+//     Frame by frame around the joins of the quality run's composed dances and around the source
+//     takes' own unit starts: the mean joint jerk and the planted toes' horizontal speed.
 //   compose_bench speed [UNITS...]
 //     The time to compose a 3-minute dance (120 BPM, 360 counts) from libraries of UNITS units
 //     (default 250 500 1000 2000): analysis of the takes (forward kinematics, join descriptors), the
@@ -34,7 +34,7 @@ using namespace dancecut;
 namespace {
 
 struct row {
-  double bas = 0, bas_music = 0, pfc = 0, slide = 0, seam = 0;
+  double bas = 0, bas_music = 0, pfc = 0, slide = 0, seam = 0, jerk_at = 0, jerk_inside = 0;
   int n = 0;
   void add(const dance_quality& q) {
     bas += q.beat_align_score;
@@ -42,12 +42,14 @@ struct row {
     pfc += q.physical_foot_contact;
     slide += q.toe_slide_leg_per_s;
     seam += q.seam_jerk_ratio;
+    jerk_at += q.jerk_at_joins_height_per_s3;
+    jerk_inside += q.jerk_elsewhere_height_per_s3;
     ++n;
   }
   void print(const char* name) const {
     const double k = n > 0 ? 1.0 / n : 0.0;
-    std::printf("| %-28s | %2d | %.3f | %.3f | %.2e | %.4f | %.2f |\n", name, n, bas * k, bas_music * k,
-                pfc * k, slide * k, seam * k);
+    std::printf("| %-28s | %2d | %.3f | %.3f | %.2e | %.4f | %.2f | %.0f | %.0f |\n", name, n, bas * k,
+                bas_music * k, pfc * k, slide * k, seam * k, jerk_at * k, jerk_inside * k);
   }
 };
 
@@ -107,8 +109,8 @@ int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, do
               static_cast<unsigned long long>(compose_seed + 2), blend);
   std::printf(
       "| dance | n | Beat Align (kinematic) | Beat Align (music) | PFC leg^2/s^2 | toe slide leg/s | seam "
-      "ratio |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+      "ratio | jerk at joins height/s^3 | jerk inside |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   sources.print("source takes (own counts)");
   naive.print("naive baseline");
   composed.print("dancecut compose");
@@ -116,63 +118,99 @@ int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, do
   return 0;
 }
 
-// Mean joint jerk (body heights / s^3) per frame offset from the joins, -span..span frames.
-std::vector<double> jerk_profile(const motion& m, std::span<const double> joins_s, int span,
-                                 std::vector<int>& n) {
-  result<poses> p = forward_kinematics(m, fk_options{0, static_cast<std::size_t>(-1), false});
-  const body_roles roles = find_body_roles(m.skeleton);
-  result<feature_set> f = extract_features(m, {}, &roles);
-  if (!p || !f) std::exit(1);
-  const double r3 = std::pow(m.fps(), 3.0) / f->body.height;
-  std::vector<double> out(static_cast<std::size_t>(2 * span + 1), 0.0);
-  n.assign(out.size(), 0);
-  for (double t : joins_s) {
-    const auto j = static_cast<std::int64_t>(std::llround(t / m.frame_time_s));
-    for (int k = -span; k <= span; ++k) {
-      const std::int64_t fr = j + k;
-      if (fr < 2 || fr + 2 >= static_cast<std::int64_t>(p->num_frames)) continue;
-      const auto i = static_cast<std::size_t>(fr);
-      double sum = 0.0;
-      std::size_t np = 0;
-      for (std::size_t q = 0; q < m.skeleton.num_points(); ++q) {
-        if (m.skeleton.end_site[q]) continue;
-        const Eigen::Vector3d d = p->position(i + 2, q) - 2.0 * p->position(i + 1, q) +
-                                  2.0 * p->position(i - 1, q) - p->position(i - 2, q);
-        sum += 0.5 * d.norm() * r3;
-        ++np;
+// Per frame offset from the joins (-span..span frames): the mean joint jerk (body heights / s^3)
+// and the mean horizontal speed of the planted toes (leg lengths / s), summed into `jerk`,
+// `slide` with their counts.
+struct join_profile {
+  int span = 0;
+  std::vector<double> jerk, slide;
+  std::vector<int> n_jerk, n_slide;
+  explicit join_profile(int s)
+      : span(s), jerk(2 * s + 1, 0.0), slide(2 * s + 1, 0.0), n_jerk(2 * s + 1, 0), n_slide(2 * s + 1, 0) {}
+  void add(const motion& m, std::span<const double> joins_s) {
+    result<poses> p = forward_kinematics(m, fk_options{0, static_cast<std::size_t>(-1), false});
+    const body_roles roles = find_body_roles(m.skeleton);
+    result<feature_set> f = extract_features(m, {}, &roles);
+    if (!p || !f) std::exit(1);
+    const double rate = m.fps();
+    const double r3 = std::pow(rate, 3.0) / f->body.height;
+    const int up = f->body.up == axis::x ? 0 : f->body.up == axis::z ? 2 : 1;
+    const std::size_t toe[2] = {static_cast<std::size_t>(roles[role::left_toe]),
+                                static_cast<std::size_t>(roles[role::right_toe])};
+    const foot_signals* feet[2] = {&f->left_foot, &f->right_foot};
+    for (double t : joins_s) {
+      const auto j = static_cast<std::int64_t>(std::llround(t / m.frame_time_s));
+      for (int k = -span; k <= span; ++k) {
+        const std::int64_t fr = j + k;
+        if (fr < 2 || fr + 2 >= static_cast<std::int64_t>(p->num_frames)) continue;
+        const auto i = static_cast<std::size_t>(fr);
+        const auto slot = static_cast<std::size_t>(k + span);
+        double sum = 0.0;
+        std::size_t np = 0;
+        for (std::size_t q = 0; q < m.skeleton.num_points(); ++q) {
+          if (m.skeleton.end_site[q]) continue;
+          const Eigen::Vector3d d = p->position(i + 2, q) - 2.0 * p->position(i + 1, q) +
+                                    2.0 * p->position(i - 1, q) - p->position(i - 2, q);
+          sum += 0.5 * d.norm() * r3;
+          ++np;
+        }
+        jerk[slot] += sum / static_cast<double>(np);
+        n_jerk[slot] += 1;
+        for (int side = 0; side < 2; ++side) {
+          if (!feet[side]->contact[i]) continue;
+          Eigen::Vector3d v = (p->position(i + 1, toe[side]) - p->position(i - 1, toe[side])) * 0.5 * rate;
+          v[up] = 0.0;
+          slide[slot] += v.norm() / f->body.leg_length;
+          n_slide[slot] += 1;
+        }
       }
-      out[static_cast<std::size_t>(k + span)] += sum / static_cast<double>(np);
-      n[static_cast<std::size_t>(k + span)] += 1;
     }
   }
-  for (std::size_t k = 0; k < out.size(); ++k) out[k] /= std::max(1, n[k]);
-  return out;
-}
+  double mean_jerk(int k) const {
+    const auto s = static_cast<std::size_t>(k + span);
+    return jerk[s] / std::max(1, n_jerk[s]);
+  }
+  double mean_slide(int k) const {
+    const auto s = static_cast<std::size_t>(k + span);
+    return slide[s] / std::max(1, n_slide[s]);
+  }
+};
 
-int profile(std::uint64_t lib_seed, double blend) {
+// The profiles of the quality run's dances (library LIB_SEED0..+5, 4 songs, 3 compose seeds).
+int profile(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend) {
   std::vector<compose_take> takes;
   for (std::uint64_t i = 0; i < 6; ++i)
     takes.push_back(testing::synthetic_compose_take(lib_seed + i, 100.0 + 7.0 * static_cast<double>(i), 4));
-  std::vector<int> n;
-  std::vector<double> src(25, 0.0), comp(25, 0.0);
+  constexpr int k_span = 24;
+  join_profile src(k_span), comp(k_span);
   for (const compose_take& t : takes) {
     std::vector<double> own;
     for (const segment_span& s : t.segments)
       if (s.start_count > 0) own.push_back(t.grid.time_s(s.start_count));
-    const std::vector<double> j = jerk_profile(t.dance, own, 12, n);
-    for (std::size_t k = 0; k < j.size(); ++k) src[k] += j[k] / 6.0;
+    src.add(t.dance, own);
   }
-  compose_options o;
-  o.bpm = 120.0;
-  o.counts = 64;
-  o.blend_beats = blend;
-  result<std::vector<composed_dance>> c = compose_dances(takes, o);
-  if (!c) return 1;
-  comp = jerk_profile(c->front().dance, c->front().join_times_s, 12, n);
-  std::printf("| frame from join | sources at their unit starts | composed at its joins |\n|---|---|---|\n");
-  for (int k = -12; k <= 12; ++k)
-    std::printf("| %d | %.1f | %.1f |\n", k, src[static_cast<std::size_t>(k + 12)],
-                comp[static_cast<std::size_t>(k + 12)]);
+  for (double bpm : {104.0, 116.0, 124.0, 132.0}) {
+    for (std::uint64_t s = compose_seed; s < compose_seed + 3; ++s) {
+      compose_options o;
+      o.bpm = bpm;
+      o.counts = 64;
+      o.start_s = 1.0;
+      o.seed = s;
+      o.blend_beats = blend;
+      result<std::vector<composed_dance>> c = compose_dances(takes, o);
+      if (!c) return 1;
+      comp.add(c->front().dance, c->front().join_times_s);
+    }
+  }
+  std::printf(
+      "| frame from join | sources: jerk at their unit starts | toe slide | planted toes | compose: jerk at "
+      "its joins "
+      "| toe slide | planted toes |\n|---|---|---|---|---|---|---|\n");
+  for (int k = -k_span; k <= k_span; ++k) {
+    const auto i = static_cast<std::size_t>(k + k_span);
+    std::printf("| %d | %.1f | %.4f | %d | %.1f | %.4f | %d |\n", k, src.mean_jerk(k), src.mean_slide(k),
+                src.n_slide[i], comp.mean_jerk(k), comp.mean_slide(k), comp.n_slide[i]);
+  }
   return 0;
 }
 
@@ -221,16 +259,17 @@ int main(int argc, char** argv) {
     return quality(std::strtoull(argv[2], nullptr, 10), std::strtoull(argv[3], nullptr, 10),
                    argc > 4 ? std::strtod(argv[4], nullptr) : compose_options{}.blend_beats,
                    argc > 5 ? std::strtod(argv[5], nullptr) : -1.0);
-  if (mode == "profile" && argc >= 3)
-    return profile(std::strtoull(argv[2], nullptr, 10),
-                   argc > 3 ? std::strtod(argv[3], nullptr) : compose_options{}.blend_beats);
+  if (mode == "profile" && argc >= 4)
+    return profile(std::strtoull(argv[2], nullptr, 10), std::strtoull(argv[3], nullptr, 10),
+                   argc > 4 ? std::strtod(argv[4], nullptr) : compose_options{}.blend_beats);
   if (mode == "speed") {
     std::vector<std::size_t> sizes;
     for (int i = 2; i < argc; ++i) sizes.push_back(std::strtoull(argv[i], nullptr, 10));
     return speed(sizes);
   }
-  std::fprintf(stderr,
-               "usage: compose_bench quality LIB_SEED0 COMPOSE_SEED0 [BLEND_BEATS [VELOCITY_WEIGHT_S2]] | "
-               "compose_bench profile LIB_SEED0 [BLEND_BEATS] | compose_bench speed [UNITS...]\n");
+  std::fprintf(
+      stderr,
+      "usage: compose_bench quality LIB_SEED0 COMPOSE_SEED0 [BLEND_BEATS [VELOCITY_WEIGHT_S2]] | "
+      "compose_bench profile LIB_SEED0 COMPOSE_SEED0 [BLEND_BEATS] | compose_bench speed [UNITS...]\n");
   return 2;
 }
