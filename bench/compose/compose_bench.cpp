@@ -7,7 +7,7 @@
 //     (random units of the right length, hard cuts, no alignment, no retiming) and compose, side by
 //     side, scored with the same code (quality/dance_quality.h); the source takes scored on their own
 //     counts with their own unit starts as joins. Prints one row per kind: the means.
-//     CONTINUATION_COST in the environment overrides that option.
+//     CONTINUATION_COST and FOOT_RELEASE_BEATS in the environment override those options.
 //   compose_bench profile LIB_SEED0 COMPOSE_SEED0 [BLEND_BEATS]
 //     Frame by frame around the joins of the quality run's composed dances and around the source
 //     takes' own unit starts: the mean joint jerk and the planted toes' horizontal speed.
@@ -34,7 +34,7 @@ using namespace dancecut;
 namespace {
 
 struct row {
-  double bas = 0, bas_music = 0, pfc = 0, slide = 0, seam = 0, jerk_at = 0, jerk_inside = 0;
+  double bas = 0, bas_music = 0, pfc = 0, slide = 0, seam = 0, jerk_at = 0, jerk_inside = 0, seam_max = 0;
   int n = 0;
   void add(const dance_quality& q) {
     bas += q.beat_align_score;
@@ -42,14 +42,15 @@ struct row {
     pfc += q.physical_foot_contact;
     slide += q.toe_slide_leg_per_s;
     seam += q.seam_jerk_ratio;
+    seam_max = std::max(seam_max, q.seam_jerk_ratio);
     jerk_at += q.jerk_at_joins_height_per_s3;
     jerk_inside += q.jerk_elsewhere_height_per_s3;
     ++n;
   }
   void print(const char* name) const {
     const double k = n > 0 ? 1.0 / n : 0.0;
-    std::printf("| %-28s | %2d | %.3f | %.3f | %.2e | %.4f | %.2f | %.0f | %.0f |\n", name, n, bas * k,
-                bas_music * k, pfc * k, slide * k, seam * k, jerk_at * k, jerk_inside * k);
+    std::printf("| %-28s | %2d | %.3f | %.3f | %.2e | %.4f | %.2f | %.2f | %.0f | %.0f |\n", name, n, bas * k,
+                bas_music * k, pfc * k, slide * k, seam * k, seam_max, jerk_at * k, jerk_inside * k);
   }
 };
 
@@ -84,6 +85,7 @@ int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, do
       o.blend_beats = blend;
       if (velocity_weight >= 0.0) o.velocity_weight = velocity_weight;
       if (const char* c = std::getenv("CONTINUATION_COST")) o.continuation_cost = std::strtod(c, nullptr);
+      if (const char* c = std::getenv("FOOT_RELEASE_BEATS")) o.foot_release_beats = std::strtod(c, nullptr);
       result<composed_dance> n = compose_naive(takes, o);
       result<std::vector<composed_dance>> c = compose_dances(takes, o);
       if (!n || !c) {
@@ -109,8 +111,8 @@ int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, do
               static_cast<unsigned long long>(compose_seed + 2), blend);
   std::printf(
       "| dance | n | Beat Align (kinematic) | Beat Align (music) | PFC leg^2/s^2 | toe slide leg/s | seam "
-      "ratio | jerk at joins height/s^3 | jerk inside |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+      "ratio | largest seam ratio | jerk at joins height/s^3 | jerk inside |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   sources.print("source takes (own counts)");
   naive.print("naive baseline");
   composed.print("dancecut compose");
@@ -123,10 +125,15 @@ int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, do
 // `slide` with their counts.
 struct join_profile {
   int span = 0;
-  std::vector<double> jerk, slide;
+  std::vector<double> jerk, slide, feet;
   std::vector<int> n_jerk, n_slide;
   explicit join_profile(int s)
-      : span(s), jerk(2 * s + 1, 0.0), slide(2 * s + 1, 0.0), n_jerk(2 * s + 1, 0), n_slide(2 * s + 1, 0) {}
+      : span(s),
+        jerk(2 * s + 1, 0.0),
+        slide(2 * s + 1, 0.0),
+        feet(2 * s + 1, 0.0),
+        n_jerk(2 * s + 1, 0),
+        n_slide(2 * s + 1, 0) {}
   void add(const motion& m, std::span<const double> joins_s) {
     result<poses> p = forward_kinematics(m, fk_options{0, static_cast<std::size_t>(-1), false});
     const body_roles roles = find_body_roles(m.skeleton);
@@ -137,7 +144,8 @@ struct join_profile {
     const int up = f->body.up == axis::x ? 0 : f->body.up == axis::z ? 2 : 1;
     const std::size_t toe[2] = {static_cast<std::size_t>(roles[role::left_toe]),
                                 static_cast<std::size_t>(roles[role::right_toe])};
-    const foot_signals* feet[2] = {&f->left_foot, &f->right_foot};
+    const foot_signals* contact[2] = {&f->left_foot, &f->right_foot};
+    const role toe_role[2] = {role::left_toe, role::right_toe};
     for (double t : joins_s) {
       const auto j = static_cast<std::int64_t>(std::llround(t / m.frame_time_s));
       for (int k = -span; k <= span; ++k) {
@@ -156,8 +164,22 @@ struct join_profile {
         }
         jerk[slot] += sum / static_cast<double>(np);
         n_jerk[slot] += 1;
+        // EDGE's foot term: the product of the two feet's horizontal speeds (each the slower of
+        // its ankle and toe), leg^2/s^2.
+        double product = 1.0;
         for (int side = 0; side < 2; ++side) {
-          if (!feet[side]->contact[i]) continue;
+          double slowest = 1e300;
+          for (role r : {side == 0 ? role::left_ankle : role::right_ankle, toe_role[side]}) {
+            const auto q = static_cast<std::size_t>(roles[r]);
+            Eigen::Vector3d v = (p->position(i + 1, q) - p->position(i, q)) * rate;
+            v[up] = 0.0;
+            slowest = std::min(slowest, v.norm() / f->body.leg_length);
+          }
+          product *= slowest;
+        }
+        feet[slot] += product;
+        for (int side = 0; side < 2; ++side) {
+          if (!contact[side]->contact[i]) continue;
           Eigen::Vector3d v = (p->position(i + 1, toe[side]) - p->position(i - 1, toe[side])) * 0.5 * rate;
           v[up] = 0.0;
           slide[slot] += v.norm() / f->body.leg_length;
@@ -169,6 +191,10 @@ struct join_profile {
   double mean_jerk(int k) const {
     const auto s = static_cast<std::size_t>(k + span);
     return jerk[s] / std::max(1, n_jerk[s]);
+  }
+  double mean_feet(int k) const {
+    const auto s = static_cast<std::size_t>(k + span);
+    return feet[s] / std::max(1, n_jerk[s]);
   }
   double mean_slide(int k) const {
     const auto s = static_cast<std::size_t>(k + span);
@@ -205,11 +231,12 @@ int profile(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend) {
   std::printf(
       "| frame from join | sources: jerk at their unit starts | toe slide | planted toes | compose: jerk at "
       "its joins "
-      "| toe slide | planted toes |\n|---|---|---|---|---|---|---|\n");
+      "| toe slide | planted toes | both feet's speed product |\n|---|---|---|---|---|---|---|---|\n");
   for (int k = -k_span; k <= k_span; ++k) {
     const auto i = static_cast<std::size_t>(k + k_span);
-    std::printf("| %d | %.1f | %.4f | %d | %.1f | %.4f | %d |\n", k, src.mean_jerk(k), src.mean_slide(k),
-                src.n_slide[i], comp.mean_jerk(k), comp.mean_slide(k), comp.n_slide[i]);
+    std::printf("| %d | %.1f | %.4f | %d | %.1f | %.4f | %d | %.2e |\n", k, src.mean_jerk(k),
+                src.mean_slide(k), src.n_slide[i], comp.mean_jerk(k), comp.mean_slide(k), comp.n_slide[i],
+                comp.mean_feet(k));
   }
   return 0;
 }

@@ -62,9 +62,10 @@ Eigen::Quaterniond from_rotation_vector(const Eigen::Vector3d& r) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle, r / angle));
 }
 
-double smoothstep(double x) {
+// Perlin's quintic smootherstep: 0 to 1 with zero first and second derivatives at both ends.
+double smootherstep(double x) {
   x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3.0 - 2.0 * x);
+  return x * x * x * (x * (6.0 * x - 15.0) + 10.0);
 }
 
 // SplitMix64 of a few words: the seeded jitter, the same for the same inputs.
@@ -496,6 +497,232 @@ std::vector<double> target_counts(const compose_options& o) {
   return t;
 }
 
+// A join of the rendered dance: its frame, the toes planted across it, the previous unit's first frame.
+struct join_frames {
+  std::size_t frame = 0;
+  int planted_mask = 0;
+  std::int64_t previous_start = 0;
+};
+
+// Frames on each side of a transition whose least-squares quadratic gives the velocity and
+// acceleration at its ends.
+constexpr std::size_t k_fit_frames = 4;
+
+// Rate and acceleration (per frame, per frame^2) at sample 0 of y[0..k_fit_frames] (y[u] taken u
+// frames away from the transition, y[0] at its end): the least-squares quadratic through y[0].
+std::array<double, 2> end_derivatives(const std::array<double, k_fit_frames + 1>& y) {
+  double s1 = 0.0, s2 = 0.0, u2 = 0.0, u3 = 0.0, u4 = 0.0;
+  for (std::size_t u = 1; u <= k_fit_frames; ++u) {
+    const double x = static_cast<double>(u), d = y[u] - y[0];
+    s1 += x * d;
+    s2 += x * x * d;
+    u2 += x * x;
+    u3 += x * x * x;
+    u4 += x * x * x * x;
+  }
+  const double det = u2 * u4 - u3 * u3;
+  return {(u4 * s1 - u3 * s2) / det, 2.0 * (u2 * s2 - u3 * s1) / det};
+}
+
+// The quintic Hermite curve from value p0, rate v0 and acceleration a0 at s = 0 to p1, v1, a1 at
+// s = 1 (rates per unit of s): the minimum-jerk curve between the two states (Flash and Hogan 1985).
+double quintic_hermite(double s, double p0, double v0, double a0, double p1, double v1, double a1) {
+  const double s2 = s * s, s3 = s2 * s, s4 = s3 * s, s5 = s4 * s;
+  return p0 * (1 - 10 * s3 + 15 * s4 - 6 * s5) + v0 * (s - 6 * s3 + 8 * s4 - 3 * s5) +
+         a0 * 0.5 * (s2 - 3 * s3 + 3 * s4 - s5) + p1 * (10 * s3 - 15 * s4 + 6 * s5) +
+         v1 * (-4 * s3 + 7 * s4 - 3 * s5) + a1 * 0.5 * (s3 - 2 * s4 + s5);
+}
+
+// Replaces frames from+1 .. to-1 of `b` by the minimum-jerk transition from the motion up to
+// frame `from` to the motion from frame `to` on: every channel that is not a rotation, and every
+// local rotation (as a rotation vector about the two ends' mean), follows the quintic that meets
+// value, velocity and acceleration at both ends, so the dance is C2 through the join. Needs
+// k_fit_frames frames before `from` and after `to`.
+void transition(frames_buffer& b, const skeleton& sk, std::size_t from, std::size_t to) {
+  const double span = static_cast<double>(to - from);  // frames; s = frames / span
+  const auto fill = [&](const auto& value_at, const auto& store) {
+    std::array<double, k_fit_frames + 1> ya{}, yb{};
+    for (std::size_t u = 0; u <= k_fit_frames; ++u) {
+      ya[u] = value_at(from - u);
+      yb[u] = value_at(to + u);
+    }
+    const std::array<double, 2> da = end_derivatives(ya), db = end_derivatives(yb);
+    for (std::size_t f = from + 1; f < to; ++f) {
+      const double s = static_cast<double>(f - from) / span;
+      store(f, quintic_hermite(s, ya[0], -da[0] * span, da[1] * span * span, yb[0], db[0] * span,
+                               db[1] * span * span));
+    }
+  };
+  for (std::size_t c = 0; c < b.num_channels; ++c) {
+    if (is_rotation(sk.channels[c])) continue;
+    fill([&](std::size_t f) { return b.values[f * b.num_channels + c]; },
+         [&](std::size_t f, double v) { b.values[f * b.num_channels + c] = v; });
+  }
+  for (std::size_t p = 0; p < b.num_points; ++p) {
+    if (sk.channel_count[p] == 0) continue;
+    const Eigen::Quaterniond mid = b.local(from, p).slerp(0.5, b.local(to, p)).normalized();
+    const Eigen::Quaterniond inv = mid.conjugate();
+    std::vector<Eigen::Vector3d> out(to - from + 1, Eigen::Vector3d::Zero());
+    for (int k = 0; k < 3; ++k) {
+      fill([&](std::size_t f) { return rotation_vector(inv * b.local(f, p))[k]; },
+           [&](std::size_t f, double v) { out[f - from][k] = v; });
+    }
+    for (std::size_t f = from + 1; f < to; ++f) b.local(f, p) = mid * from_rotation_vector(out[f - from]);
+  }
+}
+
+// The world rotation of point p in frame f of `b` (the product of the local rotations above it).
+Eigen::Quaterniond world_rotation(frames_buffer& b, const skeleton& sk, std::size_t f, std::size_t p) {
+  Eigen::Quaterniond q = b.local(f, p);
+  for (int a = sk.parents[p]; a >= 0; a = sk.parents[static_cast<std::size_t>(a)])
+    q = b.local(f, static_cast<std::size_t>(a)) * q;
+  return q;
+}
+
+// Two-bone IK (Holden, "Simple Two Joint IK", 2017): turns the local rotations of `hip` and `knee`
+// so that `ankle` reaches `target`, the knee staying in the leg's plane, and sets the ankle's
+// local rotation so its world rotation is unchanged (the toe keeps its place relative to the
+// ankle). `pos`, `rot` are the frame's world positions and rotations before the change.
+void two_bone_ik(frames_buffer& b, const skeleton& sk, std::size_t f, std::size_t hip, std::size_t knee,
+                 std::size_t ankle, const Eigen::Vector3d& target, std::span<const Eigen::Vector3d> pos,
+                 std::span<const Eigen::Quaterniond> rot) {
+  const Eigen::Vector3d a = pos[hip], bk = pos[knee], c = pos[ankle];
+  const double lab = (bk - a).norm(), lcb = (bk - c).norm();
+  if (lab < 1e-9 || lcb < 1e-9) return;
+  const double eps = 1e-4 * (lab + lcb);
+  const double lat = std::clamp((target - a).norm(), std::fabs(lab - lcb) + eps, lab + lcb - eps);
+  const auto angle = [](const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+    return std::acos(std::clamp(u.normalized().dot(v.normalized()), -1.0, 1.0));
+  };
+  const double ac_ab_0 = angle(c - a, bk - a), ba_bc_0 = angle(a - bk, c - bk),
+               ac_at_0 = angle(c - a, target - a);
+  const double ac_ab_1 =
+      std::acos(std::clamp((lcb * lcb - lab * lab - lat * lat) / (-2.0 * lab * lat), -1.0, 1.0));
+  const double ba_bc_1 =
+      std::acos(std::clamp((lat * lat - lab * lab - lcb * lcb) / (-2.0 * lab * lcb), -1.0, 1.0));
+  Eigen::Vector3d axis0 = (c - a).cross(bk - a), axis1 = (c - a).cross(target - a);
+  if (axis0.norm() < 1e-12) return;  // a straight leg: no bend plane
+  axis0.normalize();
+  const Eigen::Quaterniond& hip_world = rot[hip];
+  const Eigen::Quaterniond& knee_world = rot[knee];
+  Eigen::Quaterniond r_hip(Eigen::AngleAxisd(ac_ab_1 - ac_ab_0, hip_world.conjugate() * axis0));
+  if (axis1.norm() > 1e-12)
+    r_hip =
+        r_hip * Eigen::Quaterniond(Eigen::AngleAxisd(ac_at_0, hip_world.conjugate() * axis1.normalized()));
+  const Eigen::Quaterniond r_knee(Eigen::AngleAxisd(ba_bc_1 - ba_bc_0, knee_world.conjugate() * axis0));
+  const Eigen::Quaterniond ankle_world = rot[ankle];
+  b.local(f, hip) = (b.local(f, hip) * r_hip).normalized();
+  b.local(f, knee) = (b.local(f, knee) * r_knee).normalized();
+  const int parent = sk.parents[ankle];
+  if (parent >= 0)
+    b.local(f, ankle) =
+        (world_rotation(b, sk, f, static_cast<std::size_t>(parent)).conjugate() * ankle_world).normalized();
+}
+
+// A toe that lands only at the end of a transition is drawn onto its place over this share of the
+// transition, then held (docs/compose.md: 0.5 gave the toe slide of the sources on the tuning
+// library, 1.0 slid 50 % more).
+constexpr double k_landing_share = 0.5;
+
+// Where the output's toes are planted: per side and frame, the weight of the lock (1 planted, 0
+// free) and the frame whose toe position anchors a lock that starts there.
+struct foot_plan {
+  std::vector<double> weight[2];
+  std::vector<std::size_t> anchor_frame[2];
+  explicit foot_plan(std::size_t frames) {
+    for (int side = 0; side < 2; ++side) {
+      weight[side].assign(frames, 0.0);
+      anchor_frame[side].resize(frames);
+      for (std::size_t f = 0; f < frames; ++f) anchor_frame[side][f] = f;
+    }
+  }
+  // Through a transition from frame `from` to `to`: a toe planted at both ends stays planted (at
+  // its place at `from`); one planted only at `from` stays planted through the transition and is
+  // released after it; one that lands only at `to` is drawn onto its place there across the
+  // transition.
+  void through_transition(std::size_t from, std::size_t to, double land_share) {
+    for (int side = 0; side < 2; ++side) {
+      std::vector<double>& w = weight[side];
+      const bool at_from = w[from] > 0.0, at_to = w[to] > 0.0;
+      for (std::size_t f = from + 1; f < to; ++f) {
+        if (at_from) {
+          w[f] = 1.0;
+        } else if (at_to) {
+          w[f] = smootherstep(static_cast<double>(f - from) / (land_share * static_cast<double>(to - from)));
+          anchor_frame[side][f] = to;
+        } else {
+          w[f] = 0.0;
+        }
+      }
+    }
+  }
+};
+
+// Keeps every toe planted (`planted`, per frame and side) on the floor where it was when it
+// landed: the horizontal difference is taken up by the leg (two_bone_ik), and after the toe lifts
+// the difference is released over `release_frames` (a quintic smootherstep), so no foot jumps.
+void lock_feet(frames_buffer& b, const skeleton& sk, const body_roles& roles, const foot_plan& plan_feet,
+               std::size_t release_frames, int up) {
+  const role chain[2][4] = {{role::left_hip, role::left_knee, role::left_ankle, role::left_toe},
+                            {role::right_hip, role::right_knee, role::right_ankle, role::right_toe}};
+  for (const auto& c : chain)
+    for (role r : c)
+      if (roles[r] < 0) return;
+  const fk_plan plan(sk);
+  std::vector<Eigen::Vector3d> pos(b.num_points);
+  std::vector<Eigen::Quaterniond> rot(b.num_points);
+  std::vector<Eigen::Vector3d> toe(b.num_frames * 2);
+  for (std::size_t f = 0; f < b.num_frames; ++f) {
+    plan.run(std::span<const double>(b.values.data() + f * b.num_channels, b.num_channels), pos, rot);
+    for (int side = 0; side < 2; ++side)
+      toe[2 * f + static_cast<std::size_t>(side)] = pos[static_cast<std::size_t>(roles[chain[side][3]])];
+  }
+  std::vector<Eigen::Vector3d> offset(b.num_frames * 2, Eigen::Vector3d::Zero());
+  for (int side = 0; side < 2; ++side) {
+    const auto sd = static_cast<std::size_t>(side);
+    Eigen::Vector3d anchor = Eigen::Vector3d::Zero(), released = Eigen::Vector3d::Zero();
+    std::size_t since_lift = release_frames + 1;
+    for (std::size_t f = 0; f < b.num_frames; ++f) {
+      Eigen::Vector3d& off = offset[2 * f + sd];
+      const Eigen::Vector3d here = on_floor(toe[2 * f + sd], up);
+      const std::vector<double>& w = plan_feet.weight[side];
+      if (w[f] > 0.0) {
+        if (f == 0 || w[f - 1] <= 0.0) {
+          const Eigen::Vector3d carried =
+              since_lift < release_frames
+                  ? Eigen::Vector3d(released * (1.0 - smootherstep(static_cast<double>(since_lift) /
+                                                                   static_cast<double>(release_frames))))
+                  : Eigen::Vector3d::Zero();
+          anchor = on_floor(toe[2 * plan_feet.anchor_frame[side][f] + sd], up) + carried;
+        }
+        off = w[f] * (anchor - here);
+        released = off;
+        since_lift = 0;
+      } else {
+        ++since_lift;
+        if (since_lift < release_frames)
+          off = released *
+                (1.0 - smootherstep(static_cast<double>(since_lift) / static_cast<double>(release_frames)));
+      }
+    }
+  }
+  for (std::size_t f = 0; f < b.num_frames; ++f) {
+    bool any = false;
+    for (int side = 0; side < 2; ++side)
+      any = any || offset[2 * f + static_cast<std::size_t>(side)].squaredNorm() > 1e-12;
+    if (!any) continue;
+    plan.run(std::span<const double>(b.values.data() + f * b.num_channels, b.num_channels), pos, rot);
+    for (int side = 0; side < 2; ++side) {
+      const Eigen::Vector3d& off = offset[2 * f + static_cast<std::size_t>(side)];
+      if (off.squaredNorm() <= 1e-12) continue;
+      const auto hip = static_cast<std::size_t>(roles[chain[side][0]]);
+      const auto knee = static_cast<std::size_t>(roles[chain[side][1]]);
+      const auto ankle = static_cast<std::size_t>(roles[chain[side][2]]);
+      two_bone_ik(b, sk, f, hip, knee, ankle, pos[ankle] + off, pos, rot);
+    }
+  }
+}
+
 // Renders a unit sequence (compose.h, steps 3 and 4).
 composed_dance render(std::span<const compose_take> takes, const prepared& p, const std::vector<std::size_t>& seq,
                       const std::vector<double>& joins, double total, const compose_options& o) {
@@ -524,7 +751,8 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
   Eigen::Vector3d end_facing = unit_axis(up == 2 ? 1 : 2);
   Eigen::Vector3d end_anchor[3] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // left toe, right toe, hips
   std::size_t count = 0;
-  std::vector<std::pair<std::size_t, int>> locks;  // join frame, planted side mask
+  std::vector<join_frames> joins_at;  // every join, in order
+  foot_plan feet(b.num_frames);
   for (std::size_t i = 0; i < seq.size(); ++i) {
     const unit_info& u = p.units[seq[i]];
     const compose_take& take = *p.sources[u.source];
@@ -545,7 +773,12 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
       const std::size_t k = std::min(u.num_counts - 1, static_cast<std::size_t>(std::floor(rel)));
       const double phi = rel - static_cast<double>(k);
       const double s0 = take.grid.time_s(u.first_count + k), s1 = take.grid.time_s(u.first_count + k + 1);
-      sample(take.dance, s0 + phi * (s1 - s0), b, f);
+      const double src_s = s0 + phi * (s1 - s0);
+      sample(take.dance, src_s, b, f);
+      const auto sf = static_cast<std::size_t>(
+          std::clamp<std::int64_t>(frame_at(src_s, take.dance.frame_time_s, rounding::nearest), 0,
+                                   static_cast<std::int64_t>(a.fk.num_frames - 1)));
+      for (int side = 0; side < 2; ++side) feet.weight[side][f] = a.planted[side][sf] ? 1.0 : 0.0;
     }
     // Align: turn and move on the floor so the unit continues where the last one ended.
     int planted_mask = 0;
@@ -590,77 +823,37 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
     end_facing = rot * facing_of(a, u.last_frame, up);
     for (int side = 0; side < 2; ++side) end_anchor[side] = rot * on_floor(a.fk.position(u.last_frame, toe_point[side]) - src_anchor, up) + dst_anchor;
     end_anchor[2] = rot * on_floor(a.fk.position(u.last_frame, hips) - src_anchor, up) + dst_anchor;
-    // Blend the difference at the join out over the blend window: the previous unit continued
-    // at its last velocity minus the new unit gives an offset and its rate at the join; a cubic
-    // Hermite curve takes both to zero by the end of the window (inertialization after Bollo
-    // 2016, with a cubic instead of his quintic: his acceleration-matched quintic, measured,
-    // gave rougher seams, 2.64 against 2.37, docs/compose.md), so position and velocity are
-    // continuous at the join.
-    if (i > 0 && f_begin > 1 && blend_frames > 0 && f_begin + 1 < f_end) {
-      const std::size_t j = f_begin;
-      const std::size_t nb = std::min(blend_frames, f_end - j);
-      const double span_s = static_cast<double>(nb) * dt;
-      std::vector<Eigen::Vector3d> r0(b.num_points), rdot(b.num_points);
-      for (std::size_t q = 0; q < b.num_points; ++q) {
-        const Eigen::Quaterniond step = b.local(j - 2, q).inverse() * b.local(j - 1, q);
-        const Eigen::Quaterniond x0 = b.local(j - 1, q) * step, x1 = x0 * step;
-        r0[q] = rotation_vector(x0 * b.local(j, q).inverse());
-        rdot[q] = (rotation_vector(x1 * b.local(j + 1, q).inverse()) - r0[q]) / dt;
-      }
-      const Eigen::Vector3d p1 = root_world(b, j - 1, sk, pc), p2 = root_world(b, j - 2, sk, pc);
-      const Eigen::Vector3d d0 = p1 + (p1 - p2) - root_world(b, j, sk, pc);
-      const Eigen::Vector3d ddot = (p1 + 2.0 * (p1 - p2) - root_world(b, j + 1, sk, pc) - d0) / dt;
-      for (std::size_t k = 0; k < nb; ++k) {
-        const double x = static_cast<double>(k) / static_cast<double>(nb);
-        const double h00 = 2 * x * x * x - 3 * x * x + 1, h10 = x * x * x - 2 * x * x + x;
-        for (std::size_t q = 0; q < b.num_points; ++q)
-          b.local(j + k, q) = from_rotation_vector(r0[q] * h00 + rdot[q] * (span_s * h10)) * b.local(j + k, q);
-        set_root_world(b, j + k, sk, pc, root_world(b, j + k, sk, pc) + d0 * h00 + ddot * (span_s * h10));
-      }
-      if (planted_mask != 0) locks.emplace_back(j, planted_mask);
-      out.join_times_s.push_back(out.count_times_s[count]);
-    } else if (i > 0) {
+    if (i > 0) {
+      joins_at.push_back({f_begin, planted_mask, out.slots.back().target_first_frame});
       out.join_times_s.push_back(out.count_times_s[count]);
     }
     out.slots.push_back(slot);
     count += u.num_counts;
   }
+  // Transitions: around every join, the frames from half a blend before to half a blend after
+  // are replaced by the minimum-jerk curve between the outgoing and the incoming unit.
+  std::vector<std::pair<std::size_t, std::size_t>> windows;  // per join, its first and last kept frame
+  for (std::size_t k = 0; k < joins_at.size(); ++k) {
+    const join_frames& jf = joins_at[k];
+    const std::size_t next = k + 1 < joins_at.size() ? joins_at[k + 1].frame : b.num_frames;
+    const std::size_t left_room =
+        jf.frame - std::max<std::size_t>(jf.previous_start, windows.empty() ? 0 : windows.back().second);
+    const std::size_t half_before = std::min(blend_frames / 2, left_room / 2);
+    const std::size_t half_after = std::min(blend_frames - blend_frames / 2, (next - jf.frame) * 2 / 5);
+    const std::size_t from = jf.frame - half_before, to = jf.frame + half_after;
+    windows.emplace_back(from, to);
+    if (half_before + half_after < 2 || from < k_fit_frames || to + k_fit_frames >= b.num_frames) continue;
+    transition(b, sk, from, to);
+    feet.through_transition(from, to, k_landing_share);
+  }
   write_rotations(b, layouts);
 
-  // Foot lock: through each blend, move the root under a foot planted across the join, then hand
-  // the correction back over half a blend.
-  if (!locks.empty()) {
-    const take_analysis& a0 = p.takes[0];
-    const std::size_t toe_point[2] = {static_cast<std::size_t>(a0.roles[role::left_toe]),
-                                      static_cast<std::size_t>(a0.roles[role::right_toe])};
-    std::vector<Eigen::Vector3d> pos(b.num_points);
-    std::vector<Eigen::Quaterniond> rots(b.num_points);
-    const auto toes_at = [&](std::size_t f, int mask) {
-      forward_kinematics_frame(sk, std::span<const double>(b.values.data() + f * b.num_channels, b.num_channels), pos, rots);
-      Eigen::Vector3d v = Eigen::Vector3d::Zero();
-      int n = 0;
-      for (int side = 0; side < 2; ++side)
-        if (mask & (1 << side)) {
-          v += pos[toe_point[side]];
-          ++n;
-        }
-      return on_floor(v / n, up);
-    };
-    for (const auto& [j, mask] : locks) {
-      const Eigen::Vector3d lock = toes_at(j - 1, mask);
-      Eigen::Vector3d last = Eigen::Vector3d::Zero();
-      const std::size_t stop = std::min(b.num_frames, j + blend_frames);
-      for (std::size_t f = j; f < stop; ++f) {
-        last = lock - toes_at(f, mask);
-        set_root_world(b, f, sk, pc, root_world(b, f, sk, pc) + last);
-      }
-      const std::size_t taper = std::max<std::size_t>(1, blend_frames / 2);
-      for (std::size_t k = 0; k < taper && stop + k < b.num_frames; ++k) {
-        const double w = 1.0 - smoothstep(static_cast<double>(k + 1) / static_cast<double>(taper + 1));
-        set_root_world(b, stop + k, sk, pc, root_world(b, stop + k, sk, pc) + w * last);
-      }
-    }
-  }
+  // Foot lock: a toe planted in its unit stays where it landed (through the transitions too),
+  // the leg reaching it by two-bone IK; the correction is released over `foot_release_beats`
+  // after the toe lifts.
+  lock_feet(b, sk, p.takes[0].roles, feet,
+            static_cast<std::size_t>(std::llround(o.foot_release_beats * beat / dt)), up);
+  write_rotations(b, layouts);
 
   out.dance.skeleton = sk;
   out.dance.frame_time_s = dt;
@@ -684,6 +877,7 @@ status compose_options::validate() const {
        {range("bpm", bpm, 30.0, 300.0), range("start_s", start_s, 0.0, 60.0),
         range("variety", variety, 0.0, 1e6), range("continuation_cost", continuation_cost, 0.0, 1e6),
         range("jitter", jitter, 0.0, 1.0), range("blend_beats", blend_beats, 0.0, 2.0),
+        range("foot_release_beats", foot_release_beats, 0.0, 2.0),
         range("velocity_weight", velocity_weight, 0.0, 1e3)})
     if (!s) return s;
   if (fps != 0.0) {
@@ -789,6 +983,8 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"continuation_cost", o.continuation_cost},
                      {"beam", o.beam},
                      {"blend_beats", o.blend_beats},
+                     {"foot_release_beats", o.foot_release_beats},
+                     {"foot_landing_share_of_blend", k_landing_share},
                      {"velocity_weight_s2", o.velocity_weight},
                      {"alternatives", o.alternatives},
                      {"exclude", o.exclude},

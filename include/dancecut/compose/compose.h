@@ -68,6 +68,9 @@ struct compose_options {
   double blend_beats = 0.5;    // join blend length, beats (0..2): an eighth note (docs/compose.md: on the
                                // tuning library 0.25 / 0.5 / 0.75 / 1 beat gave seam ratios 3.78 / 2.64 /
                                // 2.51 / 2.67, toe slide 0.0007 / 0.0015 / 0.0043 / 0.0060 leg/s)
+  // After a planted toe lifts, its lock (compose.h step 4) is released over this many beats
+  // (0..2; docs/compose.md).
+  double foot_release_beats = 0.25;
   double velocity_weight = 0.0;      // weight of the velocity term of the join cost (s^2: velocities are body
                                      // heights per second, poses body heights). 0: the inertialized blend
                                      // matches velocities, and any weight > 0 let the velocity term (median
