@@ -239,7 +239,14 @@ void register_compose(CLI::App& app) {
   add_whole(*sub, "--seed", o->options.seed, std::uint64_t{0}, ~std::uint64_t{0}, "", "The same seed gives the same dance");
   add_whole(*sub, "--alternatives", o->alternatives, 1, 100, "dances", "Write this many different dances, best first");
   add_number(*sub, "--variety", o->options.variety, {0.0, 1e6, ""}, "Cost of each reuse of a unit within the dance");
-  add_number(*sub, "--blend", o->options.blend_beats, {0.0, 2.0, "beats"}, "Join blend length");
+  add_number(*sub, "--blend", o->options.blend_beats, {0.0, 2.0, "beats"},
+             "Shortest join transition (centred on the join)");
+  add_number(*sub, "--blend-max", o->options.blend_max_beats, {0.0, 2.0, "beats"},
+             "Longest join transition: each join takes the shortest whose jerk meets --seam-jerk-target");
+  add_number(*sub, "--seam-jerk-target", o->options.seam_jerk_target, {1e-3, 1e3, "ratio"},
+             "A transition's mean joint jerk at most this times the units' own within a beat of it");
+  add_number(*sub, "--foot-release", o->options.foot_release_beats, {0.0, 2.0, "beats"},
+             "A planted toe's lock is released over this long after it lifts");
   add_number(*sub, "--continuation-cost", o->options.continuation_cost, {0.0, 1e6, ""},
              "Cost of playing on into the unit that followed in the same take (0: replaying is free)");
   add_whole(*sub, "--beam", o->beam, 1, 100000, "states", "States kept per count in the search");

@@ -7,7 +7,8 @@
 //     (random units of the right length, hard cuts, no alignment, no retiming) and compose, side by
 //     side, scored with the same code (quality/dance_quality.h); the source takes scored on their own
 //     counts with their own unit starts as joins. Prints one row per kind: the means.
-//     CONTINUATION_COST and FOOT_RELEASE_BEATS in the environment override those options.
+//     CONTINUATION_COST, FOOT_RELEASE_BEATS, BLEND_MAX_BEATS and SEAM_JERK_TARGET in the environment
+//     override those options.
 //   compose_bench profile LIB_SEED0 COMPOSE_SEED0 [BLEND_BEATS]
 //     Frame by frame around the joins of the quality run's composed dances and around the source
 //     takes' own unit starts: the mean joint jerk and the planted toes' horizontal speed.
@@ -49,7 +50,7 @@ struct row {
   }
   void print(const char* name) const {
     const double k = n > 0 ? 1.0 / n : 0.0;
-    std::printf("| %-28s | %2d | %.3f | %.3f | %.2e | %.4f | %.2f | %.2f | %.0f | %.0f |\n", name, n, bas * k,
+    std::printf("| %-28s | %2d | %.3f | %.3f | %.2e | %.5f | %.2f | %.2f | %.0f | %.0f |\n", name, n, bas * k,
                 bas_music * k, pfc * k, slide * k, seam * k, seam_max, jerk_at * k, jerk_inside * k);
   }
 };
@@ -86,6 +87,8 @@ int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, do
       if (velocity_weight >= 0.0) o.velocity_weight = velocity_weight;
       if (const char* c = std::getenv("CONTINUATION_COST")) o.continuation_cost = std::strtod(c, nullptr);
       if (const char* c = std::getenv("FOOT_RELEASE_BEATS")) o.foot_release_beats = std::strtod(c, nullptr);
+      if (const char* c = std::getenv("BLEND_MAX_BEATS")) o.blend_max_beats = std::strtod(c, nullptr);
+      if (const char* c = std::getenv("SEAM_JERK_TARGET")) o.seam_jerk_target = std::strtod(c, nullptr);
       result<composed_dance> n = compose_naive(takes, o);
       result<std::vector<composed_dance>> c = compose_dances(takes, o);
       if (!n || !c) {

@@ -14,6 +14,7 @@
 #include "dancecut/compose/mirror.h"
 #include "dancecut/core/time.h"
 #include "dancecut/features/feature_set.h"
+#include "dancecut/quality/dance_quality.h"
 #include "dancecut/skeleton/body.h"
 #include "dancecut/skeleton/euler.h"
 #include "dancecut/skeleton/forward_kinematics.h"
@@ -413,7 +414,60 @@ struct frames_buffer {
   std::vector<Eigen::Quaterniond> locals;  // frames x points
   std::vector<double> values;              // frames x channels
   Eigen::Quaterniond& local(std::size_t f, std::size_t p) { return locals[f * num_points + p]; }
+  const Eigen::Quaterniond& local(std::size_t f, std::size_t p) const { return locals[f * num_points + p]; }
+  // Frames first..last (inclusive) as a buffer of their own, and back.
+  frames_buffer copy_frames(std::size_t first, std::size_t last) const {
+    frames_buffer c;
+    c.num_frames = last - first + 1;
+    c.num_points = num_points;
+    c.num_channels = num_channels;
+    c.locals.assign(locals.begin() + static_cast<std::ptrdiff_t>(first * num_points),
+                    locals.begin() + static_cast<std::ptrdiff_t>((last + 1) * num_points));
+    c.values.assign(values.begin() + static_cast<std::ptrdiff_t>(first * num_channels),
+                    values.begin() + static_cast<std::ptrdiff_t>((last + 1) * num_channels));
+    return c;
+  }
+  void restore_frames(const frames_buffer& c, std::size_t first) {
+    std::copy(c.locals.begin(), c.locals.end(),
+              locals.begin() + static_cast<std::ptrdiff_t>(first * num_points));
+    std::copy(c.values.begin(), c.values.end(),
+              values.begin() + static_cast<std::ptrdiff_t>(first * num_channels));
+  }
 };
+
+// World positions of every point in frames first..last of `b`, from its local rotations and its
+// translation channels (added to a root's OFFSET, replacing another point's, as the BVH reader's
+// forward kinematics does).
+poses buffer_poses(const frames_buffer& b, const skeleton& sk, std::size_t first, std::size_t last) {
+  poses out;
+  out.num_frames = last - first + 1;
+  out.num_points = b.num_points;
+  out.first_frame = first;
+  out.positions.resize(out.num_frames * out.num_points);
+  std::vector<Eigen::Quaterniond> world(b.num_points);
+  for (std::size_t f = first; f <= last; ++f) {
+    for (std::size_t p = 0; p < b.num_points; ++p) {
+      Eigen::Vector3d offset(sk.offsets[p][0], sk.offsets[p][1], sk.offsets[p][2]);
+      const int parent = sk.parents[p];
+      for (std::uint32_t c = sk.channel_begin[p]; c < sk.channel_begin[p] + sk.channel_count[p]; ++c) {
+        if (is_rotation(sk.channels[c])) continue;
+        const double v = b.values[f * b.num_channels + c];
+        const int axis = channel_axis(sk.channels[c]);
+        offset[axis] = parent < 0 ? offset[axis] + v : v;
+      }
+      Eigen::Vector3d& pos = out.positions[(f - first) * out.num_points + p];
+      if (parent < 0) {
+        world[p] = b.local(f, p);
+        pos = offset;
+      } else {
+        const auto pp = static_cast<std::size_t>(parent);
+        world[p] = world[pp] * b.local(f, p);
+        pos = out.positions[(f - first) * out.num_points + pp] + world[pp] * offset;
+      }
+    }
+  }
+  return out;
+}
 
 // Samples take `t` at source time `s` into output frame `f` (slerp of local rotations).
 void sample(const motion& m, double s, frames_buffer& out, std::size_t f) {
@@ -533,13 +587,18 @@ double quintic_hermite(double s, double p0, double v0, double a0, double p1, dou
          v1 * (-4 * s3 + 7 * s4 - 3 * s5) + a1 * 0.5 * (s3 - 2 * s4 + s5);
 }
 
-// Replaces frames from+1 .. to-1 of `b` by the minimum-jerk transition from the motion up to
-// frame `from` to the motion from frame `to` on: every channel that is not a rotation, and every
-// local rotation (as a rotation vector about the two ends' mean), follows the quintic that meets
-// value, velocity and acceleration at both ends, so the dance is C2 through the join. Needs
-// k_fit_frames frames before `from` and after `to`.
-void transition(frames_buffer& b, const skeleton& sk, std::size_t from, std::size_t to) {
-  const double span = static_cast<double>(to - from);  // frames; s = frames / span
+// Replaces frames from+1 .. to-1 of `b` by a minimum-jerk transition from the motion up to frame
+// `from` to the motion from frame `to` on, through the join at frame `join`: every channel that is
+// not a rotation, and every local rotation (as a rotation vector about the two ends' mean),
+// follows two quintics (from..join, join..to) that meet value, velocity and acceleration at both
+// ends, so the dance is C2 through the join. At the join the state is `via` times the units' own
+// there (the mean of the outgoing unit's, extrapolated, and the incoming unit's: the pose and
+// speed they hit the count with) plus 1 - `via` times that of the single quintic from `from` to
+// `to` (via 0 is that quintic, the smoothest). Needs k_fit_frames frames before `from` and after
+// `to`.
+void transition(frames_buffer& b, const skeleton& sk, std::size_t from, std::size_t join, std::size_t to,
+                double via) {
+  if (join < from + 2 || to < join + 2) via = 0.0;
   const auto fill = [&](const auto& value_at, const auto& store) {
     std::array<double, k_fit_frames + 1> ya{}, yb{};
     for (std::size_t u = 0; u <= k_fit_frames; ++u) {
@@ -547,11 +606,39 @@ void transition(frames_buffer& b, const skeleton& sk, std::size_t from, std::siz
       yb[u] = value_at(to + u);
     }
     const std::array<double, 2> da = end_derivatives(ya), db = end_derivatives(yb);
-    for (std::size_t f = from + 1; f < to; ++f) {
-      const double s = static_cast<double>(f - from) / span;
-      store(f, quintic_hermite(s, ya[0], -da[0] * span, da[1] * span * span, yb[0], db[0] * span,
-                               db[1] * span * span));
+    const double span = static_cast<double>(to - from);  // frames
+    // The single quintic, s = frames from `from` / span; its value and frame rates at frame x.
+    const auto single = [&](double x) {
+      return quintic_hermite(x / span, ya[0], -da[0] * span, da[1] * span * span, yb[0], db[0] * span,
+                             db[1] * span * span);
+    };
+    std::vector<double> vals(to - from + 1);
+    if (via <= 0.0) {
+      for (std::size_t f = from + 1; f < to; ++f) vals[f - from] = single(static_cast<double>(f - from));
+    } else {
+      std::array<double, k_fit_frames + 1> ja{}, jb{};
+      for (std::size_t u = 0; u <= k_fit_frames; ++u) {
+        ja[u] = value_at(join - 1 - u);
+        jb[u] = value_at(join + u);
+      }
+      const std::array<double, 2> dja = end_derivatives(ja), djb = end_derivatives(jb);
+      const double xj = static_cast<double>(join - from), h = 0.5;
+      const double s0 = single(xj), sp = single(xj + h), sm = single(xj - h);
+      const double xm = via * 0.5 * (ja[0] - dja[0] + 0.5 * dja[1] + jb[0]) + (1.0 - via) * s0;
+      const double vm = via * 0.5 * (-dja[0] + dja[1] + djb[0]) + (1.0 - via) * (sp - sm) / (2.0 * h);
+      const double am = via * 0.5 * (dja[1] + djb[1]) + (1.0 - via) * (sp - 2.0 * s0 + sm) / (h * h);
+      const double s1 = xj, s2 = static_cast<double>(to - join);
+      for (std::size_t f = from + 1; f < to; ++f) {
+        if (f <= join) {
+          const double s = static_cast<double>(f - from) / s1;
+          vals[f - from] = quintic_hermite(s, ya[0], -da[0] * s1, da[1] * s1 * s1, xm, vm * s1, am * s1 * s1);
+        } else {
+          const double s = static_cast<double>(f - join) / s2;
+          vals[f - from] = quintic_hermite(s, xm, vm * s2, am * s2 * s2, yb[0], db[0] * s2, db[1] * s2 * s2);
+        }
+      }
     }
+    for (std::size_t f = from + 1; f < to; ++f) store(f, vals[f - from]);
   };
   for (std::size_t c = 0; c < b.num_channels; ++c) {
     if (is_rotation(sk.channels[c])) continue;
@@ -624,27 +711,37 @@ void two_bone_ik(frames_buffer& b, const skeleton& sk, std::size_t f, std::size_
 // library, 1.0 slid 50 % more).
 constexpr double k_landing_share = 0.5;
 
+// The share of the units' own state at the join a transition passes through, tried in this order
+// (compose.h, step 4): the units' own pose and speed on the count where that is smooth enough,
+// else halfway, else the single minimum-jerk quintic.
+constexpr std::array<double, 3> k_via_levels = {1.0, 0.5, 0.0};
+
 // Where the output's toes are planted: per side and frame, the weight of the lock (1 planted, 0
 // free) and the frame whose toe position anchors a lock that starts there.
 struct foot_plan {
+  std::vector<std::uint8_t> planted[2];  // the units' own: per side and output frame, 1 while planted
   std::vector<double> weight[2];
   std::vector<std::size_t> anchor_frame[2];
   explicit foot_plan(std::size_t frames) {
     for (int side = 0; side < 2; ++side) {
+      planted[side].assign(frames, 0);
       weight[side].assign(frames, 0.0);
       anchor_frame[side].resize(frames);
       for (std::size_t f = 0; f < frames; ++f) anchor_frame[side][f] = f;
     }
   }
-  // Through a transition from frame `from` to `to`: a toe planted at both ends stays planted (at
-  // its place at `from`); one planted only at `from` stays planted through the transition and is
-  // released after it; one that lands only at `to` is drawn onto its place there across the
-  // transition.
-  void through_transition(std::size_t from, std::size_t to, double land_share) {
+  // Through a transition from frame `from` to `to` (the units' own planted state taken at both
+  // ends): a toe planted at `from` is held where it is there through the transition; one that
+  // lands only at `to` is drawn onto its place there over `land_share` of the transition, then
+  // held. A toe still planted after the transition is handed back to its unit over
+  // `release_frames`.
+  void through_transition(std::size_t from, std::size_t to, double land_share, std::size_t release_frames) {
     for (int side = 0; side < 2; ++side) {
       std::vector<double>& w = weight[side];
-      const bool at_from = w[from] > 0.0, at_to = w[to] > 0.0;
+      const bool at_from = planted[side][from] != 0, at_to = planted[side][to] != 0;
+      if (at_from) w[from] = 1.0;
       for (std::size_t f = from + 1; f < to; ++f) {
+        planted[side][f] = at_from || at_to ? 1 : 0;
         if (at_from) {
           w[f] = 1.0;
         } else if (at_to) {
@@ -654,13 +751,22 @@ struct foot_plan {
           w[f] = 0.0;
         }
       }
+      if (!(at_from || at_to)) continue;
+      if (!at_from) anchor_frame[side][to] = to;
+      for (std::size_t f = to, k = 0; f < w.size() && planted[side][f]; ++f, ++k) {
+        if (k >= release_frames) break;
+        w[f] = 1.0 - smootherstep(static_cast<double>(k) /
+                                  static_cast<double>(std::max<std::size_t>(1, release_frames)));
+      }
     }
   }
 };
 
-// Keeps every toe planted (`planted`, per frame and side) on the floor where it was when it
-// landed: the horizontal difference is taken up by the leg (two_bone_ik), and after the toe lifts
-// the difference is released over `release_frames` (a quintic smootherstep), so no foot jumps.
+// Holds the toes where `plan_feet` locks them (weight 1: at the anchor; between 0 and 1: that
+// share of the way from the toe's own place to the anchor; 0: free): the horizontal difference
+// is taken up by the leg (two_bone_ik), and after a lock ends the difference is released over
+// `release_frames` (a quintic smootherstep), so no foot jumps. A lock starting while another is
+// being released carries it on.
 void lock_feet(frames_buffer& b, const skeleton& sk, const body_roles& roles, const foot_plan& plan_feet,
                std::size_t release_frames, int up) {
   const role chain[2][4] = {{role::left_hip, role::left_knee, role::left_ankle, role::left_toe},
@@ -753,6 +859,7 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
   std::size_t count = 0;
   std::vector<join_frames> joins_at;  // every join, in order
   foot_plan feet(b.num_frames);
+  const auto release_frames = static_cast<std::size_t>(std::llround(o.foot_release_beats * beat / dt));
   for (std::size_t i = 0; i < seq.size(); ++i) {
     const unit_info& u = p.units[seq[i]];
     const compose_take& take = *p.sources[u.source];
@@ -778,7 +885,7 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
       const auto sf = static_cast<std::size_t>(
           std::clamp<std::int64_t>(frame_at(src_s, take.dance.frame_time_s, rounding::nearest), 0,
                                    static_cast<std::int64_t>(a.fk.num_frames - 1)));
-      for (int side = 0; side < 2; ++side) feet.weight[side][f] = a.planted[side][sf] ? 1.0 : 0.0;
+      for (int side = 0; side < 2; ++side) feet.planted[side][f] = a.planted[side][sf];
     }
     // Align: turn and move on the floor so the unit continues where the last one ended.
     int planted_mask = 0;
@@ -830,29 +937,88 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
     out.slots.push_back(slot);
     count += u.num_counts;
   }
-  // Transitions: around every join, the frames from half a blend before to half a blend after
-  // are replaced by the minimum-jerk curve between the outgoing and the incoming unit.
+  // Transitions: around every join, the frames from half a transition before to half after are
+  // replaced by the minimum-jerk curve between the outgoing and the incoming unit. Its length is
+  // the shortest from blend_beats to blend_max_beats (in eighths of a beat) whose mean joint jerk
+  // is at most seam_jerk_target times the units' own within a beat of it.
+  std::vector<std::size_t> joints;
+  for (std::size_t q = 0; q < sk.num_points(); ++q)
+    if (!sk.end_site[q]) joints.push_back(q);
+  const std::size_t beat_frames = static_cast<std::size_t>(std::llround(beat / dt));
+  const std::size_t max_frames =
+      std::max(blend_frames, static_cast<std::size_t>(std::llround(o.blend_max_beats * beat / dt)));
+  const std::size_t step = std::max<std::size_t>(1, beat_frames / 8);
   std::vector<std::pair<std::size_t, std::size_t>> windows;  // per join, its first and last kept frame
   for (std::size_t k = 0; k < joins_at.size(); ++k) {
     const join_frames& jf = joins_at[k];
     const std::size_t next = k + 1 < joins_at.size() ? joins_at[k + 1].frame : b.num_frames;
-    const std::size_t left_room =
-        jf.frame - std::max<std::size_t>(jf.previous_start, windows.empty() ? 0 : windows.back().second);
-    const std::size_t half_before = std::min(blend_frames / 2, left_room / 2);
-    const std::size_t half_after = std::min(blend_frames - blend_frames / 2, (next - jf.frame) * 2 / 5);
-    const std::size_t from = jf.frame - half_before, to = jf.frame + half_after;
-    windows.emplace_back(from, to);
-    if (half_before + half_after < 2 || from < k_fit_frames || to + k_fit_frames >= b.num_frames) continue;
-    transition(b, sk, from, to);
-    feet.through_transition(from, to, k_landing_share);
+    const std::size_t left_limit = std::max<std::size_t>(static_cast<std::size_t>(jf.previous_start),
+                                                         windows.empty() ? 0 : windows.back().second);
+    const auto window_of = [&](std::size_t length) {
+      const std::size_t half_before = std::min(length / 2, (jf.frame - left_limit) / 2);
+      const std::size_t half_after = std::min(length - length / 2, (next - jf.frame) * 2 / 5);
+      return std::pair<std::size_t, std::size_t>(jf.frame - half_before, jf.frame + half_after);
+    };
+    const auto usable = [&](std::pair<std::size_t, std::size_t> w) {
+      return w.second >= w.first + 2 && w.first >= k_fit_frames + 2 &&
+             w.second + k_fit_frames + 2 < b.num_frames;
+    };
+    std::pair<std::size_t, std::size_t> chosen = window_of(blend_frames);
+    double chosen_via = 0.0;
+    // The units' own jerk within a beat outside the longest transition (before the next one).
+    const std::pair<std::size_t, std::size_t> widest = window_of(max_frames);
+    const std::size_t lo = std::max<std::size_t>(left_limit, 2);
+    const std::size_t hi =
+        std::min(b.num_frames - 3, next > max_frames / 2 + 3 ? next - max_frames / 2 - 3 : 0);
+    const std::size_t region_lo = lo - 2, region_hi = std::min(b.num_frames - 1, hi + 2);
+    if (usable(widest) && region_hi > region_lo + 4) {
+      const poses before = buffer_poses(b, sk, region_lo, region_hi);
+      double own = 0.0;
+      std::size_t n_own = 0;
+      for (std::size_t f = std::max(lo, widest.first > beat_frames ? widest.first - beat_frames : 0);
+           f + 3 <= widest.first && f <= hi; ++f, ++n_own)
+        own += mean_joint_jerk(before, joints, f - region_lo, fps);
+      for (std::size_t f = widest.second + 3; f <= std::min(hi, widest.second + beat_frames); ++f, ++n_own)
+        own += mean_joint_jerk(before, joints, f - region_lo, fps);
+      if (n_own > 0) {
+        own /= static_cast<double>(n_own);
+        const frames_buffer saved = b.copy_frames(widest.first, widest.second);
+        double best_ratio = k_inf;
+        bool met = false;
+        for (double via : k_via_levels) {
+          for (std::size_t length = blend_frames; length <= max_frames && !met; length += step) {
+            const std::pair<std::size_t, std::size_t> w = window_of(length);
+            if (!usable(w)) continue;
+            transition(b, sk, w.first, jf.frame, w.second, via);
+            const poses after = buffer_poses(b, sk, w.first - 2, w.second + 2);
+            double jerk = 0.0;
+            for (std::size_t f = w.first; f <= w.second; ++f)
+              jerk += mean_joint_jerk(after, joints, f - w.first + 2, fps);
+            jerk /= static_cast<double>(w.second - w.first + 1);
+            b.restore_frames(saved, widest.first);
+            const double ratio = own > 0.0 ? jerk / own : 0.0;
+            if (ratio < best_ratio) {
+              best_ratio = ratio;
+              chosen = w;
+              chosen_via = via;
+            }
+            met = ratio <= o.seam_jerk_target;
+          }
+          if (met) break;
+        }
+      }
+    }
+    windows.push_back(chosen);
+    if (!usable(chosen)) continue;
+    transition(b, sk, chosen.first, jf.frame, chosen.second, chosen_via);
+    feet.through_transition(chosen.first, chosen.second, k_landing_share, release_frames);
   }
   write_rotations(b, layouts);
 
-  // Foot lock: a toe planted in its unit stays where it landed (through the transitions too),
-  // the leg reaching it by two-bone IK; the correction is released over `foot_release_beats`
-  // after the toe lifts.
-  lock_feet(b, sk, p.takes[0].roles, feet,
-            static_cast<std::size_t>(std::llround(o.foot_release_beats * beat / dt)), up);
+  // Foot lock: a toe planted across a transition stays where it was (foot_plan), the leg reaching
+  // it by two-bone IK; the correction is handed back over `foot_release_beats`. Elsewhere the
+  // feet do what the units' own do.
+  lock_feet(b, sk, p.takes[0].roles, feet, release_frames, up);
   write_rotations(b, layouts);
 
   out.dance.skeleton = sk;
@@ -878,6 +1044,8 @@ status compose_options::validate() const {
         range("variety", variety, 0.0, 1e6), range("continuation_cost", continuation_cost, 0.0, 1e6),
         range("jitter", jitter, 0.0, 1.0), range("blend_beats", blend_beats, 0.0, 2.0),
         range("foot_release_beats", foot_release_beats, 0.0, 2.0),
+        range("blend_max_beats", blend_max_beats, 0.0, 2.0),
+        range("seam_jerk_target", seam_jerk_target, 1e-3, 1e3),
         range("velocity_weight", velocity_weight, 0.0, 1e3)})
     if (!s) return s;
   if (fps != 0.0) {
@@ -983,6 +1151,8 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"continuation_cost", o.continuation_cost},
                      {"beam", o.beam},
                      {"blend_beats", o.blend_beats},
+                     {"blend_max_beats", o.blend_max_beats},
+                     {"seam_jerk_target", o.seam_jerk_target},
                      {"foot_release_beats", o.foot_release_beats},
                      {"foot_landing_share_of_blend", k_landing_share},
                      {"velocity_weight_s2", o.velocity_weight},

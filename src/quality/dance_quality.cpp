@@ -2,6 +2,7 @@
 #include "dancecut/quality/dance_quality.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -37,8 +38,11 @@ std::vector<std::size_t> strict_minima(std::span<const double> x) {
   return out;
 }
 
-// Mean over `points` of the jerk magnitude at frame f (central third difference), per s^3.
-double mean_jerk(const poses& p, std::span<const std::size_t> points, std::size_t f, double rate) {
+}  // namespace
+
+double mean_joint_jerk(const poses& p, std::span<const std::size_t> points, std::size_t f, double rate) {
+  assert(f >= 2 && f + 2 < p.num_frames);
+  if (points.empty()) return 0.0;
   const double r3 = rate * rate * rate;
   double sum = 0.0;
   for (std::size_t j : points) {
@@ -48,8 +52,6 @@ double mean_jerk(const poses& p, std::span<const std::size_t> points, std::size_
   }
   return sum / static_cast<double>(points.size());
 }
-
-}  // namespace
 
 status quality_options::validate() const {
   const auto bad = [](const char* name, double v) {
@@ -202,7 +204,7 @@ result<dance_quality> score_dance(const motion& m, std::span<const double> music
       double d = std::numeric_limits<double>::infinity();
       if (it != joins.end()) d = std::min(d, *it - t);
       if (it != joins.begin()) d = std::min(d, t - *(it - 1));
-      const double jerk = mean_jerk(p, joints, i, rate) / height;
+      const double jerk = mean_joint_jerk(p, joints, i, rate) / height;
       if (d <= o.join_window_s) {
         at += jerk;
         ++n_at;

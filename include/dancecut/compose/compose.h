@@ -68,6 +68,11 @@ struct compose_options {
   double blend_beats = 0.5;    // join blend length, beats (0..2): an eighth note (docs/compose.md: on the
                                // tuning library 0.25 / 0.5 / 0.75 / 1 beat gave seam ratios 3.78 / 2.64 /
                                // 2.51 / 2.67, toe slide 0.0007 / 0.0015 / 0.0043 / 0.0060 leg/s)
+  // The longest transition, beats (blend_beats..2): a join's transition is the shortest of
+  // blend_beats, blend_beats + 1/8, ... up to this whose mean joint jerk is at most
+  // seam_jerk_target times the units' own within a beat of it (docs/compose.md).
+  double blend_max_beats = 0.875;
+  double seam_jerk_target = 1.0;  // ratio (jerk over jerk), > 0
   // After a planted toe lifts, its lock (compose.h step 4) is released over this many beats
   // (0..2; docs/compose.md).
   double foot_release_beats = 0.25;

@@ -31,6 +31,7 @@
 
 #include "dancecut/core/error.h"
 #include "dancecut/skeleton/body.h"
+#include "dancecut/skeleton/forward_kinematics.h"
 #include "dancecut/skeleton/motion.h"
 
 namespace dancecut {
@@ -78,6 +79,11 @@ result<dance_quality> score_dance(const motion& m, std::span<const double> music
 // `kinematic_s` of exp(-d^2 / (2 sigma^2)), d the distance to the nearest music beat. 0 when
 // either list is empty. Swap the arguments for Bailando's direction.
 double beat_align_score(std::span<const double> kinematic_s, std::span<const double> music_s, double sigma_s);
+
+// The mean over `points` of the jerk magnitude of their world positions at poses frame `frame`
+// (the central third difference, frames frame-2..frame+2, which must exist), in position units
+// per s^3 at `rate` frames per second: the seam ratio's kernel.
+double mean_joint_jerk(const poses& p, std::span<const std::size_t> points, std::size_t frame, double rate);
 
 // The scores as a JSON object (every option in a "parameters" block), `indent` spaces.
 std::string dance_quality_json(const dance_quality& q, int indent = 2);

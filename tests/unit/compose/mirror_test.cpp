@@ -72,8 +72,9 @@ TEST(mirror, compose_uses_the_mirror_image_and_marks_it) {
   const composed_dance& d = r->front();
   ASSERT_EQ(d.slots.size(), 2u);
   EXPECT_NE(d.slots[0].mirrored, d.slots[1].mirrored);
-  // Past the blend, each joint's local rotation (below the root) is the source's partner's,
-  // reflected: target and source share tempo and frame rate, so frames map one to one.
+  // Outside the transitions (half of the longest, blend_max_beats, on each side of a join), each
+  // joint's local rotation (below the root) is the source's partner's, reflected: target and
+  // source share tempo and frame rate, so frames map one to one.
   const body_roles roles = find_body_roles(t.dance.skeleton);
   const mirror_map map = *find_mirror_map(t.dance.skeleton, roles);
   const compose_slot& m = d.slots[0].mirrored ? d.slots[0] : d.slots[1];
@@ -83,7 +84,8 @@ TEST(mirror, compose_uses_the_mirror_image_and_marks_it) {
   std::size_t checked = 0;
   const auto count_frame =
       static_cast<std::int64_t>(std::llround(d.count_times_s[m.target_first_count] * 60.0));
-  for (std::int64_t f = count_frame + 30; f < m.target_end_frame - 5; f += 5) {
+  const auto half_transition = static_cast<std::int64_t>(std::ceil(o.blend_max_beats / 2.0 * 30.0));
+  for (std::int64_t f = count_frame + 30; f < m.target_end_frame - half_transition - 5; f += 5) {
     const std::int64_t src = m.source_first_frame + (f - count_frame);
     for (std::size_t p = 1; p < t.dance.skeleton.num_points(); ++p) {
       if (t.dance.skeleton.channel_count[p] == 0) continue;
