@@ -210,7 +210,7 @@ int profile(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend) {
   std::vector<compose_take> takes;
   for (std::uint64_t i = 0; i < 6; ++i)
     takes.push_back(testing::synthetic_compose_take(lib_seed + i, 100.0 + 7.0 * static_cast<double>(i), 4));
-  constexpr int k_span = 24;
+  constexpr int k_span = 48;
   join_profile src(k_span), comp(k_span);
   for (const compose_take& t : takes) {
     std::vector<double> own;
