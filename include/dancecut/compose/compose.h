@@ -20,10 +20,15 @@
 //      linear root positions.
 //   4. Joins: the unit is turned about the up axis and moved on the floor so it starts facing
 //      where the previous unit ended and with its planted foot (or its hips, when no foot is
-//      planted at both sides of the join) where the previous one left it; the difference of
-//      local rotations and root position at the join, and its rate, are blended out over
-//      `blend_beats` (inertialization, Bollo 2016, with a cubic Hermite decay), and a foot planted
-//      across the join is locked on the floor through the blend by moving the root under it.
+//      planted at both sides of the join) where the previous one left it. Around the join, the
+//      frames from half a transition before to half after are replaced by minimum-jerk quintics
+//      (Flash and Hogan 1985) of every local rotation and root channel that meet the outgoing
+//      unit's and the incoming unit's value, velocity and acceleration at the ends (C2), passing
+//      on the count through the units' own state there where that is smooth enough (their
+//      accent). Each join takes the shortest transition from `blend_beats` to `blend_max_beats`
+//      whose jerk is at most `seam_jerk_target` times the units' own around it. A toe planted
+//      across the transition is held on the floor by two-bone IK of its leg (Holden 2017) and
+//      handed back over `foot_release_beats`; elsewhere the feet are the units' own.
 // Units from takes whose skeleton differs from the first take's are left out (retargeting is not
 // done), and the plan says so.
 #pragma once
@@ -65,22 +70,28 @@ struct compose_options {
   double continuation_cost = 0.05;
   double jitter = 0.05;        // seeded random share added to each join cost, 0..1 (0 = pure minimum cost)
   std::size_t beam = 64;       // states kept per count position, 1..100000
-  double blend_beats = 0.5;    // join blend length, beats (0..2): an eighth note (docs/compose.md: on the
-                               // tuning library 0.25 / 0.5 / 0.75 / 1 beat gave seam ratios 3.78 / 2.64 /
-                               // 2.51 / 2.67, toe slide 0.0007 / 0.0015 / 0.0043 / 0.0060 leg/s)
-  // The longest transition, beats (blend_beats..2): a join's transition is the shortest of
-  // blend_beats, blend_beats + 1/8, ... up to this whose mean joint jerk is at most
-  // seam_jerk_target times the units' own within a beat of it (docs/compose.md).
+  // The shortest join transition, beats (0..2), centred on the join (docs/compose.md: on the
+  // tuning library, transitions of 0.5 beat alone left seam ratios up to 1.67; 0.5 to 0.875
+  // beat by jerk, 0.84 on average and 1.01 at most, toe slide 0.00035 leg/s against the
+  // sources' 0.00041; 1 beat alone slid the toes 0.00093 leg/s).
+  double blend_beats = 0.5;
+  // The longest transition, beats (0..2; below blend_beats every transition is blend_beats): a
+  // join's transition is the shortest of blend_beats, blend_beats + 1/8, ... up to this whose
+  // mean joint jerk is at most seam_jerk_target times the units' own within a beat of it, first
+  // through the units' own state on the count, then halfway to it, then not (docs/compose.md).
   double blend_max_beats = 0.875;
-  double seam_jerk_target = 1.0;  // ratio (jerk over jerk), > 0
-  // After a planted toe lifts, its lock (compose.h step 4) is released over this many beats
-  // (0..2; docs/compose.md).
+  // Jerk of a transition over the units' own around it (ratio, 0.001..1000): 1, a join as smooth
+  // as the units it joins.
+  double seam_jerk_target = 1.0;
+  // A toe held through a transition is handed back to its unit over this many beats (0..2): a
+  // sixteenth note (on the tuning library 0.125 to 1 beat gave the same toe slide; its feet are
+  // solved on the floor, so the hand-back has little to move).
   double foot_release_beats = 0.25;
   double velocity_weight = 0.0;      // weight of the velocity term of the join cost (s^2: velocities are body
-                                     // heights per second, poses body heights). 0: the inertialized blend
-                                     // matches velocities, and any weight > 0 let the velocity term (median
-                                     // 1.4 (height/s)^2 against 0.004 height^2 for poses) choose worse seams
-                                     // (docs/compose.md: seam ratio 2.64 at 0, 3.19-3.25 at 0.0002-1)
+                                     // heights per second, poses body heights). 0: the transition matches
+                                     // velocities, and any weight > 0 let the velocity term (median 1.4
+                                     // (height/s)^2 against 0.004 height^2 for poses) choose worse seams
+                                     // (docs/compose.md: seam ratio 0.84 at 0, 1.17-1.21 at 0.0002-1)
   std::vector<std::size_t> exclude;  // unit ids (compose_unit_id) never used
   std::size_t alternatives = 1;      // how many different dances to return, best first (1..100)
   // Per 8-count phrase: -1, or an earlier phrase whose unit sequence this one repeats (where the
