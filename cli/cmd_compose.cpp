@@ -246,7 +246,7 @@ void register_compose(CLI::App& app) {
   add_number(*sub, "--seam-jerk-target", o->options.seam_jerk_target, {1e-3, 1e3, "ratio"},
              "A transition's mean joint jerk at most this times the units' own within a beat of it");
   add_number(*sub, "--foot-release", o->options.foot_release_beats, {0.0, 2.0, "beats"},
-             "A planted toe's lock is released over this long after it lifts");
+             "A toe held through a join's transition is handed back to its unit over this long");
   add_number(*sub, "--continuation-cost", o->options.continuation_cost, {0.0, 1e6, ""},
              "Cost of playing on into the unit that followed in the same take (0: replaying is free)");
   add_whole(*sub, "--beam", o->beam, 1, 100000, "states", "States kept per count in the search");
