@@ -8,7 +8,7 @@
 //     side, scored with the same code (quality/dance_quality.h); the source takes scored on their own
 //     counts with their own unit starts as joins. Prints one row per kind: the means.
 //     CONTINUATION_COST, FOOT_RELEASE_BEATS, BLEND_MAX_BEATS and SEAM_JERK_TARGET in the environment
-//     override those options.
+//     override those options (in profile too).
 //   compose_bench profile LIB_SEED0 COMPOSE_SEED0 [BLEND_BEATS]
 //     Frame by frame around the joins of the quality run's composed dances and around the source
 //     takes' own unit starts: the mean joint jerk and the planted toes' horizontal speed.
@@ -64,31 +64,48 @@ dance_quality score_or_die(const motion& m, std::span<const double> beats, std::
   return *q;
 }
 
-int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, double velocity_weight) {
+// The benchmark's library: 6 synthetic takes from library seed `lib_seed`, 100-135 BPM, 4 phrases.
+std::vector<compose_take> bench_library(std::uint64_t lib_seed) {
   std::vector<compose_take> takes;
   for (std::uint64_t i = 0; i < 6; ++i)
     takes.push_back(testing::synthetic_compose_take(lib_seed + i, 100.0 + 7.0 * static_cast<double>(i), 4));
+  return takes;
+}
+
+// A take's own unit starts after its first (the joins its own dance has).
+std::vector<double> own_unit_starts(const compose_take& t) {
+  std::vector<double> own;
+  for (const segment_span& s : t.segments)
+    if (s.start_count > 0) own.push_back(t.grid.time_s(s.start_count));
+  return own;
+}
+
+// One target song of the quality run (64 counts at `bpm` from 1 s), with the options the
+// environment overrides.
+compose_options song_options(double bpm, std::uint64_t seed, double blend) {
+  compose_options o;
+  o.bpm = bpm;
+  o.counts = 64;
+  o.start_s = 1.0;
+  o.seed = seed;
+  o.blend_beats = blend;
+  if (const char* c = std::getenv("CONTINUATION_COST")) o.continuation_cost = std::strtod(c, nullptr);
+  if (const char* c = std::getenv("FOOT_RELEASE_BEATS")) o.foot_release_beats = std::strtod(c, nullptr);
+  if (const char* c = std::getenv("BLEND_MAX_BEATS")) o.blend_max_beats = std::strtod(c, nullptr);
+  if (const char* c = std::getenv("SEAM_JERK_TARGET")) o.seam_jerk_target = std::strtod(c, nullptr);
+  return o;
+}
+
+int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, double velocity_weight) {
+  const std::vector<compose_take> takes = bench_library(lib_seed);
   row sources, naive, composed;
   std::size_t natural_joins = 0, all_joins = 0;
-  for (const compose_take& t : takes) {
-    std::vector<double> own;
-    for (const segment_span& s : t.segments)
-      if (s.start_count > 0) own.push_back(t.grid.time_s(s.start_count));
-    sources.add(score_or_die(t.dance, t.grid.times_s(), own));
-  }
+  for (const compose_take& t : takes)
+    sources.add(score_or_die(t.dance, t.grid.times_s(), own_unit_starts(t)));
   for (double bpm : {104.0, 116.0, 124.0, 132.0}) {
     for (std::uint64_t s = compose_seed; s < compose_seed + 3; ++s) {
-      compose_options o;
-      o.bpm = bpm;
-      o.counts = 64;
-      o.start_s = 1.0;
-      o.seed = s;
-      o.blend_beats = blend;
+      compose_options o = song_options(bpm, s, blend);
       if (velocity_weight >= 0.0) o.velocity_weight = velocity_weight;
-      if (const char* c = std::getenv("CONTINUATION_COST")) o.continuation_cost = std::strtod(c, nullptr);
-      if (const char* c = std::getenv("FOOT_RELEASE_BEATS")) o.foot_release_beats = std::strtod(c, nullptr);
-      if (const char* c = std::getenv("BLEND_MAX_BEATS")) o.blend_max_beats = std::strtod(c, nullptr);
-      if (const char* c = std::getenv("SEAM_JERK_TARGET")) o.seam_jerk_target = std::strtod(c, nullptr);
       result<composed_dance> n = compose_naive(takes, o);
       result<std::vector<composed_dance>> c = compose_dances(takes, o);
       if (!n || !c) {
@@ -207,25 +224,13 @@ struct join_profile {
 
 // The profiles of the quality run's dances (library LIB_SEED0..+5, 4 songs, 3 compose seeds).
 int profile(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend) {
-  std::vector<compose_take> takes;
-  for (std::uint64_t i = 0; i < 6; ++i)
-    takes.push_back(testing::synthetic_compose_take(lib_seed + i, 100.0 + 7.0 * static_cast<double>(i), 4));
+  const std::vector<compose_take> takes = bench_library(lib_seed);
   constexpr int k_span = 48;
   join_profile src(k_span), comp(k_span);
-  for (const compose_take& t : takes) {
-    std::vector<double> own;
-    for (const segment_span& s : t.segments)
-      if (s.start_count > 0) own.push_back(t.grid.time_s(s.start_count));
-    src.add(t.dance, own);
-  }
+  for (const compose_take& t : takes) src.add(t.dance, own_unit_starts(t));
   for (double bpm : {104.0, 116.0, 124.0, 132.0}) {
     for (std::uint64_t s = compose_seed; s < compose_seed + 3; ++s) {
-      compose_options o;
-      o.bpm = bpm;
-      o.counts = 64;
-      o.start_s = 1.0;
-      o.seed = s;
-      o.blend_beats = blend;
+      const compose_options o = song_options(bpm, s, blend);
       result<std::vector<composed_dance>> c = compose_dances(takes, o);
       if (!c) return 1;
       comp.add(c->front().dance, c->front().join_times_s);
