@@ -551,10 +551,9 @@ std::vector<double> target_counts(const compose_options& o) {
   return t;
 }
 
-// A join of the rendered dance: its frame, the toes planted across it, the previous unit's first frame.
+// A join of the rendered dance: its frame and the previous unit's first frame.
 struct join_frames {
   std::size_t frame = 0;
-  int planted_mask = 0;
   std::int64_t previous_start = 0;
 };
 
@@ -931,7 +930,7 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
     for (int side = 0; side < 2; ++side) end_anchor[side] = rot * on_floor(a.fk.position(u.last_frame, toe_point[side]) - src_anchor, up) + dst_anchor;
     end_anchor[2] = rot * on_floor(a.fk.position(u.last_frame, hips) - src_anchor, up) + dst_anchor;
     if (i > 0) {
-      joins_at.push_back({f_begin, planted_mask, out.slots.back().target_first_frame});
+      joins_at.push_back({f_begin, out.slots.back().target_first_frame});
       out.join_times_s.push_back(out.count_times_s[count]);
     }
     out.slots.push_back(slot);
