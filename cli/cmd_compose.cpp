@@ -243,6 +243,8 @@ void register_compose(CLI::App& app) {
              "Shortest join transition (centred on the join)");
   add_number(*sub, "--blend-max", o->options.blend_max_beats, {0.0, 2.0, "beats"},
              "Longest join transition: each join takes the shortest whose jerk meets --seam-jerk-target");
+  add_number(*sub, "--accent-blend-max", o->options.accent_blend_max_beats, {0.0, 2.0, "beats"},
+             "Longest transition through the units' own pose on the count (0: --blend-max)");
   add_number(*sub, "--seam-jerk-target", o->options.seam_jerk_target, {1e-3, 1e3, "ratio"},
              "A transition's mean joint jerk at most this times the units' own within a beat of it");
   add_number(*sub, "--foot-release", o->options.foot_release_beats, {0.0, 2.0, "beats"},

@@ -7,8 +7,8 @@
 //     (random units of the right length, hard cuts, no alignment, no retiming) and compose, side by
 //     side, scored with the same code (quality/dance_quality.h); the source takes scored on their own
 //     counts with their own unit starts as joins. Prints one row per kind: the means.
-//     CONTINUATION_COST, FOOT_RELEASE_BEATS, BLEND_MAX_BEATS and SEAM_JERK_TARGET in the environment
-//     override those options (in profile too).
+//     CONTINUATION_COST, FOOT_RELEASE_BEATS, BLEND_MAX_BEATS, ACCENT_BLEND_MAX_BEATS and SEAM_JERK_TARGET in
+//     the environment override those options (in profile too).
 //   compose_bench profile LIB_SEED0 COMPOSE_SEED0 [BLEND_BEATS]
 //     Frame by frame around the joins of the quality run's composed dances and around the source
 //     takes' own unit starts: the mean joint jerk and the planted toes' horizontal speed.
@@ -93,6 +93,8 @@ compose_options song_options(double bpm, std::uint64_t seed, double blend) {
   if (const char* c = std::getenv("FOOT_RELEASE_BEATS")) o.foot_release_beats = std::strtod(c, nullptr);
   if (const char* c = std::getenv("BLEND_MAX_BEATS")) o.blend_max_beats = std::strtod(c, nullptr);
   if (const char* c = std::getenv("SEAM_JERK_TARGET")) o.seam_jerk_target = std::strtod(c, nullptr);
+  if (const char* c = std::getenv("ACCENT_BLEND_MAX_BEATS"))
+    o.accent_blend_max_beats = std::strtod(c, nullptr);
   return o;
 }
 

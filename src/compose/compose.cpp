@@ -947,6 +947,11 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
   const std::size_t max_frames =
       std::max(blend_frames, static_cast<std::size_t>(std::llround(o.blend_max_beats * beat / dt)));
   const std::size_t step = std::max<std::size_t>(1, beat_frames / 8);
+  const std::size_t accent_frames =
+      o.accent_blend_max_beats > 0.0
+          ? std::max(blend_frames,
+                     static_cast<std::size_t>(std::llround(o.accent_blend_max_beats * beat / dt)))
+          : max_frames;
   std::vector<std::pair<std::size_t, std::size_t>> windows;  // per join, its first and last kept frame
   for (std::size_t k = 0; k < joins_at.size(); ++k) {
     const join_frames& jf = joins_at[k];
@@ -965,7 +970,7 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
     std::pair<std::size_t, std::size_t> chosen = window_of(blend_frames);
     double chosen_via = 0.0;
     // The units' own jerk within a beat outside the longest transition (before the next one).
-    const std::pair<std::size_t, std::size_t> widest = window_of(max_frames);
+    const std::pair<std::size_t, std::size_t> widest = window_of(std::max(max_frames, accent_frames));
     const std::size_t lo = std::max<std::size_t>(left_limit, 2);
     const std::size_t hi =
         std::min(b.num_frames - 3, next > max_frames / 2 + 3 ? next - max_frames / 2 - 3 : 0);
@@ -985,7 +990,8 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
         double best_ratio = k_inf;
         bool met = false;
         for (double via : k_via_levels) {
-          for (std::size_t length = blend_frames; length <= max_frames && !met; length += step) {
+          const std::size_t limit = via >= 1.0 ? accent_frames : max_frames;
+          for (std::size_t length = blend_frames; length <= limit && !met; length += step) {
             const std::pair<std::size_t, std::size_t> w = window_of(length);
             if (!usable(w)) continue;
             transition(b, sk, w.first, jf.frame, w.second, via);
@@ -1044,6 +1050,7 @@ status compose_options::validate() const {
         range("jitter", jitter, 0.0, 1.0), range("blend_beats", blend_beats, 0.0, 2.0),
         range("foot_release_beats", foot_release_beats, 0.0, 2.0),
         range("blend_max_beats", blend_max_beats, 0.0, 2.0),
+        range("accent_blend_max_beats", accent_blend_max_beats, 0.0, 2.0),
         range("seam_jerk_target", seam_jerk_target, 1e-3, 1e3),
         range("velocity_weight", velocity_weight, 0.0, 1e3)})
     if (!s) return s;
@@ -1151,6 +1158,7 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"beam", o.beam},
                      {"blend_beats", o.blend_beats},
                      {"blend_max_beats", o.blend_max_beats},
+                     {"accent_blend_max_beats", o.accent_blend_max_beats},
                      {"seam_jerk_target", o.seam_jerk_target},
                      {"foot_release_beats", o.foot_release_beats},
                      {"foot_landing_share_of_blend", k_landing_share},

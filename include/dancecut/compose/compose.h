@@ -80,6 +80,12 @@ struct compose_options {
   // mean joint jerk is at most seam_jerk_target times the units' own within a beat of it, first
   // through the units' own state on the count, then halfway to it, then not (docs/compose.md).
   double blend_max_beats = 0.875;
+  // The longest transition through the units' own state on the count (beats, 0..2; 0: the same
+  // as blend_max_beats). Longer keeps the dancers' accents on the counts of real takes at the
+  // cost of rougher joins on the synthetic library (docs/compose.md: 1.5 beats gave Beat Align
+  // 0.340 / 0.398 on the Perfume takes against 0.294 / 0.369, and seam ratio 1.11 against 0.84
+  // on the tuning library); not the default, which was chosen on the tuning library.
+  double accent_blend_max_beats = 0.0;
   // Jerk of a transition over the units' own around it (ratio, 0.001..1000): 1, a join as smooth
   // as the units it joins.
   double seam_jerk_target = 1.0;

@@ -208,6 +208,24 @@ TEST(compose, refuses_bad_options_and_empty_libraries) {
   o.bpm = std::nan("");
   EXPECT_FALSE(compose_dances(library(), o));
   EXPECT_FALSE(compose_dances({}, four_phrases()));
+  // The transitions' options name themselves when out of range.
+  const auto refused = [](compose_options bad, const char* name) {
+    result<std::vector<composed_dance>> e = compose_dances(library(), bad);
+    ASSERT_FALSE(e) << name;
+    EXPECT_NE(e.error().message.find(name), std::string::npos) << e.error().message;
+  };
+  o = four_phrases();
+  o.blend_max_beats = 2.5;
+  refused(o, "blend_max_beats");
+  o = four_phrases();
+  o.accent_blend_max_beats = -1.0;
+  refused(o, "accent_blend_max_beats");
+  o = four_phrases();
+  o.seam_jerk_target = 0.0;
+  refused(o, "seam_jerk_target");
+  o = four_phrases();
+  o.foot_release_beats = std::nan("");
+  refused(o, "foot_release_beats");
 }
 
 }  // namespace
