@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "dancecut/analysis/detail/from_pass.h"
 #include "dancecut/core/format.h"
+#include "dancecut/core/parallel.h"
 
 namespace dancecut {
 
@@ -53,15 +55,32 @@ result<analysed_motion> analyse_motion(const motion& m, const analysis_options& 
   if (o.want_tempo_signals) std::fill(store.begin(), store.end(), 1);  // the body speed averages every point
   const bool enough = m.frame_time_s > 0.0 && m.num_frames >= first + 3;
   const detail::pose_pass pass = enough ? detail::run_pose_pass(m, store, body_point, first) : detail::pose_pass{};
-  if (o.want_features) {
-    result<feature_set> f = detail::features_from_pass(m, o.features, a.roles, a.body, a.reference, pass);
-    if (!f) return std::move(f).take_error();
-    a.features = std::move(*f);
+  // The features and the tempo's signals read the pass and write their own results: with both
+  // wanted on a long take they run side by side (the same numbers; the features' error first).
+  std::optional<result<feature_set>> features;
+  std::optional<result<motion_signals>> signals;
+  const auto run_features = [&] {
+    if (o.want_features)
+      features.emplace(detail::features_from_pass(m, o.features, a.roles, a.body, a.reference, pass));
+  };
+  const auto run_signals = [&] {
+    if (o.want_tempo_signals)
+      signals.emplace(detail::signals_from_pass(m, a.roles, a.body, a.reference, pass, o.signals));
+  };
+  constexpr std::size_t k_concurrent_frames = 4096;  // below this a thread costs more than it saves
+  if (o.want_features && o.want_tempo_signals && pass.num_frames >= k_concurrent_frames) {
+    parallel_invoke(run_signals, run_features);
+  } else {
+    run_features();
+    run_signals();
   }
-  if (o.want_tempo_signals) {
-    result<motion_signals> s = detail::signals_from_pass(m, a.roles, a.body, a.reference, pass, o.signals);
-    if (!s) return std::move(s).take_error();
-    a.signals = std::move(*s);
+  if (features) {
+    if (!*features) return std::move(*features).take_error();
+    a.features = std::move(**features);
+  }
+  if (signals) {
+    if (!*signals) return std::move(*signals).take_error();
+    a.signals = std::move(**signals);
   }
   return a;
 }
