@@ -757,8 +757,7 @@ result<motion_analysis> analyse_motion_rhythm(const analysed_motion& am, const r
   const double from = std::max(0.0, a.dance_start_s - 0.5);
   const tempo_search_options so = search_options(o);
   const std::vector<double> grid = tempo_grid(so);
-  // Each channel's own salience, tempo and periodicity (independent: long takes split the channels
-  // over two threads), then their weighted sum in channel order.
+  // Each channel's own salience, tempo and periodicity, then their weighted sum in channel order.
   const std::vector<novelty_envelope>& channels = a.signals().channels;
   struct channel_tempo {
     novelty_envelope env;
@@ -774,15 +773,7 @@ result<motion_analysis> analyse_motion_rhythm(const analysed_motion& am, const r
       per[i].periodicity = periodicity_at(per[i].env, per[i].bpm);
     }
   };
-  constexpr double k_thread_s = 60.0;  // from this much dance on, a second thread pays for itself
-  if (std::thread::hardware_concurrency() > 1 && end_s - from >= k_thread_s && channels.size() > 1) {
-    const std::size_t mid = channels.size() / 2;
-    std::thread other(analyse_channels, mid, channels.size());
-    analyse_channels(0, mid);
-    other.join();
-  } else {
-    analyse_channels(0, channels.size());
-  }
+  analyse_channels(0, channels.size());  // each channel's tempogram splits its grid over the cores
   std::vector<novelty_envelope> parts;
   std::vector<double> total(grid.size(), 0.0);
   for (std::size_t i = 0; i < channels.size(); ++i) {

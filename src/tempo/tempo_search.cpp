@@ -11,6 +11,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "dancecut/core/parallel.h"
+
 namespace dancecut {
 namespace {
 
@@ -22,13 +24,21 @@ constexpr double k_relative_tolerance = 0.03;  // a relative (x2, x2/3, ...) is 
 // average of the same local estimates) and bounds the cost; takes under ~1.7 minutes keep the
 // 2 s hop. (48 windows of 8 s still see 384 s of a 10-minute dance.)
 constexpr std::size_t k_max_windows = 48;
+// From this many envelope samples x grid tempi (about 2 ms of tempogram) the grid is split over
+// two threads; a thread costs ~0.1 ms to start.
+constexpr double k_parallel_work = 2e6;
 
 struct windowed_analysis {
   std::vector<double> fourier;  // per grid tempo, mean magnitude
   std::vector<double> acf;      // per grid tempo, mean normalised autocorrelation
 };
 
-windowed_analysis analyse(const novelty_envelope& e, std::span<const double> grid_bpm) {
+// The windowed analysis of `e` over the tempi grid_bpm; the Fourier means only for the tempi
+// [fourier_begin, fourier_end) (the others stay 0), the autocorrelation only when `want_acf` (else
+// 0). Each tempo's sums run over the windows in the same order whatever the range, so parts of
+// the grid computed apart are the numbers of the whole.
+windowed_analysis analyse(const novelty_envelope& e, std::span<const double> grid_bpm,
+                          std::size_t fourier_begin, std::size_t fourier_end, bool want_acf) {
   windowed_analysis out;
   out.fourier.assign(grid_bpm.size(), 0.0);
   out.acf.assign(grid_bpm.size(), 0.0);
@@ -65,7 +75,9 @@ windowed_analysis analyse(const novelty_envelope& e, std::span<const double> gri
     // its own order (the same numbers as one lag at a time), the four chains overlap in the CPU.
     // A grid of one tempo (periodicity_at) needs lag 0 and the two lags around its period only.
     std::size_t l = 0;
-    if (grid_bpm.size() == 1) {
+    if (!want_acf) {
+      l = lag_count + 1;
+    } else if (grid_bpm.size() == 1) {
       const auto l0 = static_cast<std::size_t>(60.0 / grid_bpm[0] * rate);
       for (const std::size_t lag : {std::size_t{0}, l0, l0 + 1}) {
         if (lag > lag_count) continue;
@@ -99,7 +111,7 @@ windowed_analysis analyse(const novelty_envelope& e, std::span<const double> gri
       r[l] = s0 / static_cast<double>(win - l);
     }
     const double r0 = r[0];
-    for (std::size_t g = 0; g < grid_bpm.size(); ++g) {
+    for (std::size_t g = 0; want_acf && g < grid_bpm.size(); ++g) {
       const double lag = 60.0 / grid_bpm[g] * rate;
       const auto l0 = static_cast<std::size_t>(lag);
       const double w = lag - static_cast<double>(l0);
@@ -112,8 +124,8 @@ windowed_analysis analyse(const novelty_envelope& e, std::span<const double> gri
     const double norm = std::sqrt(energy);
     for (std::size_t i = 0; i < win; ++i) wseg[i] = seg[i] * hann[i];
     constexpr std::size_t k_lanes = 4;
-    for (std::size_t g0 = 0; g0 < grid_bpm.size(); g0 += k_lanes) {
-      const std::size_t lanes = std::min(k_lanes, grid_bpm.size() - g0);
+    for (std::size_t g0 = fourier_begin; g0 < fourier_end; g0 += k_lanes) {
+      const std::size_t lanes = std::min(k_lanes, fourier_end - g0);
       double c[k_lanes], s[k_lanes], re[k_lanes], im[k_lanes], pr[k_lanes], pi[k_lanes];
       for (std::size_t k = 0; k < k_lanes; ++k) {
         const double omega = 2.0 * std::numbers::pi * grid_bpm[g0 + std::min(k, lanes - 1)] / 60.0 / rate;
@@ -190,7 +202,20 @@ std::vector<double> tempo_grid(const tempo_search_options& o) {
 
 std::vector<double> tempo_salience(const novelty_envelope& e, std::span<const double> grid_bpm) {
   const novelty_envelope s = for_search(e);
-  const windowed_analysis a = analyse(s, grid_bpm);
+  // The grid's two halves on two threads when the work pays for one (the first half also takes
+  // the autocorrelation, a few per cent of the work): the same numbers as one pass.
+  const std::size_t tempi = grid_bpm.size();
+  const double work = static_cast<double>(s.values.size()) * static_cast<double>(tempi);
+  const std::size_t parts = work >= k_parallel_work && tempi >= 2 && hardware_threads() > 1 ? 2 : 1;
+  const std::size_t mid = parts == 2 ? tempi / 2 : tempi;
+  windowed_analysis halves[2];
+  parallel_for(parts, [&](std::size_t i) {
+    halves[i] = i == 0 ? analyse(s, grid_bpm, 0, mid, true) : analyse(s, grid_bpm, mid, tempi, false);
+  });
+  windowed_analysis& a = halves[0];
+  if (parts == 2)
+    std::copy(halves[1].fourier.begin() + static_cast<std::ptrdiff_t>(mid), halves[1].fourier.end(),
+              a.fourier.begin() + static_cast<std::ptrdiff_t>(mid));
   double fmax = 0.0;
   for (double v : a.fourier) fmax = std::max(fmax, v);
   std::vector<double> sal(grid_bpm.size(), 0.0);
@@ -202,7 +227,7 @@ std::vector<double> tempo_salience(const novelty_envelope& e, std::span<const do
 double periodicity_at(const novelty_envelope& e, double bpm) {
   const novelty_envelope s = for_search(e);
   const double grid[1] = {bpm};
-  const windowed_analysis a = analyse(s, grid);
+  const windowed_analysis a = analyse(s, grid, 0, 0, true);
   return std::clamp(a.acf[0], 0.0, 1.0);
 }
 
