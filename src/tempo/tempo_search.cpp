@@ -11,6 +11,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/detail/lanes.h"
 #include "dancecut/core/parallel.h"
 
 namespace dancecut {
@@ -32,6 +33,45 @@ struct windowed_analysis {
   std::vector<double> fourier;  // per grid tempo, mean magnitude
   std::vector<double> acf;      // per grid tempo, mean normalised autocorrelation
 };
+
+// Tempi a phasor_sums call takes (a multiple of 4): twelve recursions in flight hide the latency
+// of each one's rotation (a multiply and an add per step); on the 10-minute take 12 lanes took
+// 245-262 ms of CPU for `dancecut tempo`, 8 lanes 270-305 ms, 16 lanes 247-255 ms.
+constexpr std::size_t k_phasor_lanes = 12;
+
+// Fourier sums of v[0, n) at k_phasor_lanes frequencies, each given by the cosine and sine of its
+// step: re[k] = sum_i v[i] cos(i w_k), im[k] = -sum_i v[i] sin(i w_k), the phasor e^{i i w_k}
+// advanced by one complex rotation per sample (a recursion per lane; the lanes side by side,
+// detail/lanes.h: the same numbers as one lane at a time).
+DANCECUT_AVX2_CLONES
+void phasor_sums(const double* v, std::size_t n, const double* c, const double* s, double* re, double* im) {
+  using detail::lanes4;
+  constexpr std::size_t k_vectors = k_phasor_lanes / 4;
+  lanes4 cv[k_vectors], sv[k_vectors], rev[k_vectors], imv[k_vectors], prv[k_vectors], piv[k_vectors];
+  for (std::size_t q = 0; q < k_vectors; ++q) {
+    cv[q] = lanes4{c[4 * q], c[4 * q + 1], c[4 * q + 2], c[4 * q + 3]};
+    sv[q] = lanes4{s[4 * q], s[4 * q + 1], s[4 * q + 2], s[4 * q + 3]};
+    rev[q] = imv[q] = piv[q] = lanes4{0.0, 0.0, 0.0, 0.0};
+    prv[q] = lanes4{1.0, 1.0, 1.0, 1.0};
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = v[i];
+    const lanes4 vx = {x, x, x, x};
+    for (std::size_t q = 0; q < k_vectors; ++q) {
+      rev[q] += vx * prv[q];
+      imv[q] -= vx * piv[q];
+      const lanes4 npr = prv[q] * cv[q] - piv[q] * sv[q];
+      piv[q] = prv[q] * sv[q] + piv[q] * cv[q];
+      prv[q] = npr;
+    }
+  }
+  for (std::size_t q = 0; q < k_vectors; ++q) {
+    for (std::size_t k = 0; k < 4; ++k) {
+      re[4 * q + k] = rev[q][k];
+      im[4 * q + k] = imv[q][k];
+    }
+  }
+}
 
 // The windowed analysis of `e` over the tempi grid_bpm; the Fourier means only for the tempi
 // [fourier_begin, fourier_end) (the others stay 0), the autocorrelation only when `want_acf` (else
@@ -118,34 +158,18 @@ windowed_analysis analyse(const novelty_envelope& e, std::span<const double> gri
       if (l0 + 1 > lag_count) continue;
       out.acf[g] += ((1.0 - w) * r[l0] + w * r[l0 + 1]) / r0;
     }
-    // Fourier tempogram by phasor recursion, normalised by the window's energy. Four tempi at a
-    // time: each keeps its own recursion (the same numbers as one at a time), the four
-    // dependency chains overlap in the CPU.
+    // Fourier tempogram by phasor recursion (phasor_sums), normalised by the window's energy.
     const double norm = std::sqrt(energy);
     for (std::size_t i = 0; i < win; ++i) wseg[i] = seg[i] * hann[i];
-    constexpr std::size_t k_lanes = 4;
-    for (std::size_t g0 = fourier_begin; g0 < fourier_end; g0 += k_lanes) {
-      const std::size_t lanes = std::min(k_lanes, fourier_end - g0);
-      double c[k_lanes], s[k_lanes], re[k_lanes], im[k_lanes], pr[k_lanes], pi[k_lanes];
-      for (std::size_t k = 0; k < k_lanes; ++k) {
+    for (std::size_t g0 = fourier_begin; g0 < fourier_end; g0 += k_phasor_lanes) {
+      const std::size_t lanes = std::min(k_phasor_lanes, fourier_end - g0);
+      double c[k_phasor_lanes], s[k_phasor_lanes], re[k_phasor_lanes], im[k_phasor_lanes];
+      for (std::size_t k = 0; k < k_phasor_lanes; ++k) {
         const double omega = 2.0 * std::numbers::pi * grid_bpm[g0 + std::min(k, lanes - 1)] / 60.0 / rate;
         c[k] = std::cos(omega);
         s[k] = std::sin(omega);
-        re[k] = 0.0;
-        im[k] = 0.0;
-        pr[k] = 1.0;
-        pi[k] = 0.0;
       }
-      for (std::size_t i = 0; i < win; ++i) {
-        const double v = wseg[i];
-        for (std::size_t k = 0; k < k_lanes; ++k) {
-          re[k] += v * pr[k];
-          im[k] -= v * pi[k];
-          const double npr = pr[k] * c[k] - pi[k] * s[k];
-          pi[k] = pr[k] * s[k] + pi[k] * c[k];
-          pr[k] = npr;
-        }
-      }
+      phasor_sums(wseg.data(), win, c, s, re, im);
       for (std::size_t k = 0; k < lanes; ++k) out.fourier[g0 + k] += std::sqrt(re[k] * re[k] + im[k] * im[k]) / norm;
     }
   }
