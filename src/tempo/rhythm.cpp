@@ -12,6 +12,11 @@
 #include <span>
 #include <thread>
 
+#include "core/detail/lanes.h"
+#if DANCECUT_AVX2_KERNELS
+#include <immintrin.h>
+#endif
+
 #include "dancecut/analysis/analysed_motion.h"
 #include "dancecut/audio/audio_file.h"
 #include "dancecut/audio/onset_strength.h"
@@ -530,8 +535,72 @@ struct comb_best {
 // phase at a time, compared in the same order), the eight dependency chains overlap in the CPU.
 // The lanes' beat times grow with the lane (rounding is monotone), so while the last lane's beat
 // is within end_s every lane's is: that stretch runs without a test per lane.
+#if DANCECUT_AVX2_KERNELS
+// comb_search's stretch where all eight lanes' beats are within end_s, four lanes a vector: each
+// lane's beat time, interpolation and sum are comb_search's scalar operations (AVX2 without FMA,
+// detail/lanes.h), the two samples gathered. tk and acc are the lanes' beat times and sums, updated
+// in place; returns the steps taken. Expects sm.size() < 2^31.
+// The envelope's constants for comb_value_avx2.
+struct comb_vectors {
+  __m256d start, rate, zero, one, last, all;
+  __m128i top, one_i;
+};
+
+// comb_search's value_at for four beat times: +0 outside the envelope, else the linear
+// interpolation between the two samples around the time (gathered).
+DANCECUT_AVX2_TARGET inline __m256d comb_value_avx2(const double* v, const comb_vectors& k, __m256d t) {
+  const __m256d x = _mm256_mul_pd(_mm256_sub_pd(t, k.start), k.rate);
+  const __m256d inside =
+      _mm256_and_pd(_mm256_cmp_pd(x, k.zero, _CMP_GE_OQ), _mm256_cmp_pd(x, k.last, _CMP_LE_OQ));
+  const __m256d xc = _mm256_min_pd(_mm256_max_pd(x, k.zero), k.last);  // outside lanes read a sample in range
+  const __m128i i0 = _mm256_cvttpd_epi32(xc);
+  const __m128i i1 = _mm_min_epi32(_mm_add_epi32(i0, k.one_i), k.top);
+  const __m256d w = _mm256_sub_pd(xc, _mm256_cvtepi32_pd(i0));
+  const __m256d y0 = _mm256_mask_i32gather_pd(k.zero, v, i0, k.all, 8);  // every lane (mask: all set)
+  const __m256d y1 = _mm256_mask_i32gather_pd(k.zero, v, i1, k.all, 8);
+  const __m256d y = _mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(k.one, w), y0), _mm256_mul_pd(w, y1));
+  return _mm256_and_pd(y, inside);
+}
+
+DANCECUT_AVX2_TARGET
+std::size_t comb_common_avx2(const std::vector<double>& sm, const novelty_envelope& env, double pp,
+                             double end_s, double* tk, double* acc) {
+  const double* const v = sm.data();
+  comb_vectors k;
+  k.start = _mm256_set1_pd(env.start_s);
+  k.rate = _mm256_set1_pd(env.rate_hz);
+  k.zero = _mm256_setzero_pd();
+  k.one = _mm256_set1_pd(1.0);
+  k.all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+  k.last = _mm256_set1_pd(static_cast<double>(sm.size() - 1));
+  k.top = _mm_set1_epi32(static_cast<int>(sm.size() - 1));
+  k.one_i = _mm_set1_epi32(1);
+  const __m256d step = _mm256_set1_pd(pp);
+  __m256d t0 = _mm256_loadu_pd(tk), t1 = _mm256_loadu_pd(tk + 4);
+  __m256d a0 = _mm256_loadu_pd(acc), a1 = _mm256_loadu_pd(acc + 4);
+  std::size_t common = 0;
+  double t_last = tk[7];  // lane 7's beat time, advanced by the same additions as in the vector
+  while (t_last <= end_s) {
+    a0 = _mm256_add_pd(a0, comb_value_avx2(v, k, t0));
+    a1 = _mm256_add_pd(a1, comb_value_avx2(v, k, t1));
+    t0 = _mm256_add_pd(t0, step);
+    t1 = _mm256_add_pd(t1, step);
+    t_last += pp;
+    ++common;
+  }
+  _mm256_storeu_pd(tk, t0);
+  _mm256_storeu_pd(tk + 4, t1);
+  _mm256_storeu_pd(acc, a0);
+  _mm256_storeu_pd(acc + 4, a1);
+  return common;
+}
+#endif
+
 comb_best comb_search(const std::vector<double>& sm, const novelty_envelope& env, const std::vector<double>& periods,
                       std::size_t begin, std::size_t end, double from_s, double end_s) {
+#if DANCECUT_AVX2_KERNELS
+  const bool avx2 = detail::cpu_has_avx2() && sm.size() < (std::size_t{1} << 31);
+#endif
   const double last = static_cast<double>(sm.size() - 1);
   const double* const v = sm.data();
   auto value_at = [&](double time_s) {
@@ -558,6 +627,9 @@ comb_best comb_search(const std::vector<double>& sm, const novelty_envelope& env
       }
       if (lanes == k_lanes) {
         std::size_t common = 0;
+#if DANCECUT_AVX2_KERNELS
+        if (avx2) common = comb_common_avx2(sm, env, pp, end_s, tk, acc);
+#endif
         while (tk[k_lanes - 1] <= end_s) {
           for (std::size_t k = 0; k < k_lanes; ++k) {
             acc[k] += value_at(tk[k]);
