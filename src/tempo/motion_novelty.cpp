@@ -5,10 +5,11 @@
 #include <array>
 #include <cmath>
 
-#include "dancecut/core/time.h"
-#include "dancecut/features/signal.h"
-#include "dancecut/features/foot_contact.h"
 #include "dancecut/analysis/detail/from_pass.h"
+#include "dancecut/core/parallel.h"
+#include "dancecut/core/time.h"
+#include "dancecut/features/foot_contact.h"
+#include "dancecut/features/signal.h"
 #include "dancecut/features/weight_effort.h"
 
 namespace dancecut {
@@ -62,9 +63,16 @@ struct signal_context {
   const std::vector<double>& speed_of(role r) const { return speeds[static_cast<std::size_t>(roles[r])]; }
 };
 
-// Every point's smoothed trajectory and speed, one point at a time (the buffers reused): the body
-// speed and the displacement from the opening pose (mean of the first 0.25 s) average all of them;
-// only the trajectories and speeds read by the later steps are kept.
+// Frames of one chunk of point_trajectories; below two of them the pass is one chunk.
+constexpr std::size_t k_trajectory_chunk_frames = 4096;
+
+// Every point's smoothed trajectory and speed: the body speed and the displacement from the
+// opening pose (mean of the first 0.25 s) average all of them; only the trajectories and speeds
+// read by the later steps are kept. Long takes go in chunks of frames on the cores
+// (core/parallel.h), each chunk one point at a time with its buffers reused: a chunk smooths its
+// frames plus a margin on either side wider than the kernel (3 sigma, features/signal.h) and the
+// derivative's one frame, so its frames get the numbers of the whole signal, and each frame sums
+// the points in the same order.
 void point_trajectories(signal_context& c, std::size_t num_points, motion_signals& out) {
   const std::size_t n = c.n;
   std::vector<std::uint8_t> keep_traj(num_points, 0), keep_speed(num_points, 0);
@@ -73,39 +81,68 @@ void point_trajectories(signal_context& c, std::size_t num_points, motion_signal
   for (role r : {role::hips, c.toes[0], c.toes[1]}) keep_traj[static_cast<std::size_t>(c.roles[r])] = 1;
   c.traj.assign(num_points, {});
   c.speeds.assign(num_points, {});
+  for (std::size_t j = 0; j < num_points; ++j) {
+    if (keep_traj[j])
+      for (std::vector<double>& axis : c.traj[j]) axis.resize(n);
+    if (keep_speed[j]) c.speeds[j].resize(n);
+  }
   out.body_speed_height_per_s.assign(n, 0.0);
-  std::vector<double> distance_sum(n, 0.0);
+  out.displacement_height.assign(n, 0.0);
   const std::size_t k_open =
       std::max<std::size_t>(1, std::min(n, static_cast<std::size_t>(std::round(0.25 * c.rate))));
-  std::array<std::vector<double>, 3> tj, v;
-  std::vector<double> sp;
-  for (std::size_t j = 0; j < num_points; ++j) {
-    for (std::size_t a = 0; a < 3; ++a) {
-      tj[a].resize(n);
-      v[a].resize(n);
-      gaussian_smooth(c.raw(j, static_cast<int>(a)), c.sigma, tj[a]);
-      derivative(tj[a], c.dt, v[a]);
+  const auto margin = static_cast<std::size_t>(std::ceil(3.0 * c.sigma)) + 2;
+  // The opening pose of every point, from the smoothed first k_open frames (and the margin).
+  std::vector<std::array<double, 3>> open_pose(num_points, {0.0, 0.0, 0.0});
+  {
+    const std::size_t len = std::min(n, k_open + margin);
+    std::vector<double> tj(len);
+    for (std::size_t j = 0; j < num_points; ++j) {
+      for (std::size_t a = 0; a < 3; ++a) {
+        gaussian_smooth(c.raw(j, static_cast<int>(a)).subspan(0, len), c.sigma, tj);
+        for (std::size_t f = 0; f < k_open; ++f) open_pose[j][a] += tj[f] / static_cast<double>(k_open);
+      }
     }
-    sp.resize(n);
-    for (std::size_t f = 0; f < n; ++f)
-      sp[f] = std::sqrt(v[0][f] * v[0][f] + v[1][f] * v[1][f] + v[2][f] * v[2][f]) / c.height;
-    for (std::size_t f = 0; f < n; ++f)
-      out.body_speed_height_per_s[f] += sp[f] / static_cast<double>(num_points);
-    std::array<double, 3> open_pose = {0.0, 0.0, 0.0};
-    for (std::size_t a = 0; a < 3; ++a) {
-      for (std::size_t f = 0; f < k_open; ++f) open_pose[a] += tj[a][f] / static_cast<double>(k_open);
-    }
-    for (std::size_t f = 0; f < n; ++f) {
-      double d2 = 0.0;
-      for (std::size_t a = 0; a < 3; ++a) d2 += (tj[a][f] - open_pose[a]) * (tj[a][f] - open_pose[a]);
-      distance_sum[f] += std::sqrt(d2);
-    }
-    if (keep_traj[j]) c.traj[j] = tj;
-    if (keep_speed[j]) c.speeds[j] = sp;
   }
-  out.displacement_height.assign(n, 0.0);
-  for (std::size_t f = 0; f < n; ++f)
-    out.displacement_height[f] = distance_sum[f] / static_cast<double>(num_points) / c.height;
+  const std::size_t chunks = n >= 2 * k_trajectory_chunk_frames ? n / k_trajectory_chunk_frames : 1;
+  parallel_for(chunks, [&](std::size_t k) {
+    const std::size_t f0 = n * k / chunks, f1 = n * (k + 1) / chunks;  // the chunk's frames
+    const std::size_t s0 = chunks == 1 ? 0 : f0 - std::min(f0, margin),
+                      s1 = chunks == 1 ? n : std::min(n, f1 + margin);
+    const std::size_t len = s1 - s0, at = f0 - s0;  // the smoothed span, and where the chunk starts in it
+    std::array<std::vector<double>, 3> tj, v;
+    for (std::size_t a = 0; a < 3; ++a) {
+      tj[a].resize(len);
+      v[a].resize(len);
+    }
+    std::vector<double> sp(f1 - f0), distance_sum(f1 - f0, 0.0);
+    double* const body_speed = out.body_speed_height_per_s.data() + f0;
+    for (std::size_t j = 0; j < num_points; ++j) {
+      for (std::size_t a = 0; a < 3; ++a) {
+        gaussian_smooth(c.raw(j, static_cast<int>(a)).subspan(s0, len), c.sigma, tj[a]);
+        derivative(tj[a], c.dt, v[a]);
+      }
+      for (std::size_t f = 0; f < sp.size(); ++f) {
+        const std::size_t i = at + f;
+        sp[f] = std::sqrt(v[0][i] * v[0][i] + v[1][i] * v[1][i] + v[2][i] * v[2][i]) / c.height;
+      }
+      for (std::size_t f = 0; f < sp.size(); ++f) body_speed[f] += sp[f] / static_cast<double>(num_points);
+      const std::array<double, 3>& o = open_pose[j];
+      for (std::size_t f = 0; f < sp.size(); ++f) {
+        double d2 = 0.0;
+        for (std::size_t a = 0; a < 3; ++a) d2 += (tj[a][at + f] - o[a]) * (tj[a][at + f] - o[a]);
+        distance_sum[f] += std::sqrt(d2);
+      }
+      if (keep_traj[j]) {
+        for (std::size_t a = 0; a < 3; ++a)
+          std::copy_n(tj[a].begin() + static_cast<std::ptrdiff_t>(at), sp.size(),
+                      c.traj[j][a].begin() + static_cast<std::ptrdiff_t>(f0));
+      }
+      if (keep_speed[j])
+        std::copy(sp.begin(), sp.end(), c.speeds[j].begin() + static_cast<std::ptrdiff_t>(f0));
+    }
+    for (std::size_t f = 0; f < sp.size(); ++f)
+      out.displacement_height[f0 + f] = distance_sum[f] / static_cast<double>(num_points) / c.height;
+  });
 }
 
 // One envelope channel: "minima" channels are inverted first (their minima become peaks), then
@@ -273,13 +310,24 @@ result<motion_signals> detail::signals_from_pass(const motion& m, const body_rol
   c.toes[1] = roles.has(role::right_toe) ? role::right_toe : role::right_ankle;
 
   point_trajectories(c, m.skeleton.num_points(), out);
-  out.channels.push_back(deceleration_channel(c));
-  out.channels.push_back(speed_minima_channel(c));
-  out.channels.push_back(weight_effort_channel(c));
-  out.channels.push_back(foot_landing_channel(c));
-  out.channels.push_back(hip_bounce_channel(c));
-  out.landing_times_s = toe_landings(c);
-  effector_pose(c, out);
+  // The channels, the toe landings and the pose read the trajectories and write their own
+  // results: side by side on long takes.
+  const auto channels = [&] {
+    out.channels.push_back(deceleration_channel(c));
+    out.channels.push_back(speed_minima_channel(c));
+    out.channels.push_back(weight_effort_channel(c));
+    out.channels.push_back(foot_landing_channel(c));
+    out.channels.push_back(hip_bounce_channel(c));
+  };
+  const auto landings = [&] { out.landing_times_s = toe_landings(c); };
+  const auto pose = [&] { effector_pose(c, out); };
+  if (c.n >= 2 * k_trajectory_chunk_frames) {
+    parallel_invoke(pose, landings, channels);
+  } else {
+    channels();
+    landings();
+    pose();
+  }
   return out;
 }
 
