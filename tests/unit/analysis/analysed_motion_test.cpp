@@ -12,12 +12,13 @@
 namespace dancecut {
 namespace {
 
-synth_dance dance() {
+synth_dance dance(double fps = 40.0, int phrases = 4) {
   synth_options so;
   so.bpm = 124.0;
+  so.fps = fps;
   so.start_s = 1.5;
   so.jitter_deg = 1.0;
-  so.choreography.num_phrases = 4;
+  so.choreography.num_phrases = phrases;
   result<synth_dance> d = synthesize_dance(so);
   EXPECT_TRUE(d) << d.error().message;
   return std::move(*d);
@@ -34,8 +35,7 @@ void expect_same(const std::vector<double>& a, const std::vector<double>& b) {
   }
 }
 
-TEST(analyse_motion, features_and_signals_match_the_single_purpose_calls) {
-  const synth_dance d = dance();
+void expect_features_and_signals_match_the_single_purpose_calls(const synth_dance& d) {
   result<analysed_motion> a = analyse_motion(d.dance);
   ASSERT_TRUE(a) << a.error().message;
   ASSERT_TRUE(a->features && a->signals);
@@ -51,6 +51,18 @@ TEST(analyse_motion, features_and_signals_match_the_single_purpose_calls) {
   for (std::size_t c = 0; c < s->channels.size(); ++c) expect_same(a->signals->channels[c].values, s->channels[c].values);
   EXPECT_EQ(a->signals->landing_times_s, s->landing_times_s);
   EXPECT_EQ(a->signals->first_frame, a->reference.present ? a->reference.frame + 1 : 0);
+}
+
+TEST(analyse_motion, features_and_signals_match_the_single_purpose_calls) {
+  expect_features_and_signals_match_the_single_purpose_calls(dance());
+}
+
+// Over 4096 frames the features and the signals are computed side by side (and the signals in
+// chunks): the same numbers as each alone.
+TEST(analyse_motion, long_take_computed_side_by_side_matches_the_single_purpose_calls) {
+  const synth_dance d = dance(120.0, 12);
+  ASSERT_GT(d.dance.num_frames, 4096u);
+  expect_features_and_signals_match_the_single_purpose_calls(d);
 }
 
 TEST(analyse_motion, estimate_from_the_analysis_equals_the_estimate_from_the_motion) {
