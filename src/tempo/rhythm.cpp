@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "core/detail/lanes.h"
+#include "tempo/detail/lane_kernels.h"
 #if DANCECUT_AVX2_KERNELS
 #include <immintrin.h>
 #endif
@@ -525,10 +526,6 @@ bool robust_line(const std::vector<double>& t, double& a, double& p, std::vector
   return p > 0.0;
 }
 
-struct comb_best {
-  double value = -1.0, period = 0.0, phase_s = 0.0;
-};
-
 // The comb search over periods[begin, end): per period, every phase in 5 ms steps; the grid whose
 // beats from from_s to end_s have the largest mean of `sm` (sampled linearly, rate and start of
 // `env`). Eight phases at a time: each keeps its own sum in its own order (the same numbers as one
@@ -596,8 +593,11 @@ std::size_t comb_common_avx2(const std::vector<double>& sm, const novelty_envelo
 }
 #endif
 
-comb_best comb_search(const std::vector<double>& sm, const novelty_envelope& env, const std::vector<double>& periods,
-                      std::size_t begin, std::size_t end, double from_s, double end_s) {
+}  // namespace
+
+detail::comb_best detail::comb_search(const std::vector<double>& sm, const novelty_envelope& env,
+                                      const std::vector<double>& periods, std::size_t begin, std::size_t end,
+                                      double from_s, double end_s) {
 #if DANCECUT_AVX2_KERNELS
   const bool avx2 = detail::cpu_has_avx2() && sm.size() < (std::size_t{1} << 31);
 #endif
@@ -654,6 +654,11 @@ comb_best comb_search(const std::vector<double>& sm, const novelty_envelope& env
   }
   return best;
 }
+
+namespace {
+
+using detail::comb_best;
+using detail::comb_search;
 
 // Refines the line (a, p) to the grid (period within +-2 % in 0.02 BPM steps, any phase) that
 // maximises the mean of the envelope (Gaussian-smoothed, sigma 50 ms) at its beats from from_s on.

@@ -13,40 +13,16 @@
 
 #include "core/detail/lanes.h"
 #include "dancecut/core/parallel.h"
+#include "tempo/detail/lane_kernels.h"
 
 namespace dancecut {
-namespace {
 
-constexpr double k_window_s = 8.0;     // local tempogram window, seconds (>= 8 beats at 60 BPM)
-constexpr double k_search_rate_hz = 100.0;  // envelopes faster than this are resampled down first
-constexpr double k_relative_tolerance = 0.03;  // a relative (x2, x2/3, ...) is looked for within +-3 %
-// At most this many windows are averaged: a long take (10 minutes = 300 windows at the 2 s hop)
-// is sampled by windows spread evenly over it instead, which keeps the mean salience (it is an
-// average of the same local estimates) and bounds the cost; takes under ~1.7 minutes keep the
-// 2 s hop. (48 windows of 8 s still see 384 s of a 10-minute dance.)
-constexpr std::size_t k_max_windows = 48;
-// From this many envelope samples x grid tempi (about 2 ms of tempogram) the grid is split over
-// two threads; a thread costs ~0.1 ms to start.
-constexpr double k_parallel_work = 2e6;
-
-struct windowed_analysis {
-  std::vector<double> fourier;  // per grid tempo, mean magnitude
-  std::vector<double> acf;      // per grid tempo, mean normalised autocorrelation
-};
-
-// Tempi a phasor_sums call takes (a multiple of 4): twelve recursions in flight hide the latency
-// of each one's rotation (a multiply and an add per step); on the 10-minute take 12 lanes took
-// 245-262 ms of CPU for `dancecut tempo`, 8 lanes 270-305 ms, 16 lanes 247-255 ms.
-constexpr std::size_t k_phasor_lanes = 12;
-
-// Fourier sums of v[0, n) at k_phasor_lanes frequencies, each given by the cosine and sine of its
-// step: re[k] = sum_i v[i] cos(i w_k), im[k] = -sum_i v[i] sin(i w_k), the phasor e^{i i w_k}
-// advanced by one complex rotation per sample (a recursion per lane; the lanes side by side,
-// detail/lanes.h: the same numbers as one lane at a time).
+// The lanes side by side, four a vector (core/detail/lanes.h); what it computes: lane_kernels.h.
 DANCECUT_AVX2_CLONES
-void phasor_sums(const double* v, std::size_t n, const double* c, const double* s, double* re, double* im) {
+void detail::phasor_sums(const double* v, std::size_t n, const double* c, const double* s, double* re,
+                         double* im) {
   using detail::lanes4;
-  constexpr std::size_t k_vectors = k_phasor_lanes / 4;
+  constexpr std::size_t k_vectors = detail::k_phasor_lanes / 4;
   lanes4 cv[k_vectors], sv[k_vectors], rev[k_vectors], imv[k_vectors], prv[k_vectors], piv[k_vectors];
   for (std::size_t q = 0; q < k_vectors; ++q) {
     cv[q] = lanes4{c[4 * q], c[4 * q + 1], c[4 * q + 2], c[4 * q + 3]};
@@ -72,6 +48,25 @@ void phasor_sums(const double* v, std::size_t n, const double* c, const double* 
     }
   }
 }
+
+namespace {
+
+constexpr double k_window_s = 8.0;             // local tempogram window, seconds (>= 8 beats at 60 BPM)
+constexpr double k_search_rate_hz = 100.0;     // envelopes faster than this are resampled down first
+constexpr double k_relative_tolerance = 0.03;  // a relative (x2, x2/3, ...) is looked for within +-3 %
+// At most this many windows are averaged: a long take (10 minutes = 300 windows at the 2 s hop)
+// is sampled by windows spread evenly over it instead, which keeps the mean salience (it is an
+// average of the same local estimates) and bounds the cost; takes under ~1.7 minutes keep the
+// 2 s hop. (48 windows of 8 s still see 384 s of a 10-minute dance.)
+constexpr std::size_t k_max_windows = 48;
+// From this many envelope samples x grid tempi (about 2 ms of tempogram) the grid is split over
+// two threads; a thread costs ~0.1 ms to start.
+constexpr double k_parallel_work = 2e6;
+
+struct windowed_analysis {
+  std::vector<double> fourier;  // per grid tempo, mean magnitude
+  std::vector<double> acf;      // per grid tempo, mean normalised autocorrelation
+};
 
 // The windowed analysis of `e` over the tempi grid_bpm; the Fourier means only for the tempi
 // [fourier_begin, fourier_end) (the others stay 0), the autocorrelation only when `want_acf` (else
@@ -161,15 +156,16 @@ windowed_analysis analyse(const novelty_envelope& e, std::span<const double> gri
     // Fourier tempogram by phasor recursion (phasor_sums), normalised by the window's energy.
     const double norm = std::sqrt(energy);
     for (std::size_t i = 0; i < win; ++i) wseg[i] = seg[i] * hann[i];
-    for (std::size_t g0 = fourier_begin; g0 < fourier_end; g0 += k_phasor_lanes) {
-      const std::size_t lanes = std::min(k_phasor_lanes, fourier_end - g0);
-      double c[k_phasor_lanes], s[k_phasor_lanes], re[k_phasor_lanes], im[k_phasor_lanes];
-      for (std::size_t k = 0; k < k_phasor_lanes; ++k) {
+    for (std::size_t g0 = fourier_begin; g0 < fourier_end; g0 += detail::k_phasor_lanes) {
+      const std::size_t lanes = std::min(detail::k_phasor_lanes, fourier_end - g0);
+      double c[detail::k_phasor_lanes], s[detail::k_phasor_lanes], re[detail::k_phasor_lanes],
+          im[detail::k_phasor_lanes];
+      for (std::size_t k = 0; k < detail::k_phasor_lanes; ++k) {
         const double omega = 2.0 * std::numbers::pi * grid_bpm[g0 + std::min(k, lanes - 1)] / 60.0 / rate;
         c[k] = std::cos(omega);
         s[k] = std::sin(omega);
       }
-      phasor_sums(wseg.data(), win, c, s, re, im);
+      detail::phasor_sums(wseg.data(), win, c, s, re, im);
       for (std::size_t k = 0; k < lanes; ++k) out.fourier[g0 + k] += std::sqrt(re[k] * re[k] + im[k] * im[k]) / norm;
     }
   }
