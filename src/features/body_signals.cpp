@@ -6,14 +6,19 @@
 #include <limits>
 #include <numbers>
 
+#include "dancecut/analysis/detail/from_pass.h"
 #include "dancecut/features/feature_set.h"
-#include "dancecut/skeleton/forward_kinematics.h"
 
 namespace dancecut {
 
 namespace {
 
 constexpr double k_deg = 180.0 / std::numbers::pi;
+
+// The joints the body signals read.
+constexpr std::array<role, 9> k_body_signal_roles = {
+    role::hips,          role::left_hip,       role::right_hip, role::left_ankle, role::right_ankle,
+    role::left_shoulder, role::right_shoulder, role::neck,      role::head};
 
 // Heading (degrees) of a horizontal direction: the angle of its two floor components.
 double heading_of(const Eigen::Vector3d& v, int a, int b) { return std::atan2(v[a], v[b]) * k_deg; }
@@ -41,36 +46,29 @@ double wrap180(double d) {
 
 }  // namespace
 
-body_signals extract_body_signals(const motion& m, const body_roles& roles, const feature_set& f) {
+body_signals detail::body_signals_from_pass(const motion& m, const body_roles& roles, const feature_set& f,
+                                            const pose_pass& pass) {
   const std::size_t n = m.num_frames;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   body_signals b;
   for (auto* v : {&b.hip_height_leg, &b.heading_deg, &b.floor_a_body, &b.floor_b_body, &b.hip_sway_leg,
                   &b.chest_twist_deg, &b.head_tilt_deg})
     v->assign(n, nan);
-  const skeleton& sk = m.skeleton;
   const auto P = [&](role r) { return static_cast<std::size_t>(roles[r]); };
-  const std::array<role, 9> needed = {role::hips,           role::left_hip,    role::right_hip,
-                                      role::left_ankle,     role::right_ankle, role::left_shoulder,
-                                      role::right_shoulder, role::neck,        role::head};
-  std::vector<std::size_t> wanted;
-  for (role r : needed)
-    if (roles.has(r)) wanted.push_back(P(r));
   if (!roles.has(role::hips) || !roles.has(role::left_hip) || !roles.has(role::right_hip) ||
       !(f.body.leg_length > 0.0))
     return b;
-  const bool head = roles.has(role::neck) && roles.has(role::head);
-  const fk_plan plan(sk, points_with_ancestors(sk, wanted), false);
-  std::vector<Eigen::Vector3d> pos(sk.num_points());
-  std::vector<Eigen::Quaterniond> rot(sk.num_points());
+  const bool head =
+      roles.has(role::neck) && roles.has(role::head) && pass.has(P(role::neck)) && pass.has(P(role::head));
   const int up = static_cast<int>(f.body.up);
   const int ha = (up + 1) % 3, hb = (up + 2) % 3;  // the floor's two axes
   const double inv_leg = 1.0 / f.body.leg_length;
   const double inv_height = f.body.height > 0.0 ? 1.0 / f.body.height : inv_leg * 0.5;
   for (std::size_t fr = f.first_frame; fr < n; ++fr) {
-    plan.run(m.frame(fr), pos, rot);
-    const Eigen::Vector3d& hp = pos[P(role::hips)];
-    Eigen::Vector3d hip_line = pos[P(role::left_hip)] - pos[P(role::right_hip)];
+    const std::size_t q = fr - pass.first_frame;
+    const auto pos = [&](role r) { return pass.position(P(r), q); };
+    const Eigen::Vector3d hp = pos(role::hips);
+    Eigen::Vector3d hip_line = pos(role::left_hip) - pos(role::right_hip);
     hip_line[up] = 0.0;
     b.hip_height_leg[fr] = (hp[up] - f.floor_height) * inv_leg;
     b.floor_a_body[fr] = hp[ha] * inv_height;
@@ -81,17 +79,17 @@ body_signals extract_body_signals(const motion& m, const body_roles& roles, cons
     b.heading_deg[fr] = hip_heading;
     const double lateral = hip_line.norm();
     if (lateral > 0.0) {
-      const Eigen::Vector3d mid = 0.5 * (pos[P(role::left_ankle)] + pos[P(role::right_ankle)]);
+      const Eigen::Vector3d mid = 0.5 * (pos(role::left_ankle) + pos(role::right_ankle));
       Eigen::Vector3d off = hp - mid;
       off[up] = 0.0;
       b.hip_sway_leg[fr] = off.dot(hip_line / lateral) * inv_leg;
     }
-    Eigen::Vector3d sh_line = pos[P(role::left_shoulder)] - pos[P(role::right_shoulder)];
+    Eigen::Vector3d sh_line = pos(role::left_shoulder) - pos(role::right_shoulder);
     sh_line[up] = 0.0;
     if (sh_line.norm() > 0.0 && lateral > 0.0)
       b.chest_twist_deg[fr] = wrap180(heading_of(sh_line, ha, hb) - hip_heading);
     if (head) {
-      const Eigen::Vector3d trunk = pos[P(role::neck)] - hp, neck = pos[P(role::head)] - pos[P(role::neck)];
+      const Eigen::Vector3d trunk = pos(role::neck) - hp, neck = pos(role::head) - pos(role::neck);
       if (trunk.norm() > 0.0 && neck.norm() > 0.0)
         b.head_tilt_deg[fr] =
             std::acos(std::clamp(trunk.normalized().dot(neck.normalized()), -1.0, 1.0)) * k_deg;
@@ -99,6 +97,18 @@ body_signals extract_body_signals(const motion& m, const body_roles& roles, cons
   }
   unwrap_deg(b.heading_deg);
   return b;
+}
+
+body_signals extract_body_signals(const motion& m, const body_roles& roles, const feature_set& f) {
+  const std::size_t np = m.skeleton.num_points();
+  std::vector<std::uint8_t> store(np, 0);
+  for (role r : k_body_signal_roles)
+    if (roles.has(r) && static_cast<std::size_t>(roles[r]) < np)
+      store[static_cast<std::size_t>(roles[r])] = 1;
+  const bool enough = m.frame_time_s > 0.0 && m.num_frames > f.first_frame;
+  const detail::pose_pass pass =
+      enough ? detail::run_pose_pass(m, store, np, f.first_frame) : detail::pose_pass{};
+  return detail::body_signals_from_pass(m, roles, f, pass);
 }
 
 }  // namespace dancecut

@@ -66,6 +66,10 @@ std::vector<std::uint8_t> detail::feature_points(const skeleton& sk, const body_
   for (role r : k_feature_roles) {
     if (roles.has(r) && static_cast<std::size_t>(roles[r]) < keep.size()) keep[static_cast<std::size_t>(roles[r])] = 1;
   }
+  for (role r : {role::neck, role::head}) {  // the body signals' beyond the feature roles
+    if (roles.has(r) && static_cast<std::size_t>(roles[r]) < keep.size())
+      keep[static_cast<std::size_t>(roles[r])] = 1;
+  }
   return keep;
 }
 
@@ -194,7 +198,7 @@ result<feature_set> detail::features_from_pass(const motion& m, const feature_op
     for (std::size_t l : ev.landings) ft.landings.push_back(l + f.first_frame);
     for (std::size_t t : ev.takeoffs) ft.takeoffs.push_back(t + f.first_frame);
   }
-  f.body_motion = extract_body_signals(m, roles, f);
+  f.body_motion = detail::body_signals_from_pass(m, roles, f, pass);  // the same pass: no FK of its own
   return f;
 }
 

@@ -36,8 +36,9 @@ struct body_signals {
 };
 
 // The joints body_signals reads beyond feature_roles(): neck and head (optional).
-// Computes the signals with one forward-kinematics pass over the analysed frames. Expects `f`'s
-// body measures, floor height and first frame to be set (extract_features calls it last).
+// Computes the signals with one forward-kinematics pass over the analysed frames (extract_features
+// reads them from its own pass instead). Expects `f`'s body measures, floor height and first
+// frame to be set.
 body_signals extract_body_signals(const motion& m, const body_roles& roles, const feature_set& f);
 
 }  // namespace dancecut

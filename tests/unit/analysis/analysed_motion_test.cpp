@@ -1,13 +1,15 @@
 // One analysis per take (include/dancecut/analysis/analysed_motion.h): the features and the tempo's
 // signals read from the one pass equal what the single-purpose entry points compute, and the
 // estimate from an analysed motion equals the estimate from the motion.
+#include "dancecut/analysis/analysed_motion.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "dancecut/analysis/analysed_motion.h"
-#include "dancecut/tempo/rhythm.h"
+#include "dancecut/features/body_signals.h"
 #include "dancecut/synth/dancer.h"
+#include "dancecut/tempo/rhythm.h"
 
 namespace dancecut {
 namespace {
@@ -51,6 +53,30 @@ void expect_features_and_signals_match_the_single_purpose_calls(const synth_danc
   for (std::size_t c = 0; c < s->channels.size(); ++c) expect_same(a->signals->channels[c].values, s->channels[c].values);
   EXPECT_EQ(a->signals->landing_times_s, s->landing_times_s);
   EXPECT_EQ(a->signals->first_frame, a->reference.present ? a->reference.frame + 1 : 0);
+}
+
+// The body signals read from the features' pass (without the tempo's signals: only the points
+// the features read) equal those of extract_body_signals' own pass.
+TEST(analyse_motion, body_signals_from_the_pass_match_their_own_pass) {
+  const synth_dance d = dance();
+  analysis_options o;
+  o.want_tempo_signals = false;
+  result<analysed_motion> a = analyse_motion(d.dance, o);
+  ASSERT_TRUE(a) << a.error().message;
+  const feature_set& f = *a->features;
+  const body_signals own = extract_body_signals(d.dance, a->roles, f);
+  const body_signals& shared = f.body_motion;
+  ASSERT_FALSE(shared.head_tilt_deg.empty());
+  expect_same(shared.hip_height_leg, own.hip_height_leg);
+  expect_same(shared.heading_deg, own.heading_deg);
+  expect_same(shared.floor_a_body, own.floor_a_body);
+  expect_same(shared.floor_b_body, own.floor_b_body);
+  expect_same(shared.hip_sway_leg, own.hip_sway_leg);
+  expect_same(shared.chest_twist_deg, own.chest_twist_deg);
+  expect_same(shared.head_tilt_deg, own.head_tilt_deg);
+  std::size_t tilts = 0;
+  for (double v : shared.head_tilt_deg) tilts += std::isfinite(v) ? 1 : 0;
+  EXPECT_GT(tilts, shared.head_tilt_deg.size() / 2) << "the head tilt needs the neck and head in the pass";
 }
 
 TEST(analyse_motion, features_and_signals_match_the_single_purpose_calls) {

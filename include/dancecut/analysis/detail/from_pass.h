@@ -4,14 +4,22 @@
 
 #include "dancecut/analysis/detail/pose_pass.h"
 #include "dancecut/core/error.h"
+#include "dancecut/features/body_signals.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/skeleton/body.h"
 #include "dancecut/tempo/motion_novelty.h"
 
 namespace dancecut::detail {
 
-// The points extract_features reads from a pass: every feature role (feature_roles()).
+// The points extract_features reads from a pass: every feature role (feature_roles()), and the
+// neck and head of the body signals (features/body_signals.h) when the roles have them.
 std::vector<std::uint8_t> feature_points(const skeleton& s, const body_roles& roles);
+
+// The body signals (features/body_signals.h) over frames [f.first_frame, end) from `pass`, which
+// must start at or before f.first_frame and store the roles the signals read (feature_points
+// does). Expects f's body measures, floor height and first frame to be set.
+body_signals body_signals_from_pass(const motion& m, const body_roles& roles, const feature_set& f,
+                                    const pose_pass& pass);
 
 // The features over frames [first analysed frame, end) from `pass`, which must start at or before
 // the first analysed frame (options.include_reference_pose decides it) and store feature_points,
