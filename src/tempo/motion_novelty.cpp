@@ -53,13 +53,11 @@ struct signal_context {
   int up = 1;
   std::vector<role> effectors;  // wrists, ankles, then head, elbows, knees when present
   role toes[2] = {role::left_toe, role::right_toe};
-  std::vector<std::array<std::vector<double>, 3>> traj;  // smoothed trajectories kept (effectors, hips, toes)
+  std::vector<std::vector<double>> heights;  // smoothed height (up axis) kept per point (hips, ankles, toes)
   std::vector<std::vector<double>> speeds;               // speeds kept (effectors), body heights / s
 
   std::span<const double> raw(std::size_t j, int a) const { return pass.axis(j, a).subspan(off, n); }
-  const std::vector<double>& height_of(role r) const {
-    return traj[static_cast<std::size_t>(roles[r])][static_cast<std::size_t>(up)];
-  }
+  const std::vector<double>& height_of(role r) const { return heights[static_cast<std::size_t>(roles[r])]; }
   const std::vector<double>& speed_of(role r) const { return speeds[static_cast<std::size_t>(roles[r])]; }
 };
 
@@ -67,25 +65,30 @@ struct signal_context {
 constexpr std::size_t k_trajectory_chunk_frames = 4096;
 
 // Every point's smoothed trajectory and speed: the body speed and the displacement from the
-// opening pose (mean of the first 0.25 s) average all of them; only the trajectories and speeds
-// read by the later steps are kept. Long takes go in chunks of frames on the cores
+// opening pose (mean of the first 0.25 s) average all of them; the pose (root-relative positions
+// of the effectors, in body heights, per frame) is made from them as they go, and only the heights
+// and speeds read by the later steps are kept. Long takes go in chunks of frames on the cores
 // (core/parallel.h), each chunk one point at a time with its buffers reused: a chunk smooths its
 // frames plus a margin on either side wider than the kernel (3 sigma, features/signal.h) and the
 // derivative's one frame, so its frames get the numbers of the whole signal, and each frame sums
 // the points in the same order.
 void point_trajectories(signal_context& c, std::size_t num_points, motion_signals& out) {
   const std::size_t n = c.n;
-  std::vector<std::uint8_t> keep_traj(num_points, 0), keep_speed(num_points, 0);
-  for (role r : c.effectors)
-    keep_traj[static_cast<std::size_t>(c.roles[r])] = keep_speed[static_cast<std::size_t>(c.roles[r])] = 1;
-  for (role r : {role::hips, c.toes[0], c.toes[1]}) keep_traj[static_cast<std::size_t>(c.roles[r])] = 1;
-  c.traj.assign(num_points, {});
+  std::vector<std::uint8_t> keep_height(num_points, 0), keep_speed(num_points, 0), in_pose(num_points, 0);
+  for (role r : c.effectors) keep_speed[static_cast<std::size_t>(c.roles[r])] = 1;
+  for (role r : {role::hips, role::left_ankle, role::right_ankle, c.toes[0], c.toes[1]})
+    keep_height[static_cast<std::size_t>(c.roles[r])] = 1;
+  const auto hips = static_cast<std::size_t>(c.roles[role::hips]);
+  for (role r : c.effectors) in_pose[static_cast<std::size_t>(c.roles[r])] = 1;
+  in_pose[hips] = 1;
+  c.heights.assign(num_points, {});
   c.speeds.assign(num_points, {});
   for (std::size_t j = 0; j < num_points; ++j) {
-    if (keep_traj[j])
-      for (std::vector<double>& axis : c.traj[j]) axis.resize(n);
+    if (keep_height[j]) c.heights[j].resize(n);
     if (keep_speed[j]) c.speeds[j].resize(n);
   }
+  out.pose_dim = 3 * c.effectors.size();
+  out.pose.resize(n * out.pose_dim);
   out.body_speed_height_per_s.assign(n, 0.0);
   out.displacement_height.assign(n, 0.0);
   const std::size_t k_open =
@@ -115,6 +118,7 @@ void point_trajectories(signal_context& c, std::size_t num_points, motion_signal
       v[a].resize(len);
     }
     std::vector<double> sp(f1 - f0), distance_sum(f1 - f0, 0.0);
+    std::vector<std::array<std::vector<double>, 3>> pose_traj(num_points);  // the chunk's frames
     double* const body_speed = out.body_speed_height_per_s.data() + f0;
     for (std::size_t j = 0; j < num_points; ++j) {
       for (std::size_t a = 0; a < 3; ++a) {
@@ -132,16 +136,27 @@ void point_trajectories(signal_context& c, std::size_t num_points, motion_signal
         for (std::size_t a = 0; a < 3; ++a) d2 += (tj[a][at + f] - o[a]) * (tj[a][at + f] - o[a]);
         distance_sum[f] += std::sqrt(d2);
       }
-      if (keep_traj[j]) {
+      const auto chunk_of = [&](std::size_t a) { return tj[a].begin() + static_cast<std::ptrdiff_t>(at); };
+      if (keep_height[j])
+        std::copy_n(chunk_of(static_cast<std::size_t>(c.up)), sp.size(),
+                    c.heights[j].begin() + static_cast<std::ptrdiff_t>(f0));
+      if (in_pose[j])
         for (std::size_t a = 0; a < 3; ++a)
-          std::copy_n(tj[a].begin() + static_cast<std::ptrdiff_t>(at), sp.size(),
-                      c.traj[j][a].begin() + static_cast<std::ptrdiff_t>(f0));
-      }
+          pose_traj[j][a].assign(chunk_of(a), chunk_of(a) + static_cast<std::ptrdiff_t>(sp.size()));
       if (keep_speed[j])
         std::copy(sp.begin(), sp.end(), c.speeds[j].begin() + static_cast<std::ptrdiff_t>(f0));
     }
     for (std::size_t f = 0; f < sp.size(); ++f)
       out.displacement_height[f0 + f] = distance_sum[f] / static_cast<double>(num_points) / c.height;
+    const std::array<std::vector<double>, 3>& h = pose_traj[hips];
+    for (std::size_t f = 0; f < sp.size(); ++f) {
+      double* const row = out.pose.data() + (f0 + f) * out.pose_dim;
+      for (std::size_t e = 0; e < c.effectors.size(); ++e) {
+        const std::array<std::vector<double>, 3>& t =
+            pose_traj[static_cast<std::size_t>(c.roles[c.effectors[e]])];
+        for (std::size_t a = 0; a < 3; ++a) row[3 * e + a] = (t[a][f] - h[a][f]) / c.height;
+      }
+    }
   });
 }
 
@@ -240,21 +255,6 @@ std::vector<double> toe_landings(const signal_context& c) {
   return times;
 }
 
-// Pose features: root-relative positions of the effectors, in body heights, per frame.
-void effector_pose(const signal_context& c, motion_signals& out) {
-  const auto hips = static_cast<std::size_t>(c.roles[role::hips]);
-  out.pose_dim = 3 * c.effectors.size();
-  out.pose.assign(c.n * out.pose_dim, 0.0);
-  for (std::size_t f = 0; f < c.n; ++f) {
-    for (std::size_t k = 0; k < c.effectors.size(); ++k) {
-      const auto j = static_cast<std::size_t>(c.roles[c.effectors[k]]);
-      for (std::size_t a = 0; a < 3; ++a) {
-        out.pose[f * out.pose_dim + 3 * k + a] = (c.traj[j][a][f] - c.traj[hips][a][f]) / c.height;
-      }
-    }
-  }
-}
-
 }  // namespace
 
 std::string_view motion_channel_name(motion_channel k) {
@@ -310,8 +310,8 @@ result<motion_signals> detail::signals_from_pass(const motion& m, const body_rol
   c.toes[1] = roles.has(role::right_toe) ? role::right_toe : role::right_ankle;
 
   point_trajectories(c, m.skeleton.num_points(), out);
-  // The channels, the toe landings and the pose read the trajectories and write their own
-  // results: side by side on long takes.
+  // The channels and the toe landings read the heights and speeds and write their own results:
+  // side by side on long takes.
   const auto channels = [&] {
     out.channels.push_back(deceleration_channel(c));
     out.channels.push_back(speed_minima_channel(c));
@@ -320,13 +320,11 @@ result<motion_signals> detail::signals_from_pass(const motion& m, const body_rol
     out.channels.push_back(hip_bounce_channel(c));
   };
   const auto landings = [&] { out.landing_times_s = toe_landings(c); };
-  const auto pose = [&] { effector_pose(c, out); };
   if (c.n >= 2 * k_trajectory_chunk_frames) {
-    parallel_invoke(pose, landings, channels);
+    parallel_invoke(landings, channels);
   } else {
     channels();
     landings();
-    pose();
   }
   return out;
 }
