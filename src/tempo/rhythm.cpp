@@ -539,39 +539,40 @@ bool robust_line(const std::vector<double>& t, double& a, double& p, std::vector
 // in place; returns the steps taken. Expects sm.size() < 2^31.
 // The envelope's constants for comb_value_avx2.
 struct comb_vectors {
-  __m256d start, rate, zero, one, last, all;
-  __m128i top, one_i;
+  __m256d start, rate, zero, one, last;
 };
 
 // comb_search's value_at for four beat times: +0 outside the envelope, else the linear
-// interpolation between the two samples around the time (gathered).
-DANCECUT_AVX2_TARGET inline __m256d comb_value_avx2(const double* v, const comb_vectors& k, __m256d t) {
+// interpolation between the two samples around the time, read as one pair each (`pairs`: sample
+// i and the next, the last repeated).
+DANCECUT_AVX2_TARGET inline __m256d comb_value_avx2(const double* pairs, const comb_vectors& k, __m256d t) {
   const __m256d x = _mm256_mul_pd(_mm256_sub_pd(t, k.start), k.rate);
   const __m256d inside =
       _mm256_and_pd(_mm256_cmp_pd(x, k.zero, _CMP_GE_OQ), _mm256_cmp_pd(x, k.last, _CMP_LE_OQ));
   const __m256d xc = _mm256_min_pd(_mm256_max_pd(x, k.zero), k.last);  // outside lanes read a sample in range
   const __m128i i0 = _mm256_cvttpd_epi32(xc);
-  const __m128i i1 = _mm_min_epi32(_mm_add_epi32(i0, k.one_i), k.top);
   const __m256d w = _mm256_sub_pd(xc, _mm256_cvtepi32_pd(i0));
-  const __m256d y0 = _mm256_mask_i32gather_pd(k.zero, v, i0, k.all, 8);  // every lane (mask: all set)
-  const __m256d y1 = _mm256_mask_i32gather_pd(k.zero, v, i1, k.all, 8);
+  const __m128d p0 = _mm_loadu_pd(pairs + 2 * static_cast<std::size_t>(_mm_cvtsi128_si32(i0)));
+  const __m128d p1 = _mm_loadu_pd(pairs + 2 * static_cast<std::size_t>(_mm_extract_epi32(i0, 1)));
+  const __m128d p2 = _mm_loadu_pd(pairs + 2 * static_cast<std::size_t>(_mm_extract_epi32(i0, 2)));
+  const __m128d p3 = _mm_loadu_pd(pairs + 2 * static_cast<std::size_t>(_mm_extract_epi32(i0, 3)));
+  const __m256d a = _mm256_insertf128_pd(_mm256_castpd128_pd256(p0), p2, 1);  // p0 p0' p2 p2'
+  const __m256d b = _mm256_insertf128_pd(_mm256_castpd128_pd256(p1), p3, 1);  // p1 p1' p3 p3'
+  const __m256d y0 = _mm256_unpacklo_pd(a, b), y1 = _mm256_unpackhi_pd(a, b);
   const __m256d y = _mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(k.one, w), y0), _mm256_mul_pd(w, y1));
   return _mm256_and_pd(y, inside);
 }
 
 DANCECUT_AVX2_TARGET
-std::size_t comb_common_avx2(const std::vector<double>& sm, const novelty_envelope& env, double pp,
+std::size_t comb_common_avx2(const std::vector<double>& pairs, const novelty_envelope& env, double pp,
                              double end_s, double* tk, double* acc) {
-  const double* const v = sm.data();
+  const double* const v = pairs.data();
   comb_vectors k;
   k.start = _mm256_set1_pd(env.start_s);
   k.rate = _mm256_set1_pd(env.rate_hz);
   k.zero = _mm256_setzero_pd();
   k.one = _mm256_set1_pd(1.0);
-  k.all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
-  k.last = _mm256_set1_pd(static_cast<double>(sm.size() - 1));
-  k.top = _mm_set1_epi32(static_cast<int>(sm.size() - 1));
-  k.one_i = _mm_set1_epi32(1);
+  k.last = _mm256_set1_pd(static_cast<double>(pairs.size() / 2 - 1));
   const __m256d step = _mm256_set1_pd(pp);
   __m256d t0 = _mm256_loadu_pd(tk), t1 = _mm256_loadu_pd(tk + 4);
   __m256d a0 = _mm256_loadu_pd(acc), a1 = _mm256_loadu_pd(acc + 4);
@@ -600,6 +601,14 @@ detail::comb_best detail::comb_search(const std::vector<double>& sm, const novel
                                       double from_s, double end_s) {
 #if DANCECUT_AVX2_KERNELS
   const bool avx2 = detail::cpu_has_avx2() && sm.size() < (std::size_t{1} << 31);
+  std::vector<double> pairs;  // sample i and sample i + 1 (the last repeated) side by side
+  if (avx2) {
+    pairs.resize(2 * sm.size());
+    for (std::size_t i = 0; i < sm.size(); ++i) {
+      pairs[2 * i] = sm[i];
+      pairs[2 * i + 1] = sm[std::min(sm.size() - 1, i + 1)];
+    }
+  }
 #endif
   const double last = static_cast<double>(sm.size() - 1);
   const double* const v = sm.data();
@@ -628,7 +637,7 @@ detail::comb_best detail::comb_search(const std::vector<double>& sm, const novel
       if (lanes == k_lanes) {
         std::size_t common = 0;
 #if DANCECUT_AVX2_KERNELS
-        if (avx2) common = comb_common_avx2(sm, env, pp, end_s, tk, acc);
+        if (avx2) common = comb_common_avx2(pairs, env, pp, end_s, tk, acc);
 #endif
         while (tk[k_lanes - 1] <= end_s) {
           for (std::size_t k = 0; k < k_lanes; ++k) {
