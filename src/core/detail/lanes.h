@@ -15,8 +15,9 @@ using lanes4 = double __attribute__((vector_size(32)));
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
     !defined(DANCECUT_NO_TARGET_CLONES)
 #define DANCECUT_AVX2_CLONES __attribute__((target_clones("default", "avx2")))
-// A kernel written with AVX2 intrinsics (gathers, which the vector extension cannot express) is
-// compiled under this attribute and called only when cpu_has_avx2(); its scalar twin otherwise.
+// A kernel written with AVX2 intrinsics (per-lane loads and shuffles the vector extension cannot
+// express) is compiled under this attribute and called only when cpu_has_avx2(); its scalar twin
+// otherwise.
 #define DANCECUT_AVX2_KERNELS 1
 #define DANCECUT_AVX2_TARGET __attribute__((target("avx2")))
 namespace dancecut::detail {
