@@ -40,15 +40,12 @@ void run_segment(const segment_cli& o) {
     die_usage("unknown --format \"" + format + "\"; expected text, json, csv or audacity");
   (void)parse_method(o.methods.method_name);  // a bad name fails before the analysis
   // The content hash the JSON and text reports carry, on a thread of its own while the motion is
-  // analysed (FNV-1a is one byte at a time: 15 ms of a 10-minute take's 130 ms with the tempo given),
-  // started once the file is read (the reader uses every core).
+  // analysed (FNV-1a is one byte at a time: 15 ms of a 10-minute take's 130 ms with the tempo given).
   const bool reports_hash = format == "json" || format == "text";
   std::future<result<std::string>> hash;
-  const auto start_hash = [&] {
-    if (reports_hash)
-      hash = std::async(std::launch::async, [path = o.path] { return file_content_hash(path); });
-  };
-  const analysed_dance d = analyse_dance(o.path, o.analysis, o.tempo, start_hash);
+  if (reports_hash)
+    hash = std::async(std::launch::async, [path = o.path] { return file_content_hash(path); });
+  const analysed_dance d = analyse_dance(o.path, o.analysis, o.tempo);
   const segmentation s = segment_dance(d, o.methods);
   const feature_set& f = d.features;
   const resolved_tempo& tempo = d.tempo;

@@ -156,10 +156,8 @@ analysed_dance analyse_motion(const std::string& path, const analysis_options& a
   return d;
 }
 
-analysed_dance analyse_dance(const std::string& path, const analysis_options& a, const tempo_options& t,
-                             const std::function<void()>& after_read) {
+analysed_dance analyse_dance(const std::string& path, const analysis_options& a, const tempo_options& t) {
   analysed_dance d = read_dance(path, a);
-  if (after_read) after_read();
   const tempo_request request = to_request(t);
   check_in(request.validate(), d.m.source);
   dancecut::analysis_options ao;

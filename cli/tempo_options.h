@@ -13,19 +13,19 @@
 // --start without --bpm, fixes that value and estimates the other.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "dancecut/analysis/analysed_motion.h"
 #include "dancecut/analysis/tempo_request.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
-#include "dancecut/segment/report.h"
 #include "dancecut/segment/segmentation.h"
+#include "dancecut/segment/report.h"
 #include "dancecut/skeleton/body.h"
 #include "dancecut/skeleton/motion.h"
 #include "dancecut/tempo/rhythm.h"
@@ -116,10 +116,7 @@ struct analysed_dance {
 
 // Reads the BVH at `path`, analyses it once with `a`'s thresholds and resolves the count grid
 // with `t` (given or estimated). Dies (exit 2) with the reader's or the analysis's message.
-// `after_read`, when given, is called once the file is read and before the analysis (work to
-// start beside the analysis without competing with the reader's threads).
-analysed_dance analyse_dance(const std::string& path, const analysis_options& a, const tempo_options& t,
-                             const std::function<void()>& after_read = {});
+analysed_dance analyse_dance(const std::string& path, const analysis_options& a, const tempo_options& t);
 // The same without the count grid (d.tempo left empty): for boundaries given in a segments file.
 analysed_dance analyse_motion(const std::string& path, const analysis_options& a);
 
