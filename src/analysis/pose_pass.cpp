@@ -39,7 +39,7 @@ pose_pass run_pose_pass(const motion& m, std::span<const std::uint8_t> store, st
   std::vector<std::size_t> wanted = stored;
   const bool want_body = body_point < np;
   if (want_body) wanted.push_back(body_point);
-  out.xyz.assign(stored.size() * 3 * na, 0.0);
+  out.xyz.resize(stored.size() * 3 * na);  // every value is written below, by the thread of its frame
   if (want_body) out.body_rotation.resize(na);
   out.forward_effort.assign(na > 0 ? na - 1 : 0, 0.0);
   out.forward_root_turn.assign(na > 0 ? na - 1 : 0, 0.0);

@@ -2,16 +2,40 @@
 // Not part of the public API: features and tempo read it through analyse_motion.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <new>
 #include <span>
+#include <utility>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "dancecut/skeleton/motion.h"
 
 namespace dancecut::detail {
+
+// A std::allocator whose value-initialisation (resize) leaves the values unset, for arrays that are
+// written in full right after: their fresh pages are then first touched by the threads that fill
+// them, instead of all zeroed first by one.
+template <class T>
+struct uninitialized_allocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = uninitialized_allocator<U>;
+  };
+  uninitialized_allocator() = default;
+  template <class U>
+  uninitialized_allocator(const uninitialized_allocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(args)...);
+  }
+};
 
 // World positions of a set of points over frames [first_frame, first_frame + num_frames), one
 // array per point and axis (the layout the per-axis smoothing and differencing read), the world
@@ -22,7 +46,7 @@ struct pose_pass {
   std::size_t first_frame = 0;
   std::size_t num_frames = 0;
   std::vector<std::int32_t> slot;       // per skeleton point: its index among the stored points, or -1
-  std::vector<double> xyz;              // (slot * 3 + axis) * num_frames + frame
+  std::vector<double, uninitialized_allocator<double>> xyz;  // (slot * 3 + axis) * num_frames + frame
   std::vector<Eigen::Quaterniond> body_rotation;  // per frame (empty when no body point was asked)
   std::vector<double> forward_effort;   // num_frames - 1 values: frame i to i + 1, rad/s
   std::vector<double> forward_root_turn;  // the same for the roots' own rotation (the body turning), rad/s
