@@ -12,6 +12,12 @@
 #include <span>
 #include <thread>
 
+#include "core/detail/lanes.h"
+#include "tempo/detail/lane_kernels.h"
+#if DANCECUT_AVX2_KERNELS
+#include <immintrin.h>
+#endif
+
 #include "dancecut/analysis/analysed_motion.h"
 #include "dancecut/audio/audio_file.h"
 #include "dancecut/audio/onset_strength.h"
@@ -520,18 +526,90 @@ bool robust_line(const std::vector<double>& t, double& a, double& p, std::vector
   return p > 0.0;
 }
 
-struct comb_best {
-  double value = -1.0, period = 0.0, phase_s = 0.0;
-};
-
 // The comb search over periods[begin, end): per period, every phase in 5 ms steps; the grid whose
 // beats from from_s to end_s have the largest mean of `sm` (sampled linearly, rate and start of
 // `env`). Eight phases at a time: each keeps its own sum in its own order (the same numbers as one
 // phase at a time, compared in the same order), the eight dependency chains overlap in the CPU.
 // The lanes' beat times grow with the lane (rounding is monotone), so while the last lane's beat
 // is within end_s every lane's is: that stretch runs without a test per lane.
-comb_best comb_search(const std::vector<double>& sm, const novelty_envelope& env, const std::vector<double>& periods,
-                      std::size_t begin, std::size_t end, double from_s, double end_s) {
+#if DANCECUT_AVX2_KERNELS
+// comb_search's stretch where all eight lanes' beats are within end_s, four lanes a vector: each
+// lane's beat time, interpolation and sum are comb_search's scalar operations (AVX2 without FMA,
+// detail/lanes.h), the two samples gathered. tk and acc are the lanes' beat times and sums, updated
+// in place; returns the steps taken. Expects sm.size() < 2^31.
+// The envelope's constants for comb_value_avx2.
+struct comb_vectors {
+  __m256d start, rate, zero, one, last;
+};
+
+// comb_search's value_at for four beat times: +0 outside the envelope, else the linear
+// interpolation between the two samples around the time, read as one pair each (`pairs`: sample
+// i and the next, the last repeated).
+DANCECUT_AVX2_TARGET inline __m256d comb_value_avx2(const double* pairs, const comb_vectors& k, __m256d t) {
+  const __m256d x = _mm256_mul_pd(_mm256_sub_pd(t, k.start), k.rate);
+  const __m256d inside =
+      _mm256_and_pd(_mm256_cmp_pd(x, k.zero, _CMP_GE_OQ), _mm256_cmp_pd(x, k.last, _CMP_LE_OQ));
+  const __m256d xc = _mm256_min_pd(_mm256_max_pd(x, k.zero), k.last);  // outside lanes read a sample in range
+  const __m128i i0 = _mm256_cvttpd_epi32(xc);
+  const __m256d w = _mm256_sub_pd(xc, _mm256_cvtepi32_pd(i0));
+  const __m128d p0 = _mm_loadu_pd(pairs + 2 * static_cast<std::size_t>(_mm_cvtsi128_si32(i0)));
+  const __m128d p1 = _mm_loadu_pd(pairs + 2 * static_cast<std::size_t>(_mm_extract_epi32(i0, 1)));
+  const __m128d p2 = _mm_loadu_pd(pairs + 2 * static_cast<std::size_t>(_mm_extract_epi32(i0, 2)));
+  const __m128d p3 = _mm_loadu_pd(pairs + 2 * static_cast<std::size_t>(_mm_extract_epi32(i0, 3)));
+  const __m256d a = _mm256_insertf128_pd(_mm256_castpd128_pd256(p0), p2, 1);  // p0 p0' p2 p2'
+  const __m256d b = _mm256_insertf128_pd(_mm256_castpd128_pd256(p1), p3, 1);  // p1 p1' p3 p3'
+  const __m256d y0 = _mm256_unpacklo_pd(a, b), y1 = _mm256_unpackhi_pd(a, b);
+  const __m256d y = _mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(k.one, w), y0), _mm256_mul_pd(w, y1));
+  return _mm256_and_pd(y, inside);
+}
+
+DANCECUT_AVX2_TARGET
+std::size_t comb_common_avx2(const std::vector<double>& pairs, const novelty_envelope& env, double pp,
+                             double end_s, double* tk, double* acc) {
+  const double* const v = pairs.data();
+  comb_vectors k;
+  k.start = _mm256_set1_pd(env.start_s);
+  k.rate = _mm256_set1_pd(env.rate_hz);
+  k.zero = _mm256_setzero_pd();
+  k.one = _mm256_set1_pd(1.0);
+  k.last = _mm256_set1_pd(static_cast<double>(pairs.size() / 2 - 1));
+  const __m256d step = _mm256_set1_pd(pp);
+  __m256d t0 = _mm256_loadu_pd(tk), t1 = _mm256_loadu_pd(tk + 4);
+  __m256d a0 = _mm256_loadu_pd(acc), a1 = _mm256_loadu_pd(acc + 4);
+  std::size_t common = 0;
+  double t_last = tk[7];  // lane 7's beat time, advanced by the same additions as in the vector
+  while (t_last <= end_s) {
+    a0 = _mm256_add_pd(a0, comb_value_avx2(v, k, t0));
+    a1 = _mm256_add_pd(a1, comb_value_avx2(v, k, t1));
+    t0 = _mm256_add_pd(t0, step);
+    t1 = _mm256_add_pd(t1, step);
+    t_last += pp;
+    ++common;
+  }
+  _mm256_storeu_pd(tk, t0);
+  _mm256_storeu_pd(tk + 4, t1);
+  _mm256_storeu_pd(acc, a0);
+  _mm256_storeu_pd(acc + 4, a1);
+  return common;
+}
+#endif
+
+}  // namespace
+
+detail::comb_best detail::comb_search(const std::vector<double>& sm, const novelty_envelope& env,
+                                      const std::vector<double>& periods, std::size_t begin, std::size_t end,
+                                      double from_s, double end_s) {
+#if DANCECUT_AVX2_KERNELS
+  const bool avx2 = detail::cpu_has_avx2() && sm.size() < (std::size_t{1} << 31);
+  std::vector<double> pairs;  // sample i and sample i + 1 (the last repeated) side by side
+  if (avx2) {
+    pairs.resize(2 * sm.size());
+    for (std::size_t i = 0; i < sm.size(); ++i) {
+      pairs[2 * i] = sm[i];
+      pairs[2 * i + 1] = sm[std::min(sm.size() - 1, i + 1)];
+    }
+  }
+#endif
   const double last = static_cast<double>(sm.size() - 1);
   const double* const v = sm.data();
   auto value_at = [&](double time_s) {
@@ -558,6 +636,9 @@ comb_best comb_search(const std::vector<double>& sm, const novelty_envelope& env
       }
       if (lanes == k_lanes) {
         std::size_t common = 0;
+#if DANCECUT_AVX2_KERNELS
+        if (avx2) common = comb_common_avx2(pairs, env, pp, end_s, tk, acc);
+#endif
         while (tk[k_lanes - 1] <= end_s) {
           for (std::size_t k = 0; k < k_lanes; ++k) {
             acc[k] += value_at(tk[k]);
@@ -582,6 +663,11 @@ comb_best comb_search(const std::vector<double>& sm, const novelty_envelope& env
   }
   return best;
 }
+
+namespace {
+
+using detail::comb_best;
+using detail::comb_search;
 
 // Refines the line (a, p) to the grid (period within +-2 % in 0.02 BPM steps, any phase) that
 // maximises the mean of the envelope (Gaussian-smoothed, sigma 50 ms) at its beats from from_s on.
@@ -757,8 +843,7 @@ result<motion_analysis> analyse_motion_rhythm(const analysed_motion& am, const r
   const double from = std::max(0.0, a.dance_start_s - 0.5);
   const tempo_search_options so = search_options(o);
   const std::vector<double> grid = tempo_grid(so);
-  // Each channel's own salience, tempo and periodicity (independent: long takes split the channels
-  // over two threads), then their weighted sum in channel order.
+  // Each channel's own salience, tempo and periodicity, then their weighted sum in channel order.
   const std::vector<novelty_envelope>& channels = a.signals().channels;
   struct channel_tempo {
     novelty_envelope env;
@@ -774,15 +859,7 @@ result<motion_analysis> analyse_motion_rhythm(const analysed_motion& am, const r
       per[i].periodicity = periodicity_at(per[i].env, per[i].bpm);
     }
   };
-  constexpr double k_thread_s = 60.0;  // from this much dance on, a second thread pays for itself
-  if (std::thread::hardware_concurrency() > 1 && end_s - from >= k_thread_s && channels.size() > 1) {
-    const std::size_t mid = channels.size() / 2;
-    std::thread other(analyse_channels, mid, channels.size());
-    analyse_channels(0, mid);
-    other.join();
-  } else {
-    analyse_channels(0, channels.size());
-  }
+  analyse_channels(0, channels.size());  // each channel's tempogram splits its grid over the cores
   std::vector<novelty_envelope> parts;
   std::vector<double> total(grid.size(), 0.0);
   for (std::size_t i = 0; i < channels.size(); ++i) {
