@@ -21,6 +21,7 @@
 #include "common.h"
 #include "dancecut/core/content_hash.h"
 #include "dancecut/core/input_file.h"
+#include "dancecut/core/parallel.h"
 #include "dancecut/core/text.h"
 #include "dancecut/library/library_db.h"
 #include "library_pipeline.h"
@@ -410,6 +411,7 @@ class index_run {
     const std::size_t k = next_.fetch_add(1);
     if (k >= work_.size()) return false;
     const std::size_t i = order_[k];
+    const thread_budget share(work_[i].options.reader_threads);  // the take's share of --jobs
     outcome r = process(work_[i]);
     {
       std::lock_guard<std::mutex> lock(mu_);

@@ -12,9 +12,18 @@ namespace dancecut {
 
 unsigned hardware_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
 
+namespace {
+thread_local unsigned t_budget = 0;  // 0: no thread_budget in scope on this thread
+}  // namespace
+
+unsigned available_threads() { return t_budget == 0 ? hardware_threads() : t_budget; }
+
+thread_budget::thread_budget(unsigned threads) : previous_(t_budget) { t_budget = std::max(1u, threads); }
+thread_budget::~thread_budget() { t_budget = previous_; }
+
 void parallel_for(std::size_t count, const std::function<void(std::size_t)>& task, unsigned max_threads) {
-  const std::size_t threads =
-      std::min<std::size_t>(count, max_threads == 0 ? hardware_threads() : max_threads);
+  const std::size_t threads = std::min<std::size_t>(
+      count, std::min(available_threads(), max_threads == 0 ? hardware_threads() : max_threads));
   if (threads <= 1) {
     for (std::size_t i = 0; i < count; ++i) task(i);
     return;
@@ -25,6 +34,7 @@ void parallel_for(std::size_t count, const std::function<void(std::size_t)>& tas
   std::exception_ptr first_error;
   std::size_t first_index = count;
   const auto work = [&] {
+    const thread_budget one(1);  // a task runs on one thread: nested loops do not multiply them
     for (;;) {
       if (failed.load(std::memory_order_relaxed)) return;
       const std::size_t i = next.fetch_add(1, std::memory_order_relaxed);

@@ -226,7 +226,7 @@ std::vector<double> tempo_salience(const novelty_envelope& e, std::span<const do
   // the autocorrelation, a few per cent of the work): the same numbers as one pass.
   const std::size_t tempi = grid_bpm.size();
   const double work = static_cast<double>(s.values.size()) * static_cast<double>(tempi);
-  const std::size_t parts = work >= k_parallel_work && tempi >= 2 && hardware_threads() > 1 ? 2 : 1;
+  const std::size_t parts = work >= k_parallel_work && tempi >= 2 && available_threads() > 1 ? 2 : 1;
   const std::size_t mid = parts == 2 ? tempi / 2 : tempi;
   windowed_analysis halves[2];
   parallel_for(parts, [&](std::size_t i) {

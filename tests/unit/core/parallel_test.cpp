@@ -117,5 +117,41 @@ TEST(parallel_invoke, runs_each_callable_once_and_passes_exceptions_on) {
   EXPECT_THROW(parallel_invoke([] {}, [] { throw std::logic_error("second"); }), std::logic_error);
 }
 
+TEST(thread_budget, bounds_the_threads_of_loops_in_its_scope_and_nested_loops_run_serially) {
+  const unsigned outside = available_threads();
+  EXPECT_EQ(outside, hardware_threads());
+  {
+    const thread_budget one(1);
+    EXPECT_EQ(available_threads(), 1u);
+    std::set<std::thread::id> ids;
+    parallel_for(
+        64, [&](std::size_t) { ids.insert(std::this_thread::get_id()); }, 8);
+    EXPECT_EQ(ids.size(), 1u);  // no thread started: a set without a lock is safe
+    EXPECT_EQ(*ids.begin(), std::this_thread::get_id());
+    {
+      const thread_budget three(3);
+      EXPECT_EQ(available_threads(), 3u);
+    }
+    EXPECT_EQ(available_threads(), 1u);  // restored
+  }
+  EXPECT_EQ(available_threads(), outside);
+  // Inside a task, a loop runs on the task's own thread.
+  std::atomic<int> nested_elsewhere{0};
+  parallel_for(
+      4,
+      [&](std::size_t) {
+        EXPECT_EQ(available_threads(), 1u);
+        const auto me = std::this_thread::get_id();
+        parallel_for(8, [&](std::size_t) {
+          if (std::this_thread::get_id() != me) nested_elsewhere.fetch_add(1);
+        });
+      },
+      2);
+  EXPECT_EQ(nested_elsewhere.load(), 0);
+  EXPECT_EQ(available_threads(), outside);
+  const thread_budget zero(0);  // at least one
+  EXPECT_EQ(available_threads(), 1u);
+}
+
 }  // namespace
 }  // namespace dancecut
