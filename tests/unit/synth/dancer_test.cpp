@@ -1,17 +1,18 @@
+#include "dancecut/synth/dancer.h"
+
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
 #include <string>
 
-#include <gtest/gtest.h>
-
 #include "dancecut/bvh/reader.h"
 #include "dancecut/bvh/writer.h"
 #include "dancecut/core/time.h"
 #include "dancecut/eval/truth.h"
 #include "dancecut/skeleton/forward_kinematics.h"
-#include "dancecut/synth/dancer.h"
 #include "dancecut/synth/perfume_skeleton.h"
 #include "test_support.h"
 
@@ -19,8 +20,10 @@ namespace dancecut {
 namespace {
 
 double elbow_angle_deg(const poses& p, std::size_t f, int shoulder, int elbow, int wrist) {
-  const Eigen::Vector3d a = p.position(f, static_cast<std::size_t>(shoulder)) - p.position(f, static_cast<std::size_t>(elbow));
-  const Eigen::Vector3d b = p.position(f, static_cast<std::size_t>(wrist)) - p.position(f, static_cast<std::size_t>(elbow));
+  const Eigen::Vector3d a =
+      p.position(f, static_cast<std::size_t>(shoulder)) - p.position(f, static_cast<std::size_t>(elbow));
+  const Eigen::Vector3d b =
+      p.position(f, static_cast<std::size_t>(wrist)) - p.position(f, static_cast<std::size_t>(elbow));
   return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / 3.14159265358979323846;
 }
 
@@ -32,39 +35,6 @@ synth_options short_dance(std::uint64_t seed) {
   o.choreography.num_phrases = 3;
   o.choreography.seed = seed;
   return o;
-}
-
-TEST(perfume_skeleton, layout_like_the_perfume_files) {
-  const skeleton s = perfume_like_skeleton();
-  EXPECT_EQ(s.num_points(), 28u);
-  EXPECT_EQ(s.num_joints(), 23u);
-  EXPECT_EQ(s.num_channels(), 6u + 22u * 3u);
-  const char* order[] = {"Hips",          "Chest",      "Chest2",        "Chest3",     "Chest4",     "Neck",
-                         "Head",          "Head_End",   "RightCollar",   "RightShoulder", "RightElbow", "RightWrist",
-                         "RightWrist_End", "LeftCollar", "LeftShoulder", "LeftElbow",  "LeftWrist",  "LeftWrist_End",
-                         "RightHip",      "RightKnee",  "RightAnkle",    "RightToe",   "RightToe_End", "LeftHip",
-                         "LeftKnee",      "LeftAnkle",  "LeftToe",       "LeftToe_End"};
-  for (std::size_t i = 0; i < 28; ++i) EXPECT_EQ(s.names[i], order[i]) << i;
-  EXPECT_EQ(s.channels[0], channel::x_position);
-  EXPECT_EQ(s.channels[3], channel::y_rotation);
-  EXPECT_EQ(s.channels[4], channel::x_rotation);
-  EXPECT_EQ(s.channels[5], channel::z_rotation);
-  EXPECT_EQ(s.parents[static_cast<std::size_t>(s.find("RightCollar"))], s.find("Chest4"));
-  EXPECT_DOUBLE_EQ(s.offsets[static_cast<std::size_t>(s.find("LeftElbow"))][0], 26.359998);
-}
-
-TEST(perfume_skeleton, same_hierarchy_as_aachan) {
-  DANCECUT_REQUIRE_SHARED(path, "perfume/aachan.bvh");
-  const auto m = read_bvh_file(path);
-  ASSERT_TRUE(m) << m.error().describe();
-  const skeleton s = perfume_like_skeleton();
-  ASSERT_EQ(m->skeleton.num_points(), s.num_points());
-  for (std::size_t i = 0; i < s.num_points(); ++i) {
-    EXPECT_EQ(m->skeleton.names[i], s.names[i]);
-    EXPECT_EQ(m->skeleton.parents[i], s.parents[i]);
-    for (int a = 0; a < 3; ++a) EXPECT_NEAR(m->skeleton.offsets[i][static_cast<std::size_t>(a)], s.offsets[i][static_cast<std::size_t>(a)], 1e-6);
-  }
-  EXPECT_EQ(m->skeleton.channels, s.channels);
 }
 
 TEST(synth, deterministic_from_seed) {
@@ -152,8 +122,12 @@ TEST(synth, fk_visible_properties_after_round_trip) {
       const std::int64_t fr = frame_at(t, ft);
       if (fr < 1 || fr + 1 >= static_cast<std::int64_t>(m->num_frames)) continue;
       const std::size_t k = static_cast<std::size_t>(fr);
-      EXPECT_NEAR(p->position(k, static_cast<std::size_t>(toe_end[f])).y(), 0.0, 0.3) << "foot " << f << " t " << t;
-      const double speed = (p->position(k + 1, static_cast<std::size_t>(toe[f])) - p->position(k, static_cast<std::size_t>(toe[f]))).norm() / ft;
+      EXPECT_NEAR(p->position(k, static_cast<std::size_t>(toe_end[f])).y(), 0.0, 0.3)
+          << "foot " << f << " t " << t;
+      const double speed = (p->position(k + 1, static_cast<std::size_t>(toe[f])) -
+                            p->position(k, static_cast<std::size_t>(toe[f])))
+                               .norm() /
+                           ft;
       EXPECT_LT(speed, 15.0) << "cm/s, foot " << f << " t " << t;
       ++checked;
     }
