@@ -1,0 +1,94 @@
+// The whole body's per-count cues (body_cues.h) on a synthetic dance of the wide family, whose
+// unit starts inside phrases each change one known thing: the level cue fires at the starts that
+// change the level and the turn cue at those that change the facing, and neither fires inside a
+// unit (away from its edges); the values come one per count interval and the changes one per
+// count; the options are checked by name.
+#include "dancecut/segment/body_cues.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "dancecut/features/feature_set.h"
+#include "dancecut/segment/count_grid.h"
+#include "dancecut/segment/segmentation.h"
+#include "dancecut/synth/dancer.h"
+
+namespace dancecut {
+namespace {
+
+TEST(compute_body_cues, level_and_turn_fire_where_the_dance_changes_them) {
+  int level_starts = 0, level_found = 0, turn_starts = 0, turn_found = 0;
+  int inside = 0, false_level = 0, false_turn = 0;
+  for (std::uint64_t seed = 3; seed <= 6; ++seed) {
+    synth_options so;
+    so.bpm = 120.0;
+    so.choreography.num_phrases = 12;
+    so.choreography.seed = seed;
+    so.choreography.family = move_family::wide;
+    so.jitter_deg = 1.0;
+    result<synth_dance> d = synthesize_dance(so);
+    ASSERT_TRUE(d) << d.error().message;
+    result<feature_set> f = extract_features(d->dance);
+    ASSERT_TRUE(f);
+    result<count_grid> g =
+        count_grid::from_tempo(so.bpm, so.start_s, d->dance.frame_time_s, d->dance.num_frames);
+    ASSERT_TRUE(g);
+    const segment_options o;
+    ASSERT_TRUE(check_body_cue_options(o));
+    const body_cue_values c = compute_body_cues(*f, *g, o);
+    ASSERT_EQ(c.level_leg.size(), g->size() - 1);
+    ASSERT_EQ(c.level_change.size(), g->size());
+    ASSERT_EQ(c.score.size(), g->size());
+    std::vector<int> near_start(g->size(), 0);
+    for (const synth_unit& u : d->plan.units) {
+      for (int dk = -1; dk <= 1; ++dk) {
+        const int k = u.first_count + dk;
+        if (k >= 0 && k < static_cast<int>(g->size())) near_start[static_cast<std::size_t>(k)] = 1;
+      }
+      if (u.first_count % 8 == 0) continue;
+      const auto k = static_cast<std::size_t>(u.first_count);
+      if (u.changes == change_level) {
+        ++level_starts;
+        level_found += (body_cue_bits(c, k) & cue_level) != 0;
+      }
+      if (u.changes == change_direction) {
+        ++turn_starts;
+        turn_found += (body_cue_bits(c, k) & cue_turn) != 0;
+      }
+    }
+    // Inside units, away from any start, neither cue fires.
+    for (std::size_t k = 2; k + 2 < g->size(); ++k) {
+      if (near_start[k]) continue;
+      ++inside;
+      false_level += (body_cue_bits(c, k) & cue_level) != 0;
+      false_turn += (body_cue_bits(c, k) & cue_turn) != 0;
+    }
+  }
+  ASSERT_GT(level_starts, 3);
+  ASSERT_GT(turn_starts, 3);
+  EXPECT_GE(level_found, level_starts - 1) << level_found << " of " << level_starts;
+  EXPECT_GE(turn_found, turn_starts - 1) << turn_found << " of " << turn_starts;
+  ASSERT_GT(inside, 50);
+  EXPECT_EQ(false_level, 0);
+  EXPECT_EQ(false_turn, 0);
+}
+
+TEST(check_body_cue_options, names_the_option_out_of_range) {
+  segment_options o;
+  o.level_step_leg = 0.0;
+  status s = check_body_cue_options(o);
+  ASSERT_FALSE(s);
+  EXPECT_EQ(s.error().code, error_code::value);
+  EXPECT_NE(s.error().message.find("level_step_leg"), std::string::npos) << s.error().describe();
+  o = segment_options{};
+  o.body_window_counts = 0;
+  s = check_body_cue_options(o);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("body_window_counts"), std::string::npos) << s.error().describe();
+}
+
+}  // namespace
+}  // namespace dancecut
