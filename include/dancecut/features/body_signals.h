@@ -22,7 +22,8 @@ struct body_signals {
   // crouched.
   std::vector<double> hip_height_leg;
   // Facing: the heading of the hip line (right hip -> left hip) turned a quarter, about the up
-  // axis, unwrapped over the take (a quarter turn to the left adds 90).
+  // axis, clockwise seen from above, unwrapped over the take (a quarter turn to the dancer's left
+  // subtracts 90; only its changes are used).
   std::vector<double> heading_deg;
   // The hips' position on the floor plane, in body heights (the two horizontal axes).
   std::vector<double> floor_a_body, floor_b_body;
