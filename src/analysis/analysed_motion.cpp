@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "dancecut/analysis/detail/from_pass.h"
+#include "analysis/detail/from_pass.h"
 #include "dancecut/core/format.h"
 #include "dancecut/core/parallel.h"
 

@@ -1,5 +1,5 @@
-// The one forward-kinematics pass of an analysis (include/dancecut/analysis/detail/pose_pass.h).
-#include "dancecut/analysis/detail/pose_pass.h"
+// The one forward-kinematics pass of an analysis (src/analysis/detail/pose_pass.h).
+#include "analysis/detail/pose_pass.h"
 
 #include <algorithm>
 #include <thread>

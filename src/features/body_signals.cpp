@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-#include "dancecut/analysis/detail/from_pass.h"
+#include "analysis/detail/from_pass.h"
 #include "dancecut/features/feature_set.h"
 
 namespace dancecut {

@@ -11,7 +11,7 @@
 #include "dancecut/features/signal.h"
 #include "dancecut/features/symmetry.h"
 #include "dancecut/features/weight_effort.h"
-#include "dancecut/analysis/detail/from_pass.h"
+#include "analysis/detail/from_pass.h"
 #include "dancecut/core/format.h"
 
 namespace dancecut {

@@ -5,7 +5,7 @@
 #include <array>
 #include <cmath>
 
-#include "dancecut/analysis/detail/from_pass.h"
+#include "analysis/detail/from_pass.h"
 #include "dancecut/core/parallel.h"
 #include "dancecut/core/time.h"
 #include "dancecut/features/foot_contact.h"

@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "dancecut/analysis/detail/pose_pass.h"
+#include "analysis/detail/pose_pass.h"
 #include "dancecut/features/signal.h"
 #include "dancecut/skeleton/body.h"
 #include "dancecut/synth/dancer.h"

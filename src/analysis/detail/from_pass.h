@@ -2,7 +2,7 @@
 // (analysis/detail/pose_pass.h). analyse_motion (analysis/analysed_motion.h) is the public way in.
 #pragma once
 
-#include "dancecut/analysis/detail/pose_pass.h"
+#include "analysis/detail/pose_pass.h"
 #include "dancecut/core/error.h"
 #include "dancecut/features/body_signals.h"
 #include "dancecut/features/feature_set.h"
