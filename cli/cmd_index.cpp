@@ -554,7 +554,7 @@ class index_run {
   std::condition_variable cv_;
   const std::vector<std::size_t> order_;  // analysis order (largest_first): indices into work_
   std::atomic<std::size_t> next_{0};      // the next place in order_ to analyse
-  unsigned running_ = 0;  // guarded by mu_
+  unsigned running_ = 0;                  // guarded by mu_
   std::vector<std::thread> threads_;
 };
 

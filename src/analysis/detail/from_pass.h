@@ -24,9 +24,9 @@ body_signals body_signals_from_pass(const motion& m, const body_roles& roles, co
 // The features over frames [first analysed frame, end) from `pass`, which must start at or before
 // the first analysed frame (options.include_reference_pose decides it) and store feature_points,
 // with the hips as its body point. Checks as extract_features does.
-result<feature_set> features_from_pass(const motion& m, const feature_options& options, const body_roles& roles,
-                                       const body_measures& body, const reference_pose& reference,
-                                       const pose_pass& pass);
+result<feature_set> features_from_pass(const motion& m, const feature_options& options,
+                                       const body_roles& roles, const body_measures& body,
+                                       const reference_pose& reference, const pose_pass& pass);
 
 // The tempo's motion signals from `pass`, which must start at or before the frame after the
 // reference pose and store every point of the skeleton.

@@ -45,10 +45,10 @@ struct uninitialized_allocator : std::allocator<T> {
 struct pose_pass {
   std::size_t first_frame = 0;
   std::size_t num_frames = 0;
-  std::vector<std::int32_t> slot;       // per skeleton point: its index among the stored points, or -1
+  std::vector<std::int32_t> slot;  // per skeleton point: its index among the stored points, or -1
   std::vector<double, uninitialized_allocator<double>> xyz;  // (slot * 3 + axis) * num_frames + frame
-  std::vector<Eigen::Quaterniond> body_rotation;  // per frame (empty when no body point was asked)
-  std::vector<double> forward_effort;   // num_frames - 1 values: frame i to i + 1, rad/s
+  std::vector<Eigen::Quaterniond> body_rotation;             // per frame (empty when no body point was asked)
+  std::vector<double> forward_effort;                        // num_frames - 1 values: frame i to i + 1, rad/s
   std::vector<double> forward_root_turn;  // the same for the roots' own rotation (the body turning), rad/s
 
   bool has(std::size_t point) const { return point < slot.size() && slot[point] >= 0; }
@@ -59,7 +59,8 @@ struct pose_pass {
   }
   Eigen::Vector3d position(std::size_t point, std::size_t frame) const {
     const auto s = static_cast<std::size_t>(slot[point]) * 3;
-    return {xyz[s * num_frames + frame], xyz[(s + 1) * num_frames + frame], xyz[(s + 2) * num_frames + frame]};
+    return {xyz[s * num_frames + frame], xyz[(s + 1) * num_frames + frame],
+            xyz[(s + 2) * num_frames + frame]};
   }
 };
 
