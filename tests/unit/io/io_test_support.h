@@ -1,4 +1,5 @@
-// Helpers of the io tests: a scratch folder, and joint positions composed from an assimp scene.
+// Helpers of the io tests: a short synthetic dance, a scratch folder, and joint positions composed
+// from an assimp scene.
 #pragma once
 
 #include <assimp/scene.h>
@@ -10,7 +11,34 @@
 #include <map>
 #include <string>
 
+#include <gtest/gtest.h>
+
+#include "dancecut/skeleton/motion.h"
+#include "dancecut/synth/dancer.h"
+
 namespace dancecut::testing {
+
+// A short synthetic dance: 60 frames at 30 fps, past its T-pose and lead-in (the exporters'
+// and readers' test input).
+inline const motion& short_synthetic_dance() {
+  static const motion m = [] {
+    synth_options o;
+    o.fps = 30.0;
+    o.choreography.num_phrases = 1;
+    o.choreography.seed = 4;
+    auto d = synthesize_dance(o);
+    EXPECT_TRUE(d) << d.error().message;
+    motion cut = d->dance;
+    const std::size_t begin = 75, n = 60;  // past the T-pose and lead-in
+    const std::size_t nc = cut.skeleton.num_channels();
+    cut.values.assign(d->dance.values.begin() + static_cast<std::ptrdiff_t>(begin * nc),
+                      d->dance.values.begin() + static_cast<std::ptrdiff_t>((begin + n) * nc));
+    cut.num_frames = n;
+    return cut;
+  }();
+  return m;
+}
+
 
 struct temp_dir {
   std::filesystem::path path;

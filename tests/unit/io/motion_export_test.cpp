@@ -19,24 +19,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const motion& dance() {
-  static const motion m = [] {
-    synth_options o;
-    o.fps = 30.0;
-    o.choreography.num_phrases = 1;
-    o.choreography.seed = 9;
-    auto d = synthesize_dance(o);
-    EXPECT_TRUE(d) << d.error().message;
-    return d->dance;
-  }();
-  return m;
-}
+const motion& dance() { return testing::short_synthetic_dance(); }
 
 TEST(write_motion_assimp, a_range_reads_back_at_the_same_joint_positions) {
   const motion& src = dance();
   testing::temp_dir dir("export_gltf");
   const fs::path file = dir.path / "clip.glb";
-  const frame_range range{80, 140};
+  const frame_range range{10, 50};
   const status w = write_motion_assimp(file, src, range, motion_format::gltf);
   ASSERT_TRUE(w) << w.error().describe();
   auto back = read_motion(file);

@@ -31,27 +31,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::temp_dir;
+using testing::short_synthetic_dance;
+const motion& dance() { return short_synthetic_dance(); }
 using testing::world_positions;
 
-// A short synthetic dance (60 frames at 30 fps).
-const motion& dance() {
-  static const motion m = [] {
-    synth_options o;
-    o.fps = 30.0;
-    o.choreography.num_phrases = 1;
-    o.choreography.seed = 4;
-    auto d = synthesize_dance(o);
-    EXPECT_TRUE(d) << d.error().message;
-    motion cut = d->dance;
-    const std::size_t begin = 75, n = 60;  // past the T-pose and lead-in
-    const std::size_t nc = cut.skeleton.num_channels();
-    cut.values.assign(d->dance.values.begin() + static_cast<std::ptrdiff_t>(begin * nc),
-                      d->dance.values.begin() + static_cast<std::ptrdiff_t>((begin + n) * nc));
-    cut.num_frames = n;
-    return cut;
-  }();
-  return m;
-}
 
 aiNode* find_node(aiNode* n, const std::string& name) {
   if (name == n->mName.C_Str()) return n;
