@@ -21,7 +21,6 @@
 #include "common.h"
 #include "dancecut/core/content_hash.h"
 #include "dancecut/core/input_file.h"
-#include "dancecut/core/parallel.h"
 #include "dancecut/core/text.h"
 #include "dancecut/library/library_db.h"
 #include "library_pipeline.h"
@@ -411,7 +410,6 @@ class index_run {
     const std::size_t k = next_.fetch_add(1);
     if (k >= work_.size()) return false;
     const std::size_t i = order_[k];
-    const thread_budget share(work_[i].options.reader_threads);  // the take's share of --jobs
     outcome r = process(work_[i]);
     {
       std::lock_guard<std::mutex> lock(mu_);
@@ -577,10 +575,10 @@ std::vector<job> plan_jobs(const index_cli& o, const std::vector<std::string>& f
     work.push_back(std::move(j));
   }
   // --jobs bounds the threads of the whole run (a batch slot of N cores gets N): the workers share
-  // them, and a worker's BVH parser gets the ones left over when there are fewer takes than jobs.
+  // them: each take gets its share (its reader and its analysis), the ones left over when there are
+  // fewer takes than jobs.
   const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(jobs, work.size()));
-  for (job& j : work)
-    j.options.reader_threads = static_cast<unsigned>(std::max<std::size_t>(1, jobs / workers));
+  for (job& j : work) j.options.threads = static_cast<unsigned>(std::max<std::size_t>(1, jobs / workers));
   return work;
 }
 

@@ -4,12 +4,14 @@
 #include <iterator>
 #include <new>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "common.h"
 #include "dancecut/bvh/reader.h"
 #include "dancecut/core/content_hash.h"
 #include "dancecut/core/input_file.h"
+#include "dancecut/core/parallel.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/report.h"
 #include "dancecut/segment/segmentation.h"
@@ -33,13 +35,15 @@ struct analysis {
 analysis analyse(const std::string& path, const std::string& bytes, const std::string& hash,
                  const take_options& o) {
   analysis a;
+  std::optional<thread_budget> share;
+  if (o.threads > 0) share.emplace(o.threads);
   if (motion_format_of(path) == motion_format::bvh) {
     bvh_read_options ro;
-    ro.threads = o.reader_threads;
+    ro.threads = o.threads;
     a.m = unwrap(parse_bvh(bytes, path, ro));
     apply_fps_override(a.m);
   } else {
-    a.m = read_motion_file(path, o.reader_threads).m;  // FBX, glTF, Collada, VMD: read by their readers
+    a.m = read_motion_file(path, o.threads).m;  // FBX, glTF, Collada, VMD: read by their readers
   }
   joint_mapping storage;
   if (load_mapping(o.analysis, storage) != nullptr) a.mapping = std::move(storage);

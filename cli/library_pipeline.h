@@ -21,7 +21,9 @@ struct take_options {
   tempo_options tempo;
   analysis_options analysis;
   method_options methods;
-  unsigned reader_threads = 0;  // bvh_read_options::threads
+  // Threads for this take (its reader and its analysis; core/parallel.h's thread_budget): a batch
+  // running takes side by side gives each its share. 0: every hardware thread.
+  unsigned threads = 0;
   // A cut given by file (index --segments, the manifest's segments column, or the edited cut the
   // library kept): its boundaries and count grid are used instead of segmenting and the tempo
   // options. Must be made for the take (check_segments_take).
