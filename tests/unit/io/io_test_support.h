@@ -3,6 +3,7 @@
 #pragma once
 
 #include <assimp/scene.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <Eigen/Core>
@@ -10,8 +11,6 @@
 #include <filesystem>
 #include <map>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "dancecut/skeleton/motion.h"
 #include "dancecut/synth/dancer.h"
@@ -38,7 +37,6 @@ inline const motion& short_synthetic_dance() {
   }();
   return m;
 }
-
 
 struct temp_dir {
   std::filesystem::path path;

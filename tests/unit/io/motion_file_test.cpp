@@ -30,11 +30,10 @@ namespace dancecut {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::temp_dir;
 using testing::short_synthetic_dance;
+using testing::temp_dir;
 const motion& dance() { return short_synthetic_dance(); }
 using testing::world_positions;
-
 
 aiNode* find_node(aiNode* n, const std::string& name) {
   if (name == n->mName.C_Str()) return n;
