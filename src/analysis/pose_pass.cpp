@@ -2,8 +2,8 @@
 #include "analysis/detail/pose_pass.h"
 
 #include <algorithm>
-#include <thread>
 
+#include "dancecut/core/parallel.h"
 #include "dancecut/features/weight_effort.h"
 #include "dancecut/skeleton/forward_kinematics.h"
 
@@ -79,15 +79,9 @@ pose_pass run_pose_pass(const motion& m, std::span<const std::uint8_t> store, st
     }
   };
   constexpr std::size_t k_frames_per_thread = 8192;  // below this a thread costs more than it saves
-  const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 2);
-  if (threads > 1 && na >= 2 * k_frames_per_thread) {
-    const std::size_t mid = na / 2;
-    std::thread other([&] { run_chunk(mid, na); });
-    run_chunk(0, mid);
-    other.join();
-  } else {
-    run_chunk(0, na);
-  }
+  const std::size_t parts = available_threads() > 1 && na >= 2 * k_frames_per_thread ? 2 : 1;
+  const std::size_t mid = parts == 2 ? na / 2 : na;
+  parallel_for(parts, [&](std::size_t i) { i == 0 ? run_chunk(0, mid) : run_chunk(mid, na); });
   return out;
 }
 

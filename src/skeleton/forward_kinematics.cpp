@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cassert>
 #include <functional>
-#include <thread>
 #include <vector>
 
+#include "dancecut/core/parallel.h"
 #include "dancecut/core/trig.h"
 
 namespace dancecut {
@@ -185,19 +185,19 @@ result<poses> forward_kinematics(const motion& m, const fk_options& options) {
     }
   };
   constexpr std::size_t k_min_frames_per_thread = 2048;
-  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t threads = std::clamp<std::size_t>(out.num_frames / k_min_frames_per_thread, 1, std::min<std::size_t>(cores, 16));
+  const std::size_t threads = std::clamp<std::size_t>(out.num_frames / k_min_frames_per_thread, 1,
+                                                      std::min<std::size_t>(available_threads(), 16));
   if (threads == 1) {
     run(0, out.num_frames, scratch);
     return out;
   }
   std::vector<std::vector<Eigen::Quaterniond>> scratches(threads, scratch);
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) {
-    pool.emplace_back(run, out.num_frames * t / threads, out.num_frames * (t + 1) / threads, std::ref(scratches[t]));
-  }
-  run(0, out.num_frames / threads, scratches[0]);
-  for (auto& th : pool) th.join();
+  parallel_for(
+      threads,
+      [&](std::size_t t) {
+        run(out.num_frames * t / threads, out.num_frames * (t + 1) / threads, scratches[t]);
+      },
+      static_cast<unsigned>(threads));
   return out;
 }
 

@@ -10,9 +10,9 @@
 #include <numeric>
 #include <optional>
 #include <span>
-#include <thread>
 
 #include "core/detail/lanes.h"
+#include "dancecut/core/parallel.h"
 #include "tempo/detail/lane_kernels.h"
 #if DANCECUT_AVX2_KERNELS
 #include <immintrin.h>
@@ -692,18 +692,15 @@ void comb_refine(const novelty_envelope& env, double from_s, double end_s, const
   for (double bpm = lo; bpm <= hi; bpm += 0.02) periods.push_back(60.0 / bpm);
   if (periods.empty()) return;
   constexpr double k_thread_beats = 400.0;  // beats per comb from which a second thread pays
-  const bool two = std::thread::hardware_concurrency() > 1 && (end_s - from_s) / p >= k_thread_beats && periods.size() > 1;
-  comb_best best;
-  if (two) {
-    const std::size_t mid = periods.size() / 2;
-    comb_best second;
-    std::thread other([&] { second = comb_search(sm, env, periods, mid, periods.size(), from_s, end_s); });
-    best = comb_search(sm, env, periods, 0, mid, from_s, end_s);
-    other.join();
-    if (second.value > best.value) best = second;
-  } else {
-    best = comb_search(sm, env, periods, 0, periods.size(), from_s, end_s);
-  }
+  const bool two = available_threads() > 1 && (end_s - from_s) / p >= k_thread_beats && periods.size() > 1;
+  const std::size_t mid = two ? periods.size() / 2 : periods.size();
+  comb_best half[2];
+  parallel_for(two ? 2 : 1, [&](std::size_t i) {
+    half[i] = i == 0 ? comb_search(sm, env, periods, 0, mid, from_s, end_s)
+                     : comb_search(sm, env, periods, mid, periods.size(), from_s, end_s);
+  });
+  comb_best best = half[0];
+  if (two && half[1].value > best.value) best = half[1];
   if (best.value > -1.0) {
     p = best.period;
     a = best.phase_s;

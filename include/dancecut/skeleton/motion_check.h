@@ -61,7 +61,8 @@ struct frame_rate_check {
   double centre_fall_p99_g = 0.0;  // see frame_rate_options::max_centre_fall_g
   double fall_limit_g = 0.0;
   double fall_min_foot_bh_per_s = 0.0;  // frame_rate_options::min_foot_for_fall_bh_per_s
-  bool suspicious = false;              // either measure over its limit
+  bool suspicious = false;              // the feet over their limit, or the fall over its own with the feet
+                                        // above fall_min_foot_bh_per_s
   double likely_fps = 0.0;  // when suspicious: the common rate at which the speeds are typical
   std::string message;      // one line for stderr / info; empty when measured and fine
 };
