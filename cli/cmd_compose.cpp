@@ -85,13 +85,7 @@ std::vector<compose_take> library_takes(const compose_cli& o, std::vector<std::s
       die_usage(t.path + ": the file changed since it was indexed into " + o.db + "; index it again first");
     compose_take c;
     c.name = t.path;
-    // The bytes hashed are the bytes composed from (read once), as index analysed them.
-    if (motion_format_of(t.path) == motion_format::bvh) {
-      c.dance = unwrap(parse_bvh(bytes, t.path));
-      apply_fps_override(c.dance);
-    } else {
-      c.dance = read_motion_file(t.path).m;
-    }
+    c.dance = motion_from_bytes(t.path, bytes);  // as index read it
     c.grid = unwrap_in(count_grid::from_beats(t.count_times, c.dance.frame_time_s, c.dance.num_frames,
                                               t.phrase_length, t.phrase_offset),
                        t.path);

@@ -672,8 +672,9 @@ void register_index(CLI::App& app) {
       "--manifest", o->manifest,
       "CSV with a header: path, and any of bpm, start, beats, audio, audio_offset, phrase, phrase_offset, "
       "segments (per-take tempo or cut; paths relative to the manifest)");
-  add_whole(*sub, "--jobs", o->jobs, 0, 256, "takes",
-            "Threads: takes analysed in parallel, at most one thread each (0 = one per core)");
+  add_whole(*sub, "--jobs", o->jobs, 0, 256, "threads",
+            "Threads for the whole run: takes analysed in parallel, each with its share (a take gets more "
+            "than one when there are fewer takes than threads; 0 = one per core)");
   sub->add_option("--shard", o->shard, "I/N: index only the I-th of N slices of the sorted take list");
   sub->add_option(
       "--segments", o->segments_files,

@@ -30,6 +30,19 @@ struct analysis {
   resolved_tempo tempo;
 };
 
+}  // namespace
+
+motion motion_from_bytes(const std::string& path, const std::string& bytes, unsigned threads) {
+  if (motion_format_of(path) != motion_format::bvh) return read_motion_file(path, threads).m;
+  bvh_read_options ro;
+  ro.threads = threads;
+  motion m = unwrap(parse_bvh(bytes, path, ro));
+  apply_fps_override(m);
+  return m;
+}
+
+namespace {
+
 // The steps of cli::analyse_dance, from bytes in memory (the bytes hashed are the bytes analysed);
 // `hash` is content_hash(bytes), computed once by the caller.
 analysis analyse(const std::string& path, const std::string& bytes, const std::string& hash,
@@ -37,14 +50,7 @@ analysis analyse(const std::string& path, const std::string& bytes, const std::s
   analysis a;
   std::optional<thread_budget> share;
   if (o.threads > 0) share.emplace(o.threads);
-  if (motion_format_of(path) == motion_format::bvh) {
-    bvh_read_options ro;
-    ro.threads = o.threads;
-    a.m = unwrap(parse_bvh(bytes, path, ro));
-    apply_fps_override(a.m);
-  } else {
-    a.m = read_motion_file(path, o.threads).m;  // FBX, glTF, Collada, VMD: read by their readers
-  }
+  a.m = motion_from_bytes(path, bytes, o.threads);
   joint_mapping storage;
   if (load_mapping(o.analysis, storage) != nullptr) a.mapping = std::move(storage);
   const joint_mapping* mp = a.mapping ? &*a.mapping : nullptr;

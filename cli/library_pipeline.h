@@ -42,6 +42,11 @@ struct analysed_take {
   unit_descriptor whole;                 // only from analyse_query: the clip as one unit
 };
 
+// The motion of a take whose bytes are `bytes`, read from `path`: a BVH is parsed from those very
+// bytes (so they are the bytes hashed), with --fps applied; other formats are read from `path`
+// again by their readers (read_motion_file). `threads` as take_options::threads.
+motion motion_from_bytes(const std::string& path, const std::string& bytes, unsigned threads = 0);
+
 // Analyses the take whose bytes are `bytes`, read from `path`; `hash` is content_hash(bytes)
 // (core/content_hash.h), computed once by the caller (it is a tenth of a take's analysis). Never throws for a
 // bad take: the record says "failed" and why (the reader's, the analysis's or the tempo's message). A take
