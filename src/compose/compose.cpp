@@ -168,7 +168,8 @@ struct prepared {
   int up = 1;
 };
 
-// The analysis a source needs (world positions, toe contact, body); `note` says why it failed.
+// The analysis a source needs (world positions, toe contact, body); fails with the features' or
+// forward kinematics' error.
 result<take_analysis> analyse_take(const compose_take& take) {
   take_analysis a;
   a.roles = find_body_roles(take.dance.skeleton);
@@ -294,7 +295,11 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
     for (std::size_t b = 0; b < nu; ++b) {
       const unit_info& ub = p.units[b];
       const double pose = mean_sq(ua.end_pose, ub.start_pose);
-      const double vel = mean_sq(ua.end_vel, ub.start_vel, ub.start_beat_s / target_beat, ua.end_beat_s / target_beat);
+      // The velocity term only when it is weighed (0 by default: it is half the table's work).
+      const double vel =
+          o.velocity_weight > 0.0
+              ? mean_sq(ua.end_vel, ub.start_vel, ub.start_beat_s / target_beat, ua.end_beat_s / target_beat)
+              : 0.0;
       join[a * nu + b] = pose + o.velocity_weight * vel;
     }
   }

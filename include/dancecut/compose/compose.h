@@ -9,7 +9,8 @@
 //      every unit's left-right mirror image (compose/mirror.h) is a candidate too (`mirror`).
 //   2. A beam search over counts picks the units: the cost of each join is the distance between
 //      the pose and velocity at the end of one unit and at the start of the next (joint positions
-//      in the root's heading frame, body heights; velocities after retiming to the target tempo),
+//      in the root's heading frame, body heights; velocities after retiming to the target tempo,
+//      weighed by `velocity_weight`, 0 by default),
 //      plus a variety cost (the same unit twice in a row is never allowed; each reuse within the
 //      dance costs `variety`). A seeded jitter of the costs makes `seed` choose among near-equal
 //      dances, repeatably. Where the song repeats a phrase (`repeat_of`, from
@@ -124,7 +125,8 @@ struct compose_slot {
   double join_cost = 0.0;          // of the join into this unit (0 for the first)
   bool mirrored = false;           // the unit's left-right mirror image is danced
   int repeats_phrase = -1;         // the phrase whose units this phrase repeats (options.repeat_of), or -1
-  std::string foot_lock;           // "left", "right", "both" or "" (the foot kept planted through the blend)
+  std::string foot_lock;           // "left", "right", "both" or "": the foot planted on both sides of the
+                                   // join, on which the unit is placed
 };
 
 struct composed_dance {

@@ -7,7 +7,8 @@
 // analysis"): per beat, the mean energy of each of the onset analysis's bands (dB) and the mean
 // onset strength. Two phrases repeat when the Pearson correlation of their descriptors (the band
 // energies and onsets of all 8 beats, each band's mean over the song removed) is at least
-// `min_correlation`. Each phrase repeats the earliest earlier phrase it matches.
+// `min_correlation`. Each phrase repeats the earliest earlier phrase it matches, or the phrase
+// that one repeats.
 #pragma once
 
 #include <cstddef>
