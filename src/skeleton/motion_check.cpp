@@ -69,17 +69,12 @@ Eigen::Vector3d centre_of(const centre_model& c, const std::vector<Eigen::Vector
   return sum / mass;
 }
 
-}  // namespace
-
-namespace {
-
-// The faster foot's and the hips' speeds over `window_s`, 95th percentiles, in body heights per
-// second (at most 4000 windows spread over the take).
-void measure_speeds(const motion& m, const body_roles& roles, const body_measures& body, double window_s,
+// The faster foot's and the hips' speeds over windows of k frames, 95th percentiles, in body
+// heights per second (at most 4000 windows spread over the take; m.num_frames >= k + 2).
+void measure_speeds(const motion& m, const body_roles& roles, const body_measures& body, std::size_t k,
                     frame_rate_check& out) {
   const skeleton& s = m.skeleton;
   const double dt = m.frame_time_s;
-  const auto k = static_cast<std::size_t>(std::max(1.0, std::round(window_s / dt)));
   const std::vector<std::size_t> wanted = {static_cast<std::size_t>(roles[role::left_ankle]),
                                            static_cast<std::size_t>(roles[role::right_ankle]),
                                            static_cast<std::size_t>(roles[role::hips])};
@@ -103,28 +98,22 @@ void measure_speeds(const motion& m, const body_roles& roles, const body_measure
   out.hips_p95_bh_per_s = percentile(hips, 95.0);
 }
 
-// Metres per file unit: the unit guess when it gives a human height, else the assumed height.
-double metres_per_unit(const body_measures& body, double assumed_height_m) {
-  const double h = body.height * body.unit_to_m;
-  if (body.unit_to_m > 0.0 && h >= 1.2 && h <= 2.2) return body.unit_to_m;
-  return assumed_height_m / body.height;
-}
-
-// The body centre's downward acceleration, second difference over +-window_s, 99th percentile,
-// in g (at most 4000 samples spread over the take). 0 when the take is too short.
-double measure_centre_fall(const motion& m, const body_roles& roles, const body_measures& body,
-                           const frame_rate_options& options) {
+// The body centre's downward acceleration, second difference over +-k frames, 99th percentile,
+// in g (at most 4000 samples spread over the take). 0 when the take is too short. Metres from the
+// unit guess (measure_body only makes one for a 1.2-2.2 m body), else the assumed height.
+double measure_centre_fall(const motion& m, const body_roles& roles, const body_measures& body, std::size_t k,
+                           double assumed_height_m) {
   const skeleton& s = m.skeleton;
   const double dt = m.frame_time_s;
-  const auto k = static_cast<std::size_t>(std::max(1.0, std::round(options.window_s / dt)));
   if (m.num_frames < 2 * k + 2) return 0.0;
   const centre_model cm = make_centre_model(roles);
   const fk_plan plan(s, points_with_ancestors(s, cm.points), false);
   std::vector<Eigen::Vector3d> p0(s.num_points()), p1(s.num_points()), p2(s.num_points());
   std::vector<Eigen::Quaterniond> rot(s.num_points());
   const auto up = static_cast<Eigen::Index>(body.up);
-  const double to_g = metres_per_unit(body, options.assumed_height_m) /
-                      (std::pow(static_cast<double>(k) * dt, 2) * k_standard_gravity_m_per_s2);
+  const double metres_per_unit = body.unit_to_m > 0.0 ? body.unit_to_m : assumed_height_m / body.height;
+  const double to_g =
+      metres_per_unit / (std::pow(static_cast<double>(k) * dt, 2) * k_standard_gravity_m_per_s2);
   const std::size_t n = m.num_frames - 2 * k;
   const std::size_t step = std::max<std::size_t>(1, n / 4000);
   std::vector<double> fall;
@@ -214,8 +203,8 @@ frame_rate_check check_frame_rate(const motion& m, const body_roles& roles, cons
   const auto k = static_cast<std::size_t>(std::max(1.0, std::round(options.window_s / dt)));
   if (m.num_frames < k + 2) return out;
   out.measured = true;
-  measure_speeds(m, roles, body, options.window_s, out);
-  out.centre_fall_p99_g = measure_centre_fall(m, roles, body, options);
+  measure_speeds(m, roles, body, k, out);
+  out.centre_fall_p99_g = measure_centre_fall(m, roles, body, k, options.assumed_height_m);
   out.suspicious =
       out.foot_p95_bh_per_s > out.limit_bh_per_s ||
       (out.centre_fall_p99_g > out.fall_limit_g && out.foot_p95_bh_per_s > out.fall_min_foot_bh_per_s);

@@ -49,7 +49,8 @@ struct frame_rate_options {
   // takes at twice their rates measure 1.00-7.86 (docs/conventions.md, "Frame rate").
   double min_foot_for_fall_bh_per_s = 1.2;
   // Metres per body height when the file's unit is not known (a 1.7 m dancer): the acceleration
-  // in g needs metres. A known unit (cm, m, inch, CMU's) giving a 1.2-2.2 m body is used instead.
+  // in g needs metres. A unit measure_body could guess (cm, m, inch, CMU's: it guesses only for a
+  // 1.2-2.2 m body) is used instead.
   double assumed_height_m = 1.7;
 };
 
