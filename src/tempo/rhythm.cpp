@@ -526,17 +526,7 @@ bool robust_line(const std::vector<double>& t, double& a, double& p, std::vector
   return p > 0.0;
 }
 
-// The comb search over periods[begin, end): per period, every phase in 5 ms steps; the grid whose
-// beats from from_s to end_s have the largest mean of `sm` (sampled linearly, rate and start of
-// `env`). Eight phases at a time: each keeps its own sum in its own order (the same numbers as one
-// phase at a time, compared in the same order), the eight dependency chains overlap in the CPU.
-// The lanes' beat times grow with the lane (rounding is monotone), so while the last lane's beat
-// is within end_s every lane's is: that stretch runs without a test per lane.
 #if DANCECUT_AVX2_KERNELS
-// comb_search's stretch where all eight lanes' beats are within end_s, four lanes a vector: each
-// lane's beat time, interpolation and sum are comb_search's scalar operations (AVX2 without FMA,
-// detail/lanes.h), the two samples gathered. tk and acc are the lanes' beat times and sums, updated
-// in place; returns the steps taken. Expects sm.size() < 2^31.
 // The envelope's constants for comb_value_avx2.
 struct comb_vectors {
   __m256d start, rate, zero, one, last;
@@ -563,6 +553,10 @@ DANCECUT_AVX2_TARGET inline __m256d comb_value_avx2(const double* pairs, const c
   return _mm256_and_pd(y, inside);
 }
 
+// comb_search's stretch where all eight lanes' beats are within end_s, four lanes a vector: each
+// lane's beat time, interpolation and sum are comb_search's scalar operations (AVX2 without FMA,
+// core/detail/lanes.h), the two samples read as one 16-byte pair. tk and acc are the lanes' beat times and
+// sums, updated in place; returns the steps taken. Expects sm.size() < 2^31.
 DANCECUT_AVX2_TARGET
 std::size_t comb_common_avx2(const std::vector<double>& pairs, const novelty_envelope& env, double pp,
                              double end_s, double* tk, double* acc) {
@@ -596,6 +590,12 @@ std::size_t comb_common_avx2(const std::vector<double>& pairs, const novelty_env
 
 }  // namespace
 
+// The comb search over periods[begin, end): per period, every phase in 5 ms steps; the grid whose
+// beats from from_s to end_s have the largest mean of `sm` (sampled linearly, rate and start of
+// `env`). Eight phases at a time: each keeps its own sum in its own order (the same numbers as one
+// phase at a time, compared in the same order), the eight dependency chains overlap in the CPU.
+// The lanes' beat times grow with the lane (rounding is monotone), so while the last lane's beat
+// is within end_s every lane's is: that stretch runs without a test per lane.
 detail::comb_best detail::comb_search(const std::vector<double>& sm, const novelty_envelope& env,
                                       const std::vector<double>& periods, std::size_t begin, std::size_t end,
                                       double from_s, double end_s) {
@@ -848,15 +848,13 @@ result<motion_analysis> analyse_motion_rhythm(const analysed_motion& am, const r
     double bpm = 0.0, periodicity = 0.0;
   };
   std::vector<channel_tempo> per(channels.size());
-  const auto analyse_channels = [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      per[i].env = crop(resample_envelope(channels[i], k_motion_rate_hz), from, end_s);
-      per[i].salience = tempo_salience(per[i].env, grid);
-      per[i].bpm = pick_tempo(grid, per[i].salience, 0.0, so).bpm;
-      per[i].periodicity = periodicity_at(per[i].env, per[i].bpm);
-    }
-  };
-  analyse_channels(0, channels.size());  // each channel's tempogram splits its grid over the cores
+  // Each channel's tempogram splits its grid over two threads on long takes (tempo_salience).
+  for (std::size_t i = 0; i < channels.size(); ++i) {
+    per[i].env = crop(resample_envelope(channels[i], k_motion_rate_hz), from, end_s);
+    per[i].salience = tempo_salience(per[i].env, grid);
+    per[i].bpm = pick_tempo(grid, per[i].salience, 0.0, so).bpm;
+    per[i].periodicity = periodicity_at(per[i].env, per[i].bpm);
+  }
   std::vector<novelty_envelope> parts;
   std::vector<double> total(grid.size(), 0.0);
   for (std::size_t i = 0; i < channels.size(); ++i) {
