@@ -47,7 +47,7 @@ target_compile_definitions(dancecut PRIVATE DANCECUT_VERSION_STRING="${PROJECT_V
 target_link_libraries(dancecut
   PUBLIC Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json Threads::Threads PkgConfig::sndfile PkgConfig::kissfft
-          PkgConfig::cairo PkgConfig::sqlite3 assimp::assimp)
+          PkgConfig::cairo PkgConfig::sqlite3 PkgConfig::xxhash assimp::assimp)
 dancecut_set_warnings(dancecut)
 
 if(DANCECUT_BUILD_CLI)

@@ -14,6 +14,7 @@
 #include "dancecut/compose/compose.h"
 #include "dancecut/compose/song_phrases.h"
 #include "dancecut/core/atomic_file.h"
+#include "dancecut/core/content_hash.h"
 #include "dancecut/core/format.h"
 #include "dancecut/io/motion_file.h"
 #include "dancecut/library/library_db.h"
@@ -81,7 +82,7 @@ std::vector<compose_take> library_takes(const compose_cli& o, std::vector<std::s
       die_usage(t.path +
                 ": the library holds no count grid for it (written by an older dancecut); index it again");
     const std::string bytes = read_whole_file(t.path);
-    if (fnv1a64_hex(bytes) != t.content_hash)
+    if (!content_hash_matches(t.content_hash, bytes))
       die_usage(t.path + ": the file changed since it was indexed into " + o.db + "; index it again first");
     compose_take c;
     c.name = t.path;

@@ -338,10 +338,14 @@ void run_eval(const eval_cli& o) {
   const std::vector<truth_level> levels = levels_for(truth_files.front(), merged, o.level);
   eval_tolerances tol;
   tol.trim_ends = !o.no_trim;
-  // A truth tagged with a take's content hash scores only that take.
-  const auto check_take = [&](const std::string& input, const std::string& hash) {
+  // A truth tagged with a take's content hash scores only that take. `hash_as` gives the input's
+  // hash in the algorithm the truth records ("" when it cannot be known: a prediction file that
+  // records the other algorithm, or none).
+  const auto check_take = [&](const std::string& input, const auto& hash_as) {
     for (const truth_file& t : truth_files) {
-      if (!t.content_hash.empty() && !hash.empty() && t.content_hash != hash) {
+      if (t.content_hash.empty()) continue;
+      const std::string hash = hash_as(content_hash_algorithm(t.content_hash));
+      if (!hash.empty() && t.content_hash != hash) {
         error e = make_error(error_code::usage, "annotates the take " + t.content_hash + ", but " + input +
                                                     " is " + hash + "; give the truth made for this take");
         e.file = t.source;
@@ -380,7 +384,8 @@ void run_eval(const eval_cli& o) {
     if (inputs.size() != 1)
       die_usage("give one BVH file (or several segment JSON files), not " + std::to_string(inputs.size()) +
                 " inputs");
-    check_take(inputs.front(), unwrap(file_content_hash(inputs.front())));
+    check_take(inputs.front(),
+               [&](hash_algorithm a) { return unwrap(file_content_hash(inputs.front(), a)); });
     const analysed_dance d = analyse_dance(inputs.front(), o.analysis, o.tempo);
     const feature_set& f = d.features;
     const resolved_tempo& tempo = d.tempo;
@@ -400,7 +405,9 @@ void run_eval(const eval_cli& o) {
       if (looks_like_bvh(path))
         die_usage("mixing BVH and JSON inputs: " + path + "; score one BVH or several JSON files");
       const prediction_file p = read_prediction(path, o.tempo);
-      check_take(path, p.content_hash);
+      check_take(path, [&](hash_algorithm a) {
+        return content_hash_algorithm(p.content_hash) == a ? p.content_hash : std::string();
+      });
       if (grid.times_s.empty()) grid = p.grid;
       score_all(p.method, path, p.boundaries, p.grid);
     }

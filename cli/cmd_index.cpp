@@ -228,6 +228,7 @@ struct given_cuts {
   std::vector<segments_document> docs;
   std::map<std::string, std::size_t> by_path;  // lexically normal input path -> doc
   std::map<std::string, std::size_t> by_hash;  // content hash -> doc (docs not found by path)
+  bool any_fnv1a64 = false;                    // a doc of by_hash was written with the FNV-1a hash
   std::vector<char> used;                      // per doc: matched a take
 };
 
@@ -249,6 +250,7 @@ given_cuts read_given_cuts(const std::vector<std::string>& files, const std::vec
                   ", which is not among the takes, and records no content hash to find it by; give that "
                   "take, or write the file again with this dancecut");
       c.by_hash.emplace(d.content_hash, k);
+      c.any_fnv1a64 = c.any_fnv1a64 || content_hash_algorithm(d.content_hash) == hash_algorithm::fnv1a64;
     }
   }
   return c;
@@ -461,10 +463,14 @@ class index_run {
       set_parameters(r, take_parameters_json(j.options));
       return r;
     }
-    const std::string full_hash = content_hash(bytes);  // "fnv1a64:" + hex, once per take
-    const std::string hash(content_hash_digits(full_hash));
+    const std::string full_hash = content_hash(bytes);  // "xxh3_64:" + hex, once per take
     auto it = known_.find(j.path);
-    choose_cut(j, r, full_hash, hash, it == known_.end() ? nullptr : &it->second);
+    // A row written before XXH3 keeps its FNV-1a digits while the file is unchanged.
+    const std::string hash(it != known_.end() && it->second.content_hash != content_hash_digits(full_hash) &&
+                                   content_hash_matches(it->second.content_hash, bytes)
+                               ? it->second.content_hash
+                               : std::string(content_hash_digits(full_hash)));
+    choose_cut(j, r, bytes, full_hash, hash, it == known_.end() ? nullptr : &it->second);
     const std::string parameters = take_parameters_json(j.options);
     set_parameters(r, parameters);
     // A row upgraded from schema version 1 has no count grid yet: redo it.
@@ -488,10 +494,13 @@ class index_run {
 
   // A cut given by --segments (found by content hash), or one given earlier and kept while the
   // take is unchanged (unless --automatic).
-  void choose_cut(job& j, outcome& r, const std::string& full_hash, const std::string& hash,
-                  const take_record* known) {
+  void choose_cut(job& j, outcome& r, std::string_view bytes, const std::string& full_hash,
+                  const std::string& hash, const take_record* known) {
     if (!j.options.segments && !cuts_.by_hash.empty()) {
-      if (auto h = cuts_.by_hash.find(full_hash); h != cuts_.by_hash.end()) {
+      auto h = cuts_.by_hash.find(full_hash);
+      if (h == cuts_.by_hash.end() && cuts_.any_fnv1a64)  // files written before XXH3
+        h = cuts_.by_hash.find(content_hash(bytes, hash_algorithm::fnv1a64));
+      if (h != cuts_.by_hash.end()) {
         j.options.segments = cuts_.docs[h->second];
         std::lock_guard<std::mutex> lock(cuts_mu_);
         cuts_.used[h->second] = 1;

@@ -10,6 +10,7 @@
 #include "common.h"
 #include "dancecut/bvh/reader.h"
 #include "dancecut/bvh/writer.h"
+#include "dancecut/core/content_hash.h"
 #include "dancecut/export/clips.h"
 #include "dancecut/library/library_db.h"
 #include "library_pipeline.h"
@@ -133,7 +134,7 @@ void run_export(const library_cli& o, const library_db& db) {
   if (!s) die_usage("the library has no segment " + std::to_string(*o.segment));
   const take_record t = *unwrap(db.take_by_id(s->take_id));
   const std::string bytes = read_whole_file(t.path);
-  if (fnv1a64_hex(bytes) != t.content_hash)
+  if (!content_hash_matches(t.content_hash, bytes))
     die(make_error(error_code::value,
                    t.path + ": the file changed since it was indexed; index it again first"));
   const motion m = unwrap(parse_bvh(bytes, t.path));

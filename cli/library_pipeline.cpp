@@ -59,7 +59,11 @@ analysis analyse(const std::string& path, const std::string& bytes, const std::s
   if (o.segments) {
     // The cut and its counts come from the file: no tempo to estimate.
     const segments_document& doc = *o.segments;
-    check_in(check_segments_take(doc, a.m.num_frames, a.m.frame_time_s, hash, path), path);
+    // A file written before XXH3 is checked with the FNV-1a hash it records.
+    const hash_algorithm recorded = content_hash_algorithm(doc.content_hash);
+    const std::string same_kind =
+        recorded == content_hash_algorithm(hash) ? hash : content_hash(bytes, recorded);
+    check_in(check_segments_take(doc, a.m.num_frames, a.m.frame_time_s, same_kind, path), path);
     ao.want_tempo_signals = false;
     analysed_motion am = unwrap_in(analyse_motion(a.m, ao, mp), a.m.source);
     a.roles = am.roles;

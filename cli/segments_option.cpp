@@ -40,7 +40,11 @@ segmented_dance analyse_and_segment(const std::string& path, const analysis_opti
   }
   out.dance = analyse_motion(path, analysis);
   out.content_hash = unwrap(file_content_hash(path));
-  check(check_segments_take(doc, out.dance.m.num_frames, out.dance.m.frame_time_s, out.content_hash, path));
+  // A file written before XXH3 is checked with the FNV-1a hash it records.
+  const hash_algorithm recorded = content_hash_algorithm(doc.content_hash);
+  const std::string same_kind =
+      recorded == hash_algorithm::xxh3_64 ? out.content_hash : unwrap(file_content_hash(path, recorded));
+  check(check_segments_take(doc, out.dance.m.num_frames, out.dance.m.frame_time_s, same_kind, path));
   if (tempo_given) {
     out.dance.tempo = resolve_tempo(tempo, out.dance.m, out.dance.mapping_or_null());
   } else {

@@ -9,6 +9,7 @@ pkg_check_modules(sndfile REQUIRED IMPORTED_TARGET sndfile)   # LGPL-2.1 (dynami
 pkg_check_modules(cairo REQUIRED IMPORTED_TARGET cairo)       # LGPL-2.1/MPL-1.1: PNG, SVG, PDF plots
 pkg_check_modules(kissfft REQUIRED IMPORTED_TARGET kissfft-float) # BSD-3: FFT for onset strength and tempograms
 pkg_check_modules(sqlite3 REQUIRED IMPORTED_TARGET sqlite3)    # public domain: the unit library (dancecut index)
+pkg_check_modules(xxhash REQUIRED IMPORTED_TARGET libxxhash)   # BSD-2: the takes' content hash (XXH3)
 if(DANCECUT_BUILD_CLI)
   find_package(CLI11 2.1 REQUIRED)                  # BSD-3: the command line
 endif()

@@ -22,6 +22,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libeigen3-dev
   libsndfile1-dev libkissfft-dev libcairo2-dev
   libsqlite3-dev sqlite3                       # the unit library (dancecut index) and its shell
+  libxxhash-dev                                # the takes' content hash (XXH3, BSD-2)
   libassimp-dev                                # FBX, glTF 2.0 and Collada in, glTF clips out (BSD-3)
   assimp-testmodels                            # test-only: assimp's own FBX exports, an outside check of the reader
   clang libclang-rt-14-dev                     # libFuzzer harness

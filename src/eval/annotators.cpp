@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "dancecut/core/content_hash.h"
 #include "dancecut/eval/evaluate.h"
 
 namespace dancecut {
@@ -18,7 +19,10 @@ result<truth_file> merge_annotators(std::span<const truth_file> files,
   for (const truth_file& f : files) {
     out.source += (out.source.empty() ? "" : " + ") + f.source;
     if (!f.content_hash.empty()) {
-      if (!hash.empty() && hash != f.content_hash) {
+      // Files written with different hash algorithms cannot be compared here (eval compares each
+      // with the take).
+      if (!hash.empty() && hash != f.content_hash &&
+          content_hash_algorithm(hash) == content_hash_algorithm(f.content_hash)) {
         error e =
             make_error(error_code::value, "annotates the take " + f.content_hash + " but " + hash_source +
                                               " annotates " + hash + "; give the annotations of one take");

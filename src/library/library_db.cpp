@@ -312,8 +312,9 @@ segment_record read_segment(const stmt& s, bool with_descriptors) {
 }  // namespace
 
 std::string fnv1a64_hex(std::string_view bytes) {
-  // The digits of core's content hash (one FNV-1a), without its "fnv1a64:" prefix.
-  return std::string(content_hash_digits(content_hash(bytes)));
+  // The digits of core's FNV-1a hash, without its "fnv1a64:" prefix: the parameters' and the
+  // skeleton's fingerprints stay what earlier libraries stored.
+  return std::string(content_hash_digits(content_hash(bytes, hash_algorithm::fnv1a64)));
 }
 
 std::string skeleton_signature(const skeleton& s) {

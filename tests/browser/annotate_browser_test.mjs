@@ -43,7 +43,7 @@ await run_page_test('annotate', async ({ page, V, check, out_dir }) => {
   await d.saveAs(path);
   const text = readFileSync(path, 'utf8');
   const lines = truth_counts(text);
-  check(/^# annotator: tester$/m.test(text) && /^# content_hash: fnv1a64:[0-9a-f]{16}$/m.test(text),
+  check(/^# annotator: tester$/m.test(text) && /^# content_hash: xxh3_64:[0-9a-f]{16}$/m.test(text),
         'the truth file names the annotator and the take\'s content hash');
   check(/^# passes: watch 2 marks, review \+1 -1$/m.test(text), 'it records the two passes', text.split('\n').slice(0, 8).join(' | '));
   check(JSON.stringify(lines) === JSON.stringify(reviewed), 'it lists the reviewed marks, one count a line', `${lines}`);

@@ -59,6 +59,21 @@ PY
 expect_exit 1 "$DC" index "$TMP/lib" --db "$DB" --manifest "$TMP/lib/takes.csv" --jobs 2
 grep -q "indexed 0, replaced 0, unchanged 6, failed 1 of 7" "$TMP/out" && pass "rerun skips unchanged takes" || fail "rerun: $(cat "$TMP/out")"
 
+# A library written before XXH3 holds FNV-1a digits: its unchanged takes stay unchanged.
+cp "$DB" "$TMP/fnv.sqlite"
+python3 - "$TMP/fnv.sqlite" <<'PY' || fail "rewrite the hashes as FNV-1a"
+import sqlite3, sys
+db = sqlite3.connect(sys.argv[1])
+for i, path in db.execute("SELECT id, path FROM takes WHERE status = 'ok'").fetchall():
+    h = 0xcbf29ce484222325
+    for b in open(path, "rb").read():
+        h = ((h ^ b) * 0x100000001b3) & 0xffffffffffffffff
+    db.execute("UPDATE takes SET content_hash = ? WHERE id = ?", ("%016x" % h, i))
+db.commit()
+PY
+expect_exit 1 "$DC" index "$TMP/lib" --db "$TMP/fnv.sqlite" --manifest "$TMP/lib/takes.csv"
+grep -q "indexed 0, replaced 0, unchanged 6, failed 1 of 7" "$TMP/out" && pass "FNV-1a rows of unchanged takes are unchanged" || fail "FNV-1a rerun: $(cat "$TMP/out")"
+
 # 3. --jobs does not change the rows.
 expect_exit 1 "$DC" index "$TMP/lib" --db "$TMP/two.sqlite" --manifest "$TMP/lib/takes.csv" --jobs 2 -q
 [ "$(dump "$DB")" = "$(dump "$TMP/two.sqlite")" ] && pass "--jobs 2 writes the rows of --jobs 1" || fail "jobs 1 and 2 differ"

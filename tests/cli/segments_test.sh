@@ -12,7 +12,7 @@ command -v python3 > /dev/null || { echo "skip: python3 absent (JSON checks)"; e
 python3 - "$TMP/auto.json" "$TMP/edited.json" <<'PY' || fail "edit the JSON"
 import json, sys
 j = json.load(open(sys.argv[1]))
-assert j["source"] == "automatic" and j["input"]["content_hash"].startswith("fnv1a64:")
+assert j["source"] == "automatic" and j["input"]["content_hash"].startswith("xxh3_64:")
 assert len(j["tempo"]["count_times_s"]) == j["tempo"]["counts"]
 auto = j["boundaries"]
 keep = [b for i, b in enumerate(auto) if i != 1 and b["count"] != 11]
@@ -50,7 +50,7 @@ d = json.loads(m.group(1))["dancers"][0]
 starts = [s["start_count"] for s in d["segments"]]
 assert 11 in starts, starts
 assert d["segments_document"]["source"] == "edited"
-assert d["content_hash"].startswith("fnv1a64:")
+assert d["content_hash"].startswith("xxh3_64:")
 PY
 elif grep -q "built without the viewer page" "$TMP/verr"; then
   echo "skip: view (no bundled page)"
@@ -71,6 +71,22 @@ PY
 expect_exit 2 "$DC" cut "$TMP/other.bvh" --segments "$TMP/edited.json" -o "$TMP/clips2" && \
   grep -q "made for another take" "$TMP/err" && [ ! -e "$TMP/clips2" ] && pass "another take refused" || fail "another take: $(cat "$TMP/err")"
 expect_exit 2 "$DC" plot "$TMP/other.bvh" --segments "$TMP/edited.json" -o "$TMP/p2.svg" && [ ! -e "$TMP/p2.svg" ] && pass "plot refuses another take"
+# A file written before XXH3 records the take's FNV-1a hash: still verified, both ways.
+python3 - "$TMP/edited.json" "$TMP/d.bvh" "$TMP/other.bvh" "$TMP/fnv_same.json" "$TMP/fnv_other.json" <<'PY' || fail "write the FNV-1a files"
+import json, sys
+def fnv1a64(path):
+    h = 0xcbf29ce484222325
+    for b in open(path, "rb").read():
+        h = ((h ^ b) * 0x100000001b3) & 0xffffffffffffffff
+    return "fnv1a64:%016x" % h
+j = json.load(open(sys.argv[1]))
+for take, out in ((sys.argv[2], sys.argv[4]), (sys.argv[3], sys.argv[5])):
+    j["input"]["content_hash"] = fnv1a64(take)
+    json.dump(j, open(out, "w"))
+PY
+expect_exit 0 "$DC" cut "$TMP/d.bvh" --segments "$TMP/fnv_same.json" -o "$TMP/clips_fnv" -q && pass "an FNV-1a file of the take is taken"
+expect_exit 2 "$DC" cut "$TMP/d.bvh" --segments "$TMP/fnv_other.json" -o "$TMP/clips_fnv2" && \
+  grep -q "made for another take" "$TMP/err" && [ ! -e "$TMP/clips_fnv2" ] && pass "an FNV-1a file of another take is refused" || fail "FNV-1a of another take: $(cat "$TMP/err")"
 # The file carries its grid: tempo options with it are a usage error.
 expect_exit 2 "$DC" cut "$TMP/d.bvh" --segments "$TMP/edited.json" --bpm 120 --start 1.5 -o "$TMP/clips3" && \
   grep -q "carries its own count grid" "$TMP/err" && pass "--bpm with --segments refused"

@@ -39,7 +39,7 @@ inline constexpr const char* k_cut_file = "file";            // a segments file 
 struct take_record {
   std::int64_t id = 0;       // set by the library
   std::string path;          // as indexed (the folder given + the file's relative path)
-  std::string content_hash;  // fnv1a64_hex of the file's bytes
+  std::string content_hash;  // the digits of the file's content hash (core/content_hash.h; either algorithm)
   std::int64_t size_bytes = 0;
   std::int64_t frames = 0;
   double fps = 0.0;

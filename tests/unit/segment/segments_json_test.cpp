@@ -9,7 +9,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "dancecut/core/content_hash.h"
 #include "segmented_dance.h"
 
 namespace dancecut {
@@ -176,16 +175,6 @@ TEST(segments_json, bad_documents_are_refused_with_the_field_named) {
   auto seg = segmentation_from_document(*far, *segments_grid(*far));
   ASSERT_FALSE(seg);
   EXPECT_EQ(seg.error().code, error_code::range);
-}
-
-TEST(content_hash, is_fnv1a64_of_the_bytes) {
-  // FNV-1a 64 test vectors (Fowler, Noll, Vo): "" and "a".
-  EXPECT_EQ(content_hash(""), "fnv1a64:cbf29ce484222325");
-  EXPECT_EQ(content_hash("a"), "fnv1a64:af63dc4c8601ec8c");
-  EXPECT_NE(content_hash("HIERARCHY 1"), content_hash("HIERARCHY 2"));
-  auto missing = file_content_hash("/nonexistent/take.bvh");
-  ASSERT_FALSE(missing);
-  EXPECT_EQ(missing.error().code, error_code::io);
 }
 
 }  // namespace
