@@ -117,7 +117,8 @@ std::string take_parameters_json(const take_options& o) {
   j["method"] = o.methods.method_name;
   j["joints"] = o.analysis.joints_path;
   j["analysis"] = nlohmann::ordered_json::parse(segmentation_parameters_json(f, sg));
-  if (o.segments) j["segments"] = {{"source", o.segments->origin}, {"hash", content_hash(o.segments->text)}};
+  // FNV-1a, as before XXH3: the parameters (and their hash) of a library indexed earlier stay the same.
+  if (o.segments) j["segments"] = {{"source", o.segments->origin}, {"hash", content_hash(o.segments->text, hash_algorithm::fnv1a64)}};
   return j.dump();
 }
 
