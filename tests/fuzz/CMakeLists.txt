@@ -19,7 +19,7 @@ add_executable(bvh_reader_fuzz
   ${PROJECT_SOURCE_DIR}/src/skeleton/skeleton.cpp
   ${fuzz_core_sources})
 target_include_directories(bvh_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(bvh_reader_fuzz PRIVATE Threads::Threads)
+target_link_libraries(bvh_reader_fuzz PRIVATE Threads::Threads PkgConfig::xxhash)  # core's content hash
 target_compile_features(bvh_reader_fuzz PRIVATE cxx_std_20)
 target_compile_options(bvh_reader_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_options(bvh_reader_fuzz PRIVATE -fsanitize=fuzzer)
