@@ -37,8 +37,29 @@ double sin2(double s) {
 constexpr double k_stand_root_y_cm = 83.0;   // root height while dancing: knees slightly bent (Perfume ~83)
 constexpr double k_step_height_cm = 12.0;    // ankle lift of a step
 constexpr double k_step_forward_cm = 3.0;    // forward excursion of a stepping foot (returns to its spot)
-constexpr double k_jump_height_cm = 10.0;    // rise of root and feet in a jump
-constexpr double k_jump_dip_cm = 4.0;        // knees absorb a jump landing over 0.6 count
+// A jump is ballistic: in the air the body rises and falls at standard gravity, so its height is set
+// by its flight time T (g T^2 / 8: 7.7 cm for 0.25 s, 4.9 cm for half a count at 150 BPM).
+constexpr double k_gravity_cm_per_s2 = 980.665;  // standard gravity (CGPM 1901), in the skeleton's cm
+// A jump is a hop in rhythm: in the air for half a count, at most this long (a 7.7 cm hop; half a
+// count from 120 BPM up). Slower, a half-count flight would be a leap (22 cm at 70 BPM) whose
+// rise and fall outweigh every other motion in the hips, and the motion's tempo is misread
+// (3/2 of it on 9 of the tempo sweep's 16 dances at 70-100 BPM): the take-off comes later instead.
+constexpr double k_max_flight_s = 0.25;
+// In the air the knees lift the feet at least this high (a low hop tucks them), above the 0.15-leg
+// cap of the landing rule (11 cm on this skeleton; features/foot_contact.h), so a foot at the top
+// of its arc, still for a moment, is not read as landed. The hips drop by k_tuck_centre of the
+// tuck so the centre of mass stays on its parabola: the legs' share of it (de Leva 1996: thigh
+// 14.2 %, shank 4.3 %, foot 1.4 % of the mass, each leg) rises by about that fraction of the
+// ankles' lift when the knees fold forward.
+constexpr double k_jump_feet_cm = 12.0;
+constexpr double k_tuck_centre = 0.15;
+// The legs extend to throw the body up for this many flight times before take-off and bend to
+// catch it for as long after landing: the push and the catch only ever accelerate the body
+// upwards (4 g on average, 8 g at the moment of take-off and landing, for a speed of g T / 2), so
+// the body leaves and meets the floor a sixth of the jump's height above its standing height
+// (within the legs' reach) and never dips below it. A push that dips first (a counter-movement)
+// put hip-height minima between the counts, and the motion's tempo was misread.
+constexpr double k_jump_push_flights = 0.125;
 constexpr double k_groove_cm = 1.5;          // the body dips on every count
 constexpr double k_sway_cm = 1.5;            // weight shift left-right, period 2 counts
 constexpr double k_blend_counts = 0.2;       // arm cross-fade half-width around a unit boundary
@@ -216,7 +237,8 @@ void plan_steps(const synth_unit& u, std::array<double, 2>& last_land, int& next
   }
 }
 
-std::vector<foot_event> plan_feet(const choreography& c) {
+std::vector<foot_event> plan_feet(const choreography& c, double beat_s) {
+  const double air = std::min(0.5, k_max_flight_s / beat_s);  // a jump's flight, counts
   std::vector<foot_event> ev;
   std::array<double, 2> last_land = {-1e9, -1e9};
   int next_foot = 0;
@@ -226,8 +248,9 @@ std::vector<foot_event> plan_feet(const choreography& c) {
       case foot_rhythm::jumps: {
         for (int k = u.first_count; k < end; k += 2) {
           const double land = k;
-          const double lift = std::max(land - 0.5, std::max(last_land[0], last_land[1]) + k_min_ground_counts);
-          ev.push_back({2, lift, land, k_jump_height_cm, 0.0});
+          const double lift =
+              std::max(land - air, std::max(last_land[0], last_land[1]) + k_min_ground_counts);
+          ev.push_back({2, lift, land, 0.0, 0.0});  // the feet rise with the body (ballistic_jump)
           last_land = {land, land};
         }
         break;
@@ -237,6 +260,91 @@ std::vector<foot_event> plan_feet(const choreography& c) {
     }
   }
   return ev;
+}
+
+// A jump in seconds: the legs push from push_s until take-off at lift_s; in the air until land_s
+// the body follows a parabola at standard gravity; the legs catch it until settle_s. `base_*` are
+// the body's height without the jump (stand, groove, crouch) at take-off and landing: in the air
+// the groove and the crouch stop, since nothing but gravity moves the body there.
+struct ballistic_jump {
+  double push_s = 0.0, lift_s = 0.0, land_s = 0.0, settle_s = 0.0;
+  double base_lift_cm = 0.0, base_land_cm = 0.0;
+  double up_cm_per_s = 0.0, down_cm_per_s = 0.0;  // the push's speed at take-off, the catch's at landing
+
+  bool airborne(double t) const { return t > lift_s && t < land_s; }
+  double push_cm() const { return up_cm_per_s * (lift_s - push_s) / 3.0; }
+  double catch_cm() const { return down_cm_per_s * (settle_s - land_s) / 3.0; }
+  // How far the body is above the floor's reach: the parabola, 0 at take-off and landing.
+  double flight_cm(double t) const {
+    return airborne(t) ? 0.5 * k_gravity_cm_per_s2 * (t - lift_s) * (land_s - t) : 0.0;
+  }
+  // How much higher the feet are lifted by the knees (a sin^2 over the flight).
+  double tuck_cm(double t) const {
+    if (!airborne(t)) return 0.0;
+    const double flight = land_s - lift_s;
+    return std::max(0.0, k_jump_feet_cm - 0.125 * k_gravity_cm_per_s2 * flight * flight) *
+           sin2((t - lift_s) / flight);
+  }
+  // The body's height above `base_cm`, its height without the jump at t. The push and the catch
+  // are cubics from and to rest with no acceleration, v P s^3 / 3 (s from 0 to 1 over the push)
+  // and its mirror, meeting the flight's speed at take-off and landing.
+  double rise_cm(double t, double base_cm) const {
+    if (t <= push_s || t >= settle_s) return 0.0;
+    if (t < lift_s) {
+      const double s = (t - push_s) / (lift_s - push_s);
+      return push_cm() * s * s * s;
+    }
+    if (t <= land_s) {
+      const double w = (t - lift_s) / (land_s - lift_s);
+      return (1.0 - w) * (base_lift_cm + push_cm()) + w * (base_land_cm + catch_cm()) - base_cm +
+             flight_cm(t);
+    }
+    const double s = 1.0 - (t - land_s) / (settle_s - land_s);
+    return catch_cm() * s * s * s;
+  }
+};
+
+// The jumps among the foot events (foot 2). `time_s` maps a dancer count to seconds, `base_cm` a
+// time to the body's height without jumps. A push lasts k_jump_push_flights flight times, or less
+// when the last landing is nearer; a catch as long, or until the next jump's push. The take-off
+// and landing speeds are those of the parabola through the two ends, the base's own speed there
+// subtracted (it goes on under the push and the catch).
+template <class Clock, class Base>
+std::vector<ballistic_jump> plan_jumps(const std::vector<foot_event>& events, const Clock& time_s,
+                                       const Base& base_cm) {
+  std::vector<ballistic_jump> jumps;
+  double last_land_s = -1e9;
+  const auto speed = [&](double t) { return (base_cm(t + 1e-3) - base_cm(t - 1e-3)) / 2e-3; };
+  for (const foot_event& e : events) {
+    if (e.foot == 2) {
+      ballistic_jump j;
+      j.lift_s = time_s(e.lift_u);
+      j.land_s = time_s(e.land_u);
+      const double flight = j.land_s - j.lift_s;
+      j.push_s = j.lift_s - std::clamp(j.lift_s - last_land_s, 0.0, k_jump_push_flights * flight);
+      j.settle_s = j.land_s + k_jump_push_flights * flight;
+      if (!jumps.empty()) jumps.back().settle_s = std::min(jumps.back().settle_s, j.push_s);
+      j.base_lift_cm = base_cm(j.lift_s);
+      j.base_land_cm = base_cm(j.land_s);
+      jumps.push_back(j);
+    }
+    last_land_s = std::max(last_land_s, time_s(e.land_u));
+  }
+  // Speeds: with a = P / 3T and b = D / 3T (push and catch durations P, D), the flight's mean
+  // speed is (base_land + b v_down - base_lift - a v_up) / T; it leaves at that plus g T / 2 and
+  // lands at that minus g T / 2. Two linear equations in v_up and v_down.
+  for (ballistic_jump& j : jumps) {
+    const double T = j.land_s - j.lift_s, a = (j.lift_s - j.push_s) / (3.0 * T),
+                 b = (j.settle_s - j.land_s) / (3.0 * T);
+    const double mean = (j.base_land_cm - j.base_lift_cm) / T, half = 0.5 * k_gravity_cm_per_s2 * T;
+    // v_up (1 + a) - b v_down = mean + half - base'(lift)
+    // a v_up - (1 + b) v_down = mean - half - base'(land)
+    const double r1 = mean + half - speed(j.lift_s), r2 = mean - half - speed(j.land_s);
+    const double det = -(1.0 + a) * (1.0 + b) + a * b;
+    j.up_cm_per_s = (-(1.0 + b) * r1 + b * r2) / det;
+    j.down_cm_per_s = ((1.0 + a) * r2 - a * r1) / det;  // a speed downwards
+  }
+  return jumps;
 }
 
 // The body's path through a dance: level, heading and travel per dancer count (each blended
@@ -513,23 +621,35 @@ struct body_frame {
   std::array<Vector3d, 2> foot = {Vector3d::Zero(), Vector3d::Zero()};
 };
 
-body_frame body_at(const body_path& path, const std::vector<foot_event>& events, double u, double env) {
+// The body's height (cm) at dancer count u without jumps: standing, the groove on every count,
+// a crouch.
+double base_height_cm(const body_path& path, double u, double env) {
+  return k_stand_root_y_cm - k_groove_cm * (0.5 + 0.5 * std::cos(2.0 * k_pi * u)) * env -
+         k_crouch_cm * path.level(u) * env;
+}
+
+// The dance envelope at dancer count u: 0 in the still lead-in and after the end, 1 while dancing.
+double envelope(double u, double nc) {
+  return smoothstep((u + 0.5) / 0.5) * (1.0 - smoothstep((u - nc) / 0.5));
+}
+
+body_frame body_at(const body_path& path, const std::vector<ballistic_jump>& jumps, double u, double t,
+                   double env) {
   body_frame b;
   b.heading = path.heading_rad(u);
   b.turn = Quaterniond(Eigen::AngleAxisd(b.heading, Vector3d::UnitY()));
   b.travel = path.travel_cm(u);
   const double sway = k_sway_cm + k_hip_sway_cm * path.iso_amount(u, isolation::hip_sway);
-  b.root = Vector3d(sway * std::sin(k_pi * u) * env, k_stand_root_y_cm, 0.0);
-  b.root.y() -= k_groove_cm * (0.5 + 0.5 * std::cos(2.0 * k_pi * u)) * env;
-  b.root.y() -= k_crouch_cm * path.level(u) * env;
-  for (std::size_t i = 0; i < 2; ++i) b.foot[i] = path.foot_cm(static_cast<int>(i), u, b.turn);
-  for (const foot_event& e : events) {
-    if (e.foot != 2) continue;
-    if (u > e.lift_u && u < e.land_u) {
-      b.root.y() += e.height_cm * sin2((u - e.lift_u) / (e.land_u - e.lift_u));
-    } else if (u >= e.land_u && u < e.land_u + 0.6) {
-      b.root.y() -= k_jump_dip_cm * std::sin(k_pi * (u - e.land_u) / 0.6);
-    }
+  b.root = Vector3d(sway * std::sin(k_pi * u) * env, base_height_cm(path, u, env), 0.0);
+  double feet_up = 0.0;
+  const double base = b.root.y();
+  for (const ballistic_jump& j : jumps) {
+    b.root.y() += j.rise_cm(t, base) - k_tuck_centre * j.tuck_cm(t);
+    feet_up += j.flight_cm(t) + j.tuck_cm(t);
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    b.foot[i] = path.foot_cm(static_cast<int>(i), u, b.turn);
+    b.foot[i].y() += feet_up;
   }
   for (std::size_t i = 0; i < 2; ++i) b.foot[i] = b.turn.conjugate() * (b.foot[i] - b.travel);
   return b;
@@ -612,7 +732,7 @@ result<synth_dance> render_dance(const synth_options& o, choreography plan) {
   const skeleton& s = m.skeleton;
   const rig r = make_rig(s);
 
-  const std::vector<foot_event> events = plan_feet(d.plan);
+  const std::vector<foot_event> events = plan_feet(d.plan, beat_s);
   for (const foot_event& e : events) {
     for (int f = 0; f < 2; ++f) {
       if (e.foot == f || e.foot == 2) d.landing_times_s[f].push_back(clock.time_s(e.land_u));
@@ -636,6 +756,12 @@ result<synth_dance> render_dance(const synth_options& o, choreography plan) {
   const std::vector<synth_unit>& units = d.plan.units;
   const body_path path(units, events, r.home, static_cast<double>(n_counts));
   const double nc = static_cast<double>(n_counts);
+  const std::vector<ballistic_jump> jumps = plan_jumps(
+      events, [&clock](double u) { return clock.time_s(u); },
+      [&](double t) {
+        const double u = clock.count_at(t);
+        return base_height_cm(path, u, envelope(u, nc));
+      });
   for (std::size_t f = 0; f < m.num_frames; ++f) {
     std::span<double> row = m.frame(f);
     const double t = time_at(static_cast<std::int64_t>(f), m.frame_time_s);
@@ -644,9 +770,8 @@ result<synth_dance> render_dance(const synth_options& o, choreography plan) {
       continue;
     }
     const double u = clock.count_at(t);
-    // Dance envelope: 0 in the still lead-in and after the end, 1 while dancing.
-    const double env = smoothstep((u + 0.5) / 0.5) * (1.0 - smoothstep((u - nc) / 0.5));
-    pose_frame(s, r, path, arms_at(units, u, nc), body_at(path, events, u, env), u, env, row);
+    const double env = envelope(u, nc);
+    pose_frame(s, r, path, arms_at(units, u, nc), body_at(path, jumps, u, t, env), u, env, row);
     if (o.jitter_deg > 0.0) {
       for (std::size_t c = 0; c < n_ch; ++c) {
         if (is_rotation(s.channels[c])) row[c] += jitter[c].at(t);

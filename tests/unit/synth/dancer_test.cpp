@@ -13,6 +13,7 @@
 #include "dancecut/core/time.h"
 #include "dancecut/eval/truth.h"
 #include "dancecut/skeleton/forward_kinematics.h"
+#include "dancecut/skeleton/motion_check.h"
 #include "dancecut/synth/perfume_skeleton.h"
 #include "test_support.h"
 
@@ -155,6 +156,56 @@ TEST(synth, fk_visible_properties_after_round_trip) {
       } else {
         EXPECT_GT(diff, 50.0) << arm_pattern_name(u.arms) << " at count " << x;
       }
+    }
+  }
+}
+
+// A jump is ballistic: between take-off and landing the body's centre of mass falls at standard
+// gravity (frame-rate check's estimate, de Leva's masses), the landings stay on the counts, the
+// take-offs half a count (at most 0.25 s) before them, and the feet clear the floor.
+TEST(synth, jumps_fall_at_gravity_and_land_on_the_counts) {
+  for (const double bpm : {90.0, 150.0}) {
+    choreography plan;
+    plan.num_counts = 8;
+    synth_unit u;
+    u.first_count = 0;
+    u.num_counts = 8;
+    u.feet = foot_rhythm::jumps;
+    u.arms = arm_pattern::held_v;  // the arms still: only the jump moves the body up and down
+    plan.units.push_back(u);
+    synth_options o = short_dance(1);
+    o.bpm = bpm;
+    o.fps = 120.0;
+    const auto d = render_dance(o, plan);
+    ASSERT_TRUE(d) << d.error().describe();
+    const motion& m = d->dance;
+    const auto p = forward_kinematics(m);
+    ASSERT_TRUE(p);
+    const auto toe = static_cast<std::size_t>(m.skeleton.find("LeftToe_End"));
+    const body_roles roles = find_body_roles(m);
+    const body_measures body = measure_body(m, roles);
+    const double beat = 60.0 / bpm, ft = m.frame_time_s;
+    const double flight = std::min(0.5 * beat, 0.25);
+    ASSERT_EQ(d->landing_times_s[0].size(), 4u);  // counts 0, 2, 4, 6
+    for (std::size_t i = 0; i < 4; ++i) {
+      const double land = d->landing_times_s[0][i];
+      EXPECT_NEAR(land, o.start_s + 2.0 * static_cast<double>(i) * beat, 1e-9);
+      const auto lift_f = static_cast<std::size_t>(frame_at(land - flight, ft));
+      const auto land_f = static_cast<std::size_t>(frame_at(land, ft));
+      EXPECT_NEAR(p->position(lift_f, toe).y(), 0.0, 0.5) << "on the floor at take-off";
+      EXPECT_NEAR(p->position(land_f, toe).y(), 0.0, 0.5) << "on the floor at landing";
+      double top = 0.0;
+      for (std::size_t k = lift_f; k <= land_f; ++k) top = std::max(top, p->position(k, toe).y());
+      EXPECT_GT(top, 11.0) << "the toes clear the landing rule's 0.15 leg";
+      // The frames in the air alone: every downward acceleration of the centre is 1 g.
+      motion air = m;
+      const std::size_t ch = m.skeleton.num_channels(), n = land_f - lift_f - 1;
+      air.values.assign(m.values.begin() + static_cast<std::ptrdiff_t>((lift_f + 1) * ch),
+                        m.values.begin() + static_cast<std::ptrdiff_t>((land_f)*ch));
+      air.num_frames = n;
+      const frame_rate_check c = check_frame_rate(air, roles, body);
+      ASSERT_TRUE(c.measured);
+      EXPECT_NEAR(c.centre_fall_p99_g, 1.0, 0.1) << bpm << " BPM, jump " << i;
     }
   }
 }
