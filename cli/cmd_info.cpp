@@ -113,7 +113,6 @@ void info_facts::print_json(const info_options& o) const {
                      {"limit_body_heights_per_s", rate.limit_bh_per_s},
                      {"centre_fall_p99_g", rate.centre_fall_p99_g},
                      {"centre_fall_limit_g", rate.fall_limit_g},
-                     {"centre_fall_needs_feet_above_body_heights_per_s", rate.fall_min_foot_bh_per_s},
                      {"suspicious", rate.suspicious},
                      {"likely_fps", rate.suspicious ? nlohmann::ordered_json(rate.likely_fps)
                                                     : nlohmann::ordered_json(nullptr)},
@@ -249,8 +248,7 @@ void info_facts::print_text(const info_options& o) const {
         << format_fixed(rate.limit_bh_per_s, 1) << " mean a wrong frame rate)\n";
     out << "  falls         centre " << format_fixed(rate.centre_fall_p99_g, 2)
         << " g (99th percentile of its downward acceleration; above " << format_fixed(rate.fall_limit_g, 1)
-        << " g with the feet above " << format_fixed(rate.fall_min_foot_bh_per_s, 1)
-        << " body heights/s the frame rate is wrong)\n";
+        << " g the frame rate is wrong: nothing but gravity pulls a body down)\n";
   }
   if (rate.suspicious) out << "  WARNING       " << rate.message << "\n";
   for (const auto& a : assumptions) out << "  assumes       " << a << "\n";

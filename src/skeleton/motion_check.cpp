@@ -195,7 +195,6 @@ frame_rate_check check_frame_rate(const motion& m, const body_roles& roles, cons
   frame_rate_check out;
   out.limit_bh_per_s = options.max_foot_p95_bh_per_s;
   out.fall_limit_g = options.max_centre_fall_g;
-  out.fall_min_foot_bh_per_s = options.min_foot_for_fall_bh_per_s;
   const double dt = m.frame_time_s;
   if (!roles.has(role::left_ankle) || !roles.has(role::right_ankle) || !roles.has(role::hips) ||
       !(body.height > 0.0) || !(dt > 0.0))
@@ -205,9 +204,7 @@ frame_rate_check check_frame_rate(const motion& m, const body_roles& roles, cons
   out.measured = true;
   measure_speeds(m, roles, body, k, out);
   out.centre_fall_p99_g = measure_centre_fall(m, roles, body, k, options.assumed_height_m);
-  out.suspicious =
-      out.foot_p95_bh_per_s > out.limit_bh_per_s ||
-      (out.centre_fall_p99_g > out.fall_limit_g && out.foot_p95_bh_per_s > out.fall_min_foot_bh_per_s);
+  out.suspicious = out.foot_p95_bh_per_s > out.limit_bh_per_s || out.centre_fall_p99_g > out.fall_limit_g;
   if (out.suspicious) {
     out.likely_fps = likely_frame_rate(m.fps(), out);
     out.message = frame_rate_message(m.fps(), out);

@@ -37,17 +37,10 @@ struct frame_rate_options {
   // gravity, so a centre falling much faster than 1 g means time runs too fast, however slow the
   // feet are. The centre is estimated from the role points with de Leva's (1996) segment masses,
   // so a take at its true rate reads over 1 g in a leap or a cartwheel: the shared takes measure
-  // 0.14-1.49 g at their true rates and 0.42-4.51 at twice them (docs/conventions.md, "Frame
-  // rate"); 1.8 g lies between the fastest true take (1.49) and the slowest doubled one it
-  // catches (2.22).
+  // 0.14-1.49 g at their true rates and 0.41-4.51 at twice them, the synthetic dancer (whose jumps
+  // are ballistic) 0.3-1.2 g at its own (docs/conventions.md, "Frame rate"); 1.8 g lies between
+  // the fastest true take (1.49) and the slowest doubled one it catches (2.22).
   double max_centre_fall_g = 1.8;
-  // The fall alone does not call a header wrong: the feet must also move faster than this (body
-  // heights per second, their 95th percentile, as above). A doubled take doubles every speed, so
-  // its feet outpace a comfortable walk (0.8 BH/s, Bohannon 1997); an animation that breaks
-  // gravity at its true rate (a keyframed jump; dancecut's own synthetic dancer, whose jumps fall
-  // at 1.3-3.9 g with its feet at 0.59-0.90 BH/s) does not. 1.2 BH/s is 1.5 walks: the shared
-  // takes at twice their rates measure 1.00-7.86 (docs/conventions.md, "Frame rate").
-  double min_foot_for_fall_bh_per_s = 1.2;
   // Metres per body height when the file's unit is not known (a 1.7 m dancer): the acceleration
   // in g needs metres. A unit measure_body could guess (cm, m, inch, CMU's: it guesses only for a
   // 1.2-2.2 m body) is used instead.
@@ -61,9 +54,7 @@ struct frame_rate_check {
   double limit_bh_per_s = 0.0;
   double centre_fall_p99_g = 0.0;  // see frame_rate_options::max_centre_fall_g
   double fall_limit_g = 0.0;
-  double fall_min_foot_bh_per_s = 0.0;  // frame_rate_options::min_foot_for_fall_bh_per_s
-  bool suspicious = false;              // the feet over their limit, or the fall over its own with the feet
-                                        // above fall_min_foot_bh_per_s
+  bool suspicious = false;  // the feet or the fall over its limit
   double likely_fps = 0.0;  // when suspicious: the common rate at which the speeds are typical
   std::string message;      // one line for stderr / info; empty when measured and fine
 };

@@ -118,37 +118,82 @@ TEST(frame_rate, a_centre_falling_faster_than_gravity_is_suspicious) {
   ASSERT_TRUE(doubled);
   const frame_rate_check b = check(*doubled);
   EXPECT_LT(b.foot_p95_bh_per_s, 0.5 * b.limit_bh_per_s);
-  EXPECT_GT(b.foot_p95_bh_per_s, b.fall_min_foot_bh_per_s);
   EXPECT_NEAR(b.centre_fall_p99_g, 2.2, 0.1);
   EXPECT_TRUE(b.suspicious);
   EXPECT_NE(b.message.find("centre falls"), std::string::npos) << b.message;
   EXPECT_EQ(b.message.find("feet move"), std::string::npos) << b.message;
   EXPECT_DOUBLE_EQ(b.likely_fps, 60.0) << b.message;
-  // A slow walk whose bounce breaks gravity at its own rate (12 cm at 2 Hz: 1.9 g), as a
-  // keyframed jump or dancecut's synthetic dancer does: the feet, at 0.3 BH/s, do not say time
-  // runs fast, so the header is not called wrong.
-  auto drawn = parse_bvh(walking_figure(50.0 / 60.0, 60.0, 240, 12.0, per_frame));
-  ASSERT_TRUE(drawn);
-  const frame_rate_check c = check(*drawn);
-  EXPECT_GT(c.centre_fall_p99_g, c.fall_limit_g);
-  EXPECT_LT(c.foot_p95_bh_per_s, c.fall_min_foot_bh_per_s);
-  EXPECT_FALSE(c.suspicious) << c.message;
+}
+
+TEST(frame_rate, a_doubled_take_whose_feet_still_walk_is_caught_by_its_fall) {
+  // Perfume's A_test at twice its rate: its feet read 1.00 body heights per second (a brisk walk),
+  // its centre falls at 3.8 g. Here a slow walk (0.5 m/s) bouncing 6 cm at 2 Hz at 60 fps: the
+  // centre falls at 0.06 (4 pi)^2 = 0.97 g (0.93 through the 50 ms second difference), a dancer's
+  // bounce, the feet at 0.5 BH/s; declared at 120 fps the feet read 1.0 BH/s, as A_test's, and
+  // the fall 3.4 g (the window spans more of the bounce): caught by the fall alone.
+  const double per_frame = 2.0 / 60.0;
+  auto real = parse_bvh(walking_figure(50.0 / 60.0, 60.0, 240, 6.0, per_frame));
+  ASSERT_TRUE(real) << real.error().describe();
+  const frame_rate_check a = check(*real);
+  EXPECT_NEAR(a.centre_fall_p99_g, 0.93, 0.05);
+  EXPECT_FALSE(a.suspicious) << a.message;
+  auto doubled = parse_bvh(walking_figure(50.0 / 60.0, 120.0, 240, 6.0, per_frame));
+  ASSERT_TRUE(doubled);
+  const frame_rate_check b = check(*doubled);
+  EXPECT_NEAR(b.foot_p95_bh_per_s, 2.0 * a.foot_p95_bh_per_s, 0.05);
+  EXPECT_LT(b.foot_p95_bh_per_s, 1.1);
+  EXPECT_GT(b.centre_fall_p99_g, 1.5 * b.fall_limit_g);
+  EXPECT_TRUE(b.suspicious);
+  EXPECT_NE(b.message.find("centre falls"), std::string::npos) << b.message;
+  EXPECT_EQ(b.message.find("feet move"), std::string::npos) << b.message;
+  EXPECT_DOUBLE_EQ(b.likely_fps, 60.0) << b.message;
+  // The real A_test, when the shared data is here.
+  DANCECUT_REQUIRE_SHARED(path, "perfume/A_test.bvh");
+  auto m = read_bvh_file(path);
+  ASSERT_TRUE(m);
+  motion wrong = *m;
+  ASSERT_TRUE(override_frame_rate(wrong, 2.0 * m->fps()));
+  const frame_rate_check w = check(wrong);
+  EXPECT_LT(w.foot_p95_bh_per_s, 1.2) << "its doubled feet walk";
+  EXPECT_GT(w.centre_fall_p99_g, 1.5 * w.fall_limit_g);
+  EXPECT_TRUE(w.suspicious);
+  EXPECT_EQ(w.message.find("feet move"), std::string::npos) << w.message;
+  EXPECT_DOUBLE_EQ(w.likely_fps, m->fps()) << w.message;
 }
 
 TEST(frame_rate, the_synthetic_dancer_is_not_called_wrong_at_its_rate) {
-  for (const double bpm : {100.0, 130.0, 160.0}) {
-    synth_options so;
-    so.bpm = bpm;
-    so.choreography.num_phrases = 4;
-    so.choreography.seed = static_cast<std::uint64_t>(bpm);
-    result<synth_dance> d = synthesize_dance(so);
-    ASSERT_TRUE(d) << d.error().message;
-    const frame_rate_check c = check(d->dance);
-    EXPECT_FALSE(c.suspicious) << bpm << " BPM: " << c.message;
-    // At twice its rate: caught from 130 BPM; at 100 BPM its doubled feet still walk (1.1 BH/s).
-    motion wrong = d->dance;
-    ASSERT_TRUE(override_frame_rate(wrong, 2.0 * d->dance.fps()));
-    EXPECT_EQ(check(wrong).suspicious, bpm > 120.0) << bpm << " BPM at twice its rate";
+  // Its jumps are ballistic (in the air the body falls at standard gravity), so its centre falls at
+  // about 1 g in the air and less elsewhere: every family, slow and fast, reads under the limit.
+  // At twice its rate a dance with jumps falls at about 4 g and is caught, whatever its feet do.
+  for (const move_family family : {move_family::classic, move_family::wide, move_family::wide_b}) {
+    for (const double bpm : {100.0, 135.0, 170.0}) {
+      for (const std::uint64_t seed : {3u, 4u}) {
+        synth_options so;
+        so.bpm = bpm;
+        so.choreography.family = family;
+        so.choreography.num_phrases = 4;
+        so.choreography.seed = seed + static_cast<std::uint64_t>(bpm);
+        result<synth_dance> d = synthesize_dance(so);
+        ASSERT_TRUE(d) << d.error().message;
+        const std::string what = std::string(move_family_name(family)) + " " + std::to_string(bpm) +
+                                 " BPM seed " + std::to_string(so.choreography.seed);
+        const frame_rate_check c = check(d->dance);
+        EXPECT_FALSE(c.suspicious) << what << ": " << c.message;
+        EXPECT_LT(c.centre_fall_p99_g, 1.3) << what;
+        // Jumps land on every other count of a jump unit: with three or more, the dancer is in the
+        // air over 3 % of the dance (half a count, at most 0.25 s, each), more than the 1 % the
+        // 99th percentile leaves out.
+        int jumps = 0;
+        for (const synth_unit& u : d->plan.units)
+          if (u.feet == foot_rhythm::jumps) jumps += (u.num_counts + 1) / 2;
+        if (jumps < 3) continue;
+        EXPECT_GT(c.centre_fall_p99_g, 0.9) << what << ": in the air the centre falls at 1 g";
+        motion wrong = d->dance;
+        ASSERT_TRUE(override_frame_rate(wrong, 2.0 * d->dance.fps()));
+        const frame_rate_check w = check(wrong);
+        EXPECT_TRUE(w.suspicious) << what << " at twice its rate: fall " << w.centre_fall_p99_g;
+      }
+    }
   }
 }
 
@@ -172,7 +217,7 @@ TEST(frame_rate, shared_takes_at_their_header_rates_are_fine) {
     const char* rel;
     bool warns_at_2x, warns_at_3x;
   };
-  const take takes[] = {{"perfume/A_test.bvh", false, true},
+  const take takes[] = {{"perfume/A_test.bvh", true, true},
                         {"perfume/B_test.bvh", true, true},
                         {"perfume/C_test.bvh", false, false},
                         {"perfume/aachan.bvh", true, true},
