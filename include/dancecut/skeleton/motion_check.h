@@ -38,7 +38,7 @@ struct frame_rate_options {
   // feet are. The centre is estimated from the role points with de Leva's (1996) segment masses,
   // so a take at its true rate reads over 1 g in a leap or a cartwheel: the shared takes measure
   // 0.14-1.49 g at their true rates and 0.41-4.51 at twice them, the synthetic dancer (whose jumps
-  // are ballistic) 0.3-1.2 g at its own (docs/conventions.md, "Frame rate"); 1.8 g lies between
+  // are ballistic) 0.3-1.3 g at its own (docs/conventions.md, "Frame rate"); 1.8 g lies between
   // the fastest true take (1.49) and the slowest doubled one it catches (2.22).
   double max_centre_fall_g = 1.8;
   // Metres per body height when the file's unit is not known (a 1.7 m dancer): the acceleration
