@@ -17,7 +17,7 @@ shift $(( $# >= 2 ? 2 : $# ))
 BIN=$BUILD/bench_sweep_motion
 if [ ! -x "$BIN" ] || [ "$BUILD/libdancecut.a" -nt "$BIN" ] || [ "$SRC/bench/tempo/sweep_motion.cpp" -nt "$BIN" ]; then
   c++ -std=c++20 -O2 -I"$SRC/include" $(pkg-config --cflags eigen3) "$SRC/bench/tempo/sweep_motion.cpp" "$BUILD/libdancecut.a" \
-    $(pkg-config --libs sndfile kissfft-float) -pthread -o "$BIN"
+    $(pkg-config --libs sndfile kissfft-float libxxhash) -pthread -o "$BIN"
 fi
 run() { echo "### $1"; echo; shift; "$BIN" "$@"; echo; }
 case $WHICH in bench|all) run "bench: run.sh's 48 dances" --bench-seeds "$@" ;; esac
