@@ -40,7 +40,8 @@ void run_segment(const segment_cli& o) {
     die_usage("unknown --format \"" + format + "\"; expected text, json, csv or audacity");
   (void)parse_method(o.methods.method_name);  // a bad name fails before the analysis
   // The content hash the JSON and text reports carry, on a thread of its own while the motion is
-  // analysed (XXH3 reads the file again, 2-3 ms of a 10-minute take's ~100 ms with the tempo given).
+  // analysed (XXH3 over a second read of the file: ~6 ms of one core on a 10-minute take, mostly the
+  // kernel copying the file again; FNV-1a took 25 ms).
   const bool reports_hash = format == "json" || format == "text";
   std::future<result<std::string>> hash;
   if (reports_hash)
