@@ -36,6 +36,7 @@ struct compose_cli {
   std::string audio;
   bool naive = false;
   bool no_mirror = false;
+  bool no_hold_contact_edges = false;
   bool repeat_structure = false;
   phrase_repeat_options repeats;
   std::string view;
@@ -172,6 +173,7 @@ void run_compose(compose_cli& o) {
     die_usage("--repeat-structure finds the song's repeated phrases: give --song too");
   }
   o.options.mirror = !o.no_mirror;
+  o.options.hold_contact_edges = !o.no_hold_contact_edges;
   if (o.db.empty()) o.options.exclude = o.exclude;  // with --db: library segment ids, mapped below
   if (o.audio.empty()) o.options.counts = static_cast<std::size_t>(o.counts);
   o.options.alternatives = static_cast<std::size_t>(o.alternatives);
@@ -239,6 +241,13 @@ void register_compose(CLI::App& app) {
              "Longest join transition: each join takes the shortest whose jerk meets --seam-jerk-target");
   add_number(*sub, "--accent-blend-max", o->options.accent_blend_max_beats, {0.0, 2.0, "beats"},
              "Longest transition through the units' own pose on the count (0: --blend-max)");
+  add_number(*sub, "--motion-beat-shift", o->options.motion_beat_shift_beats, {0.0, 0.5, "beats"},
+             "Retime a unit's count onto its own kinematic beat within this much of it (0: its count grid)");
+  add_number(*sub, "--motion-beat-max-slowdown", o->options.motion_beat_max_slowdown, {0.0, 1.0, "share"},
+             "Leave a motion beat out when it lengthens a count interval by more than this share");
+  sub->add_flag(
+      "--no-hold-contact-edges", o->no_hold_contact_edges,
+      "Leave the toes the dance's contact rules find planted, but its units had in the air, as retimed");
   add_number(*sub, "--seam-jerk-target", o->options.seam_jerk_target, {1e-3, 1e3, "ratio"},
              "A transition's mean joint jerk at most this times the units' own within a beat of it");
   add_number(*sub, "--foot-release", o->options.foot_release_beats, {0.0, 2.0, "beats"},

@@ -7,8 +7,16 @@
 //     (random units of the right length, hard cuts, no alignment, no retiming) and compose, side by
 //     side, scored with the same code (quality/dance_quality.h); the source takes scored on their own
 //     counts with their own unit starts as joins. Prints one row per kind: the means.
-//     CONTINUATION_COST, FOOT_RELEASE_BEATS, BLEND_MAX_BEATS, ACCENT_BLEND_MAX_BEATS and SEAM_JERK_TARGET in
-//     the environment override those options (in profile too).
+//     CONTINUATION_COST, FOOT_RELEASE_BEATS, BLEND_MAX_BEATS, ACCENT_BLEND_MAX_BEATS, SEAM_JERK_TARGET,
+//     MOTION_BEAT_SHIFT_BEATS, MOTION_BEAT_MAX_SLOWDOWN and HOLD_CONTACT_EDGES (0 / 1) in the
+//     environment override those options (in profile too); SONG_BPMS (comma-separated) and COUNTS
+//     the songs; PRINT_DANCES=1 prints every dance's scores and units, SLIDE_SPLIT=1 every dance's
+//     toe slide by the planted frame's distance from its contact's nearer end (frames 0..5+).
+//   compose_bench phase FILE BPM START [JOINS_FILE]
+//     Where a dance's kinematic beats and toe landings fall against a grid of BPM from START s
+//     (per tenth of a beat), split into those within half a beat of a join (JOINS_FILE: one time
+//     per line, e.g. the plan's join_times_s) and the others; EDGE's PFC split the same way.
+//     PRINT_BEATS=1 lists the kinematic beats.
 //   compose_bench profile LIB_SEED0 COMPOSE_SEED0 [BLEND_BEATS]
 //     Frame by frame around the joins of the quality run's composed dances and around the source
 //     takes' own unit starts: the mean joint jerk and the planted toes' horizontal speed.
@@ -27,6 +35,7 @@
 #include "compose/synthetic_takes.h"
 #include "dancecut/compose/compose.h"
 #include "dancecut/features/feature_set.h"
+#include "dancecut/io/motion_file.h"
 #include "dancecut/quality/dance_quality.h"
 #include "dancecut/skeleton/forward_kinematics.h"
 
@@ -85,7 +94,7 @@ std::vector<double> own_unit_starts(const compose_take& t) {
 compose_options song_options(double bpm, std::uint64_t seed, double blend) {
   compose_options o;
   o.bpm = bpm;
-  o.counts = 64;
+  o.counts = std::getenv("COUNTS") ? std::strtoull(std::getenv("COUNTS"), nullptr, 10) : 64;
   o.start_s = 1.0;
   o.seed = seed;
   o.blend_beats = blend;
@@ -93,6 +102,12 @@ compose_options song_options(double bpm, std::uint64_t seed, double blend) {
   if (const char* c = std::getenv("FOOT_RELEASE_BEATS")) o.foot_release_beats = std::strtod(c, nullptr);
   if (const char* c = std::getenv("BLEND_MAX_BEATS")) o.blend_max_beats = std::strtod(c, nullptr);
   if (const char* c = std::getenv("SEAM_JERK_TARGET")) o.seam_jerk_target = std::strtod(c, nullptr);
+  if (const char* c = std::getenv("MOTION_BEAT_SHIFT_BEATS"))
+    o.motion_beat_shift_beats = std::strtod(c, nullptr);
+  if (const char* c = std::getenv("MOTION_BEAT_MAX_SLOWDOWN"))
+    o.motion_beat_max_slowdown = std::strtod(c, nullptr);
+  if (const char* c = std::getenv("HOLD_CONTACT_EDGES"))
+    o.hold_contact_edges = std::strtod(c, nullptr) != 0.0;
   if (const char* c = std::getenv("ACCENT_BLEND_MAX_BEATS"))
     o.accent_blend_max_beats = std::strtod(c, nullptr);
   return o;
@@ -102,9 +117,21 @@ int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, do
   const std::vector<compose_take> takes = bench_library(lib_seed);
   row sources, naive, composed;
   std::size_t natural_joins = 0, all_joins = 0;
-  for (const compose_take& t : takes)
+  for (const compose_take& t : takes) {
     sources.add(score_or_die(t.dance, t.grid.times_s(), own_unit_starts(t)));
-  for (double bpm : {104.0, 116.0, 124.0, 132.0}) {
+    if (std::getenv("PRINT_DANCES"))
+      std::printf("  source %s: toe slide %.5f\n", t.name.c_str(),
+                  score_or_die(t.dance, t.grid.times_s(), own_unit_starts(t)).toe_slide_leg_per_s);
+  }
+  std::vector<double> songs = {104.0, 116.0, 124.0, 132.0};
+  if (const char* c = std::getenv("SONG_BPMS")) {
+    songs.clear();
+    for (char* e = const_cast<char*>(c); *e;) {
+      songs.push_back(std::strtod(e, &e));
+      while (*e == ',') ++e;
+    }
+  }
+  for (double bpm : songs) {
     for (std::uint64_t s = compose_seed; s < compose_seed + 3; ++s) {
       compose_options o = song_options(bpm, s, blend);
       if (velocity_weight >= 0.0) o.velocity_weight = velocity_weight;
@@ -117,6 +144,44 @@ int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, do
       naive.add(score_or_die(n->dance, n->count_times_s, n->join_times_s));
       const composed_dance& d = c->front();
       composed.add(score_or_die(d.dance, d.count_times_s, d.join_times_s));
+      if (std::getenv("SLIDE_SPLIT")) {
+        // Where the toe slide comes from: planted frames by the frames since the contact began
+        // and until it ends.
+        const body_roles roles = find_body_roles(d.dance.skeleton);
+        result<feature_set> f = extract_features(d.dance, {}, &roles);
+        result<poses> p = forward_kinematics(d.dance, fk_options{0, static_cast<std::size_t>(-1), false});
+        const double rate = d.dance.fps();
+        double by_end[6] = {}, n_end[6] = {};
+        for (int side = 0; side < 2; ++side) {
+          const foot_signals& fs = side ? f->right_foot : f->left_foot;
+          const auto toe = static_cast<std::size_t>(roles[side ? role::right_toe : role::left_toe]);
+          const std::size_t nf = fs.contact.size();
+          for (std::size_t i = 1; i + 1 < nf; ++i) {
+            if (!fs.contact[i]) continue;
+            std::size_t to_end = 0, from_start = 0;
+            while (i + to_end < nf && fs.contact[i + to_end]) ++to_end;
+            while (from_start < i && fs.contact[i - from_start]) ++from_start;
+            Eigen::Vector3d v = (p->position(i + 1, toe) - p->position(i - 1, toe)) * 0.5 * rate;
+            v[f->body.up == axis::z ? 2 : 1] = 0.0;
+            const std::size_t k = std::min<std::size_t>(std::min(to_end, from_start) - 1, 5);
+            by_end[k] += v.norm() / f->body.leg_length;
+            n_end[k] += 1;
+          }
+        }
+        std::printf("  %.0f BPM seed %llu slide by frames from the contact's nearer end (0..5+): ", bpm,
+                    static_cast<unsigned long long>(s));
+        for (int k = 0; k < 6; ++k) std::printf(" %.5f(%.0f)", by_end[k] / std::max(1.0, n_end[k]), n_end[k]);
+        std::printf("\n");
+      }
+      if (std::getenv("PRINT_DANCES")) {
+        const dance_quality q = score_or_die(d.dance, d.count_times_s, d.join_times_s);
+        std::printf("  %.0f BPM seed %llu: beat align %.3f, toe slide %.5f, seam %.2f, units", bpm,
+                    static_cast<unsigned long long>(s), q.beat_align_score, q.toe_slide_leg_per_s,
+                    q.seam_jerk_ratio);
+        for (const compose_slot& sl : d.slots)
+          std::printf(" %zu.%zu%s", sl.take, sl.segment, sl.mirrored ? "m" : "");
+        std::printf("\n");
+      }
       // The joins that are no join: the next unit is the one that followed in its take.
       for (std::size_t i = 1; i < d.slots.size(); ++i) {
         const compose_slot &a = d.slots[i - 1], &b = d.slots[i];
@@ -288,6 +353,130 @@ int speed(std::vector<std::size_t> sizes) {
   return 0;
 }
 
+// The kinematic beats of a dance file and where they fall against a grid of `bpm` from `start_s`:
+// per tenth of a beat, how many; their mean signed phase (beats, nearest count); the Beat Align
+// Score. With `joins_file`, the same split into beats near (within half a beat of) a join and
+// the others.
+int phase(const char* path, double bpm, double start_s, const char* joins_file) {
+  result<motion> m = read_motion(path);
+  if (!m) {
+    std::fprintf(stderr, "%s: %s\n", path, m.error().describe().c_str());
+    return 1;
+  }
+  const double beat = 60.0 / bpm;
+  std::vector<double> grid;
+  for (double t = start_s; t < m->duration_s(); t += beat) grid.push_back(t);
+  std::vector<double> joins;
+  if (joins_file) {
+    if (FILE* f = std::fopen(joins_file, "r")) {
+      double t = 0;
+      while (std::fscanf(f, "%lf", &t) == 1) joins.push_back(t);
+      std::fclose(f);
+    }
+  }
+  const dance_quality q = score_or_die(*m, grid, {});
+  if (std::getenv("PRINT_BEATS")) {
+    for (double k : q.kinematic_beats_s) std::printf("%.3f(%+.2f) ", k, (k - start_s) / beat);
+    std::printf("\n");
+  }
+  int hist[2][10] = {};
+  double sum[2] = {0, 0}, ba[2] = {0, 0};
+  int n[2] = {0, 0};
+  for (double k : q.kinematic_beats_s) {
+    if (k < start_s - 0.25 * beat) continue;
+    const double x = (k - start_s) / beat;
+    const double d = x - std::round(x);
+    bool near = false;
+    for (double j : joins) near = near || std::fabs(k - j) < 0.5 * beat;
+    const int g = near ? 1 : 0;
+    hist[g][static_cast<int>(std::floor((d + 0.5) * 10.0)) % 10] += 1;
+    sum[g] += d;
+    ba[g] += std::exp(-(d * beat) * (d * beat) / (2 * 0.05 * 0.05));
+    ++n[g];
+  }
+  for (int g = 0; g < 2; ++g) {
+    if (n[g] == 0) continue;
+    std::printf("%s: %d beats, mean phase %+.3f beat, beat align %.3f, per tenth from -0.5:",
+                g ? "near joins" : "away", n[g], sum[g] / n[g], ba[g] / n[g]);
+    for (int i = 0; i < 10; ++i) std::printf(" %d", hist[g][i]);
+    std::printf("\n");
+  }
+  std::printf("beat align (all kinematic beats) %.3f\n", q.beat_align_score);
+  {
+    const body_roles roles = find_body_roles(m->skeleton);
+    result<feature_set> f = extract_features(*m, {}, &roles);
+    if (!f) return 1;
+    int lh[2][10] = {};
+    int nl[2] = {0, 0};
+    double lsum[2] = {0, 0};
+    for (const foot_signals* fs : {&f->left_foot, &f->right_foot})
+      for (std::size_t l : fs->landings) {
+        const double t = static_cast<double>(l) * m->frame_time_s;
+        if (t < start_s - 0.25 * beat) continue;
+        const double x = (t - start_s) / beat, d = x - std::round(x);
+        bool near = false;
+        for (double j : joins) near = near || std::fabs(t - j) < 0.5 * beat;
+        const int g = near ? 1 : 0;
+        lh[g][static_cast<int>(std::floor((d + 0.5) * 10.0)) % 10] += 1;
+        lsum[g] += d;
+        ++nl[g];
+      }
+    // EDGE's PFC terms (dance_quality.cpp's) split by frames within half a beat of a join.
+    {
+      result<poses> p =
+          forward_kinematics(*m, fk_options{f->first_frame, static_cast<std::size_t>(-1), false});
+      if (!p) return 1;
+      const double rate = m->fps(), leg = f->body.leg_length;
+      const int up = f->body.up == axis::z ? 2 : f->body.up == axis::x ? 0 : 1;
+      const auto hips = static_cast<std::size_t>(roles[role::hips]);
+      const std::size_t fp[2][2] = {{static_cast<std::size_t>(roles[role::left_ankle]),
+                                     static_cast<std::size_t>(roles[role::left_toe])},
+                                    {static_cast<std::size_t>(roles[role::right_ankle]),
+                                     static_cast<std::size_t>(roles[role::right_toe])}};
+      const std::size_t nf = p->num_frames;
+      std::vector<double> ra(nf, 0.0), ft(nf, 0.0);
+      double mx = 0.0;
+      for (std::size_t i = 1; i + 1 < nf; ++i) {
+        Eigen::Vector3d a =
+            (p->position(i + 1, hips) - 2.0 * p->position(i, hips) + p->position(i - 1, hips)) * rate * rate;
+        a[up] = std::max(a[up], 0.0);
+        ra[i] = a.norm();
+        mx = std::max(mx, ra[i]);
+        double prod = 1.0;
+        for (const auto& foot : fp) {
+          double lo = 1e300;
+          for (std::size_t j : foot) {
+            Eigen::Vector3d v = (p->position(i + 1, j) - p->position(i, j)) * rate / leg;
+            v[up] = 0.0;
+            lo = std::min(lo, v.norm());
+          }
+          prod *= lo;
+        }
+        ft[i] = prod;
+      }
+      double sum_g[2] = {0, 0};
+      int n_g[2] = {0, 0};
+      for (std::size_t i = 1; i + 1 < nf; ++i) {
+        const double t = static_cast<double>(i + f->first_frame) * m->frame_time_s;
+        bool near = false;
+        for (double j : joins) near = near || std::fabs(t - j) < 0.5 * beat;
+        sum_g[near ? 1 : 0] += ra[i] / mx * ft[i];
+        n_g[near ? 1 : 0] += 1;
+      }
+      std::printf("PFC %.4f: away %.4f over %d frames, near joins %.4f over %d; max root acceleration %.0f\n",
+                  (sum_g[0] + sum_g[1]) / static_cast<double>(nf - 2), sum_g[0] / std::max(1, n_g[0]), n_g[0],
+                  sum_g[1] / std::max(1, n_g[1]), n_g[1], mx);
+    }
+    for (int g = 0; g < 2; ++g) {
+      std::printf("toe landings %s: %d, mean phase %+.3f, per tenth from -0.5:", g ? "near joins" : "away",
+                  nl[g], nl[g] ? lsum[g] / nl[g] : 0.0);
+      for (int i = 0; i < 10; ++i) std::printf(" %d", lh[g][i]);
+      std::printf("\n");
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -299,14 +488,18 @@ int main(int argc, char** argv) {
   if (mode == "profile" && argc >= 4)
     return profile(std::strtoull(argv[2], nullptr, 10), std::strtoull(argv[3], nullptr, 10),
                    argc > 4 ? std::strtod(argv[4], nullptr) : compose_options{}.blend_beats);
+  if (mode == "phase" && argc >= 5)
+    return phase(argv[2], std::strtod(argv[3], nullptr), std::strtod(argv[4], nullptr),
+                 argc > 5 ? argv[5] : nullptr);
   if (mode == "speed") {
     std::vector<std::size_t> sizes;
     for (int i = 2; i < argc; ++i) sizes.push_back(std::strtoull(argv[i], nullptr, 10));
     return speed(sizes);
   }
-  std::fprintf(
-      stderr,
-      "usage: compose_bench quality LIB_SEED0 COMPOSE_SEED0 [BLEND_BEATS [VELOCITY_WEIGHT_S2]] | "
-      "compose_bench profile LIB_SEED0 COMPOSE_SEED0 [BLEND_BEATS] | compose_bench speed [UNITS...]\n");
+  std::fprintf(stderr,
+               "usage: compose_bench quality LIB_SEED0 COMPOSE_SEED0 [BLEND_BEATS [VELOCITY_WEIGHT_S2]] | "
+               "compose_bench profile LIB_SEED0 COMPOSE_SEED0 [BLEND_BEATS] | compose_bench phase FILE BPM "
+               "START [JOINS] | "
+               "compose_bench speed [UNITS...]\n");
   return 2;
 }

@@ -85,6 +85,7 @@ struct take_analysis {
   body_roles roles;
   body_measures body;
   std::vector<std::uint8_t> planted[2];  // per motion frame, left and right toe
+  std::vector<double> motion_beats_s;    // kinematic beats (quality/dance_quality.h), take seconds
   bool usable = false;
 };
 
@@ -104,6 +105,7 @@ struct unit_info {
   bool mirrored = false;
   std::size_t first_count = 0, num_counts = 0;
   std::size_t first_frame = 0, last_frame = 0;  // source frames of its first and last count
+  std::vector<double> count_s;  // source time of each of its counts (num_counts + 1): grid or motion beat
   std::vector<double> start_pose, end_pose, start_vel, end_vel;  // body frame, body heights (/s)
   double start_beat_s = 0.0, end_beat_s = 0.0;
   bool start_planted[2] = {false, false}, end_planted[2] = {false, false};
@@ -183,8 +185,41 @@ result<take_analysis> analyse_take(const compose_take& take) {
   result<poses> p = forward_kinematics(take.dance, fo);
   if (!p) return std::move(p).take_error();
   a.fk = std::move(*p);
+  std::vector<std::size_t> joints;
+  for (std::size_t q = 0; q < take.dance.skeleton.num_points(); ++q)
+    if (!take.dance.skeleton.end_site[q]) joints.push_back(q);
+  std::vector<double> speed;
+  a.motion_beats_s =
+      kinematic_beats(a.fk, joints, take.dance.fps(), quality_options{}.kinetic_smoothing_s, &speed);
   a.usable = true;
   return a;
+}
+
+// The source times of counts first..first+n of a take: each the grid's, or the motion beat
+// nearest it when one lies within `shift_beats` of the count's grid interval (the shorter of the
+// two around it), unless that makes the interval from the count before more than `max_slowdown`
+// longer than the grid's or shorter than half the grid's (then the grid's).
+std::vector<double> unit_counts(const count_grid& grid, std::span<const double> beats, std::size_t first,
+                                std::size_t n, double shift_beats, double max_slowdown) {
+  std::vector<double> out(n + 1);
+  for (std::size_t k = 0; k <= n; ++k) {
+    const std::size_t c = first + k;
+    const double g = grid.time_s(c);
+    out[k] = g;
+    if (shift_beats <= 0.0) continue;
+    double interval = c + 1 < grid.size() ? grid.time_s(c + 1) - g : k_inf;
+    if (c > 0) interval = std::min(interval, g - grid.time_s(c - 1));
+    if (!std::isfinite(interval) || interval <= 0.0) continue;
+    const auto it = std::lower_bound(beats.begin(), beats.end(), g);
+    double best = g, d_best = shift_beats * interval;
+    if (it != beats.end() && *it - g <= d_best) best = *it, d_best = *it - g;
+    if (it != beats.begin() && g - *(it - 1) <= d_best) best = *(it - 1);
+    if (k > 0 && (best < out[k - 1] + 0.5 * interval ||
+                  best - out[k - 1] > (1.0 + max_slowdown) * (g - grid.time_s(c - 1))))
+      best = g;
+    out[k] = best;
+  }
+  return out;
 }
 
 result<prepared> prepare(std::span<const compose_take> takes, const compose_options& o) {
@@ -250,10 +285,23 @@ result<prepared> prepare(std::span<const compose_take> takes, const compose_opti
       if (excluded.count(u.id)) continue;
       u.first_count = seg.start_count;
       u.num_counts = len;
-      u.first_frame = static_cast<std::size_t>(std::clamp<std::int64_t>(take.grid.frame(seg.start_count), 0,
-                                                                         static_cast<std::int64_t>(a.fk.num_frames - 1)));
-      u.last_frame = static_cast<std::size_t>(std::clamp<std::int64_t>(take.grid.frame(seg.end_count), 0,
-                                                                        static_cast<std::int64_t>(a.fk.num_frames - 1)));
+      u.count_s = unit_counts(take.grid, a.motion_beats_s, seg.start_count, len, o.motion_beat_shift_beats,
+                              o.motion_beat_max_slowdown);
+      const auto frame_of = [&](double time_s) {
+        return static_cast<std::size_t>(
+            std::clamp<std::int64_t>(frame_at(time_s, take.dance.frame_time_s, rounding::nearest), 0,
+                                     static_cast<std::int64_t>(a.fk.num_frames - 1)));
+      };
+      u.first_frame =
+          o.motion_beat_shift_beats > 0.0
+              ? frame_of(u.count_s.front())
+              : static_cast<std::size_t>(std::clamp<std::int64_t>(
+                    take.grid.frame(seg.start_count), 0, static_cast<std::int64_t>(a.fk.num_frames - 1)));
+      u.last_frame =
+          o.motion_beat_shift_beats > 0.0
+              ? frame_of(u.count_s.back())
+              : static_cast<std::size_t>(std::clamp<std::int64_t>(
+                    take.grid.frame(seg.end_count), 0, static_cast<std::int64_t>(a.fk.num_frames - 1)));
       if (u.last_frame <= u.first_frame) continue;
       const double dt = take.dance.frame_time_s;
       u.start_pose = body_frame_pose(a, u.first_frame, out.up);
@@ -833,6 +881,80 @@ void lock_feet(frames_buffer& b, const skeleton& sk, const body_roles& roles, co
   }
 }
 
+// The source seconds per count at each of a unit's counts `c` (increasing): the harmonic mean of
+// the two intervals around it, the interval itself at the ends (Fritsch and Carlson 1980: the
+// cubic through the counts with these slopes is monotone).
+std::vector<double> count_rates(const std::vector<double>& c) {
+  const std::size_t n = c.size() - 1;
+  std::vector<double> d(n + 1);
+  for (std::size_t k = 0; k <= n; ++k) {
+    const double before = k > 0 ? c[k] - c[k - 1] : c[1] - c[0];
+    const double after = k < n ? c[k + 1] - c[k] : before;
+    d[k] = 2.0 * before * after / (before + after);
+  }
+  return d;
+}
+
+// The source time at fraction `phi` of count interval k of counts `c` with rates `d` (per count).
+double retimed(const std::vector<double>& c, const std::vector<double>& d, std::size_t k, double phi) {
+  const double p2 = phi * phi, p3 = p2 * phi;
+  return (2 * p3 - 3 * p2 + 1) * c[k] + (p3 - 2 * p2 + phi) * d[k] + (-2 * p3 + 3 * p2) * c[k + 1] +
+         (p3 - p2) * d[k + 1];
+}
+
+// Where the dance's own contact rules (features/foot_contact.h, as scored) find a toe planted
+// that its unit had in the air (retimed slower, a lift or a landing is slower than the dancer's,
+// and the rules hold the toe down while it already moves), the toe is held where the contact
+// has it planted (its unit's own planted frame next to those frames), by the foot lock.
+void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& roles,
+                        const foot_plan& units_feet, std::size_t release_frames, int up, double dt,
+                        const std::vector<rotation_layout>& layouts) {
+  motion m;
+  m.skeleton = sk;
+  m.frame_time_s = dt;
+  m.num_frames = b.num_frames;
+  m.values = b.values;
+  result<feature_set> f = extract_features(m, feature_options{}, &roles);
+  if (!f) return;
+  foot_plan hold(b.num_frames);
+  bool any = false;
+  for (int side = 0; side < 2; ++side) {
+    const std::vector<std::uint8_t>& seen = side == 0 ? f->left_foot.contact : f->right_foot.contact;
+    const std::vector<std::uint8_t>& own = units_feet.planted[side];
+    const std::size_t n = std::min(seen.size(), own.size());
+    for (std::size_t lo = 0; lo < n;) {
+      if (!seen[lo]) {
+        ++lo;
+        continue;
+      }
+      std::size_t hi = lo;
+      while (hi < n && seen[hi]) ++hi;  // a contact: lo..hi-1
+      std::size_t first_own = hi, last_own = hi;
+      for (std::size_t k = lo; k < hi; ++k)
+        if (own[k]) {
+          if (first_own == hi) first_own = k;
+          last_own = k;
+        }
+      if (first_own < hi) {
+        for (std::size_t k = lo; k < first_own; ++k) {
+          hold.weight[side][k] = 1.0;
+          hold.anchor_frame[side][k] = first_own;
+          any = true;
+        }
+        for (std::size_t k = last_own + 1; k < hi; ++k) {
+          hold.weight[side][k] = 1.0;
+          hold.anchor_frame[side][k] = last_own;
+          any = true;
+        }
+      }
+      lo = hi;
+    }
+  }
+  if (!any) return;
+  lock_feet(b, sk, roles, hold, release_frames, up);
+  write_rotations(b, layouts);
+}
+
 // Renders a unit sequence (compose.h, steps 3 and 4).
 composed_dance render(std::span<const compose_take> takes, const prepared& p, const std::vector<std::size_t>& seq,
                       const std::vector<double>& joins, double total, const compose_options& o) {
@@ -877,14 +999,15 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
                                   : static_cast<std::size_t>(frame_at(out.count_times_s[count + u.num_counts], dt, rounding::nearest));
     slot.target_first_frame = static_cast<std::int64_t>(f_begin);
     slot.target_end_frame = static_cast<std::int64_t>(f_end);
-    // Retime: the same fraction of the same count interval.
+    // Retime: count k of the unit (its grid's or its motion beat) onto target count k, between
+    // them a monotone cubic (C1: the speed does not jump on the counts).
+    const std::vector<double> rates = count_rates(u.count_s);
     for (std::size_t f = f_begin; f < f_end; ++f) {
       const double tau = static_cast<double>(f) * dt;
       const double rel = std::clamp((tau - out.count_times_s[count]) / beat, 0.0, static_cast<double>(u.num_counts));
       const std::size_t k = std::min(u.num_counts - 1, static_cast<std::size_t>(std::floor(rel)));
       const double phi = rel - static_cast<double>(k);
-      const double s0 = take.grid.time_s(u.first_count + k), s1 = take.grid.time_s(u.first_count + k + 1);
-      const double src_s = s0 + phi * (s1 - s0);
+      const double src_s = retimed(u.count_s, rates, k, phi);
       sample(take.dance, src_s, b, f);
       const auto sf = static_cast<std::size_t>(
           std::clamp<std::int64_t>(frame_at(src_s, take.dance.frame_time_s, rounding::nearest), 0,
@@ -1030,6 +1153,8 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
   // feet do what the units' own do.
   lock_feet(b, sk, p.takes[0].roles, feet, release_frames, up);
   write_rotations(b, layouts);
+  if (o.hold_contact_edges)
+    hold_contact_edges(b, sk, p.takes[0].roles, feet, release_frames, up, dt, layouts);
 
   out.dance.skeleton = sk;
   out.dance.frame_time_s = dt;
@@ -1057,6 +1182,8 @@ status compose_options::validate() const {
         range("blend_max_beats", blend_max_beats, 0.0, 2.0),
         range("accent_blend_max_beats", accent_blend_max_beats, 0.0, 2.0),
         range("seam_jerk_target", seam_jerk_target, 1e-3, 1e3),
+        range("motion_beat_shift_beats", motion_beat_shift_beats, 0.0, 0.5),
+        range("motion_beat_max_slowdown", motion_beat_max_slowdown, 0.0, 1.0),
         range("velocity_weight", velocity_weight, 0.0, 1e3)})
     if (!s) return s;
   if (fps != 0.0) {
@@ -1096,7 +1223,9 @@ result<std::vector<composed_dance>> compose_dances(std::span<const compose_take>
 
 result<composed_dance> compose_naive(std::span<const compose_take> takes, const compose_options& o) {
   if (status s = o.validate(); !s) return std::move(s).take_error();
-  result<prepared> pr = prepare(takes, o);
+  compose_options grid_only = o;  // no retiming: the units start on their grid's counts
+  grid_only.motion_beat_shift_beats = 0.0;
+  result<prepared> pr = prepare(takes, grid_only);
   if (!pr) return std::move(pr).take_error();
   const prepared& p = *pr;
   std::map<std::size_t, std::vector<std::size_t>> by_length;
@@ -1165,6 +1294,9 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"blend_max_beats", o.blend_max_beats},
                      {"accent_blend_max_beats", o.accent_blend_max_beats},
                      {"seam_jerk_target", o.seam_jerk_target},
+                     {"motion_beat_shift_beats", o.motion_beat_shift_beats},
+                     {"motion_beat_max_slowdown", o.motion_beat_max_slowdown},
+                     {"hold_contact_edges", o.hold_contact_edges},
                      {"foot_release_beats", o.foot_release_beats},
                      {"foot_landing_share_of_blend", k_landing_share},
                      {"velocity_weight_s2", o.velocity_weight},

@@ -40,6 +40,28 @@ std::vector<std::size_t> strict_minima(std::span<const double> x) {
 
 }  // namespace
 
+std::vector<double> kinematic_beats(const poses& p, std::span<const std::size_t> points, double rate,
+                                    double smoothing_s, std::vector<double>* smoothed_speed) {
+  const std::size_t n = p.num_frames;
+  if (n < 3 || points.empty()) return {};
+  std::vector<double> speed(n, 0.0), smooth(n, 0.0);
+  // Central differences: mint's and Bailando's forward difference (x[i] - x[i-1]) is the speed
+  // half a frame earlier, which would move every kinematic beat half a frame late. (A scale of
+  // the speed, e.g. the body's height, moves no minimum.)
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    double s = 0.0;
+    for (std::size_t j : points) s += (p.position(i + 1, j) - p.position(i - 1, j)).norm();
+    speed[i] = 0.5 * s / static_cast<double>(points.size()) * rate;
+  }
+  speed[0] = speed[1];
+  speed[n - 1] = speed[n - 2];
+  gaussian_smooth(speed, smoothing_s * rate, smooth);
+  std::vector<double> out;
+  for (std::size_t i : strict_minima(smooth)) out.push_back(static_cast<double>(i) / rate);
+  if (smoothed_speed) *smoothed_speed = std::move(smooth);
+  return out;
+}
+
 double mean_joint_jerk(const poses& p, std::span<const std::size_t> points, std::size_t f, double rate) {
   assert(f >= 2 && f + 2 < p.num_frames);
   if (points.empty()) return 0.0;
@@ -123,19 +145,9 @@ result<dance_quality> score_dance(const motion& m, std::span<const double> music
   q.duration_s = static_cast<double>(n - 1) * dt;
   q.music_beats = music_beats_s.size();
 
-  // Beat Align Score: minima of the smoothed mean joint speed (body heights per second).
-  std::vector<double> speed(n, 0.0), smooth(n, 0.0);
-  // Central differences: mint's and Bailando's forward difference (x[i] - x[i-1]) is the speed
-  // half a frame earlier, which would move every kinematic beat half a frame late.
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    double s = 0.0;
-    for (std::size_t j : joints) s += (p.position(i + 1, j) - p.position(i - 1, j)).norm();
-    speed[i] = 0.5 * s / static_cast<double>(joints.size()) * rate / height;
-  }
-  speed[0] = speed[1];
-  speed[n - 1] = speed[n - 2];
-  gaussian_smooth(speed, o.kinetic_smoothing_s * rate, smooth);
-  for (std::size_t i : strict_minima(smooth)) q.kinematic_beats_s.push_back(t0 + static_cast<double>(i) * dt);
+  // Beat Align Score: minima of the smoothed mean joint speed.
+  for (double t : kinematic_beats(p, joints, rate, o.kinetic_smoothing_s))
+    q.kinematic_beats_s.push_back(t0 + t);
   q.beat_align_score = beat_align_score(q.kinematic_beats_s, music_beats_s, o.beat_sigma_s);
   q.beat_align_score_music = beat_align_score(music_beats_s, q.kinematic_beats_s, o.beat_sigma_s);
 

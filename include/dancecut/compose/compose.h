@@ -87,6 +87,22 @@ struct compose_options {
   // 0.340 / 0.398 on the Perfume takes against 0.294 / 0.369, and seam ratio 1.11 against 0.84
   // on the tuning library); not the default, which was chosen on the tuning library.
   double accent_blend_max_beats = 0.0;
+  // Motion beats (beats of the unit's own count grid, 0..0.5; 0: the grid alone): retiming maps
+  // each count of a unit onto the target's count not at its grid time but at the unit's own
+  // kinematic beat (a local minimum of its mean joint speed, quality/dance_quality.h) nearest
+  // that count when one lies within this much of it, so the unit's accents land on the target's
+  // beats even where the dancer hit them early or late (Kim, Park and Shin 2003: motion beats
+  // time-warped onto the music's beats). docs/compose.md ("Motion beats": on the Perfume takes
+  // Beat Align 0.375 / 0.396 at 110 / 124 BPM against 0.294 / 0.369 on the grid alone).
+  double motion_beat_shift_beats = 0.25;
+  // A motion beat is not used when it makes a count interval more than this share longer than
+  // the grid's (0..1): slowed down, a toe lifts and lands slower than the dancer's and the
+  // contact rules (features/foot_contact.h) hold it planted while it moves (docs/compose.md:
+  // without the bound one dance of the test library slid 2.8 times as much).
+  double motion_beat_max_slowdown = 0.1;
+  // Where the dance's own contact rules find a toe planted that its unit had in the air (a lift
+  // or landing retimed slower), hold the toe there (the foot lock) (docs/compose.md, "Feet").
+  bool hold_contact_edges = true;
   // Jerk of a transition over the units' own around it (ratio, 0.001..1000): 1, a join as smooth
   // as the units it joins.
   double seam_jerk_target = 1.0;

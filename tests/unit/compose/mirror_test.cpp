@@ -64,6 +64,7 @@ TEST(mirror, compose_uses_the_mirror_image_and_marks_it) {
   o.bpm = 120.0;
   o.counts = 16;
   o.start_s = 1.0;
+  o.motion_beat_shift_beats = 0.0;  // frames then map one to one (below)
   o.mirror = false;
   EXPECT_FALSE(compose_dances(takes, o));
   o.mirror = true;
