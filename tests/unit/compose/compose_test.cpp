@@ -150,7 +150,8 @@ TEST(compose, seams_and_feet_meet_the_floors_and_beat_the_naive_baseline) {
   }
   EXPECT_LE(seam / n, 1.2);
   EXPECT_LT(seam, 0.2 * naive_seam);
-  EXPECT_LE(slide / n, 1.3 * sources.slide);
+  EXPECT_LE(slide / n, 1.3 * sources.slide) << slide / n << " against the sources' " << sources.slide;
+  EXPECT_LE(seam / n, 1.2) << seam / n;
 }
 
 // The floors are not met without the transitions and the foot lock: hard cuts of the same units
@@ -226,6 +227,78 @@ TEST(compose, refuses_bad_options_and_empty_libraries) {
   o = four_phrases();
   o.foot_release_beats = std::nan("");
   refused(o, "foot_release_beats");
+  o = four_phrases();
+  o.motion_beat_shift_beats = 0.6;
+  refused(o, "motion_beat_shift_beats");
+  o = four_phrases();
+  o.motion_beat_max_slowdown = -0.1;
+  refused(o, "motion_beat_max_slowdown");
+}
+
+// Retimed onto their motion beats, the units' kinematic beats (the Beat Align Score's) that lie
+// within a quarter beat of a count land on the target's counts. The synthetic dancer stops on
+// its counts (or half-way between); with count grids set 0.15 beat late, as a hand-set grid may
+// be, the grid alone puts those stops 0.15 beat before the target's counts, the motion beats put
+// them back on: over twice as many of the dance's kinematic beats within 0.05 beat of a count
+// (13 % against 6 % here; the others are the dancer's half-beat stops and the transitions').
+TEST(compose, motion_beats_land_on_the_target_counts) {
+  std::vector<compose_take> late = library();
+  for (compose_take& t : late) {
+    const double beat = t.grid.beat_s(0);
+    t.grid = *count_grid::from_tempo(60.0 / beat, t.grid.time_s(0) + 0.15 * beat, t.dance.frame_time_s,
+                                     t.dance.num_frames);
+  }
+  const auto on_counts = [](const composed_dance& d) {
+    result<dance_quality> q = score_dance(d.dance, d.count_times_s);
+    EXPECT_TRUE(q);
+    if (!q) return 0.0;
+    const double beat = 60.0 / d.options.bpm;
+    std::size_t near = 0, all = 0;
+    for (double t : q->kinematic_beats_s) {
+      if (t < d.count_times_s.front()) continue;
+      const double x = (t - d.count_times_s.front()) / beat;
+      near += std::fabs(x - std::round(x)) <= 0.05 ? 1 : 0;
+      ++all;
+    }
+    return all ? static_cast<double>(near) / static_cast<double>(all) : 0.0;
+  };
+  double with = 0.0, without = 0.0;
+  for (std::uint64_t seed : {1u, 2u}) {
+    compose_options o = four_phrases(seed);
+    o.bpm = 112.0;
+    o.counts = 64;
+    result<std::vector<composed_dance>> a = compose_dances(late, o);
+    o.motion_beat_shift_beats = 0.0;
+    result<std::vector<composed_dance>> b = compose_dances(late, o);
+    ASSERT_TRUE(a && b);
+    with += on_counts(a->front());
+    without += on_counts(b->front());
+  }
+  EXPECT_GT(with, 2.0 * without) << with << " against " << without;
+}
+
+// Slowed down (units of 120-135 BPM danced at 100 BPM), a toe lifts and lands slower than the
+// dancer's and the contact rules hold it planted while it already moves: held there, the toes
+// slide less while planted (here by 1 %: most of the slide is in the contact's last frame, whose
+// speed reaches into the lift; on the benchmark's held-out library 7 %), with the same units.
+TEST(compose, toes_held_where_the_contact_rules_plant_them_slide_less) {
+  compose_options o = four_phrases(2);
+  o.bpm = 100.0;
+  o.counts = 64;
+  result<std::vector<composed_dance>> held = compose_dances(library(), o);
+  o.hold_contact_edges = false;
+  result<std::vector<composed_dance>> free = compose_dances(library(), o);
+  ASSERT_TRUE(held && free);
+  ASSERT_EQ(held->front().slots.size(), free->front().slots.size());
+  for (std::size_t i = 0; i < held->front().slots.size(); ++i)
+    EXPECT_EQ(held->front().slots[i].unit_id, free->front().slots[i].unit_id);
+  const composed_dance &h = held->front(), &f = free->front();
+  result<dance_quality> qh = score_dance(h.dance, h.count_times_s, h.join_times_s);
+  result<dance_quality> qf = score_dance(f.dance, f.count_times_s, f.join_times_s);
+  ASSERT_TRUE(qh && qf);
+  EXPECT_LT(qh->toe_slide_leg_per_s, qf->toe_slide_leg_per_s)
+      << qh->toe_slide_leg_per_s << " against " << qf->toe_slide_leg_per_s;
+  EXPECT_LE(qh->seam_jerk_ratio, 1.2);
 }
 
 }  // namespace
