@@ -110,9 +110,10 @@ std::vector<compose_take> library_takes(const compose_cli& o, std::vector<std::s
 }
 
 // The viewer page of a composed dance: the dance, its target counts, its units as the timeline's
-// blocks (each named by its take, segment and mirror), and the song when there is one.
+// blocks (each named by its take, segment and mirror), and the song when there is one (read
+// once for all the alternatives' pages).
 void write_compose_view(const std::string& path, const composed_dance& d, std::span<const compose_take> takes,
-                        const std::string& song) {
+                        const view_audio* song) {
   const count_grid grid =
       unwrap(count_grid::from_beats(d.count_times_s, d.dance.frame_time_s, d.dance.num_frames, 8, 0));
   segmentation units;
@@ -144,12 +145,10 @@ void write_compose_view(const std::string& path, const composed_dance& d, std::s
   v.segments = &units;
   v.segment_labels = labels;
   v.tempo_source = "target " + format_significant(d.options.bpm, 6) + " BPM";
-  std::unique_ptr<view_audio> audio;
-  if (!song.empty()) audio = std::make_unique<view_audio>(unwrap(read_view_audio(song, 0.0)));
   view_page_options po;
   po.title = "dancecut compose: " + std::filesystem::path(path).stem().string();
   po.generator = std::string("dancecut ") + version_string() + " compose";
-  const std::string page = unwrap(render_view_page(std::span<const view_dancer>(&v, 1), audio.get(), po));
+  const std::string page = unwrap(render_view_page(std::span<const view_dancer>(&v, 1), song, po));
   write_output(path, [&](std::ostream& out) { out << page; });
 }
 
@@ -196,6 +195,9 @@ void run_compose(compose_cli& o) {
     t.dance = std::move(d.m);
     takes.push_back(std::move(t));
   }
+  std::unique_ptr<view_audio> view_song;
+  if (!o.view.empty() && !o.audio.empty())
+    view_song = std::make_unique<view_audio>(unwrap(read_view_audio(o.audio, 0.0)));
   std::vector<composed_dance> dances;
   if (o.naive) dances.push_back(unwrap(compose_naive(takes, o.options)));
   else dances = unwrap(compose_dances(takes, o.options));
@@ -206,7 +208,7 @@ void run_compose(compose_cli& o) {
     if (!o.plan.empty()) {
       write_output(alternative_path(o.plan, i), [&](std::ostream& s) { s << composed_plan_json(d, takes) << "\n"; });
     }
-    if (!o.view.empty()) write_compose_view(alternative_path(o.view, i), d, takes, o.audio);
+    if (!o.view.empty()) write_compose_view(alternative_path(o.view, i), d, takes, view_song.get());
     if (!o.quiet) {
       std::cerr << "dancecut compose: " << out << ": " << d.slots.size() << " units, " << o.options.counts << " counts at "
                 << o.options.bpm << " BPM from " << o.options.start_s << " s, join cost " << d.total_cost << "\n";

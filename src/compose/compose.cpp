@@ -254,7 +254,13 @@ result<prepared> prepare(std::span<const compose_take> takes, const compose_opti
         out.notes.push_back(takes[t].name + ": no mirrored units (" + map.error().message + ")");
         continue;
       }
-      auto image = std::make_unique<compose_take>(takes[t]);
+      // The image: the take's grid, segments and names with the mirrored motion (the take's
+      // own motion is not copied).
+      auto image = std::make_unique<compose_take>();
+      image->name = takes[t].name;
+      image->grid = takes[t].grid;
+      image->segments = takes[t].segments;
+      image->library_ids = takes[t].library_ids;
       image->dance = mirror_motion(takes[t].dance, *map);
       result<take_analysis> a = analyse_take(*image);
       if (!a) {
@@ -1104,14 +1110,19 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
         std::min(b.num_frames - 3, next > max_frames / 2 + 3 ? next - max_frames / 2 - 3 : 0);
     const std::size_t region_lo = lo - 2, region_hi = std::min(b.num_frames - 1, hi + 2);
     if (usable(widest) && region_hi > region_lo + 4) {
-      const poses before = buffer_poses(b, sk, region_lo, region_hi);
+      // World positions only for the frames the units' own jerk reads: a beat each side of the
+      // widest transition (and the stencil's two frames beyond).
+      const std::size_t own_lo = std::max(lo, widest.first > beat_frames ? widest.first - beat_frames : 0);
+      const std::size_t own_hi = std::min(hi, widest.second + beat_frames);
+      const std::size_t pose_lo = own_lo - 2;
+      const std::size_t pose_hi = std::max(pose_lo, std::min(region_hi, std::max(widest.first, own_hi) + 2));
+      const poses before = buffer_poses(b, sk, pose_lo, pose_hi);
       double own = 0.0;
       std::size_t n_own = 0;
-      for (std::size_t f = std::max(lo, widest.first > beat_frames ? widest.first - beat_frames : 0);
-           f + 3 <= widest.first && f <= hi; ++f, ++n_own)
-        own += mean_joint_jerk(before, joints, f - region_lo, fps);
-      for (std::size_t f = widest.second + 3; f <= std::min(hi, widest.second + beat_frames); ++f, ++n_own)
-        own += mean_joint_jerk(before, joints, f - region_lo, fps);
+      for (std::size_t f = own_lo; f + 3 <= widest.first && f <= hi; ++f, ++n_own)
+        own += mean_joint_jerk(before, joints, f - pose_lo, fps);
+      for (std::size_t f = widest.second + 3; f <= own_hi; ++f, ++n_own)
+        own += mean_joint_jerk(before, joints, f - pose_lo, fps);
       if (n_own > 0) {
         own /= static_cast<double>(n_own);
         const frames_buffer saved = b.copy_frames(widest.first, widest.second);
