@@ -3,6 +3,7 @@
 #   1. quality: the naive baseline and compose side by side on the same synthetic library and
 #      target songs, scored with the same code, the source takes as the reference; on the tuning
 #      seeds (library 1-6, compose 1-3) and on held-out seeds (library 31-36, compose 41-43);
+#   (the Perfume table: bench/compose/perfume.sh, with the takes, which are not in the repository)
 #   2. speed: a 3-minute dance (360 counts at 120 BPM) from libraries of 250 to 2,000 units.
 # usage: bench/compose/run.sh   (BUILD=build folder configured with -DDANCECUT_BUILD_BENCHMARKS=ON [build])
 set -euo pipefail

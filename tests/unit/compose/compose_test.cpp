@@ -118,7 +118,7 @@ source_scores score_sources(const std::vector<compose_take>& takes) {
 // dance above 1.5, toe slide while planted near the sources'. The synthetic dancer changes its
 // figure at every unit start with a cross-fade, so its own unit changes are rougher (2.5-3.0):
 // the joins must be smoother than the sources' own cuts, and far smoother than hard cuts of
-// random units. Toe slide is held to 30 % over the sources' (on this library 24 % over: the
+// random units. Toe slide is held to 30 % over the sources' (on this library 21 % over: the
 // units' own slides where a toe lands or lifts, in whichever units a dance uses, dominate it;
 // docs/compose.md), and the naive baseline's hard cuts are checked to slide more.
 TEST(compose, seams_and_feet_meet_the_floors_and_beat_the_naive_baseline) {

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# bench/compose/perfume.sh: docs/compose.md's Perfume table ("Motion beats on the Perfume takes").
+# The three Perfume takes (not in the repository) composed to 64 counts at 110 and 124 BPM from
+# 1 s, seeds 1-6; each dance scored by `dancecut score` against the target's counts (the plan's
+# join times as joins) and its tempo read by `dancecut tempo` from the motion alone.
+# usage: bench/compose/perfume.sh DANCECUT OUTDIR [extra compose options...]
+#   PERFUME=folder of aachan.bvh, kashiyuka.bvh, nocchi.bvh (default ../shared/data/perfume from
+#   the repository); TAKE_TEMPO=the takes' tempo options (default "--bpm 130 --start 2.8", the
+#   hand-set grid; " " to estimate each take's). Needs /usr/bin/python3.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+D=$1; W=$2; shift 2
+P=${PERFUME:-$here/../../../shared/data/perfume}
+mkdir -p "$W"
+for bpm in 110 124; do
+  for seed in 1 2 3 4 5 6; do
+    # shellcheck disable=SC2086
+    "$D" compose "$P/aachan.bvh" "$P/kashiyuka.bvh" "$P/nocchi.bvh" ${TAKE_TEMPO---bpm 130 --start 2.8} \
+      --target-bpm $bpm --counts 64 --target-start 1 --seed $seed -o "$W/pc$bpm-$seed.bvh" \
+      --plan "$W/pc$bpm-$seed.json" -q "$@"
+    /usr/bin/python3 -c "import json,sys;print('\n'.join(map(str,json.load(open(sys.argv[1]))['join_times_s'])))" \
+      "$W/pc$bpm-$seed.json" > "$W/j$bpm-$seed.txt"
+    "$D" score "$W/pc$bpm-$seed.bvh" --bpm $bpm --start 1 --joins "$W/j$bpm-$seed.txt" --format json > "$W/s$bpm-$seed.json"
+    "$D" tempo "$W/pc$bpm-$seed.bvh" --format json > "$W/t$bpm-$seed.json" 2> /dev/null || true
+  done
+done
+/usr/bin/python3 - "$W" <<'PY'
+import json, os, sys
+W = sys.argv[1]
+for bpm in (110, 124):
+    s = [json.load(open(f"{W}/s{bpm}-{k}.json")) for k in range(1, 7)]
+    t = []
+    for k in range(1, 7):
+        try:
+            j = json.load(open(f"{W}/t{bpm}-{k}.json"))
+            t.append((j['bpm'], (j['count0_s'] - 1.0) / (60.0 / bpm)))
+        except Exception:
+            t.append((float('nan'), float('nan')))
+    col = lambda key: [x[key] for x in s]
+    ba, seam = col('beat_align_score'), col('seam_jerk_ratio')
+    slide, pfc = col('toe_slide_leg_per_s'), col('physical_foot_contact_leg2_per_s2')
+    ok = sum(1 for b, c in t if abs(b - bpm) <= 1 and abs(c) <= 0.25)
+    print(f"{bpm} BPM: Beat Align {sum(ba)/6:.3f} (lowest {min(ba):.3f}) | seam {sum(seam)/6:.2f} (largest {max(seam):.2f})"
+          f" | toe slide {sum(slide)/6:.3f} | PFC {sum(pfc)/6:.4f} | tempo ok {ok}/6")
+    print("  tempo (count 0, beats from the target's):", " ".join(f"{b:.2f}({c:+.2f})" for b, c in t))
+    print("  Beat Align:", " ".join(f"{x:.3f}" for x in ba), "| seam:", " ".join(f"{x:.2f}" for x in seam))
+PY
