@@ -209,30 +209,20 @@ TEST(compose, refuses_bad_options_and_empty_libraries) {
   o.bpm = std::nan("");
   EXPECT_FALSE(compose_dances(library(), o));
   EXPECT_FALSE(compose_dances({}, four_phrases()));
-  // The transitions' options name themselves when out of range.
-  const auto refused = [](compose_options bad, const char* name) {
+  // The transitions' and the retiming's options name themselves when out of range.
+  const auto refused = [](auto spoil, const char* name) {
+    compose_options bad = four_phrases();
+    spoil(bad);
     result<std::vector<composed_dance>> e = compose_dances(library(), bad);
     ASSERT_FALSE(e) << name;
     EXPECT_NE(e.error().message.find(name), std::string::npos) << e.error().message;
   };
-  o = four_phrases();
-  o.blend_max_beats = 2.5;
-  refused(o, "blend_max_beats");
-  o = four_phrases();
-  o.accent_blend_max_beats = -1.0;
-  refused(o, "accent_blend_max_beats");
-  o = four_phrases();
-  o.seam_jerk_target = 0.0;
-  refused(o, "seam_jerk_target");
-  o = four_phrases();
-  o.foot_release_beats = std::nan("");
-  refused(o, "foot_release_beats");
-  o = four_phrases();
-  o.motion_beat_shift_beats = 0.6;
-  refused(o, "motion_beat_shift_beats");
-  o = four_phrases();
-  o.motion_beat_max_slowdown = -0.1;
-  refused(o, "motion_beat_max_slowdown");
+  refused([](compose_options& b) { b.blend_max_beats = 2.5; }, "blend_max_beats");
+  refused([](compose_options& b) { b.accent_blend_max_beats = -1.0; }, "accent_blend_max_beats");
+  refused([](compose_options& b) { b.seam_jerk_target = 0.0; }, "seam_jerk_target");
+  refused([](compose_options& b) { b.foot_release_beats = std::nan(""); }, "foot_release_beats");
+  refused([](compose_options& b) { b.motion_beat_shift_beats = 0.6; }, "motion_beat_shift_beats");
+  refused([](compose_options& b) { b.motion_beat_max_slowdown = -0.1; }, "motion_beat_max_slowdown");
 }
 
 // Retimed onto their motion beats, the units' kinematic beats (the Beat Align Score's) that lie
