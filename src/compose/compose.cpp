@@ -188,9 +188,7 @@ result<take_analysis> analyse_take(const compose_take& take) {
   std::vector<std::size_t> joints;
   for (std::size_t q = 0; q < take.dance.skeleton.num_points(); ++q)
     if (!take.dance.skeleton.end_site[q]) joints.push_back(q);
-  std::vector<double> speed;
-  a.motion_beats_s =
-      kinematic_beats(a.fk, joints, take.dance.fps(), quality_options{}.kinetic_smoothing_s, &speed);
+  a.motion_beats_s = kinematic_beats(a.fk, joints, take.dance.fps(), quality_options{}.kinetic_smoothing_s);
   a.usable = true;
   return a;
 }
@@ -961,6 +959,38 @@ void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& 
   write_rotations(b, layouts);
 }
 
+// The source time at fraction `phi` of a count interval from source s0 to s1 slowed down to
+// `target_s` seconds (target_s > s1 - s0), when the frames where a toe is off the floor (not both
+// planted, in the take's own contact state) take `swing_share` of the others' slow-down: the
+// slow-down goes into the stance, and the steps keep more of their own speed. Sampled at 32
+// points of the interval, linear between them.
+double stance_slowed(double s0, double s1, double target_s, double phi, const take_analysis& a,
+                     double frame_s, double swing_share) {
+  constexpr std::size_t m = 32;
+  const double span = s1 - s0, ratio = target_s / span;
+  const std::size_t last = a.planted[0].size() - 1;
+  std::array<double, m + 1> weight{}, cum{};
+  for (std::size_t j = 0; j <= m; ++j) {
+    const auto fr = static_cast<std::size_t>(
+        std::clamp<std::int64_t>(std::llround((s0 + span * static_cast<double>(j) / m) / frame_s), 0,
+                                 static_cast<std::int64_t>(last)));
+    weight[j] = a.planted[0][fr] && a.planted[1][fr] ? 1.0 : swing_share;
+  }
+  double mean = 0.0;
+  for (std::size_t j = 0; j < m; ++j) mean += 0.5 * (weight[j] + weight[j + 1]) / m;
+  // Target time per unit of source time at each sample, its mean `ratio`.
+  for (std::size_t j = 1; j <= m; ++j) {
+    const double r0 = 1.0 + (ratio - 1.0) * weight[j - 1] / mean, r1 = 1.0 + (ratio - 1.0) * weight[j] / mean;
+    cum[j] = cum[j - 1] + 0.5 * (r0 + r1) / m;
+  }
+  const double want = phi * cum[m];
+  std::size_t j = 0;
+  while (j + 1 < m && cum[j + 1] < want) ++j;
+  const double x =
+      (static_cast<double>(j) + (cum[j + 1] > cum[j] ? (want - cum[j]) / (cum[j + 1] - cum[j]) : 0.0)) / m;
+  return s0 + std::clamp(x, 0.0, 1.0) * span;
+}
+
 // Renders a unit sequence (compose.h, steps 3 and 4).
 composed_dance render(std::span<const compose_take> takes, const prepared& p, const std::vector<std::size_t>& seq,
                       const std::vector<double>& joins, double total, const compose_options& o) {
@@ -1013,7 +1043,10 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
       const double rel = std::clamp((tau - out.count_times_s[count]) / beat, 0.0, static_cast<double>(u.num_counts));
       const std::size_t k = std::min(u.num_counts - 1, static_cast<std::size_t>(std::floor(rel)));
       const double phi = rel - static_cast<double>(k);
-      const double src_s = retimed(u.count_s, rates, k, phi);
+      double src_s = retimed(u.count_s, rates, k, phi);
+      if (o.swing_slowdown_share < 1.0 && beat > u.count_s[k + 1] - u.count_s[k])
+        src_s = stance_slowed(u.count_s[k], u.count_s[k + 1], beat, phi, a, take.dance.frame_time_s,
+                              o.swing_slowdown_share);
       sample(take.dance, src_s, b, f);
       const auto sf = static_cast<std::size_t>(
           std::clamp<std::int64_t>(frame_at(src_s, take.dance.frame_time_s, rounding::nearest), 0,
@@ -1195,6 +1228,7 @@ status compose_options::validate() const {
         range("seam_jerk_target", seam_jerk_target, 1e-3, 1e3),
         range("motion_beat_shift_beats", motion_beat_shift_beats, 0.0, 0.5),
         range("motion_beat_max_slowdown", motion_beat_max_slowdown, 0.0, 1.0),
+        range("swing_slowdown_share", swing_slowdown_share, 0.0, 1.0),
         range("velocity_weight", velocity_weight, 0.0, 1e3)})
     if (!s) return s;
   if (fps != 0.0) {
@@ -1307,6 +1341,7 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"seam_jerk_target", o.seam_jerk_target},
                      {"motion_beat_shift_beats", o.motion_beat_shift_beats},
                      {"motion_beat_max_slowdown", o.motion_beat_max_slowdown},
+                     {"swing_slowdown_share", o.swing_slowdown_share},
                      {"hold_contact_edges", o.hold_contact_edges},
                      {"foot_release_beats", o.foot_release_beats},
                      {"foot_landing_share_of_blend", k_landing_share},

@@ -100,6 +100,12 @@ struct compose_options {
   // contact rules (features/foot_contact.h) hold it planted while it moves (docs/compose.md:
   // without the bound one dance of the test library slid 2.8 times as much).
   double motion_beat_max_slowdown = 0.1;
+  // A count interval retimed slower than its unit's: the frames where a toe is off the floor take
+  // this share of the slow-down of the frames with both toes planted (0..1; 1: every frame
+  // alike). Below 1 the steps keep more of the dancer's speed and the toes slide less by the
+  // contact rules (docs/compose.md: at 0.3 held-out toe slide 0.00051 against 0.00056 leg/s, but
+  // on the Perfume takes two more dances' count 0 read 0.27 beat off); not the default.
+  double swing_slowdown_share = 1.0;
   // Where the dance's own contact rules find a toe planted that its unit had in the air (a lift
   // or landing retimed slower), hold the toe there (the foot lock) (docs/compose.md, "Feet").
   bool hold_contact_edges = true;

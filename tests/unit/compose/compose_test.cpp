@@ -223,6 +223,7 @@ TEST(compose, refuses_bad_options_and_empty_libraries) {
   refused([](compose_options& b) { b.foot_release_beats = std::nan(""); }, "foot_release_beats");
   refused([](compose_options& b) { b.motion_beat_shift_beats = 0.6; }, "motion_beat_shift_beats");
   refused([](compose_options& b) { b.motion_beat_max_slowdown = -0.1; }, "motion_beat_max_slowdown");
+  refused([](compose_options& b) { b.swing_slowdown_share = 1.5; }, "swing_slowdown_share");
 }
 
 // Retimed onto their motion beats, the units' kinematic beats (the Beat Align Score's) that lie
@@ -265,6 +266,29 @@ TEST(compose, motion_beats_land_on_the_target_counts) {
     without += on_counts(b->front());
   }
   EXPECT_GT(with, 2.0 * without) << with << " against " << without;
+}
+
+// Slowed down with the steps keeping more of their own speed (the slow-down put into the
+// stance), the toes slide less while planted than slowed alike, the units the same, the dance as
+// long and the seams within the floor.
+TEST(compose, slowing_the_stance_rather_than_the_steps_slides_the_toes_less) {
+  compose_options o = four_phrases(2);
+  o.bpm = 100.0;
+  o.counts = 64;
+  result<std::vector<composed_dance>> alike = compose_dances(library(), o);
+  o.swing_slowdown_share = 0.3;
+  result<std::vector<composed_dance>> stance = compose_dances(library(), o);
+  ASSERT_TRUE(alike && stance);
+  const composed_dance &a = alike->front(), &s = stance->front();
+  ASSERT_EQ(a.slots.size(), s.slots.size());
+  for (std::size_t i = 0; i < a.slots.size(); ++i) EXPECT_EQ(a.slots[i].unit_id, s.slots[i].unit_id);
+  EXPECT_EQ(a.dance.num_frames, s.dance.num_frames);
+  result<dance_quality> qa = score_dance(a.dance, a.count_times_s, a.join_times_s);
+  result<dance_quality> qs = score_dance(s.dance, s.count_times_s, s.join_times_s);
+  ASSERT_TRUE(qa && qs);
+  EXPECT_LT(qs->toe_slide_leg_per_s, qa->toe_slide_leg_per_s)
+      << qs->toe_slide_leg_per_s << " against " << qa->toe_slide_leg_per_s;
+  EXPECT_LE(qs->seam_jerk_ratio, 1.2);
 }
 
 // Slowed down (units of 120-135 BPM danced at 100 BPM), a toe lifts and lands slower than the
