@@ -247,6 +247,9 @@ void register_compose(CLI::App& app) {
              "Retime a unit's count onto its own kinematic beat within this much of it (0: its count grid)");
   add_number(*sub, "--motion-beat-max-slowdown", o->options.motion_beat_max_slowdown, {0.0, 1.0, "share"},
              "Leave a motion beat out when it lengthens a count interval by more than this share");
+  add_number(*sub, "--swing-slowdown-share", o->options.swing_slowdown_share, {0.0, 1.0, "share"},
+             "Slowed down, the frames with a toe off the floor take this share of the stance's slow-down (1: "
+             "alike)");
   sub->add_flag(
       "--no-hold-contact-edges", o->no_hold_contact_edges,
       "Leave the toes the dance's contact rules find planted, but its units had in the air, as retimed");
