@@ -268,51 +268,52 @@ TEST(compose, motion_beats_land_on_the_target_counts) {
   EXPECT_GT(with, 2.0 * without) << with << " against " << without;
 }
 
-// Slowed down with the steps keeping more of their own speed (the slow-down put into the
-// stance), the toes slide less while planted than slowed alike, the units the same, the dance as
-// long and the seams within the floor.
-TEST(compose, slowing_the_stance_rather_than_the_steps_slides_the_toes_less) {
+// The test library (units of 110-135 BPM) slowed to 100 BPM, 8 phrases, composed with the
+// defaults and with `change` applied to them: the same units, as long a dance; the two scores
+// (the defaults' first).
+template <class Change>
+std::pair<dance_quality, dance_quality> slowed_dances(Change change) {
   compose_options o = four_phrases(2);
   o.bpm = 100.0;
   o.counts = 64;
-  result<std::vector<composed_dance>> alike = compose_dances(library(), o);
-  o.swing_slowdown_share = 0.3;
-  result<std::vector<composed_dance>> stance = compose_dances(library(), o);
-  ASSERT_TRUE(alike && stance);
-  const composed_dance &a = alike->front(), &s = stance->front();
-  ASSERT_EQ(a.slots.size(), s.slots.size());
-  for (std::size_t i = 0; i < a.slots.size(); ++i) EXPECT_EQ(a.slots[i].unit_id, s.slots[i].unit_id);
-  EXPECT_EQ(a.dance.num_frames, s.dance.num_frames);
+  result<std::vector<composed_dance>> base = compose_dances(library(), o);
+  change(o);
+  result<std::vector<composed_dance>> changed = compose_dances(library(), o);
+  EXPECT_TRUE(base && changed);
+  if (!base || !changed) return {};
+  const composed_dance &a = base->front(), &b = changed->front();
+  EXPECT_EQ(a.slots.size(), b.slots.size());
+  for (std::size_t i = 0; i < std::min(a.slots.size(), b.slots.size()); ++i)
+    EXPECT_EQ(a.slots[i].unit_id, b.slots[i].unit_id);
+  EXPECT_EQ(a.dance.num_frames, b.dance.num_frames);
   result<dance_quality> qa = score_dance(a.dance, a.count_times_s, a.join_times_s);
-  result<dance_quality> qs = score_dance(s.dance, s.count_times_s, s.join_times_s);
-  ASSERT_TRUE(qa && qs);
-  EXPECT_LT(qs->toe_slide_leg_per_s, qa->toe_slide_leg_per_s)
-      << qs->toe_slide_leg_per_s << " against " << qa->toe_slide_leg_per_s;
-  EXPECT_LE(qs->seam_jerk_ratio, 1.2);
+  result<dance_quality> qb = score_dance(b.dance, b.count_times_s, b.join_times_s);
+  EXPECT_TRUE(qa && qb);
+  if (!qa || !qb) return {};
+  return {*qa, *qb};
 }
 
-// Slowed down (units of 120-135 BPM danced at 100 BPM), a toe lifts and lands slower than the
-// dancer's and the contact rules hold it planted while it already moves: held there, the toes
-// slide less while planted (here by 1 %: most of the slide is in the contact's last frame, whose
-// speed reaches into the lift; on the benchmark's held-out library 7 %), with the same units.
+// Slowed down with the steps keeping more of their own speed (the slow-down put into the
+// stance), the toes slide less while planted than slowed alike, and the seams stay within the
+// floor.
+TEST(compose, slowing_the_stance_rather_than_the_steps_slides_the_toes_less) {
+  const auto [alike, stance] = slowed_dances([](compose_options& o) { o.swing_slowdown_share = 0.3; });
+  EXPECT_LT(stance.toe_slide_leg_per_s, alike.toe_slide_leg_per_s)
+      << stance.toe_slide_leg_per_s << " against " << alike.toe_slide_leg_per_s;
+  EXPECT_GT(stance.joins, 4u);
+  EXPECT_LE(stance.seam_jerk_ratio, 1.2);
+}
+
+// Slowed down, a toe lifts and lands slower than the dancer's and the contact rules hold it
+// planted while it already moves: held there (the default), the toes slide less while planted
+// (here by 1 %: most of the slide is in the contact's last frame, whose speed reaches into the
+// lift; on the benchmark's held-out library 7 %).
 TEST(compose, toes_held_where_the_contact_rules_plant_them_slide_less) {
-  compose_options o = four_phrases(2);
-  o.bpm = 100.0;
-  o.counts = 64;
-  result<std::vector<composed_dance>> held = compose_dances(library(), o);
-  o.hold_contact_edges = false;
-  result<std::vector<composed_dance>> free = compose_dances(library(), o);
-  ASSERT_TRUE(held && free);
-  ASSERT_EQ(held->front().slots.size(), free->front().slots.size());
-  for (std::size_t i = 0; i < held->front().slots.size(); ++i)
-    EXPECT_EQ(held->front().slots[i].unit_id, free->front().slots[i].unit_id);
-  const composed_dance &h = held->front(), &f = free->front();
-  result<dance_quality> qh = score_dance(h.dance, h.count_times_s, h.join_times_s);
-  result<dance_quality> qf = score_dance(f.dance, f.count_times_s, f.join_times_s);
-  ASSERT_TRUE(qh && qf);
-  EXPECT_LT(qh->toe_slide_leg_per_s, qf->toe_slide_leg_per_s)
-      << qh->toe_slide_leg_per_s << " against " << qf->toe_slide_leg_per_s;
-  EXPECT_LE(qh->seam_jerk_ratio, 1.2);
+  const auto [held, free] = slowed_dances([](compose_options& o) { o.hold_contact_edges = false; });
+  EXPECT_LT(held.toe_slide_leg_per_s, free.toe_slide_leg_per_s)
+      << held.toe_slide_leg_per_s << " against " << free.toe_slide_leg_per_s;
+  EXPECT_GT(held.joins, 4u);
+  EXPECT_LE(held.seam_jerk_ratio, 1.2);
 }
 
 }  // namespace
