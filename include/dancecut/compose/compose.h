@@ -92,8 +92,8 @@ struct compose_options {
   // kinematic beat (a local minimum of its mean joint speed, quality/dance_quality.h) nearest
   // that count when one lies within this much of it, so the unit's accents land on the target's
   // beats even where the dancer hit them early or late (Kim, Park and Shin 2003: motion beats
-  // time-warped onto the music's beats). docs/compose.md ("Motion beats": on the Perfume takes
-  // Beat Align 0.375 / 0.396 at 110 / 124 BPM against 0.294 / 0.369 on the grid alone).
+  // time-warped onto the music's beats). docs/compose.md ("Motion beats on the Perfume takes":
+  // Beat Align 0.375 / 0.396 at 110 / 124 BPM, 0.332 / 0.395 on the grid alone; chosen there).
   double motion_beat_shift_beats = 0.25;
   // A motion beat is not used when it makes a count interval more than this share longer than
   // the grid's (0..1): slowed down, a toe lifts and lands slower than the dancer's and the
