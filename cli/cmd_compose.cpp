@@ -37,6 +37,7 @@ struct compose_cli {
   std::string audio;
   bool naive = false;
   bool no_mirror = false;
+  bool no_hold_contact_edges = false;
   bool repeat_structure = false;
   phrase_repeat_options repeats;
   std::string view;
@@ -110,9 +111,10 @@ std::vector<compose_take> library_takes(const compose_cli& o, std::vector<std::s
 }
 
 // The viewer page of a composed dance: the dance, its target counts, its units as the timeline's
-// blocks (each named by its take, segment and mirror), and the song when there is one.
+// blocks (each named by its take, segment and mirror), and the song when there is one (read
+// once for all the alternatives' pages).
 void write_compose_view(const std::string& path, const composed_dance& d, std::span<const compose_take> takes,
-                        const std::string& song) {
+                        const view_audio* song) {
   const count_grid grid =
       unwrap(count_grid::from_beats(d.count_times_s, d.dance.frame_time_s, d.dance.num_frames, 8, 0));
   segmentation units;
@@ -144,12 +146,10 @@ void write_compose_view(const std::string& path, const composed_dance& d, std::s
   v.segments = &units;
   v.segment_labels = labels;
   v.tempo_source = "target " + format_significant(d.options.bpm, 6) + " BPM";
-  std::unique_ptr<view_audio> audio;
-  if (!song.empty()) audio = std::make_unique<view_audio>(unwrap(read_view_audio(song, 0.0)));
   view_page_options po;
   po.title = "dancecut compose: " + std::filesystem::path(path).stem().string();
   po.generator = std::string("dancecut ") + version_string() + " compose";
-  const std::string page = unwrap(render_view_page(std::span<const view_dancer>(&v, 1), audio.get(), po));
+  const std::string page = unwrap(render_view_page(std::span<const view_dancer>(&v, 1), song, po));
   write_output(path, [&](std::ostream& out) { out << page; });
 }
 
@@ -173,6 +173,7 @@ void run_compose(compose_cli& o) {
     die_usage("--repeat-structure finds the song's repeated phrases: give --song too");
   }
   o.options.mirror = !o.no_mirror;
+  o.options.hold_contact_edges = !o.no_hold_contact_edges;
   if (o.db.empty()) o.options.exclude = o.exclude;  // with --db: library segment ids, mapped below
   if (o.audio.empty()) o.options.counts = static_cast<std::size_t>(o.counts);
   o.options.alternatives = static_cast<std::size_t>(o.alternatives);
@@ -195,6 +196,9 @@ void run_compose(compose_cli& o) {
     t.dance = std::move(d.m);
     takes.push_back(std::move(t));
   }
+  std::unique_ptr<view_audio> view_song;
+  if (!o.view.empty() && !o.audio.empty())
+    view_song = std::make_unique<view_audio>(unwrap(read_view_audio(o.audio, 0.0)));
   std::vector<composed_dance> dances;
   if (o.naive) dances.push_back(unwrap(compose_naive(takes, o.options)));
   else dances = unwrap(compose_dances(takes, o.options));
@@ -205,7 +209,7 @@ void run_compose(compose_cli& o) {
     if (!o.plan.empty()) {
       write_output(alternative_path(o.plan, i), [&](std::ostream& s) { s << composed_plan_json(d, takes) << "\n"; });
     }
-    if (!o.view.empty()) write_compose_view(alternative_path(o.view, i), d, takes, o.audio);
+    if (!o.view.empty()) write_compose_view(alternative_path(o.view, i), d, takes, view_song.get());
     if (!o.quiet) {
       std::cerr << "dancecut compose: " << out << ": " << d.slots.size() << " units, " << o.options.counts << " counts at "
                 << o.options.bpm << " BPM from " << o.options.start_s << " s, join cost " << d.total_cost << "\n";
@@ -240,6 +244,16 @@ void register_compose(CLI::App& app) {
              "Longest join transition: each join takes the shortest whose jerk meets --seam-jerk-target");
   add_number(*sub, "--accent-blend-max", o->options.accent_blend_max_beats, {0.0, 2.0, "beats"},
              "Longest transition through the units' own pose on the count (0: --blend-max)");
+  add_number(*sub, "--motion-beat-shift", o->options.motion_beat_shift_beats, {0.0, 0.5, "beats"},
+             "Retime a unit's count onto its own kinematic beat within this much of it (0: its count grid)");
+  add_number(*sub, "--motion-beat-max-slowdown", o->options.motion_beat_max_slowdown, {0.0, 1.0, "share"},
+             "Leave a motion beat out when it lengthens a count interval by more than this share");
+  add_number(*sub, "--swing-slowdown-share", o->options.swing_slowdown_share, {0.0, 1.0, "share"},
+             "Slowed down, the frames with a toe off the floor take this share of the stance's slow-down (1: "
+             "alike)");
+  sub->add_flag(
+      "--no-hold-contact-edges", o->no_hold_contact_edges,
+      "Leave the toes the dance's contact rules find planted, but its units had in the air, as retimed");
   add_number(*sub, "--seam-jerk-target", o->options.seam_jerk_target, {1e-3, 1e3, "ratio"},
              "A transition's mean joint jerk at most this times the units' own within a beat of it");
   add_number(*sub, "--foot-release", o->options.foot_release_beats, {0.0, 2.0, "beats"},

@@ -118,7 +118,7 @@ source_scores score_sources(const std::vector<compose_take>& takes) {
 // dance above 1.5, toe slide while planted near the sources'. The synthetic dancer changes its
 // figure at every unit start with a cross-fade, so its own unit changes are rougher (2.5-3.0):
 // the joins must be smoother than the sources' own cuts, and far smoother than hard cuts of
-// random units. Toe slide is held to 30 % over the sources' (on this library 24 % over: the
+// random units. Toe slide is held to 30 % over the sources' (on this library 21 % over: the
 // units' own slides where a toe lands or lifts, in whichever units a dance uses, dominate it;
 // docs/compose.md), and the naive baseline's hard cuts are checked to slide more.
 TEST(compose, seams_and_feet_meet_the_floors_and_beat_the_naive_baseline) {
@@ -150,7 +150,8 @@ TEST(compose, seams_and_feet_meet_the_floors_and_beat_the_naive_baseline) {
   }
   EXPECT_LE(seam / n, 1.2);
   EXPECT_LT(seam, 0.2 * naive_seam);
-  EXPECT_LE(slide / n, 1.3 * sources.slide);
+  EXPECT_LE(slide / n, 1.3 * sources.slide) << slide / n << " against the sources' " << sources.slide;
+  EXPECT_LE(seam / n, 1.2) << seam / n;
 }
 
 // The floors are not met without the transitions and the foot lock: hard cuts of the same units
@@ -208,24 +209,111 @@ TEST(compose, refuses_bad_options_and_empty_libraries) {
   o.bpm = std::nan("");
   EXPECT_FALSE(compose_dances(library(), o));
   EXPECT_FALSE(compose_dances({}, four_phrases()));
-  // The transitions' options name themselves when out of range.
-  const auto refused = [](compose_options bad, const char* name) {
+  // The transitions' and the retiming's options name themselves when out of range.
+  const auto refused = [](auto spoil, const char* name) {
+    compose_options bad = four_phrases();
+    spoil(bad);
     result<std::vector<composed_dance>> e = compose_dances(library(), bad);
     ASSERT_FALSE(e) << name;
     EXPECT_NE(e.error().message.find(name), std::string::npos) << e.error().message;
   };
-  o = four_phrases();
-  o.blend_max_beats = 2.5;
-  refused(o, "blend_max_beats");
-  o = four_phrases();
-  o.accent_blend_max_beats = -1.0;
-  refused(o, "accent_blend_max_beats");
-  o = four_phrases();
-  o.seam_jerk_target = 0.0;
-  refused(o, "seam_jerk_target");
-  o = four_phrases();
-  o.foot_release_beats = std::nan("");
-  refused(o, "foot_release_beats");
+  refused([](compose_options& b) { b.blend_max_beats = 2.5; }, "blend_max_beats");
+  refused([](compose_options& b) { b.accent_blend_max_beats = -1.0; }, "accent_blend_max_beats");
+  refused([](compose_options& b) { b.seam_jerk_target = 0.0; }, "seam_jerk_target");
+  refused([](compose_options& b) { b.foot_release_beats = std::nan(""); }, "foot_release_beats");
+  refused([](compose_options& b) { b.motion_beat_shift_beats = 0.6; }, "motion_beat_shift_beats");
+  refused([](compose_options& b) { b.motion_beat_max_slowdown = -0.1; }, "motion_beat_max_slowdown");
+  refused([](compose_options& b) { b.swing_slowdown_share = 1.5; }, "swing_slowdown_share");
+}
+
+// Retimed onto their motion beats, the units' kinematic beats (the Beat Align Score's) that lie
+// within a quarter beat of a count land on the target's counts. The synthetic dancer stops on
+// its counts (or half-way between); with count grids set 0.15 beat late, as a hand-set grid may
+// be, the grid alone puts those stops 0.15 beat before the target's counts, the motion beats put
+// them back on: over twice as many of the dance's kinematic beats within 0.05 beat of a count
+// (13 % against 6 % here; the others are the dancer's half-beat stops and the transitions').
+TEST(compose, motion_beats_land_on_the_target_counts) {
+  std::vector<compose_take> late = library();
+  for (compose_take& t : late) {
+    const double beat = t.grid.beat_s(0);
+    t.grid = *count_grid::from_tempo(60.0 / beat, t.grid.time_s(0) + 0.15 * beat, t.dance.frame_time_s,
+                                     t.dance.num_frames);
+  }
+  const auto on_counts = [](const composed_dance& d) {
+    result<dance_quality> q = score_dance(d.dance, d.count_times_s);
+    EXPECT_TRUE(q);
+    if (!q) return 0.0;
+    const double beat = 60.0 / d.options.bpm;
+    std::size_t near = 0, all = 0;
+    for (double t : q->kinematic_beats_s) {
+      if (t < d.count_times_s.front()) continue;
+      const double x = (t - d.count_times_s.front()) / beat;
+      near += std::fabs(x - std::round(x)) <= 0.05 ? 1 : 0;
+      ++all;
+    }
+    return all ? static_cast<double>(near) / static_cast<double>(all) : 0.0;
+  };
+  double with = 0.0, without = 0.0;
+  for (std::uint64_t seed : {1u, 2u}) {
+    compose_options o = four_phrases(seed);
+    o.bpm = 112.0;
+    o.counts = 64;
+    result<std::vector<composed_dance>> a = compose_dances(late, o);
+    o.motion_beat_shift_beats = 0.0;
+    result<std::vector<composed_dance>> b = compose_dances(late, o);
+    ASSERT_TRUE(a && b);
+    with += on_counts(a->front());
+    without += on_counts(b->front());
+  }
+  EXPECT_GT(with, 2.0 * without) << with << " against " << without;
+}
+
+// The test library (units of 110-135 BPM) slowed to 100 BPM, 8 phrases, composed with the
+// defaults and with `change` applied to them: the same units, as long a dance; the two scores
+// (the defaults' first).
+template <class Change>
+std::pair<dance_quality, dance_quality> slowed_dances(Change change) {
+  compose_options o = four_phrases(2);
+  o.bpm = 100.0;
+  o.counts = 64;
+  result<std::vector<composed_dance>> base = compose_dances(library(), o);
+  change(o);
+  result<std::vector<composed_dance>> changed = compose_dances(library(), o);
+  EXPECT_TRUE(base && changed);
+  if (!base || !changed) return {};
+  const composed_dance &a = base->front(), &b = changed->front();
+  EXPECT_EQ(a.slots.size(), b.slots.size());
+  for (std::size_t i = 0; i < std::min(a.slots.size(), b.slots.size()); ++i)
+    EXPECT_EQ(a.slots[i].unit_id, b.slots[i].unit_id);
+  EXPECT_EQ(a.dance.num_frames, b.dance.num_frames);
+  result<dance_quality> qa = score_dance(a.dance, a.count_times_s, a.join_times_s);
+  result<dance_quality> qb = score_dance(b.dance, b.count_times_s, b.join_times_s);
+  EXPECT_TRUE(qa && qb);
+  if (!qa || !qb) return {};
+  return {*qa, *qb};
+}
+
+// Slowed down with the steps keeping more of their own speed (the slow-down put into the
+// stance), the toes slide less while planted than slowed alike, and the seams stay within the
+// floor.
+TEST(compose, slowing_the_stance_rather_than_the_steps_slides_the_toes_less) {
+  const auto [alike, stance] = slowed_dances([](compose_options& o) { o.swing_slowdown_share = 0.3; });
+  EXPECT_LT(stance.toe_slide_leg_per_s, alike.toe_slide_leg_per_s)
+      << stance.toe_slide_leg_per_s << " against " << alike.toe_slide_leg_per_s;
+  EXPECT_GT(stance.joins, 4u);
+  EXPECT_LE(stance.seam_jerk_ratio, 1.2);
+}
+
+// Slowed down, a toe lifts and lands slower than the dancer's and the contact rules hold it
+// planted while it already moves: held there (the default), the toes slide less while planted
+// (here by 1 %: most of the slide is in the contact's last frame, whose speed reaches into the
+// lift; on the benchmark's held-out library 7 %).
+TEST(compose, toes_held_where_the_contact_rules_plant_them_slide_less) {
+  const auto [held, free] = slowed_dances([](compose_options& o) { o.hold_contact_edges = false; });
+  EXPECT_LT(held.toe_slide_leg_per_s, free.toe_slide_leg_per_s)
+      << held.toe_slide_leg_per_s << " against " << free.toe_slide_leg_per_s;
+  EXPECT_GT(held.joins, 4u);
+  EXPECT_LE(held.seam_jerk_ratio, 1.2);
 }
 
 }  // namespace
