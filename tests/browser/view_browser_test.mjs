@@ -137,6 +137,9 @@ try {
   const segs = await V(() => window.dancecut_viewer.segments(0));
   const target = Math.min(2, segs.length - 1);
   const seg = segs[target];
+  // The click starts the segment playing: by the time the page is read, its time has moved on by
+  // at most the wall time since the click (more than 0.1 s on a loaded machine).
+  const clicked_at = Date.now();
   await page.click(`.segment-block[data-dancer="0"][data-index="${target}"]`);
   const after_click = await V(() => ({
     t: window.dancecut_viewer.time_s(),
@@ -145,13 +148,21 @@ try {
     playhead_t: Number(document.getElementById('playhead').dataset.timeS),
     playhead_x: document.getElementById('playhead').getBoundingClientRect().left,
   }));
-  const block_x = await page.evaluate((i) => document.querySelector(
-    `.segment-block[data-dancer="0"][data-index="${i}"]`).getBoundingClientRect().left, target);
-  check(Math.abs(after_click.t - seg.start_s) < 0.1, 'clicking a segment moves the time to its start',
-        `time ${after_click.t.toFixed(3)} s, segment starts at ${seg.start_s.toFixed(3)} s`);
-  check(Math.abs(after_click.playhead_t - seg.start_s) < 0.1 && Math.abs(after_click.playhead_x + 1 - block_x) < 4,
-        'the drawn playhead sits at the segment block\'s left edge',
-        `playhead ${after_click.playhead_t} s at x ${after_click.playhead_x.toFixed(1)}, block at x ${block_x.toFixed(1)}`);
+  const played_s = (Date.now() - clicked_at) / 1000;
+  const block = await page.evaluate((i) => {
+    const r = document.querySelector(`.segment-block[data-dancer="0"][data-index="${i}"]`).getBoundingClientRect();
+    return { left: r.left, width: r.width };
+  }, target);
+  const block_x = block.left;
+  const px_per_s = block.width / (seg.end_s - seg.start_s);
+  const from_start = (t) => t - seg.start_s;  // within [-0.05, played_s + 0.05] s
+  const near_start = (t) => from_start(t) >= -0.05 && from_start(t) <= played_s + 0.05;
+  check(near_start(after_click.t), 'clicking a segment moves the time to its start',
+        `time ${after_click.t.toFixed(3)} s, segment starts at ${seg.start_s.toFixed(3)} s, ${played_s.toFixed(3)} s since the click`);
+  const drawn_dx = after_click.playhead_x + 1 - block_x - from_start(after_click.playhead_t) * px_per_s;
+  check(near_start(after_click.playhead_t) && Math.abs(drawn_dx) < 4,
+        'the drawn playhead sits at the segment block\'s left edge (plus the time played since)',
+        `playhead ${after_click.playhead_t} s at x ${after_click.playhead_x.toFixed(1)}, block at x ${block_x.toFixed(1)}, ${played_s.toFixed(3)} s since the click`);
   check(after_click.loop && after_click.loop.dancer === 0 && after_click.loop.index === target && after_click.playing,
         'the clicked segment plays in a loop', JSON.stringify(after_click.loop));
   await sleep(300);
