@@ -157,14 +157,14 @@ void run_compose(compose_cli& o) {
   if (o.output.empty()) die_usage("compose needs -o OUT.bvh");
   if (!o.audio.empty()) {
     rhythm_options ro;
-    const rhythm_estimate e = unwrap(estimate_rhythm_from_audio(o.audio, ro));
+    const audio_clip song = unwrap(read_audio(o.audio));  // decoded once: the tempo and the repeats
+    const rhythm_estimate e = unwrap(estimate_rhythm_from_audio(song, ro));
     o.options.bpm = std::round(e.bpm * 100.0) / 100.0;
     o.options.start_s = e.count0_s;
     const std::size_t beats = e.beat_times_s.size() > 0 ? e.beat_times_s.size() - 1 : 0;
     o.options.counts = beats / 8 * 8;
     if (o.options.counts == 0) die_usage(o.audio + ": the song holds less than one 8-count phrase after count 0");
     if (o.repeat_structure) {
-      const audio_clip song = unwrap(read_audio(o.audio));
       o.options.repeat_of =
           unwrap_in(find_repeated_phrases(song, e.beat_times_s, o.options.counts / 8, o.repeats), o.audio);
       o.options.repeat_min_correlation = o.repeats.min_correlation;

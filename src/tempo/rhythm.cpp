@@ -885,15 +885,14 @@ struct audio_analysis {
   double duration_s = 0.0;
 };
 
-result<audio_analysis> analyse_audio(const std::filesystem::path& song, const rhythm_options& o,
+result<audio_analysis> analyse_audio(const audio_clip& clip, const rhythm_options& o,
                                      std::vector<std::string>& notes) {
-  result<audio_clip> clip = read_audio(song);
-  if (!clip) return std::move(clip).take_error();
+  const std::string& song = clip.source;
   audio_analysis a;
-  a.duration_s = clip->duration_s();
-  a.onsets = analyse_onsets(*clip);
-  notes.push_back(fmt2("audio: %.0f Hz, %.2f s", clip->sample_rate_hz, a.duration_s) + ", " +
-                  std::to_string(clip->source_channels) + " channel(s) mixed to mono");
+  a.duration_s = clip.duration_s();
+  a.onsets = analyse_onsets(clip);
+  notes.push_back(fmt2("audio: %.0f Hz, %.2f s", clip.sample_rate_hz, a.duration_s) + ", " +
+                  std::to_string(clip.source_channels) + " channel(s) mixed to mono");
   // Music start: the level rises within k_audio_silence_db of its 95th percentile.
   std::vector<double> lv = a.onsets.rms_db;
   std::vector<double> sorted = lv;
@@ -911,14 +910,14 @@ result<audio_analysis> analyse_audio(const std::filesystem::path& song, const rh
     return with_file(
         make_error(error_code::value, fmt("the song is silent (95th-percentile level %.1f dBFS)", p95) +
                                           fmt("; expected music above %.0f dBFS", k_audio_floor_dbfs)),
-        song.string());
+        song);
   }
   a.music_start_s = a.onsets.onset.time_of(start);
   if (a.duration_s - a.music_start_s < k_min_analysis_s) {
     return with_file(make_error(error_code::value, fmt2("the song has %.2f s of music after %.2f s",
                                                         a.duration_s - a.music_start_s, a.music_start_s) +
                                                        fmt("; expected at least %.0f s", k_min_analysis_s)),
-                     song.string());
+                     song);
   }
   const double from = std::max(0.0, a.music_start_s - 0.25);
   const novelty_envelope env = crop(a.onsets.onset, from, a.duration_s);
@@ -944,7 +943,7 @@ result<audio_analysis> analyse_audio(const std::filesystem::path& song, const rh
     periodicity = low_periodicity;
   }
   result<machinery_result> r = run_machinery(a.onsets.onset, sal, grid, periodicity, o, from);
-  if (!r) return with_file(std::move(r).take_error(), song.string());
+  if (!r) return with_file(std::move(r).take_error(), song);
   a.machinery = std::move(*r);
   return a;
 }
@@ -1226,6 +1225,13 @@ result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o
 
 result<rhythm_estimate> estimate_rhythm_from_audio(const std::filesystem::path& song, const rhythm_options& o) {
   if (auto s = o.validate(); !s) return s.error();
+  result<audio_clip> clip = read_audio(song);
+  if (!clip) return std::move(clip).take_error();
+  return estimate_rhythm_from_audio(*clip, o);
+}
+
+result<rhythm_estimate> estimate_rhythm_from_audio(const audio_clip& song, const rhythm_options& o) {
+  if (auto s = o.validate(); !s) return s.error();
   rhythm_estimate e;
   add_common_parameters(e, o);
   e.parameters.emplace_back("audio_silence_db", k_audio_silence_db);
@@ -1272,7 +1278,9 @@ result<rhythm_estimate> estimate_rhythm_combined(const analysed_motion& am, cons
   result<motion_analysis> ma = analyse_motion_rhythm(am, o);
   if (!ma) return std::move(ma).take_error();
   e.notes = ma->notes;
-  result<audio_analysis> aa = analyse_audio(song, o, e.notes);
+  result<audio_clip> clip = read_audio(song);
+  if (!clip) return std::move(clip).take_error();
+  result<audio_analysis> aa = analyse_audio(*clip, o, e.notes);
   if (!aa) return std::move(aa).take_error();
   const motion_analysis& mo = *ma;
   const audio_analysis& au = *aa;

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "dancecut/analysis/analysed_motion.h"
+#include "dancecut/audio/audio_file.h"
 #include "dancecut/core/error.h"
 #include "dancecut/skeleton/body.h"
 #include "dancecut/skeleton/motion.h"
@@ -140,6 +141,9 @@ result<rhythm_estimate> estimate_rhythm(const motion& m, const rhythm_options& o
 // (error_code::value) when it is shorter than 4 s or silent.
 result<rhythm_estimate> estimate_rhythm_from_audio(const std::filesystem::path& song,
                                                    const rhythm_options& options = {});
+// The same on a song already decoded (read_audio): a caller that reads the samples too decodes
+// the file once. Messages name `song.source`.
+result<rhythm_estimate> estimate_rhythm_from_audio(const audio_clip& song, const rhythm_options& options = {});
 
 // Both: the audio beats win on timing, the motion decides the phrase phase when the audio is
 // ambiguous, and disagreements (tempo, phase, offset) are reported in `sync` and `notes`.
