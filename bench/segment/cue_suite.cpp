@@ -2,7 +2,7 @@
 // any method) on synthetic suites, count-exact P / R / F1 and the recall of inner unit starts by
 // the kind of change. Built and run by bench/segment/cue_suite.sh.
 //
-//   bench_cue_suite [tune|heldout|all] [--defaults] [--method NAME] [--misses] [OPTION=VALUE ...]
+//   bench_cue_suite [tune|tunex|heldout|all] [--defaults] [--method NAME] [--misses] [OPTION=VALUE ...]
 //   bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] [OPTION=VALUE ...]
 //
 // `takes`: the agreement across takes of one choreography (eval/take_agreement.h) on a grid of
@@ -50,6 +50,13 @@ std::vector<synth_suite> suites(const std::string& which) {
     add("tune wide clean (seeds 1001-1024)", move_family::wide, 1001, 24, 0, 0, 0);
     add("tune wide noisy (seeds 1101-1124)", move_family::wide, 1101, 24, 1.0, 0.05, 0.0);
     add("tune classic noisy (seeds 1201-1212)", move_family::classic, 1201, 12, 1.0, 0.05, 0.03);
+  }
+  // More tuning seeds (chosen on too, never reported as held out): the kinds with few unit starts
+  // per suite (feet: 17-26) need more dances to tell a change of one or two hits from noise.
+  if (which == "tunex") {
+    add("tunex wide clean (seeds 1025-1048)", move_family::wide, 1025, 24, 0, 0, 0);
+    add("tunex wide noisy (seeds 1125-1172)", move_family::wide, 1125, 48, 1.0, 0.05, 0.0);
+    add("tunex wide heavy (seeds 1301-1324)", move_family::wide, 1301, 24, 1.5, 0.1, 0.04);
   }
   if (which == "heldout" || which == "all") {
     add("held-out wide noisy (seeds 1-24)", move_family::wide, 1, 24, 1.0, 0.05, 0.0);
@@ -144,15 +151,24 @@ int main(int argc, char** argv) {
       {"body_persistence", &o.body_persistence},
       {"pose_texture_percentile", &o.pose_texture_percentile},
       {"lead_switch_max_counts", &o.lead_switch_max_counts},
+      {"lead_switch_short_counts", &o.lead_switch_short_counts},
+      {"lead_switch_interval_tolerance_counts", &o.lead_switch_interval_tolerance_counts},
       {"body_cue_cap", &o.body_cue_cap},
       {"body_texture_factor", &o.body_texture_factor},
       {"lead_switch_weight", &o.lead_switch_weight},
       {"arm_shape_step_leg", &o.arm_shape_step_leg},
       {"foot_pattern_step_leg", &o.foot_pattern_step_leg},
+      {"foot_lift_step_leg", &o.foot_lift_step_leg},
+      {"arm_motion_step_leg_per_count", &o.arm_motion_step_leg_per_count},
+      {"arm_motion_texture_factor", &o.arm_motion_texture_factor},
+      {"foot_lift_texture_factor", &o.foot_lift_texture_factor},
+      {"foot_lift_texture_percentile", &o.foot_lift_texture_percentile},
       {"arm_shape_weight", &o.arm_shape_weight},
       {"foot_pattern_weight", &o.foot_pattern_weight},
       {"pose_texture_factor", &o.pose_texture_factor},
   };
+  double cancels = o.lead_switch_cancels_even ? 1.0 : 0.0;
+  dbl["lead_switch_cancels_even"] = &cancels;
   std::map<std::string, int*> ints = {{"novelty_window_counts", &o.novelty_window_counts},
                                       {"min_gap_counts", &o.min_gap_counts},
                                       {"body_window_counts", &o.body_window_counts},
@@ -170,7 +186,7 @@ int main(int argc, char** argv) {
       takes.last_count = std::atoll(argv[++i]);
     } else if (takes_mode && a.find('=') == std::string::npos)
       takes.files.push_back(a);
-    else if (a == "tune" || a == "heldout" || a == "all")
+    else if (a == "tune" || a == "tunex" || a == "heldout" || a == "all")
       which = a;
     else if (a == "--misses")
       misses = true;
@@ -190,13 +206,14 @@ int main(int argc, char** argv) {
         return std::fprintf(stderr, "unknown option %s\n", k.c_str()), 2;
     } else {
       return std::fprintf(stderr,
-                          "usage: bench_cue_suite [tune|heldout|all] [--defaults] [--method M] [--misses] "
+                          "usage: bench_cue_suite [tune|tunex|heldout|all] [--defaults] [--method M] [--misses] "
                           "[OPTION=VALUE ...]\n"
                           "       bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] "
                           "[OPTION=VALUE ...]\n"),
              2;
     }
   }
+  o.lead_switch_cancels_even = cancels != 0.0;
   if (takes_mode) {
     if (takes.files.size() < 2) return std::fprintf(stderr, "takes: give at least 2 BVH files\n"), 2;
     return run_takes(takes, o);

@@ -65,6 +65,8 @@ pose_trajectory_changes pose_trajectory_change(const feature_set& f, const count
   const std::size_t K = grid.size();
   c.arm_change_leg.assign(K, 0.0);
   c.foot_change_leg.assign(K, 0.0);
+  c.foot_lift_change_leg.assign(K, 0.0);
+  c.arm_motion_change_leg.assign(K, 0.0);
   if (K < 2 || f.num_frames == 0) return c;
   const auto w = static_cast<std::size_t>(std::clamp(o.window_counts, 1, 16));
   const auto S = static_cast<std::size_t>(std::clamp(o.samples_per_count, 1, 32));
@@ -101,6 +103,53 @@ pose_trajectory_changes pose_trajectory_change(const feature_set& f, const count
     }
   c.arm_change_leg = changes(arms, K, w);
   c.foot_change_leg = changes(feet, K, w);
+  // Each wrist's path over the W counts from each count (the sum of the steps between samples),
+  // leg lengths per count: a held pose against a moving arm.
+  std::vector<std::array<double, 2>> path(I, {k_nan, k_nan});
+  for (std::size_t a = 0; a + w <= I; ++a)
+    for (std::size_t side = 0; side < 2; ++side) {
+      double len = 0.0;
+      std::size_t n = 0;
+      for (std::size_t j = 0; j + 1 < w * S; ++j) {
+        const double* p = arms.at(a + j / S, j % S) + 3 * side;
+        const double* q = arms.at(a + (j + 1) / S, (j + 1) % S) + 3 * side;
+        const double d = std::sqrt((q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) +
+                                   (q[2] - p[2]) * (q[2] - p[2]));
+        if (std::isfinite(d)) len += d, ++n;
+      }
+      if (2 * n >= w * S) path[a][side] = len * static_cast<double>(w * S - 1) / static_cast<double>(n) /
+                                          static_cast<double>(w);
+    }
+  for (std::size_t k = w; k + w <= I; ++k) {
+    double d = 0.0;
+    for (std::size_t side = 0; side < 2; ++side) {
+      const double x = std::abs(path[k][side] - path[k - w][side]);
+      if (std::isfinite(x)) d = std::max(d, x);
+    }
+    c.arm_motion_change_leg[k] = d;
+  }
+  // The highest toe over the W counts from each count, (sum + |difference|) / 2 = max of the two.
+  std::vector<double> lift(I, k_nan);
+  // A window must start at or after count 0: before it lies the still lead-in, where no step is
+  // planned, so a window reaching into it shows a change that is only the dance starting.
+  const auto first = static_cast<std::size_t>(std::max(0.0, std::ceil(-o.foot_phase_offset_counts)));
+  for (std::size_t a = first; a + w <= I; ++a) {
+    double hi = k_nan;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < w; ++i)
+      for (std::size_t s = 0; s < S; ++s) {
+        const double* p = feet.at(a + i, s);
+        const double v = 0.5 * (p[0] + p[1]);
+        if (!std::isfinite(v)) continue;
+        hi = std::isfinite(hi) ? std::max(hi, v) : v;
+        ++n;
+      }
+    if (2 * n >= w * S) lift[a] = hi;
+  }
+  for (std::size_t k = w; k + w <= I; ++k) {
+    const double d = std::abs(lift[k] - lift[k - w]);
+    c.foot_lift_change_leg[k] = std::isfinite(d) ? d : 0.0;
+  }
   return c;
 }
 

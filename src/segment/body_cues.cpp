@@ -65,27 +65,36 @@ double window_mean(const std::vector<double>& v, std::size_t from, std::size_t t
 
 // The pose trajectories' changes (features/pose_trajectory.h) and their ratios to the step, or to
 // pose_texture_factor times the dance's median change when that is larger.
-void add_pose_changes(const feature_set& f, const count_grid& grid, const segment_options& o,
+void add_pose_changes(const feature_set& fs, const count_grid& grid, const segment_options& o,
                       body_cue_values& c) {
   pose_trajectory_options po;
   po.window_counts = o.pose_window_counts;
   po.samples_per_count = o.pose_samples_per_count;
   po.foot_phase_offset_counts = o.foot_phase_offset_counts;
-  pose_trajectory_changes p = pose_trajectory_change(f, grid, po);
-  const auto ratios = [&](const std::vector<double>& leg, double step, std::vector<double>& ratio) {
+  pose_trajectory_changes p = pose_trajectory_change(fs, grid, po);
+  const auto ratios = [&](const std::vector<double>& leg, double step, std::vector<double>& ratio,
+                          double factor, double pct) {
     double used = step;
-    if (o.pose_texture_factor > 0.0 && leg.size() > 2) {
+    if (factor > 0.0 && leg.size() > 2) {
       const std::span<const double> inner(leg.begin() + 1, leg.end() - 1);
-      used = std::max(step, o.pose_texture_factor * percentile(inner, o.pose_texture_percentile));
+      used = std::max(step, factor * percentile(inner, pct));
     }
     ratio.resize(leg.size());
     for (std::size_t k = 0; k < leg.size(); ++k) ratio[k] = leg[k] / used;
     return used;
   };
-  c.arm_shape_step_used_leg = ratios(p.arm_change_leg, o.arm_shape_step_leg, c.arm_shape_change);
-  c.foot_pattern_step_used_leg = ratios(p.foot_change_leg, o.foot_pattern_step_leg, c.foot_pattern_change);
+  const double f = o.pose_texture_factor, pct = o.pose_texture_percentile;
+  c.arm_shape_step_used_leg = ratios(p.arm_change_leg, o.arm_shape_step_leg, c.arm_shape_change, f, pct);
+  c.foot_pattern_step_used_leg =
+      ratios(p.foot_change_leg, o.foot_pattern_step_leg, c.foot_pattern_change, f, pct);
+  c.arm_motion_step_used_leg = ratios(p.arm_motion_change_leg, o.arm_motion_step_leg_per_count,
+                                      c.arm_motion_change, o.arm_motion_texture_factor, pct);
+  c.foot_lift_step_used_leg = ratios(p.foot_lift_change_leg, o.foot_lift_step_leg, c.foot_lift_change,
+                                     o.foot_lift_texture_factor, o.foot_lift_texture_percentile);
   c.arm_shape_leg = std::move(p.arm_change_leg);
   c.foot_pattern_leg = std::move(p.foot_change_leg);
+  c.foot_lift_leg = std::move(p.foot_lift_change_leg);
+  c.arm_motion_leg = std::move(p.arm_motion_change_leg);
 }
 
 }  // namespace
@@ -98,8 +107,10 @@ std::uint32_t body_cue_bits(const body_cue_values& c, std::size_t k) {
   if (c.travel_change[k] >= 1.0) bits |= cue_travel;
   if (c.isolation_change[k] >= 1.0) bits |= cue_isolation;
   if (c.footwork_change[k] >= 1.0 || c.lead_switch[k]) bits |= cue_footwork;
-  if (k < c.arm_shape_change.size() && c.arm_shape_change[k] >= 1.0) bits |= cue_arm_shape;
-  if (k < c.foot_pattern_change.size() && c.foot_pattern_change[k] >= 1.0) bits |= cue_foot_pattern;
+  if (k < c.arm_shape_change.size() && std::max(c.arm_shape_change[k], c.arm_motion_change[k]) >= 1.0)
+    bits |= cue_arm_shape;
+  if (k < c.foot_pattern_change.size() && std::max(c.foot_pattern_change[k], c.foot_lift_change[k]) >= 1.0)
+    bits |= cue_foot_pattern;
   return bits;
 }
 
@@ -126,7 +137,9 @@ status check_body_cue_options(const segment_options& o) {
       {"kick_step_leg", o.kick_step_leg},
       {"foot_rhythm_step_leg_per_s", o.foot_rhythm_step_leg_per_s},
       {"arm_shape_step_leg", o.arm_shape_step_leg},
-      {"foot_pattern_step_leg", o.foot_pattern_step_leg}};
+      {"foot_pattern_step_leg", o.foot_pattern_step_leg},
+      {"foot_lift_step_leg", o.foot_lift_step_leg},
+      {"arm_motion_step_leg_per_count", o.arm_motion_step_leg_per_count}};
   for (const auto& [name, v] : steps)
     if (!(v > 0.0) || !std::isfinite(v)) return bad(name, v, "a step > 0 in its unit");
   if (!(o.body_dead_zone >= 0.0 && o.body_dead_zone < 1.0))
@@ -135,6 +148,10 @@ status check_body_cue_options(const segment_options& o) {
     return bad("pose_texture_percentile", o.pose_texture_percentile, "0 to 100 (percent of the counts)");
   if (!(o.lead_switch_max_counts > 0.0 && o.lead_switch_max_counts <= 8.0))
     return bad("lead_switch_max_counts", o.lead_switch_max_counts, "over 0 up to 8 counts");
+  if (!(o.lead_switch_short_counts > 0.0 && o.lead_switch_short_counts <= o.lead_switch_max_counts))
+    return bad("lead_switch_short_counts", o.lead_switch_short_counts, "over 0 up to lead_switch_max_counts");
+  if (!(o.lead_switch_interval_tolerance_counts >= 0.0 && o.lead_switch_interval_tolerance_counts <= 1.0))
+    return bad("lead_switch_interval_tolerance_counts", o.lead_switch_interval_tolerance_counts, "0 to 1 counts");
   if (!(o.body_persistence >= 0.0 && o.body_persistence <= 1.0))
     return bad("body_persistence", o.body_persistence, "0 to 1");
   if (!(o.footwork_weight >= 0.0) || !std::isfinite(o.footwork_weight))
@@ -151,6 +168,12 @@ status check_body_cue_options(const segment_options& o) {
     return bad("arm_shape_weight", o.arm_shape_weight, ">= 0");
   if (!(o.foot_pattern_weight >= 0.0) || !std::isfinite(o.foot_pattern_weight))
     return bad("foot_pattern_weight", o.foot_pattern_weight, ">= 0");
+  if (!(o.arm_motion_texture_factor >= 0.0 && o.arm_motion_texture_factor <= 100.0))
+    return bad("arm_motion_texture_factor", o.arm_motion_texture_factor, "0 (off) to 100 times the percentile");
+  if (!(o.foot_lift_texture_factor >= 0.0 && o.foot_lift_texture_factor <= 100.0))
+    return bad("foot_lift_texture_factor", o.foot_lift_texture_factor, "0 (off) to 100 times the percentile");
+  if (!(o.foot_lift_texture_percentile >= 0.0 && o.foot_lift_texture_percentile <= 100.0))
+    return bad("foot_lift_texture_percentile", o.foot_lift_texture_percentile, "0 to 100 (percent of the counts)");
   if (!(o.pose_texture_factor >= 0.0 && o.pose_texture_factor <= 100.0))
     return bad("pose_texture_factor", o.pose_texture_factor, "0 (off) to 100 times the median change");
   return ok_status();
@@ -166,7 +189,8 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
     v->assign(I, k_nan);
   for (auto* v :
        {&c.level_change, &c.turn_change, &c.travel_change, &c.isolation_change, &c.footwork_change,
-        &c.arm_shape_leg, &c.foot_pattern_leg, &c.arm_shape_change, &c.foot_pattern_change, &c.score})
+        &c.arm_shape_leg, &c.foot_pattern_leg, &c.foot_lift_leg, &c.arm_motion_leg, &c.arm_shape_change,
+        &c.foot_pattern_change, &c.foot_lift_change, &c.arm_motion_change, &c.score})
     v->assign(K, 0.0);
   c.lead_switch.assign(K, 0);
   const body_signals& s = f.body_motion;
@@ -345,8 +369,16 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
     const hit& q = merged[i - 2];
     if (h.foot == 2 || p.foot != h.foot || h.at - p.at > o.lead_switch_max_counts) continue;
     if (q.foot == 2 || q.foot == p.foot) continue;
-    const double nearest = std::round(h.at);
-    const double at = std::abs(h.at - nearest) <= o.beta_beats ? nearest : std::floor(h.at);
+    // Over lead_switch_short_counts, only a repeat that keeps the alternation's interval (a
+    // rhythm of every other count going on with the other foot leading), within the tolerance.
+    if (h.at - p.at > o.lead_switch_short_counts &&
+        std::abs((h.at - p.at) - (p.at - q.at)) > o.lead_switch_interval_tolerance_counts)
+      continue;
+    // A rhythm on the counts marks the count the repeat lands on; a syncopated one (the landing
+    // before sits off the counts by more than beta) the count before it, which its unit starts
+    // on: its landings fall on the "and"s, often detected up to 0.4 count late.
+    const bool on_counts = std::abs(p.at - std::round(p.at)) <= o.beta_beats;
+    const double at = on_counts ? std::round(h.at) : std::round(h.at - 0.5);
     if (at < 0.0 || at >= static_cast<double>(K)) continue;
     c.lead_switch[static_cast<std::size_t>(at)] = 1;
   }
@@ -360,8 +392,8 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
                  part(c.travel_change[k], w, dz) + part(c.isolation_change[k], w, dz) +
                  part(c.footwork_change[k], o.footwork_weight, dz) +
                  (c.lead_switch[k] ? o.lead_switch_weight : 0.0) +
-                 part(c.arm_shape_change[k], o.arm_shape_weight, dz) +
-                 part(c.foot_pattern_change[k], o.foot_pattern_weight, dz);
+                 part(std::max(c.arm_shape_change[k], c.arm_motion_change[k]), o.arm_shape_weight, dz) +
+                 part(std::max(c.foot_pattern_change[k], c.foot_lift_change[k]), o.foot_pattern_weight, dz);
   }
   return c;
 }

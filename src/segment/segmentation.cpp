@@ -333,7 +333,9 @@ void score_counts(const feature_set& f, const count_grid& grid, const segment_op
     if (fl.sym[k] && !fl.even[k]) s += o.symmetry_weight, c |= cue_symmetry;
     if (fl.rhythm[k]) s += o.rhythm_weight, c |= cue_rhythm;
     if (fl.effort[k]) s += o.effort_weight, c |= cue_effort;
-    if (fl.even[k]) s -= o.even_penalty;
+    // A leading-foot switch keeps the landing interval but breaks the alternation: the even rhythm
+    // there is no sign of "inside a unit".
+    if (fl.even[k] && !(o.lead_switch_cancels_even && out.body.lead_switch[k])) s -= o.even_penalty;
     if (grid.count_in_phrase(k) % 2 == 1) s -= o.odd_count_penalty;
     s += out.body.score[k];
     c |= body_cue_bits(out.body, k);

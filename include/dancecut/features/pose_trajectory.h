@@ -44,6 +44,17 @@ struct pose_trajectory_changes {
   // Per count k (size = grid counts): the change at k as above, leg lengths; 0 where fewer than
   // W counts lie on either side or a window has no analysed frame.
   std::vector<double> arm_change_leg, foot_change_leg;
+  // Per count k: how much the highest toe over the W counts after k (from the feet's phase
+  // offset) differs from the highest over the W counts before, leg lengths: a hold (the toes stay
+  // down) against stepping, jumping or kicking. No repeat rule: every foot pattern of the
+  // vocabularies lifts a toe in every 2 counts, so the highest toe repeats with period W.
+  std::vector<double> foot_lift_change_leg;
+  // Per count k: how much a wrist's path over the W counts after k (in the hips' frame, summed
+  // over the samples, per count) differs from its path over the W counts before, leg lengths per
+  // count, the larger of the two wrists: a held pose against a moving arm, whose wrists may sit
+  // near each other on average. No repeat rule (a figure of period W or 2W travels the same path
+  // in every W counts).
+  std::vector<double> arm_motion_change_leg;
 };
 
 // Computes the changes on the grid. Expects a grid built for these features (same frames);

@@ -45,9 +45,18 @@ struct body_cue_values {
   // Per count k: the pose trajectories' change (features/pose_trajectory.h), leg lengths, and its
   // ratio to the step in use (arm_shape_step_leg / foot_pattern_step_leg or the texture step).
   std::vector<double> arm_shape_leg, foot_pattern_leg, arm_shape_change, foot_pattern_change;
+  // Per count k: the highest toe's change (features/pose_trajectory.h, hold against stepping),
+  // leg lengths, and its ratio to foot_lift_step_leg or the texture step; scored with the foot
+  // pattern (the larger of the two ratios).
+  std::vector<double> foot_lift_leg, foot_lift_change;
+  // Per count k: the wrists' path change (features/pose_trajectory.h, a held pose against a
+  // moving arm), leg lengths per count, and its ratio to arm_motion_step_leg_per_count or the
+  // texture step; scored with the arm shape (the larger of the two ratios).
+  std::vector<double> arm_motion_leg, arm_motion_change;
   std::vector<std::uint8_t> lead_switch;  // 1: the foot landing at k also made the step before
   // The steps the pose ratios were divided by, leg lengths (the option, or the texture step).
-  double arm_shape_step_used_leg = 0.0, foot_pattern_step_used_leg = 0.0;
+  double arm_shape_step_used_leg = 0.0, foot_pattern_step_used_leg = 0.0, foot_lift_step_used_leg = 0.0,
+         arm_motion_step_used_leg = 0.0;
   // The score each count gets from the body cues (segment_options::body_cue_weight times the
   // ratios above their dead zone, summed, plus the lead-switch weight, plus arm_shape_weight and
   // foot_pattern_weight times the pose ratios above the dead zone).

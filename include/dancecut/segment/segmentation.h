@@ -140,7 +140,15 @@ struct segment_options {
   // The longest interval between the same foot's two landings that is a leading-foot switch, counts
   // (1.25: a step on every count; 2.25, which also takes steps on every other count, put the
   // Perfume takes over the cap).
-  double lead_switch_max_counts = 1.25;
+  double lead_switch_max_counts = 2.25;
+  // Up to this interval (counts) any same-foot repeat after alternating feet is a switch; between
+  // it and lead_switch_max_counts only one whose interval equals the alternation's before it
+  // within lead_switch_interval_tolerance_counts (docs/segmentation.md 4).
+  double lead_switch_short_counts = 1.25;
+  double lead_switch_interval_tolerance_counts = 0.5;
+  // A count with a leading-foot switch takes no even_penalty (its landings keep their interval but
+  // the feet no longer alternate).
+  bool lead_switch_cancels_even = true;
   // Pose trajectories on the count phase (features/pose_trajectory.h; docs/segmentation.md 4):
   // the change of the arm shape and of the foot pattern from the counts before a count to the
   // counts after it, divided by a step (about half the smallest change of figure / of step
@@ -153,6 +161,12 @@ struct segment_options {
   double foot_phase_offset_counts = -0.5;
   double arm_shape_step_leg = 0.4;      // wrists' RMS trajectory distance, leg lengths
   double foot_pattern_step_leg = 0.08;  // toe heights' RMS trajectory distance, leg lengths
+  // The highest toe over 2 counts against the 2 counts before, leg lengths (hold against stepping;
+  // docs/segmentation.md 4 justifies the default). Scored with the foot pattern.
+  double foot_lift_step_leg = 0.08;
+  // A wrist's path over 2 counts against the 2 counts before, leg lengths per count (a held pose
+  // against a moving arm; docs/segmentation.md 4). Scored with the arm shape.
+  double arm_motion_step_leg_per_count = 0.8;
   // Score of a change of one step, score units: 2.5 (was 1.25), enough for a boundary alone, like
   // the body cues; chosen with score_threshold (docs/evaluation.md "The defaults of 2026-12-18").
   double arm_shape_weight = 2.5;
@@ -165,6 +179,13 @@ struct segment_options {
   // synthetic one 0.4-1.2. 4.5 / 25 (were 2.25 / 50): chosen with score_threshold.
   double pose_texture_factor = 4.5;
   double pose_texture_percentile = 25.0;  // percent of the counts
+  // The same rule for the highest toe's change (foot_lift_step_leg), with its own percentile: the
+  // Perfume dancers' toes change their highest lift on most counts (p75 0.13-0.15 leg lengths),
+  // the synthetic dancer's only at a hold (p75 at most 0.02 with heavy noise).
+  double foot_lift_texture_factor = 6.0;
+  // The wrists' path change takes the arms' texture percentile (pose_texture_percentile).
+  double arm_motion_texture_factor = 12.0;
+  double foot_lift_texture_percentile = 75.0;  // percent of the counts
 
   // ok, or error_code::value naming the first field out of its range (segment() checks it too).
   status validate() const;
