@@ -33,18 +33,21 @@ void write_features_csv(std::ostream& out, const feature_set& f, const count_gri
          "landing"
          ",weight_effort_rad_per_s,weight_effort_smooth_rad_per_s,effort_minimum"
          ",symmetry_switch,left_takeoff,right_takeoff";
-  if (grid) out << ",arm_shape_change_leg,foot_pattern_change_leg";
+  if (grid) out << ",arm_shape_change_leg,foot_pattern_change_leg,foot_lift_change_leg,arm_motion_change_leg_per_count";
   out << '\n';
   // Per count (with a grid): the pose trajectories' change at the count (features/pose_trajectory.h).
   const pose_trajectory_changes pose = grid ? pose_trajectory_change(f, *grid) : pose_trajectory_changes{};
   const auto put_count_cues = [&](std::string& line, std::int64_t k) {
     if (!grid) return;
     if (k < 0) {
-      line += ",,";
+      line += ",,,,";
       return;
     }
-    put(line, pose.arm_change_leg[static_cast<std::size_t>(k)], 4);
-    put(line, pose.foot_change_leg[static_cast<std::size_t>(k)], 4);
+    const auto i = static_cast<std::size_t>(k);
+    put(line, pose.arm_change_leg[i], 4);
+    put(line, pose.foot_change_leg[i], 4);
+    put(line, pose.foot_lift_change_leg[i], 4);
+    put(line, pose.arm_motion_change_leg[i], 4);
   };
   std::vector<std::uint8_t> lland(f.num_frames, 0), rland(f.num_frames, 0), emin(f.num_frames, 0);
   std::vector<std::uint8_t> sw(f.num_frames, 0), ltake(f.num_frames, 0), rtake(f.num_frames, 0);

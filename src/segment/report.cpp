@@ -74,18 +74,28 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
     seg["body_texture_factor"] = so.body_texture_factor;
     seg["lead_switch_weight"] = so.lead_switch_weight;
     seg["lead_switch_max_counts"] = so.lead_switch_max_counts;
+    seg["lead_switch_short_counts"] = so.lead_switch_short_counts;
+    seg["lead_switch_interval_tolerance_counts"] = so.lead_switch_interval_tolerance_counts;
+    seg["lead_switch_cancels_even"] = so.lead_switch_cancels_even;
     seg["pose_window_counts"] = so.pose_window_counts;
     seg["pose_samples_per_count"] = so.pose_samples_per_count;
     seg["foot_phase_offset_counts"] = so.foot_phase_offset_counts;
     seg["arm_shape_step_leg"] = so.arm_shape_step_leg;
     seg["foot_pattern_step_leg"] = so.foot_pattern_step_leg;
+    seg["foot_lift_step_leg"] = so.foot_lift_step_leg;
+    seg["arm_motion_step_leg_per_count"] = so.arm_motion_step_leg_per_count;
     seg["arm_shape_weight"] = so.arm_shape_weight;
     seg["foot_pattern_weight"] = so.foot_pattern_weight;
     seg["pose_texture_factor"] = so.pose_texture_factor;
     seg["pose_texture_percentile"] = so.pose_texture_percentile;
+    seg["foot_lift_texture_factor"] = so.foot_lift_texture_factor;
+    seg["foot_lift_texture_percentile"] = so.foot_lift_texture_percentile;
+    seg["arm_motion_texture_factor"] = so.arm_motion_texture_factor;
     if (!s.body.score.empty()) {
       seg["arm_shape_step_used_leg"] = s.body.arm_shape_step_used_leg;
       seg["foot_pattern_step_used_leg"] = s.body.foot_pattern_step_used_leg;
+      seg["foot_lift_step_used_leg"] = s.body.foot_lift_step_used_leg;
+      seg["arm_motion_step_used_leg_per_count"] = s.body.arm_motion_step_used_leg;
     }
   }
   return {{"features", features}, {"segment", seg}};
@@ -211,6 +221,8 @@ void write_segmentation_json(std::ostream& out, const segmentation& s, const fea
   if (!s.body.arm_shape_leg.empty()) {
     diag["arm_shape_change_leg"] = s.body.arm_shape_leg;
     diag["foot_pattern_change_leg"] = s.body.foot_pattern_leg;
+    diag["foot_lift_change_leg"] = s.body.foot_lift_leg;
+    diag["arm_motion_change_leg_per_count"] = s.body.arm_motion_leg;
   }
   j["diagnostics"] = diag;
   out << j.dump(2) << "\n";

@@ -99,5 +99,37 @@ TEST(pose_trajectory, which_foot_steps_does_not_matter) {
   for (std::size_t k = 2; k <= 31; ++k) EXPECT_LT(c.foot_change_leg[k], 1e-3) << "count " << k;
 }
 
+TEST(pose_trajectory, a_hold_after_stepping_changes_the_highest_toe) {
+  // Steps landing on every count up to count 15 (lifting the toe 0.1 leg lengths over the half
+  // count before), then a hold from count 16.
+  const auto toe = [](double u) {
+    const double phase = u - std::floor(u);
+    return u < 15.0 && phase > 0.5 ? 0.1 * std::sin(2.0 * k_pi * (phase - 0.5)) : 0.0;
+  };
+  const take t = make_take(figure_a, toe);
+  const pose_trajectory_changes c = pose_trajectory_change(t.f, t.grid);
+  ASSERT_EQ(c.foot_lift_change_leg.size(), t.grid.size());
+  // The samples start half a count before the count: the last lift (counts 14.5-15) falls in the
+  // window before count 16, the hold in the windows after it.
+  EXPECT_NEAR(c.foot_lift_change_leg[16], 0.1, 0.01);
+  for (std::size_t k = 3; k <= 14; ++k) EXPECT_LT(c.foot_lift_change_leg[k], 1e-3) << "count " << k;
+  for (std::size_t k = 18; k <= 31; ++k) EXPECT_LT(c.foot_lift_change_leg[k], 1e-3) << "count " << k;
+  // A window reaching before count 0 (the still lead-in) is not compared.
+  EXPECT_EQ(c.foot_lift_change_leg[2], 0.0);
+}
+
+TEST(pose_trajectory, a_held_pose_after_a_moving_arm_changes_the_wrist_path) {
+  // figure_a moves each wrist around a circle of radius 0.3 over 2 counts (0.3 pi leg lengths a
+  // count); from count 16 the arms hold where they are.
+  const take t = make_take([](double u) { return figure_a(std::min(u, 16.0)); }, no_steps);
+  const pose_trajectory_changes c = pose_trajectory_change(t.f, t.grid);
+  ASSERT_EQ(c.arm_motion_change_leg.size(), t.grid.size());
+  // Sampled at eighth counts the path is the polygon's: 16 chords of 2 * 0.3 * sin(pi / 16).
+  const double per_count = 16.0 * 2.0 * 0.3 * std::sin(k_pi / 16.0) * 15.0 / 16.0 / 2.0;
+  EXPECT_NEAR(c.arm_motion_change_leg[16], per_count, 0.02);
+  for (std::size_t k = 2; k <= 14; ++k) EXPECT_LT(c.arm_motion_change_leg[k], 1e-3) << "count " << k;
+  for (std::size_t k = 18; k <= 31; ++k) EXPECT_LT(c.arm_motion_change_leg[k], 1e-3) << "count " << k;
+}
+
 }  // namespace
 }  // namespace dancecut

@@ -37,9 +37,9 @@ std::string describe(const suite_score& r) {
   return out;
 }
 
-// Every kind of change is held to kind_floor but the ones given in `weak` (kind, floor): feet-only
-// changes stay under the 0.85 with the defaults (0.74 wide, 0.71 wide_b), and so does a new
-// arm figure on the held-out family (0.75); docs/evaluation.md, "The defaults of 2026-12-18".
+// Every kind of change is held to kind_floor but the ones given in `weak` (kind, floor): on the
+// held-out move family, feet-only changes (0.76) and a new arm figure (0.78) stay under the issue's
+// 0.85 with the defaults; docs/evaluation.md, "Wider vocabulary" and "The defaults of 2026-12-18".
 void expect_floors(const synth_suite& s, double kind_floor,
                    const std::vector<std::pair<std::string, double>>& weak, double f1_floor) {
   const result<suite_score> r = score_synth_suite(s, segment_options{});
@@ -63,14 +63,14 @@ void expect_floors(const synth_suite& s, double kind_floor,
 }
 
 TEST(cues_on_synth, held_out_seeds_find_every_kind_of_change) {
-  // The floors, every kind >= 0.85 and F1 >= 0.92, but the feet (measured: F1 0.963,
-  // feet 17/23, figure 30/32, every other kind >= 0.95).
-  expect_floors(suite(move_family::wide, 1, 24, 1.0, 0.05, 0.0), 0.85, {{"feet", 0.7}}, 0.92);
+  // The floors, every kind >= 0.85 and F1 >= 0.92 (measured: F1 0.972, feet 21/23, figure
+  // 30/32, every other kind >= 0.95).
+  expect_floors(suite(move_family::wide, 1, 24, 1.0, 0.05, 0.0), 0.85, {}, 0.92);
 }
 
 TEST(cues_on_synth, held_out_move_family_finds_every_kind_of_change) {
-  // The F1 floor (measured 0.931); feet 12/17, figure 24/32, every other kind >= 0.94.
-  expect_floors(suite(move_family::wide_b, 1, 24, 1.0, 0.05, 0.0), 0.85, {{"feet", 0.6}, {"figure", 0.7}},
+  // The F1 floor (measured 0.930); feet 13/17, figure 25/32, every other kind >= 0.94.
+  expect_floors(suite(move_family::wide_b, 1, 24, 1.0, 0.05, 0.0), 0.85, {{"feet", 0.75}, {"figure", 0.75}},
                 0.92);
 }
 
@@ -78,7 +78,7 @@ TEST(cues_on_synth, heavy_noise_keeps_f1) {
   for (move_family f : {move_family::wide, move_family::wide_b}) {
     const result<suite_score> r = score_synth_suite(suite(f, 101, 24, 1.5, 0.1, 0.04), segment_options{});
     ASSERT_TRUE(r) << r.error().describe();
-    // The floor, 0.85; measured 0.904 (wide) and 0.893 (wide_b) on these 24 seeds.
+    // The floor, 0.85; measured 0.909 (wide) and 0.907 (wide_b) on these 24 seeds.
     EXPECT_GE(r->exact.f1, 0.85) << move_family_name(f) << ": " << describe(*r);
   }
 }

@@ -76,6 +76,50 @@ TEST(compute_body_cues, level_and_turn_fire_where_the_dance_changes_them) {
   EXPECT_EQ(false_turn, 0);
 }
 
+// A new leading foot in a rhythm that goes on: steps on every other count whose lead changes at
+// count 12 (the same foot lands on counts 10 and 12, two counts apart, after feet that
+// alternated two counts apart), and syncopated steps whose lead changes at count 28 (the same
+// foot on the "and"s of counts 27 and 28; the switch marks count 28, where its unit starts).
+TEST(compute_body_cues, a_new_leading_foot_is_found_in_slow_and_syncopated_rhythms) {
+  synth_options so;
+  so.bpm = 120.0;
+  so.fps = 40.0;
+  so.start_s = 1.5;
+  choreography plan;
+  plan.num_counts = 32;
+  const auto add = [&](int first, int n, foot_rhythm feet, int lead) {
+    synth_unit u;
+    u.first_count = first;
+    u.num_counts = n;
+    u.arms = arm_pattern::arm_circles;
+    u.feet = feet;
+    u.lead_foot = lead;
+    plan.units.push_back(u);
+  };
+  add(0, 8, foot_rhythm::every_other_count, 0);
+  add(8, 4, foot_rhythm::every_other_count, 0);
+  add(12, 4, foot_rhythm::every_other_count, 1);
+  add(16, 8, foot_rhythm::syncopated, 0);
+  add(24, 4, foot_rhythm::syncopated, 0);
+  add(28, 4, foot_rhythm::syncopated, 1);
+  const result<synth_dance> d = render_dance(so, plan);
+  ASSERT_TRUE(d) << d.error().describe();
+  const result<feature_set> f = extract_features(d->dance);
+  ASSERT_TRUE(f);
+  const result<count_grid> g =
+      count_grid::from_tempo(so.bpm, so.start_s, d->dance.frame_time_s, d->dance.num_frames);
+  ASSERT_TRUE(g);
+  const body_cue_values c = compute_body_cues(*f, *g, segment_options{});
+  for (std::size_t k = 1; k < 32; ++k)
+    EXPECT_EQ(c.lead_switch[k], k == 12 || k == 28 ? 1 : 0) << "count " << k;
+  // Only switches one count apart (the rule before) miss the slow one.
+  segment_options short_only;
+  short_only.lead_switch_max_counts = short_only.lead_switch_short_counts;
+  const body_cue_values s = compute_body_cues(*f, *g, short_only);
+  EXPECT_EQ(s.lead_switch[12], 0);
+  EXPECT_EQ(s.lead_switch[28], 1);
+}
+
 TEST(check_body_cue_options, names_the_option_out_of_range) {
   segment_options o;
   o.level_step_leg = 0.0;
