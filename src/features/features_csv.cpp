@@ -33,7 +33,9 @@ void write_features_csv(std::ostream& out, const feature_set& f, const count_gri
          "landing"
          ",weight_effort_rad_per_s,weight_effort_smooth_rad_per_s,effort_minimum"
          ",symmetry_switch,left_takeoff,right_takeoff";
-  if (grid) out << ",arm_shape_change_leg,foot_pattern_change_leg,foot_lift_change_leg,arm_motion_change_leg_per_count";
+  if (grid)
+    out << ",arm_shape_change_leg,foot_pattern_change_leg"
+           ",foot_lift_change_leg,arm_motion_change_leg_per_count";
   out << '\n';
   // Per count (with a grid): the pose trajectories' change at the count (features/pose_trajectory.h).
   const pose_trajectory_changes pose = grid ? pose_trajectory_change(f, *grid) : pose_trajectory_changes{};
@@ -81,7 +83,7 @@ void write_features_csv(std::ostream& out, const feature_set& f, const count_gri
     put_int(line, analysed ? 1 : 0);
     if (!analysed) {
       line.append(21, ',');
-      if (grid) line += ",,";
+      if (grid) line += ",,,,";  // the count cues' columns (put_count_cues)
       line += '\n';
       out << line;
       continue;

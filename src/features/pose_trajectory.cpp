@@ -117,8 +117,9 @@ pose_trajectory_changes pose_trajectory_change(const feature_set& f, const count
                                    (q[2] - p[2]) * (q[2] - p[2]));
         if (std::isfinite(d)) len += d, ++n;
       }
-      if (2 * n >= w * S) path[a][side] = len * static_cast<double>(w * S - 1) / static_cast<double>(n) /
-                                          static_cast<double>(w);
+      if (2 * n >= w * S)
+        path[a][side] =
+            len * static_cast<double>(w * S - 1) / static_cast<double>(n) / static_cast<double>(w);
     }
   for (std::size_t k = w; k + w <= I; ++k) {
     double d = 0.0;

@@ -151,7 +151,8 @@ status check_body_cue_options(const segment_options& o) {
   if (!(o.lead_switch_short_counts > 0.0 && o.lead_switch_short_counts <= o.lead_switch_max_counts))
     return bad("lead_switch_short_counts", o.lead_switch_short_counts, "over 0 up to lead_switch_max_counts");
   if (!(o.lead_switch_interval_tolerance_counts >= 0.0 && o.lead_switch_interval_tolerance_counts <= 1.0))
-    return bad("lead_switch_interval_tolerance_counts", o.lead_switch_interval_tolerance_counts, "0 to 1 counts");
+    return bad("lead_switch_interval_tolerance_counts", o.lead_switch_interval_tolerance_counts,
+               "0 to 1 counts");
   if (!(o.body_persistence >= 0.0 && o.body_persistence <= 1.0))
     return bad("body_persistence", o.body_persistence, "0 to 1");
   if (!(o.footwork_weight >= 0.0) || !std::isfinite(o.footwork_weight))
@@ -169,11 +170,13 @@ status check_body_cue_options(const segment_options& o) {
   if (!(o.foot_pattern_weight >= 0.0) || !std::isfinite(o.foot_pattern_weight))
     return bad("foot_pattern_weight", o.foot_pattern_weight, ">= 0");
   if (!(o.arm_motion_texture_factor >= 0.0 && o.arm_motion_texture_factor <= 100.0))
-    return bad("arm_motion_texture_factor", o.arm_motion_texture_factor, "0 (off) to 100 times the percentile");
+    return bad("arm_motion_texture_factor", o.arm_motion_texture_factor,
+               "0 (off) to 100 times the percentile");
   if (!(o.foot_lift_texture_factor >= 0.0 && o.foot_lift_texture_factor <= 100.0))
     return bad("foot_lift_texture_factor", o.foot_lift_texture_factor, "0 (off) to 100 times the percentile");
   if (!(o.foot_lift_texture_percentile >= 0.0 && o.foot_lift_texture_percentile <= 100.0))
-    return bad("foot_lift_texture_percentile", o.foot_lift_texture_percentile, "0 to 100 (percent of the counts)");
+    return bad("foot_lift_texture_percentile", o.foot_lift_texture_percentile,
+               "0 to 100 (percent of the counts)");
   if (!(o.pose_texture_factor >= 0.0 && o.pose_texture_factor <= 100.0))
     return bad("pose_texture_factor", o.pose_texture_factor, "0 (off) to 100 times the median change");
   return ok_status();
