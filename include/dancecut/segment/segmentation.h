@@ -137,13 +137,15 @@ struct segment_options {
   // Score of a leading-foot switch (the same foot lands twice in a row after alternating feet),
   // score units: 2.5 like the other cues (tune wide noisy F1 0.954 -> 0.961).
   double lead_switch_weight = 2.5;
-  // The longest interval between the same foot's two landings that is a leading-foot switch, counts
-  // (1.25: a step on every count; 2.25, which also takes steps on every other count, put the
-  // Perfume takes over the cap).
+  // The longest interval between the same foot's two landings that is a leading-foot switch, counts:
+  // 2.25 (was 1.25) takes a new lead on every other count too, but only under the rule of
+  // lead_switch_short_counts (tune wide noisy 2 feet hits more; the Perfume takes keep under the
+  // cap of 32 boundaries, one on it; docs/evaluation.md "Feet and held poses").
   double lead_switch_max_counts = 2.25;
-  // Up to this interval (counts) any same-foot repeat after alternating feet is a switch; between
-  // it and lead_switch_max_counts only one whose interval equals the alternation's before it
-  // within lead_switch_interval_tolerance_counts (docs/segmentation.md 4).
+  // Up to this interval (counts) any same-foot repeat after alternating feet is a switch (a step on
+  // every count or on every "and"); over it, only a repeat whose interval equals the alternation's
+  // before it within lead_switch_interval_tolerance_counts (counts: 0.5, the landing detector puts
+  // landings up to 0.46 count late with 1 degree of jitter; docs/segmentation.md 4).
   double lead_switch_short_counts = 1.25;
   double lead_switch_interval_tolerance_counts = 0.5;
   // A count with a leading-foot switch takes no even_penalty (its landings keep their interval but
@@ -161,11 +163,13 @@ struct segment_options {
   double foot_phase_offset_counts = -0.5;
   double arm_shape_step_leg = 0.4;      // wrists' RMS trajectory distance, leg lengths
   double foot_pattern_step_leg = 0.08;  // toe heights' RMS trajectory distance, leg lengths
-  // The highest toe over 2 counts against the 2 counts before, leg lengths (hold against stepping;
-  // docs/segmentation.md 4 justifies the default). Scored with the foot pattern.
+  // The highest toe over 2 counts against the 2 counts before, leg lengths (a hold against
+  // stepping): 0.08, between the tuning suites' hold changes (0.09-0.16, p10-p90) and the counts
+  // inside a unit (p90 0.03). Scored with the foot pattern (the larger ratio).
   double foot_lift_step_leg = 0.08;
   // A wrist's path over 2 counts against the 2 counts before, leg lengths per count (a held pose
-  // against a moving arm; docs/segmentation.md 4). Scored with the arm shape.
+  // against a moving arm): 0.8, twice the largest inside a unit on the tuning suites (0.39).
+  // Scored with the arm shape (the larger ratio).
   double arm_motion_step_leg_per_count = 0.8;
   // Score of a change of one step, score units: 2.5 (was 1.25), enough for a boundary alone, like
   // the body cues; chosen with score_threshold (docs/evaluation.md "The defaults of 2026-12-18").
@@ -181,11 +185,14 @@ struct segment_options {
   double pose_texture_percentile = 25.0;  // percent of the counts
   // The same rule for the highest toe's change (foot_lift_step_leg), with its own percentile: the
   // Perfume dancers' toes change their highest lift on most counts (p75 0.13-0.15 leg lengths),
-  // the synthetic dancer's only at a hold (p75 at most 0.02 with heavy noise).
+  // the synthetic dancer's only at a hold (p75 at most 0.02 with heavy noise). 6 x p75: the
+  // synthetic step stays 0.08, the Perfume one 0.75-0.9 (3 x p75 put a second take on the cap).
   double foot_lift_texture_factor = 6.0;
-  // The wrists' path change takes the arms' texture percentile (pose_texture_percentile).
-  double arm_motion_texture_factor = 12.0;
   double foot_lift_texture_percentile = 75.0;  // percent of the counts
+  // The wrists' path change takes the arms' texture percentile (pose_texture_percentile) with this
+  // factor: 12 keeps the Perfume takes' boundaries as they were (their wrist paths change 0.17-0.20
+  // leg lengths a count at p25; 4.5 and 8 put them over the cap).
+  double arm_motion_texture_factor = 12.0;
 
   // ok, or error_code::value naming the first field out of its range (segment() checks it too).
   status validate() const;
