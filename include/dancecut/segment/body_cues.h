@@ -16,6 +16,9 @@
 // is no change), divided by that cue's step: a change of one step is what one kind of change
 // must show to make a boundary on its own. Steps are in segment_options (and the parameter block).
 // A leading-foot switch (the same foot landing twice in a row on consecutive steps) is an event.
+// Two more pose measures tell a hold from stepping (the highest toe over 2 counts) and a held
+// pose from a moving arm (each wrist's path over 2 counts); each is scored with its kind, the foot
+// pattern or the arm shape, as the larger of the two ratios.
 // Two more kinds compare pose trajectories sampled on the count phase (features/pose_trajectory.h,
 // after Foote's self-similarity novelty): the arm shape (both wrists in the hips' frame, leg
 // lengths: a new figure of the same symmetry) and the foot pattern (toe heights, leg lengths: a
@@ -45,9 +48,18 @@ struct body_cue_values {
   // Per count k: the pose trajectories' change (features/pose_trajectory.h), leg lengths, and its
   // ratio to the step in use (arm_shape_step_leg / foot_pattern_step_leg or the texture step).
   std::vector<double> arm_shape_leg, foot_pattern_leg, arm_shape_change, foot_pattern_change;
+  // Per count k: the highest toe's change (features/pose_trajectory.h, hold against stepping),
+  // leg lengths, and its ratio to foot_lift_step_leg or the texture step; scored with the foot
+  // pattern (the larger of the two ratios).
+  std::vector<double> foot_lift_leg, foot_lift_change;
+  // Per count k: the wrists' path change (features/pose_trajectory.h, a held pose against a
+  // moving arm), leg lengths per count, and its ratio to arm_motion_step_leg_per_count or the
+  // texture step; scored with the arm shape (the larger of the two ratios).
+  std::vector<double> arm_motion_leg, arm_motion_change;
   std::vector<std::uint8_t> lead_switch;  // 1: the foot landing at k also made the step before
   // The steps the pose ratios were divided by, leg lengths (the option, or the texture step).
-  double arm_shape_step_used_leg = 0.0, foot_pattern_step_used_leg = 0.0;
+  double arm_shape_step_used_leg = 0.0, foot_pattern_step_used_leg = 0.0, foot_lift_step_used_leg = 0.0,
+         arm_motion_step_used_leg = 0.0;
   // The score each count gets from the body cues (segment_options::body_cue_weight times the
   // ratios above their dead zone, summed, plus the lead-switch weight, plus arm_shape_weight and
   // foot_pattern_weight times the pose ratios above the dead zone).
