@@ -14,6 +14,6 @@ shift $(( $# >= 1 ? 1 : 0 ))
 BIN=$BUILD/bench_cue_suite
 if [ ! -x "$BIN" ] || [ "$BUILD/libdancecut.a" -nt "$BIN" ] || [ "$SRC/bench/segment/cue_suite.cpp" -nt "$BIN" ]; then
   c++ -std=c++20 -O2 -I"$SRC/include" $(pkg-config --cflags eigen3) "$SRC/bench/segment/cue_suite.cpp" "$BUILD/libdancecut.a" \
-    $(pkg-config --libs sndfile kissfft-float) -pthread -o "$BIN"
+    $(pkg-config --libs sndfile kissfft-float libxxhash) -pthread -o "$BIN"
 fi
 exec "$BIN" "$@"
