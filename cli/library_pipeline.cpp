@@ -118,7 +118,9 @@ std::string take_parameters_json(const take_options& o) {
   j["joints"] = o.analysis.joints_path;
   j["analysis"] = nlohmann::ordered_json::parse(segmentation_parameters_json(f, sg));
   // FNV-1a, as before XXH3: the parameters (and their hash) of a library indexed earlier stay the same.
-  if (o.segments) j["segments"] = {{"source", o.segments->origin}, {"hash", content_hash(o.segments->text, hash_algorithm::fnv1a64)}};
+  if (o.segments)
+    j["segments"] = {{"source", o.segments->origin},
+                     {"hash", content_hash(o.segments->text, hash_algorithm::fnv1a64)}};
   return j.dump();
 }
 
