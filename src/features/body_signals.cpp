@@ -46,6 +46,8 @@ double wrap180(double d) {
 
 }  // namespace
 
+std::span<const role> detail::body_signal_roles() { return k_body_signal_roles; }
+
 body_signals detail::body_signals_from_pass(const motion& m, const body_roles& roles, const feature_set& f,
                                             const pose_pass& pass) {
   const std::size_t n = m.num_frames;

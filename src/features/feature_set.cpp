@@ -63,12 +63,11 @@ std::vector<std::size_t> effort_minima(const feature_set& f, std::size_t half_wi
 
 std::vector<std::uint8_t> detail::feature_points(const skeleton& sk, const body_roles& roles) {
   std::vector<std::uint8_t> keep(sk.num_points(), 0);
-  for (role r : k_feature_roles) {
-    if (roles.has(r) && static_cast<std::size_t>(roles[r]) < keep.size()) keep[static_cast<std::size_t>(roles[r])] = 1;
-  }
-  for (role r : {role::neck, role::head}) {  // the body signals' beyond the feature roles
-    if (roles.has(r) && static_cast<std::size_t>(roles[r]) < keep.size())
-      keep[static_cast<std::size_t>(roles[r])] = 1;
+  for (const std::span<const role> list : {feature_roles(), detail::body_signal_roles()}) {
+    for (role r : list) {
+      if (roles.has(r) && static_cast<std::size_t>(roles[r]) < keep.size())
+        keep[static_cast<std::size_t>(roles[r])] = 1;
+    }
   }
   return keep;
 }

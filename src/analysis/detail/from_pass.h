@@ -2,6 +2,8 @@
 // (analysis/detail/pose_pass.h). analyse_motion (analysis/analysed_motion.h) is the public way in.
 #pragma once
 
+#include <span>
+
 #include "analysis/detail/pose_pass.h"
 #include "dancecut/core/error.h"
 #include "dancecut/features/body_signals.h"
@@ -11,8 +13,12 @@
 
 namespace dancecut::detail {
 
-// The points extract_features reads from a pass: every feature role (feature_roles()), and the
-// neck and head of the body signals (features/body_signals.h) when the roles have them.
+// The roles the body signals (features/body_signals.h) read: the feature roles' hips, hip
+// joints, ankles and shoulders, and the neck and head.
+std::span<const role> body_signal_roles();
+
+// The points extract_features reads from a pass: every feature role (feature_roles()) and every
+// body signal role (body_signal_roles()) the roles have.
 std::vector<std::uint8_t> feature_points(const skeleton& s, const body_roles& roles);
 
 // The body signals (features/body_signals.h) over frames [f.first_frame, end) from `pass`, which
