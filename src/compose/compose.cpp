@@ -196,7 +196,9 @@ result<take_analysis> analyse_take(const compose_take& take) {
 // The source times of counts first..first+n of a take: each the grid's, or the motion beat
 // nearest it when one lies within `shift_beats` of the count's grid interval (the shorter of the
 // two around it), unless that makes the interval from the count before more than `max_slowdown`
-// longer than the grid's or shorter than half the grid's (then the grid's).
+// longer than the grid's, or shorter than half the shorter grid interval (then the grid's). Only
+// a moved count is checked: a count left on the grid after a moved one may still make its
+// interval up to `shift_beats` longer than the grid's.
 std::vector<double> unit_counts(const count_grid& grid, std::span<const double> beats, std::size_t first,
                                 std::size_t n, double shift_beats, double max_slowdown) {
   std::vector<double> out(n + 1);
@@ -978,6 +980,8 @@ double stance_slowed(double s0, double s1, double target_s, double phi, const ta
   }
   double mean = 0.0;
   for (std::size_t j = 0; j < m; ++j) mean += 0.5 * (weight[j] + weight[j + 1]) / m;
+  // No stance to take the slow-down (share 0 over an interval without both toes down): alike.
+  if (!(mean > 0.0)) return s0 + phi * span;
   // Target time per unit of source time at each sample, its mean `ratio`.
   for (std::size_t j = 1; j <= m; ++j) {
     const double r0 = 1.0 + (ratio - 1.0) * weight[j - 1] / mean, r1 = 1.0 + (ratio - 1.0) * weight[j] / mean;
@@ -1036,7 +1040,8 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
     slot.target_first_frame = static_cast<std::int64_t>(f_begin);
     slot.target_end_frame = static_cast<std::int64_t>(f_end);
     // Retime: count k of the unit (its grid's or its motion beat) onto target count k, between
-    // them a monotone cubic (C1: the speed does not jump on the counts).
+    // them a monotone cubic (C1: the speed does not jump on the counts); with
+    // swing_slowdown_share < 1 a slowed interval is stance_slowed's piecewise-linear map instead.
     const std::vector<double> rates = count_rates(u.count_s);
     for (std::size_t f = f_begin; f < f_end; ++f) {
       const double tau = static_cast<double>(f) * dt;

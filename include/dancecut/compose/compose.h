@@ -98,7 +98,9 @@ struct compose_options {
   // A motion beat is not used when it makes a count interval more than this share longer than
   // the grid's (0..1): slowed down, a toe lifts and lands slower than the dancer's and the
   // contact rules (features/foot_contact.h) hold it planted while it moves (docs/compose.md:
-  // without the bound one dance of the test library slid 2.8 times as much).
+  // without the bound one dance of the test library slid 2.8 times as much). The interval into a
+  // moved count is checked; one out of a moved count into a count left on its grid is not (it
+  // may be up to motion_beat_shift_beats longer).
   double motion_beat_max_slowdown = 0.1;
   // A count interval retimed slower than its unit's: the frames where a toe is off the floor take
   // this share of the slow-down of the frames with both toes planted (0..1; 1: every frame

@@ -148,7 +148,6 @@ TEST(compose, seams_and_feet_meet_the_floors_and_beat_the_naive_baseline) {
       ++n;
     }
   }
-  EXPECT_LE(seam / n, 1.2);
   EXPECT_LT(seam, 0.2 * naive_seam);
   EXPECT_LE(slide / n, 1.3 * sources.slide) << slide / n << " against the sources' " << sources.slide;
   EXPECT_LE(seam / n, 1.2) << seam / n;
