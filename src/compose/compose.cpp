@@ -298,16 +298,8 @@ result<prepared> prepare(std::span<const compose_take> takes, const compose_opti
             std::clamp<std::int64_t>(frame_at(time_s, take.dance.frame_time_s, rounding::nearest), 0,
                                      static_cast<std::int64_t>(a.fk.num_frames - 1)));
       };
-      u.first_frame =
-          o.motion_beat_shift_beats > 0.0
-              ? frame_of(u.count_s.front())
-              : static_cast<std::size_t>(std::clamp<std::int64_t>(
-                    take.grid.frame(seg.start_count), 0, static_cast<std::int64_t>(a.fk.num_frames - 1)));
-      u.last_frame =
-          o.motion_beat_shift_beats > 0.0
-              ? frame_of(u.count_s.back())
-              : static_cast<std::size_t>(std::clamp<std::int64_t>(
-                    take.grid.frame(seg.end_count), 0, static_cast<std::int64_t>(a.fk.num_frames - 1)));
+      u.first_frame = frame_of(u.count_s.front());  // the grid's frame when the count was not moved
+      u.last_frame = frame_of(u.count_s.back());
       if (u.last_frame <= u.first_frame) continue;
       const double dt = take.dance.frame_time_s;
       u.start_pose = body_frame_pose(a, u.first_frame, out.up);

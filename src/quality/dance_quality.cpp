@@ -41,7 +41,7 @@ std::vector<std::size_t> strict_minima(std::span<const double> x) {
 }  // namespace
 
 std::vector<double> kinematic_beats(const poses& p, std::span<const std::size_t> points, double rate,
-                                    double smoothing_s, std::vector<double>* smoothed_speed) {
+                                    double smoothing_s) {
   const std::size_t n = p.num_frames;
   if (n < 3 || points.empty()) return {};
   std::vector<double> speed(n, 0.0), smooth(n, 0.0);
@@ -58,7 +58,6 @@ std::vector<double> kinematic_beats(const poses& p, std::span<const std::size_t>
   gaussian_smooth(speed, smoothing_s * rate, smooth);
   std::vector<double> out;
   for (std::size_t i : strict_minima(smooth)) out.push_back(static_cast<double>(i) / rate);
-  if (smoothed_speed) *smoothed_speed = std::move(smooth);
   return out;
 }
 

@@ -84,9 +84,8 @@ double beat_align_score(std::span<const double> kinematic_s, std::span<const dou
 // speed of `points` (central differences), Gaussian-smoothed with sigma `smoothing_s` seconds, in
 // seconds from p's first frame. The Beat Align Score's kinematic beats (score_dance); the
 // composer's motion beats (compose.h). Empty with fewer than 3 frames or no points.
-// `smoothed_speed`, when given, receives the smoothed mean speed per frame (position units per s).
 std::vector<double> kinematic_beats(const poses& p, std::span<const std::size_t> points, double rate,
-                                    double smoothing_s, std::vector<double>* smoothed_speed = nullptr);
+                                    double smoothing_s);
 
 // The mean over `points` of the jerk magnitude of their world positions at poses frame `frame`
 // (the central third difference, frames frame-2..frame+2, which must exist), in position units
