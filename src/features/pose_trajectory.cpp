@@ -131,8 +131,8 @@ pose_trajectory_changes pose_trajectory_change(const feature_set& f, const count
   }
   // The highest toe over the W counts from each count, (sum + |difference|) / 2 = max of the two.
   std::vector<double> lift(I, k_nan);
-  // A window must start at or after count 0: before it lies the still lead-in, where no step is
-  // planned, so a window reaching into it shows a change that is only the dance starting.
+  // A window whose samples start before count 0 is left out: before count 0 a dance is usually
+  // still (a lead-in), and a window reaching into it shows a change that is only the dance starting.
   const auto first = static_cast<std::size_t>(std::max(0.0, std::ceil(-o.foot_phase_offset_counts)));
   for (std::size_t a = first; a + w <= I; ++a) {
     double hi = k_nan;

@@ -64,7 +64,9 @@ double window_mean(const std::vector<double>& v, std::size_t from, std::size_t t
 }
 
 // The pose trajectories' changes (features/pose_trajectory.h) and their ratios to the step, or to
-// pose_texture_factor times the dance's median change when that is larger.
+// the cue's texture factor times the given percentile of the dance's changes when that is larger
+// (pose_texture_* for the arm shape and the foot pattern, arm_motion_texture_factor, and
+// foot_lift_texture_*).
 void add_pose_changes(const feature_set& fs, const count_grid& grid, const segment_options& o,
                       body_cue_values& c) {
   pose_trajectory_options po;
@@ -97,6 +99,16 @@ void add_pose_changes(const feature_set& fs, const count_grid& grid, const segme
   c.arm_motion_leg = std::move(p.arm_motion_change_leg);
 }
 
+// The arm figure's and the foot pattern's ratios at count k: the larger of the two measures of
+// each kind (0 past a measure's end).
+double ratio_at(const std::vector<double>& v, std::size_t k) { return k < v.size() ? v[k] : 0.0; }
+double arm_ratio(const body_cue_values& c, std::size_t k) {
+  return std::max(ratio_at(c.arm_shape_change, k), ratio_at(c.arm_motion_change, k));
+}
+double foot_ratio(const body_cue_values& c, std::size_t k) {
+  return std::max(ratio_at(c.foot_pattern_change, k), ratio_at(c.foot_lift_change, k));
+}
+
 }  // namespace
 
 std::uint32_t body_cue_bits(const body_cue_values& c, std::size_t k) {
@@ -107,10 +119,8 @@ std::uint32_t body_cue_bits(const body_cue_values& c, std::size_t k) {
   if (c.travel_change[k] >= 1.0) bits |= cue_travel;
   if (c.isolation_change[k] >= 1.0) bits |= cue_isolation;
   if (c.footwork_change[k] >= 1.0 || c.lead_switch[k]) bits |= cue_footwork;
-  if (k < c.arm_shape_change.size() && std::max(c.arm_shape_change[k], c.arm_motion_change[k]) >= 1.0)
-    bits |= cue_arm_shape;
-  if (k < c.foot_pattern_change.size() && std::max(c.foot_pattern_change[k], c.foot_lift_change[k]) >= 1.0)
-    bits |= cue_foot_pattern;
+  if (arm_ratio(c, k) >= 1.0) bits |= cue_arm_shape;
+  if (foot_ratio(c, k) >= 1.0) bits |= cue_foot_pattern;
   return bits;
 }
 
@@ -364,8 +374,9 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
   // Leading-foot switch: a single-foot landing whose previous landing, at most
   // lead_switch_max_counts before, was by the same single foot, after feet that alternated (the
   // two landings before differ), so it is a new leading foot and not a foot that always steps
-  // twice. It marks the count it lands on (within beta), or the count before a landing between
-  // counts (a syncopated step lands on the "and" after its unit's first count).
+  // twice. Where the landing before it lies on a count (within beta) the switch marks the count
+  // the repeat lands on; otherwise the count before the repeat (a syncopated step lands on the
+  // "and" after its unit's first count).
   for (std::size_t i = 2; i < merged.size(); ++i) {
     const hit& h = merged[i];
     const hit& p = merged[i - 1];
@@ -379,7 +390,7 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
       continue;
     // A rhythm on the counts marks the count the repeat lands on; a syncopated one (the landing
     // before sits off the counts by more than beta) the count before it, which its unit starts
-    // on: its landings fall on the "and"s, often detected up to 0.4 count late.
+    // on: its landings fall on the "and"s, often detected up to 0.46 count late (segmentation.h).
     const bool on_counts = std::abs(p.at - std::round(p.at)) <= o.beta_beats;
     const double at = on_counts ? std::round(h.at) : std::round(h.at - 0.5);
     if (at < 0.0 || at >= static_cast<double>(K)) continue;
@@ -391,12 +402,11 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
   };
   const double w = o.body_cue_weight, dz = o.body_dead_zone;
   for (std::size_t k = 0; k < K; ++k) {
-    c.score[k] = part(c.level_change[k], w, dz) + part(c.turn_change[k], w, dz) +
-                 part(c.travel_change[k], w, dz) + part(c.isolation_change[k], w, dz) +
-                 part(c.footwork_change[k], o.footwork_weight, dz) +
-                 (c.lead_switch[k] ? o.lead_switch_weight : 0.0) +
-                 part(std::max(c.arm_shape_change[k], c.arm_motion_change[k]), o.arm_shape_weight, dz) +
-                 part(std::max(c.foot_pattern_change[k], c.foot_lift_change[k]), o.foot_pattern_weight, dz);
+    c.score[k] =
+        part(c.level_change[k], w, dz) + part(c.turn_change[k], w, dz) + part(c.travel_change[k], w, dz) +
+        part(c.isolation_change[k], w, dz) + part(c.footwork_change[k], o.footwork_weight, dz) +
+        (c.lead_switch[k] ? o.lead_switch_weight : 0.0) + part(arm_ratio(c, k), o.arm_shape_weight, dz) +
+        part(foot_ratio(c, k), o.foot_pattern_weight, dz);
   }
   return c;
 }

@@ -16,14 +16,14 @@
 // is no change), divided by that cue's step: a change of one step is what one kind of change
 // must show to make a boundary on its own. Steps are in segment_options (and the parameter block).
 // A leading-foot switch (the same foot landing twice in a row on consecutive steps) is an event.
-// Two more pose measures tell a hold from stepping (the highest toe over 2 counts) and a held
-// pose from a moving arm (each wrist's path over 2 counts); each is scored with its kind, the foot
-// pattern or the arm shape, as the larger of the two ratios.
 // Two more kinds compare pose trajectories sampled on the count phase (features/pose_trajectory.h,
 // after Foote's self-similarity novelty): the arm shape (both wrists in the hips' frame, leg
 // lengths: a new figure of the same symmetry) and the foot pattern (toe heights, leg lengths: a
-// new step pattern under the same arms), each divided by its step, or by `pose_texture_factor`
-// times the dance's median change when that is larger (a dance whose arms never repeat).
+// new step pattern under the same arms), each divided by its step, or by its texture factor times
+// a percentile of the dance's changes when that is larger (a dance whose arms never repeat).
+// Two more pose measures tell a hold from stepping (the highest toe over 2 counts) and a held
+// pose from a moving arm (each wrist's path over 2 counts); each is scored with its kind, the foot
+// pattern or the arm shape, as the larger of the two ratios.
 #pragma once
 
 #include <cstddef>
