@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,12 +31,6 @@ std::vector<std::string> parse_names(const std::string& s) {
     p = q + 1;
   }
   return out;
-}
-
-move_family family_of(const std::string& n) {
-  if (n == "wide") return move_family::wide;
-  if (n == "wide_b") return move_family::wide_b;
-  return move_family::classic;
 }
 
 frame_rate_check check(const motion& m) {
@@ -96,6 +91,12 @@ int main(int argc, char** argv) {
       "2x |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const std::string& fam : families) {
+    const std::optional<move_family> family = move_family_from_name(fam);
+    if (!family) {
+      std::fprintf(stderr, "synth_falls: unknown family '%s'; expected classic, wide or wide_b\n",
+                   fam.c_str());
+      return 2;
+    }
     double f1lo = 1e9, f1hi = 0, v1lo = 1e9, v1hi = 0, f2lo = 1e9, f2hi = 0, v2lo = 1e9, v2hi = 0;
     int n = 0, flag1 = 0, flag2 = 0;
     for (double bpm : bpms) {
@@ -107,7 +108,7 @@ int main(int argc, char** argv) {
           so.jitter_deg = jitter;
           so.wobble_beats = wobble;
           so.behind_beat_s = behind;
-          so.choreography.family = family_of(fam);
+          so.choreography.family = *family;
           so.choreography.num_phrases = phrases;
           so.choreography.seed = static_cast<std::uint64_t>(seed_base + k);
           result<synth_dance> d = synthesize_dance(so);
@@ -117,7 +118,10 @@ int main(int argc, char** argv) {
           }
           const frame_rate_check c = check(d->dance);
           motion wrong = d->dance;
-          (void)override_frame_rate(wrong, 2.0 * fps);
+          if (status s = override_frame_rate(wrong, 2.0 * fps); !s) {
+            std::fprintf(stderr, "synth_falls: %s\n", s.error().message.c_str());
+            return 1;
+          }
           const frame_rate_check w = check(wrong);
           ++n;
           flag1 += c.suspicious;
