@@ -38,9 +38,13 @@ frame_rate_check check(const motion& m) {
   return check_frame_rate(m, roles, measure_body(m, roles));
 }
 
-// Frames [first, first + n) of m as a motion of their own.
+// Frames [first, first + n) of m as a motion of their own. Copies only those frames (copying m
+// whole, then cutting, made --where quadratic in the dance's length).
 motion slice(const motion& m, std::size_t first, std::size_t n) {
-  motion s = m;
+  motion s;
+  s.skeleton = m.skeleton;
+  s.frame_time_s = m.frame_time_s;
+  s.source = m.source;
   const std::size_t ch = m.skeleton.num_channels();
   s.values.assign(m.values.begin() + static_cast<std::ptrdiff_t>(first * ch),
                   m.values.begin() + static_cast<std::ptrdiff_t>((first + n) * ch));
