@@ -54,6 +54,15 @@ constexpr double k_half_step_fraction = 0.15;    // ... and this fraction of all
 constexpr double k_support_fraction = 0.9;       // the tempi a salience supports: within 90 % of its peak
 constexpr double k_octave_peak_tolerance = 0.03;  // an octave change moves to the salience's peak within 3 %
 constexpr double k_landing_parity_ratio = 0.15;   // landings on odd beats <= 15 % of those on even beats (>= 6): tempo x1/2
+// The channels vote with their peaks (docs/tempo.md): a channel votes for a tempo where its
+// salience is at least this fraction of its own maximum ...
+constexpr double k_vote_fraction = 0.8;
+// ... among the summed salience's local maxima (prior included) at least this fraction of its best.
+constexpr double k_vote_candidate_fraction = 0.5;
+// Two candidates are one tempo family (the same or an octave apart) within this fraction: the
+// summed salience's half-tempo peak is broad and lies up to 4.5 % off half the tempo's (64.00
+// against 122.50 BPM on a composed dance); the nearest other relation, 5/4, is 25 % away.
+constexpr double k_vote_family_tolerance = 0.06;
 
 std::string fmt(const char* f, double a) {
   char buf[160];
@@ -128,10 +137,10 @@ struct machinery_result {
 };
 
 result<machinery_result> run_machinery(const novelty_envelope& env, std::span<const double> salience,
-                               std::span<const double> grid, double periodicity, const rhythm_options& o,
-                               double track_from_s) {
+                                       std::span<const double> grid, double periodicity,
+                                       const rhythm_options& o, const tempo_search_options& so,
+                                       double track_from_s) {
   machinery_result r;
-  const tempo_search_options so = search_options(o);
   if (o.known_bpm) {
     r.tempo.bpm = *o.known_bpm;
     r.tempo.confidence = 1.0;
@@ -822,6 +831,72 @@ struct motion_analysis {
   }
 };
 
+// The channels vote with their peaks (docs/tempo.md): the summed salience lets a tempo where
+// every channel is moderately salient outscore one where two channels peak, and a channel whose
+// salience is broad (the composed dances' toe landings) can carry it. Among the summed salience's
+// local maxima within k_vote_candidate_fraction of its best (prior included), the one with the
+// largest channel_vote (k_vote_fraction) chooses the tempo's family; when that is not the best's
+// (the same or an octave, within k_vote_family_tolerance), the returned options restrict the
+// winner to the neighbourhood (k_octave_peak_tolerance) of the family's highest-scoring candidate
+// (the octave is left to the summed salience and the checks that follow). Else `so` unchanged.
+tempo_search_options vote_on_tempo(std::span<const double> grid, std::span<const double> total,
+                                   std::span<const std::vector<double>> saliences,
+                                   std::span<const double> weights, const tempo_search_options& so,
+                                   std::vector<std::string>& notes) {
+  tempo_search_options out = so;
+  if (grid.size() < 3) return out;
+  std::vector<double> score(grid.size());
+  for (std::size_t g = 0; g < grid.size(); ++g)
+    score[g] = total[g] * tempo_prior(grid[g], so.prior_bpm, so.prior_octaves);
+  const auto b0 = static_cast<std::size_t>(std::max_element(score.begin(), score.end()) - score.begin());
+  if (!(score[b0] > 0.0)) return out;
+  std::vector<std::size_t> cands;
+  for (std::size_t g = 1; g + 1 < grid.size(); ++g) {
+    if (score[g] >= score[g - 1] && score[g] >= score[g + 1] &&
+        score[g] >= k_vote_candidate_fraction * score[b0])
+      cands.push_back(g);
+  }
+  std::stable_sort(cands.begin(), cands.end(),
+                   [&](std::size_t x, std::size_t y) { return score[x] > score[y]; });
+  if (cands.size() < 2) return out;
+  std::size_t chosen = cands.front();
+  double chosen_vote = -1.0, first_vote = 0.0;
+  std::string tally;
+  for (const std::size_t g : cands) {
+    const double v = channel_vote(grid, saliences, weights, grid[g], k_vote_fraction);
+    if (g == cands.front()) first_vote = v;
+    tally += (tally.empty() ? "" : ", ") + fmt2("%.2f BPM %.3f", grid[g], v);
+    if (v > chosen_vote) {
+      chosen_vote = v;
+      chosen = g;
+    }
+  }
+  notes.push_back("channel vote (score >= " + fmt("%.2f of the best): ", k_vote_candidate_fraction) + tally);
+  auto same_family = [](double x, double y) {
+    for (const double r : {1.0, 0.5, 2.0}) {
+      if (std::abs(x / (r * y) - 1.0) <= k_vote_family_tolerance) return true;
+    }
+    return false;
+  };
+  const double t0 = grid[cands.front()];
+  if (same_family(grid[chosen], t0)) return out;  // the best or an octave of it
+  // The vote chose the tempo's family; its octave is the summed salience's (the highest-scoring
+  // candidate of the family), then the checks that follow.
+  for (const std::size_t g : cands) {
+    if (same_family(grid[g], grid[chosen])) {
+      chosen = g;
+      break;
+    }
+  }
+  const double t = grid[chosen];
+  out.best_min_bpm = t * (1.0 - k_octave_peak_tolerance);
+  out.best_max_bpm = t * (1.0 + k_octave_peak_tolerance);
+  notes.push_back(
+      fmt2("tempo %.2f -> %.2f BPM: ", t0, t) +
+      fmt2("the channels' peaks agree on its family (vote %.3f against %.3f)", chosen_vote, first_vote));
+  return out;
+}
+
 result<motion_analysis> analyse_motion_rhythm(const analysed_motion& am, const rhythm_options& o) {
   motion_analysis a;
   a.signals_ = &*am.signals;
@@ -870,11 +945,16 @@ result<motion_analysis> analyse_motion_rhythm(const analysed_motion& am, const r
   }
   a.envelope = sum_envelopes(parts, a.channel_weights, "motion_novelty");
   a.parts = parts;
-  tempo_search_result first = pick_tempo(grid, total, 0.0, so);
+  std::vector<std::vector<double>> saliences;
+  for (const channel_tempo& c : per) saliences.push_back(c.salience);
+  const tempo_search_options pick =
+      o.known_bpm ? so : vote_on_tempo(grid, total, saliences, a.channel_weights, so, notes);
+  tempo_search_result first = pick_tempo(grid, total, 0.0, pick);
   const double periodicity = periodicity_at(a.envelope, first.bpm);
-  result<machinery_result> r = run_machinery(a.envelope, total, grid, periodicity, o, from);
+  result<machinery_result> r = run_machinery(a.envelope, total, grid, periodicity, o, pick, from);
   if (!r) return with_file(std::move(r).take_error(), am.source);
   a.machinery = std::move(*r);
+  if (pick.best_max_bpm > 0.0) a.machinery.tempo.confidence *= 0.8;  // the summed salience said otherwise
   return a;
 }
 
@@ -942,7 +1022,7 @@ result<audio_analysis> analyse_audio(const audio_clip& clip, const rhythm_option
     sal = low_sal;
     periodicity = low_periodicity;
   }
-  result<machinery_result> r = run_machinery(a.onsets.onset, sal, grid, periodicity, o, from);
+  result<machinery_result> r = run_machinery(a.onsets.onset, sal, grid, periodicity, o, so, from);
   if (!r) return with_file(std::move(r).take_error(), song);
   a.machinery = std::move(*r);
   return a;
@@ -982,6 +1062,9 @@ void add_motion_parameters(motion_context& c) {
   e.parameters.emplace_back("down_smooth_beats", k_down_smooth_beats);
   e.parameters.emplace_back("down_full_landings", k_down_full_landings);
   e.parameters.emplace_back("down_rephase_beats", k_down_rephase_beats);
+  e.parameters.emplace_back("vote_fraction", k_vote_fraction);
+  e.parameters.emplace_back("vote_candidate_fraction", k_vote_candidate_fraction);
+  e.parameters.emplace_back("vote_family_tolerance", k_vote_family_tolerance);
 }
 
 // Track: the machinery's tempo and beats from count 0 on.

@@ -244,6 +244,33 @@ std::vector<double> tempo_salience(const novelty_envelope& e, std::span<const do
   return sal;
 }
 
+double channel_vote(std::span<const double> grid, std::span<const std::vector<double>> saliences,
+                    std::span<const double> weights, double bpm, double fraction) {
+  if (grid.empty() || !(fraction < 1.0)) return 0.0;
+  const double half_step = grid.size() > 1 ? 0.5 * (grid[1] - grid[0]) : 0.0;
+  auto nearest = [&](double f) -> std::ptrdiff_t {
+    if (!(f >= grid.front() - half_step && f <= grid.back() + half_step)) return -1;
+    std::size_t g = static_cast<std::size_t>(std::lower_bound(grid.begin(), grid.end(), f) - grid.begin());
+    if (g > 0 && (g == grid.size() || f - grid[g - 1] < grid[g] - f)) --g;
+    return static_cast<std::ptrdiff_t>(g);
+  };
+  double vote = 0.0;
+  for (std::size_t i = 0; i < saliences.size() && i < weights.size(); ++i) {
+    const std::vector<double>& s = saliences[i];
+    if (s.size() != grid.size()) continue;
+    const double smax = *std::max_element(s.begin(), s.end());
+    if (!(smax > 0.0)) continue;
+    double best = 0.0;
+    for (const double r : {1.0, 0.5, 2.0}) {
+      const std::ptrdiff_t g = nearest(r * bpm);
+      if (g >= 0)
+        best = std::max(best, (s[static_cast<std::size_t>(g)] / smax - fraction) / (1.0 - fraction));
+    }
+    vote += weights[i] * best;
+  }
+  return vote;
+}
+
 double periodicity_at(const novelty_envelope& e, double bpm) {
   const novelty_envelope s = for_search(e);
   const double grid[1] = {bpm};
@@ -297,8 +324,14 @@ tempo_search_result pick_tempo(std::span<const double> grid_bpm, std::span<const
   for (std::size_t g = 0; g < grid_bpm.size(); ++g) {
     score[g] = (smax > 0.0 ? salience[g] / smax : 0.0) * tempo_prior(grid_bpm[g], o.prior_bpm, o.prior_octaves);
   }
-  const auto best_it = std::max_element(score.begin(), score.end());
-  const auto b = static_cast<std::size_t>(best_it - score.begin());
+  std::size_t b = 0;
+  const bool windowed = o.best_max_bpm > 0.0;
+  for (std::size_t g = 0; g < grid_bpm.size(); ++g) {
+    if (windowed && !(grid_bpm[g] >= o.best_min_bpm && grid_bpm[g] <= o.best_max_bpm)) continue;
+    if (windowed && !(grid_bpm[b] >= o.best_min_bpm && grid_bpm[b] <= o.best_max_bpm))
+      b = g;  // the window's first
+    if (score[g] > score[b]) b = g;
+  }
   double best_bpm = grid_bpm[b];
   if (b > 0 && b + 1 < score.size()) {  // parabolic refinement between grid points
     const double y0 = score[b - 1], y1 = score[b], y2 = score[b + 1];

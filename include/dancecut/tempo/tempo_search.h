@@ -26,6 +26,11 @@ struct tempo_search_options {
   double prior_bpm = 120.0;     // centre of the log-normal prior, BPM
   double prior_octaves = 1.0;   // its standard deviation in octaves (1 = weak)
   double window_s = 0.0;        // analysis span; 0 = the whole envelope
+  // When best_max_bpm > 0, pick_tempo looks for the winner within [best_min_bpm, best_max_bpm]
+  // only (its relatives anywhere in the grid): the motion's channel vote (channel_vote) chose
+  // the tempo's neighbourhood.
+  double best_min_bpm = 0.0;
+  double best_max_bpm = 0.0;
 };
 
 // How a candidate tempo relates to the winner.
@@ -89,6 +94,15 @@ struct tempo_support {
 };
 tempo_support supported_tempi(std::span<const double> grid_bpm, std::span<const double> salience, double bpm,
                               double fraction);
+
+// The channels' vote for `bpm` (docs/tempo.md, "The channels vote with their peaks"): each
+// channel i (salience saliences[i] over grid_bpm, weight weights[i]) votes where its salience is
+// at least `fraction` (0..1) of its own maximum, at the grid point nearest `bpm` or nearest an
+// octave of it (x1/2, x2; the octave is decided elsewhere), by weights[i] * (s / max - fraction) /
+// (1 - fraction), its best of the three. A channel's broad, moderate salience adds nothing; a
+// tempo where several channels peak collects their weights. 0 for an empty grid.
+double channel_vote(std::span<const double> grid_bpm, std::span<const std::vector<double>> saliences,
+                    std::span<const double> weights, double bpm, double fraction);
 
 // Normalised autocorrelation (0..1, clamped) of `e` at the period of `bpm`, interpolated.
 double periodicity_at(const novelty_envelope& e, double bpm);
