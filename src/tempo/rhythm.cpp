@@ -55,14 +55,18 @@ constexpr double k_support_fraction = 0.9;       // the tempi a salience support
 constexpr double k_octave_peak_tolerance = 0.03;  // an octave change moves to the salience's peak within 3 %
 constexpr double k_landing_parity_ratio = 0.15;   // landings on odd beats <= 15 % of those on even beats (>= 6): tempo x1/2
 // The channels vote with their peaks (docs/tempo.md): a channel votes for a tempo where its
-// salience is at least this fraction of its own maximum ...
-constexpr double k_vote_fraction = 0.8;
+// salience is at least this fraction of its own maximum (the level of k_support_fraction) ...
+constexpr double k_vote_fraction = 0.9;
 // ... among the summed salience's local maxima (prior included) at least this fraction of its best.
 constexpr double k_vote_candidate_fraction = 0.5;
 // Two candidates are one tempo family (the same or an octave apart) within this fraction: the
 // summed salience's half-tempo peak is broad and lies up to 4.5 % off half the tempo's (64.00
 // against 122.50 BPM on a composed dance); the nearest other relation, 5/4, is 25 % away.
 constexpr double k_vote_family_tolerance = 0.06;
+// Another family wins the vote with at least this many times the votes of the best's family:
+// on the tuning dances the families the sum chose wrongly got >= 76 times fewer votes than the
+// right ones, the one it chose rightly that another family outvoted 1.83 times (docs/tempo.md).
+constexpr double k_vote_majority = 4.0;
 
 std::string fmt(const char* f, double a) {
   char buf[160];
@@ -834,11 +838,12 @@ struct motion_analysis {
 // The channels vote with their peaks (docs/tempo.md): the summed salience lets a tempo where
 // every channel is moderately salient outscore one where two channels peak, and a channel whose
 // salience is broad (the composed dances' toe landings) can carry it. Among the summed salience's
-// local maxima within k_vote_candidate_fraction of its best (prior included), the one with the
-// largest channel_vote (k_vote_fraction) chooses the tempo's family; when that is not the best's
-// (the same or an octave, within k_vote_family_tolerance), the returned options restrict the
-// winner to the neighbourhood (k_octave_peak_tolerance) of the family's highest-scoring candidate
-// (the octave is left to the summed salience and the checks that follow). Else `so` unchanged.
+// local maxima within k_vote_candidate_fraction of its best (prior included), each gets its
+// channel_vote (k_vote_fraction); a family (the same tempo or an octave, within
+// k_vote_family_tolerance) has its best member's vote. When another family than the best's gets
+// k_vote_majority times the best's family's vote, the returned options restrict the winner to the
+// neighbourhood (k_octave_peak_tolerance) of that family's highest-scoring candidate (the octave
+// is left to the summed salience and the checks that follow). Else `so` unchanged.
 tempo_search_options vote_on_tempo(std::span<const double> grid, std::span<const double> total,
                                    std::span<const std::vector<double>> saliences,
                                    std::span<const double> weights, const tempo_search_options& so,
@@ -859,19 +864,6 @@ tempo_search_options vote_on_tempo(std::span<const double> grid, std::span<const
   std::stable_sort(cands.begin(), cands.end(),
                    [&](std::size_t x, std::size_t y) { return score[x] > score[y]; });
   if (cands.size() < 2) return out;
-  std::size_t chosen = cands.front();
-  double chosen_vote = -1.0, first_vote = 0.0;
-  std::string tally;
-  for (const std::size_t g : cands) {
-    const double v = channel_vote(grid, saliences, weights, grid[g], k_vote_fraction);
-    if (g == cands.front()) first_vote = v;
-    tally += (tally.empty() ? "" : ", ") + fmt2("%.2f BPM %.3f", grid[g], v);
-    if (v > chosen_vote) {
-      chosen_vote = v;
-      chosen = g;
-    }
-  }
-  notes.push_back("channel vote (score >= " + fmt("%.2f of the best): ", k_vote_candidate_fraction) + tally);
   auto same_family = [](double x, double y) {
     for (const double r : {1.0, 0.5, 2.0}) {
       if (std::abs(x / (r * y) - 1.0) <= k_vote_family_tolerance) return true;
@@ -879,11 +871,26 @@ tempo_search_options vote_on_tempo(std::span<const double> grid, std::span<const
     return false;
   };
   const double t0 = grid[cands.front()];
-  if (same_family(grid[chosen], t0)) return out;  // the best or an octave of it
+  double best_family_vote = 0.0, other_vote = 0.0;
+  std::size_t other = cands.front();
+  std::string tally;
+  for (const std::size_t g : cands) {
+    const double v = channel_vote(grid, saliences, weights, grid[g], k_vote_fraction);
+    tally += (tally.empty() ? "" : ", ") + fmt2("%.2f BPM %.3f", grid[g], v);
+    if (same_family(grid[g], t0)) {
+      best_family_vote = std::max(best_family_vote, v);
+    } else if (v > other_vote) {
+      other_vote = v;
+      other = g;
+    }
+  }
+  notes.push_back("channel vote (score >= " + fmt("%.2f of the best): ", k_vote_candidate_fraction) + tally);
+  if (!(other_vote > 0.0 && other_vote >= k_vote_majority * best_family_vote)) return out;
   // The vote chose the tempo's family; its octave is the summed salience's (the highest-scoring
   // candidate of the family), then the checks that follow.
+  std::size_t chosen = other;
   for (const std::size_t g : cands) {
-    if (same_family(grid[g], grid[chosen])) {
+    if (same_family(grid[g], grid[other])) {
       chosen = g;
       break;
     }
@@ -893,7 +900,7 @@ tempo_search_options vote_on_tempo(std::span<const double> grid, std::span<const
   out.best_max_bpm = t * (1.0 + k_octave_peak_tolerance);
   notes.push_back(
       fmt2("tempo %.2f -> %.2f BPM: ", t0, t) +
-      fmt2("the channels' peaks agree on its family (vote %.3f against %.3f)", chosen_vote, first_vote));
+      fmt2("the channels' peaks agree on its family (vote %.3f against %.3f)", other_vote, best_family_vote));
   return out;
 }
 
@@ -1065,6 +1072,7 @@ void add_motion_parameters(motion_context& c) {
   e.parameters.emplace_back("vote_fraction", k_vote_fraction);
   e.parameters.emplace_back("vote_candidate_fraction", k_vote_candidate_fraction);
   e.parameters.emplace_back("vote_family_tolerance", k_vote_family_tolerance);
+  e.parameters.emplace_back("vote_majority", k_vote_majority);
 }
 
 // Track: the machinery's tempo and beats from count 0 on.
