@@ -67,6 +67,10 @@ constexpr double k_vote_family_tolerance = 0.06;
 // on the tuning dances the families the sum chose wrongly got >= 76 times fewer votes than the
 // right ones, the one it chose rightly that another family outvoted 1.83 times (docs/tempo.md).
 constexpr double k_vote_majority = 4.0;
+// The speed minima and the Weight Effort agree on a tempo when their own tempi are within this
+// fraction (or an octave): on the real takes that agree they are 0.2-3.7 % apart (Bandai 3.3 %,
+// cmu 05_12 3.7 %); on composed dances 0.1-3.7 % where both sit on the target.
+constexpr double k_whole_body_agree = 0.04;
 
 std::string fmt(const char* f, double a) {
   char buf[160];
@@ -846,8 +850,8 @@ struct motion_analysis {
 // is left to the summed salience and the checks that follow). Else `so` unchanged.
 tempo_search_options vote_on_tempo(std::span<const double> grid, std::span<const double> total,
                                    std::span<const std::vector<double>> saliences,
-                                   std::span<const double> weights, const tempo_search_options& so,
-                                   std::vector<std::string>& notes) {
+                                   std::span<const double> weights, std::span<const double> own_bpm,
+                                   const tempo_search_options& so, std::vector<std::string>& notes) {
   tempo_search_options out = so;
   if (grid.size() < 3) return out;
   std::vector<double> score(grid.size());
@@ -871,6 +875,37 @@ tempo_search_options vote_on_tempo(std::span<const double> grid, std::span<const
     return false;
   };
   const double t0 = grid[cands.front()];
+  auto restrict_to = [&](std::size_t chosen, const std::string& why) {
+    const double t = grid[chosen];
+    out.best_min_bpm = t * (1.0 - k_octave_peak_tolerance);
+    out.best_max_bpm = t * (1.0 + k_octave_peak_tolerance);
+    notes.push_back(fmt2("tempo %.2f -> %.2f BPM: ", t0, t) + why);
+  };
+  // The whole body first: when the speed minima and the Weight Effort (both sums over the whole
+  // body) agree on a tempo family, that family is the tempo's.
+  const double spd = own_bpm[static_cast<std::size_t>(motion_channel::speed_minima)];
+  const double we = own_bpm[static_cast<std::size_t>(motion_channel::weight_effort_minima)];
+  auto of_whole_body = [&](double x) { return same_family(x, spd) || same_family(x, we); };
+  if (std::abs(spd / we - 1.0) <= k_whole_body_agree ||
+      std::abs(spd / (2.0 * we) - 1.0) <= k_whole_body_agree ||
+      std::abs(we / (2.0 * spd) - 1.0) <= k_whole_body_agree) {
+    if (of_whole_body(t0)) {
+      notes.push_back(
+          fmt2("whole-body cues agree (speed minima %.2f, Weight Effort %.2f BPM) with the best", spd, we));
+      return out;
+    }
+    for (const std::size_t g : cands) {
+      if (of_whole_body(grid[g])) {
+        restrict_to(
+            g, fmt2("the whole-body cues agree on its family (speed minima %.2f, Weight Effort %.2f BPM)",
+                    spd, we));
+        return out;
+      }
+    }
+    notes.push_back(
+        fmt2("whole-body cues agree (speed minima %.2f, Weight Effort %.2f BPM) on no candidate", spd, we));
+    return out;
+  }
   double best_family_vote = 0.0, other_vote = 0.0;
   std::size_t other = cands.front();
   std::string tally;
@@ -888,19 +923,13 @@ tempo_search_options vote_on_tempo(std::span<const double> grid, std::span<const
   if (!(other_vote > 0.0 && other_vote >= k_vote_majority * best_family_vote)) return out;
   // The vote chose the tempo's family; its octave is the summed salience's (the highest-scoring
   // candidate of the family), then the checks that follow.
-  std::size_t chosen = other;
   for (const std::size_t g : cands) {
     if (same_family(grid[g], grid[other])) {
-      chosen = g;
+      restrict_to(g, fmt2("the channels' peaks agree on its family (vote %.3f against %.3f)", other_vote,
+                          best_family_vote));
       break;
     }
   }
-  const double t = grid[chosen];
-  out.best_min_bpm = t * (1.0 - k_octave_peak_tolerance);
-  out.best_max_bpm = t * (1.0 + k_octave_peak_tolerance);
-  notes.push_back(
-      fmt2("tempo %.2f -> %.2f BPM: ", t0, t) +
-      fmt2("the channels' peaks agree on its family (vote %.3f against %.3f)", other_vote, best_family_vote));
   return out;
 }
 
@@ -953,9 +982,13 @@ result<motion_analysis> analyse_motion_rhythm(const analysed_motion& am, const r
   a.envelope = sum_envelopes(parts, a.channel_weights, "motion_novelty");
   a.parts = parts;
   std::vector<std::vector<double>> saliences;
-  for (const channel_tempo& c : per) saliences.push_back(c.salience);
+  std::vector<double> own_bpm;
+  for (const channel_tempo& c : per) {
+    saliences.push_back(c.salience);
+    own_bpm.push_back(c.bpm);
+  }
   const tempo_search_options pick =
-      o.known_bpm ? so : vote_on_tempo(grid, total, saliences, a.channel_weights, so, notes);
+      o.known_bpm ? so : vote_on_tempo(grid, total, saliences, a.channel_weights, own_bpm, so, notes);
   tempo_search_result first = pick_tempo(grid, total, 0.0, pick);
   const double periodicity = periodicity_at(a.envelope, first.bpm);
   result<machinery_result> r = run_machinery(a.envelope, total, grid, periodicity, o, pick, from);
@@ -1073,6 +1106,7 @@ void add_motion_parameters(motion_context& c) {
   e.parameters.emplace_back("vote_candidate_fraction", k_vote_candidate_fraction);
   e.parameters.emplace_back("vote_family_tolerance", k_vote_family_tolerance);
   e.parameters.emplace_back("vote_majority", k_vote_majority);
+  e.parameters.emplace_back("whole_body_agree", k_whole_body_agree);
 }
 
 // Track: the machinery's tempo and beats from count 0 on.
@@ -1224,8 +1258,13 @@ void stage_octave_up(motion_context& c) {
   e.notes.push_back(fmt2("feet double check: %.0f of %.0f steps are half a beat apart", static_cast<double>(half_steps),
                          static_cast<double>(steps)));
   if (half_steps < k_half_step_min_count || static_cast<double>(half_steps) < k_half_step_fraction * static_cast<double>(steps)) return;
-  if (!c.support_near(2.0 * e.bpm).found) {
-    e.notes.push_back(fmt("tempo kept: no channel's salience supports %.2f BPM", 2.0 * e.bpm));
+  // Some salience must peak near the double (within k_octave_peak_tolerance, as for the envelope's
+  // octave change): climbing from 2T can reach a peak far off it (a composed dance at 100 BPM
+  // climbed from 199.9 to 167, and the refined period followed it there).
+  const tempo_support dbl = c.support_near(2.0 * e.bpm);
+  if (!dbl.found || std::abs(dbl.peak_bpm / (2.0 * e.bpm) - 1.0) > k_octave_peak_tolerance) {
+    e.notes.push_back(fmt("tempo kept: no channel's salience supports %.2f BPM", 2.0 * e.bpm) +
+                      (dbl.found ? fmt(" (the nearest peak is at %.2f BPM)", dbl.peak_bpm) : std::string()));
     return;
   }
   e.notes.push_back(fmt2("tempo %.2f -> %.2f BPM: the feet step half a beat apart", e.bpm, e.bpm * 2.0));
