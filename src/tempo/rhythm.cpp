@@ -54,6 +54,23 @@ constexpr double k_half_step_fraction = 0.15;    // ... and this fraction of all
 constexpr double k_support_fraction = 0.9;       // the tempi a salience supports: within 90 % of its peak
 constexpr double k_octave_peak_tolerance = 0.03;  // an octave change moves to the salience's peak within 3 %
 constexpr double k_landing_parity_ratio = 0.15;   // landings on odd beats <= 15 % of those on even beats (>= 6): tempo x1/2
+// The channels vote with their peaks (docs/tempo.md): a channel votes for a tempo where its
+// salience is at least this fraction of its own maximum (the level of k_support_fraction) ...
+constexpr double k_vote_fraction = 0.9;
+// ... among the summed salience's local maxima (prior included) at least this fraction of its best.
+constexpr double k_vote_candidate_fraction = 0.5;
+// Two candidates are one tempo family (the same or an octave apart) within this fraction: the
+// summed salience's half-tempo peak is broad and lies up to 4.5 % off half the tempo's (64.00
+// against 122.50 BPM on a composed dance); the nearest other relation, 5/4, is 25 % away.
+constexpr double k_vote_family_tolerance = 0.06;
+// Another family wins the vote with at least this many times the votes of the best's family:
+// on the tuning dances the families the sum chose wrongly got >= 76 times fewer votes than the
+// right ones, the one it chose rightly that another family outvoted 1.83 times (docs/tempo.md).
+constexpr double k_vote_majority = 4.0;
+// The speed minima and the Weight Effort agree on a tempo when their own tempi are within this
+// fraction (or an octave): on the real takes that agree they are 0.2-3.7 % apart (Bandai 3.3 %,
+// cmu 05_12 3.7 %); on composed dances 0.1-3.7 % where both sit on the target.
+constexpr double k_whole_body_agree = 0.04;
 
 std::string fmt(const char* f, double a) {
   char buf[160];
@@ -128,10 +145,10 @@ struct machinery_result {
 };
 
 result<machinery_result> run_machinery(const novelty_envelope& env, std::span<const double> salience,
-                               std::span<const double> grid, double periodicity, const rhythm_options& o,
-                               double track_from_s) {
+                                       std::span<const double> grid, double periodicity,
+                                       const rhythm_options& o, const tempo_search_options& so,
+                                       double track_from_s) {
   machinery_result r;
-  const tempo_search_options so = search_options(o);
   if (o.known_bpm) {
     r.tempo.bpm = *o.known_bpm;
     r.tempo.confidence = 1.0;
@@ -822,6 +839,100 @@ struct motion_analysis {
   }
 };
 
+// The channels vote with their peaks (docs/tempo.md): the summed salience lets a tempo where
+// every channel is moderately salient outscore one where two channels peak, and a channel whose
+// salience is broad (the composed dances' toe landings) can carry it. Among the summed salience's
+// local maxima within k_vote_candidate_fraction of its best (prior included), each gets its
+// channel_vote (k_vote_fraction); a family (the same tempo or an octave, within
+// k_vote_family_tolerance) has its best member's vote. When another family than the best's gets
+// k_vote_majority times the best's family's vote, the returned options restrict the winner to the
+// neighbourhood (k_octave_peak_tolerance) of that family's highest-scoring candidate (the octave
+// is left to the summed salience and the checks that follow). Else `so` unchanged.
+tempo_search_options vote_on_tempo(std::span<const double> grid, std::span<const double> total,
+                                   std::span<const std::vector<double>> saliences,
+                                   std::span<const double> weights, std::span<const double> own_bpm,
+                                   const tempo_search_options& so, std::vector<std::string>& notes) {
+  tempo_search_options out = so;
+  if (grid.size() < 3) return out;
+  std::vector<double> score(grid.size());
+  for (std::size_t g = 0; g < grid.size(); ++g)
+    score[g] = total[g] * tempo_prior(grid[g], so.prior_bpm, so.prior_octaves);
+  const auto b0 = static_cast<std::size_t>(std::max_element(score.begin(), score.end()) - score.begin());
+  if (!(score[b0] > 0.0)) return out;
+  std::vector<std::size_t> cands;
+  for (std::size_t g = 1; g + 1 < grid.size(); ++g) {
+    if (score[g] >= score[g - 1] && score[g] >= score[g + 1] &&
+        score[g] >= k_vote_candidate_fraction * score[b0])
+      cands.push_back(g);
+  }
+  std::stable_sort(cands.begin(), cands.end(),
+                   [&](std::size_t x, std::size_t y) { return score[x] > score[y]; });
+  if (cands.size() < 2) return out;
+  auto same_family = [](double x, double y) {
+    for (const double r : {1.0, 0.5, 2.0}) {
+      if (std::abs(x / (r * y) - 1.0) <= k_vote_family_tolerance) return true;
+    }
+    return false;
+  };
+  const double t0 = grid[cands.front()];
+  auto restrict_to = [&](std::size_t chosen, const std::string& why) {
+    const double t = grid[chosen];
+    out.best_min_bpm = t * (1.0 - k_octave_peak_tolerance);
+    out.best_max_bpm = t * (1.0 + k_octave_peak_tolerance);
+    notes.push_back(fmt2("tempo %.2f -> %.2f BPM: ", t0, t) + why);
+  };
+  // The whole body first: when the speed minima and the Weight Effort (both sums over the whole
+  // body) agree on a tempo family, that family is the tempo's.
+  const double spd = own_bpm[static_cast<std::size_t>(motion_channel::speed_minima)];
+  const double we = own_bpm[static_cast<std::size_t>(motion_channel::weight_effort_minima)];
+  auto of_whole_body = [&](double x) { return same_family(x, spd) || same_family(x, we); };
+  if (std::abs(spd / we - 1.0) <= k_whole_body_agree ||
+      std::abs(spd / (2.0 * we) - 1.0) <= k_whole_body_agree ||
+      std::abs(we / (2.0 * spd) - 1.0) <= k_whole_body_agree) {
+    if (of_whole_body(t0)) {
+      notes.push_back(
+          fmt2("whole-body cues agree (speed minima %.2f, Weight Effort %.2f BPM) with the best", spd, we));
+      return out;
+    }
+    for (const std::size_t g : cands) {
+      if (of_whole_body(grid[g])) {
+        restrict_to(
+            g, fmt2("the whole-body cues agree on its family (speed minima %.2f, Weight Effort %.2f BPM)",
+                    spd, we));
+        return out;
+      }
+    }
+    notes.push_back(
+        fmt2("whole-body cues agree (speed minima %.2f, Weight Effort %.2f BPM) on no candidate", spd, we));
+    return out;
+  }
+  double best_family_vote = 0.0, other_vote = 0.0;
+  std::size_t other = cands.front();
+  std::string tally;
+  for (const std::size_t g : cands) {
+    const double v = channel_vote(grid, saliences, weights, grid[g], k_vote_fraction);
+    tally += (tally.empty() ? "" : ", ") + fmt2("%.2f BPM %.3f", grid[g], v);
+    if (same_family(grid[g], t0)) {
+      best_family_vote = std::max(best_family_vote, v);
+    } else if (v > other_vote) {
+      other_vote = v;
+      other = g;
+    }
+  }
+  notes.push_back("channel vote (score >= " + fmt("%.2f of the best): ", k_vote_candidate_fraction) + tally);
+  if (!(other_vote > 0.0 && other_vote >= k_vote_majority * best_family_vote)) return out;
+  // The vote chose the tempo's family; its octave is the summed salience's (the highest-scoring
+  // candidate of the family), then the checks that follow.
+  for (const std::size_t g : cands) {
+    if (same_family(grid[g], grid[other])) {
+      restrict_to(g, fmt2("the channels' peaks agree on its family (vote %.3f against %.3f)", other_vote,
+                          best_family_vote));
+      break;
+    }
+  }
+  return out;
+}
+
 result<motion_analysis> analyse_motion_rhythm(const analysed_motion& am, const rhythm_options& o) {
   motion_analysis a;
   a.signals_ = &*am.signals;
@@ -870,11 +981,20 @@ result<motion_analysis> analyse_motion_rhythm(const analysed_motion& am, const r
   }
   a.envelope = sum_envelopes(parts, a.channel_weights, "motion_novelty");
   a.parts = parts;
-  tempo_search_result first = pick_tempo(grid, total, 0.0, so);
+  std::vector<std::vector<double>> saliences;
+  std::vector<double> own_bpm;
+  for (const channel_tempo& c : per) {
+    saliences.push_back(c.salience);
+    own_bpm.push_back(c.bpm);
+  }
+  const tempo_search_options pick =
+      o.known_bpm ? so : vote_on_tempo(grid, total, saliences, a.channel_weights, own_bpm, so, notes);
+  tempo_search_result first = pick_tempo(grid, total, 0.0, pick);
   const double periodicity = periodicity_at(a.envelope, first.bpm);
-  result<machinery_result> r = run_machinery(a.envelope, total, grid, periodicity, o, from);
+  result<machinery_result> r = run_machinery(a.envelope, total, grid, periodicity, o, pick, from);
   if (!r) return with_file(std::move(r).take_error(), am.source);
   a.machinery = std::move(*r);
+  if (pick.best_max_bpm > 0.0) a.machinery.tempo.confidence *= 0.8;  // the summed salience said otherwise
   return a;
 }
 
@@ -942,7 +1062,7 @@ result<audio_analysis> analyse_audio(const audio_clip& clip, const rhythm_option
     sal = low_sal;
     periodicity = low_periodicity;
   }
-  result<machinery_result> r = run_machinery(a.onsets.onset, sal, grid, periodicity, o, from);
+  result<machinery_result> r = run_machinery(a.onsets.onset, sal, grid, periodicity, o, so, from);
   if (!r) return with_file(std::move(r).take_error(), song);
   a.machinery = std::move(*r);
   return a;
@@ -982,6 +1102,11 @@ void add_motion_parameters(motion_context& c) {
   e.parameters.emplace_back("down_smooth_beats", k_down_smooth_beats);
   e.parameters.emplace_back("down_full_landings", k_down_full_landings);
   e.parameters.emplace_back("down_rephase_beats", k_down_rephase_beats);
+  e.parameters.emplace_back("vote_fraction", k_vote_fraction);
+  e.parameters.emplace_back("vote_candidate_fraction", k_vote_candidate_fraction);
+  e.parameters.emplace_back("vote_family_tolerance", k_vote_family_tolerance);
+  e.parameters.emplace_back("vote_majority", k_vote_majority);
+  e.parameters.emplace_back("whole_body_agree", k_whole_body_agree);
 }
 
 // Track: the machinery's tempo and beats from count 0 on.
@@ -1133,8 +1258,13 @@ void stage_octave_up(motion_context& c) {
   e.notes.push_back(fmt2("feet double check: %.0f of %.0f steps are half a beat apart", static_cast<double>(half_steps),
                          static_cast<double>(steps)));
   if (half_steps < k_half_step_min_count || static_cast<double>(half_steps) < k_half_step_fraction * static_cast<double>(steps)) return;
-  if (!c.support_near(2.0 * e.bpm).found) {
-    e.notes.push_back(fmt("tempo kept: no channel's salience supports %.2f BPM", 2.0 * e.bpm));
+  // Some salience must peak near the double (within k_octave_peak_tolerance, as for the envelope's
+  // octave change): climbing from 2T can reach a peak far off it (a composed dance at 100 BPM
+  // climbed from 199.9 to 167, and the refined period followed it there).
+  const tempo_support dbl = c.support_near(2.0 * e.bpm);
+  if (!dbl.found || std::abs(dbl.peak_bpm / (2.0 * e.bpm) - 1.0) > k_octave_peak_tolerance) {
+    e.notes.push_back(fmt("tempo kept: no channel's salience supports %.2f BPM", 2.0 * e.bpm) +
+                      (dbl.found ? fmt(" (the nearest peak is at %.2f BPM)", dbl.peak_bpm) : std::string()));
     return;
   }
   e.notes.push_back(fmt2("tempo %.2f -> %.2f BPM: the feet step half a beat apart", e.bpm, e.bpm * 2.0));
