@@ -1102,8 +1102,9 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
   }
   // Transitions: around every join, the frames from half a transition before to half after are
   // replaced by the minimum-jerk curve between the outgoing and the incoming unit. Its length is
-  // the shortest from blend_beats to blend_max_beats (in eighths of a beat) whose mean joint jerk
-  // is at most seam_jerk_target times the units' own within a beat of it.
+  // the shortest from blend_beats to blend_max_beats (in eighths of a beat) whose mean joint jerk,
+  // with the toes held as the foot lock below will hold them, is at most seam_jerk_target times
+  // the units' own: the lower of their jerk within a beat of it and their mean over the dance.
   std::vector<std::size_t> joints;
   for (std::size_t q = 0; q < sk.num_points(); ++q)
     if (!sk.end_site[q]) joints.push_back(q);
@@ -1117,6 +1118,34 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
                      static_cast<std::size_t>(std::llround(o.accent_blend_max_beats * beat / dt)))
           : max_frames;
   std::vector<std::pair<std::size_t, std::size_t>> windows;  // per join, its first and last kept frame
+  // The units' own mean joint jerk over the dance: the frames from the first to the last count
+  // beyond every join's longest transition (and the stencil's two frames), before any transition.
+  // The seam ratio (quality/dance_quality.h) compares the joins with this mean, not with the
+  // frames next to them, and the units can be rougher than their mean where they are cut: the
+  // Bandai Namco take's own unit starts score 1.3 (docs/compose.md, "Seams on real takes").
+  double dance_own = 0.0;
+  {
+    const std::size_t reach = std::max(max_frames, accent_frames) / 2 + 3;
+    const std::size_t counted_from =
+        std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(out.count_times_s.front() / dt)));
+    const std::size_t counted_to =
+        std::min(b.num_frames - 3, static_cast<std::size_t>(std::floor(out.count_times_s.back() / dt)));
+    std::vector<std::uint8_t> near(b.num_frames, 0);
+    for (const join_frames& jf : joins_at)
+      for (std::size_t f = jf.frame > reach ? jf.frame - reach : 0;
+           f <= std::min(b.num_frames - 1, jf.frame + reach); ++f)
+        near[f] = 1;
+    if (counted_to > counted_from) {
+      const poses units = buffer_poses(b, sk, counted_from - 2, counted_to + 2);
+      std::size_t n = 0;
+      for (std::size_t f = counted_from; f <= counted_to; ++f)
+        if (!near[f]) {
+          dance_own += mean_joint_jerk(units, joints, f - counted_from + 2, fps);
+          ++n;
+        }
+      if (n > 0) dance_own /= static_cast<double>(n);
+    }
+  }
   for (std::size_t k = 0; k < joins_at.size(); ++k) {
     const join_frames& jf = joins_at[k];
     const std::size_t next = k + 1 < joins_at.size() ? joins_at[k + 1].frame : b.num_frames;
@@ -1131,9 +1160,30 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
       return w.second >= w.first + 2 && w.first >= k_fit_frames + 2 &&
              w.second + k_fit_frames + 2 < b.num_frames;
     };
+    // A candidate's mean joint jerk over its frames as it will be danced: the toes planted
+    // through it held by the foot lock (lock_feet, on a copy of its frames). Judged without the
+    // lock, a transition on a real take could meet the target and then have its jerk tripled by
+    // the leg's IK (docs/compose.md, "Seams on real takes").
+    const auto held_jerk = [&](std::pair<std::size_t, std::size_t> w) {
+      const std::size_t from = w.first - 2, to = w.second + 2;
+      frames_buffer held = b.copy_frames(from, to);
+      foot_plan held_feet(held.num_frames);
+      for (int side = 0; side < 2; ++side)
+        std::copy(feet.planted[side].begin() + static_cast<std::ptrdiff_t>(from),
+                  feet.planted[side].begin() + static_cast<std::ptrdiff_t>(to + 1),
+                  held_feet.planted[side].begin());
+      held_feet.through_transition(2, w.second - from, k_landing_share, release_frames);
+      write_rotations(held, layouts);
+      lock_feet(held, sk, p.takes[0].roles, held_feet, release_frames, up);
+      const poses after = buffer_poses(held, sk, 0, held.num_frames - 1);
+      double jerk = 0.0;
+      for (std::size_t f = 2; f + 2 < held.num_frames; ++f) jerk += mean_joint_jerk(after, joints, f, fps);
+      return jerk / static_cast<double>(held.num_frames - 4);
+    };
     std::pair<std::size_t, std::size_t> chosen = window_of(blend_frames);
     double chosen_via = 0.0;
-    // The units' own jerk within a beat outside the longest transition (before the next one).
+    // The units' own jerk within a beat outside the longest transition (before the next one), or
+    // their mean over the dance when that is lower.
     const std::pair<std::size_t, std::size_t> widest = window_of(std::max(max_frames, accent_frames));
     const std::size_t lo = std::max<std::size_t>(left_limit, 2);
     const std::size_t hi =
@@ -1155,6 +1205,7 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
         own += mean_joint_jerk(before, joints, f - pose_lo, fps);
       if (n_own > 0) {
         own /= static_cast<double>(n_own);
+        if (dance_own > 0.0) own = std::min(own, dance_own);
         const frames_buffer saved = b.copy_frames(widest.first, widest.second);
         double best_ratio = k_inf;
         bool met = false;
@@ -1164,11 +1215,7 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
             const std::pair<std::size_t, std::size_t> w = window_of(length);
             if (!usable(w)) continue;
             transition(b, sk, w.first, jf.frame, w.second, via);
-            const poses after = buffer_poses(b, sk, w.first - 2, w.second + 2);
-            double jerk = 0.0;
-            for (std::size_t f = w.first; f <= w.second; ++f)
-              jerk += mean_joint_jerk(after, joints, f - w.first + 2, fps);
-            jerk /= static_cast<double>(w.second - w.first + 1);
+            const double jerk = held_jerk(w);
             b.restore_frames(saved, widest.first);
             const double ratio = own > 0.0 ? jerk / own : 0.0;
             if (ratio < best_ratio) {
