@@ -78,7 +78,7 @@ struct compose_options {
   double blend_beats = 0.5;
   // The longest transition, beats (0..2; below blend_beats every transition is blend_beats): a
   // join's transition is the shortest of blend_beats, blend_beats + 1/8, ... up to this whose
-  // mean joint jerk is at most seam_jerk_target times the units' own within a beat of it, first
+  // mean joint jerk is at most seam_jerk_target times the units' own (see there), first
   // through the units' own state on the count, then halfway to it, then not (docs/compose.md).
   double blend_max_beats = 0.875;
   // The longest transition through the units' own state on the count (beats, 0..2; 0: the same
@@ -111,8 +111,10 @@ struct compose_options {
   // Where the dance's own contact rules find a toe planted that its unit had in the air (a lift
   // or landing retimed slower), hold the toe there (the foot lock) (docs/compose.md, "Feet").
   bool hold_contact_edges = true;
-  // Jerk of a transition over the units' own around it (ratio, 0.001..1000): 1, a join as smooth
-  // as the units it joins.
+  // Jerk of a transition, its toes held as the foot lock will hold them, over the units' own: the
+  // lower of their jerk within a beat of it and their mean over the dance, which the seam ratio
+  // compares the joins with (ratio, 0.001..1000): 1, a join as smooth as the units it joins
+  // (docs/compose.md, "Seams on real takes").
   double seam_jerk_target = 1.0;
   // A toe held through a transition is handed back to its unit over this many beats (0..2): a
   // sixteenth note (on the tuning library 0.125 to 1 beat gave the same toe slide; its feet are
