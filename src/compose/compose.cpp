@@ -12,6 +12,7 @@
 #include <set>
 
 #include "dancecut/compose/mirror.h"
+#include "dancecut/core/format.h"
 #include "dancecut/core/time.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/quality/dance_quality.h"
@@ -107,6 +108,8 @@ struct unit_info {
   std::size_t first_frame = 0, last_frame = 0;  // source frames of its first and last count
   std::vector<double> count_s;  // source time of each of its counts (num_counts + 1): grid or motion beat
   std::vector<double> start_pose, end_pose, start_vel, end_vel;  // body frame, body heights (/s)
+  std::vector<std::vector<double>> count_poses;  // body frame at each of its counts (num_counts + 1)
+  std::size_t movement = 0;  // units that dance the same movement share it (prepare_units)
   double start_beat_s = 0.0, end_beat_s = 0.0;
   bool start_planted[2] = {false, false}, end_planted[2] = {false, false};
 };
@@ -149,6 +152,43 @@ std::vector<double> body_frame_velocity(const take_analysis& a, std::size_t fram
   const double span = static_cast<double>(f1 - f0) * dt;
   for (std::size_t i = 0; i < p0.size(); ++i) p1[i] = span > 0.0 ? (p1[i] - p0[i]) / span : 0.0;
   return p1;
+}
+
+// Where a take's dancer comes to rest for good: the start (take seconds) of the last hold that
+// begins in the last `search_share` of the take's frames, a hold being a frame from which every
+// point stays within `displacement_height` body heights (mean over the points, relative to the
+// root) of its pose there for `hold_s`; a negative value when there is none. What follows it
+// (the closing pose, a walk off the stage, the end of the recording) is not the choreography.
+double closing_hold_start_s(const take_analysis& a, double dt, double hold_s, double displacement_height,
+                            double search_share) {
+  const std::size_t n = a.fk.num_frames, np = a.fk.num_points;
+  const auto w = static_cast<std::size_t>(std::llround(hold_s / dt));
+  if (w < 1 || n <= w + 1 || np == 0) return -1.0;
+  const double h = a.body.height > 0.0 ? a.body.height : 1.0;
+  const double limit = displacement_height * h * static_cast<double>(np);
+  const auto first =
+      static_cast<std::size_t>(std::floor((1.0 - search_share) * static_cast<double>(n)));
+  const auto displacement = [&](std::size_t f, std::size_t g) {  // summed over the points
+    const Eigen::Vector3d rf = a.fk.position(f, 0), rg = a.fk.position(g, 0);
+    double d = 0.0;
+    for (std::size_t q = 0; q < np; ++q) d += ((a.fk.position(g, q) - rg) - (a.fk.position(f, q) - rf)).norm();
+    return d;
+  };
+  for (std::size_t f = n - w; f-- > first;) {
+    bool held = true;
+    for (std::size_t g = f + 1; g <= f + w && held; ++g) held = displacement(f, g) <= limit;
+    if (!held) continue;
+    // The hold's start: back while the frame before still holds.
+    std::size_t start = f;
+    while (start > first) {
+      bool before = true;
+      for (std::size_t g = start; g < start + w && before; ++g) before = displacement(start - 1, g) <= limit;
+      if (!before) break;
+      --start;
+    }
+    return static_cast<double>(start) * dt;
+  }
+  return -1.0;
 }
 
 double mean_sq(const std::vector<double>& a, const std::vector<double>& b, double scale_b = 1.0, double scale_a = 1.0) {
@@ -278,6 +318,11 @@ result<prepared> prepare(std::span<const compose_take> takes, const compose_opti
     if (!a.usable) continue;
     const compose_take& take = *out.sources[src];
     const std::size_t t = out.source_take[src];
+    const double rest_s =
+        o.closing_hold_s > 0.0 ? closing_hold_start_s(a, take.dance.frame_time_s, o.closing_hold_s,
+                                                      o.closing_hold_height, o.closing_hold_search_share)
+                               : -1.0;
+    std::size_t after_rest = 0;
     for (std::size_t s = 0; s < take.segments.size(); ++s) {
       const segment_span& seg = take.segments[s];
       const std::size_t len = seg.end_count - seg.start_count;
@@ -293,6 +338,11 @@ result<prepared> prepare(std::span<const compose_take> takes, const compose_opti
       u.num_counts = len;
       u.count_s = unit_counts(take.grid, a.motion_beats_s, seg.start_count, len, o.motion_beat_shift_beats,
                               o.motion_beat_max_slowdown);
+      // A unit that ends more than half a beat into the closing hold is not choreography.
+      if (rest_s >= 0.0 && u.count_s.back() > rest_s + 0.5 * take.grid.beat_s(seg.end_count - 1)) {
+        ++after_rest;
+        continue;
+      }
       const auto frame_of = [&](double time_s) {
         return static_cast<std::size_t>(
             std::clamp<std::int64_t>(frame_at(time_s, take.dance.frame_time_s, rounding::nearest), 0,
@@ -306,6 +356,7 @@ result<prepared> prepare(std::span<const compose_take> takes, const compose_opti
       u.end_pose = body_frame_pose(a, u.last_frame, out.up);
       u.start_vel = body_frame_velocity(a, u.first_frame, dt, out.up);
       u.end_vel = body_frame_velocity(a, u.last_frame, dt, out.up);
+      for (double c : u.count_s) u.count_poses.push_back(body_frame_pose(a, frame_of(c), out.up));
       u.start_beat_s = take.grid.beat_s(seg.start_count);
       u.end_beat_s = take.grid.beat_s(seg.end_count - 1);
       for (int side = 0; side < 2; ++side) {
@@ -314,6 +365,41 @@ result<prepared> prepare(std::span<const compose_take> takes, const compose_opti
       }
       out.units.push_back(std::move(u));
     }
+    if (after_rest > 0 && src < takes.size())
+      out.notes.push_back(take.name + ": " + std::to_string(after_rest) + " unit(s) from " + format_fixed(rest_s, 2) +
+                          " s on left out: the dancer holds still there for good (the closing pose; what follows "
+                          "is no choreography)");
+  }
+  // One movement, many units: the same counts danced by another performer of the choreography,
+  // a symmetric unit's own mirror image, a figure the choreography repeats. Units of one length
+  // whose body-frame poses at every count lie within same_movement_height (RMS over the points
+  // and counts, body heights) are one movement (joined transitively); the search's variety
+  // counts movements, not units.
+  {
+    const std::size_t nu = out.units.size();
+    std::vector<std::size_t> parent(nu);
+    for (std::size_t u = 0; u < nu; ++u) parent[u] = u;
+    const auto root = [&](std::size_t u) {
+      while (parent[u] != u) u = parent[u] = parent[parent[u]];
+      return u;
+    };
+    const double limit = o.same_movement_height * o.same_movement_height;
+    for (std::size_t a = 0; a < nu; ++a) {
+      const unit_info& x = out.units[a];
+      for (std::size_t b = a + 1; b < nu; ++b) {
+        const unit_info& y = out.units[b];
+        if (x.num_counts != y.num_counts || root(a) == root(b)) continue;
+        // Every count within the limit on average: the ends first (cheap to reject).
+        const double total_limit = limit * static_cast<double>(x.count_poses.size());
+        double d = mean_sq(x.start_pose, y.start_pose);
+        if (d > total_limit) continue;
+        d += mean_sq(x.end_pose, y.end_pose);
+        for (std::size_t c = 1; c + 1 < x.count_poses.size() && d <= total_limit; ++c)
+          d += mean_sq(x.count_poses[c], y.count_poses[c]);
+        if (d <= total_limit) parent[root(b)] = root(a);
+      }
+    }
+    for (std::size_t u = 0; u < nu; ++u) out.units[u].movement = root(u);
   }
   if (out.units.empty())
     return make_error(error_code::missing, "the takes hold no unit of 1 to 8 counts to compose from (after exclusions)");
@@ -327,7 +413,7 @@ struct beam_state {
   std::uint32_t unit = 0;    // index into units
   std::uint32_t position = 0;
   double join = 0.0;
-  std::vector<std::uint32_t> used;  // sorted unit indices on the path (with repeats)
+  std::vector<std::uint32_t> used;  // sorted movements of the units on the path (with repeats)
 };
 
 std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_options& o,
@@ -354,14 +440,15 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
                    sorted_join.end());
   const double jitter_scale = o.jitter * std::max(1e-9, sorted_join[sorted_join.size() / 2]);
 
-  // Per unit, the unit that followed it in its take (the same source), if any.
-  std::vector<std::size_t> successor(nu, nu);
+  // The movements that follow each other in some take (the same source): a join from one to the
+  // other replays the choreography, whichever performer or side the units come from.
+  std::set<std::pair<std::size_t, std::size_t>> follows;
   {
     std::map<std::pair<std::size_t, std::size_t>, std::size_t> by_start;  // (source, first count) -> unit
     for (std::size_t u = 0; u < nu; ++u) by_start[{p.units[u].source, p.units[u].first_count}] = u;
     for (std::size_t u = 0; u < nu; ++u) {
       const auto it = by_start.find({p.units[u].source, p.units[u].first_count + p.units[u].num_counts});
-      if (it != by_start.end()) successor[u] = it->second;
+      if (it != by_start.end()) follows.insert({p.units[u].movement, p.units[it->second].movement});
     }
   }
   const std::size_t n = o.counts;
@@ -375,7 +462,7 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
     s.unit = static_cast<std::uint32_t>(u);
     s.position = static_cast<std::uint32_t>(p.units[u].num_counts);
     s.cost = jitter_scale * hash_unit(o.seed, 0, u);
-    s.used = {s.unit};
+    s.used = {static_cast<std::uint32_t>(p.units[u].movement)};
     pending[p.units[u].num_counts].push_back(std::move(s));
   }
   for (std::size_t pos = 1; pos <= n; ++pos) {
@@ -390,7 +477,8 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
       beam_state& c = cand[i];
       if (c.parent >= 0) {
         c.used = arena[static_cast<std::size_t>(c.parent)].used;
-        c.used.insert(std::upper_bound(c.used.begin(), c.used.end(), c.unit), c.unit);
+        const auto m = static_cast<std::uint32_t>(p.units[c.unit].movement);
+        c.used.insert(std::upper_bound(c.used.begin(), c.used.end(), m), m);
       }
       kept[pos].push_back(static_cast<std::int64_t>(arena.size()));
       arena.push_back(std::move(c));
@@ -424,11 +512,12 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
       }
       for (std::size_t u = 0; u < nu; ++u) {
         const std::size_t len = p.units[u].num_counts;
-        if (len > room || u == s.unit || pos + len > n) continue;
+        if (len > room || p.units[u].movement == p.units[s.unit].movement || pos + len > n) continue;
         const double j = join[s.unit * nu + u];
-        const auto uses = std::equal_range(s.used.begin(), s.used.end(), static_cast<std::uint32_t>(u));
+        const auto uses =
+            std::equal_range(s.used.begin(), s.used.end(), static_cast<std::uint32_t>(p.units[u].movement));
         const double reuse = o.variety * static_cast<double>(uses.second - uses.first) +
-                             (successor[s.unit] == u ? o.continuation_cost : 0.0);
+                             (follows.count({p.units[s.unit].movement, p.units[u].movement}) ? o.continuation_cost : 0.0);
         beam_state next;
         next.join = j;
         next.cost = s.cost + j + reuse + jitter_scale * hash_unit(o.seed, pos, u * 131 + s.unit);
@@ -1037,11 +1126,15 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
     const std::vector<double> rates = count_rates(u.count_s);
     for (std::size_t f = f_begin; f < f_end; ++f) {
       const double tau = static_cast<double>(f) * dt;
-      const double rel = std::clamp((tau - out.count_times_s[count]) / beat, 0.0, static_cast<double>(u.num_counts));
-      const std::size_t k = std::min(u.num_counts - 1, static_cast<std::size_t>(std::floor(rel)));
+      // Before count 0 the first unit's own lead into its first count (lead_in_beats of its
+      // source, at its first interval's rate), and before that its first pose held.
+      const double lowest = i == 0 ? -o.lead_in_beats : 0.0;
+      const double rel = std::clamp((tau - out.count_times_s[count]) / beat, lowest, static_cast<double>(u.num_counts));
+      const std::size_t k = std::min(u.num_counts - 1, static_cast<std::size_t>(std::floor(std::max(rel, 0.0))));
       const double phi = rel - static_cast<double>(k);
-      double src_s = retimed(u.count_s, rates, k, phi);
-      if (o.swing_slowdown_share < 1.0 && beat > u.count_s[k + 1] - u.count_s[k])
+      double src_s = rel < 0.0 ? std::max(0.0, u.count_s[0] + rel * (u.count_s[1] - u.count_s[0]))
+                               : retimed(u.count_s, rates, k, phi);
+      if (rel >= 0.0 && o.swing_slowdown_share < 1.0 && beat > u.count_s[k + 1] - u.count_s[k])
         src_s = stance_slowed(u.count_s[k], u.count_s[k + 1], beat, phi, a, take.dance.frame_time_s,
                               o.swing_slowdown_share);
       sample(take.dance, src_s, b, f);
@@ -1265,6 +1358,10 @@ status compose_options::validate() const {
   for (const status& s :
        {range("bpm", bpm, 30.0, 300.0), range("start_s", start_s, 0.0, 60.0),
         range("variety", variety, 0.0, 1e6), range("continuation_cost", continuation_cost, 0.0, 1e6),
+        range("same_movement_height", same_movement_height, 0.0, 1.0),
+        range("closing_hold_s", closing_hold_s, 0.0, 60.0), range("closing_hold_height", closing_hold_height, 0.0, 1.0),
+        range("closing_hold_search_share", closing_hold_search_share, 0.0, 1.0),
+        range("lead_in_beats", lead_in_beats, 0.0, 8.0),
         range("jitter", jitter, 0.0, 1.0), range("blend_beats", blend_beats, 0.0, 2.0),
         range("foot_release_beats", foot_release_beats, 0.0, 2.0),
         range("blend_max_beats", blend_max_beats, 0.0, 2.0),
@@ -1376,6 +1473,11 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"fps", o.fps > 0.0 ? o.fps : d.dance.fps()},
                      {"seed", o.seed},
                      {"variety", o.variety},
+                     {"same_movement_height", o.same_movement_height},
+                     {"closing_hold_s", o.closing_hold_s},
+                     {"closing_hold_height", o.closing_hold_height},
+                     {"closing_hold_search_share", o.closing_hold_search_share},
+                     {"lead_in_beats", o.lead_in_beats},
                      {"jitter", o.jitter},
                      {"continuation_cost", o.continuation_cost},
                      {"beam", o.beam},
