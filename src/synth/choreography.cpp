@@ -16,6 +16,8 @@ std::string_view arm_pattern_name(arm_pattern p) {
     case arm_pattern::held_v: return "held_v";
     case arm_pattern::diagonal_hold: return "diagonal_hold";
     case arm_pattern::one_arm_wave: return "one_arm_wave";
+    case arm_pattern::arms_out_hold: return "arms_out_hold";
+    case arm_pattern::forward_point_hold: return "forward_point_hold";
   }
   return "?";
 }
@@ -95,7 +97,7 @@ std::optional<move_family> move_family_from_name(std::string_view name) {
 
 bool is_symmetric(arm_pattern p) {
   return p == arm_pattern::symmetric_pumps || p == arm_pattern::arm_circles || p == arm_pattern::claps ||
-         p == arm_pattern::held_v;
+         p == arm_pattern::held_v || p == arm_pattern::arms_out_hold;
 }
 
 int landing_period_counts(foot_rhythm r) {
@@ -196,8 +198,11 @@ family_moves moves_of(move_family f) {
             {isolation::hip_sway, isolation::head_tilt},
             {travel_dir::left, travel_dir::right, travel_dir::backward}};
   }
-  return {{arm_pattern::symmetric_pumps, arm_pattern::arm_circles},
-          {arm_pattern::mirrored_waves, arm_pattern::one_arm_points},
+  // The tuning family has held poses of its own (a T, one arm pointing forward), so a held pose
+  // against a moving figure is in the data the method is tuned on (issue 12 section 2); wide_b's
+  // held V and diagonal stay held out.
+  return {{arm_pattern::symmetric_pumps, arm_pattern::arm_circles, arm_pattern::arms_out_hold},
+          {arm_pattern::mirrored_waves, arm_pattern::one_arm_points, arm_pattern::forward_point_hold},
           {foot_rhythm::every_count, foot_rhythm::every_other_count, foot_rhythm::hold, foot_rhythm::jumps,
            foot_rhythm::syncopated},
           {isolation::hip_sway, isolation::chest_twist},

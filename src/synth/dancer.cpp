@@ -169,6 +169,15 @@ arms_state pattern_arms(arm_pattern p, int lead, double v) {
       s.arm[static_cast<std::size_t>(other)] = make_arm(other, 35.0, -20.0, 110.0, Vector3d(-sx, 0.2, 0.4));
       break;
     }
+    case arm_pattern::arms_out_hold:
+      for (int side = 0; side < 2; ++side) s.arm[static_cast<std::size_t>(side)] = make_arm(side, 90.0, 5.0, 5.0);
+      break;
+    case arm_pattern::forward_point_hold: {
+      const double sx = other == 0 ? 1.0 : -1.0;
+      s.arm[static_cast<std::size_t>(lead)] = make_arm(lead, 90.0, 85.0, 3.0);
+      s.arm[static_cast<std::size_t>(other)] = make_arm(other, 35.0, -20.0, 110.0, Vector3d(-sx, 0.2, 0.4));
+      break;
+    }
   }
   return s;
 }

@@ -28,6 +28,10 @@ enum class arm_pattern {
   held_v,           // both arms held straight up in a V: a held pose (symmetric)
   diagonal_hold,    // one arm held up on the diagonal, the other bent across the waist: a held pose (asymmetric)
   one_arm_wave,     // one straight arm waves overhead over 2 counts, the other hand on the hip (asymmetric)
+  // The tuning move family (wide) only, its own held poses (not wide_b's V and diagonal):
+  arms_out_hold,       // both arms held straight out to the sides at shoulder height, a T: a held pose (symmetric)
+  forward_point_hold,  // one straight arm held pointing forward at shoulder height, the other hand on the
+                       // hip: a held pose (asymmetric)
 };
 // What the feet do during a unit.
 enum class foot_rhythm {
@@ -77,8 +81,9 @@ enum class move_family {
   classic,  // the first dancer: at a unit start inside a phrase the arm figure always changes, the
             // symmetry and the feet with their probabilities; no level, turn, travel or isolation
   wide,     // at a unit start inside a phrase exactly one kind changes (figure, symmetry, feet,
-            // level, direction, travel, isolation, drawn evenly); arms pumps / circles / waves /
-            // points, feet every count / every other / hold / jumps / syncopated; the tuning family
+            // level, direction, travel, isolation, drawn evenly); arms pumps / circles / held T /
+            // waves / points / held forward point, feet every count / every other / hold / jumps /
+            // syncopated; the tuning family
   wide_b,   // the same plan with other moves, held out from tuning: arms claps / held V /
             // diagonal hold / one-arm wave, feet every count / half counts / kicks / hold / jumps,
             // isolations hip sway / head tilt, travel left / right / backward
