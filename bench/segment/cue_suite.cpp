@@ -2,7 +2,7 @@
 // any method) on synthetic suites, count-exact P / R / F1 and the recall of inner unit starts by
 // the kind of change. Built and run by bench/segment/cue_suite.sh.
 //
-//   bench_cue_suite [tune|tunex|heldout|all] [--defaults] [--method NAME] [--misses] [OPTION=VALUE ...]
+//   bench_cue_suite [tune|tunex|heldout|fresh|all] [--defaults] [--method NAME] [--misses] [OPTION=VALUE ...]
 //   bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] [OPTION=VALUE ...]
 //
 // `takes`: the agreement across takes of one choreography (eval/take_agreement.h) on a grid of
@@ -64,6 +64,15 @@ std::vector<synth_suite> suites(const std::string& which) {
     add("held-out wide heavy (seeds 101-124)", move_family::wide, 101, 24, 1.5, 0.1, 0.04);
     add("held-out wide_b heavy (seeds 101-124)", move_family::wide_b, 101, 24, 1.5, 0.1, 0.04);
     add("held-out classic noisy (seeds 101-106)", move_family::classic, 101, 6, 1.0, 0.05, 0.03);
+  }
+  // Held-out seeds nobody had looked at when the defaults of 2026-12-24 were chosen (the seeds of
+  // `heldout` had been read for misses in earlier sessions): reported only.
+  if (which == "fresh") {
+    add("fresh wide noisy (seeds 201-224)", move_family::wide, 201, 24, 1.0, 0.05, 0.0);
+    add("fresh wide_b noisy (seeds 201-224)", move_family::wide_b, 201, 24, 1.0, 0.05, 0.0);
+    add("fresh wide heavy (seeds 301-324)", move_family::wide, 301, 24, 1.5, 0.1, 0.04);
+    add("fresh wide_b heavy (seeds 301-324)", move_family::wide_b, 301, 24, 1.5, 0.1, 0.04);
+    add("fresh classic noisy (seeds 201-206)", move_family::classic, 201, 6, 1.0, 0.05, 0.03);
   }
   return s;
 }
@@ -166,9 +175,12 @@ int main(int argc, char** argv) {
       {"arm_shape_weight", &o.arm_shape_weight},
       {"foot_pattern_weight", &o.foot_pattern_weight},
       {"pose_texture_factor", &o.pose_texture_factor},
+      {"foot_phase_offset_counts", &o.foot_phase_offset_counts},
   };
   double cancels = o.lead_switch_cancels_even ? 1.0 : 0.0;
   dbl["lead_switch_cancels_even"] = &cancels;
+  double by_sum = o.select_by_sum ? 1.0 : 0.0;
+  dbl["select_by_sum"] = &by_sum;
   std::map<std::string, int*> ints = {{"novelty_window_counts", &o.novelty_window_counts},
                                       {"min_gap_counts", &o.min_gap_counts},
                                       {"body_window_counts", &o.body_window_counts},
@@ -186,7 +198,7 @@ int main(int argc, char** argv) {
       takes.last_count = std::atoll(argv[++i]);
     } else if (takes_mode && a.find('=') == std::string::npos)
       takes.files.push_back(a);
-    else if (a == "tune" || a == "tunex" || a == "heldout" || a == "all")
+    else if (a == "tune" || a == "tunex" || a == "heldout" || a == "fresh" || a == "all")
       which = a;
     else if (a == "--misses")
       misses = true;
@@ -207,14 +219,15 @@ int main(int argc, char** argv) {
     } else {
       return std::fprintf(
                  stderr,
-                 "usage: bench_cue_suite [tune|tunex|heldout|all] [--defaults] [--method M] [--misses] "
-                 "[OPTION=VALUE ...]\n"
+                 "usage: bench_cue_suite [tune|tunex|heldout|fresh|all] [--defaults] [--method M] "
+                 "[--misses] [OPTION=VALUE ...]\n"
                  "       bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] "
                  "[OPTION=VALUE ...]\n"),
              2;
     }
   }
   o.lead_switch_cancels_even = cancels != 0.0;
+  o.select_by_sum = by_sum != 0.0;
   if (takes_mode) {
     if (takes.files.size() < 2) return std::fprintf(stderr, "takes: give at least 2 BVH files\n"), 2;
     return run_takes(takes, o);
