@@ -91,6 +91,7 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
     seg["foot_lift_texture_factor"] = so.foot_lift_texture_factor;
     seg["foot_lift_texture_percentile"] = so.foot_lift_texture_percentile;
     seg["arm_motion_texture_factor"] = so.arm_motion_texture_factor;
+    seg["select_by_sum"] = so.select_by_sum;
     if (!s.body.score.empty()) {
       seg["arm_shape_step_used_leg"] = s.body.arm_shape_step_used_leg;
       seg["foot_pattern_step_used_leg"] = s.body.foot_pattern_step_used_leg;

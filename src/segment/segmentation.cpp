@@ -365,6 +365,38 @@ void pick_boundaries(const segment_options& o, const rule_events& ev, const coun
     if (!taken[k] && out.count_scores[k] >= o.score_threshold) order.push_back(k);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return out.count_scores[a] > out.count_scores[b]; });
+  if (o.select_by_sum) {
+    // The set with the largest sum of (score - threshold), every two kept counts at least `gap`
+    // apart, the phrase starts always in it: best[k] is the best sum over counts < k, choosing
+    // count k - 1 or not. The order below then only finds each kept count free.
+    std::vector<double> gain(K, -1.0);
+    for (std::size_t k : order) gain[k] = out.count_scores[k] - o.score_threshold;
+    for (std::size_t k : ev.phrase) gain[k] = 1e9;  // forced (phrase starts are 8 counts apart)
+    std::vector<double> best(K + 1, 0.0);
+    std::vector<std::uint8_t> pick(K + 1, 0);
+    for (std::size_t k = 1; k <= K; ++k) {
+      best[k] = best[k - 1];
+      const double g = gain[k - 1];
+      if (g < 0.0) continue;
+      const double with = g + best[k > gap ? k - gap : 0];
+      if (with > best[k]) best[k] = with, pick[k] = 1;
+    }
+    std::vector<std::uint8_t> chosen(K, 0);
+    for (std::size_t k = K; k > 0;) {
+      if (pick[k]) {
+        chosen[k - 1] = 1;
+        k = k > gap ? k - gap : 0;
+      } else {
+        --k;
+      }
+    }
+    std::vector<std::size_t> kept;
+    for (std::size_t k : order)
+      if (chosen[k]) kept.push_back(k);
+    for (std::size_t k : order)
+      if (!chosen[k]) kept.push_back(k);  // blocked by a chosen count: only noted as removed
+    order = std::move(kept);
+  }
   for (std::size_t k : order) {
     if (!free_at(k)) {
       if (fl.sym[k]) out.removed_counts.push_back(k);

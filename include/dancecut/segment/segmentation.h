@@ -189,6 +189,11 @@ struct segment_options {
   // synthetic step stays 0.08, the Perfume one 0.75-0.9 (3 x p75 put a second take on the cap).
   double foot_lift_texture_factor = 6.0;
   double foot_lift_texture_percentile = 75.0;  // percent of the counts
+  // How the boundaries are picked among the counts over score_threshold: false takes the highest
+  // score first and drops every count within min_gap_counts of a kept one; true takes the set,
+  // every two at least min_gap_counts apart, with the largest sum of (score - score_threshold) (a
+  // dynamic programme: an odd count between two changes no longer hides both).
+  bool select_by_sum = false;
   // The wrists' path change takes the arms' texture percentile (pose_texture_percentile) with this
   // factor: 12 keeps the Perfume takes' boundaries as they were (their wrist paths change 0.17-0.20
   // leg lengths a count at p25; 4.5 and 8 put them over the cap).

@@ -5,6 +5,7 @@
 // tables these floors come from.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -114,6 +115,55 @@ TEST(cues_on_synth, steady_noisy_figure_is_no_boundary) {
   ASSERT_TRUE(s) << s.error().describe();
   for (const boundary& b : s->boundaries)
     EXPECT_EQ(b.count % 8, 0u) << "a boundary inside a steady figure at count " << b.count;
+}
+
+// segment_options::select_by_sum: the boundaries are the set, every two at least min_gap_counts
+// apart and the phrase starts in it, with the largest sum of (score - threshold) over the counts
+// that reach the threshold; at least the sum the highest-first rule gets, on the same scores.
+TEST(cues_on_synth, selecting_by_sum_keeps_the_gap_and_the_largest_sum) {
+  synth_suite s;
+  s.family = move_family::wide;
+  s.jitter_deg = 1.0;
+  s.wobble_beats = 0.05;
+  std::size_t differ = 0;
+  for (std::uint64_t seed = 1125; seed <= 1136; ++seed) {  // tuning seeds
+    const synth_options so = suite_dance_options(s, seed);
+    const result<synth_dance> d = synthesize_dance(so);
+    ASSERT_TRUE(d) << d.error().describe();
+    const result<feature_set> f = extract_features(d->dance);
+    ASSERT_TRUE(f);
+    const result<count_grid> g = count_grid::from_tempo(so.bpm, so.start_s, d->dance.frame_time_s, d->dance.num_frames);
+    ASSERT_TRUE(g);
+    segment_options by_sum;
+    by_sum.select_by_sum = true;
+    const result<segmentation> greedy = segment(*f, *g, segment_options{});
+    const result<segmentation> summed = segment(*f, *g, by_sum);
+    ASSERT_TRUE(greedy && summed);
+    ASSERT_EQ(greedy->count_scores, summed->count_scores);
+    const auto gain = [&](const segmentation& x) {
+      double sum = 0.0;
+      for (const boundary& b : x.boundaries) {
+        if (g->is_phrase_start(b.count)) continue;
+        EXPECT_GE(x.count_scores[b.count], by_sum.score_threshold) << "seed " << seed << " count " << b.count;
+        sum += x.count_scores[b.count] - by_sum.score_threshold;
+      }
+      return sum;
+    };
+    for (std::size_t k = 0; k + 1 < g->size(); k += 8) {
+      bool kept = false;
+      for (const boundary& b : summed->boundaries) kept = kept || b.count == k;
+      EXPECT_TRUE(kept) << "phrase start " << k << " seed " << seed;
+    }
+    for (std::size_t i = 1; i < summed->boundaries.size(); ++i)
+      EXPECT_GE(summed->boundaries[i].count - summed->boundaries[i - 1].count,
+                static_cast<std::size_t>(by_sum.min_gap_counts))
+          << "seed " << seed;
+    EXPECT_GE(gain(*summed), gain(*greedy) - 1e-9) << "seed " << seed;
+    differ += summed->boundaries.size() != greedy->boundaries.size() ||
+              !std::equal(summed->boundaries.begin(), summed->boundaries.end(), greedy->boundaries.begin(),
+                          [](const boundary& a, const boundary& b) { return a.count == b.count; });
+  }
+  EXPECT_GE(differ, 1u) << "the two rules never differed: the test shows nothing";
 }
 
 TEST(cues_on_synth, render_rejects_a_plan_with_a_gap) {
