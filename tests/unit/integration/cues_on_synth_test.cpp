@@ -39,8 +39,9 @@ std::string describe(const suite_score& r) {
 }
 
 // Every kind of change is held to kind_floor but the ones given in `weak` (kind, floor): on the
-// held-out move family, feet-only changes (0.76) and a new arm figure (0.78) stay under the issue's
-// 0.85 with the defaults; docs/evaluation.md, "Wider vocabulary" and "The defaults of 2026-12-18".
+// held-out move family, feet-only changes (0.82) and a new arm figure (0.81) stay under the issue's
+// 0.85 with the defaults; docs/evaluation.md, "Wider vocabulary" and "Held poses in the tuning
+// family".
 void expect_floors(const synth_suite& s, double kind_floor,
                    const std::vector<std::pair<std::string, double>>& weak, double f1_floor) {
   const result<suite_score> r = score_synth_suite(s, segment_options{});
@@ -64,13 +65,13 @@ void expect_floors(const synth_suite& s, double kind_floor,
 }
 
 TEST(cues_on_synth, held_out_seeds_find_every_kind_of_change) {
-  // The issue's floors, every kind >= 0.85 and F1 >= 0.92 (measured: F1 0.972, feet 21/23, figure
-  // 30/32, every other kind >= 0.95).
+  // The issue's floors, every kind >= 0.85 and F1 >= 0.92 (measured with the wide family's held
+  // poses, 2026-12-24: F1 0.966, feet 21/23, figure 31/32, symmetry 23/24, every other kind 1.0).
   expect_floors(suite(move_family::wide, 1, 24, 1.0, 0.05, 0.0), 0.85, {}, 0.92);
 }
 
 TEST(cues_on_synth, held_out_move_family_finds_every_kind_of_change) {
-  // The issue's F1 floor (measured 0.930); feet 13/17, figure 25/32, every other kind >= 0.94.
+  // The issue's F1 floor (measured 0.934); feet 14/17, figure 26/32, every other kind >= 0.94.
   expect_floors(suite(move_family::wide_b, 1, 24, 1.0, 0.05, 0.0), 0.85, {{"feet", 0.75}, {"figure", 0.75}},
                 0.92);
 }
@@ -79,7 +80,23 @@ TEST(cues_on_synth, heavy_noise_keeps_f1) {
   for (move_family f : {move_family::wide, move_family::wide_b}) {
     const result<suite_score> r = score_synth_suite(suite(f, 101, 24, 1.5, 0.1, 0.04), segment_options{});
     ASSERT_TRUE(r) << r.error().describe();
-    // The issue's floor, 0.85; measured 0.909 (wide) and 0.907 (wide_b) on these 24 seeds.
+    // The issue's floor, 0.85; measured 0.906 (wide) and 0.905 (wide_b) on these 24 seeds.
+    EXPECT_GE(r->exact.f1, 0.85) << move_family_name(f) << ": " << describe(*r);
+  }
+}
+
+// Seeds nobody had read when the defaults of 2026-12-18 evening were kept on 2026-12-24
+// (bench/segment/cue_suite.sh `fresh`): the F1 floors hold (measured noisy 0.939 wide / 0.927
+// wide_b, heavy 0.906 / 0.872), but not every kind: level 15/19 and feet 21/26 on wide, feet 19/24
+// and figure 19/24 on wide_b stay under 0.85 (docs/evaluation.md, "Held poses in the tuning family").
+TEST(cues_on_synth, fresh_held_out_seeds_keep_f1) {
+  expect_floors(suite(move_family::wide, 201, 24, 1.0, 0.05, 0.0), 0.85, {{"level", 0.75}, {"feet", 0.75}},
+                0.92);
+  expect_floors(suite(move_family::wide_b, 201, 24, 1.0, 0.05, 0.0), 0.85,
+                {{"feet", 0.75}, {"figure", 0.75}}, 0.92);
+  for (move_family f : {move_family::wide, move_family::wide_b}) {
+    const result<suite_score> r = score_synth_suite(suite(f, 301, 24, 1.5, 0.1, 0.04), segment_options{});
+    ASSERT_TRUE(r) << r.error().describe();
     EXPECT_GE(r->exact.f1, 0.85) << move_family_name(f) << ": " << describe(*r);
   }
 }
