@@ -217,12 +217,11 @@ int main(int argc, char** argv) {
       else
         return std::fprintf(stderr, "unknown option %s\n", k.c_str()), 2;
     } else {
-      return std::fprintf(
-                 stderr,
-                 "usage: bench_cue_suite [tune|tunex|heldout|fresh|all] [--defaults] [--method M] "
-                 "[--misses] [OPTION=VALUE ...]\n"
-                 "       bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] "
-                 "[OPTION=VALUE ...]\n"),
+      return std::fprintf(stderr,
+                          "usage: bench_cue_suite [tune|tunex|heldout|fresh|all] [--defaults] [--method M] "
+                          "[--misses] [OPTION=VALUE ...]\n"
+                          "       bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] "
+                          "[OPTION=VALUE ...]\n"),
              2;
     }
   }

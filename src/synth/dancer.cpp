@@ -170,7 +170,8 @@ arms_state pattern_arms(arm_pattern p, int lead, double v) {
       break;
     }
     case arm_pattern::arms_out_hold:
-      for (int side = 0; side < 2; ++side) s.arm[static_cast<std::size_t>(side)] = make_arm(side, 90.0, 5.0, 5.0);
+      for (int side = 0; side < 2; ++side)
+        s.arm[static_cast<std::size_t>(side)] = make_arm(side, 90.0, 5.0, 5.0);
       break;
     case arm_pattern::forward_point_hold: {
       const double sx = other == 0 ? 1.0 : -1.0;

@@ -92,8 +92,8 @@ TEST(cues_on_synth, heavy_noise_keeps_f1) {
 TEST(cues_on_synth, fresh_held_out_seeds_keep_f1) {
   expect_floors(suite(move_family::wide, 201, 24, 1.0, 0.05, 0.0), 0.85, {{"level", 0.75}, {"feet", 0.75}},
                 0.92);
-  expect_floors(suite(move_family::wide_b, 201, 24, 1.0, 0.05, 0.0), 0.85,
-                {{"feet", 0.75}, {"figure", 0.75}}, 0.92);
+  expect_floors(suite(move_family::wide_b, 201, 24, 1.0, 0.05, 0.0), 0.85, {{"feet", 0.75}, {"figure", 0.75}},
+                0.92);
   for (move_family f : {move_family::wide, move_family::wide_b}) {
     const result<suite_score> r = score_synth_suite(suite(f, 301, 24, 1.5, 0.1, 0.04), segment_options{});
     ASSERT_TRUE(r) << r.error().describe();
@@ -149,7 +149,8 @@ TEST(cues_on_synth, selecting_by_sum_keeps_the_gap_and_the_largest_sum) {
     ASSERT_TRUE(d) << d.error().describe();
     const result<feature_set> f = extract_features(d->dance);
     ASSERT_TRUE(f);
-    const result<count_grid> g = count_grid::from_tempo(so.bpm, so.start_s, d->dance.frame_time_s, d->dance.num_frames);
+    const result<count_grid> g =
+        count_grid::from_tempo(so.bpm, so.start_s, d->dance.frame_time_s, d->dance.num_frames);
     ASSERT_TRUE(g);
     segment_options by_sum;
     by_sum.select_by_sum = true;
