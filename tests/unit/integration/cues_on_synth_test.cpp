@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "analysed_take.h"
 #include "dancecut/eval/synth_suite.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
@@ -144,18 +145,12 @@ TEST(cues_on_synth, selecting_by_sum_keeps_the_gap_and_the_largest_sum) {
   s.wobble_beats = 0.05;
   std::size_t differ = 0;
   for (std::uint64_t seed = 1125; seed <= 1136; ++seed) {  // tuning seeds
-    const synth_options so = suite_dance_options(s, seed);
-    const result<synth_dance> d = synthesize_dance(so);
-    ASSERT_TRUE(d) << d.error().describe();
-    const result<feature_set> f = extract_features(d->dance);
-    ASSERT_TRUE(f);
-    const result<count_grid> g =
-        count_grid::from_tempo(so.bpm, so.start_s, d->dance.frame_time_s, d->dance.num_frames);
-    ASSERT_TRUE(g);
+    const testing::analysed_synth_take t = testing::suite_take(s, seed);
+    const count_grid* g = &t.grid;
     segment_options by_sum;
     by_sum.select_by_sum = true;
-    const result<segmentation> greedy = segment(*f, *g, segment_options{});
-    const result<segmentation> summed = segment(*f, *g, by_sum);
+    const result<segmentation> greedy = segment(t.f, t.grid, segment_options{});
+    const result<segmentation> summed = segment(t.f, t.grid, by_sum);
     ASSERT_TRUE(greedy && summed);
     ASSERT_EQ(greedy->count_scores, summed->count_scores);
     const auto gain = [&](const segmentation& x) {
