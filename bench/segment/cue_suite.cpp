@@ -2,7 +2,8 @@
 // any method) on synthetic suites, count-exact P / R / F1 and the recall of inner unit starts by
 // the kind of change. Built and run by bench/segment/cue_suite.sh.
 //
-//   bench_cue_suite [tune|tunex|heldout|fresh|all] [--defaults] [--method NAME] [--misses] [OPTION=VALUE ...]
+//   bench_cue_suite [tune|tunex|tunex2|heldout|fresh|fresh2|all] [--defaults] [--method NAME]
+//                   [--misses] [OPTION=VALUE ...]
 //   bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] [OPTION=VALUE ...]
 //
 // `takes`: the agreement across takes of one choreography (eval/take_agreement.h) on a grid of
@@ -58,6 +59,9 @@ std::vector<synth_suite> suites(const std::string& which) {
     add("tunex wide noisy (seeds 1125-1172)", move_family::wide, 1125, 48, 1.0, 0.05, 0.0);
     add("tunex wide heavy (seeds 1301-1324)", move_family::wide, 1301, 24, 1.5, 0.1, 0.04);
   }
+  // Still more tuning seeds (2026-12-24; the texture's held-median rule was confirmed here).
+  if (which == "tunex2")
+    add("tunex2 wide noisy (seeds 1401-1496)", move_family::wide, 1401, 96, 1.0, 0.05, 0.0);
   if (which == "heldout" || which == "all") {
     add("held-out wide noisy (seeds 1-24)", move_family::wide, 1, 24, 1.0, 0.05, 0.0);
     add("held-out wide_b noisy (seeds 1-24)", move_family::wide_b, 1, 24, 1.0, 0.05, 0.0);
@@ -65,15 +69,24 @@ std::vector<synth_suite> suites(const std::string& which) {
     add("held-out wide_b heavy (seeds 101-124)", move_family::wide_b, 101, 24, 1.5, 0.1, 0.04);
     add("held-out classic noisy (seeds 101-106)", move_family::classic, 101, 6, 1.0, 0.05, 0.03);
   }
-  // Held-out seeds nobody had looked at when the defaults of 2026-12-24 were chosen (the seeds of
-  // `heldout` had been read for misses in earlier sessions): reported only.
-  if (which == "fresh") {
-    add("fresh wide noisy (seeds 201-224)", move_family::wide, 201, 24, 1.0, 0.05, 0.0);
-    add("fresh wide_b noisy (seeds 201-224)", move_family::wide_b, 201, 24, 1.0, 0.05, 0.0);
-    add("fresh wide heavy (seeds 301-324)", move_family::wide, 301, 24, 1.5, 0.1, 0.04);
-    add("fresh wide_b heavy (seeds 301-324)", move_family::wide_b, 301, 24, 1.5, 0.1, 0.04);
-    add("fresh classic noisy (seeds 201-206)", move_family::classic, 201, 6, 1.0, 0.05, 0.03);
-  }
+  // Held-out seeds no one had read before 2026-12-24 (the seeds of `heldout` had been read for
+  // misses in earlier sessions): reported only. `fresh` was read once since (a miss there pointed
+  // to the texture's held-median rule, then chosen on the tuning seeds); `fresh2` had never been
+  // run when the defaults of 2026-12-24 were fixed.
+  const auto fresh = [&](const std::string& name, std::uint64_t noisy, std::uint64_t heavy,
+                         std::uint64_t classic) {
+    const auto seeds = [](std::uint64_t a, int n) {
+      return " (seeds " + std::to_string(a) + "-" + std::to_string(a + static_cast<std::uint64_t>(n) - 1) +
+             ")";
+    };
+    add(name + " wide noisy" + seeds(noisy, 24), move_family::wide, noisy, 24, 1.0, 0.05, 0.0);
+    add(name + " wide_b noisy" + seeds(noisy, 24), move_family::wide_b, noisy, 24, 1.0, 0.05, 0.0);
+    add(name + " wide heavy" + seeds(heavy, 24), move_family::wide, heavy, 24, 1.5, 0.1, 0.04);
+    add(name + " wide_b heavy" + seeds(heavy, 24), move_family::wide_b, heavy, 24, 1.5, 0.1, 0.04);
+    add(name + " classic noisy" + seeds(classic, 6), move_family::classic, classic, 6, 1.0, 0.05, 0.03);
+  };
+  if (which == "fresh") fresh("fresh", 201, 301, 201);
+  if (which == "fresh2") fresh("fresh2", 401, 601, 401);
   return s;
 }
 
@@ -176,6 +189,7 @@ int main(int argc, char** argv) {
       {"foot_pattern_weight", &o.foot_pattern_weight},
       {"pose_texture_factor", &o.pose_texture_factor},
       {"foot_phase_offset_counts", &o.foot_phase_offset_counts},
+      {"body_texture_held_min", &o.body_texture_held_min},
   };
   double cancels = o.lead_switch_cancels_even ? 1.0 : 0.0;
   dbl["lead_switch_cancels_even"] = &cancels;
@@ -198,7 +212,8 @@ int main(int argc, char** argv) {
       takes.last_count = std::atoll(argv[++i]);
     } else if (takes_mode && a.find('=') == std::string::npos)
       takes.files.push_back(a);
-    else if (a == "tune" || a == "tunex" || a == "heldout" || a == "fresh" || a == "all")
+    else if (a == "tune" || a == "tunex" || a == "heldout" || a == "fresh" || a == "fresh2" ||
+             a == "tunex2" || a == "all")
       which = a;
     else if (a == "--misses")
       misses = true;
@@ -218,7 +233,8 @@ int main(int argc, char** argv) {
         return std::fprintf(stderr, "unknown option %s\n", k.c_str()), 2;
     } else {
       return std::fprintf(stderr,
-                          "usage: bench_cue_suite [tune|tunex|heldout|fresh|all] [--defaults] [--method M] "
+                          "usage: bench_cue_suite [tune|tunex|tunex2|heldout|fresh|fresh2|all] [--defaults] "
+                          "[--method M] "
                           "[--misses] [OPTION=VALUE ...]\n"
                           "       bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] "
                           "[OPTION=VALUE ...]\n"),

@@ -187,6 +187,8 @@ status check_body_cue_options(const segment_options& o) {
   if (!(o.foot_lift_texture_percentile >= 0.0 && o.foot_lift_texture_percentile <= 100.0))
     return bad("foot_lift_texture_percentile", o.foot_lift_texture_percentile,
                "0 to 100 (percent of the counts)");
+  if (!(o.body_texture_held_min >= 0.0 && o.body_texture_held_min < 1.0))
+    return bad("body_texture_held_min", o.body_texture_held_min, "0 (off) to 1 (exclusive) steps");
   if (!(o.pose_texture_factor >= 0.0 && o.pose_texture_factor <= 100.0))
     return bad("pose_texture_factor", o.pose_texture_factor, "0 (off) to 100 times the median change");
   return ok_status();
@@ -367,6 +369,13 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
       // medians are under 0.2 with noise, so its cues are never rescaled.
       const double median = inner[inner.size() / 2];
       if (!(median >= o.body_dead_zone)) continue;
+      // ...and only a kind whose changes mostly drift rather than hold (body_texture_held_min).
+      if (o.body_texture_held_min > 0.0) {
+        std::vector<double> held(kinds[i]->begin() + 1, kinds[i]->begin() + static_cast<std::ptrdiff_t>(I));
+        std::nth_element(held.begin(), held.begin() + static_cast<std::ptrdiff_t>(held.size() / 2),
+                         held.end());
+        if (held[held.size() / 2] < o.body_texture_held_min) continue;
+      }
       const double divisor = std::max(1.0, o.body_texture_factor * median);
       for (double& x : *kinds[i]) x /= divisor;
     }

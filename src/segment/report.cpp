@@ -72,6 +72,7 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
     seg["body_persistence"] = so.body_persistence;
     seg["body_cue_cap"] = so.body_cue_cap;
     seg["body_texture_factor"] = so.body_texture_factor;
+    seg["body_texture_held_min"] = so.body_texture_held_min;
     seg["lead_switch_weight"] = so.lead_switch_weight;
     seg["lead_switch_max_counts"] = so.lead_switch_max_counts;
     seg["lead_switch_short_counts"] = so.lead_switch_short_counts;

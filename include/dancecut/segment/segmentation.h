@@ -134,6 +134,16 @@ struct segment_options {
   // takes under the cap; with the final defaults 4 scores one more tuning hit and puts one take
   // on the cap.
   double body_texture_factor = 6.0;
+  // ...but only when the kind's changes mostly drift: the median over the counts of its held
+  // change ratio (body_persistence's, in steps) reaches this (0: off, any kind over the dead zone
+  // is texture). The synthetic dancer's changes are held and sharp: where it changes one kind so
+  // often that the mean-change median reaches the dead zone (10 of 216 kind-dances of the tuning
+  // seeds, travel and isolation), its held median is 0.00-0.14, and the texture rule cut those
+  // changes; the Perfume dancers' travel and isolation, the kinds their texture rescales, hold
+  // 0.19-0.49. 0.15: tuning F1 sum 5.713 -> 5.759 (travel and isolation), the Perfume takes as
+  // they were (0.17-0.18 score one tuning hit more, 0.20 puts a take over the cap;
+  // docs/evaluation.md "The texture only where changes drift").
+  double body_texture_held_min = 0.15;
   // Score of a leading-foot switch (the same foot lands twice in a row after alternating feet),
   // score units: 2.5 like the other cues (tune wide noisy F1 0.954 -> 0.961).
   double lead_switch_weight = 2.5;

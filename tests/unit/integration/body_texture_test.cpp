@@ -139,5 +139,56 @@ TEST(body_persistence, drops_the_perfume_dancers_drifting_turns_and_sways) {
   EXPECT_LE(median_inner(b->body.isolation_change), 0.5 * median_inner(a->body.isolation_change));
 }
 
+// segment_options::body_texture_held_min: a kind whose changes are held is no texture, however
+// often the dance changes it. The synthetic dancer of tuning seed 1443 (wide, noisy) changes its
+// travel so often that the travel's mean-change median reaches the dead zone, but each change is
+// held (the held median stays under 0.15): the defaults leave its travel as it is, where the
+// texture rule alone divided it by 6 x that median and lost its travel unit starts.
+TEST(body_texture, held_changes_are_no_texture) {
+  synth_suite s;
+  s.family = move_family::wide;
+  s.jitter_deg = 1.0;
+  s.wobble_beats = 0.05;
+  const testing::analysed_synth_take t = testing::suite_take(s, 1443);
+  segment_options mean_change, no_texture, texture_alone;
+  mean_change.body_persistence = 0.0;
+  mean_change.body_texture_factor = 0.0;
+  no_texture.body_texture_factor = 0.0;
+  texture_alone.body_texture_held_min = 0.0;
+  auto m = segment(t.f, t.grid, mean_change);
+  auto d = segment(t.f, t.grid, segment_options{});
+  auto n = segment(t.f, t.grid, no_texture);
+  auto a = segment(t.f, t.grid, texture_alone);
+  ASSERT_TRUE(m && d && n && a);
+  ASSERT_GE(median_inner(m->body.travel_change), segment_options{}.body_dead_zone);
+  ASSERT_LT(median_inner(n->body.travel_change), segment_options{}.body_texture_held_min);
+  EXPECT_EQ(d->body.travel_change, n->body.travel_change);
+  EXPECT_LT(*std::max_element(a->body.travel_change.begin(), a->body.travel_change.end()),
+            *std::max_element(n->body.travel_change.begin(), n->body.travel_change.end()));
+  const auto travel_hits = [&](const segmentation& x) {
+    int hits = 0;
+    for (const synth_unit& u : t.dance.plan.units) {
+      if (u.changes != change_travel || u.first_count % 8 == 0) continue;
+      for (const boundary& b : x.boundaries) hits += static_cast<int>(b.count) == u.first_count;
+    }
+    return hits;
+  };
+  EXPECT_GT(travel_hits(*d), travel_hits(*a));
+}
+
+// The Perfume dancers' travel drifts (its held median is over body_texture_held_min): the texture
+// rescales it with the held-median rule as without it.
+TEST(body_texture, drifting_changes_stay_texture) {
+  DANCECUT_REQUIRE_SHARED(path, "perfume/aachan.bvh");
+  const testing::analysed_take t = testing::perfume_take(path);
+  segment_options texture_alone;
+  texture_alone.body_texture_held_min = 0.0;
+  auto d = segment(t.f, t.grid, segment_options{});
+  auto a = segment(t.f, t.grid, texture_alone);
+  ASSERT_TRUE(d && a);
+  EXPECT_EQ(d->body.travel_change, a->body.travel_change);
+  EXPECT_EQ(d->body.isolation_change, a->body.isolation_change);
+}
+
 }  // namespace
 }  // namespace dancecut
