@@ -137,10 +137,10 @@ struct segment_options {
   // ...but only when the kind's changes mostly drift: the median over the counts of its held
   // change ratio (body_persistence's, in steps) reaches this (0: off, any kind over the dead zone
   // is texture). The synthetic dancer's changes are held and sharp: where it changes one kind so
-  // often that the mean-change median reaches the dead zone (10 of 216 kind-dances of the tuning
-  // seeds, travel and isolation), its held median is 0.00-0.14, and the texture rule cut those
-  // changes; the Perfume dancers' travel and isolation, the kinds their texture rescales, hold
-  // 0.19-0.49. 0.15: tuning F1 sum 5.713 -> 5.759 (travel and isolation), the Perfume takes as
+  // often that the mean-change median reaches the dead zone (10 kind-dances of 216 tuning seeds
+  // with 1 degree of jitter, travel and isolation), its held median is 0.00-0.14, and the texture
+  // rule cut those changes; the Perfume dancers' travel and isolation, the kinds their texture
+  // rescales, hold 0.19-0.49. 0.15: tuning F1 sum 5.713 -> 5.759 (travel and isolation), the Perfume takes as
   // they were (0.17-0.18 score one tuning hit more, 0.20 puts a take over the cap;
   // docs/evaluation.md "The texture only where changes drift").
   double body_texture_held_min = 0.15;
