@@ -72,6 +72,7 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
     seg["body_persistence"] = so.body_persistence;
     seg["body_cue_cap"] = so.body_cue_cap;
     seg["body_texture_factor"] = so.body_texture_factor;
+    seg["body_texture_held_min"] = so.body_texture_held_min;
     seg["lead_switch_weight"] = so.lead_switch_weight;
     seg["lead_switch_max_counts"] = so.lead_switch_max_counts;
     seg["lead_switch_short_counts"] = so.lead_switch_short_counts;
@@ -91,6 +92,7 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
     seg["foot_lift_texture_factor"] = so.foot_lift_texture_factor;
     seg["foot_lift_texture_percentile"] = so.foot_lift_texture_percentile;
     seg["arm_motion_texture_factor"] = so.arm_motion_texture_factor;
+    seg["select_by_sum"] = so.select_by_sum;
     if (!s.body.score.empty()) {
       seg["arm_shape_step_used_leg"] = s.body.arm_shape_step_used_leg;
       seg["foot_pattern_step_used_leg"] = s.body.foot_pattern_step_used_leg;

@@ -5,11 +5,13 @@
 // tables these floors come from.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "analysed_take.h"
 #include "dancecut/eval/synth_suite.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
@@ -38,8 +40,9 @@ std::string describe(const suite_score& r) {
 }
 
 // Every kind of change is held to kind_floor but the ones given in `weak` (kind, floor): on the
-// held-out move family, feet-only changes (0.76) and a new arm figure (0.78) stay under the issue's
-// 0.85 with the defaults; docs/evaluation.md, "Wider vocabulary" and "The defaults of 2026-12-18".
+// held-out move family, feet-only changes (0.82) and a new arm figure (0.81) stay under the issue's
+// 0.85 with the defaults; docs/evaluation.md, "Wider vocabulary" and "Held poses in the tuning
+// family".
 void expect_floors(const synth_suite& s, double kind_floor,
                    const std::vector<std::pair<std::string, double>>& weak, double f1_floor) {
   const result<suite_score> r = score_synth_suite(s, segment_options{});
@@ -63,13 +66,13 @@ void expect_floors(const synth_suite& s, double kind_floor,
 }
 
 TEST(cues_on_synth, held_out_seeds_find_every_kind_of_change) {
-  // The issue's floors, every kind >= 0.85 and F1 >= 0.92 (measured: F1 0.972, feet 21/23, figure
-  // 30/32, every other kind >= 0.95).
+  // The issue's floors, every kind >= 0.85 and F1 >= 0.92 (measured with the wide family's held
+  // poses, 2026-12-24: F1 0.966, feet 21/23, figure 31/32, symmetry 23/24, every other kind 1.0).
   expect_floors(suite(move_family::wide, 1, 24, 1.0, 0.05, 0.0), 0.85, {}, 0.92);
 }
 
 TEST(cues_on_synth, held_out_move_family_finds_every_kind_of_change) {
-  // The issue's F1 floor (measured 0.930); feet 13/17, figure 25/32, every other kind >= 0.94.
+  // The issue's F1 floor (measured 0.934); feet 14/17, figure 26/32, every other kind >= 0.94.
   expect_floors(suite(move_family::wide_b, 1, 24, 1.0, 0.05, 0.0), 0.85, {{"feet", 0.75}, {"figure", 0.75}},
                 0.92);
 }
@@ -78,7 +81,23 @@ TEST(cues_on_synth, heavy_noise_keeps_f1) {
   for (move_family f : {move_family::wide, move_family::wide_b}) {
     const result<suite_score> r = score_synth_suite(suite(f, 101, 24, 1.5, 0.1, 0.04), segment_options{});
     ASSERT_TRUE(r) << r.error().describe();
-    // The issue's floor, 0.85; measured 0.909 (wide) and 0.907 (wide_b) on these 24 seeds.
+    // The issue's floor, 0.85; measured 0.906 (wide) and 0.905 (wide_b) on these 24 seeds.
+    EXPECT_GE(r->exact.f1, 0.85) << move_family_name(f) << ": " << describe(*r);
+  }
+}
+
+// Seeds nobody had read when the defaults were re-chosen on 2026-12-24 (bench/segment/cue_suite.sh
+// `fresh`, read once since: a miss there pointed to body_texture_held_min, chosen on tuning seeds):
+// the F1 floors hold (measured noisy 0.949 wide / 0.927 wide_b, heavy 0.917 / 0.879), but not every
+// kind: feet 21/26 on wide, feet 19/24 and figure 19/24 on wide_b stay under 0.85
+// (docs/evaluation.md, "Held poses in the tuning family" and "The texture only where changes drift").
+TEST(cues_on_synth, fresh_held_out_seeds_keep_f1) {
+  expect_floors(suite(move_family::wide, 201, 24, 1.0, 0.05, 0.0), 0.85, {{"feet", 0.75}}, 0.92);
+  expect_floors(suite(move_family::wide_b, 201, 24, 1.0, 0.05, 0.0), 0.85, {{"feet", 0.75}, {"figure", 0.75}},
+                0.92);
+  for (move_family f : {move_family::wide, move_family::wide_b}) {
+    const result<suite_score> r = score_synth_suite(suite(f, 301, 24, 1.5, 0.1, 0.04), segment_options{});
+    ASSERT_TRUE(r) << r.error().describe();
     EXPECT_GE(r->exact.f1, 0.85) << move_family_name(f) << ": " << describe(*r);
   }
 }
@@ -114,6 +133,50 @@ TEST(cues_on_synth, steady_noisy_figure_is_no_boundary) {
   ASSERT_TRUE(s) << s.error().describe();
   for (const boundary& b : s->boundaries)
     EXPECT_EQ(b.count % 8, 0u) << "a boundary inside a steady figure at count " << b.count;
+}
+
+// segment_options::select_by_sum: the boundaries are the set, every two at least min_gap_counts
+// apart and the phrase starts in it, with the largest sum of (score - threshold) over the counts
+// that reach the threshold; at least the sum the highest-first rule gets, on the same scores.
+TEST(cues_on_synth, selecting_by_sum_keeps_the_gap_and_the_largest_sum) {
+  synth_suite s;
+  s.family = move_family::wide;
+  s.jitter_deg = 1.0;
+  s.wobble_beats = 0.05;
+  std::size_t differ = 0;
+  for (std::uint64_t seed = 1125; seed <= 1136; ++seed) {  // tuning seeds
+    const testing::analysed_synth_take t = testing::suite_take(s, seed);
+    const count_grid* g = &t.grid;
+    segment_options by_sum;
+    by_sum.select_by_sum = true;
+    const result<segmentation> greedy = segment(t.f, t.grid, segment_options{});
+    const result<segmentation> summed = segment(t.f, t.grid, by_sum);
+    ASSERT_TRUE(greedy && summed);
+    ASSERT_EQ(greedy->count_scores, summed->count_scores);
+    const auto gain = [&](const segmentation& x) {
+      double sum = 0.0;
+      for (const boundary& b : x.boundaries) {
+        if (g->is_phrase_start(b.count)) continue;
+        EXPECT_GE(x.count_scores[b.count], by_sum.score_threshold) << "seed " << seed << " count " << b.count;
+        sum += x.count_scores[b.count] - by_sum.score_threshold;
+      }
+      return sum;
+    };
+    for (std::size_t k = 0; k + 1 < g->size(); k += 8) {
+      bool kept = false;
+      for (const boundary& b : summed->boundaries) kept = kept || b.count == k;
+      EXPECT_TRUE(kept) << "phrase start " << k << " seed " << seed;
+    }
+    for (std::size_t i = 1; i < summed->boundaries.size(); ++i)
+      EXPECT_GE(summed->boundaries[i].count - summed->boundaries[i - 1].count,
+                static_cast<std::size_t>(by_sum.min_gap_counts))
+          << "seed " << seed;
+    EXPECT_GE(gain(*summed), gain(*greedy) - 1e-9) << "seed " << seed;
+    differ += summed->boundaries.size() != greedy->boundaries.size() ||
+              !std::equal(summed->boundaries.begin(), summed->boundaries.end(), greedy->boundaries.begin(),
+                          [](const boundary& a, const boundary& b) { return a.count == b.count; });
+  }
+  EXPECT_GE(differ, 1u) << "the two rules never differed: the test shows nothing";
 }
 
 TEST(cues_on_synth, render_rejects_a_plan_with_a_gap) {
