@@ -237,11 +237,10 @@ void register_compose(CLI::App& app) {
   add_number(*sub, "--out-fps", o->fps, {1.0, 480.0, "fps"}, "Output frame rate (default: the first take's)");
   add_whole(*sub, "--seed", o->options.seed, std::uint64_t{0}, ~std::uint64_t{0}, "", "The same seed gives the same dance");
   add_whole(*sub, "--alternatives", o->alternatives, 1, 100, "dances", "Write this many different dances, best first");
-  add_number(*sub, "--variety", o->options.variety, {0.0, 1e6, ""},
-             "Cost of each reuse of a movement within the dance (units within --same-movement of each other)");
+  add_number(*sub, "--variety", o->options.variety, {0.0, 1e6, ""}, "Cost of each reuse of a unit within the dance");
   add_number(*sub, "--same-movement", o->options.same_movement_height, {0.0, 1.0, "body heights"},
-             "Units whose poses at every count lie this close (RMS) are one movement: another dancer's, a "
-             "repeat (0: every unit its own)");
+             "Units whose poses at every count lie this close (RMS) are one movement, never twice in a row "
+             "(0: every unit its own)");
   add_number(*sub, "--closing-hold", o->options.closing_hold_s, {0.0, 60.0, "s"},
              "Leave out the units after a take's closing pose: its last hold this long in its last quarter (0: "
              "keep them)");
@@ -269,7 +268,7 @@ void register_compose(CLI::App& app) {
   add_number(*sub, "--foot-release", o->options.foot_release_beats, {0.0, 2.0, "beats"},
              "A toe held through a join's transition is handed back to its unit over this long");
   add_number(*sub, "--continuation-cost", o->options.continuation_cost, {0.0, 1e6, ""},
-             "Cost of playing on into the movement that followed in a take (0: replaying is free)");
+             "Cost of playing on into the unit that followed in the same take (0: replaying is free)");
   add_whole(*sub, "--beam", o->beam, 1, 100000, "states", "States kept per count in the search");
   sub->add_option("--exclude-segment", o->exclude,
                   "Units never to use: unit ids from a plan, or with --db the library's segment ids");

@@ -8,7 +8,8 @@
 //     side, scored with the same code (quality/dance_quality.h); the source takes scored on their own
 //     counts with their own unit starts as joins. Prints one row per kind: the means.
 //     CONTINUATION_COST, FOOT_RELEASE_BEATS, BLEND_MAX_BEATS, ACCENT_BLEND_MAX_BEATS, SEAM_JERK_TARGET,
-//     MOTION_BEAT_SHIFT_BEATS, MOTION_BEAT_MAX_SLOWDOWN, SWING_SLOWDOWN_SHARE and HOLD_CONTACT_EDGES (0 / 1)
+//     MOTION_BEAT_SHIFT_BEATS, MOTION_BEAT_MAX_SLOWDOWN, SWING_SLOWDOWN_SHARE, HOLD_CONTACT_EDGES (0 / 1),
+//     SAME_MOVEMENT_HEIGHT, CLOSING_HOLD_S and LEAD_IN_BEATS
 //     in the environment override those options (in profile too); SONG_BPMS (comma-separated) and COUNTS the
 //     songs; PRINT_DANCES=1 prints every dance's scores and units, SLIDE_SPLIT=1 every dance's toe slide by
 //     the planted frame's distance from its contact's nearer end (frames 0..5+).
@@ -109,6 +110,9 @@ compose_options song_options(double bpm, std::uint64_t seed, double blend) {
   if (const char* c = std::getenv("SWING_SLOWDOWN_SHARE")) o.swing_slowdown_share = std::strtod(c, nullptr);
   if (const char* c = std::getenv("HOLD_CONTACT_EDGES"))
     o.hold_contact_edges = std::strtod(c, nullptr) != 0.0;
+  if (const char* c = std::getenv("SAME_MOVEMENT_HEIGHT")) o.same_movement_height = std::strtod(c, nullptr);
+  if (const char* c = std::getenv("CLOSING_HOLD_S")) o.closing_hold_s = std::strtod(c, nullptr);
+  if (const char* c = std::getenv("LEAD_IN_BEATS")) o.lead_in_beats = std::strtod(c, nullptr);
   if (const char* c = std::getenv("ACCENT_BLEND_MAX_BEATS"))
     o.accent_blend_max_beats = std::strtod(c, nullptr);
   return o;

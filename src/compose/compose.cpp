@@ -19,6 +19,7 @@
 #include "dancecut/skeleton/body.h"
 #include "dancecut/skeleton/euler.h"
 #include "dancecut/skeleton/forward_kinematics.h"
+#include "dancecut/tempo/motion_novelty.h"
 
 namespace dancecut {
 namespace {
@@ -109,7 +110,7 @@ struct unit_info {
   std::vector<double> count_s;  // source time of each of its counts (num_counts + 1): grid or motion beat
   std::vector<double> start_pose, end_pose, start_vel, end_vel;  // body frame, body heights (/s)
   std::vector<std::vector<double>> count_poses;  // body frame at each of its counts (num_counts + 1)
-  std::size_t movement = 0;  // units that dance the same movement share it (prepare_units)
+  std::size_t movement = 0;  // units that dance the same movement share it (prepare)
   double start_beat_s = 0.0, end_beat_s = 0.0;
   bool start_planted[2] = {false, false}, end_planted[2] = {false, false};
 };
@@ -154,39 +155,39 @@ std::vector<double> body_frame_velocity(const take_analysis& a, std::size_t fram
   return p1;
 }
 
-// Where a take's dancer comes to rest for good: the start (take seconds) of the last hold that
-// begins in the last `search_share` of the take's frames, a hold being a frame from which every
-// point stays within `displacement_height` body heights (mean over the points, relative to the
-// root) of its pose there for `hold_s`; a negative value when there is none. What follows it
-// (the closing pose, a walk off the stage, the end of the recording) is not the choreography.
-double closing_hold_start_s(const take_analysis& a, double dt, double hold_s, double displacement_height,
+// Where a take's dancer comes to rest for good: the start (take seconds) of the take's last hold
+// when it begins in the last `search_share` of its frames and lasts `closing_s`; a negative
+// value when there is none. A hold is a run of frames from each
+// of which every point stays within `displacement_height` body heights (mean over the points,
+// relative to the root) of its pose there for k_dance_start_sustain_s (the dance start's 1 s).
+// What follows it (the closing pose, a walk off the stage) is not the choreography; a shorter
+// hold that the dance goes on after is (a freeze).
+double closing_hold_start_s(const take_analysis& a, double dt, double closing_s, double displacement_height,
                             double search_share) {
   const std::size_t n = a.fk.num_frames, np = a.fk.num_points;
-  const auto w = static_cast<std::size_t>(std::llround(hold_s / dt));
+  const auto w = static_cast<std::size_t>(std::llround(k_dance_start_sustain_s / dt));
   if (w < 1 || n <= w + 1 || np == 0) return -1.0;
   const double h = a.body.height > 0.0 ? a.body.height : 1.0;
   const double limit = displacement_height * h * static_cast<double>(np);
-  const auto first =
-      static_cast<std::size_t>(std::floor((1.0 - search_share) * static_cast<double>(n)));
+  const auto first = static_cast<std::size_t>(std::floor((1.0 - search_share) * static_cast<double>(n)));
   const auto displacement = [&](std::size_t f, std::size_t g) {  // summed over the points
     const Eigen::Vector3d rf = a.fk.position(f, 0), rg = a.fk.position(g, 0);
     double d = 0.0;
     for (std::size_t q = 0; q < np; ++q) d += ((a.fk.position(g, q) - rg) - (a.fk.position(f, q) - rf)).norm();
     return d;
   };
-  for (std::size_t f = n - w; f-- > first;) {
-    bool held = true;
-    for (std::size_t g = f + 1; g <= f + w && held; ++g) held = displacement(f, g) <= limit;
-    if (!held) continue;
-    // The hold's start: back while the frame before still holds.
-    std::size_t start = f;
-    while (start > first) {
-      bool before = true;
-      for (std::size_t g = start; g < start + w && before; ++g) before = displacement(start - 1, g) <= limit;
-      if (!before) break;
-      --start;
-    }
-    return static_cast<double>(start) * dt;
+  const auto holds = [&](std::size_t f) {  // the pose at f is held for the next w frames
+    for (std::size_t g = f + 1; g <= f + w; ++g)
+      if (displacement(f, g) > limit) return false;
+    return true;
+  };
+  for (std::size_t last = n - 1 - w; last-- > first;) {
+    if (!holds(last)) continue;
+    std::size_t start = last;
+    while (start > first && holds(start - 1)) --start;
+    const std::size_t end = last + w;  // the hold's last frame
+    if (static_cast<double>(end - start) * dt >= closing_s) return static_cast<double>(start) * dt;
+    return -1.0;  // the last hold is a freeze the dance goes on after
   }
   return -1.0;
 }
@@ -373,8 +374,8 @@ result<prepared> prepare(std::span<const compose_take> takes, const compose_opti
   // One movement, many units: the same counts danced by another performer of the choreography,
   // a symmetric unit's own mirror image, a figure the choreography repeats. Units of one length
   // whose body-frame poses at every count lie within same_movement_height (RMS over the points
-  // and counts, body heights) are one movement (joined transitively); the search's variety
-  // counts movements, not units.
+  // and counts, body heights) are one movement (joined transitively), which the search never
+  // places twice in a row (compose.h, same_movement_height; off by default).
   {
     const std::size_t nu = out.units.size();
     std::vector<std::size_t> parent(nu);
@@ -384,7 +385,7 @@ result<prepared> prepare(std::span<const compose_take> takes, const compose_opti
       return u;
     };
     const double limit = o.same_movement_height * o.same_movement_height;
-    for (std::size_t a = 0; a < nu; ++a) {
+    for (std::size_t a = 0; a < nu && limit > 0.0; ++a) {
       const unit_info& x = out.units[a];
       for (std::size_t b = a + 1; b < nu; ++b) {
         const unit_info& y = out.units[b];
@@ -413,7 +414,7 @@ struct beam_state {
   std::uint32_t unit = 0;    // index into units
   std::uint32_t position = 0;
   double join = 0.0;
-  std::vector<std::uint32_t> used;  // sorted movements of the units on the path (with repeats)
+  std::vector<std::uint32_t> used;  // sorted unit indices on the path (with repeats)
 };
 
 std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_options& o,
@@ -440,15 +441,17 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
                    sorted_join.end());
   const double jitter_scale = o.jitter * std::max(1e-9, sorted_join[sorted_join.size() / 2]);
 
-  // The movements that follow each other in some take (the same source): a join from one to the
-  // other replays the choreography, whichever performer or side the units come from.
-  std::set<std::pair<std::size_t, std::size_t>> follows;
+  // Per unit, the unit that followed it in its take (the same source), if any. (Charged per unit,
+  // not per movement: charging a movement that follows another in any take, whichever performer,
+  // moved the units' choice so that dances composed on the takes' estimated grids read 9 % fast,
+  // 0 of 21 Perfume dances within the tempo floor; docs/compose.md, "One movement, many units".)
+  std::vector<std::size_t> successor(nu, nu);
   {
     std::map<std::pair<std::size_t, std::size_t>, std::size_t> by_start;  // (source, first count) -> unit
     for (std::size_t u = 0; u < nu; ++u) by_start[{p.units[u].source, p.units[u].first_count}] = u;
     for (std::size_t u = 0; u < nu; ++u) {
       const auto it = by_start.find({p.units[u].source, p.units[u].first_count + p.units[u].num_counts});
-      if (it != by_start.end()) follows.insert({p.units[u].movement, p.units[it->second].movement});
+      if (it != by_start.end()) successor[u] = it->second;
     }
   }
   const std::size_t n = o.counts;
@@ -462,7 +465,7 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
     s.unit = static_cast<std::uint32_t>(u);
     s.position = static_cast<std::uint32_t>(p.units[u].num_counts);
     s.cost = jitter_scale * hash_unit(o.seed, 0, u);
-    s.used = {static_cast<std::uint32_t>(p.units[u].movement)};
+    s.used = {s.unit};
     pending[p.units[u].num_counts].push_back(std::move(s));
   }
   for (std::size_t pos = 1; pos <= n; ++pos) {
@@ -477,8 +480,7 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
       beam_state& c = cand[i];
       if (c.parent >= 0) {
         c.used = arena[static_cast<std::size_t>(c.parent)].used;
-        const auto m = static_cast<std::uint32_t>(p.units[c.unit].movement);
-        c.used.insert(std::upper_bound(c.used.begin(), c.used.end(), m), m);
+        c.used.insert(std::upper_bound(c.used.begin(), c.used.end(), c.unit), c.unit);
       }
       kept[pos].push_back(static_cast<std::int64_t>(arena.size()));
       arena.push_back(std::move(c));
@@ -514,10 +516,9 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
         const std::size_t len = p.units[u].num_counts;
         if (len > room || p.units[u].movement == p.units[s.unit].movement || pos + len > n) continue;
         const double j = join[s.unit * nu + u];
-        const auto uses =
-            std::equal_range(s.used.begin(), s.used.end(), static_cast<std::uint32_t>(p.units[u].movement));
+        const auto uses = std::equal_range(s.used.begin(), s.used.end(), static_cast<std::uint32_t>(u));
         const double reuse = o.variety * static_cast<double>(uses.second - uses.first) +
-                             (follows.count({p.units[s.unit].movement, p.units[u].movement}) ? o.continuation_cost : 0.0);
+                             (successor[s.unit] == u ? o.continuation_cost : 0.0);
         beam_state next;
         next.join = j;
         next.cost = s.cost + j + reuse + jitter_scale * hash_unit(o.seed, pos, u * 131 + s.unit);

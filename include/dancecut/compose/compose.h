@@ -69,27 +69,36 @@ struct compose_options {
   // times the median join of the synthetic library; 0.02-0.5 all remove every continuation there,
   // docs/compose.md); 0 lets a dance replay its sources.
   double continuation_cost = 0.05;
-  // Two units of one length are one movement (the variety cost and "never twice in a row" count
-  // movements) when their body-frame poses at every count differ by at most this, RMS over the
-  // points and counts, in body heights (0..1; 0: every unit its own). 0.08: on the Perfume trio
-  // the same counts danced by two dancers differ by 0.045-0.10 (quartiles), other counts by at
-  // least 0.09 in 99 pairs of 100 (docs/compose.md, "One movement, many units").
-  double same_movement_height = 0.08;
-  // A take's closing pose: the last hold starting in its last closing_hold_search_share (0..1) of
-  // frames, every point within closing_hold_height body heights (mean over the points, relative
-  // to the root) of its pose there for closing_hold_s seconds (0 = off). Units ending more than
-  // half a beat into it are left out: the dancer is done (a closing pose, a walk off the stage),
-  // and such units join each other at no cost, so the search would string them together. 1 s
-  // and 0.03 are the dance start's (tempo/motion_novelty.h, rhythm.h); on the Perfume trio the
-  // holds begin at 62.2-62.7 s of 70.5 (docs/compose.md, "The dance's end").
-  double closing_hold_s = 1.0;
+  // Two units of one length are one movement, never placed twice in a row, when their body-frame
+  // poses at every count differ by at most this, RMS over the points and counts, in body heights
+  // (0..1; 0, the default: every unit its own). On a library of performers dancing one
+  // choreography the same counts by another dancer are otherwise free to follow each other: the
+  // Perfume trio's same counts differ by 0.045-0.10 (quartiles), other counts by at least 0.09 in
+  // 99 pairs of 100, and at 0.08 their dances repeat no counts back to back (40 repeats in 21
+  // dances without it). Off by default: it lowered the synthetic libraries' Beat Align (mean over
+  // 12 libraries 0.223 -> 0.168), where the dancer's figures differ mostly in the arms and lie
+  // within 0.08 (docs/compose.md, "One movement, many units").
+  double same_movement_height = 0.0;
+  // A take's closing pose: its last hold (every point within closing_hold_height body heights,
+  // mean over the points and relative to the root, of its pose for the dance start's 1 s),
+  // when it begins in the last closing_hold_search_share (0..1) of its frames and lasts
+  // closing_hold_s seconds (0 = off). Units ending more than half a beat
+  // into it are left out: the dancer is done (a closing pose, a walk off the stage), and such
+  // units join each other at no cost, so the search strings them together. A shorter hold the
+  // dance goes on after is a freeze of the choreography. 2.5 s: the Perfume trio's closing holds
+  // last 2.97-3.5 s (from 62.2-62.7 s of 70.5, a walk-off after); the synthetic dancer's freezes
+  // last up to 2 counts (1.3 s at 95 BPM). 0.03: the dance start's still displacement (rhythm.h)
+  // (docs/compose.md, "The dance's start and end").
+  double closing_hold_s = 2.5;
   double closing_hold_height = 0.03;
   double closing_hold_search_share = 0.25;
   // Before count 0 the dance plays this many beats (0..8) of its first unit's own lead into its
   // first count (from its source, at its first count interval's rate), its first pose held
-  // before that: dancers move into count 0, they do not start still on it (docs/compose.md,
-  // "The dance's start").
-  double lead_in_beats = 1.0;
+  // before that: dancers move into count 0 (the Perfume dancers leave their still lead-in 0.5-0.6
+  // beat before it), they do not start still on it. A dance that starts still on count 0 has
+  // its count 0 read a beat late when its beats are tracked a little early; one that moves a
+  // whole beat before has it read a beat early (docs/compose.md, "The dance's start and end").
+  double lead_in_beats = 0.5;
   double jitter = 0.05;        // seeded random share added to each join cost, 0..1 (0 = pure minimum cost)
   std::size_t beam = 64;       // states kept per count position, 1..100000
   // The shortest join transition, beats (0..2), centred on the join (docs/compose.md: on the
