@@ -11,7 +11,12 @@
 //     MOTION_BEAT_SHIFT_BEATS, MOTION_BEAT_MAX_SLOWDOWN, SWING_SLOWDOWN_SHARE and HOLD_CONTACT_EDGES (0 / 1)
 //     in the environment override those options (in profile too); SONG_BPMS (comma-separated) and COUNTS the
 //     songs; PRINT_DANCES=1 prints every dance's scores and units, SLIDE_SPLIT=1 every dance's toe slide by
-//     the planted frame's distance from its contact's nearer end (frames 0..5+).
+//     the planted frame's distance from its contact's nearer end (frames 0..5+), CONTACTS=1 the contacts of
+//     the sources and the dances by the stretch of the unit they start in (contacts near a join apart),
+//     SLOTS=1 every slot's toe slide distance against its unit's in its take (and, where it slid over
+//     0.02 leg more, its frames over 0.05 leg/s). Also prints the toe slide of the dances' units as
+//     danced in their takes (over the source frames the slots use): the dance's units may slide more
+//     or less than the takes as a whole.
 //   compose_bench phase FILE BPM START [JOINS_FILE]
 //     Where a dance's kinematic beats and toe landings fall against a grid of BPM from START s
 //     (per tenth of a beat), split into those within half a beat of a join (JOINS_FILE: one time
@@ -20,6 +25,8 @@
 //   compose_bench profile LIB_SEED0 COMPOSE_SEED0 [BLEND_BEATS]
 //     Frame by frame around the joins of the quality run's composed dances and around the source
 //     takes' own unit starts: the mean joint jerk and the planted toes' horizontal speed.
+//   compose_bench toespeeds FILE
+//     Percentiles of the planted toe's horizontal speed (leg/s) over the frames with one toe planted.
 //   compose_bench speed [UNITS...]
 //     The time to compose a 3-minute dance (120 BPM, 360 counts) from libraries of UNITS units
 //     (default 250 500 1000 2000): analysis of the takes (forward kinematics, join descriptors), the
@@ -114,12 +121,115 @@ compose_options song_options(double bpm, std::uint64_t seed, double blend) {
   return o;
 }
 
+// Per contact of a dance (the scorer's contact rules): its planted frames, the toe's horizontal
+// speed summed over them (leg/s) and the stretch of the unit it starts in (target beat over the
+// unit's source beat; 1 for a source take), summed into bins of stretch: what the toe slide is
+// made of (slide = summed speed / planted frames).
+struct contact_split {
+  // Stretch < 0.85, < 0.95, < 1.05, < 1.15, < 1.25, >= 1.25, and contacts with an edge within a beat of a
+  // join.
+  static constexpr int k_bins = 7;
+  double speed[k_bins] = {}, edge[k_bins] = {}, lift[k_bins] = {}, frames[k_bins] = {}, contacts[k_bins] = {};
+  static int bin(double r) {
+    return r < 0.85 ? 0 : r < 0.95 ? 1 : r < 1.05 ? 2 : r < 1.15 ? 3 : r < 1.25 ? 4 : 5;
+  }
+  // `stretch_at(frame)`: the stretch of the unit playing at that frame.
+  template <typename F>
+  void add(const motion& m, F stretch_at, std::span<const double> joins = {}, double beat = 0.0) {
+    const body_roles roles = find_body_roles(m.skeleton);
+    result<feature_set> f = extract_features(m, {}, &roles);
+    result<poses> p = forward_kinematics(m, fk_options{0, static_cast<std::size_t>(-1), false});
+    if (!f || !p) std::exit(1);
+    const double rate = m.fps();
+    const int up = f->body.up == axis::z ? 2 : f->body.up == axis::x ? 0 : 1;
+    for (int side = 0; side < 2; ++side) {
+      const foot_signals& fs = side ? f->right_foot : f->left_foot;
+      const auto toe = static_cast<std::size_t>(roles[side ? role::right_toe : role::left_toe]);
+      const std::size_t lo_frame = f->first_frame + 1, nf = fs.contact.size();
+      for (std::size_t i = lo_frame; i + 1 < nf;) {
+        if (!fs.contact[i]) {
+          ++i;
+          continue;
+        }
+        std::size_t j = i;
+        double sum = 0.0, ends = 0.0, lifts = 0.0;
+        while (j + 1 < nf && fs.contact[j]) {
+          Eigen::Vector3d v = (p->position(j + 1, toe) - p->position(j - 1, toe)) * 0.5 * rate;
+          v[up] = 0.0;
+          const double s = v.norm() / f->body.leg_length;
+          sum += s;
+          if (j == i || j + 1 == nf || !fs.contact[j + 1]) ends += s;
+          if (j != i && (j + 1 == nf || !fs.contact[j + 1])) lifts += s;
+          ++j;
+        }
+        bool near = false;
+        for (double jt : joins)
+          for (std::size_t e : {i, j - 1})
+            near = near || std::fabs(static_cast<double>(e) / rate - jt) < beat;
+        const int b = near ? k_bins - 1 : bin(stretch_at(i));
+        speed[b] += sum;
+        edge[b] += ends;
+        lift[b] += lifts;
+        frames[b] += static_cast<double>(j - i);
+        contacts[b] += 1;
+        i = j;
+      }
+    }
+  }
+  void print(const char* name) const {
+    static const char* label[k_bins] = {"<0.85",     "0.85-0.95", "0.95-1.05", "1.05-1.15",
+                                        "1.15-1.25", ">=1.25",    "near join"};
+    double s = 0, fr = 0;
+    for (int b = 0; b < k_bins; ++b) s += speed[b], fr += frames[b];
+    std::printf(
+        "%s: slide %.5f; by stretch: contacts, frames per contact, edge speed per contact (of it the lift), "
+        "slide\n",
+        name, s / std::max(1.0, fr));
+    for (int b = 0; b < k_bins; ++b)
+      if (contacts[b] > 0)
+        std::printf("  %-9s %5.0f %6.1f %.4f (%.4f) %.5f\n", label[b], contacts[b], frames[b] / contacts[b],
+                    edge[b] / contacts[b], lift[b] / contacts[b], speed[b] / frames[b]);
+  }
+};
+
+// Per frame of a motion, the planted toes' horizontal speed summed (leg/s) and how many toes are
+// planted (the scorer's contact rules), for the toe slide of frame ranges.
+struct frame_slide {
+  std::vector<double> speed;
+  std::vector<int> planted;
+  explicit frame_slide(const motion& m) {
+    const body_roles roles = find_body_roles(m.skeleton);
+    result<feature_set> f = extract_features(m, {}, &roles);
+    result<poses> p = forward_kinematics(m, fk_options{0, static_cast<std::size_t>(-1), false});
+    if (!f || !p) std::exit(1);
+    speed.assign(m.num_frames, 0.0);
+    planted.assign(m.num_frames, 0);
+    const int up = f->body.up == axis::z ? 2 : f->body.up == axis::x ? 0 : 1;
+    for (int side = 0; side < 2; ++side) {
+      const foot_signals& fs = side ? f->right_foot : f->left_foot;
+      const auto toe = static_cast<std::size_t>(roles[side ? role::right_toe : role::left_toe]);
+      for (std::size_t i = f->first_frame + 1; i + 1 < m.num_frames; ++i) {
+        if (!fs.contact[i]) continue;
+        Eigen::Vector3d v = (p->position(i + 1, toe) - p->position(i - 1, toe)) * 0.5 * m.fps();
+        v[up] = 0.0;
+        speed[i] += v.norm() / f->body.leg_length;
+        planted[i] += 1;
+      }
+    }
+  }
+};
+
 int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, double velocity_weight) {
   const std::vector<compose_take> takes = bench_library(lib_seed);
   row sources, naive, composed;
+  contact_split source_contacts, composed_contacts;
+  std::vector<frame_slide> source_slide;
+  for (const compose_take& t : takes) source_slide.emplace_back(t.dance);
+  double own_speed = 0.0, own_planted = 0.0;  // the dances' units as danced in their takes
   std::size_t natural_joins = 0, all_joins = 0;
   for (const compose_take& t : takes) {
     sources.add(score_or_die(t.dance, t.grid.times_s(), own_unit_starts(t)));
+    if (std::getenv("CONTACTS")) source_contacts.add(t.dance, [](std::size_t) { return 1.0; });
     if (std::getenv("PRINT_DANCES"))
       std::printf("  source %s: toe slide %.5f\n", t.name.c_str(),
                   score_or_die(t.dance, t.grid.times_s(), own_unit_starts(t)).toe_slide_leg_per_s);
@@ -145,6 +255,44 @@ int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, do
       naive.add(score_or_die(n->dance, n->count_times_s, n->join_times_s));
       const composed_dance& d = c->front();
       composed.add(score_or_die(d.dance, d.count_times_s, d.join_times_s));
+      const frame_slide here(d.dance);
+      for (const compose_slot& sl : d.slots) {
+        if (!std::getenv("SLOTS")) break;
+        double own = 0.0, got = 0.0;
+        for (auto f = sl.source_first_frame; f < sl.source_end_frame; ++f)
+          own += source_slide[sl.take].speed[static_cast<std::size_t>(f)];
+        for (auto f = sl.target_first_frame; f < sl.target_end_frame; ++f)
+          got += here.speed[static_cast<std::size_t>(f)];
+        std::printf(
+            "  slot %.0f/%llu %zu.%zu%s at %zu: stretch %.2f, slide distance own %.4f got %.4f (excess "
+            "%+.4f)\n",
+            bpm, static_cast<unsigned long long>(s), sl.take, sl.segment, sl.mirrored ? "m" : "",
+            sl.target_first_count, (60.0 / bpm) / takes[sl.take].grid.beat_s(sl.source_first_count),
+            own / 60.0, got / 60.0, (got - own) / 60.0);
+        if ((got - own) / 60.0 > 0.02)
+          for (auto f = sl.target_first_frame; f < sl.target_end_frame; ++f)
+            if (here.speed[static_cast<std::size_t>(f)] > 0.05)
+              std::printf("    frame %lld (count %.2f): %.3f leg/s, %d toes planted\n",
+                          static_cast<long long>(f), (static_cast<double>(f) / 60.0 - 1.0) * bpm / 60.0,
+                          here.speed[static_cast<std::size_t>(f)], here.planted[static_cast<std::size_t>(f)]);
+      }
+      for (const compose_slot& sl : d.slots) {
+        const frame_slide& fs = source_slide[sl.take];  // (a mirrored unit slides as its source)
+        for (auto f = sl.source_first_frame; f < sl.source_end_frame; ++f) {
+          own_speed += fs.speed[static_cast<std::size_t>(f)];
+          own_planted += fs.planted[static_cast<std::size_t>(f)];
+        }
+      }
+      if (std::getenv("CONTACTS"))
+        composed_contacts.add(
+            d.dance,
+            [&](std::size_t f) {
+              for (const compose_slot& sl : d.slots)
+                if (static_cast<std::int64_t>(f) < sl.target_end_frame)
+                  return (60.0 / bpm) / takes[sl.take].grid.beat_s(sl.source_first_count);
+              return 1.0;
+            },
+            d.join_times_s, 60.0 / bpm);
       if (std::getenv("SLIDE_SPLIT")) {
         // Where the toe slide comes from: planted frames by the frames since the contact began
         // and until it ends.
@@ -204,6 +352,12 @@ int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, do
   sources.print("source takes (own counts)");
   naive.print("naive baseline");
   composed.print("dancecut compose");
+  if (std::getenv("CONTACTS")) {
+    source_contacts.print("sources");
+    composed_contacts.print("compose");
+  }
+  std::printf("toe slide of the dances' units as danced in their takes: %.5f leg/s\n",
+              own_speed / std::max(1.0, own_planted));
   std::printf("%zu of %zu joins of compose continue the unit's own take\n", natural_joins, all_joins);
   return 0;
 }
@@ -478,6 +632,21 @@ int phase(const char* path, double bpm, double start_s, const char* joins_file) 
   return 0;
 }
 
+// Percentiles of the planted toes' horizontal speed (leg/s) in a motion file.
+int toe_speeds(const char* path) {
+  result<motion> m = read_motion(path);
+  if (!m) return 1;
+  const frame_slide fs(*m);
+  std::vector<double> v;
+  for (std::size_t i = 0; i < fs.speed.size(); ++i)
+    if (fs.planted[i] == 1) v.push_back(fs.speed[i]);
+  std::sort(v.begin(), v.end());
+  for (double q : {0.1, 0.25, 0.5, 0.75, 0.9, 0.95})
+    std::printf("p%.0f %.4f ", q * 100, v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))]);
+  std::printf("(%zu frames with one toe planted)\n", v.size());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -492,6 +661,7 @@ int main(int argc, char** argv) {
   if (mode == "phase" && argc >= 5)
     return phase(argv[2], std::strtod(argv[3], nullptr), std::strtod(argv[4], nullptr),
                  argc > 5 ? argv[5] : nullptr);
+  if (mode == "toespeeds" && argc >= 3) return toe_speeds(argv[2]);
   if (mode == "speed") {
     std::vector<std::size_t> sizes;
     for (int i = 2; i < argc; ++i) sizes.push_back(std::strtoull(argv[i], nullptr, 10));
