@@ -756,11 +756,6 @@ void two_bone_ik(frames_buffer& b, const skeleton& sk, std::size_t f, std::size_
         (world_rotation(b, sk, f, static_cast<std::size_t>(parent)).conjugate() * ankle_world).normalized();
 }
 
-// A toe that lands only at the end of a transition is drawn onto its place over this share of the
-// transition, then held (docs/compose.md: 0.5 gave the toe slide of the sources on the tuning
-// library, 1.0 slid 50 % more).
-constexpr double k_landing_share = 0.5;
-
 // The share of the units' own state at the join a transition passes through, tried in this order
 // (compose.h, step 4): the units' own pose and speed on the count where that is smooth enough,
 // else halfway, else the single minimum-jerk quintic.
@@ -770,44 +765,44 @@ constexpr std::array<double, 3> k_via_levels = {1.0, 0.5, 0.0};
 // free) and the frame whose toe position anchors a lock that starts there.
 struct foot_plan {
   std::vector<std::uint8_t> planted[2];  // the units' own: per side and output frame, 1 while planted
+  std::vector<double> own_speed[2];      // the units' own toe speed on the floor there, leg/s of their take
   std::vector<double> weight[2];
   std::vector<std::size_t> anchor_frame[2];
   explicit foot_plan(std::size_t frames) {
     for (int side = 0; side < 2; ++side) {
       planted[side].assign(frames, 0);
+      own_speed[side].assign(frames, 0.0);
       weight[side].assign(frames, 0.0);
       anchor_frame[side].resize(frames);
       for (std::size_t f = 0; f < frames; ++f) anchor_frame[side][f] = f;
     }
   }
   // Through a transition from frame `from` to `to` (the units' own planted state taken at both
-  // ends): a toe planted at `from` is held where it is there through the transition; one that
-  // lands only at `to` is drawn onto its place there over `land_share` of the transition, then
-  // held. A toe still planted after the transition is handed back to its unit over
-  // `release_frames`.
-  void through_transition(std::size_t from, std::size_t to, double land_share, std::size_t release_frames) {
+  // ends): a toe planted at `from` is held where it is there through the transition, and after it
+  // for as long as its unit keeps it planted and still (its own toe slower than `hold_speed`, leg
+  // lengths per second of its take), then handed back to its unit over `release_frames` (in the
+  // air when the unit lifts it; on the floor when the unit's toe slides or pivots, so the dancer's
+  // own slides stay). A toe that lands only at `to` is in the air through the transition: the
+  // contact-edge hold (hold_contact_edges) holds it where the dance's contact rules see it land,
+  // drawn onto that place while still in the air; dragging it there over the transition's frames
+  // slid it along the floor (docs/compose.md, "Feet through the transitions").
+  void through_transition(std::size_t from, std::size_t to, std::size_t release_frames, double hold_speed) {
     for (int side = 0; side < 2; ++side) {
       std::vector<double>& w = weight[side];
-      const bool at_from = planted[side][from] != 0, at_to = planted[side][to] != 0;
-      if (at_from) w[from] = 1.0;
-      for (std::size_t f = from + 1; f < to; ++f) {
-        planted[side][f] = at_from || at_to ? 1 : 0;
-        if (at_from) {
-          w[f] = 1.0;
-        } else if (at_to) {
-          w[f] = smootherstep(static_cast<double>(f - from) / (land_share * static_cast<double>(to - from)));
-          anchor_frame[side][f] = to;
-        } else {
-          w[f] = 0.0;
-        }
+      const bool at_from = planted[side][from] != 0;
+      if (!at_from) {
+        for (std::size_t f = from + 1; f < to; ++f) planted[side][f] = 0;
+        continue;
       }
-      if (!(at_from || at_to)) continue;
-      if (!at_from) anchor_frame[side][to] = to;
-      for (std::size_t f = to, k = 0; f < w.size() && planted[side][f]; ++f, ++k) {
-        if (k >= release_frames) break;
+      for (std::size_t f = from; f < to; ++f) {
+        planted[side][f] = 1;
+        w[f] = 1.0;
+      }
+      std::size_t f0 = to;
+      for (; f0 < w.size() && planted[side][f0] && own_speed[side][f0] < hold_speed; ++f0) w[f0] = 1.0;
+      for (std::size_t f = f0, k = 0; f < w.size() && planted[side][f] && k < release_frames; ++f, ++k)
         w[f] = 1.0 - smootherstep(static_cast<double>(k) /
                                   static_cast<double>(std::max<std::size_t>(1, release_frames)));
-      }
     }
   }
 };
@@ -934,6 +929,17 @@ void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& 
           last_own = k;
         }
       if (first_own < hi) {
+        if (first_own > lo) {
+          // Drawn onto that place while still in the air, over the release frames before the
+          // contact (after the toe's previous contact).
+          std::size_t start = lo;
+          while (start > 0 && lo - start < release_frames && !seen[start - 1]) --start;
+          for (std::size_t k = start; k < lo; ++k) {
+            hold.weight[side][k] =
+                smootherstep(static_cast<double>(k - start + 1) / static_cast<double>(lo - start + 1));
+            hold.anchor_frame[side][k] = first_own;
+          }
+        }
         for (std::size_t k = lo; k < first_own; ++k) {
           hold.weight[side][k] = 1.0;
           hold.anchor_frame[side][k] = first_own;
@@ -1048,7 +1054,16 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
       const auto sf = static_cast<std::size_t>(
           std::clamp<std::int64_t>(frame_at(src_s, take.dance.frame_time_s, rounding::nearest), 0,
                                    static_cast<std::int64_t>(a.fk.num_frames - 1)));
-      for (int side = 0; side < 2; ++side) feet.planted[side][f] = a.planted[side][sf];
+      for (int side = 0; side < 2; ++side) {
+        feet.planted[side][f] = a.planted[side][sf];
+        const std::size_t toe =
+            static_cast<std::size_t>(a.roles[side == 0 ? role::left_toe : role::right_toe]);
+        const std::size_t s0 = sf > 0 ? sf - 1 : 0, s1 = std::min(a.fk.num_frames - 1, sf + 1);
+        feet.own_speed[side][f] =
+            s1 > s0 ? on_floor(a.fk.position(s1, toe) - a.fk.position(s0, toe), up).norm() /
+                          (static_cast<double>(s1 - s0) * take.dance.frame_time_s * a.body.leg_length)
+                    : 0.0;
+      }
     }
     // Align: turn and move on the floor so the unit continues where the last one ended.
     int planted_mask = 0;
@@ -1185,7 +1200,7 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
     windows.push_back(chosen);
     if (!usable(chosen)) continue;
     transition(b, sk, chosen.first, jf.frame, chosen.second, chosen_via);
-    feet.through_transition(chosen.first, chosen.second, k_landing_share, release_frames);
+    feet.through_transition(chosen.first, chosen.second, release_frames, o.foot_hold_max_speed);
   }
   write_rotations(b, layouts);
 
@@ -1220,6 +1235,7 @@ status compose_options::validate() const {
         range("variety", variety, 0.0, 1e6), range("continuation_cost", continuation_cost, 0.0, 1e6),
         range("jitter", jitter, 0.0, 1.0), range("blend_beats", blend_beats, 0.0, 2.0),
         range("foot_release_beats", foot_release_beats, 0.0, 2.0),
+        range("foot_hold_max_speed", foot_hold_max_speed, 0.0, 1e3),
         range("blend_max_beats", blend_max_beats, 0.0, 2.0),
         range("accent_blend_max_beats", accent_blend_max_beats, 0.0, 2.0),
         range("seam_jerk_target", seam_jerk_target, 1e-3, 1e3),
@@ -1341,7 +1357,7 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"swing_slowdown_share", o.swing_slowdown_share},
                      {"hold_contact_edges", o.hold_contact_edges},
                      {"foot_release_beats", o.foot_release_beats},
-                     {"foot_landing_share_of_blend", k_landing_share},
+                     {"foot_hold_max_speed_leg_per_s", o.foot_hold_max_speed},
                      {"velocity_weight_s2", o.velocity_weight},
                      {"alternatives", o.alternatives},
                      {"exclude", o.exclude},

@@ -118,6 +118,14 @@ struct compose_options {
   // sixteenth note (on the tuning library 0.125 to 1 beat gave the same toe slide; its feet are
   // solved on the floor, so the hand-back has little to move).
   double foot_release_beats = 0.25;
+  // A toe held through a transition stays held after it while its unit keeps it planted and its
+  // own toe (in its take) moves slower than this on the floor (leg lengths per second, >= 0; 0:
+  // handed back right after the transition), so the hand-back happens in the air when the unit
+  // lifts the toe, and on the floor only where the dancer's own toe slides or pivots. 0.1: above
+  // the Perfume takes' planted toes' median speed (0.060-0.073 leg/s: the capture's jitter), below
+  // their upper quartile (0.13-0.21); the synthetic dancer's planted toes do not move (docs/compose.md,
+  // "Feet through the transitions").
+  double foot_hold_max_speed = 0.1;
   double velocity_weight = 0.0;      // weight of the velocity term of the join cost (s^2: velocities are body
                                      // heights per second, poses body heights). 0: the transition matches
                                      // velocities, and any weight > 0 let the velocity term (median 1.4

@@ -9,6 +9,7 @@
 
 #include "dancecut/bvh/reader.h"
 #include "dancecut/bvh/writer.h"
+#include "dancecut/features/feature_set.h"
 #include "dancecut/quality/dance_quality.h"
 #include "synthetic_takes.h"
 
@@ -118,8 +119,9 @@ source_scores score_sources(const std::vector<compose_take>& takes) {
 // dance above 1.5, toe slide while planted near the sources'. The synthetic dancer changes its
 // figure at every unit start with a cross-fade, so its own unit changes are rougher (2.5-3.0):
 // the joins must be smoother than the sources' own cuts, and far smoother than hard cuts of
-// random units. Toe slide is held to 30 % over the sources' (on this library 21 % over: the
-// units' own slides where a toe lands or lifts, in whichever units a dance uses, dominate it;
+// random units. Toe slide is held to 30 % over the sources' (on this library 18 % over, 21 %
+// before the toes were held through the transitions until their units lift them: the units' own
+// slides where a toe lands or lifts, in whichever units a dance uses, dominate it;
 // docs/compose.md), and the naive baseline's hard cuts are checked to slide more.
 TEST(compose, seams_and_feet_meet_the_floors_and_beat_the_naive_baseline) {
   std::vector<compose_take> takes;
@@ -223,6 +225,7 @@ TEST(compose, refuses_bad_options_and_empty_libraries) {
   refused([](compose_options& b) { b.motion_beat_shift_beats = 0.6; }, "motion_beat_shift_beats");
   refused([](compose_options& b) { b.motion_beat_max_slowdown = -0.1; }, "motion_beat_max_slowdown");
   refused([](compose_options& b) { b.swing_slowdown_share = 1.5; }, "swing_slowdown_share");
+  refused([](compose_options& b) { b.foot_hold_max_speed = -0.1; }, "foot_hold_max_speed");
 }
 
 // Retimed onto their motion beats, the units' kinematic beats (the Beat Align Score's) that lie
@@ -293,21 +296,62 @@ std::pair<dance_quality, dance_quality> slowed_dances(Change change) {
   return {*qa, *qb};
 }
 
-// Slowed down with the steps keeping more of their own speed (the slow-down put into the
-// stance), the toes slide less while planted than slowed alike, and the seams stay within the
-// floor.
-TEST(compose, slowing_the_stance_rather_than_the_steps_slides_the_toes_less) {
-  const auto [alike, stance] = slowed_dances([](compose_options& o) { o.swing_slowdown_share = 0.3; });
-  EXPECT_LT(stance.toe_slide_leg_per_s, alike.toe_slide_leg_per_s)
-      << stance.toe_slide_leg_per_s << " against " << alike.toe_slide_leg_per_s;
-  EXPECT_GT(stance.joins, 4u);
-  EXPECT_LE(stance.seam_jerk_ratio, 1.2);
+// The mean speed of the toes over the frames where they are off the floor (the dance's own
+// contact rules), leg lengths per second.
+double swing_speed(const composed_dance& d) {
+  result<feature_set> f = extract_features(d.dance, feature_options{});
+  EXPECT_TRUE(f);
+  if (!f) return 0.0;
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const foot_signals* fs : {&f->left_foot, &f->right_foot})
+    for (std::size_t i = f->first_frame; i < fs->contact.size(); ++i)
+      if (!fs->contact[i] && std::isfinite(fs->speed_leg_per_s[i])) {
+        sum += fs->speed_leg_per_s[i];
+        ++n;
+      }
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
+// Slowed down with the slow-down put into the stance (`swing_slowdown_share` 0.3), the steps keep
+// more of their own speed: the toes move faster while off the floor than slowed alike, and the
+// seams stay within the floor (1.02 against 0.94 leg/s here). It no longer slides the toes less
+// on this dance (0.00070 against 0.00030 leg/s, since the toes are held through the transitions
+// until their units lift them; on the benchmark's libraries 1-81 it does on four of five,
+// docs/compose.md).
+TEST(compose, slowing_the_stance_rather_than_the_steps_keeps_the_steps_speed) {
+  compose_options o = four_phrases(2);
+  o.bpm = 100.0;
+  o.counts = 64;
+  result<std::vector<composed_dance>> alike = compose_dances(library(), o);
+  o.swing_slowdown_share = 0.3;
+  result<std::vector<composed_dance>> stance = compose_dances(library(), o);
+  ASSERT_TRUE(alike && stance);
+  EXPECT_GT(swing_speed(stance->front()), swing_speed(alike->front()))
+      << swing_speed(stance->front()) << " against " << swing_speed(alike->front());
+  result<dance_quality> q =
+      score_dance(stance->front().dance, stance->front().count_times_s, stance->front().join_times_s);
+  ASSERT_TRUE(q);
+  EXPECT_GT(q->joins, 4u);
+  EXPECT_LE(q->seam_jerk_ratio, 1.2);
+}
+
+// A toe planted across a transition is held until its unit lifts it (its own toe standing
+// still): handed back to its unit on the floor right after the transition instead
+// (`foot_hold_max_speed` 0, the hand-back of sessions 7-8), the toes slide more while planted
+// (0.00043 against 0.00030 leg/s here).
+TEST(compose, toes_held_until_their_units_lift_them_slide_less) {
+  const auto [held, handed_back] = slowed_dances([](compose_options& o) { o.foot_hold_max_speed = 0.0; });
+  EXPECT_LT(held.toe_slide_leg_per_s, handed_back.toe_slide_leg_per_s)
+      << held.toe_slide_leg_per_s << " against " << handed_back.toe_slide_leg_per_s;
+  EXPECT_LE(held.seam_jerk_ratio, 1.2);
 }
 
 // Slowed down, a toe lifts and lands slower than the dancer's and the contact rules hold it
-// planted while it already moves: held there (the default), the toes slide less while planted
-// (here by 1 %: most of the slide is in the contact's last frame, whose speed reaches into the
-// lift; on the benchmark's held-out library 7 %).
+// planted while it already moves: held there (the default), the toes slide less while planted.
+// The hold also places a toe that lands at the end of a transition (drawn onto its place in the
+// air, held from where the contact rules see it land), so without it the toes slide nine times
+// as much here (0.00282 against 0.00030 leg/s; before session 9, 1 % more).
 TEST(compose, toes_held_where_the_contact_rules_plant_them_slide_less) {
   const auto [held, free] = slowed_dances([](compose_options& o) { o.hold_contact_edges = false; });
   EXPECT_LT(held.toe_slide_leg_per_s, free.toe_slide_leg_per_s)
