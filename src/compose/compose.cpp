@@ -9,6 +9,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <set>
 
 #include "dancecut/compose/mirror.h"
@@ -76,6 +77,15 @@ double hash_unit(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   z ^= z >> 31;
   return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+// The points the scores read (quality/dance_quality.h: kinematic beats, joint jerk): every joint
+// but End Sites.
+std::vector<std::size_t> scored_joints(const skeleton& s) {
+  std::vector<std::size_t> joints;
+  for (std::size_t q = 0; q < s.num_points(); ++q)
+    if (!s.end_site[q]) joints.push_back(q);
+  return joints;
 }
 
 // What a take gives the composer, computed once per take: world positions of every point, the
@@ -185,10 +195,8 @@ result<take_analysis> analyse_take(const compose_take& take) {
   result<poses> p = forward_kinematics(take.dance, fo);
   if (!p) return std::move(p).take_error();
   a.fk = std::move(*p);
-  std::vector<std::size_t> joints;
-  for (std::size_t q = 0; q < take.dance.skeleton.num_points(); ++q)
-    if (!take.dance.skeleton.end_site[q]) joints.push_back(q);
-  a.motion_beats_s = kinematic_beats(a.fk, joints, take.dance.fps(), quality_options{}.kinetic_smoothing_s);
+  a.motion_beats_s = kinematic_beats(a.fk, scored_joints(take.dance.skeleton), take.dance.fps(),
+                                     quality_options{}.kinetic_smoothing_s);
   a.usable = true;
   return a;
 }
@@ -906,8 +914,9 @@ void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& 
   m.skeleton = sk;
   m.frame_time_s = dt;
   m.num_frames = b.num_frames;
-  m.values = b.values;
+  m.values = std::move(b.values);  // lent for the features, and given back
   result<feature_set> f = extract_features(m, feature_options{}, &roles);
+  b.values = std::move(m.values);
   if (!f) return;
   foot_plan hold(b.num_frames);
   bool any = false;
@@ -959,39 +968,54 @@ void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& 
   write_rotations(b, layouts);
 }
 
-// The source time at fraction `phi` of a count interval from source s0 to s1 slowed down to
-// `target_s` seconds (target_s > s1 - s0), when the frames where a toe is off the floor (not both
-// planted, in the take's own contact state) take `swing_share` of the others' slow-down: the
-// slow-down goes into the stance, and the steps keep more of their own speed. Sampled at 32
-// points of the interval, linear between them.
-double stance_slowed(double s0, double s1, double target_s, double phi, const take_analysis& a,
-                     double frame_s, double swing_share) {
-  constexpr std::size_t m = 32;
-  const double span = s1 - s0, ratio = target_s / span;
-  const std::size_t last = a.planted[0].size() - 1;
-  std::array<double, m + 1> weight{}, cum{};
-  for (std::size_t j = 0; j <= m; ++j) {
-    const auto fr = static_cast<std::size_t>(
-        std::clamp<std::int64_t>(std::llround((s0 + span * static_cast<double>(j) / m) / frame_s), 0,
-                                 static_cast<std::int64_t>(last)));
-    weight[j] = a.planted[0][fr] && a.planted[1][fr] ? 1.0 : swing_share;
+// A count interval from source s0 to s1 slowed down to `target_s` seconds (target_s > s1 - s0),
+// when the frames where a toe is off the floor (not both planted, in the take's own contact
+// state) take `swing_share` of the others' slow-down: the slow-down goes into the stance, and the
+// steps keep more of their own speed. Sampled at 32 points of the interval, linear between them;
+// built once per interval, `at` gives the source time at fraction phi of it.
+class stance_slowed {
+ public:
+  stance_slowed(double s0, double s1, double target_s, const take_analysis& a, double frame_s,
+                double swing_share)
+      : s0_(s0), span_(s1 - s0) {
+    const double ratio = target_s / span_;
+    const std::size_t last = a.planted[0].size() - 1;
+    std::array<double, m + 1> weight{};
+    for (std::size_t j = 0; j <= m; ++j) {
+      const auto fr = static_cast<std::size_t>(
+          std::clamp<std::int64_t>(std::llround((s0 + span_ * static_cast<double>(j) / m) / frame_s), 0,
+                                   static_cast<std::int64_t>(last)));
+      weight[j] = a.planted[0][fr] && a.planted[1][fr] ? 1.0 : swing_share;
+    }
+    double mean = 0.0;
+    for (std::size_t j = 0; j < m; ++j) mean += 0.5 * (weight[j] + weight[j + 1]) / m;
+    // No stance to take the slow-down (share 0 over an interval without both toes down): alike.
+    alike_ = !(mean > 0.0);
+    if (alike_) return;
+    // Target time per unit of source time at each sample, its mean `ratio`.
+    for (std::size_t j = 1; j <= m; ++j) {
+      const double r0 = 1.0 + (ratio - 1.0) * weight[j - 1] / mean,
+                   r1 = 1.0 + (ratio - 1.0) * weight[j] / mean;
+      cum_[j] = cum_[j - 1] + 0.5 * (r0 + r1) / m;
+    }
   }
-  double mean = 0.0;
-  for (std::size_t j = 0; j < m; ++j) mean += 0.5 * (weight[j] + weight[j + 1]) / m;
-  // No stance to take the slow-down (share 0 over an interval without both toes down): alike.
-  if (!(mean > 0.0)) return s0 + phi * span;
-  // Target time per unit of source time at each sample, its mean `ratio`.
-  for (std::size_t j = 1; j <= m; ++j) {
-    const double r0 = 1.0 + (ratio - 1.0) * weight[j - 1] / mean, r1 = 1.0 + (ratio - 1.0) * weight[j] / mean;
-    cum[j] = cum[j - 1] + 0.5 * (r0 + r1) / m;
+  double at(double phi) const {
+    if (alike_) return s0_ + phi * span_;
+    const double want = phi * cum_[m];
+    std::size_t j = 0;
+    while (j + 1 < m && cum_[j + 1] < want) ++j;
+    const double x = (static_cast<double>(j) +
+                      (cum_[j + 1] > cum_[j] ? (want - cum_[j]) / (cum_[j + 1] - cum_[j]) : 0.0)) /
+                     m;
+    return s0_ + std::clamp(x, 0.0, 1.0) * span_;
   }
-  const double want = phi * cum[m];
-  std::size_t j = 0;
-  while (j + 1 < m && cum[j + 1] < want) ++j;
-  const double x =
-      (static_cast<double>(j) + (cum[j + 1] > cum[j] ? (want - cum[j]) / (cum[j + 1] - cum[j]) : 0.0)) / m;
-  return s0 + std::clamp(x, 0.0, 1.0) * span;
-}
+
+ private:
+  static constexpr std::size_t m = 32;
+  double s0_ = 0.0, span_ = 0.0;
+  bool alike_ = true;
+  std::array<double, m + 1> cum_{};
+};
 
 // Renders a unit sequence (compose.h, steps 3 and 4).
 composed_dance render(std::span<const compose_take> takes, const prepared& p, const std::vector<std::size_t>& seq,
@@ -1041,15 +1065,19 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
     // them a monotone cubic (C1: the speed does not jump on the counts); with
     // swing_slowdown_share < 1 a slowed interval is stance_slowed's piecewise-linear map instead.
     const std::vector<double> rates = count_rates(u.count_s);
+    std::vector<std::optional<stance_slowed>> stance(u.num_counts);  // built where first needed
     for (std::size_t f = f_begin; f < f_end; ++f) {
       const double tau = static_cast<double>(f) * dt;
       const double rel = std::clamp((tau - out.count_times_s[count]) / beat, 0.0, static_cast<double>(u.num_counts));
       const std::size_t k = std::min(u.num_counts - 1, static_cast<std::size_t>(std::floor(rel)));
       const double phi = rel - static_cast<double>(k);
       double src_s = retimed(u.count_s, rates, k, phi);
-      if (o.swing_slowdown_share < 1.0 && beat > u.count_s[k + 1] - u.count_s[k])
-        src_s = stance_slowed(u.count_s[k], u.count_s[k + 1], beat, phi, a, take.dance.frame_time_s,
-                              o.swing_slowdown_share);
+      if (o.swing_slowdown_share < 1.0 && beat > u.count_s[k + 1] - u.count_s[k]) {
+        if (!stance[k])
+          stance[k].emplace(u.count_s[k], u.count_s[k + 1], beat, a, take.dance.frame_time_s,
+                            o.swing_slowdown_share);
+        src_s = stance[k]->at(phi);
+      }
       sample(take.dance, src_s, b, f);
       const auto sf = static_cast<std::size_t>(
           std::clamp<std::int64_t>(frame_at(src_s, take.dance.frame_time_s, rounding::nearest), 0,
@@ -1119,9 +1147,7 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
   // replaced by the minimum-jerk curve between the outgoing and the incoming unit. Its length is
   // the shortest from blend_beats to blend_max_beats (in eighths of a beat) whose mean joint jerk
   // is at most seam_jerk_target times the units' own within a beat of it.
-  std::vector<std::size_t> joints;
-  for (std::size_t q = 0; q < sk.num_points(); ++q)
-    if (!sk.end_site[q]) joints.push_back(q);
+  const std::vector<std::size_t> joints = scored_joints(sk);
   const std::size_t beat_frames = static_cast<std::size_t>(std::llround(beat / dt));
   const std::size_t max_frames =
       std::max(blend_frames, static_cast<std::size_t>(std::llround(o.blend_max_beats * beat / dt)));
