@@ -8,15 +8,15 @@
 //     side, scored with the same code (quality/dance_quality.h); the source takes scored on their own
 //     counts with their own unit starts as joins. Prints one row per kind: the means.
 //     CONTINUATION_COST, FOOT_RELEASE_BEATS, BLEND_MAX_BEATS, ACCENT_BLEND_MAX_BEATS, SEAM_JERK_TARGET,
-//     MOTION_BEAT_SHIFT_BEATS, MOTION_BEAT_MAX_SLOWDOWN, SWING_SLOWDOWN_SHARE and HOLD_CONTACT_EDGES (0 / 1)
-//     in the environment override those options (in profile too); SONG_BPMS (comma-separated) and COUNTS the
-//     songs; PRINT_DANCES=1 prints every dance's scores and units, SLIDE_SPLIT=1 every dance's toe slide by
-//     the planted frame's distance from its contact's nearer end (frames 0..5+), CONTACTS=1 the contacts of
-//     the sources and the dances by the stretch of the unit they start in (contacts near a join apart),
-//     SLOTS=1 every slot's toe slide distance against its unit's in its take (and, where it slid over
-//     0.02 leg more, its frames over 0.05 leg/s). Also prints the toe slide of the dances' units as
-//     danced in their takes (over the source frames the slots use): the dance's units may slide more
-//     or less than the takes as a whole.
+//     MOTION_BEAT_SHIFT_BEATS, MOTION_BEAT_MAX_SLOWDOWN, SWING_SLOWDOWN_SHARE, FOOT_HOLD_MAX_SPEED and
+//     HOLD_CONTACT_EDGES (0 / 1) in the environment override those options (in profile too); SONG_BPMS
+//     (comma-separated) and COUNTS the songs; PRINT_DANCES=1 prints every dance's scores and units,
+//     SLIDE_SPLIT=1 every dance's toe slide by the planted frame's distance from its contact's nearer end
+//     (frames 0..5+), CONTACTS=1 the contacts of the sources and the dances by the stretch of the unit they
+//     start in (contacts near a join apart), SLOTS=1 every slot's toe slide distance against its unit's in
+//     its take (and, where it slid over 0.02 leg more, its frames over 0.05 leg/s). Also prints the toe slide
+//     of the dances' units as danced in their takes (over the source frames the slots use): the dance's units
+//     may slide more or less than the takes as a whole.
 //   compose_bench phase FILE BPM START [JOINS_FILE]
 //     Where a dance's kinematic beats and toe landings fall against a grid of BPM from START s
 //     (per tenth of a beat), split into those within half a beat of a join (JOINS_FILE: one time
@@ -114,6 +114,7 @@ compose_options song_options(double bpm, std::uint64_t seed, double blend) {
   if (const char* c = std::getenv("MOTION_BEAT_MAX_SLOWDOWN"))
     o.motion_beat_max_slowdown = std::strtod(c, nullptr);
   if (const char* c = std::getenv("SWING_SLOWDOWN_SHARE")) o.swing_slowdown_share = std::strtod(c, nullptr);
+  if (const char* c = std::getenv("FOOT_HOLD_MAX_SPEED")) o.foot_hold_max_speed = std::strtod(c, nullptr);
   if (const char* c = std::getenv("HOLD_CONTACT_EDGES"))
     o.hold_contact_edges = std::strtod(c, nullptr) != 0.0;
   if (const char* c = std::getenv("ACCENT_BLEND_MAX_BEATS"))

@@ -764,6 +764,11 @@ void two_bone_ik(frames_buffer& b, const skeleton& sk, std::size_t f, std::size_
         (world_rotation(b, sk, f, static_cast<std::size_t>(parent)).conjugate() * ankle_world).normalized();
 }
 
+// A toe that lands only at the end of a transition is drawn onto its place over this share of the
+// transition, then held (docs/compose.md: 0.5 gave the toe slide of the sources on the tuning
+// library, 1.0 slid 50 % more).
+constexpr double k_landing_share = 0.5;
+
 // The share of the units' own state at the join a transition passes through, tried in this order
 // (compose.h, step 4): the units' own pose and speed on the count where that is smooth enough,
 // else halfway, else the single minimum-jerk quintic.
@@ -786,26 +791,34 @@ struct foot_plan {
     }
   }
   // Through a transition from frame `from` to `to` (the units' own planted state taken at both
-  // ends): a toe planted at `from` is held where it is there through the transition, and after it
-  // for as long as its unit keeps it planted and still (its own toe slower than `hold_speed`, leg
-  // lengths per second of its take), then handed back to its unit over `release_frames` (in the
-  // air when the unit lifts it; on the floor when the unit's toe slides or pivots, so the dancer's
-  // own slides stay). A toe that lands only at `to` is in the air through the transition: the
-  // contact-edge hold (hold_contact_edges) holds it where the dance's contact rules see it land,
-  // drawn onto that place while still in the air; dragging it there over the transition's frames
-  // slid it along the floor (docs/compose.md, "Feet through the transitions").
-  void through_transition(std::size_t from, std::size_t to, std::size_t release_frames, double hold_speed) {
+  // ends): a toe planted at `from` is held where it is there through the transition; one that
+  // lands only at `to` is drawn onto its place there over `land_share` of the transition (in the
+  // air: its frames stay unplanted, and the contact-edge hold, hold_contact_edges, holds it from
+  // where the dance's contact rules see it land; counted as planted, it was dragged along the
+  // floor, docs/compose.md "Feet through the transitions"). After the transition, a held toe
+  // stays held for as long as its unit keeps it planted and still (its own toe slower than
+  // `hold_speed`, leg lengths per second of its take), then is handed back to its unit over
+  // `release_frames`: in the air when the unit lifts it, on the floor only when the unit's toe
+  // slides or pivots (the dancer's own slides stay).
+  void through_transition(std::size_t from, std::size_t to, double land_share, std::size_t release_frames,
+                          double hold_speed) {
     for (int side = 0; side < 2; ++side) {
       std::vector<double>& w = weight[side];
-      const bool at_from = planted[side][from] != 0;
-      if (!at_from) {
-        for (std::size_t f = from + 1; f < to; ++f) planted[side][f] = 0;
-        continue;
+      const bool at_from = planted[side][from] != 0, at_to = planted[side][to] != 0;
+      if (at_from) w[from] = 1.0;
+      for (std::size_t f = from + 1; f < to; ++f) {
+        planted[side][f] = at_from ? 1 : 0;
+        if (at_from) {
+          w[f] = 1.0;
+        } else if (at_to) {
+          w[f] = smootherstep(static_cast<double>(f - from) / (land_share * static_cast<double>(to - from)));
+          anchor_frame[side][f] = to;
+        } else {
+          w[f] = 0.0;
+        }
       }
-      for (std::size_t f = from; f < to; ++f) {
-        planted[side][f] = 1;
-        w[f] = 1.0;
-      }
+      if (!(at_from || at_to)) continue;
+      if (!at_from) anchor_frame[side][to] = to;
       std::size_t f0 = to;
       for (; f0 < w.size() && planted[side][f0] && own_speed[side][f0] < hold_speed; ++f0) w[f0] = 1.0;
       for (std::size_t f = f0, k = 0; f < w.size() && planted[side][f] && k < release_frames; ++f, ++k)
@@ -1226,7 +1239,8 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
     windows.push_back(chosen);
     if (!usable(chosen)) continue;
     transition(b, sk, chosen.first, jf.frame, chosen.second, chosen_via);
-    feet.through_transition(chosen.first, chosen.second, release_frames, o.foot_hold_max_speed);
+    feet.through_transition(chosen.first, chosen.second, k_landing_share, release_frames,
+                            o.foot_hold_max_speed);
   }
   write_rotations(b, layouts);
 
@@ -1383,6 +1397,7 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"swing_slowdown_share", o.swing_slowdown_share},
                      {"hold_contact_edges", o.hold_contact_edges},
                      {"foot_release_beats", o.foot_release_beats},
+                     {"foot_landing_share_of_blend", k_landing_share},
                      {"foot_hold_max_speed_leg_per_s", o.foot_hold_max_speed},
                      {"velocity_weight_s2", o.velocity_weight},
                      {"alternatives", o.alternatives},

@@ -28,8 +28,10 @@
 //      on the count through the units' own state there where that is smooth enough (their
 //      accent). Each join takes the shortest transition from `blend_beats` to `blend_max_beats`
 //      whose jerk is at most `seam_jerk_target` times the units' own around it. A toe planted
-//      across the transition is held on the floor by two-bone IK of its leg (Holden 2017) and
-//      handed back over `foot_release_beats`; elsewhere the feet are the units' own.
+//      across the transition is held on the floor by two-bone IK of its leg (Holden 2017) until
+//      its unit lifts it (or slides it: `foot_hold_max_speed`), then handed back over
+//      `foot_release_beats`; a toe landing at the transition's end is held where the dance's
+//      contact rules see it land (`hold_contact_edges`); elsewhere the feet are the units' own.
 // Units from takes whose skeleton differs from the first take's are left out (retargeting is not
 // done), and the plan says so.
 #pragma once

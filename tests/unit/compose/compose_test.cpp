@@ -119,10 +119,10 @@ source_scores score_sources(const std::vector<compose_take>& takes) {
 // dance above 1.5, toe slide while planted near the sources'. The synthetic dancer changes its
 // figure at every unit start with a cross-fade, so its own unit changes are rougher (2.5-3.0):
 // the joins must be smoother than the sources' own cuts, and far smoother than hard cuts of
-// random units. Toe slide is held to 30 % over the sources' (on this library 18 % over, 21 %
-// before the toes were held through the transitions until their units lift them: the units' own
-// slides where a toe lands or lifts, in whichever units a dance uses, dominate it;
-// docs/compose.md), and the naive baseline's hard cuts are checked to slide more.
+// random units. Toe slide is held to the 10 % over the sources' (on this library 1 %
+// under; 21 % over before session 9 held the toes through the transitions until their units
+// lift them and stopped dragging landing toes along the floor: what remains is the units' own
+// slides where a toe lands or lifts, in whichever units a dance uses; docs/compose.md).
 TEST(compose, seams_and_feet_meet_the_floors_and_beat_the_naive_baseline) {
   std::vector<compose_take> takes;
   for (std::uint64_t i = 0; i < 6; ++i)
@@ -151,7 +151,7 @@ TEST(compose, seams_and_feet_meet_the_floors_and_beat_the_naive_baseline) {
     }
   }
   EXPECT_LT(seam, 0.2 * naive_seam);
-  EXPECT_LE(slide / n, 1.3 * sources.slide) << slide / n << " against the sources' " << sources.slide;
+  EXPECT_LE(slide / n, 1.1 * sources.slide) << slide / n << " against the sources' " << sources.slide;
   EXPECT_LE(seam / n, 1.2) << seam / n;
 }
 
@@ -315,10 +315,9 @@ double swing_speed(const composed_dance& d) {
 
 // Slowed down with the slow-down put into the stance (`swing_slowdown_share` 0.3), the steps keep
 // more of their own speed: the toes move faster while off the floor than slowed alike, and the
-// seams stay within the floor (1.02 against 0.94 leg/s here). It no longer slides the toes less
-// on this dance (0.00070 against 0.00030 leg/s, since the toes are held through the transitions
-// until their units lift them; on the benchmark's libraries 1-81 it does on four of five,
-// docs/compose.md).
+// seams stay within the floor (1.02 against 0.95 leg/s here). It no longer slides the toes less
+// on this dance (0.00049 against 0.00022 leg/s since session 9's feet through the transitions;
+// on the benchmark's libraries 1-6 to 81-86 it does, docs/compose.md).
 TEST(compose, slowing_the_stance_rather_than_the_steps_keeps_the_steps_speed) {
   compose_options o = four_phrases(2);
   o.bpm = 100.0;
@@ -339,7 +338,7 @@ TEST(compose, slowing_the_stance_rather_than_the_steps_keeps_the_steps_speed) {
 // A toe planted across a transition is held until its unit lifts it (its own toe standing
 // still): handed back to its unit on the floor right after the transition instead
 // (`foot_hold_max_speed` 0, the hand-back of sessions 7-8), the toes slide more while planted
-// (0.00043 against 0.00030 leg/s here).
+// (0.00036 against 0.00022 leg/s here).
 TEST(compose, toes_held_until_their_units_lift_them_slide_less) {
   const auto [held, handed_back] = slowed_dances([](compose_options& o) { o.foot_hold_max_speed = 0.0; });
   EXPECT_LT(held.toe_slide_leg_per_s, handed_back.toe_slide_leg_per_s)
@@ -350,8 +349,8 @@ TEST(compose, toes_held_until_their_units_lift_them_slide_less) {
 // Slowed down, a toe lifts and lands slower than the dancer's and the contact rules hold it
 // planted while it already moves: held there (the default), the toes slide less while planted.
 // The hold also places a toe that lands at the end of a transition (drawn onto its place in the
-// air, held from where the contact rules see it land), so without it the toes slide nine times
-// as much here (0.00282 against 0.00030 leg/s; before session 9, 1 % more).
+// air, held from where the contact rules see it land), so without it the toes slide five times
+// as much here (0.00109 against 0.00022 leg/s; before session 9, 1 % more).
 TEST(compose, toes_held_where_the_contact_rules_plant_them_slide_less) {
   const auto [held, free] = slowed_dances([](compose_options& o) { o.hold_contact_edges = false; });
   EXPECT_LT(held.toe_slide_leg_per_s, free.toe_slide_leg_per_s)
