@@ -27,6 +27,8 @@
 //     takes' own unit starts: the mean joint jerk and the planted toes' horizontal speed.
 //   compose_bench toespeeds FILE
 //     Percentiles of the planted toe's horizontal speed (leg/s) over the frames with one toe planted.
+//   compose_bench landings FILE
+//     The toe landings of a motion file (the contact rules'), one frame per line, both feet.
 //   compose_bench speed [UNITS...]
 //     The time to compose a 3-minute dance (120 BPM, 360 counts) from libraries of UNITS units
 //     (default 250 500 1000 2000): analysis of the takes (forward kinematics, join descriptors), the
@@ -648,6 +650,18 @@ int toe_speeds(const char* path) {
   return 0;
 }
 
+// The toe landings of a motion file (the contact rules'), one frame per line, both feet.
+int landings(const char* path) {
+  result<motion> m = read_motion(path);
+  if (!m) return 1;
+  const body_roles roles = find_body_roles(m->skeleton);
+  result<feature_set> f = extract_features(*m, {}, &roles);
+  if (!f) return 1;
+  for (const foot_signals* fs : {&f->left_foot, &f->right_foot})
+    for (std::size_t l : fs->landings) std::printf("%zu\n", l);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -663,6 +677,7 @@ int main(int argc, char** argv) {
     return phase(argv[2], std::strtod(argv[3], nullptr), std::strtod(argv[4], nullptr),
                  argc > 5 ? argv[5] : nullptr);
   if (mode == "toespeeds" && argc >= 3) return toe_speeds(argv[2]);
+  if (mode == "landings" && argc >= 3) return landings(argv[2]);
   if (mode == "speed") {
     std::vector<std::size_t> sizes;
     for (int i = 2; i < argc; ++i) sizes.push_back(std::strtoull(argv[i], nullptr, 10));
