@@ -94,9 +94,11 @@ struct compose_options {
   // kinematic beat (a local minimum of its mean joint speed, quality/dance_quality.h) nearest
   // that count when one lies within this much of it, so the unit's accents land on the target's
   // beats even where the dancer hit them early or late (Kim, Park and Shin 2003: motion beats
-  // time-warped onto the music's beats). docs/compose.md ("Motion beats on the Perfume takes":
-  // Beat Align 0.375 / 0.396 at 110 / 124 BPM, 0.332 / 0.395 on the grid alone; chosen there).
-  double motion_beat_shift_beats = 0.25;
+  // time-warped onto the music's beats). 3/8 beat (session 9, docs/compose.md "Motion beats up to
+  // 3/8 beat"): Beat Align on the tuning libraries 0.188 / 0.201 / 0.129 -> 0.223 / 0.223 / 0.181
+  // against 1/4 beat, on the Perfume takes 0.352 / 0.372 -> 0.380 / 0.405 at 110 / 124 BPM (the
+  // sources' mean 0.377) with every dance's seam ratio within 1.2; 1/2 beat lowered both.
+  double motion_beat_shift_beats = 0.375;
   // A motion beat is not used when it makes a count interval more than this share longer than
   // the grid's (0..1): slowed down, a toe lifts and lands slower than the dancer's and the
   // contact rules (features/foot_contact.h) hold it planted while it moves (docs/compose.md:
