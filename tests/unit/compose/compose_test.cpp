@@ -229,12 +229,13 @@ TEST(compose, refuses_bad_options_and_empty_libraries) {
 }
 
 // Retimed onto their motion beats, the units' kinematic beats (the Beat Align Score's) that lie
-// within a quarter beat of a count land on the target's counts. The synthetic dancer stops on
+// within 3/8 beat of a count land on the target's counts. The synthetic dancer stops on
 // its counts (or half-way between); with count grids set 0.15 beat late, as a hand-set grid may
 // be, the grid alone puts those stops 0.15 beat before the target's counts, the motion beats put
 // them back on: at least 1.5 times as many of the dance's kinematic beats within 0.05 beat of a
-// count (11 % against 6 % with the dancer's ballistic jumps, 13 % against 6 % with its earlier
-// sin^2 ones; the others are the dancer's half-beat stops, its flights and the transitions').
+// count (the two dances' shares summed: 0.36 against 0.06 with motion beats within 3/8 beat;
+// within 1/4 beat 0.11 with the dancer's ballistic jumps, 0.13 with its earlier sin^2 ones; the
+// others are the dancer's half-beat stops, its flights and the transitions').
 TEST(compose, motion_beats_land_on_the_target_counts) {
   std::vector<compose_take> late = library();
   for (compose_take& t : late) {
@@ -315,8 +316,8 @@ double swing_speed(const composed_dance& d) {
 
 // Slowed down with the slow-down put into the stance (`swing_slowdown_share` 0.3), the steps keep
 // more of their own speed: the toes move faster while off the floor than slowed alike, and the
-// seams stay within the floor (1.02 against 0.95 leg/s here). It no longer slides the toes less
-// on this dance (0.00049 against 0.00022 leg/s since session 9's feet through the transitions;
+// seams stay within the floor (1.06 against 0.96 leg/s here). It no longer slides the toes less
+// on this dance (0.00048 against 0.00021 leg/s since session 9's feet through the transitions;
 // on the benchmark's libraries 1-6 to 81-86 it does, docs/compose.md).
 TEST(compose, slowing_the_stance_rather_than_the_steps_keeps_the_steps_speed) {
   compose_options o = four_phrases(2);
@@ -338,7 +339,7 @@ TEST(compose, slowing_the_stance_rather_than_the_steps_keeps_the_steps_speed) {
 // A toe planted across a transition is held until its unit lifts it (its own toe standing
 // still): handed back to its unit on the floor right after the transition instead
 // (`foot_hold_max_speed` 0, the hand-back of sessions 7-8), the toes slide more while planted
-// (0.00036 against 0.00022 leg/s here).
+// (0.00039 against 0.00021 leg/s here).
 TEST(compose, toes_held_until_their_units_lift_them_slide_less) {
   const auto [held, handed_back] = slowed_dances([](compose_options& o) { o.foot_hold_max_speed = 0.0; });
   EXPECT_LT(held.toe_slide_leg_per_s, handed_back.toe_slide_leg_per_s)
@@ -350,7 +351,7 @@ TEST(compose, toes_held_until_their_units_lift_them_slide_less) {
 // planted while it already moves: held there (the default), the toes slide less while planted.
 // The hold also places a toe that lands at the end of a transition (drawn onto its place in the
 // air, held from where the contact rules see it land), so without it the toes slide five times
-// as much here (0.00109 against 0.00022 leg/s; before session 9, 1 % more).
+// as much here (0.00106 against 0.00021 leg/s; before session 9, 1 % more).
 TEST(compose, toes_held_where_the_contact_rules_plant_them_slide_less) {
   const auto [held, free] = slowed_dances([](compose_options& o) { o.hold_contact_edges = false; });
   EXPECT_LT(held.toe_slide_leg_per_s, free.toe_slide_leg_per_s)
