@@ -9,6 +9,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <set>
 
 #include "dancecut/compose/mirror.h"
@@ -78,6 +79,15 @@ double hash_unit(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   z ^= z >> 31;
   return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+// The points the scores read (quality/dance_quality.h: kinematic beats, joint jerk): every joint
+// but End Sites.
+std::vector<std::size_t> scored_joints(const skeleton& s) {
+  std::vector<std::size_t> joints;
+  for (std::size_t q = 0; q < s.num_points(); ++q)
+    if (!s.end_site[q]) joints.push_back(q);
+  return joints;
 }
 
 // What a take gives the composer, computed once per take: world positions of every point, the
@@ -226,10 +236,8 @@ result<take_analysis> analyse_take(const compose_take& take) {
   result<poses> p = forward_kinematics(take.dance, fo);
   if (!p) return std::move(p).take_error();
   a.fk = std::move(*p);
-  std::vector<std::size_t> joints;
-  for (std::size_t q = 0; q < take.dance.skeleton.num_points(); ++q)
-    if (!take.dance.skeleton.end_site[q]) joints.push_back(q);
-  a.motion_beats_s = kinematic_beats(a.fk, joints, take.dance.fps(), quality_options{}.kinetic_smoothing_s);
+  a.motion_beats_s = kinematic_beats(a.fk, scored_joints(take.dance.skeleton), take.dance.fps(),
+                                     quality_options{}.kinetic_smoothing_s);
   a.usable = true;
   return a;
 }
@@ -860,11 +868,13 @@ constexpr std::array<double, 3> k_via_levels = {1.0, 0.5, 0.0};
 // free) and the frame whose toe position anchors a lock that starts there.
 struct foot_plan {
   std::vector<std::uint8_t> planted[2];  // the units' own: per side and output frame, 1 while planted
+  std::vector<double> own_speed[2];      // the units' own toe speed on the floor there, leg/s of their take
   std::vector<double> weight[2];
   std::vector<std::size_t> anchor_frame[2];
   explicit foot_plan(std::size_t frames) {
     for (int side = 0; side < 2; ++side) {
       planted[side].assign(frames, 0);
+      own_speed[side].assign(frames, 0.0);
       weight[side].assign(frames, 0.0);
       anchor_frame[side].resize(frames);
       for (std::size_t f = 0; f < frames; ++f) anchor_frame[side][f] = f;
@@ -872,16 +882,22 @@ struct foot_plan {
   }
   // Through a transition from frame `from` to `to` (the units' own planted state taken at both
   // ends): a toe planted at `from` is held where it is there through the transition; one that
-  // lands only at `to` is drawn onto its place there over `land_share` of the transition, then
-  // held. A toe still planted after the transition is handed back to its unit over
-  // `release_frames`.
-  void through_transition(std::size_t from, std::size_t to, double land_share, std::size_t release_frames) {
+  // lands only at `to` is drawn onto its place there over `land_share` of the transition (in the
+  // air: its frames stay unplanted, and the contact-edge hold, hold_contact_edges, holds it from
+  // where the dance's contact rules see it land; counted as planted, it was dragged along the
+  // floor, docs/compose.md "Feet through the transitions"). After the transition, a held toe
+  // stays held for as long as its unit keeps it planted and still (its own toe slower than
+  // `hold_speed`, leg lengths per second of its take), then is handed back to its unit over
+  // `release_frames`: in the air when the unit lifts it, on the floor only when the unit's toe
+  // slides or pivots (the dancer's own slides stay).
+  void through_transition(std::size_t from, std::size_t to, double land_share, std::size_t release_frames,
+                          double hold_speed) {
     for (int side = 0; side < 2; ++side) {
       std::vector<double>& w = weight[side];
       const bool at_from = planted[side][from] != 0, at_to = planted[side][to] != 0;
       if (at_from) w[from] = 1.0;
       for (std::size_t f = from + 1; f < to; ++f) {
-        planted[side][f] = at_from || at_to ? 1 : 0;
+        planted[side][f] = at_from ? 1 : 0;
         if (at_from) {
           w[f] = 1.0;
         } else if (at_to) {
@@ -893,11 +909,11 @@ struct foot_plan {
       }
       if (!(at_from || at_to)) continue;
       if (!at_from) anchor_frame[side][to] = to;
-      for (std::size_t f = to, k = 0; f < w.size() && planted[side][f]; ++f, ++k) {
-        if (k >= release_frames) break;
+      std::size_t f0 = to;
+      for (; f0 < w.size() && planted[side][f0] && own_speed[side][f0] < hold_speed; ++f0) w[f0] = 1.0;
+      for (std::size_t f = f0, k = 0; f < w.size() && planted[side][f] && k < release_frames; ++f, ++k)
         w[f] = 1.0 - smootherstep(static_cast<double>(k) /
                                   static_cast<double>(std::max<std::size_t>(1, release_frames)));
-      }
     }
   }
 };
@@ -1001,8 +1017,9 @@ void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& 
   m.skeleton = sk;
   m.frame_time_s = dt;
   m.num_frames = b.num_frames;
-  m.values = b.values;
+  m.values = std::move(b.values);  // lent for the features, and given back
   result<feature_set> f = extract_features(m, feature_options{}, &roles);
+  b.values = std::move(m.values);
   if (!f) return;
   foot_plan hold(b.num_frames);
   bool any = false;
@@ -1024,6 +1041,17 @@ void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& 
           last_own = k;
         }
       if (first_own < hi) {
+        if (first_own > lo) {
+          // Drawn onto that place while still in the air, over the release frames before the
+          // contact (after the toe's previous contact).
+          std::size_t start = lo;
+          while (start > 0 && lo - start < release_frames && !seen[start - 1]) --start;
+          for (std::size_t k = start; k < lo; ++k) {
+            hold.weight[side][k] =
+                smootherstep(static_cast<double>(k - start + 1) / static_cast<double>(lo - start + 1));
+            hold.anchor_frame[side][k] = first_own;
+          }
+        }
         for (std::size_t k = lo; k < first_own; ++k) {
           hold.weight[side][k] = 1.0;
           hold.anchor_frame[side][k] = first_own;
@@ -1043,39 +1071,54 @@ void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& 
   write_rotations(b, layouts);
 }
 
-// The source time at fraction `phi` of a count interval from source s0 to s1 slowed down to
-// `target_s` seconds (target_s > s1 - s0), when the frames where a toe is off the floor (not both
-// planted, in the take's own contact state) take `swing_share` of the others' slow-down: the
-// slow-down goes into the stance, and the steps keep more of their own speed. Sampled at 32
-// points of the interval, linear between them.
-double stance_slowed(double s0, double s1, double target_s, double phi, const take_analysis& a,
-                     double frame_s, double swing_share) {
-  constexpr std::size_t m = 32;
-  const double span = s1 - s0, ratio = target_s / span;
-  const std::size_t last = a.planted[0].size() - 1;
-  std::array<double, m + 1> weight{}, cum{};
-  for (std::size_t j = 0; j <= m; ++j) {
-    const auto fr = static_cast<std::size_t>(
-        std::clamp<std::int64_t>(std::llround((s0 + span * static_cast<double>(j) / m) / frame_s), 0,
-                                 static_cast<std::int64_t>(last)));
-    weight[j] = a.planted[0][fr] && a.planted[1][fr] ? 1.0 : swing_share;
+// A count interval from source s0 to s1 slowed down to `target_s` seconds (target_s > s1 - s0),
+// when the frames where a toe is off the floor (not both planted, in the take's own contact
+// state) take `swing_share` of the others' slow-down: the slow-down goes into the stance, and the
+// steps keep more of their own speed. Sampled at 32 points of the interval, linear between them;
+// built once per interval, `at` gives the source time at fraction phi of it.
+class stance_slowed {
+ public:
+  stance_slowed(double s0, double s1, double target_s, const take_analysis& a, double frame_s,
+                double swing_share)
+      : s0_(s0), span_(s1 - s0) {
+    const double ratio = target_s / span_;
+    const std::size_t last = a.planted[0].size() - 1;
+    std::array<double, m + 1> weight{};
+    for (std::size_t j = 0; j <= m; ++j) {
+      const auto fr = static_cast<std::size_t>(
+          std::clamp<std::int64_t>(std::llround((s0 + span_ * static_cast<double>(j) / m) / frame_s), 0,
+                                   static_cast<std::int64_t>(last)));
+      weight[j] = a.planted[0][fr] && a.planted[1][fr] ? 1.0 : swing_share;
+    }
+    double mean = 0.0;
+    for (std::size_t j = 0; j < m; ++j) mean += 0.5 * (weight[j] + weight[j + 1]) / m;
+    // No stance to take the slow-down (share 0 over an interval without both toes down): alike.
+    alike_ = !(mean > 0.0);
+    if (alike_) return;
+    // Target time per unit of source time at each sample, its mean `ratio`.
+    for (std::size_t j = 1; j <= m; ++j) {
+      const double r0 = 1.0 + (ratio - 1.0) * weight[j - 1] / mean,
+                   r1 = 1.0 + (ratio - 1.0) * weight[j] / mean;
+      cum_[j] = cum_[j - 1] + 0.5 * (r0 + r1) / m;
+    }
   }
-  double mean = 0.0;
-  for (std::size_t j = 0; j < m; ++j) mean += 0.5 * (weight[j] + weight[j + 1]) / m;
-  // No stance to take the slow-down (share 0 over an interval without both toes down): alike.
-  if (!(mean > 0.0)) return s0 + phi * span;
-  // Target time per unit of source time at each sample, its mean `ratio`.
-  for (std::size_t j = 1; j <= m; ++j) {
-    const double r0 = 1.0 + (ratio - 1.0) * weight[j - 1] / mean, r1 = 1.0 + (ratio - 1.0) * weight[j] / mean;
-    cum[j] = cum[j - 1] + 0.5 * (r0 + r1) / m;
+  double at(double phi) const {
+    if (alike_) return s0_ + phi * span_;
+    const double want = phi * cum_[m];
+    std::size_t j = 0;
+    while (j + 1 < m && cum_[j + 1] < want) ++j;
+    const double x = (static_cast<double>(j) +
+                      (cum_[j + 1] > cum_[j] ? (want - cum_[j]) / (cum_[j + 1] - cum_[j]) : 0.0)) /
+                     m;
+    return s0_ + std::clamp(x, 0.0, 1.0) * span_;
   }
-  const double want = phi * cum[m];
-  std::size_t j = 0;
-  while (j + 1 < m && cum[j + 1] < want) ++j;
-  const double x =
-      (static_cast<double>(j) + (cum[j + 1] > cum[j] ? (want - cum[j]) / (cum[j + 1] - cum[j]) : 0.0)) / m;
-  return s0 + std::clamp(x, 0.0, 1.0) * span;
-}
+
+ private:
+  static constexpr std::size_t m = 32;
+  double s0_ = 0.0, span_ = 0.0;
+  bool alike_ = true;
+  std::array<double, m + 1> cum_{};
+};
 
 // Renders a unit sequence (compose.h, steps 3 and 4).
 composed_dance render(std::span<const compose_take> takes, const prepared& p, const std::vector<std::size_t>& seq,
@@ -1125,6 +1168,7 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
     // them a monotone cubic (C1: the speed does not jump on the counts); with
     // swing_slowdown_share < 1 a slowed interval is stance_slowed's piecewise-linear map instead.
     const std::vector<double> rates = count_rates(u.count_s);
+    std::vector<std::optional<stance_slowed>> stance(u.num_counts);  // built where first needed
     for (std::size_t f = f_begin; f < f_end; ++f) {
       const double tau = static_cast<double>(f) * dt;
       // Before count 0 the first unit's own lead into its first count (lead_in_beats of its
@@ -1135,14 +1179,26 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
       const double phi = rel - static_cast<double>(k);
       double src_s = rel < 0.0 ? std::max(0.0, u.count_s[0] + rel * (u.count_s[1] - u.count_s[0]))
                                : retimed(u.count_s, rates, k, phi);
-      if (rel >= 0.0 && o.swing_slowdown_share < 1.0 && beat > u.count_s[k + 1] - u.count_s[k])
-        src_s = stance_slowed(u.count_s[k], u.count_s[k + 1], beat, phi, a, take.dance.frame_time_s,
-                              o.swing_slowdown_share);
+      if (rel >= 0.0 && o.swing_slowdown_share < 1.0 && beat > u.count_s[k + 1] - u.count_s[k]) {
+        if (!stance[k])
+          stance[k].emplace(u.count_s[k], u.count_s[k + 1], beat, a, take.dance.frame_time_s,
+                            o.swing_slowdown_share);
+        src_s = stance[k]->at(phi);
+      }
       sample(take.dance, src_s, b, f);
       const auto sf = static_cast<std::size_t>(
           std::clamp<std::int64_t>(frame_at(src_s, take.dance.frame_time_s, rounding::nearest), 0,
                                    static_cast<std::int64_t>(a.fk.num_frames - 1)));
-      for (int side = 0; side < 2; ++side) feet.planted[side][f] = a.planted[side][sf];
+      for (int side = 0; side < 2; ++side) {
+        feet.planted[side][f] = a.planted[side][sf];
+        const std::size_t toe =
+            static_cast<std::size_t>(a.roles[side == 0 ? role::left_toe : role::right_toe]);
+        const std::size_t s0 = sf > 0 ? sf - 1 : 0, s1 = std::min(a.fk.num_frames - 1, sf + 1);
+        feet.own_speed[side][f] =
+            s1 > s0 ? on_floor(a.fk.position(s1, toe) - a.fk.position(s0, toe), up).norm() /
+                          (static_cast<double>(s1 - s0) * take.dance.frame_time_s * a.body.leg_length)
+                    : 0.0;
+      }
     }
     // Align: turn and move on the floor so the unit continues where the last one ended.
     int planted_mask = 0;
@@ -1199,9 +1255,7 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
   // the shortest from blend_beats to blend_max_beats (in eighths of a beat) whose mean joint jerk,
   // with the toes held as the foot lock below will hold them, is at most seam_jerk_target times
   // the units' own: the lower of their jerk within a beat of it and their mean over the dance.
-  std::vector<std::size_t> joints;
-  for (std::size_t q = 0; q < sk.num_points(); ++q)
-    if (!sk.end_site[q]) joints.push_back(q);
+  const std::vector<std::size_t> joints = scored_joints(sk);
   const std::size_t beat_frames = static_cast<std::size_t>(std::llround(beat / dt));
   const std::size_t max_frames =
       std::max(blend_frames, static_cast<std::size_t>(std::llround(o.blend_max_beats * beat / dt)));
@@ -1262,11 +1316,14 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
       const std::size_t from = w.first - 2, to = w.second + 2;
       frames_buffer held = b.copy_frames(from, to);
       foot_plan held_feet(held.num_frames);
-      for (int side = 0; side < 2; ++side)
-        std::copy(feet.planted[side].begin() + static_cast<std::ptrdiff_t>(from),
-                  feet.planted[side].begin() + static_cast<std::ptrdiff_t>(to + 1),
+      for (int side = 0; side < 2; ++side) {
+        const auto first = static_cast<std::ptrdiff_t>(from), last = static_cast<std::ptrdiff_t>(to + 1);
+        std::copy(feet.planted[side].begin() + first, feet.planted[side].begin() + last,
                   held_feet.planted[side].begin());
-      held_feet.through_transition(2, w.second - from, k_landing_share, release_frames);
+        std::copy(feet.own_speed[side].begin() + first, feet.own_speed[side].begin() + last,
+                  held_feet.own_speed[side].begin());
+      }
+      held_feet.through_transition(2, w.second - from, k_landing_share, release_frames, o.foot_hold_max_speed);
       write_rotations(held, layouts);
       lock_feet(held, sk, p.takes[0].roles, held_feet, release_frames, up);
       const poses after = buffer_poses(held, sk, 0, held.num_frames - 1);
@@ -1326,7 +1383,8 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
     windows.push_back(chosen);
     if (!usable(chosen)) continue;
     transition(b, sk, chosen.first, jf.frame, chosen.second, chosen_via);
-    feet.through_transition(chosen.first, chosen.second, k_landing_share, release_frames);
+    feet.through_transition(chosen.first, chosen.second, k_landing_share, release_frames,
+                            o.foot_hold_max_speed);
   }
   write_rotations(b, layouts);
 
@@ -1365,6 +1423,7 @@ status compose_options::validate() const {
         range("lead_in_beats", lead_in_beats, 0.0, 8.0),
         range("jitter", jitter, 0.0, 1.0), range("blend_beats", blend_beats, 0.0, 2.0),
         range("foot_release_beats", foot_release_beats, 0.0, 2.0),
+        range("foot_hold_max_speed", foot_hold_max_speed, 0.0, 1e3),
         range("blend_max_beats", blend_max_beats, 0.0, 2.0),
         range("accent_blend_max_beats", accent_blend_max_beats, 0.0, 2.0),
         range("seam_jerk_target", seam_jerk_target, 1e-3, 1e3),
@@ -1492,6 +1551,7 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"hold_contact_edges", o.hold_contact_edges},
                      {"foot_release_beats", o.foot_release_beats},
                      {"foot_landing_share_of_blend", k_landing_share},
+                     {"foot_hold_max_speed_leg_per_s", o.foot_hold_max_speed},
                      {"velocity_weight_s2", o.velocity_weight},
                      {"alternatives", o.alternatives},
                      {"exclude", o.exclude},

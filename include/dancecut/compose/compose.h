@@ -28,8 +28,10 @@
 //      on the count through the units' own state there where that is smooth enough (their
 //      accent). Each join takes the shortest transition from `blend_beats` to `blend_max_beats`
 //      whose jerk is at most `seam_jerk_target` times the units' own around it. A toe planted
-//      across the transition is held on the floor by two-bone IK of its leg (Holden 2017) and
-//      handed back over `foot_release_beats`; elsewhere the feet are the units' own.
+//      across the transition is held on the floor by two-bone IK of its leg (Holden 2017) until
+//      its unit lifts it (or slides it: `foot_hold_max_speed`), then handed back over
+//      `foot_release_beats`; a toe landing at the transition's end is held where the dance's
+//      contact rules see it land (`hold_contact_edges`); elsewhere the feet are the units' own.
 // Units from takes whose skeleton differs from the first take's are left out (retargeting is not
 // done), and the plan says so.
 #pragma once
@@ -122,9 +124,11 @@ struct compose_options {
   // kinematic beat (a local minimum of its mean joint speed, quality/dance_quality.h) nearest
   // that count when one lies within this much of it, so the unit's accents land on the target's
   // beats even where the dancer hit them early or late (Kim, Park and Shin 2003: motion beats
-  // time-warped onto the music's beats). docs/compose.md ("Motion beats on the Perfume takes":
-  // Beat Align 0.375 / 0.396 at 110 / 124 BPM, 0.332 / 0.395 on the grid alone; chosen there).
-  double motion_beat_shift_beats = 0.25;
+  // time-warped onto the music's beats). 3/8 beat (session 9, docs/compose.md "Motion beats up to
+  // 3/8 beat"): Beat Align on the tuning libraries 0.188 / 0.201 / 0.129 -> 0.223 / 0.223 / 0.181
+  // against 1/4 beat, on the Perfume takes 0.352 / 0.372 -> 0.380 / 0.405 at 110 / 124 BPM (the
+  // sources' mean 0.377) with every dance's seam ratio within 1.2; 1/2 beat lowered both.
+  double motion_beat_shift_beats = 0.375;
   // A motion beat is not used when it makes a count interval more than this share longer than
   // the grid's (0..1): slowed down, a toe lifts and lands slower than the dancer's and the
   // contact rules (features/foot_contact.h) hold it planted while it moves (docs/compose.md:
@@ -150,6 +154,14 @@ struct compose_options {
   // sixteenth note (on the tuning library 0.125 to 1 beat gave the same toe slide; its feet are
   // solved on the floor, so the hand-back has little to move).
   double foot_release_beats = 0.25;
+  // A toe held through a transition stays held after it while its unit keeps it planted and its
+  // own toe (in its take) moves slower than this on the floor (leg lengths per second, >= 0; 0:
+  // handed back right after the transition), so the hand-back happens in the air when the unit
+  // lifts the toe, and on the floor only where the dancer's own toe slides or pivots. 0.1: above
+  // the Perfume takes' planted toes' median speed (0.060-0.073 leg/s: the capture's jitter), below
+  // their upper quartile (0.13-0.21); the synthetic dancer's planted toes do not move (docs/compose.md,
+  // "Feet through the transitions").
+  double foot_hold_max_speed = 0.1;
   double velocity_weight = 0.0;      // weight of the velocity term of the join cost (s^2: velocities are body
                                      // heights per second, poses body heights). 0: the transition matches
                                      // velocities, and any weight > 0 let the velocity term (median 1.4
