@@ -1317,10 +1317,10 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
       frames_buffer held = b.copy_frames(from, to);
       foot_plan held_feet(held.num_frames);
       for (int side = 0; side < 2; ++side) {
-        const auto first = static_cast<std::ptrdiff_t>(from), last = static_cast<std::ptrdiff_t>(to + 1);
-        std::copy(feet.planted[side].begin() + first, feet.planted[side].begin() + last,
+        const auto lo = static_cast<std::ptrdiff_t>(from), hi = static_cast<std::ptrdiff_t>(to + 1);
+        std::copy(feet.planted[side].begin() + lo, feet.planted[side].begin() + hi,
                   held_feet.planted[side].begin());
-        std::copy(feet.own_speed[side].begin() + first, feet.own_speed[side].begin() + last,
+        std::copy(feet.own_speed[side].begin() + lo, feet.own_speed[side].begin() + hi,
                   held_feet.own_speed[side].begin());
       }
       held_feet.through_transition(2, w.second - from, k_landing_share, release_frames, o.foot_hold_max_speed);
