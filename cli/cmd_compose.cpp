@@ -267,6 +267,9 @@ void register_compose(CLI::App& app) {
              "within a beat of it and their mean over the dance");
   add_number(*sub, "--foot-release", o->options.foot_release_beats, {0.0, 2.0, "beats"},
              "A toe held through a join's transition is handed back to its unit over this long");
+  add_number(*sub, "--foot-hold-max-speed", o->options.foot_hold_max_speed, {0.0, 1e3, "leg/s"},
+             "A toe held through a transition stays held while its unit keeps it planted and its own toe is "
+             "slower than this (0: handed back right after the transition)");
   add_number(*sub, "--continuation-cost", o->options.continuation_cost, {0.0, 1e6, ""},
              "Cost of playing on into the unit that followed in the same take (0: replaying is free)");
   add_whole(*sub, "--beam", o->beam, 1, 100000, "states", "States kept per count in the search");
