@@ -1177,7 +1177,11 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
       const double rel = std::clamp((tau - out.count_times_s[count]) / beat, lowest, static_cast<double>(u.num_counts));
       const std::size_t k = std::min(u.num_counts - 1, static_cast<std::size_t>(std::floor(std::max(rel, 0.0))));
       const double phi = rel - static_cast<double>(k);
-      double src_s = rel < 0.0 ? std::max(0.0, u.count_s[0] + rel * (u.count_s[1] - u.count_s[0]))
+      // The lead-in eases in (source time quadratic in target time, its rate rising from 0 to the
+      // first interval's on count 0): no jump from the held pose into the dancer's speed.
+      const double ease = o.lead_in_beats > 0.0 ? std::clamp(1.0 + rel / o.lead_in_beats, 0.0, 1.0) : 0.0;
+      double src_s = rel < 0.0 ? std::max(0.0, u.count_s[0] - (u.count_s[1] - u.count_s[0]) * o.lead_in_beats *
+                                                               0.5 * (1.0 - ease * ease))
                                : retimed(u.count_s, rates, k, phi);
       if (rel >= 0.0 && o.swing_slowdown_share < 1.0 && beat > u.count_s[k + 1] - u.count_s[k]) {
         if (!stance[k])
