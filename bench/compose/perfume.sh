@@ -12,8 +12,10 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 D=$1; W=$2; shift 2
 P=${PERFUME:-$here/../../../shared/data/perfume}
 mkdir -p "$W"
-for bpm in 110 124; do
-  for seed in 1 2 3 4 5 6; do
+BPMS=${BPMS:-110 124}
+SEEDS=${SEEDS:-1 2 3 4 5 6}
+for bpm in $BPMS; do
+  for seed in $SEEDS; do
     # shellcheck disable=SC2086
     "$D" compose "$P/aachan.bvh" "$P/kashiyuka.bvh" "$P/nocchi.bvh" ${TAKE_TEMPO---bpm 130 --start 2.8} \
       --target-bpm $bpm --counts 64 --target-start 1 --seed $seed -o "$W/pc$bpm-$seed.bvh" \
@@ -24,13 +26,15 @@ for bpm in 110 124; do
     "$D" tempo "$W/pc$bpm-$seed.bvh" --format json > "$W/t$bpm-$seed.json" 2> /dev/null || true
   done
 done
-/usr/bin/python3 - "$W" <<'PY'
+/usr/bin/python3 - "$W" "$BPMS" "$SEEDS" <<'PY'
 import json, os, sys
 W = sys.argv[1]
-for bpm in (110, 124):
-    s = [json.load(open(f"{W}/s{bpm}-{k}.json")) for k in range(1, 7)]
+seeds = [int(x) for x in sys.argv[3].split()]
+n = len(seeds)
+for bpm in [int(x) for x in sys.argv[2].split()]:
+    s = [json.load(open(f"{W}/s{bpm}-{k}.json")) for k in seeds]
     t = []
-    for k in range(1, 7):
+    for k in seeds:
         try:
             j = json.load(open(f"{W}/t{bpm}-{k}.json"))
             t.append((j['bpm'], (j['count0_s'] - 1.0) / (60.0 / bpm)))
@@ -40,8 +44,10 @@ for bpm in (110, 124):
     ba, seam = col('beat_align_score'), col('seam_jerk_ratio')
     slide, pfc = col('toe_slide_leg_per_s'), col('physical_foot_contact_leg2_per_s2')
     ok = sum(1 for b, c in t if abs(b - bpm) <= 1 and abs(c) <= 0.25)
-    print(f"{bpm} BPM: Beat Align {sum(ba)/6:.3f} (lowest {min(ba):.3f}) | seam {sum(seam)/6:.2f} (largest {max(seam):.2f})"
-          f" | toe slide {sum(slide)/6:.3f} | PFC {sum(pfc)/6:.4f} | tempo ok {ok}/6")
+    bpm_ok = sum(1 for b, c in t if abs(b - bpm) <= 1)
+    print(f"{bpm} BPM: Beat Align {sum(ba)/n:.3f} (lowest {min(ba):.3f}) | seam {sum(seam)/n:.2f} (largest {max(seam):.2f})"
+          f" | toe slide {sum(slide)/n:.3f} (largest {max(slide):.3f}) | PFC {sum(pfc)/n:.4f}"
+          f" | tempo within 1 BPM {bpm_ok}/{n}, and count 0 within 1/4 beat {ok}/{n}")
     print("  tempo (count 0, beats from the target's):", " ".join(f"{b:.2f}({c:+.2f})" for b, c in t))
     print("  Beat Align:", " ".join(f"{x:.3f}" for x in ba), "| seam:", " ".join(f"{x:.2f}" for x in seam))
 PY
