@@ -1169,20 +1169,34 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
     // swing_slowdown_share < 1 a slowed interval is stance_slowed's piecewise-linear map instead.
     const std::vector<double> rates = count_rates(u.count_s);
     std::vector<std::optional<stance_slowed>> stance(u.num_counts);  // built where first needed
+    // The lead-in (beats before count 0): the earliest frame within lead_in_beats of the first
+    // count, and at least a quarter beat before it, where both toes are planted in the unit's take,
+    // so the held pose leaves the floor as the dancer did (a toe held in the air and then moved
+    // reads as a sliding contact: +5-25 % toe slide on the synthetic libraries, and eased in from
+    // its held pose +4-16 %). Without such a frame the first pose is held until count 0.
+    double lead_in = 0.0;
+    if (i == 0 && o.lead_in_beats > 0.0) {
+      const double rate = u.count_s[1] - u.count_s[0];  // source seconds per target beat
+      const double fdt = take.dance.frame_time_s;
+      for (double b0 = o.lead_in_beats; b0 >= 0.25 && lead_in == 0.0; b0 -= fdt / rate) {
+        const double t0 = u.count_s[0] - b0 * rate;
+        if (t0 < 0.0) continue;
+        const auto sf = static_cast<std::size_t>(std::clamp<std::int64_t>(
+            frame_at(t0, fdt, rounding::nearest), 0, static_cast<std::int64_t>(a.fk.num_frames - 1)));
+        if (a.planted[0][sf] && a.planted[1][sf]) lead_in = b0;
+      }
+    }
     for (std::size_t f = f_begin; f < f_end; ++f) {
       const double tau = static_cast<double>(f) * dt;
-      // Before count 0 the first unit's own lead into its first count (lead_in_beats of its
-      // source, at its first interval's rate), and before that its first pose held.
-      const double lowest = i == 0 ? -o.lead_in_beats : 0.0;
+      // Before count 0 the first unit's own lead into its first count (lead_in beats of its
+      // source at its first interval's rate, from a frame where both its toes are planted), and
+      // before that its pose there held.
+      const double lowest = i == 0 ? -lead_in : 0.0;
       const double rel = std::clamp((tau - out.count_times_s[count]) / beat, lowest, static_cast<double>(u.num_counts));
       const std::size_t k = std::min(u.num_counts - 1, static_cast<std::size_t>(std::floor(std::max(rel, 0.0))));
       const double phi = rel - static_cast<double>(k);
-      // The lead-in eases in (source time quadratic in target time, its rate rising from 0 to the
-      // first interval's on count 0): no jump from the held pose into the dancer's speed.
-      const double ease = o.lead_in_beats > 0.0 ? std::clamp(1.0 + rel / o.lead_in_beats, 0.0, 1.0) : 0.0;
-      double src_s = rel < 0.0 ? std::max(0.0, u.count_s[0] - (u.count_s[1] - u.count_s[0]) * o.lead_in_beats *
-                                                               0.5 * (1.0 - ease * ease))
-                               : retimed(u.count_s, rates, k, phi);
+      double src_s = rel >= 0.0 ? retimed(u.count_s, rates, k, phi)
+                                : std::max(0.0, u.count_s[0] + rel * (u.count_s[1] - u.count_s[0]));
       if (rel >= 0.0 && o.swing_slowdown_share < 1.0 && beat > u.count_s[k + 1] - u.count_s[k]) {
         if (!stance[k])
           stance[k].emplace(u.count_s[k], u.count_s[k + 1], beat, a, take.dance.frame_time_s,

@@ -94,12 +94,14 @@ struct compose_options {
   double closing_hold_s = 2.5;
   double closing_hold_height = 0.03;
   double closing_hold_search_share = 0.25;
-  // Before count 0 the dance plays this many beats (0..8) of its first unit's own lead into its
-  // first count (from its source, at its first count interval's rate), its first pose held
-  // before that: dancers move into count 0 (the Perfume dancers leave their still lead-in 0.5-0.6
-  // beat before it), they do not start still on it. A dance that starts still on count 0 has
-  // its count 0 read a beat late when its beats are tracked a little early; one that moves a
-  // whole beat before has it read a beat early (docs/compose.md, "The dance's start and end").
+  // Before count 0 the dance plays up to this many beats (0..8) of its first unit's own lead into
+  // its first count (from its source, at its first count interval's rate), from the earliest
+  // frame in that span, at least a quarter beat before the count, where both its toes are
+  // planted; its pose there is held before. Dancers move into count 0 (the Perfume dancers leave
+  // their still lead-in 0.5-0.6 beat before it), they do not start still on it: a dance that
+  // does has its count 0 read a beat late when its beats are tracked a little early; one that
+  // moves a whole beat before has it read a beat early (docs/compose.md, "The dance's start and
+  // end").
   double lead_in_beats = 0.5;
   double jitter = 0.05;        // seeded random share added to each join cost, 0..1 (0 = pure minimum cost)
   std::size_t beam = 64;       // states kept per count position, 1..100000
