@@ -241,9 +241,10 @@ void register_compose(CLI::App& app) {
   add_number(*sub, "--same-movement", o->options.same_movement_height, {0.0, 1.0, "body heights"},
              "Units whose poses at every count lie this close (RMS) are one movement, never twice in a row "
              "(0: every unit its own)");
-  add_number(*sub, "--closing-hold", o->options.closing_hold_s, {0.0, 60.0, "s"},
-             "Leave out the units after a take's closing pose: its last hold this long in its last quarter (0: "
-             "keep them)");
+  add_number(
+      *sub, "--closing-hold", o->options.closing_hold_s, {0.0, 60.0, "s"},
+      "Leave out the units after a take's closing pose: its last hold this long in its last quarter (0: "
+      "keep them)");
   add_number(*sub, "--lead-in", o->options.lead_in_beats, {0.0, 8.0, "beats"},
              "Before count 0, this much of the first unit's own lead into its first count");
   add_number(*sub, "--blend", o->options.blend_beats, {0.0, 2.0, "beats"},
@@ -262,9 +263,10 @@ void register_compose(CLI::App& app) {
   sub->add_flag(
       "--no-hold-contact-edges", o->no_hold_contact_edges,
       "Leave the toes the dance's contact rules find planted, but its units had in the air, as retimed");
-  add_number(*sub, "--seam-jerk-target", o->options.seam_jerk_target, {1e-3, 1e3, "ratio"},
-             "A transition's mean joint jerk (toes held) at most this times the units' own: the lower of theirs "
-             "within a beat of it and their mean over the dance");
+  add_number(
+      *sub, "--seam-jerk-target", o->options.seam_jerk_target, {1e-3, 1e3, "ratio"},
+      "A transition's mean joint jerk (toes held) at most this times the units' own: the lower of theirs "
+      "within a beat of it and their mean over the dance");
   add_number(*sub, "--foot-release", o->options.foot_release_beats, {0.0, 2.0, "beats"},
              "A toe held through a join's transition is handed back to its unit over this long");
   add_number(*sub, "--foot-hold-max-speed", o->options.foot_hold_max_speed, {0.0, 1e3, "leg/s"},

@@ -120,7 +120,7 @@ struct unit_info {
   std::vector<double> count_s;  // source time of each of its counts (num_counts + 1): grid or motion beat
   std::vector<double> start_pose, end_pose, start_vel, end_vel;  // body frame, body heights (/s)
   std::vector<std::vector<double>> count_poses;  // body frame at each of its counts (num_counts + 1)
-  std::size_t movement = 0;  // units that dance the same movement share it (prepare)
+  std::size_t movement = 0;                      // units that dance the same movement share it (prepare)
   double start_beat_s = 0.0, end_beat_s = 0.0;
   bool start_planted[2] = {false, false}, end_planted[2] = {false, false};
 };
@@ -183,7 +183,8 @@ double closing_hold_start_s(const take_analysis& a, double dt, double closing_s,
   const auto displacement = [&](std::size_t f, std::size_t g) {  // summed over the points
     const Eigen::Vector3d rf = a.fk.position(f, 0), rg = a.fk.position(g, 0);
     double d = 0.0;
-    for (std::size_t q = 0; q < np; ++q) d += ((a.fk.position(g, q) - rg) - (a.fk.position(f, q) - rf)).norm();
+    for (std::size_t q = 0; q < np; ++q)
+      d += ((a.fk.position(g, q) - rg) - (a.fk.position(f, q) - rf)).norm();
     return d;
   };
   const auto holds = [&](std::size_t f) {  // the pose at f is held for the next w frames
@@ -327,10 +328,10 @@ result<prepared> prepare(std::span<const compose_take> takes, const compose_opti
     if (!a.usable) continue;
     const compose_take& take = *out.sources[src];
     const std::size_t t = out.source_take[src];
-    const double rest_s =
-        o.closing_hold_s > 0.0 ? closing_hold_start_s(a, take.dance.frame_time_s, o.closing_hold_s,
-                                                      o.closing_hold_height, o.closing_hold_search_share)
-                               : -1.0;
+    const double rest_s = o.closing_hold_s > 0.0
+                              ? closing_hold_start_s(a, take.dance.frame_time_s, o.closing_hold_s,
+                                                     o.closing_hold_height, o.closing_hold_search_share)
+                              : -1.0;
     std::size_t after_rest = 0;
     for (std::size_t s = 0; s < take.segments.size(); ++s) {
       const segment_span& seg = take.segments[s];
@@ -375,9 +376,10 @@ result<prepared> prepare(std::span<const compose_take> takes, const compose_opti
       out.units.push_back(std::move(u));
     }
     if (after_rest > 0 && src < takes.size())
-      out.notes.push_back(take.name + ": " + std::to_string(after_rest) + " unit(s) from " + format_fixed(rest_s, 2) +
-                          " s on left out: the dancer holds still there for good (the closing pose; what follows "
-                          "is no choreography)");
+      out.notes.push_back(
+          take.name + ": " + std::to_string(after_rest) + " unit(s) from " + format_fixed(rest_s, 2) +
+          " s on left out: the dancer holds still there for good (the closing pose; what follows "
+          "is no choreography)");
   }
   // One movement, many units: the same counts danced by another performer of the choreography,
   // a symmetric unit's own mirror image, a figure the choreography repeats. Units of one length
@@ -1192,8 +1194,10 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
       // source at its first interval's rate, from a frame where both its toes are planted), and
       // before that its pose there held.
       const double lowest = i == 0 ? -lead_in : 0.0;
-      const double rel = std::clamp((tau - out.count_times_s[count]) / beat, lowest, static_cast<double>(u.num_counts));
-      const std::size_t k = std::min(u.num_counts - 1, static_cast<std::size_t>(std::floor(std::max(rel, 0.0))));
+      const double rel =
+          std::clamp((tau - out.count_times_s[count]) / beat, lowest, static_cast<double>(u.num_counts));
+      const std::size_t k =
+          std::min(u.num_counts - 1, static_cast<std::size_t>(std::floor(std::max(rel, 0.0))));
       const double phi = rel - static_cast<double>(k);
       double src_s = rel >= 0.0 ? retimed(u.count_s, rates, k, phi)
                                 : std::max(0.0, u.count_s[0] + rel * (u.count_s[1] - u.count_s[0]));
@@ -1341,7 +1345,8 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
         std::copy(feet.own_speed[side].begin() + lo, feet.own_speed[side].begin() + hi,
                   held_feet.own_speed[side].begin());
       }
-      held_feet.through_transition(2, w.second - from, k_landing_share, release_frames, o.foot_hold_max_speed);
+      held_feet.through_transition(2, w.second - from, k_landing_share, release_frames,
+                                   o.foot_hold_max_speed);
       write_rotations(held, layouts);
       lock_feet(held, sk, p.takes[0].roles, held_feet, release_frames, up);
       const poses after = buffer_poses(held, sk, 0, held.num_frames - 1);
@@ -1432,23 +1437,26 @@ status compose_options::validate() const {
     return value_error(std::string(name) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " +
                        (std::isnan(v) ? std::string("nan") : std::to_string(v)));
   };
-  for (const status& s :
-       {range("bpm", bpm, 30.0, 300.0), range("start_s", start_s, 0.0, 60.0),
-        range("variety", variety, 0.0, 1e6), range("continuation_cost", continuation_cost, 0.0, 1e6),
-        range("same_movement_height", same_movement_height, 0.0, 1.0),
-        range("closing_hold_s", closing_hold_s, 0.0, 60.0), range("closing_hold_height", closing_hold_height, 0.0, 1.0),
-        range("closing_hold_search_share", closing_hold_search_share, 0.0, 1.0),
-        range("lead_in_beats", lead_in_beats, 0.0, 8.0),
-        range("jitter", jitter, 0.0, 1.0), range("blend_beats", blend_beats, 0.0, 2.0),
-        range("foot_release_beats", foot_release_beats, 0.0, 2.0),
-        range("foot_hold_max_speed", foot_hold_max_speed, 0.0, 1e3),
-        range("blend_max_beats", blend_max_beats, 0.0, 2.0),
-        range("accent_blend_max_beats", accent_blend_max_beats, 0.0, 2.0),
-        range("seam_jerk_target", seam_jerk_target, 1e-3, 1e3),
-        range("motion_beat_shift_beats", motion_beat_shift_beats, 0.0, 0.5),
-        range("motion_beat_max_slowdown", motion_beat_max_slowdown, 0.0, 1.0),
-        range("swing_slowdown_share", swing_slowdown_share, 0.0, 1.0),
-        range("velocity_weight", velocity_weight, 0.0, 1e3)})
+  for (const status& s : {range("bpm", bpm, 30.0, 300.0),
+                          range("start_s", start_s, 0.0, 60.0),
+                          range("variety", variety, 0.0, 1e6),
+                          range("continuation_cost", continuation_cost, 0.0, 1e6),
+                          range("same_movement_height", same_movement_height, 0.0, 1.0),
+                          range("closing_hold_s", closing_hold_s, 0.0, 60.0),
+                          range("closing_hold_height", closing_hold_height, 0.0, 1.0),
+                          range("closing_hold_search_share", closing_hold_search_share, 0.0, 1.0),
+                          range("lead_in_beats", lead_in_beats, 0.0, 8.0),
+                          range("jitter", jitter, 0.0, 1.0),
+                          range("blend_beats", blend_beats, 0.0, 2.0),
+                          range("foot_release_beats", foot_release_beats, 0.0, 2.0),
+                          range("foot_hold_max_speed", foot_hold_max_speed, 0.0, 1e3),
+                          range("blend_max_beats", blend_max_beats, 0.0, 2.0),
+                          range("accent_blend_max_beats", accent_blend_max_beats, 0.0, 2.0),
+                          range("seam_jerk_target", seam_jerk_target, 1e-3, 1e3),
+                          range("motion_beat_shift_beats", motion_beat_shift_beats, 0.0, 0.5),
+                          range("motion_beat_max_slowdown", motion_beat_max_slowdown, 0.0, 1.0),
+                          range("swing_slowdown_share", swing_slowdown_share, 0.0, 1.0),
+                          range("velocity_weight", velocity_weight, 0.0, 1e3)})
     if (!s) return s;
   if (fps != 0.0) {
     if (status s = range("fps", fps, 1.0, 480.0); !s) return s;
