@@ -120,7 +120,6 @@ struct unit_info {
   std::vector<double> count_s;  // source time of each of its counts (num_counts + 1): grid or motion beat
   std::vector<double> start_pose, end_pose, start_vel, end_vel;  // body frame, body heights (/s)
   std::vector<std::vector<double>> count_poses;  // body frame at each of its counts (num_counts + 1)
-  std::size_t movement = 0;                      // units that dance the same movement share it (prepare)
   double start_beat_s = 0.0, end_beat_s = 0.0;
   bool start_planted[2] = {false, false}, end_planted[2] = {false, false};
 };
@@ -165,8 +164,8 @@ std::vector<double> body_frame_velocity(const take_analysis& a, std::size_t fram
   return p1;
 }
 
-// Where a take's dancer comes to rest for good: the start (take seconds) of the take's last hold
-// when it begins in the last `search_share` of its frames and lasts `closing_s`; a negative
+// Where a take's dancer comes to rest for good: the start (take seconds) of the take's latest
+// hold that reaches into the last `search_share` of its frames and lasts `closing_s`; a negative
 // value when there is none. A hold is a run of frames from each
 // of which every point stays within `displacement_height` body heights (mean over the points,
 // relative to the root) of its pose there for k_dance_start_sustain_s (the dance start's 1 s).
@@ -192,13 +191,16 @@ double closing_hold_start_s(const take_analysis& a, double dt, double closing_s,
       if (displacement(f, g) > limit) return false;
     return true;
   };
-  for (std::size_t last = n - 1 - w; last-- > first;) {
+  // From the end back: the latest hold reaching into the search span that lasts closing_s (a
+  // shorter one, e.g. a still end after a walk-off or a freeze, is passed over).
+  for (std::size_t last = n - w; last-- > first;) {
     if (!holds(last)) continue;
     std::size_t start = last;
-    while (start > first && holds(start - 1)) --start;
+    while (start > 0 && holds(start - 1)) --start;
     const std::size_t end = last + w;  // the hold's last frame
     if (static_cast<double>(end - start) * dt >= closing_s) return static_cast<double>(start) * dt;
-    return -1.0;  // the last hold is a freeze the dance goes on after
+    if (start <= first) break;
+    last = start;  // on before this hold
   }
   return -1.0;
 }
@@ -218,6 +220,7 @@ struct prepared {
   std::vector<std::unique_ptr<compose_take>> mirror_images;  // owned
   std::vector<take_analysis> takes;                          // per source
   std::vector<unit_info> units;
+  std::vector<std::uint8_t> same_movement;  // units x units, 1 where two dance the same movement (or empty)
   std::vector<std::string> notes;
   int up = 1;
 };
@@ -382,35 +385,30 @@ result<prepared> prepare(std::span<const compose_take> takes, const compose_opti
           "is no choreography)");
   }
   // One movement, many units: the same counts danced by another performer of the choreography,
-  // a symmetric unit's own mirror image, a figure the choreography repeats. Units of one length
-  // whose body-frame poses at every count lie within same_movement_height (RMS over the points
-  // and counts, body heights) are one movement (joined transitively), which the search never
-  // places twice in a row (compose.h, same_movement_height; off by default).
-  {
+  // a symmetric unit's own mirror image, a figure the choreography repeats. Two units of one
+  // length whose body-frame poses at their counts lie within same_movement_height (RMS over the
+  // points and counts, body heights) dance the same movement, and the search never places one
+  // after the other (compose.h; off by default). Pairwise, not transitive: chained, a library's
+  // units of one length became one movement.
+  if (o.same_movement_height > 0.0) {
     const std::size_t nu = out.units.size();
-    std::vector<std::size_t> parent(nu);
-    for (std::size_t u = 0; u < nu; ++u) parent[u] = u;
-    const auto root = [&](std::size_t u) {
-      while (parent[u] != u) u = parent[u] = parent[parent[u]];
-      return u;
-    };
+    out.same_movement.assign(nu * nu, 0);
     const double limit = o.same_movement_height * o.same_movement_height;
-    for (std::size_t a = 0; a < nu && limit > 0.0; ++a) {
+    for (std::size_t a = 0; a < nu; ++a) {
       const unit_info& x = out.units[a];
       for (std::size_t b = a + 1; b < nu; ++b) {
         const unit_info& y = out.units[b];
-        if (x.num_counts != y.num_counts || root(a) == root(b)) continue;
-        // Every count within the limit on average: the ends first (cheap to reject).
+        if (x.num_counts != y.num_counts) continue;
+        // Within the limit on average over the counts: the ends first (cheap to reject).
         const double total_limit = limit * static_cast<double>(x.count_poses.size());
         double d = mean_sq(x.start_pose, y.start_pose);
         if (d > total_limit) continue;
         d += mean_sq(x.end_pose, y.end_pose);
         for (std::size_t c = 1; c + 1 < x.count_poses.size() && d <= total_limit; ++c)
           d += mean_sq(x.count_poses[c], y.count_poses[c]);
-        if (d <= total_limit) parent[root(b)] = root(a);
+        if (d <= total_limit) out.same_movement[a * nu + b] = out.same_movement[b * nu + a] = 1;
       }
     }
-    for (std::size_t u = 0; u < nu; ++u) out.units[u].movement = root(u);
   }
   if (out.units.empty())
     return make_error(error_code::missing, "the takes hold no unit of 1 to 8 counts to compose from (after exclusions)");
@@ -524,7 +522,8 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
       }
       for (std::size_t u = 0; u < nu; ++u) {
         const std::size_t len = p.units[u].num_counts;
-        if (len > room || p.units[u].movement == p.units[s.unit].movement || pos + len > n) continue;
+        if (len > room || u == s.unit || pos + len > n) continue;
+        if (!p.same_movement.empty() && p.same_movement[s.unit * nu + u]) continue;
         const double j = join[s.unit * nu + u];
         const auto uses = std::equal_range(s.used.begin(), s.used.end(), static_cast<std::uint32_t>(u));
         const double reuse = o.variety * static_cast<double>(uses.second - uses.first) +
@@ -1048,6 +1047,9 @@ void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& 
           // contact (after the toe's previous contact).
           std::size_t start = lo;
           while (start > 0 && lo - start < release_frames && !seen[start - 1]) --start;
+          // A frame free of any hold before the draw, or the lock keeps the previous contact's
+          // anchor (it re-anchors only after a zero weight).
+          if (start < lo && start > 0 && hold.weight[side][start - 1] > 0.0) ++start;
           for (std::size_t k = start; k < lo; ++k) {
             hold.weight[side][k] =
                 smootherstep(static_cast<double>(k - start + 1) / static_cast<double>(lo - start + 1));
@@ -1442,10 +1444,10 @@ status compose_options::validate() const {
                           range("variety", variety, 0.0, 1e6),
                           range("continuation_cost", continuation_cost, 0.0, 1e6),
                           range("same_movement_height", same_movement_height, 0.0, 1.0),
-                          range("closing_hold_s", closing_hold_s, 0.0, 60.0),
+                          closing_hold_s == 0.0 ? ok_status() : range("closing_hold_s", closing_hold_s, 1.0, 60.0),
                           range("closing_hold_height", closing_hold_height, 0.0, 1.0),
                           range("closing_hold_search_share", closing_hold_search_share, 0.0, 1.0),
-                          range("lead_in_beats", lead_in_beats, 0.0, 8.0),
+                          lead_in_beats == 0.0 ? ok_status() : range("lead_in_beats", lead_in_beats, 0.25, 8.0),
                           range("jitter", jitter, 0.0, 1.0),
                           range("blend_beats", blend_beats, 0.0, 2.0),
                           range("foot_release_beats", foot_release_beats, 0.0, 2.0),
