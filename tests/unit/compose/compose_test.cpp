@@ -226,6 +226,101 @@ TEST(compose, refuses_bad_options_and_empty_libraries) {
   refused([](compose_options& b) { b.motion_beat_max_slowdown = -0.1; }, "motion_beat_max_slowdown");
   refused([](compose_options& b) { b.swing_slowdown_share = 1.5; }, "swing_slowdown_share");
   refused([](compose_options& b) { b.foot_hold_max_speed = -0.1; }, "foot_hold_max_speed");
+  refused([](compose_options& b) { b.same_movement_height = -0.01; }, "same_movement_height");
+  refused([](compose_options& b) { b.closing_hold_s = 0.5; }, "closing_hold_s");  // under the 1 s hold window
+  refused([](compose_options& b) { b.closing_hold_height = std::nan(""); }, "closing_hold_height");
+  refused([](compose_options& b) { b.closing_hold_search_share = 1.5; }, "closing_hold_search_share");
+  refused([](compose_options& b) { b.lead_in_beats = 0.1; }, "lead_in_beats");  // under a quarter beat
+}
+
+// A take whose dancer stops for good 60 % of the way through (every frame after held at that
+// frame's pose, a closing pose of several seconds) offers no unit that ends in the hold, and the
+// plan's notes say so; with the rule off the held units are offered (and composed).
+TEST(compose, a_takes_closing_hold_gives_no_units) {
+  compose_take t = testing::synthetic_compose_take(21, 120.0, 4);
+  const std::size_t n = t.dance.num_frames, nc = t.dance.skeleton.num_channels();
+  const std::size_t from = n * 6 / 10;
+  for (std::size_t f = from + 1; f < n; ++f)
+    std::copy_n(t.dance.values.begin() + static_cast<std::ptrdiff_t>(from * nc), nc,
+                t.dance.values.begin() + static_cast<std::ptrdiff_t>(f * nc));
+  const double hold_s = static_cast<double>(from) * t.dance.frame_time_s;
+  const std::vector<compose_take> takes{t};
+  compose_options o = four_phrases();
+  o.counts = 64;
+  o.alternatives = 8;
+  result<std::vector<composed_dance>> r = compose_dances(takes, o);
+  ASSERT_TRUE(r);
+  bool noted = false;
+  for (const std::string& note : r->front().notes) noted = noted || note.find("holds still") != std::string::npos;
+  EXPECT_TRUE(noted);
+  const double half_beat = 0.5 * 60.0 / 120.0;
+  for (const composed_dance& d : *r)
+    for (const compose_slot& s : d.slots)
+      EXPECT_LE(t.grid.time_s(s.source_first_count + s.num_counts), hold_s + half_beat + 1e-9)
+          << "a unit ending in the hold, counts " << s.source_first_count << "+" << s.num_counts;
+  o.closing_hold_s = 0.0;
+  result<std::vector<composed_dance>> all = compose_dances(takes, o);
+  ASSERT_TRUE(all);
+  bool held_used = false;
+  for (const composed_dance& d : *all)
+    for (const compose_slot& s : d.slots)
+      held_used = held_used || t.grid.time_s(s.source_first_count + s.num_counts) > hold_s + half_beat;
+  EXPECT_TRUE(held_used) << "with the rule off the held units are composed";
+}
+
+// Before count 0 the dance moves into its first count (from a frame of its take with both toes
+// down) when the lead-in is on, and holds its first pose when it is off.
+TEST(compose, the_dance_moves_into_count_0_with_the_lead_in) {
+  const auto moving_before_count_0 = [](double lead_in) {
+    compose_options o = four_phrases();
+    o.lead_in_beats = lead_in;
+    result<std::vector<composed_dance>> r = compose_dances(library(), o);
+    EXPECT_TRUE(r);
+    if (!r) return std::size_t{0};
+    const motion& m = r->front().dance;
+    const std::size_t nc = m.skeleton.num_channels();
+    const auto count0 = static_cast<std::size_t>(std::llround(o.start_s / m.frame_time_s));
+    std::size_t moving = 0;
+    for (std::size_t f = 1; f < count0; ++f)
+      for (std::size_t c = 0; c < nc; ++c)
+        if (std::abs(m.values[f * nc + c] - m.values[(f - 1) * nc + c]) > 1e-9) {
+          ++moving;
+          break;
+        }
+    return moving;
+  };
+  EXPECT_EQ(moving_before_count_0(0.0), 0u);
+  // Half a beat at 125 BPM and 60 fps is 14 frames; a quarter beat (the latest start) 7.
+  EXPECT_GE(moving_before_count_0(0.5), 6u);
+}
+
+// Two copies of one take are two units for every figure: with same_movement_height on, a unit is
+// never followed by its copy's twin (the same movement); off, the variety rule allows it.
+TEST(compose, one_movement_is_never_placed_twice_in_a_row) {
+  compose_take a = testing::synthetic_compose_take(31, 120.0, 4);
+  compose_take b = a;
+  b.name = a.name + "_copy";
+  const std::vector<compose_take> takes{a, b};
+  const auto twins_in_a_row = [&](double h) {
+    compose_options o = four_phrases();
+    o.counts = 64;
+    o.alternatives = 4;
+    o.same_movement_height = h;
+    o.mirror = false;
+    result<std::vector<composed_dance>> r = compose_dances(takes, o);
+    EXPECT_TRUE(r);
+    std::size_t twins = 0;
+    if (!r) return twins;
+    for (const composed_dance& d : *r)
+      for (std::size_t i = 1; i < d.slots.size(); ++i)
+        twins += d.slots[i].source_first_count == d.slots[i - 1].source_first_count &&
+                         d.slots[i].num_counts == d.slots[i - 1].num_counts
+                     ? 1
+                     : 0;
+    return twins;
+  };
+  EXPECT_EQ(twins_in_a_row(0.02), 0u);
+  EXPECT_GT(twins_in_a_row(0.0), 0u) << "without the rule the copies follow each other (their join costs nothing)";
 }
 
 // Retimed onto their motion beats, the units' kinematic beats (the Beat Align Score's) that lie
