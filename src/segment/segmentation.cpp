@@ -367,11 +367,14 @@ void pick_boundaries(const segment_options& o, const rule_events& ev, const coun
                    [&](std::size_t a, std::size_t b) { return out.count_scores[a] > out.count_scores[b]; });
   if (o.select_by_sum) {
     // The set with the largest sum of (score - threshold), every two kept counts at least `gap`
-    // apart, the phrase starts always in it: best[k] is the best sum over counts < k, choosing
-    // count k - 1 or not. The order below then only finds each kept count free.
+    // apart and `gap` from every phrase start (taken already): best[k] is the best sum over
+    // counts < k, choosing count k - 1 or not. The phrase starts are left out of the programme,
+    // not forced into it with a large gain: phrase starts closer than the gap (a phrase shift of
+    // the estimated grid, 4-count phrases) made a forced one crowd out the programme's choices.
     std::vector<double> gain(K, -1.0);
     for (std::size_t k : order) gain[k] = out.count_scores[k] - o.score_threshold;
-    for (std::size_t k : ev.phrase) gain[k] = 1e9;  // forced (phrase starts are 8 counts apart)
+    for (std::size_t p : ev.phrase)
+      for (std::size_t j = p >= gap - 1 ? p - (gap - 1) : 0; j <= std::min(K - 1, p + gap - 1); ++j) gain[j] = -1.0;
     std::vector<double> best(K + 1, 0.0);
     std::vector<std::uint8_t> pick(K + 1, 0);
     for (std::size_t k = 1; k <= K; ++k) {
@@ -394,7 +397,7 @@ void pick_boundaries(const segment_options& o, const rule_events& ev, const coun
     for (std::size_t k : order)
       if (chosen[k]) kept.push_back(k);
     for (std::size_t k : order)
-      if (!chosen[k]) kept.push_back(k);  // blocked by a chosen count: only noted as removed
+      if (!chosen[k]) kept.push_back(k);  // not chosen: taken only where still free (a gain of 0)
     order = std::move(kept);
   }
   for (std::size_t k : order) {
