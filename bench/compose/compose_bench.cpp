@@ -647,6 +647,10 @@ int toe_speeds(const char* path) {
   std::vector<double> v;
   for (std::size_t i = 0; i < fs.speed.size(); ++i)
     if (fs.planted[i] == 1) v.push_back(fs.speed[i]);
+  if (v.empty()) {
+    std::printf("no frame with one toe planted\n");
+    return 1;
+  }
   std::sort(v.begin(), v.end());
   for (double q : {0.1, 0.25, 0.5, 0.75, 0.9, 0.95})
     std::printf("p%.0f %.4f ", q * 100, v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))]);

@@ -38,7 +38,7 @@ run_set() {  # NAME TAKE...
     for seed in 1 2 3; do
       local o="$W/$name$bpm-$seed"
       "$D" compose "$@" --target-bpm $bpm --counts 64 --target-start 1 --seed $seed -o "$o.bvh" --plan "$o.plan.json" \
-        -q "${extra[@]}" 2> /dev/null
+        -q "${extra[@]}" 2> "$o.err" || { echo "real_takes.sh: compose failed ($o): $(cat "$o.err")" >&2; exit 1; }
       joins_of_plan "$o.plan.json" > "$o.joins.txt"
       "$D" score "$o.bvh" --bpm $bpm --start 1 --joins "$o.joins.txt" --format json > "$o.score.json"
       "$D" tempo "$o.bvh" --format json > "$o.tempo.json" 2> /dev/null || true

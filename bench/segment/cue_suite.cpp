@@ -59,7 +59,7 @@ std::vector<synth_suite> suites(const std::string& which) {
     add("tunex wide noisy (seeds 1125-1172)", move_family::wide, 1125, 48, 1.0, 0.05, 0.0);
     add("tunex wide heavy (seeds 1301-1324)", move_family::wide, 1301, 24, 1.5, 0.1, 0.04);
   }
-  // Still more tuning seeds (2026-12-24; the texture's held-median rule was confirmed here).
+  // Still more tuning seeds (2026-12-24; the texture's held-median rule was tuned on these too).
   if (which == "tunex2")
     add("tunex2 wide noisy (seeds 1401-1496)", move_family::wide, 1401, 96, 1.0, 0.05, 0.0);
   if (which == "heldout" || which == "all") {

@@ -449,10 +449,10 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
                    sorted_join.end());
   const double jitter_scale = o.jitter * std::max(1e-9, sorted_join[sorted_join.size() / 2]);
 
-  // Per unit, the unit that followed it in its take (the same source), if any. (Charged per unit,
-  // not per movement: charging a movement that follows another in any take, whichever performer,
-  // moved the units' choice so that dances composed on the takes' estimated grids read 9 % fast,
-  // 0 of 21 Perfume dances within the tempo floor; docs/compose.md, "One movement, many units".)
+  // Per unit, the unit that followed it in its take (the same source), if any. (Charged per unit:
+  // charged for any unit of the same movement, whichever performer, it moved the units' choice so
+  // that dances composed on the takes' estimated grids read 9 % fast, 0 of 21 Perfume dances
+  // within the tempo floor; docs/compose.md, "One movement, many units".)
   std::vector<std::size_t> successor(nu, nu);
   {
     std::map<std::pair<std::size_t, std::size_t>, std::size_t> by_start;  // (source, first count) -> unit

@@ -62,7 +62,7 @@ struct compose_take {
 struct compose_options {
   double bpm = 120.0;          // target tempo, 30..300 BPM
   std::size_t counts = 32;     // target length in counts, a multiple of 8 (1..100000 phrases)
-  double start_s = 1.0;        // time of count 0 in the output, seconds (0..60); a still lead-in before it
+  double start_s = 1.0;        // time of count 0 in the output, seconds (0..60); a lead-in before it (lead_in_beats)
   double fps = 0.0;            // output frame rate; 0 = the first take's (1..480)
   std::uint64_t seed = 1;      // the same seed gives the same dance
   double variety = 0.5;        // cost added per earlier use of the same unit in the dance (join-cost units, >= 0)
@@ -71,25 +71,25 @@ struct compose_options {
   // times the median join of the synthetic library; 0.02-0.5 all remove every continuation there,
   // docs/compose.md); 0 lets a dance replay its sources.
   double continuation_cost = 0.05;
-  // Two units of one length are one movement, never placed twice in a row, when their body-frame
-  // poses at every count differ by at most this, RMS over the points and counts, in body heights
-  // (0..1; 0, the default: every unit its own). On a library of performers dancing one
-  // choreography the same counts by another dancer are otherwise free to follow each other: the
-  // Perfume trio's same counts differ by 0.045-0.10 (quartiles), other counts by at least 0.09 in
-  // 99 pairs of 100, and at 0.08 their dances repeat no counts back to back (40 repeats in 21
-  // dances without it). Off by default: it lowered the synthetic libraries' Beat Align (mean over
-  // 12 libraries 0.223 -> 0.168), where the dancer's figures differ mostly in the arms and lie
-  // within 0.08 (docs/compose.md, "One movement, many units").
+  // Two units of one length dance one movement, and are never placed one after the other, when
+  // their body-frame poses at their counts differ by at most this, RMS over the points and all
+  // their counts, in body heights (0..1; 0, the default: every unit its own; pairwise, not
+  // chained). On a library of performers dancing one choreography the same counts by another
+  // dancer are otherwise free to follow each other: the Perfume trio's same counts differ by
+  // 0.045-0.10 (quartiles), other counts by at least 0.09 in 99 pairs of 100. Off by default: it
+  // lowers the synthetic libraries' Beat Align (mean over 12 libraries 0.223 -> 0.175 at 0.08),
+  // whose dancer's figures differ mostly in the arms (docs/compose.md, "One movement, many units").
   double same_movement_height = 0.0;
-  // A take's closing pose: its last hold (every point within closing_hold_height body heights,
-  // mean over the points and relative to the root, of its pose for the dance start's 1 s),
-  // when it begins in the last closing_hold_search_share (0..1) of its frames and lasts
-  // closing_hold_s seconds (0 = off). Units ending more than half a beat
+  // A take's closing pose: its latest hold (the body's points within closing_hold_height body
+  // heights of their place, their mean distance relative to the root, for the dance start's 1 s)
+  // that reaches into the last closing_hold_search_share (0..1) of its frames and lasts
+  // closing_hold_s seconds (0 = off; else at least 1 s). Units ending more than half a beat
   // into it are left out: the dancer is done (a closing pose, a walk off the stage), and such
   // units join each other at no cost, so the search strings them together. A shorter hold the
   // dance goes on after is a freeze of the choreography. 2.5 s: the Perfume trio's closing holds
   // last 2.97-3.5 s (from 62.2-62.7 s of 70.5, a walk-off after); the synthetic dancer's freezes
-  // last up to 2 counts (1.3 s at 95 BPM). 0.03: the dance start's still displacement (rhythm.h)
+  // in compose_bench's libraries are shorter (none is left out there; one wide take of 24 tried
+  // has a longer one in its last quarter and loses 4 units). 0.03: the dance start's still displacement (rhythm.h)
   // (docs/compose.md, "The dance's start and end").
   double closing_hold_s = 2.5;
   double closing_hold_height = 0.03;

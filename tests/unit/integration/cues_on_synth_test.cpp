@@ -86,8 +86,9 @@ TEST(cues_on_synth, heavy_noise_keeps_f1) {
   }
 }
 
-// Seeds nobody had read when the defaults were re-chosen on 2026-12-24 (bench/segment/cue_suite.sh
-// `fresh`, read once since: a miss there pointed to body_texture_held_min, chosen on tuning seeds):
+// Seeds read once (bench/segment/cue_suite.sh `fresh`: a miss there, before the defaults were
+// re-chosen on 2026-12-24, pointed to body_texture_held_min, whose threshold was then chosen on
+// tuning seeds; `fresh2`, never run before the defaults were fixed, is in docs/evaluation.md):
 // the F1 floors hold (measured noisy 0.949 wide / 0.927 wide_b, heavy 0.917 / 0.879), but not every
 // kind: feet 21/26 on wide, feet 19/24 and figure 19/24 on wide_b stay under 0.85
 // (docs/evaluation.md, "Held poses in the tuning family" and "The texture only where changes drift").
