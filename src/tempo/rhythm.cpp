@@ -853,7 +853,8 @@ tempo_search_options vote_on_tempo(std::span<const double> grid, std::span<const
                                    std::span<const double> weights, std::span<const double> own_bpm,
                                    const tempo_search_options& so, std::vector<std::string>& notes) {
   tempo_search_options out = so;
-  if (grid.size() < 3) return out;
+  // own_bpm is indexed by motion_channel below (the channels in their enum order).
+  if (grid.size() < 3 || own_bpm.size() < k_motion_channel_count) return out;
   std::vector<double> score(grid.size());
   for (std::size_t g = 0; g < grid.size(); ++g)
     score[g] = total[g] * tempo_prior(grid[g], so.prior_bpm, so.prior_octaves);
@@ -865,6 +866,9 @@ tempo_search_options vote_on_tempo(std::span<const double> grid, std::span<const
         score[g] >= k_vote_candidate_fraction * score[b0])
       cands.push_back(g);
   }
+  // The summed salience's best is a candidate even at the grid's end (it is the reference the
+  // others are weighed against).
+  if (std::find(cands.begin(), cands.end(), b0) == cands.end()) cands.push_back(b0);
   std::stable_sort(cands.begin(), cands.end(),
                    [&](std::size_t x, std::size_t y) { return score[x] > score[y]; });
   if (cands.size() < 2) return out;
