@@ -81,15 +81,6 @@ double hash_unit(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
   return static_cast<double>(z >> 11) * 0x1.0p-53;
 }
 
-// The points the scores read (quality/dance_quality.h: kinematic beats, joint jerk): every joint
-// but End Sites.
-std::vector<std::size_t> scored_joints(const skeleton& s) {
-  std::vector<std::size_t> joints;
-  for (std::size_t q = 0; q < s.num_points(); ++q)
-    if (!s.end_site[q]) joints.push_back(q);
-  return joints;
-}
-
 // What a take gives the composer, computed once per take: world positions of every point, the
 // toes' planted state, the body's size and facing.
 struct take_analysis {

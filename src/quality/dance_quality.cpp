@@ -61,6 +61,13 @@ std::vector<double> kinematic_beats(const poses& p, std::span<const std::size_t>
   return out;
 }
 
+std::vector<std::size_t> scored_joints(const skeleton& s) {
+  std::vector<std::size_t> joints;
+  for (std::size_t q = 0; q < s.num_points(); ++q)
+    if (!s.end_site[q]) joints.push_back(q);
+  return joints;
+}
+
 double mean_joint_jerk(const poses& p, std::span<const std::size_t> points, std::size_t f, double rate) {
   assert(f >= 2 && f + 2 < p.num_frames);
   if (points.empty()) return 0.0;
@@ -135,9 +142,7 @@ result<dance_quality> score_dance(const motion& m, std::span<const double> music
   const int up = axis_index(f.body.up);
   const double t0 = static_cast<double>(f.first_frame) * dt;
 
-  std::vector<std::size_t> joints;
-  for (std::size_t j = 0; j < m.skeleton.num_points(); ++j)
-    if (!m.skeleton.end_site[j]) joints.push_back(j);
+  const std::vector<std::size_t> joints = scored_joints(m.skeleton);
 
   dance_quality q;
   q.options = o;

@@ -92,6 +92,9 @@ std::vector<double> kinematic_beats(const poses& p, std::span<const std::size_t>
 // per s^3 at `rate` frames per second: the seam ratio's kernel.
 double mean_joint_jerk(const poses& p, std::span<const std::size_t> points, std::size_t frame, double rate);
 
+// The points the scores read (kinematic beats, joint jerk): every joint but End Sites.
+std::vector<std::size_t> scored_joints(const skeleton& s);
+
 // The scores as a JSON object (every option in a "parameters" block), `indent` spaces.
 std::string dance_quality_json(const dance_quality& q, int indent = 2);
 

@@ -30,6 +30,21 @@ std::vector<double> shifted(const std::vector<double>& v, double by) {
   return out;
 }
 
+// The scores read every joint but the End Sites, in the skeleton's order.
+TEST(scored_joints, every_joint_but_the_end_sites) {
+  const synth_dance d = make_dance(3);
+  const skeleton& sk = d.dance.skeleton;
+  const std::vector<std::size_t> j = scored_joints(sk);
+  std::size_t end_sites = 0;
+  for (std::size_t q = 0; q < sk.num_points(); ++q) end_sites += sk.end_site[q] ? 1 : 0;
+  ASSERT_GT(end_sites, 0u);
+  EXPECT_EQ(j.size() + end_sites, sk.num_points());
+  for (std::size_t k = 0; k < j.size(); ++k) {
+    EXPECT_FALSE(sk.end_site[j[k]]);
+    if (k > 0) EXPECT_LT(j[k - 1], j[k]);
+  }
+}
+
 TEST(beat_align_score, hand_computed) {
   const double kin[] = {0.0, 1.05};
   const double music[] = {0.0, 1.0, 2.0};
