@@ -41,7 +41,9 @@ TEST(scored_joints, every_joint_but_the_end_sites) {
   EXPECT_EQ(j.size() + end_sites, sk.num_points());
   for (std::size_t k = 0; k < j.size(); ++k) {
     EXPECT_FALSE(sk.end_site[j[k]]);
-    if (k > 0) EXPECT_LT(j[k - 1], j[k]);
+    if (k > 0) {
+      EXPECT_LT(j[k - 1], j[k]);
+    }
   }
 }
 
