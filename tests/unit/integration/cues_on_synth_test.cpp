@@ -136,6 +136,50 @@ TEST(cues_on_synth, steady_noisy_figure_is_no_boundary) {
     EXPECT_EQ(b.count % 8, 0u) << "a boundary inside a steady figure at count " << b.count;
 }
 
+// segment_options::select_by_sum on one take and grid, against the highest-first rule (off) on the
+// same scores: every phrase start of the grid is kept; every two kept boundaries are at least
+// min_gap_counts apart, but two phrase starts (a grid's phrase shift may put them closer); every
+// other kept count reaches the threshold, and their summed (score - threshold) is at least the
+// highest-first rule's. Returns whether the two rules kept different counts.
+bool expect_sum_at_least_highest_first(const feature_set& f, const count_grid& g, segment_options by_sum,
+                                       const std::string& where) {
+  by_sum.select_by_sum = true;
+  segment_options highest_first = by_sum;
+  highest_first.select_by_sum = false;
+  const result<segmentation> greedy = segment(f, g, highest_first);
+  const result<segmentation> summed = segment(f, g, by_sum);
+  EXPECT_TRUE(greedy && summed) << where;
+  if (!greedy || !summed) return false;
+  EXPECT_EQ(greedy->count_scores, summed->count_scores) << where;
+  const double threshold = by_sum.score_threshold;
+  const auto gain = [&](const segmentation& x) {
+    double sum = 0.0;
+    for (const boundary& b : x.boundaries) {
+      if (g.is_phrase_start(b.count)) continue;
+      EXPECT_GE(x.count_scores[b.count], threshold) << where << " count " << b.count;
+      sum += x.count_scores[b.count] - threshold;
+    }
+    return sum;
+  };
+  for (std::size_t k = 0; k + 1 < g.size(); ++k) {
+    if (!g.is_phrase_start(k)) continue;
+    bool kept = false;
+    for (const boundary& b : summed->boundaries) kept = kept || b.count == k;
+    EXPECT_TRUE(kept) << "phrase start " << k << ", " << where;
+  }
+  const auto gap = static_cast<std::size_t>(by_sum.min_gap_counts);
+  for (std::size_t i = 0; i < summed->boundaries.size(); ++i)
+    for (std::size_t j = i + 1; j < summed->boundaries.size(); ++j) {
+      const std::size_t a = summed->boundaries[i].count, b = summed->boundaries[j].count;
+      if (g.is_phrase_start(a) && g.is_phrase_start(b)) continue;
+      EXPECT_GE(b - a, gap) << "counts " << a << " and " << b << ", " << where;
+    }
+  EXPECT_GE(gain(*summed), gain(*greedy) - 1e-9) << where;
+  return summed->boundaries.size() != greedy->boundaries.size() ||
+         !std::equal(summed->boundaries.begin(), summed->boundaries.end(), greedy->boundaries.begin(),
+                     [](const boundary& a, const boundary& b) { return a.count == b.count; });
+}
+
 // segment_options::select_by_sum: the boundaries are the set, every two at least min_gap_counts
 // apart and the phrase starts in it, with the largest sum of (score - threshold) over the counts
 // that reach the threshold; at least the sum the highest-first rule gets, on the same scores.
@@ -147,37 +191,42 @@ TEST(cues_on_synth, selecting_by_sum_keeps_the_gap_and_the_largest_sum) {
   std::size_t differ = 0;
   for (std::uint64_t seed = 1125; seed <= 1136; ++seed) {  // tuning seeds
     const testing::analysed_synth_take t = testing::suite_take(s, seed);
-    const count_grid* g = &t.grid;
-    segment_options by_sum;
-    by_sum.select_by_sum = true;
-    const result<segmentation> greedy = segment(t.f, t.grid, segment_options{});
-    const result<segmentation> summed = segment(t.f, t.grid, by_sum);
-    ASSERT_TRUE(greedy && summed);
-    ASSERT_EQ(greedy->count_scores, summed->count_scores);
-    const auto gain = [&](const segmentation& x) {
-      double sum = 0.0;
-      for (const boundary& b : x.boundaries) {
-        if (g->is_phrase_start(b.count)) continue;
-        EXPECT_GE(x.count_scores[b.count], by_sum.score_threshold) << "seed " << seed << " count " << b.count;
-        sum += x.count_scores[b.count] - by_sum.score_threshold;
-      }
-      return sum;
-    };
-    for (std::size_t k = 0; k + 1 < g->size(); k += 8) {
-      bool kept = false;
-      for (const boundary& b : summed->boundaries) kept = kept || b.count == k;
-      EXPECT_TRUE(kept) << "phrase start " << k << " seed " << seed;
-    }
-    for (std::size_t i = 1; i < summed->boundaries.size(); ++i)
-      EXPECT_GE(summed->boundaries[i].count - summed->boundaries[i - 1].count,
-                static_cast<std::size_t>(by_sum.min_gap_counts))
-          << "seed " << seed;
-    EXPECT_GE(gain(*summed), gain(*greedy) - 1e-9) << "seed " << seed;
-    differ += summed->boundaries.size() != greedy->boundaries.size() ||
-              !std::equal(summed->boundaries.begin(), summed->boundaries.end(), greedy->boundaries.begin(),
-                          [](const boundary& a, const boundary& b) { return a.count == b.count; });
+    differ +=
+        expect_sum_at_least_highest_first(t.f, t.grid, segment_options{}, "seed " + std::to_string(seed));
   }
   EXPECT_GE(differ, 1u) << "the two rules never differed: the test shows nothing";
+}
+
+// The same on grids whose phrase starts are not 8 counts apart, as an estimated grid's are where
+// the dance shifts its 8-count (count_grid::with_phrase_starts): a 4-count phrase, phrase starts
+// one count apart (closer than the gap), with gaps of 2 to 4 counts. Forcing the phrase starts into
+// the programme (before c515dd3) let one crowd out its choices: under the highest-first sum on 13
+// of these 432 grids (23 differ from the highest-first rule now).
+TEST(cues_on_synth, selecting_by_sum_on_shifted_phrase_starts) {
+  synth_suite s;
+  s.family = move_family::wide;
+  s.jitter_deg = 1.0;
+  s.wobble_beats = 0.05;
+  const std::vector<std::vector<std::size_t>> shifts = {
+      {0, 8, 12, 20, 28}, {0, 8, 9, 17, 25}, {0, 4, 12, 13, 21, 29}, {0, 3, 11, 19, 20, 28}};
+  std::size_t differ = 0, grids = 0;
+  for (std::uint64_t seed = 1101; seed <= 1136; ++seed) {  // tuning seeds
+    const testing::analysed_synth_take t = testing::suite_take(s, seed);
+    ASSERT_GE(t.grid.size(), 30u);
+    for (const std::vector<std::size_t>& starts : shifts) {
+      const result<count_grid> g = t.grid.with_phrase_starts(starts);
+      ASSERT_TRUE(g) << g.error().describe();
+      for (int gap = 2; gap <= 4; ++gap) {
+        segment_options o;
+        o.min_gap_counts = gap;
+        std::string where = "seed " + std::to_string(seed) + ", gap " + std::to_string(gap) + ", starts";
+        for (std::size_t p : starts) where += " " + std::to_string(p);
+        differ += expect_sum_at_least_highest_first(t.f, *g, o, where);
+        ++grids;
+      }
+    }
+  }
+  EXPECT_GE(differ, 1u) << "the two rules never differed on " << grids << " grids: the test shows nothing";
 }
 
 TEST(cues_on_synth, render_rejects_a_plan_with_a_gap) {
