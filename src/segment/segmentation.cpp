@@ -6,8 +6,9 @@
 #include <cmath>
 #include <map>
 
-#include "dancecut/features/signal.h"
 #include "dancecut/core/format.h"
+#include "dancecut/features/signal.h"
+#include "segment/detail/select_max_sum.h"
 
 namespace dancecut {
 
@@ -367,32 +368,9 @@ void pick_boundaries(const segment_options& o, const rule_events& ev, const coun
                    [&](std::size_t a, std::size_t b) { return out.count_scores[a] > out.count_scores[b]; });
   if (o.select_by_sum) {
     // The set with the largest sum of (score - threshold), every two kept counts at least `gap`
-    // apart and `gap` from every phrase start (taken already): best[k] is the best sum over
-    // counts < k, choosing count k - 1 or not. The phrase starts are left out of the programme,
-    // not forced into it with a large gain: phrase starts closer than the gap (a phrase shift of
-    // the estimated grid, 4-count phrases) made a forced one crowd out the programme's choices.
-    std::vector<double> gain(K, -1.0);
-    for (std::size_t k : order) gain[k] = out.count_scores[k] - o.score_threshold;
-    for (std::size_t p : ev.phrase)
-      for (std::size_t j = p >= gap - 1 ? p - (gap - 1) : 0; j <= std::min(K - 1, p + gap - 1); ++j) gain[j] = -1.0;
-    std::vector<double> best(K + 1, 0.0);
-    std::vector<std::uint8_t> pick(K + 1, 0);
-    for (std::size_t k = 1; k <= K; ++k) {
-      best[k] = best[k - 1];
-      const double g = gain[k - 1];
-      if (g < 0.0) continue;
-      const double with = g + best[k > gap ? k - gap : 0];
-      if (with > best[k]) best[k] = with, pick[k] = 1;
-    }
-    std::vector<std::uint8_t> chosen(K, 0);
-    for (std::size_t k = K; k > 0;) {
-      if (pick[k]) {
-        chosen[k - 1] = 1;
-        k = k > gap ? k - gap : 0;
-      } else {
-        --k;
-      }
-    }
+    // apart and `gap` from every phrase start (taken already; detail::select_max_sum).
+    const std::vector<std::uint8_t> chosen =
+        detail::select_max_sum(out.count_scores, ev.phrase, gap, o.score_threshold);
     std::vector<std::size_t> kept;
     for (std::size_t k : order)
       if (chosen[k]) kept.push_back(k);
@@ -433,6 +411,46 @@ void emit_boundaries(const std::map<std::size_t, std::uint32_t>& cues, const cou
 }
 
 }  // namespace
+
+namespace detail {
+
+// best[k] is the best sum over counts < k, choosing count k - 1 or not. The phrase starts are left
+// out of the programme, not forced into it with a large gain: phrase starts closer than the gap (a
+// phrase shift of the estimated grid, 4-count phrases) made a forced one crowd out its choices.
+std::vector<std::uint8_t> select_max_sum(std::span<const double> scores,
+                                         std::span<const std::size_t> phrase_starts, std::size_t gap,
+                                         double threshold) {
+  const std::size_t K = scores.size();
+  if (K == 0) return {};
+  gap = std::max<std::size_t>(gap, 1);
+  std::vector<double> gain(K, -1.0);
+  for (std::size_t k = 0; k < K; ++k)
+    if (scores[k] >= threshold) gain[k] = scores[k] - threshold;
+  for (std::size_t p : phrase_starts)
+    for (std::size_t j = p >= gap - 1 ? p - (gap - 1) : 0; j <= std::min(K - 1, p + gap - 1); ++j)
+      gain[j] = -1.0;
+  std::vector<double> best(K + 1, 0.0);
+  std::vector<std::uint8_t> pick(K + 1, 0);
+  for (std::size_t k = 1; k <= K; ++k) {
+    best[k] = best[k - 1];
+    const double g = gain[k - 1];
+    if (g < 0.0) continue;
+    const double with = g + best[k > gap ? k - gap : 0];
+    if (with > best[k]) best[k] = with, pick[k] = 1;
+  }
+  std::vector<std::uint8_t> chosen(K, 0);
+  for (std::size_t k = K; k > 0;) {
+    if (pick[k]) {
+      chosen[k - 1] = 1;
+      k = k > gap ? k - gap : 0;
+    } else {
+      --k;
+    }
+  }
+  return chosen;
+}
+
+}  // namespace detail
 
 result<segmentation> segment(const feature_set& f, const count_grid& grid, const segment_options& o) {
   if (auto s = o.validate(); !s) return s.error();
