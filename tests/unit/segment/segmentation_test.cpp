@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -96,6 +97,37 @@ TEST(segment, refuses_a_grid_that_does_not_fit_the_features) {
   result<segmentation> refused = segment(*f, *fits, bad);
   ASSERT_FALSE(refused);
   EXPECT_EQ(refused.error().code, error_code::value);
+}
+
+// segment_options::body_texture_held_min is a held-change median in steps, 0 (off) up to 1
+// exclusive (body_cues.cpp): segment() refuses a value outside with a value error naming it, and
+// segments with the ends it allows.
+TEST(segment, refuses_body_texture_held_min_out_of_range) {
+  synth_options so;
+  so.choreography.num_phrases = 1;
+  so.choreography.family = move_family::wide;
+  result<synth_dance> d = synthesize_dance(so);
+  ASSERT_TRUE(d);
+  result<feature_set> f = extract_features(d->dance);
+  ASSERT_TRUE(f);
+  auto g = count_grid::from_tempo(so.bpm, so.start_s, d->dance.frame_time_s, d->dance.num_frames);
+  ASSERT_TRUE(g);
+  for (const double v : {-0.1, 1.0, 1.5, std::numeric_limits<double>::quiet_NaN(),
+                         std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}) {
+    segment_options bad;
+    bad.body_texture_held_min = v;
+    const result<segmentation> s = segment(*f, *g, bad);
+    EXPECT_FALSE(s) << v;
+    if (s) continue;
+    EXPECT_EQ(s.error().code, error_code::value) << v;
+    EXPECT_NE(s.error().message.find("body_texture_held_min"), std::string::npos) << s.error().describe();
+  }
+  for (const double v : {0.0, 0.5, 0.999}) {
+    segment_options fine;
+    fine.body_texture_held_min = v;
+    const result<segmentation> s = segment(*f, *g, fine);
+    EXPECT_TRUE(s) << v << ": " << s.error().describe();
+  }
 }
 
 }  // namespace
