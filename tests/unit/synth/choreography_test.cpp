@@ -10,6 +10,7 @@
 #include <bit>
 #include <cstdint>
 #include <set>
+#include <string>
 
 namespace dancecut {
 namespace {
@@ -73,6 +74,51 @@ TEST(plan_choreography, changes_say_what_differs_from_the_unit_before) {
       }
     }
   }
+}
+
+// The tuning family's own held poses: the wide family draws both (at phrase starts and as a
+// change inside a phrase), the other families neither; the T is symmetric, the forward point not,
+// and the changes between them say so.
+TEST(plan_choreography, wide_family_draws_its_held_poses) {
+  EXPECT_TRUE(is_symmetric(arm_pattern::arms_out_hold));
+  EXPECT_FALSE(is_symmetric(arm_pattern::forward_point_hold));
+  for (move_family fam : {move_family::classic, move_family::wide, move_family::wide_b}) {
+    int at_phrase_start[2] = {0, 0}, inside[2] = {0, 0};
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      choreography_options o;
+      o.num_phrases = 8;
+      o.seed = seed;
+      o.family = fam;
+      result<choreography> c = plan_choreography(o);
+      ASSERT_TRUE(c);
+      for (const synth_unit& u : c->units) {
+        const int i = u.arms == arm_pattern::arms_out_hold        ? 0
+                      : u.arms == arm_pattern::forward_point_hold ? 1
+                                                                  : -1;
+        if (i < 0) continue;
+        ++(u.first_count % 8 == 0 ? at_phrase_start : inside)[i];
+      }
+    }
+    const std::string name(move_family_name(fam));
+    if (fam == move_family::wide) {
+      for (int i = 0; i < 2; ++i) {
+        EXPECT_GE(at_phrase_start[i], 1) << name << " pose " << i;
+        EXPECT_GE(inside[i], 1) << name << " pose " << i;
+      }
+    } else {
+      EXPECT_EQ(at_phrase_start[0] + at_phrase_start[1] + inside[0] + inside[1], 0) << name;
+    }
+  }
+  synth_unit t, point;
+  t.arms = arm_pattern::arms_out_hold;
+  point.arms = arm_pattern::forward_point_hold;
+  EXPECT_EQ(unit_changes(t, point), static_cast<std::uint32_t>(change_symmetry));
+  synth_unit other_side = point;
+  other_side.lead_side = 1 - point.lead_side;
+  EXPECT_EQ(unit_changes(point, other_side), static_cast<std::uint32_t>(change_figure));
+  synth_unit pumps = t;
+  pumps.arms = arm_pattern::symmetric_pumps;
+  EXPECT_EQ(unit_changes(t, pumps), static_cast<std::uint32_t>(change_figure));
 }
 
 TEST(choreography_names, round_trip_and_describe) {

@@ -12,6 +12,7 @@
 #include "dancecut/bvh/writer.h"
 #include "dancecut/core/time.h"
 #include "dancecut/eval/truth.h"
+#include "dancecut/skeleton/body.h"
 #include "dancecut/skeleton/forward_kinematics.h"
 #include "dancecut/skeleton/motion_check.h"
 #include "dancecut/synth/perfume_skeleton.h"
@@ -208,6 +209,101 @@ TEST(synth, jumps_fall_at_gravity_and_land_on_the_counts) {
       EXPECT_NEAR(c.centre_fall_p99_g, 1.0, 0.1) << bpm << " BPM, jump " << i;
     }
   }
+}
+
+// The tuning family's held poses (arms_out_hold, forward_point_hold) on the planner's own dances,
+// noise off: after the cross-fade into the unit (k_blend_counts, 0.2 count, in dancer.cpp) and
+// before the one out of it, the wrists keep their place in the chest's frame (the collar's: turns,
+// travel, the groove and a chest twist move the chest, not the arm's pose) within 0.01 leg
+// lengths, while every moving figure moves a wrist over 0.1 leg. The T is a mirror image, left to
+// right, and has equal elbows; the forward point has its lead arm forward at shoulder height, the
+// elbows far apart: the rendered symmetry is the one is_symmetric says.
+TEST(synth, tuning_family_held_poses_hold_still_with_their_symmetry) {
+  using Eigen::Vector3d;
+  int held[2] = {0, 0}, point_leads[2] = {0, 0}, moving = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    synth_options o = short_dance(seed);
+    o.choreography.num_phrases = 4;
+    o.choreography.family = move_family::wide;
+    const auto d = synthesize_dance(o);
+    ASSERT_TRUE(d) << d.error().describe();
+    const motion& m = d->dance;
+    const auto p = forward_kinematics(m);
+    ASSERT_TRUE(p);
+    const double leg = measure_body(m, find_body_roles(m)).leg_length;
+    ASSERT_GT(leg, 0.0);
+    const skeleton& s = m.skeleton;
+    const auto point = [&](const char* name) {
+      const int i = s.find(name);
+      EXPECT_GE(i, 0) << name;
+      return static_cast<std::size_t>(std::max(i, 0));
+    };
+    // Side 0 is the dancer's left (choreography.h's lead_side), side 1 her right.
+    const std::size_t collar[2] = {point("LeftCollar"), point("RightCollar")};
+    const std::size_t shoulder[2] = {point("LeftShoulder"), point("RightShoulder")};
+    const std::size_t elbow[2] = {point("LeftElbow"), point("RightElbow")};
+    const std::size_t wrist[2] = {point("LeftWrist"), point("RightWrist")};
+    // The wrist from its shoulder, in the chest's frame: x the body's left, y up, z forward.
+    const auto arm = [&](std::size_t f, int side) -> Vector3d {
+      const auto i = static_cast<std::size_t>(side);
+      return p->rotation(f, collar[i]).conjugate() * (p->position(f, wrist[i]) - p->position(f, shoulder[i]));
+    };
+    const double beat = 60.0 / o.bpm;
+    for (const synth_unit& u : d->plan.units) {
+      const bool is_held = u.arms == arm_pattern::arms_out_hold || u.arms == arm_pattern::forward_point_hold;
+      const std::string what = std::string(arm_pattern_name(u.arms)) + " seed " + std::to_string(seed) +
+                               " from count " + std::to_string(u.first_count);
+      const auto first =
+          static_cast<std::size_t>(frame_at(o.start_s + (u.first_count + 0.25) * beat, m.frame_time_s));
+      const auto last = static_cast<std::size_t>(
+          frame_at(o.start_s + (u.first_count + u.num_counts - 0.25) * beat, m.frame_time_s));
+      double moved = 0.0, mirror = 0.0, elbows = 1e9, elbows_max = 0.0;
+      for (std::size_t f = first; f <= last; ++f) {
+        for (int side = 0; side < 2; ++side)
+          moved = std::max(moved, (arm(f, side) - arm(first, side)).norm() / leg);
+        const Vector3d l = arm(f, 0), r = arm(f, 1);
+        mirror = std::max(mirror, (l - Vector3d(-r.x(), r.y(), r.z())).norm() / leg);
+        const double de = std::fabs(elbow_angle_deg(*p, f, static_cast<int>(shoulder[0]),
+                                                    static_cast<int>(elbow[0]), static_cast<int>(wrist[0])) -
+                                    elbow_angle_deg(*p, f, static_cast<int>(shoulder[1]),
+                                                    static_cast<int>(elbow[1]), static_cast<int>(wrist[1])));
+        elbows = std::min(elbows, de);
+        elbows_max = std::max(elbows_max, de);
+      }
+      if (!is_held) {
+        EXPECT_GT(moved, 0.1) << "a moving figure held still: " << what;
+        ++moving;
+        continue;
+      }
+      EXPECT_LT(moved, 0.01) << "leg lengths, " << what;
+      const bool looks_symmetric = mirror < 0.01 && elbows_max < 0.5;
+      EXPECT_EQ(looks_symmetric, is_symmetric(u.arms))
+          << what << ": mirror " << mirror << " leg, elbows " << elbows << "-" << elbows_max << " deg";
+      const Vector3d l = arm(first, 0), r = arm(first, 1);
+      if (u.arms == arm_pattern::arms_out_hold) {
+        ++held[0];
+        // Straight out to the sides at shoulder height.
+        EXPECT_GT(l.x(), 0.5 * l.norm()) << what;
+        EXPECT_LT(r.x(), -0.5 * r.norm()) << what;
+        for (const Vector3d& a : {l, r}) EXPECT_LT(std::fabs(a.y()), 0.1 * leg) << what;
+      } else {
+        ++held[1];
+        ++point_leads[u.lead_side];
+        EXPECT_GT(elbows, 50.0) << what;
+        const Vector3d& lead = u.lead_side == 0 ? l : r;
+        const Vector3d& other = u.lead_side == 0 ? r : l;
+        // The lead arm points forward at shoulder height; the other hand is on the hip, below it.
+        EXPECT_GT(lead.z(), 0.9 * lead.norm()) << what;
+        EXPECT_LT(std::fabs(lead.y()), 0.1 * leg) << what;
+        EXPECT_LT(other.y(), -0.2 * leg) << what;
+      }
+    }
+  }
+  EXPECT_GE(held[0], 3) << "too few arms_out_hold units to test";
+  EXPECT_GE(held[1], 3) << "too few forward_point_hold units to test";
+  EXPECT_GE(point_leads[0], 1) << "no forward point led by the left arm";
+  EXPECT_GE(point_leads[1], 1) << "no forward point led by the right arm";
+  EXPECT_GE(moving, 10);
 }
 
 TEST(synth, tempo_and_frame_rate_range) {
