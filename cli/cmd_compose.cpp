@@ -274,6 +274,10 @@ void register_compose(CLI::App& app) {
              "slower than this (0: handed back right after the transition)");
   add_number(*sub, "--continuation-cost", o->options.continuation_cost, {0.0, 1e6, ""},
              "Cost of playing on into the unit that followed in the same take (0: replaying is free)");
+  add_number(
+      *sub, "--rhythm-weight", o->options.rhythm_weight, {0.0, 1e6, ""},
+      "Cost per count of a unit's own motion off its counts (1 - its Beat Align Score), in median joins "
+      "of the library (0: off)");
   add_whole(*sub, "--beam", o->beam, 1, 100000, "states", "States kept per count in the search");
   sub->add_option("--exclude-segment", o->exclude,
                   "Units never to use: unit ids from a plan, or with --db the library's segment ids");

@@ -109,6 +109,7 @@ compose_options song_options(double bpm, std::uint64_t seed, double blend) {
   o.seed = seed;
   o.blend_beats = blend;
   if (const char* c = std::getenv("CONTINUATION_COST")) o.continuation_cost = std::strtod(c, nullptr);
+  if (const char* c = std::getenv("RHYTHM_WEIGHT")) o.rhythm_weight = std::strtod(c, nullptr);
   if (const char* c = std::getenv("FOOT_RELEASE_BEATS")) o.foot_release_beats = std::strtod(c, nullptr);
   if (const char* c = std::getenv("BLEND_MAX_BEATS")) o.blend_max_beats = std::strtod(c, nullptr);
   if (const char* c = std::getenv("SEAM_JERK_TARGET")) o.seam_jerk_target = std::strtod(c, nullptr);

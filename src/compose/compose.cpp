@@ -122,6 +122,9 @@ struct unit_info {
   std::vector<std::vector<double>> count_poses;  // body frame at each of its counts (num_counts + 1)
   double start_beat_s = 0.0, end_beat_s = 0.0;
   bool start_planted[2] = {false, false}, end_planted[2] = {false, false};
+  // The Beat Align Score of the unit's own motion beats (count_s.front() .. count_s.back()) on
+  // its own counts (the scorer's kernel); -1 when no motion beat falls inside the unit.
+  double beat_align = -1.0;
 };
 
 // The plan's slot of unit `u` placed at target count `count` (frames and join cost set by the caller).
@@ -372,6 +375,13 @@ result<prepared> prepare(std::span<const compose_take> takes, const compose_opti
       for (double c : u.count_s) u.count_poses.push_back(body_frame_pose(a, frame_of(c), out.up));
       u.start_beat_s = take.grid.beat_s(seg.start_count);
       u.end_beat_s = take.grid.beat_s(seg.end_count - 1);
+      if (o.rhythm_weight > 0.0) {
+        const auto lo = std::lower_bound(a.motion_beats_s.begin(), a.motion_beats_s.end(), u.count_s.front());
+        const auto hi = std::lower_bound(lo, a.motion_beats_s.end(), u.count_s.back());
+        if (hi > lo)
+          u.beat_align = beat_align_score(std::span<const double>(&*lo, static_cast<std::size_t>(hi - lo)),
+                                          u.count_s, quality_options{}.beat_sigma_s);
+      }
       for (int side = 0; side < 2; ++side) {
         u.start_planted[side] = a.planted[side][u.first_frame] != 0;
         u.end_planted[side] = a.planted[side][u.last_frame] != 0;
@@ -447,7 +457,27 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
   std::vector<double> sorted_join = join;
   std::nth_element(sorted_join.begin(), sorted_join.begin() + static_cast<std::ptrdiff_t>(sorted_join.size() / 2),
                    sorted_join.end());
-  const double jitter_scale = o.jitter * std::max(1e-9, sorted_join[sorted_join.size() / 2]);
+  const double median_join = std::max(1e-9, sorted_join[sorted_join.size() / 2]);
+  const double jitter_scale = o.jitter * median_join;
+  // Per unit, rhythm_weight x its counts x (1 - its own Beat Align Score): per count, so that the
+  // term does not favour long units (charged per unit, it made dances of few long, unaligned
+  // units; docs/compose.md, "A rhythm term"). A unit with no motion beat of its own adds none to
+  // the dance's score's mean and is charged the median unit's.
+  std::vector<double> rhythm(nu, 0.0);
+  if (o.rhythm_weight > 0.0) {
+    std::vector<double> aligns;
+    for (const unit_info& u : p.units)
+      if (u.beat_align >= 0.0) aligns.push_back(u.beat_align);
+    double median = 0.0;
+    if (!aligns.empty()) {
+      std::nth_element(aligns.begin(), aligns.begin() + static_cast<std::ptrdiff_t>(aligns.size() / 2),
+                       aligns.end());
+      median = aligns[aligns.size() / 2];
+    }
+    for (std::size_t u = 0; u < nu; ++u)
+      rhythm[u] = o.rhythm_weight * median_join * static_cast<double>(p.units[u].num_counts) *
+                  (1.0 - (p.units[u].beat_align >= 0.0 ? p.units[u].beat_align : median));
+  }
 
   // Per unit, the unit that followed it in its take (the same source), if any. (Charged per unit:
   // charged for any unit of the same movement, whichever performer, it moved the units' choice so
@@ -472,7 +502,7 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
     beam_state s;
     s.unit = static_cast<std::uint32_t>(u);
     s.position = static_cast<std::uint32_t>(p.units[u].num_counts);
-    s.cost = jitter_scale * hash_unit(o.seed, 0, u);
+    s.cost = rhythm[u] + jitter_scale * hash_unit(o.seed, 0, u);
     s.used = {s.unit};
     pending[p.units[u].num_counts].push_back(std::move(s));
   }
@@ -513,7 +543,7 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
         const std::uint32_t u = arena[static_cast<std::size_t>(k)].unit;
         beam_state next;
         next.join = join[s.unit * nu + u];
-        next.cost = s.cost + next.join + jitter_scale * hash_unit(o.seed, pos, u * 131 + s.unit);
+        next.cost = s.cost + next.join + rhythm[u] + jitter_scale * hash_unit(o.seed, pos, u * 131 + s.unit);
         next.parent = si;
         next.unit = u;
         next.position = static_cast<std::uint32_t>(pos + p.units[u].num_counts);
@@ -530,7 +560,7 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
                              (successor[s.unit] == u ? o.continuation_cost : 0.0);
         beam_state next;
         next.join = j;
-        next.cost = s.cost + j + reuse + jitter_scale * hash_unit(o.seed, pos, u * 131 + s.unit);
+        next.cost = s.cost + j + reuse + rhythm[u] + jitter_scale * hash_unit(o.seed, pos, u * 131 + s.unit);
         next.parent = si;
         next.unit = static_cast<std::uint32_t>(u);
         next.position = static_cast<std::uint32_t>(pos + len);
@@ -1460,6 +1490,7 @@ status compose_options::validate() const {
                           range("swing_slowdown_share", swing_slowdown_share, 0.0, 1.0),
                           range("velocity_weight", velocity_weight, 0.0, 1e3)})
     if (!s) return s;
+  if (status s = range("rhythm_weight", rhythm_weight, 0.0, 1e6); !s) return s;
   if (fps != 0.0) {
     if (status s = range("fps", fps, 1.0, 480.0); !s) return s;
   }
@@ -1568,6 +1599,7 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"lead_in_beats", o.lead_in_beats},
                      {"jitter", o.jitter},
                      {"continuation_cost", o.continuation_cost},
+                     {"rhythm_weight", o.rhythm_weight},
                      {"beam", o.beam},
                      {"blend_beats", o.blend_beats},
                      {"blend_max_beats", o.blend_max_beats},

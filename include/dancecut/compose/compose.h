@@ -71,6 +71,12 @@ struct compose_options {
   // times the median join of the synthetic library; 0.02-0.5 all remove every continuation there,
   // docs/compose.md); 0 lets a dance replay its sources.
   double continuation_cost = 0.05;
+  // Cost per count of a unit's own motion off its counts, in median joins of the library (the
+  // median of its join-cost matrix): a placed unit costs rhythm_weight x median join x its counts
+  // x (1 - the Beat Align Score of its motion beats on its own counts, the scorer's kernel) (>= 0;
+  // 0, the default: the search ignores rhythm; docs/compose.md, "A rhythm term": 0.5 raises
+  // Beat Align everywhere measured but lifts the Bandai take's seams over 1.2).
+  double rhythm_weight = 0.0;
   // Two units of one length dance one movement, and are never placed one after the other, when
   // their body-frame poses at their counts differ by at most this, RMS over the points and all
   // their counts, in body heights (0..1; 0, the default: every unit its own; pairwise, not

@@ -200,6 +200,35 @@ TEST(compose, the_continuation_cost_keeps_the_dance_from_replaying_a_take) {
   EXPECT_GT(continuations(without->front()), 2u);
 }
 
+// The rhythm term: charged for each unit's own motion beats off its counts, the search picks
+// units that stop on their counts, and the dance's Beat Align rises (against its own counts, the
+// scorer's), its joins no rougher than the floor's.
+TEST(compose, the_rhythm_term_raises_the_dances_beat_align) {
+  std::vector<compose_take> takes;
+  for (std::uint64_t i = 0; i < 6; ++i)
+    takes.push_back(testing::synthetic_compose_take(11 + i, 100.0 + 7.0 * static_cast<double>(i), 4));
+  double off = 0.0, on = 0.0;
+  for (double bpm : {110.0, 128.0}) {
+    for (std::uint64_t seed : {1u, 2u}) {
+      compose_options o = four_phrases(seed);
+      o.bpm = bpm;
+      o.rhythm_weight = 0.0;
+      result<std::vector<composed_dance>> without = compose_dances(takes, o);
+      o.rhythm_weight = 0.5;
+      result<std::vector<composed_dance>> with = compose_dances(takes, o);
+      ASSERT_TRUE(with && without);
+      const composed_dance &a = without->front(), &b = with->front();
+      result<dance_quality> qa = score_dance(a.dance, a.count_times_s, a.join_times_s);
+      result<dance_quality> qb = score_dance(b.dance, b.count_times_s, b.join_times_s);
+      ASSERT_TRUE(qa && qb);
+      EXPECT_LE(qb->seam_jerk_ratio, 1.5) << bpm << " BPM, seed " << seed;
+      off += qa->beat_align_score;
+      on += qb->beat_align_score;
+    }
+  }
+  EXPECT_GT(on, 2.0 * off) << on / 4 << " against " << off / 4;
+}
+
 TEST(compose, refuses_bad_options_and_empty_libraries) {
   compose_options o = four_phrases();
   o.counts = 12;
@@ -227,6 +256,7 @@ TEST(compose, refuses_bad_options_and_empty_libraries) {
   refused([](compose_options& b) { b.swing_slowdown_share = 1.5; }, "swing_slowdown_share");
   refused([](compose_options& b) { b.foot_hold_max_speed = -0.1; }, "foot_hold_max_speed");
   refused([](compose_options& b) { b.same_movement_height = -0.01; }, "same_movement_height");
+  refused([](compose_options& b) { b.rhythm_weight = -0.1; }, "rhythm_weight");
   refused([](compose_options& b) { b.closing_hold_s = 0.5; }, "closing_hold_s");  // under the 1 s hold window
   refused([](compose_options& b) { b.closing_hold_height = std::nan(""); }, "closing_hold_height");
   refused([](compose_options& b) { b.closing_hold_search_share = 1.5; }, "closing_hold_search_share");
