@@ -7,10 +7,10 @@
 //     (random units of the right length, hard cuts, no alignment, no retiming) and compose, side by
 //     side, scored with the same code (quality/dance_quality.h); the source takes scored on their own
 //     counts with their own unit starts as joins. Prints one row per kind: the means.
-//     CONTINUATION_COST, RHYTHM_WEIGHT, FOOT_RELEASE_BEATS, BLEND_MAX_BEATS, ACCENT_BLEND_MAX_BEATS, SEAM_JERK_TARGET,
-//     MOTION_BEAT_SHIFT_BEATS, MOTION_BEAT_MAX_SLOWDOWN, SWING_SLOWDOWN_SHARE, FOOT_HOLD_MAX_SPEED,
-//     SAME_MOVEMENT_HEIGHT, CLOSING_HOLD_S, LEAD_IN_BEATS and HOLD_CONTACT_EDGES (0 / 1) in the environment
-//     override those options (in profile too); SONG_BPMS
+//     CONTINUATION_COST, RHYTHM_WEIGHT, FOOT_RELEASE_BEATS, BLEND_MAX_BEATS, ACCENT_BLEND_MAX_BEATS,
+//     SEAM_JERK_TARGET, MOTION_BEAT_SHIFT_BEATS, MOTION_BEAT_MAX_SLOWDOWN, SWING_SLOWDOWN_SHARE,
+//     FOOT_HOLD_MAX_SPEED, SAME_MOVEMENT_HEIGHT, CLOSING_HOLD_S, LEAD_IN_BEATS and HOLD_CONTACT_EDGES
+//     (0 / 1) in the environment override those options (in profile too); SONG_BPMS
 //     (comma-separated) and COUNTS the songs; PRINT_DANCES=1 prints every dance's scores and units,
 //     SLIDE_SPLIT=1 every dance's toe slide by the planted frame's distance from its contact's nearer end
 //     (frames 0..5+), CONTACTS=1 the contacts of the sources and the dances by the stretch of the unit they
