@@ -1200,7 +1200,7 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
     // reads as a sliding contact: +5-25 % toe slide on the synthetic libraries, and eased in from
     // its held pose +4-16 %). Without such a frame the first pose is held until count 0.
     double lead_in = 0.0;
-    if (i == 0 && o.lead_in_beats > 0.0) {
+    if (i == 0 && o.lead_in_beats > 0.0 && u.count_s[1] > u.count_s[0]) {
       const double rate = u.count_s[1] - u.count_s[0];  // source seconds per target beat
       const double fdt = take.dance.frame_time_s;
       for (double b0 = o.lead_in_beats; b0 >= 0.25 && lead_in == 0.0; b0 -= fdt / rate) {
