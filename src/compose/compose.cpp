@@ -88,6 +88,7 @@ struct take_analysis {
   body_roles roles;
   body_measures body;
   std::vector<std::uint8_t> planted[2];  // per motion frame, left and right toe
+  std::vector<double> toe_floor_speed[2];  // per motion frame, the toe's horizontal speed, leg lengths/s
   std::vector<double> motion_beats_s;    // kinematic beats (quality/dance_quality.h), take seconds
   bool usable = false;
 };
@@ -110,7 +111,7 @@ struct unit_info {
   std::size_t first_frame = 0, last_frame = 0;  // source frames of its first and last count
   std::vector<double> count_s;  // source time of each of its counts (num_counts + 1): grid or motion beat
   std::vector<double> start_pose, end_pose, start_vel, end_vel;  // body frame, body heights (/s)
-  std::vector<std::vector<double>> count_poses;  // body frame at each of its counts (num_counts + 1)
+  std::vector<std::vector<double>> count_poses;  // body frame at each of its counts (with same_movement_height)
   double start_beat_s = 0.0, end_beat_s = 0.0;
   bool start_planted[2] = {false, false}, end_planted[2] = {false, false};
   // The Beat Align Score of the unit's own motion beats (count_s.front() .. count_s.back()) on
@@ -160,9 +161,9 @@ std::vector<double> body_frame_velocity(const take_analysis& a, std::size_t fram
 
 // Where a take's dancer comes to rest for good: the start (take seconds) of the take's latest
 // hold that reaches into the last `search_share` of its frames and lasts `closing_s`; a negative
-// value when there is none. A hold is a run of frames from each
-// of which every point stays within `displacement_height` body heights (mean over the points,
-// relative to the root) of its pose there for k_dance_start_sustain_s (the dance start's 1 s).
+// value when there is none. A hold is a run of frames from each of which the body's points stay
+// within `displacement_height` body heights of their place there (their mean distance, relative
+// to the root) for k_dance_start_sustain_s (the dance start's 1 s).
 // What follows it (the closing pose, a walk off the stage) is not the choreography; a shorter
 // hold that the dance goes on after is (a freeze).
 double closing_hold_start_s(const take_analysis& a, double dt, double closing_s, double displacement_height,
@@ -234,6 +235,21 @@ result<take_analysis> analyse_take(const compose_take& take) {
   result<poses> p = forward_kinematics(take.dance, fo);
   if (!p) return std::move(p).take_error();
   a.fk = std::move(*p);
+  // The toes' horizontal speed (central differences), what the foot hold compares with
+  // foot_hold_max_speed: once per take, not per output frame.
+  const int up = up_index(a.body.up);
+  const double dt = take.dance.frame_time_s;
+  for (int side = 0; side < 2; ++side) {
+    const auto toe = static_cast<std::size_t>(a.roles[side == 0 ? role::left_toe : role::right_toe]);
+    const std::size_t n = a.fk.num_frames;
+    a.toe_floor_speed[side].assign(n, 0.0);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t f0 = k > 0 ? k - 1 : 0, f1 = std::min(n - 1, k + 1);
+      if (f1 > f0)
+        a.toe_floor_speed[side][k] = on_floor(a.fk.position(f1, toe) - a.fk.position(f0, toe), up).norm() /
+                                     (static_cast<double>(f1 - f0) * dt * a.body.leg_length);
+    }
+  }
   a.motion_beats_s = kinematic_beats(a.fk, scored_joints(take.dance.skeleton), take.dance.fps(),
                                      quality_options{}.kinetic_smoothing_s);
   a.usable = true;
@@ -363,7 +379,8 @@ result<prepared> prepare(std::span<const compose_take> takes, const compose_opti
       u.end_pose = body_frame_pose(a, u.last_frame, out.up);
       u.start_vel = body_frame_velocity(a, u.first_frame, dt, out.up);
       u.end_vel = body_frame_velocity(a, u.last_frame, dt, out.up);
-      for (double c : u.count_s) u.count_poses.push_back(body_frame_pose(a, frame_of(c), out.up));
+      if (o.same_movement_height > 0.0)  // only the same-movement test reads them
+        for (double c : u.count_s) u.count_poses.push_back(body_frame_pose(a, frame_of(c), out.up));
       u.start_beat_s = take.grid.beat_s(seg.start_count);
       u.end_beat_s = take.grid.beat_s(seg.end_count - 1);
       if (o.rhythm_weight > 0.0) {
@@ -1236,13 +1253,7 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
                                    static_cast<std::int64_t>(a.fk.num_frames - 1)));
       for (int side = 0; side < 2; ++side) {
         feet.planted[side][f] = a.planted[side][sf];
-        const std::size_t toe =
-            static_cast<std::size_t>(a.roles[side == 0 ? role::left_toe : role::right_toe]);
-        const std::size_t s0 = sf > 0 ? sf - 1 : 0, s1 = std::min(a.fk.num_frames - 1, sf + 1);
-        feet.own_speed[side][f] =
-            s1 > s0 ? on_floor(a.fk.position(s1, toe) - a.fk.position(s0, toe), up).norm() /
-                          (static_cast<double>(s1 - s0) * take.dance.frame_time_s * a.body.leg_length)
-                    : 0.0;
+        feet.own_speed[side][f] = a.toe_floor_speed[side][sf];
       }
     }
     // Align: turn and move on the floor so the unit continues where the last one ended.
