@@ -360,22 +360,20 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
     for (int i = 0; i < 5; ++i) *kinds[i] = mean_ratio[i];
   // A kind the dance changes on most counts is its texture: scale its ratios down by its median.
   if (o.body_texture_factor > 0.0 && I > 2) {
-    for (int i = 0; i < 5; ++i) {
-      std::vector<double> inner(mean_ratio[i].begin() + 1,
-                                mean_ratio[i].begin() + static_cast<std::ptrdiff_t>(I));
+    // The upper median of a kind's ratios over the inner counts 1 .. I-1.
+    const auto inner_median = [I](const std::vector<double>& r) {
+      std::vector<double> inner(r.begin() + 1, r.begin() + static_cast<std::ptrdiff_t>(I));
       std::nth_element(inner.begin(), inner.begin() + static_cast<std::ptrdiff_t>(inner.size() / 2),
                        inner.end());
+      return inner[inner.size() / 2];
+    };
+    for (int i = 0; i < 5; ++i) {
       // Only a kind whose median change would score (over the dead zone): the synthetic dancer's
       // medians are under 0.2 with noise, so its cues are never rescaled.
-      const double median = inner[inner.size() / 2];
+      const double median = inner_median(mean_ratio[i]);
       if (!(median >= o.body_dead_zone)) continue;
       // ...and only a kind whose changes mostly drift rather than hold (body_texture_held_min).
-      if (o.body_texture_held_min > 0.0) {
-        std::vector<double> held(kinds[i]->begin() + 1, kinds[i]->begin() + static_cast<std::ptrdiff_t>(I));
-        std::nth_element(held.begin(), held.begin() + static_cast<std::ptrdiff_t>(held.size() / 2),
-                         held.end());
-        if (held[held.size() / 2] < o.body_texture_held_min) continue;
-      }
+      if (o.body_texture_held_min > 0.0 && inner_median(*kinds[i]) < o.body_texture_held_min) continue;
       const double divisor = std::max(1.0, o.body_texture_factor * median);
       for (double& x : *kinds[i]) x /= divisor;
     }
