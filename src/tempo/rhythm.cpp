@@ -53,10 +53,13 @@ constexpr std::size_t k_half_step_min_count = 3;  // steps half a beat apart: at
 constexpr double k_half_step_fraction = 0.15;    // ... and this fraction of all steps: tempo x2
 constexpr double k_support_fraction = 0.9;       // the tempi a salience supports: within 90 % of its peak
 constexpr double k_octave_peak_tolerance = 0.03;  // an octave change moves to the salience's peak within 3 %
+// A tempo one of the checks below overruled (an octave, the vote) keeps this share of its
+// confidence: the estimate's own salience or grid said otherwise.
+constexpr double k_overruled_confidence = 0.8;
 constexpr double k_landing_parity_ratio = 0.15;   // landings on odd beats <= 15 % of those on even beats (>= 6): tempo x1/2
 // The channels vote with their peaks (docs/tempo.md): a channel votes for a tempo where its
 // salience is at least this fraction of its own maximum (the level of k_support_fraction) ...
-constexpr double k_vote_fraction = 0.9;
+constexpr double k_vote_fraction = k_support_fraction;
 // ... among the summed salience's local maxima (prior included) at least this fraction of its best.
 constexpr double k_vote_candidate_fraction = 0.5;
 // Two candidates are one tempo family (the same or an octave apart) within this fraction: the
@@ -196,7 +199,7 @@ result<machinery_result> run_machinery(const novelty_envelope& env, std::span<co
           c.relation = chosen < from ? tempo_relation::x2_rejected_by_parity : tempo_relation::x1_2_rejected_by_offbeats;
       }
       t.candidates.insert(t.candidates.begin(), {chosen, t.candidates.empty() ? 0.0 : t.candidates.front().score, tempo_relation::best});
-      t.confidence *= 0.8;  // the grid disagreed with the beat-level check
+      t.confidence *= k_overruled_confidence;  // the grid disagreed with the beat-level check
       r.tempo = std::move(t);
       r.beats = std::move(alt);
     }
@@ -998,7 +1001,7 @@ result<motion_analysis> analyse_motion_rhythm(const analysed_motion& am, const r
   result<machinery_result> r = run_machinery(a.envelope, total, grid, periodicity, o, pick, from);
   if (!r) return with_file(std::move(r).take_error(), am.source);
   a.machinery = std::move(*r);
-  if (pick.best_max_bpm > 0.0) a.machinery.tempo.confidence *= 0.8;  // the summed salience said otherwise
+  if (pick.best_max_bpm > 0.0) a.machinery.tempo.confidence *= k_overruled_confidence;  // the summed salience said otherwise
   return a;
 }
 
@@ -1111,6 +1114,7 @@ void add_motion_parameters(motion_context& c) {
   e.parameters.emplace_back("vote_family_tolerance", k_vote_family_tolerance);
   e.parameters.emplace_back("vote_majority", k_vote_majority);
   e.parameters.emplace_back("whole_body_agree", k_whole_body_agree);
+  e.parameters.emplace_back("overruled_confidence", k_overruled_confidence);
 }
 
 // Track: the machinery's tempo and beats from count 0 on.
@@ -1234,7 +1238,7 @@ void stage_octave_down(motion_context& c) {
   }
   e.notes.push_back(fmt2("tempo %.2f -> %.2f BPM: the feet land on every other beat only", e.bpm, e.bpm / 2.0));
   e.bpm /= 2.0;
-  e.bpm_origin.confidence *= 0.8;
+  e.bpm_origin.confidence *= k_overruled_confidence;
   e.bpm_origin.detail += " (halved by the feet octave check)";
   e.tempo_candidates_bpm.insert(e.tempo_candidates_bpm.begin(), e.bpm);
   e.tempo_candidate_scores.insert(e.tempo_candidate_scores.begin(),
@@ -1281,7 +1285,7 @@ void stage_octave_up(motion_context& c) {
   regularise_beats(e, doubled, c.a.envelope, c.count0_min, c.end_s, c.support_near(e.bpm));
   e.notes.push_back(fmt("period refined on the doubled beat: %.2f BPM", e.bpm));
   stage_down_phase(c, false);  // the down's phase again, on the new beat (it was measured on beats twice as long)
-  e.bpm_origin.confidence *= 0.8;
+  e.bpm_origin.confidence *= k_overruled_confidence;
   e.bpm_origin.detail += " (doubled by the feet)";
 }
 
