@@ -764,13 +764,12 @@ void regrid(rhythm_estimate& e, double a, double p, double from_s, double end_s)
   grid_beats(e, a, p, from_s, end_s, e.beat_times_s, e.beat_strength);
 }
 
-// The body's "down" (docs/tempo.md, "Feet and hips decide the beat's phase and octave"): dancers
-// land their steps on the count and their groove bottoms out on it, while the arms accent the
-// count, the "and" or anything between. The down profile over a cycle of `cycle` beats (period p,
-// phase origin a) is the sum of three cues, each as its relative modulation (value / mean - 1 per
-// bin, so a flat cue adds nothing): the toe landings' phase histogram and the folded foot-landing
-// and hip-bounce envelopes, circularly smoothed by k_down_smooth_beats. Landings weigh by how many
-// there are (full weight from k_down_full_landings).
+// The body's "down" (docs/tempo.md, "Feet and hips decide the beat's phase and octave"): the
+// groove bottoms out on the count, while the arms accent the count, the "and" or anything between.
+// A down profile over a cycle of `cycle` beats (period p, phase origin a) is the sum of the cues
+// given, each as its relative modulation (value / mean - 1 per bin, so a flat cue adds nothing):
+// folded envelopes and the toe landings' phase histogram, circularly smoothed by
+// k_down_smooth_beats. Landings weigh by how many there are (full weight from k_down_full_landings).
 constexpr std::size_t k_down_bins_per_beat = 32;  // phase resolution of the down profile, 1/32 beat
 constexpr double k_down_smooth_beats = 1.0 / 32.0; // Gaussian smoothing of the profiles, beats (sigma)
 constexpr double k_down_full_landings = 8.0;       // landings from which their histogram has full weight
@@ -1139,22 +1138,36 @@ void stage_regularise(motion_context& c) {
                    c.support_near(c.a.machinery.tempo.bpm), c.o.known_bpm);
 }
 
-// Down phase: motion hits come on the count, on the "and" and between (arm accents), but dancers
-// land their steps and bottom out their groove on the count. When the down profile peaks more than
-// k_down_rephase_beats from the grid, the grid moves to it. `report` adds the check's note.
+// The peak of a one-beat down profile, in beats from its phase origin (-0.5..0.5).
+double profile_peak_beats(const down_profile& d) {
+  const auto best =
+      static_cast<std::size_t>(std::max_element(d.total.begin(), d.total.end()) - d.total.begin());
+  const double shift = (static_cast<double>(best) + 0.5) / static_cast<double>(d.total.size());
+  return shift > 0.5 ? shift - 1.0 : shift;
+}
+
+// Down phase: motion hits come on the count, on the "and" and between (arm accents), but the
+// groove bottoms out on the count. When the hips' profile (the folded hip-bounce envelope) peaks
+// more than k_down_rephase_beats from the grid, the grid moves to it. The feet (the toe landings'
+// histogram and the foot-landing envelope) are reported, not followed: both time the foot's
+// arrival (the landing rule fires as the toe slows, the envelope at the impact), which on captured
+// dancers comes 0.2-0.3 beat before the count where the hips bottom out (the Perfume takes, per
+// composed unit: toe landings -0.30, foot landing -0.23, hips -0.02 beat from the hand-set
+// counts; docs/tempo.md, "Count 0 on composed dances"). `report` adds the check's note.
 void stage_down_phase(motion_context& c, bool report) {
   rhythm_estimate& e = c.e;
   const double p = c.period();
-  const novelty_envelope* const cues[] = {&c.a.part(motion_channel::foot_landing),
-                                          &c.a.part(motion_channel::hip_bounce)};
-  const down_profile d = fold_down(cues, c.a.signals().landing_times_s, e.beat_times_s.front(), p, 1.0,
-                                   c.a.dance_start_s, c.end_s);
-  const auto best = static_cast<std::size_t>(std::max_element(d.total.begin(), d.total.end()) - d.total.begin());
-  double shift = (static_cast<double>(best) + 0.5) / static_cast<double>(d.total.size());
-  if (shift > 0.5) shift -= 1.0;
+  const novelty_envelope* const hips[] = {&c.a.part(motion_channel::hip_bounce)};
+  const double shift =
+      profile_peak_beats(fold_down(hips, {}, e.beat_times_s.front(), p, 1.0, c.a.dance_start_s, c.end_s));
   if (report) {
-    e.notes.push_back(fmt2("down phase check: the feet and hips bottom out %+.2f beat from the hits' grid (%.0f toe landings)", shift,
-                           static_cast<double>(d.landings)));
+    const novelty_envelope* const feet[] = {&c.a.part(motion_channel::foot_landing)};
+    const down_profile f = fold_down(feet, c.a.signals().landing_times_s, e.beat_times_s.front(), p, 1.0,
+                                     c.a.dance_start_s, c.end_s);
+    e.notes.push_back(fmt2("down phase check: the hips bottom out %+.2f beat from the hits' grid (the feet "
+                           "land %+.2f beat from it,",
+                           shift, profile_peak_beats(f)) +
+                      fmt(" %.0f toe landings)", static_cast<double>(f.landings)));
   }
   if (std::abs(shift) > k_down_rephase_beats) {
     regrid(e, e.beat_times_s.front() + shift * p, p, c.count0_min, c.end_s);

@@ -8,6 +8,8 @@
 //   count 0: within 1/4 beat of the true count 0 (k_count0_beats): a half-beat (the "and") error
 //          is twice as far, and 1/4 beat is Okada et al.'s beta window times two.
 //   dance start: within 1/2 beat before or 1/4 beat after the dancer's first movement.
+#include "dancecut/tempo/rhythm.h"
+
 #include <gtest/gtest.h>
 
 #include <cctype>
@@ -16,10 +18,10 @@
 #include <filesystem>
 #include <ostream>
 #include <string>
+#include <tuple>
 
 #include "dancecut/bvh/reader.h"
 #include "dancecut/synth/dancer.h"
-#include "dancecut/tempo/rhythm.h"
 #include "test_support.h"
 
 namespace dancecut {
@@ -175,6 +177,51 @@ TEST(rhythm_json, carries_format_version_and_every_parameter) {
   EXPECT_NE(j.find("\"format\":\"dancecut-tempo\""), std::string::npos) << j.substr(0, 200);
   EXPECT_NE(j.find("\"version\":"), std::string::npos);
   for (const auto& [name, value] : r->parameters) EXPECT_NE(j.find("\"" + name + "\""), std::string::npos) << name;
+}
+
+// The beat's phase follows the hips, not the feet: a captured dancer's foot arrives before the
+// count where the hips bottom out (the landing rule fires as the toe slows, the foot-landing
+// envelope at the impact; on the Perfume takes 0.2-0.3 beat before the hand-set counts, the hips
+// within 0.06 of them: docs/tempo.md, "Count 0 on composed dances"). The synthetic dancer's legs
+// (hip, knee, ankle and toe rotations) played 3/8 beat ahead of the rest of its body move its
+// landings that much earlier and leave the hips' bounce (the root) where it was. With the feet in
+// the down's phase, the 105 BPM dance read count 0 +0.62 beat off (the other three within 0.11);
+// following the hips, all four within a quarter beat of the music's count 0. (Dances whose legs
+// lead that far can read another octave: 90 and 100 BPM seeds 1 and 2 read 180 and 200.)
+TEST(rhythm_from_motion, beat_phase_follows_the_hips_when_the_feet_lead) {
+  for (const auto& [bpm, fps, seed] : {std::tuple{105.0, 120.0, 9ULL}, std::tuple{110.0, 40.0, 3ULL},
+                                       std::tuple{124.0, 60.0, 5ULL}, std::tuple{140.0, 30.0, 7ULL}}) {
+    synth_options so;
+    so.bpm = bpm;
+    so.fps = fps;
+    so.start_s = 2.0;
+    so.choreography.num_phrases = 4;
+    so.choreography.seed = seed;
+    result<synth_dance> d = synthesize_dance(so);
+    ASSERT_TRUE(d) << d.error().message;
+    motion& m = d->dance;
+    const body_roles roles = find_body_roles(m.skeleton);
+    const double lead_beats = 0.375;
+    const auto lead = static_cast<std::size_t>(std::lround(lead_beats * 60.0 / bpm / m.frame_time_s));
+    const motion original = m;
+    for (role r : {role::left_hip, role::left_knee, role::left_ankle, role::left_toe, role::right_hip,
+                   role::right_knee, role::right_ankle, role::right_toe}) {
+      if (!roles.has(r)) continue;
+      const auto p = static_cast<std::size_t>(roles[r]);
+      for (std::size_t f = 1; f < m.num_frames; ++f) {  // frame 0 is the T-pose
+        const std::size_t g = std::min(m.num_frames - 1, f + lead);
+        for (std::uint32_t ch = m.skeleton.channel_begin[p];
+             ch < m.skeleton.channel_begin[p] + m.skeleton.channel_count[p]; ++ch)
+          m.values[f * m.skeleton.num_channels() + ch] = original.values[g * m.skeleton.num_channels() + ch];
+      }
+    }
+    result<rhythm_estimate> r = estimate_rhythm(m);
+    ASSERT_TRUE(r) << r.error().message;
+    const double beat = 60.0 / bpm;
+    EXPECT_NEAR(r->bpm, bpm, k_tempo_tolerance * bpm) << bpm << " BPM";
+    const double c0 = (r->count0_s - so.start_s) / beat;
+    EXPECT_LE(std::abs(c0), k_count0_beats) << bpm << " BPM: count 0 " << c0 << " beats off";
+  }
 }
 
 // The real takes (skipped without ../shared): the Perfume trio dances one song at ~130 BPM and
