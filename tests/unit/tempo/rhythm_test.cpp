@@ -224,6 +224,57 @@ TEST(rhythm_from_motion, beat_phase_follows_the_hips_when_the_feet_lead) {
   }
 }
 
+// The tempo vote end to end (vote_on_tempo, docs/tempo.md "Composed dances"): a dance whose
+// legs and hips (their rotations and the root) come from a synthetic dance at 137 BPM and the rest
+// of its body from one at 110 BPM. The hips' bounce (periodicity 0.8-0.9) carries the summed
+// salience to 136 BPM; the speed minima and the Weight Effort, the sums over the whole body, both
+// read ~110, so their family wins: the estimate is 110, and the note says which tempo the sum had.
+// (Such a body has no single right tempo; the test pins the rule: whole-body cues that agree
+// overrule the sum.)
+TEST(rhythm_from_motion, whole_body_cues_overrule_the_summed_salience) {
+  for (std::uint64_t seed : {2ULL, 3ULL}) {
+    synth_options upper;
+    upper.bpm = 110.0;
+    upper.fps = 40.0;
+    upper.start_s = 2.0;
+    upper.jitter_deg = 1.0;
+    upper.wobble_beats = 0.02;
+    upper.choreography.num_phrases = 6;
+    upper.choreography.seed = seed;
+    synth_options lower = upper;
+    lower.bpm = 137.0;
+    lower.choreography.num_phrases = 8;
+    lower.choreography.seed = seed + 100;
+    result<synth_dance> a = synthesize_dance(upper), b = synthesize_dance(lower);
+    ASSERT_TRUE(a && b);
+    motion& m = a->dance;
+    const motion& legs = b->dance;
+    const body_roles roles = find_body_roles(m.skeleton);
+    const std::size_t nc = m.skeleton.num_channels();
+    for (role r : {role::hips, role::left_hip, role::left_knee, role::left_ankle, role::left_toe,
+                   role::right_hip, role::right_knee, role::right_ankle, role::right_toe}) {
+      if (!roles.has(r)) continue;
+      const auto p = static_cast<std::size_t>(roles[r]);
+      for (std::size_t f = 0; f < std::min(m.num_frames, legs.num_frames); ++f)
+        for (std::uint32_t ch = m.skeleton.channel_begin[p];
+             ch < m.skeleton.channel_begin[p] + m.skeleton.channel_count[p]; ++ch)
+          m.values[f * nc + ch] = legs.values[f * nc + ch];
+    }
+    result<rhythm_estimate> r = estimate_rhythm(m);
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_NEAR(r->bpm, 110.0, k_tempo_tolerance * 110.0) << "seed " << seed;
+    double from = 0.0, to = 0.0;
+    bool voted = false;
+    for (const std::string& n : r->notes) {
+      if (n.find("the whole-body cues agree on its family") == std::string::npos) continue;
+      voted = std::sscanf(n.c_str(), "tempo %lf -> %lf BPM", &from, &to) == 2;
+    }
+    ASSERT_TRUE(voted) << "seed " << seed << ": no vote in the notes";
+    EXPECT_NEAR(from, 137.0, k_tempo_tolerance * 137.0) << "seed " << seed << ": the summed salience's tempo";
+    EXPECT_NEAR(to, 110.0, k_tempo_tolerance * 110.0) << "seed " << seed;
+  }
+}
+
 // The real takes (skipped without ../shared): the Perfume trio dances one song at ~130 BPM and
 // starts moving at ~2.5 s; the Bandai Namco dance-short take is also ~130 BPM.
 struct real_take {
