@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <initializer_list>
 #include <ostream>
 #include <string>
 #include <tuple>
@@ -179,6 +180,23 @@ TEST(rhythm_json, carries_format_version_and_every_parameter) {
   for (const auto& [name, value] : r->parameters) EXPECT_NE(j.find("\"" + name + "\""), std::string::npos) << name;
 }
 
+// Replaces the channels of the `joints` of `m` (those the skeleton has) from frame 1 on (frame 0
+// is the T-pose) by those of `from` (the same skeleton) `lead` frames later, clamped to its end.
+void replace_joints(motion& m, const motion& from, std::initializer_list<role> joints, std::size_t lead) {
+  const body_roles roles = find_body_roles(m.skeleton);
+  const std::size_t nc = m.skeleton.num_channels();
+  for (role r : joints) {
+    if (!roles.has(r)) continue;
+    const auto p = static_cast<std::size_t>(roles[r]);
+    for (std::size_t f = 1; f < m.num_frames; ++f) {
+      const std::size_t g = std::min(from.num_frames - 1, f + lead);
+      for (std::uint32_t ch = m.skeleton.channel_begin[p];
+           ch < m.skeleton.channel_begin[p] + m.skeleton.channel_count[p]; ++ch)
+        m.values[f * nc + ch] = from.values[g * nc + ch];
+    }
+  }
+}
+
 // The beat's phase follows the hips, not the feet: a captured dancer's foot arrives before the
 // count where the hips bottom out (the landing rule fires as the toe slows, the foot-landing
 // envelope at the impact; on the Perfume takes 0.2-0.3 beat before the hand-set counts, the hips
@@ -200,21 +218,11 @@ TEST(rhythm_from_motion, beat_phase_follows_the_hips_when_the_feet_lead) {
     result<synth_dance> d = synthesize_dance(so);
     ASSERT_TRUE(d) << d.error().message;
     motion& m = d->dance;
-    const body_roles roles = find_body_roles(m.skeleton);
-    const double lead_beats = 0.375;
-    const auto lead = static_cast<std::size_t>(std::lround(lead_beats * 60.0 / bpm / m.frame_time_s));
     const motion original = m;
-    for (role r : {role::left_hip, role::left_knee, role::left_ankle, role::left_toe, role::right_hip,
-                   role::right_knee, role::right_ankle, role::right_toe}) {
-      if (!roles.has(r)) continue;
-      const auto p = static_cast<std::size_t>(roles[r]);
-      for (std::size_t f = 1; f < m.num_frames; ++f) {  // frame 0 is the T-pose
-        const std::size_t g = std::min(m.num_frames - 1, f + lead);
-        for (std::uint32_t ch = m.skeleton.channel_begin[p];
-             ch < m.skeleton.channel_begin[p] + m.skeleton.channel_count[p]; ++ch)
-          m.values[f * m.skeleton.num_channels() + ch] = original.values[g * m.skeleton.num_channels() + ch];
-      }
-    }
+    replace_joints(m, original,
+                   {role::left_hip, role::left_knee, role::left_ankle, role::left_toe, role::right_hip,
+                    role::right_knee, role::right_ankle, role::right_toe},
+                   static_cast<std::size_t>(std::lround(0.375 * 60.0 / bpm / m.frame_time_s)));
     result<rhythm_estimate> r = estimate_rhythm(m);
     ASSERT_TRUE(r) << r.error().message;
     const double beat = 60.0 / bpm;
@@ -248,18 +256,10 @@ TEST(rhythm_from_motion, whole_body_cues_overrule_the_summed_salience) {
     result<synth_dance> a = synthesize_dance(upper), b = synthesize_dance(lower);
     ASSERT_TRUE(a && b);
     motion& m = a->dance;
-    const motion& legs = b->dance;
-    const body_roles roles = find_body_roles(m.skeleton);
-    const std::size_t nc = m.skeleton.num_channels();
-    for (role r : {role::hips, role::left_hip, role::left_knee, role::left_ankle, role::left_toe,
-                   role::right_hip, role::right_knee, role::right_ankle, role::right_toe}) {
-      if (!roles.has(r)) continue;
-      const auto p = static_cast<std::size_t>(roles[r]);
-      for (std::size_t f = 0; f < std::min(m.num_frames, legs.num_frames); ++f)
-        for (std::uint32_t ch = m.skeleton.channel_begin[p];
-             ch < m.skeleton.channel_begin[p] + m.skeleton.channel_count[p]; ++ch)
-          m.values[f * nc + ch] = legs.values[f * nc + ch];
-    }
+    replace_joints(m, b->dance,
+                   {role::hips, role::left_hip, role::left_knee, role::left_ankle, role::left_toe,
+                    role::right_hip, role::right_knee, role::right_ankle, role::right_toe},
+                   0);
     result<rhythm_estimate> r = estimate_rhythm(m);
     ASSERT_TRUE(r) << r.error().message;
     EXPECT_NEAR(r->bpm, 110.0, k_tempo_tolerance * 110.0) << "seed " << seed;
