@@ -774,6 +774,10 @@ constexpr std::size_t k_down_bins_per_beat = 32;  // phase resolution of the dow
 constexpr double k_down_smooth_beats = 1.0 / 32.0; // Gaussian smoothing of the profiles, beats (sigma)
 constexpr double k_down_full_landings = 8.0;       // landings from which their histogram has full weight
 constexpr double k_down_rephase_beats = 0.2;      // the grid moves to the down's phase when they differ by more
+// The feet's down and the hips' are one when they peak within this of each other, beats: the
+// synthetic dancer's (its feet land on the count) within 1/8 beat on 443 of the sweeps' 480 dances;
+// on the composed Perfume dances the feet lead by more on 41 of 42, on the trio by 0.16-0.22.
+constexpr double k_down_feet_agree_beats = 0.125;
 
 struct down_profile {
   std::vector<double> total;  // per bin over the cycle
@@ -1108,6 +1112,7 @@ void add_motion_parameters(motion_context& c) {
   e.parameters.emplace_back("down_smooth_beats", k_down_smooth_beats);
   e.parameters.emplace_back("down_full_landings", k_down_full_landings);
   e.parameters.emplace_back("down_rephase_beats", k_down_rephase_beats);
+  e.parameters.emplace_back("down_feet_agree_beats", k_down_feet_agree_beats);
   e.parameters.emplace_back("vote_fraction", k_vote_fraction);
   e.parameters.emplace_back("vote_candidate_fraction", k_vote_candidate_fraction);
   e.parameters.emplace_back("vote_family_tolerance", k_vote_family_tolerance);
@@ -1146,31 +1151,41 @@ double profile_peak_beats(const down_profile& d) {
   return shift > 0.5 ? shift - 1.0 : shift;
 }
 
-// Down phase: motion hits come on the count, on the "and" and between (arm accents), but the
-// groove bottoms out on the count. When the hips' profile (the folded hip-bounce envelope) peaks
-// more than k_down_rephase_beats from the grid, the grid moves to it. The feet (the toe landings'
-// histogram and the foot-landing envelope) are reported, not followed: both time the foot's
-// arrival (the landing rule fires as the toe slows, the envelope at the impact), which on captured
-// dancers comes 0.2-0.3 beat before the count where the hips bottom out (the Perfume takes, per
-// composed unit: toe landings -0.30, foot landing -0.23, hips -0.02 beat from the hand-set
-// counts; docs/tempo.md, "Count 0 on composed dances"). `report` adds the check's note.
+// Down phase: motion hits come on the count, on the "and" and between (arm accents), but dancers
+// land their steps and bottom out their groove on the count. The hips' profile (the folded
+// hip-bounce envelope) and the feet's (the toe landings' histogram and the foot-landing envelope)
+// are the down together when they peak within k_down_feet_agree_beats of each other (the down is
+// then their summed profile's peak); else the hips' alone: the feet time the foot's arrival (the
+// landing rule fires as the toe slows, the envelope at the impact), which on captured dancers
+// comes 0.1-0.35 beat before the hips bottom out (docs/tempo.md, "Count 0 on composed dances").
+// When the down peaks more than k_down_rephase_beats from the grid, the grid moves to it. `report`
+// adds the check's note.
 void stage_down_phase(motion_context& c, bool report) {
   rhythm_estimate& e = c.e;
-  const double p = c.period();
+  const double p = c.period(), a = e.beat_times_s.front();
+  const std::vector<double>& landings = c.a.signals().landing_times_s;
   const novelty_envelope* const hips[] = {&c.a.part(motion_channel::hip_bounce)};
+  const novelty_envelope* const feet[] = {&c.a.part(motion_channel::foot_landing)};
+  const novelty_envelope* const both[] = {&c.a.part(motion_channel::foot_landing),
+                                          &c.a.part(motion_channel::hip_bounce)};
+  const double at_hips = profile_peak_beats(fold_down(hips, {}, a, p, 1.0, c.a.dance_start_s, c.end_s));
+  const down_profile f = fold_down(feet, landings, a, p, 1.0, c.a.dance_start_s, c.end_s);
+  const double at_feet = profile_peak_beats(f);
+  double apart = at_feet - at_hips;
+  apart -= std::round(apart);
+  const bool agree = std::abs(apart) <= k_down_feet_agree_beats;
   const double shift =
-      profile_peak_beats(fold_down(hips, {}, e.beat_times_s.front(), p, 1.0, c.a.dance_start_s, c.end_s));
+      agree ? profile_peak_beats(fold_down(both, landings, a, p, 1.0, c.a.dance_start_s, c.end_s)) : at_hips;
   if (report) {
-    const novelty_envelope* const feet[] = {&c.a.part(motion_channel::foot_landing)};
-    const down_profile f = fold_down(feet, c.a.signals().landing_times_s, e.beat_times_s.front(), p, 1.0,
-                                     c.a.dance_start_s, c.end_s);
-    e.notes.push_back(fmt2("down phase check: the hips bottom out %+.2f beat from the hits' grid (the feet "
-                           "land %+.2f beat from it,",
-                           shift, profile_peak_beats(f)) +
-                      fmt(" %.0f toe landings)", static_cast<double>(f.landings)));
+    e.notes.push_back(
+        fmt2("down phase check: the hips bottom out %+.2f beat from the hits' grid, the feet land %+.2f",
+             at_hips, at_feet) +
+        fmt(" (%.0f toe landings): ", static_cast<double>(f.landings)) +
+        (agree ? fmt("together %+.2f", shift)
+               : fmt("the hips' (the feet more than %.3g beat off them)", k_down_feet_agree_beats)));
   }
   if (std::abs(shift) > k_down_rephase_beats) {
-    regrid(e, e.beat_times_s.front() + shift * p, p, c.count0_min, c.end_s);
+    regrid(e, a + shift * p, p, c.count0_min, c.end_s);
     e.notes.push_back(fmt("beats moved by %+.2f beat to the down's phase", shift));
   }
 }
