@@ -775,8 +775,8 @@ constexpr double k_down_smooth_beats = 1.0 / 32.0; // Gaussian smoothing of the 
 constexpr double k_down_full_landings = 8.0;       // landings from which their histogram has full weight
 constexpr double k_down_rephase_beats = 0.2;      // the grid moves to the down's phase when they differ by more
 // The feet's down and the hips' are one when they peak within this of each other, beats: the
-// synthetic dancer's (its feet land on the count) within 1/8 beat on 443 of the sweeps' 480 dances;
-// on the composed Perfume dances the feet lead by more on 41 of 42, on the trio by 0.16-0.22.
+// synthetic dancer's (its feet land on the count) do on 455 of the sweeps' 480 dances; the
+// composed Perfume dances' feet lead by more on 49 of 54, the trio's by 0.16-0.22 (docs/tempo.md).
 constexpr double k_down_feet_agree_beats = 0.125;
 
 struct down_profile {
