@@ -154,6 +154,7 @@ struct contact_split {
       const foot_signals& fs = side ? f->right_foot : f->left_foot;
       const auto toe = static_cast<std::size_t>(roles[side ? role::right_toe : role::left_toe]);
       const std::size_t lo_frame = f->first_frame + 1, nf = fs.contact.size();
+      const std::vector<double> toe_speed = floor_speeds(*p, toe, up, rate, f->body.leg_length);
       for (std::size_t i = lo_frame; i + 1 < nf;) {
         if (!fs.contact[i]) {
           ++i;
@@ -162,9 +163,7 @@ struct contact_split {
         std::size_t j = i;
         double sum = 0.0, ends = 0.0, lifts = 0.0;
         while (j + 1 < nf && fs.contact[j]) {
-          Eigen::Vector3d v = (p->position(j + 1, toe) - p->position(j - 1, toe)) * 0.5 * rate;
-          v[up] = 0.0;
-          const double s = v.norm() / f->body.leg_length;
+          const double s = toe_speed[j];
           sum += s;
           if (j == i || j + 1 == nf || !fs.contact[j + 1]) ends += s;
           if (j != i && (j + 1 == nf || !fs.contact[j + 1])) lifts += s;
@@ -216,11 +215,10 @@ struct frame_slide {
     for (int side = 0; side < 2; ++side) {
       const foot_signals& fs = side ? f->right_foot : f->left_foot;
       const auto toe = static_cast<std::size_t>(roles[side ? role::right_toe : role::left_toe]);
+      const std::vector<double> v = floor_speeds(*p, toe, up, m.fps(), f->body.leg_length);
       for (std::size_t i = f->first_frame + 1; i + 1 < m.num_frames; ++i) {
         if (!fs.contact[i]) continue;
-        Eigen::Vector3d v = (p->position(i + 1, toe) - p->position(i - 1, toe)) * 0.5 * m.fps();
-        v[up] = 0.0;
-        speed[i] += v.norm() / f->body.leg_length;
+        speed[i] += v[i];
         planted[i] += 1;
       }
     }
@@ -313,15 +311,15 @@ int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, do
           const foot_signals& fs = side ? f->right_foot : f->left_foot;
           const auto toe = static_cast<std::size_t>(roles[side ? role::right_toe : role::left_toe]);
           const std::size_t nf = fs.contact.size();
+          const int up = f->body.up == axis::z ? 2 : f->body.up == axis::x ? 0 : 1;
+          const std::vector<double> speed = floor_speeds(*p, toe, up, rate, f->body.leg_length);
           for (std::size_t i = 1; i + 1 < nf; ++i) {
             if (!fs.contact[i]) continue;
             std::size_t to_end = 0, from_start = 0;
             while (i + to_end < nf && fs.contact[i + to_end]) ++to_end;
             while (from_start < i && fs.contact[i - from_start]) ++from_start;
-            Eigen::Vector3d v = (p->position(i + 1, toe) - p->position(i - 1, toe)) * 0.5 * rate;
-            v[f->body.up == axis::z ? 2 : 1] = 0.0;
             const std::size_t k = std::min<std::size_t>(std::min(to_end, from_start) - 1, 5);
-            by_end[k] += v.norm() / f->body.leg_length;
+            by_end[k] += speed[i];
             n_end[k] += 1;
           }
         }
@@ -396,6 +394,8 @@ struct join_profile {
                                 static_cast<std::size_t>(roles[role::right_toe])};
     const foot_signals* contact[2] = {&f->left_foot, &f->right_foot};
     const role toe_role[2] = {role::left_toe, role::right_toe};
+    const std::vector<double> toe_speed[2] = {floor_speeds(*p, toe[0], up, rate, f->body.leg_length),
+                                              floor_speeds(*p, toe[1], up, rate, f->body.leg_length)};
     for (double t : joins_s) {
       const auto j = static_cast<std::int64_t>(std::llround(t / m.frame_time_s));
       for (int k = -span; k <= span; ++k) {
@@ -430,9 +430,7 @@ struct join_profile {
         feet[slot] += product;
         for (int side = 0; side < 2; ++side) {
           if (!contact[side]->contact[i]) continue;
-          Eigen::Vector3d v = (p->position(i + 1, toe[side]) - p->position(i - 1, toe[side])) * 0.5 * rate;
-          v[up] = 0.0;
-          slide[slot] += v.norm() / f->body.leg_length;
+          slide[slot] += toe_speed[side][i];
           n_slide[slot] += 1;
         }
       }

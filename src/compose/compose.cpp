@@ -235,21 +235,13 @@ result<take_analysis> analyse_take(const compose_take& take) {
   result<poses> p = forward_kinematics(take.dance, fo);
   if (!p) return std::move(p).take_error();
   a.fk = std::move(*p);
-  // The toes' horizontal speed (central differences), what the foot hold compares with
+  // The toes' horizontal speed (the toe slide's kernel), what the foot hold compares with
   // foot_hold_max_speed: once per take, not per output frame.
   const int up = up_index(a.body.up);
-  const double dt = take.dance.frame_time_s;
-  for (int side = 0; side < 2; ++side) {
-    const auto toe = static_cast<std::size_t>(a.roles[side == 0 ? role::left_toe : role::right_toe]);
-    const std::size_t n = a.fk.num_frames;
-    a.toe_floor_speed[side].assign(n, 0.0);
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t f0 = k > 0 ? k - 1 : 0, f1 = std::min(n - 1, k + 1);
-      if (f1 > f0)
-        a.toe_floor_speed[side][k] = on_floor(a.fk.position(f1, toe) - a.fk.position(f0, toe), up).norm() /
-                                     (static_cast<double>(f1 - f0) * dt * a.body.leg_length);
-    }
-  }
+  for (int side = 0; side < 2; ++side)
+    a.toe_floor_speed[side] =
+        floor_speeds(a.fk, static_cast<std::size_t>(a.roles[side == 0 ? role::left_toe : role::right_toe]),
+                     up, take.dance.fps(), a.body.leg_length);
   a.motion_beats_s = kinematic_beats(a.fk, scored_joints(take.dance.skeleton), take.dance.fps(),
                                      quality_options{}.kinetic_smoothing_s);
   a.usable = true;

@@ -40,6 +40,20 @@ std::vector<std::size_t> strict_minima(std::span<const double> x) {
 
 }  // namespace
 
+std::vector<double> floor_speeds(const poses& p, std::size_t point, int up, double rate, double unit) {
+  const std::size_t n = p.num_frames;
+  std::vector<double> out(n, 0.0);
+  if (n < 2) return out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t f0 = i > 0 ? i - 1 : 0, f1 = std::min(n - 1, i + 1);
+    out[i] =
+        horizontal_norm(
+            (p.position(f1, point) - p.position(f0, point)) * (rate / static_cast<double>(f1 - f0)), up) /
+        unit;
+  }
+  return out;
+}
+
 std::vector<double> kinematic_beats(const poses& p, std::span<const std::size_t> points, double rate,
                                     double smoothing_s) {
   const std::size_t n = p.num_frames;
@@ -188,10 +202,10 @@ result<dance_quality> score_dance(const motion& m, std::span<const double> music
   const std::size_t toe_points[2] = {static_cast<std::size_t>(roles[role::left_toe]),
                                      static_cast<std::size_t>(roles[role::right_toe])};
   for (int side = 0; side < 2; ++side) {
+    const std::vector<double> speed = floor_speeds(p, toe_points[side], up, rate, leg);
     for (std::size_t i = 1; i + 1 < n; ++i) {
       if (!toes[side]->contact[f.first_frame + i]) continue;
-      const Eigen::Vector3d v = (p.position(i + 1, toe_points[side]) - p.position(i - 1, toe_points[side])) * 0.5 * rate;
-      slide += horizontal_norm(v, up) / leg;
+      slide += speed[i];
       ++planted;
     }
   }

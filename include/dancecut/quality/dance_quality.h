@@ -92,6 +92,13 @@ std::vector<double> kinematic_beats(const poses& p, std::span<const std::size_t>
 // per s^3 at `rate` frames per second: the seam ratio's kernel.
 double mean_joint_jerk(const poses& p, std::span<const std::size_t> points, std::size_t frame, double rate);
 
+// The horizontal speed of point `point` (the up axis `up`, 0 x 1 y 2 z, left out) at every frame
+// of poses `p`: central differences, one-sided at the first and last frame (0 with one frame),
+// in position units per second at `rate` frames per second, divided by `unit` (the leg length
+// for leg lengths per second). The toe slide's kernel (score_dance), and the composer's planted
+// toes' own speed that its foot hold compares with foot_hold_max_speed (compose.h).
+std::vector<double> floor_speeds(const poses& p, std::size_t point, int up, double rate, double unit);
+
 // The points the scores read (kinematic beats, joint jerk): every joint but End Sites.
 std::vector<std::size_t> scored_joints(const skeleton& s);
 

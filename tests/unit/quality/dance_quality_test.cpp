@@ -47,6 +47,33 @@ TEST(scored_joints, every_joint_but_the_end_sites) {
   }
 }
 
+// The toe slide's kernel: the horizontal speed by central differences (one-sided at the ends),
+// the up axis left out, in units of `unit` per second.
+TEST(floor_speeds, central_differences_on_the_floor_only) {
+  poses p;
+  p.num_frames = 4;
+  p.num_points = 2;
+  // Point 1 moves 0, 1, 3, 6 cm along x (and up and down along y, the up axis); point 0 is still.
+  const double x[] = {0.0, 1.0, 3.0, 6.0}, y[] = {0.0, 5.0, -2.0, 7.0};
+  for (std::size_t f = 0; f < 4; ++f) {
+    p.positions.push_back(Eigen::Vector3d::Zero());
+    p.positions.push_back(Eigen::Vector3d(x[f], y[f], 0.0));
+  }
+  const double rate = 60.0, leg = 2.0;
+  const std::vector<double> v = floor_speeds(p, 1, 1, rate, leg);
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_NEAR(v[0], 1.0 * rate / leg, 1e-12);        // forward difference at the first frame
+  EXPECT_NEAR(v[1], 3.0 / 2.0 * rate / leg, 1e-12);  // (3 - 0) / 2 frames
+  EXPECT_NEAR(v[2], 5.0 / 2.0 * rate / leg, 1e-12);
+  EXPECT_NEAR(v[3], 3.0 * rate / leg, 1e-12);  // backward difference at the last
+  for (double s : floor_speeds(p, 0, 1, rate, leg)) EXPECT_EQ(s, 0.0);
+  // With z up, the y motion counts too.
+  EXPECT_NEAR(floor_speeds(p, 1, 2, rate, leg)[1], std::hypot(3.0, -2.0) / 2.0 * rate / leg, 1e-12);
+  p.num_frames = 1;
+  p.positions.resize(2);
+  EXPECT_EQ(floor_speeds(p, 1, 1, rate, leg), std::vector<double>(1, 0.0));
+}
+
 TEST(beat_align_score, hand_computed) {
   const double kin[] = {0.0, 1.05};
   const double music[] = {0.0, 1.0, 2.0};
