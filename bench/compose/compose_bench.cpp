@@ -9,8 +9,8 @@
 //     counts with their own unit starts as joins. Prints one row per kind: the means.
 //     CONTINUATION_COST, RHYTHM_WEIGHT, FOOT_RELEASE_BEATS, BLEND_MAX_BEATS, ACCENT_BLEND_MAX_BEATS,
 //     SEAM_JERK_TARGET, MOTION_BEAT_SHIFT_BEATS, MOTION_BEAT_MAX_SLOWDOWN, SWING_SLOWDOWN_SHARE,
-//     FOOT_HOLD_MAX_SPEED, SAME_MOVEMENT_HEIGHT, CLOSING_HOLD_S, LEAD_IN_BEATS and HOLD_CONTACT_EDGES
-//     (0 / 1) in the environment override those options (in profile too); SONG_BPMS
+//     FOOT_HOLD_MAX_SPEED, CONTACT_EASE_BEATS, SAME_MOVEMENT_HEIGHT, CLOSING_HOLD_S, LEAD_IN_BEATS and
+//     HOLD_CONTACT_EDGES (0 / 1) in the environment override those options (in profile too); SONG_BPMS
 //     (comma-separated) and COUNTS the songs; PRINT_DANCES=1 prints every dance's scores and units,
 //     SLIDE_SPLIT=1 every dance's toe slide by the planted frame's distance from its contact's nearer end
 //     (frames 0..5+), CONTACTS=1 the contacts of the sources and the dances by the stretch of the unit they
@@ -30,6 +30,9 @@
 //     Percentiles of the planted toe's horizontal speed (leg/s) over the frames with one toe planted.
 //   compose_bench landings FILE
 //     The toe landings of a motion file (the contact rules'), one frame per line, both feet.
+//   compose_bench slides FILE
+//     A motion file's toe slide by the planted frame's distance from its contact's nearer end (as
+//     SLIDE_SPLIT=1 prints it for the quality run's dances).
 //   compose_bench speed [UNITS...]
 //     The time to compose a 3-minute dance (120 BPM, 360 counts) from libraries of UNITS units
 //     (default 250 500 1000 2000): analysis of the takes (forward kinematics, join descriptors), the
@@ -111,6 +114,7 @@ compose_options song_options(double bpm, std::uint64_t seed, double blend) {
   if (const char* c = std::getenv("CONTINUATION_COST")) o.continuation_cost = std::strtod(c, nullptr);
   if (const char* c = std::getenv("RHYTHM_WEIGHT")) o.rhythm_weight = std::strtod(c, nullptr);
   if (const char* c = std::getenv("FOOT_RELEASE_BEATS")) o.foot_release_beats = std::strtod(c, nullptr);
+  if (const char* c = std::getenv("CONTACT_EASE_BEATS")) o.contact_ease_beats = std::strtod(c, nullptr);
   if (const char* c = std::getenv("BLEND_MAX_BEATS")) o.blend_max_beats = std::strtod(c, nullptr);
   if (const char* c = std::getenv("SEAM_JERK_TARGET")) o.seam_jerk_target = std::strtod(c, nullptr);
   if (const char* c = std::getenv("MOTION_BEAT_SHIFT_BEATS"))
@@ -225,6 +229,36 @@ struct frame_slide {
   }
 };
 
+// Where a motion's toe slide comes from: the planted frames' mean horizontal toe speed (leg/s)
+// by the frames to the contact's nearer end (0: its first or last frame, ..., 5 and more), with
+// how many frames each; printed on one line.
+void print_slide_split(const motion& m) {
+  const body_roles roles = find_body_roles(m.skeleton);
+  result<feature_set> f = extract_features(m, {}, &roles);
+  result<poses> p = forward_kinematics(m, fk_options{0, static_cast<std::size_t>(-1), false});
+  if (!f || !p) std::exit(1);
+  const double rate = m.fps();
+  double by_end[6] = {}, n_end[6] = {};
+  for (int side = 0; side < 2; ++side) {
+    const foot_signals& fs = side ? f->right_foot : f->left_foot;
+    const auto toe = static_cast<std::size_t>(roles[side ? role::right_toe : role::left_toe]);
+    const std::size_t nf = fs.contact.size();
+    const int up = f->body.up == axis::z ? 2 : f->body.up == axis::x ? 0 : 1;
+    const std::vector<double> speed = floor_speeds(*p, toe, up, rate, f->body.leg_length);
+    for (std::size_t i = std::max<std::size_t>(1, f->first_frame + 1); i + 1 < nf; ++i) {
+      if (!fs.contact[i]) continue;
+      std::size_t to_end = 0, from_start = 0;
+      while (i + to_end < nf && fs.contact[i + to_end]) ++to_end;
+      while (from_start < i && fs.contact[i - from_start]) ++from_start;
+      const std::size_t k = std::min<std::size_t>(std::min(to_end, from_start) - 1, 5);
+      by_end[k] += speed[i];
+      n_end[k] += 1;
+    }
+  }
+  for (int k = 0; k < 6; ++k) std::printf(" %.5f(%.0f)", by_end[k] / std::max(1.0, n_end[k]), n_end[k]);
+  std::printf("\n");
+}
+
 int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, double velocity_weight) {
   const std::vector<compose_take> takes = bench_library(lib_seed);
   row sources, naive, composed;
@@ -300,33 +334,9 @@ int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, do
             },
             d.join_times_s, 60.0 / bpm);
       if (std::getenv("SLIDE_SPLIT")) {
-        // Where the toe slide comes from: planted frames by the frames since the contact began
-        // and until it ends.
-        const body_roles roles = find_body_roles(d.dance.skeleton);
-        result<feature_set> f = extract_features(d.dance, {}, &roles);
-        result<poses> p = forward_kinematics(d.dance, fk_options{0, static_cast<std::size_t>(-1), false});
-        const double rate = d.dance.fps();
-        double by_end[6] = {}, n_end[6] = {};
-        for (int side = 0; side < 2; ++side) {
-          const foot_signals& fs = side ? f->right_foot : f->left_foot;
-          const auto toe = static_cast<std::size_t>(roles[side ? role::right_toe : role::left_toe]);
-          const std::size_t nf = fs.contact.size();
-          const int up = f->body.up == axis::z ? 2 : f->body.up == axis::x ? 0 : 1;
-          const std::vector<double> speed = floor_speeds(*p, toe, up, rate, f->body.leg_length);
-          for (std::size_t i = 1; i + 1 < nf; ++i) {
-            if (!fs.contact[i]) continue;
-            std::size_t to_end = 0, from_start = 0;
-            while (i + to_end < nf && fs.contact[i + to_end]) ++to_end;
-            while (from_start < i && fs.contact[i - from_start]) ++from_start;
-            const std::size_t k = std::min<std::size_t>(std::min(to_end, from_start) - 1, 5);
-            by_end[k] += speed[i];
-            n_end[k] += 1;
-          }
-        }
         std::printf("  %.0f BPM seed %llu slide by frames from the contact's nearer end (0..5+): ", bpm,
                     static_cast<unsigned long long>(s));
-        for (int k = 0; k < 6; ++k) std::printf(" %.5f(%.0f)", by_end[k] / std::max(1.0, n_end[k]), n_end[k]);
-        std::printf("\n");
+        print_slide_split(d.dance);
       }
       if (std::getenv("PRINT_DANCES")) {
         const dance_quality q = score_or_die(d.dance, d.count_times_s, d.join_times_s);
@@ -685,6 +695,13 @@ int main(int argc, char** argv) {
                  argc > 5 ? argv[5] : nullptr);
   if (mode == "toespeeds" && argc >= 3) return toe_speeds(argv[2]);
   if (mode == "landings" && argc >= 3) return landings(argv[2]);
+  if (mode == "slides" && argc >= 3) {
+    result<motion> m = read_motion(argv[2]);
+    if (!m) return 1;
+    std::printf("toe slide by frames from the contact's nearer end (0..5+):");
+    print_slide_split(*m);
+    return 0;
+  }
   if (mode == "speed") {
     std::vector<std::size_t> sizes;
     for (int i = 2; i < argc; ++i) sizes.push_back(std::strtoull(argv[i], nullptr, 10));

@@ -1105,6 +1105,72 @@ void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& 
   write_rotations(b, layouts);
 }
 
+// The toe's travel eased into and out of every contact the dance's own contact rules see: over
+// up to `ease_frames` in the air before a landing the toe is drawn onto its place there (its
+// horizontal speed falling to 0 as it arrives), and after a lift it leaves from where it was
+// (its horizontal speed rising from 0), each the share smootherstep of the way between its own
+// path and the contact's place, the leg reaching it by two-bone IK. The contact's first and last
+// frames then no longer carry the toe's travel in the air next to them (the toe slide's central
+// differences), which is where the slide of the composed dances is (docs/compose.md).
+void ease_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& roles,
+                        std::size_t ease_frames, int up, double dt,
+                        const std::vector<rotation_layout>& layouts) {
+  if (ease_frames == 0) return;
+  motion m;
+  m.skeleton = sk;
+  m.frame_time_s = dt;
+  m.num_frames = b.num_frames;
+  m.values = std::move(b.values);  // lent for the features, and given back
+  result<feature_set> f = extract_features(m, feature_options{}, &roles);
+  b.values = std::move(m.values);
+  if (!f) return;
+  foot_plan ease(b.num_frames);
+  bool any = false;
+  for (int side = 0; side < 2; ++side) {
+    const std::vector<std::uint8_t>& seen = side == 0 ? f->left_foot.contact : f->right_foot.contact;
+    const std::size_t n = std::min(seen.size(), b.num_frames);
+    // The contacts, lo..hi-1 each.
+    std::vector<std::pair<std::size_t, std::size_t>> contacts;
+    for (std::size_t lo = 0; lo < n;) {
+      if (!seen[lo]) {
+        ++lo;
+        continue;
+      }
+      std::size_t hi = lo;
+      while (hi < n && seen[hi]) ++hi;
+      contacts.emplace_back(lo, hi);
+      lo = hi;
+    }
+    std::vector<double>& w = ease.weight[side];
+    for (std::size_t c = 0; c < contacts.size(); ++c) {
+      const auto [lo, hi] = contacts[c];
+      // The air before it (after the previous contact) and after it (before the next), each
+      // shared with the neighbouring contact's ease, a free frame between them (the foot lock
+      // anchors a run of weights where it starts).
+      const std::size_t air_before = c > 0 ? lo - contacts[c - 1].second : lo;
+      const std::size_t air_after = c + 1 < contacts.size() ? contacts[c + 1].first - hi : n - hi;
+      const std::size_t in = std::min(ease_frames, c > 0 ? (air_before - 1) / 2 : air_before);
+      const std::size_t out =
+          std::min(ease_frames, c + 1 < contacts.size() ? (air_after - 1) / 2 : air_after);
+      for (std::size_t k = 0; k < in; ++k) {
+        const std::size_t fr = lo - in + k;
+        w[fr] = smootherstep(static_cast<double>(k + 1) / static_cast<double>(in + 1));
+        ease.anchor_frame[side][fr] = lo;
+        any = true;
+      }
+      for (std::size_t k = 0; k < out; ++k) {
+        const std::size_t fr = hi + k;
+        w[fr] = 1.0 - smootherstep(static_cast<double>(k + 1) / static_cast<double>(out + 1));
+        ease.anchor_frame[side][fr] = hi - 1;
+        any = true;
+      }
+    }
+  }
+  if (!any) return;
+  lock_feet(b, sk, roles, ease, 0, up);
+  write_rotations(b, layouts);
+}
+
 // A count interval from source s0 to s1 slowed down to `target_s` seconds (target_s > s1 - s0),
 // when the frames where a toe is off the floor (not both planted, in the take's own contact
 // state) take `swing_share` of the others' slow-down: the slow-down goes into the stance, and the
@@ -1444,6 +1510,9 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
   write_rotations(b, layouts);
   if (o.hold_contact_edges)
     hold_contact_edges(b, sk, p.takes[0].roles, feet, release_frames, up, dt, layouts);
+  ease_contact_edges(b, sk, p.takes[0].roles,
+                     static_cast<std::size_t>(std::llround(o.contact_ease_beats * beat / dt)), up, dt,
+                     layouts);
 
   out.dance.skeleton = sk;
   out.dance.frame_time_s = dt;
@@ -1463,26 +1532,28 @@ status compose_options::validate() const {
     return value_error(std::string(name) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " +
                        (std::isnan(v) ? std::string("nan") : std::to_string(v)));
   };
-  for (const status& s : {range("bpm", bpm, 30.0, 300.0),
-                          range("start_s", start_s, 0.0, 60.0),
-                          range("variety", variety, 0.0, 1e6),
-                          range("continuation_cost", continuation_cost, 0.0, 1e6),
-                          range("same_movement_height", same_movement_height, 0.0, 1.0),
-                          closing_hold_s == 0.0 ? ok_status() : range("closing_hold_s", closing_hold_s, 1.0, 60.0),
-                          range("closing_hold_height", closing_hold_height, 0.0, 1.0),
-                          range("closing_hold_search_share", closing_hold_search_share, 0.0, 1.0),
-                          lead_in_beats == 0.0 ? ok_status() : range("lead_in_beats", lead_in_beats, 0.25, 8.0),
-                          range("jitter", jitter, 0.0, 1.0),
-                          range("blend_beats", blend_beats, 0.0, 2.0),
-                          range("foot_release_beats", foot_release_beats, 0.0, 2.0),
-                          range("foot_hold_max_speed", foot_hold_max_speed, 0.0, 1e3),
-                          range("blend_max_beats", blend_max_beats, 0.0, 2.0),
-                          range("accent_blend_max_beats", accent_blend_max_beats, 0.0, 2.0),
-                          range("seam_jerk_target", seam_jerk_target, 1e-3, 1e3),
-                          range("motion_beat_shift_beats", motion_beat_shift_beats, 0.0, 0.5),
-                          range("motion_beat_max_slowdown", motion_beat_max_slowdown, 0.0, 1.0),
-                          range("swing_slowdown_share", swing_slowdown_share, 0.0, 1.0),
-                          range("velocity_weight", velocity_weight, 0.0, 1e3)})
+  for (const status& s :
+       {range("bpm", bpm, 30.0, 300.0),
+        range("start_s", start_s, 0.0, 60.0),
+        range("variety", variety, 0.0, 1e6),
+        range("continuation_cost", continuation_cost, 0.0, 1e6),
+        range("same_movement_height", same_movement_height, 0.0, 1.0),
+        closing_hold_s == 0.0 ? ok_status() : range("closing_hold_s", closing_hold_s, 1.0, 60.0),
+        range("closing_hold_height", closing_hold_height, 0.0, 1.0),
+        range("closing_hold_search_share", closing_hold_search_share, 0.0, 1.0),
+        lead_in_beats == 0.0 ? ok_status() : range("lead_in_beats", lead_in_beats, 0.25, 8.0),
+        range("jitter", jitter, 0.0, 1.0),
+        range("blend_beats", blend_beats, 0.0, 2.0),
+        range("foot_release_beats", foot_release_beats, 0.0, 2.0),
+        range("contact_ease_beats", contact_ease_beats, 0.0, 2.0),
+        range("foot_hold_max_speed", foot_hold_max_speed, 0.0, 1e3),
+        range("blend_max_beats", blend_max_beats, 0.0, 2.0),
+        range("accent_blend_max_beats", accent_blend_max_beats, 0.0, 2.0),
+        range("seam_jerk_target", seam_jerk_target, 1e-3, 1e3),
+        range("motion_beat_shift_beats", motion_beat_shift_beats, 0.0, 0.5),
+        range("motion_beat_max_slowdown", motion_beat_max_slowdown, 0.0, 1.0),
+        range("swing_slowdown_share", swing_slowdown_share, 0.0, 1.0),
+        range("velocity_weight", velocity_weight, 0.0, 1e3)})
     if (!s) return s;
   if (status s = range("rhythm_weight", rhythm_weight, 0.0, 1e6); !s) return s;
   if (fps != 0.0) {
@@ -1604,6 +1675,7 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"swing_slowdown_share", o.swing_slowdown_share},
                      {"hold_contact_edges", o.hold_contact_edges},
                      {"foot_release_beats", o.foot_release_beats},
+                     {"contact_ease_beats", o.contact_ease_beats},
                      {"foot_landing_share_of_blend", k_landing_share},
                      {"foot_hold_max_speed_leg_per_s", o.foot_hold_max_speed},
                      {"velocity_weight_s2", o.velocity_weight},

@@ -31,7 +31,8 @@
 //      across the transition is held on the floor by two-bone IK of its leg (Holden 2017) until
 //      its unit lifts it (or slides it: `foot_hold_max_speed`), then handed back over
 //      `foot_release_beats`; a toe landing at the transition's end is held where the dance's
-//      contact rules see it land (`hold_contact_edges`); elsewhere the feet are the units' own.
+//      contact rules see it land (`hold_contact_edges`); elsewhere the feet are the units' own,
+//      their travel eased into and out of every contact over `contact_ease_beats`.
 // Units from takes whose skeleton differs from the first take's are left out (retargeting is not
 // done), and the plan says so.
 #pragma once
@@ -153,6 +154,14 @@ struct compose_options {
   // Where the dance's own contact rules find a toe planted that its unit had in the air (a lift
   // or landing retimed slower), hold the toe there (the foot lock) (docs/compose.md, "Feet").
   bool hold_contact_edges = true;
+  // Beats (0..2; 0 off) over which a toe's travel eases into and out of every contact the
+  // dance's own contact rules see, after the foot locks: drawn onto its place over up to this
+  // long in the air before a landing, leaving from it over up to this long after a lift (its
+  // horizontal speed 0 at the contact's edge). The toe slide of composed dances was in the
+  // contacts' first and last frames, whose speed carries the travel in the air next to them
+  // (docs/compose.md, "Contact edges eased": synthetic toe slide -55 to -85 %, Beat Align and
+  // seams unchanged; 0.125-0.5 beat alike; 0.25 as foot_release_beats).
+  double contact_ease_beats = 0.25;
   // Jerk of a transition, its toes held as the foot lock will hold them, over the units' own: the
   // lower of their jerk within a beat of it and their mean over the dance, which the seam ratio
   // compares the joins with (ratio, 0.001..1000): 1, a join as smooth as the units it joins

@@ -255,6 +255,7 @@ TEST(compose, refuses_bad_options_and_empty_libraries) {
   refused([](compose_options& b) { b.motion_beat_max_slowdown = -0.1; }, "motion_beat_max_slowdown");
   refused([](compose_options& b) { b.swing_slowdown_share = 1.5; }, "swing_slowdown_share");
   refused([](compose_options& b) { b.foot_hold_max_speed = -0.1; }, "foot_hold_max_speed");
+  refused([](compose_options& b) { b.contact_ease_beats = -0.25; }, "contact_ease_beats");
   refused([](compose_options& b) { b.same_movement_height = -0.01; }, "same_movement_height");
   refused([](compose_options& b) { b.rhythm_weight = -0.1; }, "rhythm_weight");
   refused([](compose_options& b) { b.closing_hold_s = 0.5; }, "closing_hold_s");  // under the 1 s hold window
@@ -464,7 +465,7 @@ TEST(compose, slowing_the_stance_rather_than_the_steps_keeps_the_steps_speed) {
 // A toe planted across a transition is held until its unit lifts it (its own toe standing
 // still): handed back to its unit on the floor right after the transition instead
 // (`foot_hold_max_speed` 0, the hand-back of sessions 7-8), the toes slide more while planted
-// (0.00039 against 0.00021 leg/s here).
+// (0.00039 against 0.00021 leg/s here before the contacts' ease of session 10).
 TEST(compose, toes_held_until_their_units_lift_them_slide_less) {
   const auto [held, handed_back] = slowed_dances([](compose_options& o) { o.foot_hold_max_speed = 0.0; });
   EXPECT_LT(held.toe_slide_leg_per_s, handed_back.toe_slide_leg_per_s)
@@ -476,13 +477,69 @@ TEST(compose, toes_held_until_their_units_lift_them_slide_less) {
 // planted while it already moves: held there (the default), the toes slide less while planted.
 // The hold also places a toe that lands at the end of a transition (drawn onto its place in the
 // air, held from where the contact rules see it land), so without it the toes slide five times
-// as much here (0.00106 against 0.00021 leg/s; before session 9, 1 % more).
+// as much here (0.00106 against 0.00021 leg/s before the contacts' ease of session 10; before
+// session 9, 1 % more).
 TEST(compose, toes_held_where_the_contact_rules_plant_them_slide_less) {
   const auto [held, free] = slowed_dances([](compose_options& o) { o.hold_contact_edges = false; });
   EXPECT_LT(held.toe_slide_leg_per_s, free.toe_slide_leg_per_s)
       << held.toe_slide_leg_per_s << " against " << free.toe_slide_leg_per_s;
   EXPECT_GT(held.joins, 4u);
   EXPECT_LE(held.seam_jerk_ratio, 1.2);
+}
+
+// The mean horizontal speed of the toes in the first and last frame of every contact the dance's
+// own contact rules see (the toe slide's kernel), leg lengths per second.
+double contact_edge_speed(const composed_dance& d) {
+  const body_roles roles = find_body_roles(d.dance.skeleton);
+  result<feature_set> f = extract_features(d.dance, feature_options{}, &roles);
+  result<poses> p = forward_kinematics(d.dance, fk_options{0, static_cast<std::size_t>(-1), false});
+  EXPECT_TRUE(f && p);
+  if (!f || !p) return 0.0;
+  const int up = f->body.up == axis::z ? 2 : f->body.up == axis::x ? 0 : 1;
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (int side = 0; side < 2; ++side) {
+    const std::vector<std::uint8_t>& c = side == 0 ? f->left_foot.contact : f->right_foot.contact;
+    const std::vector<double> v =
+        floor_speeds(*p, static_cast<std::size_t>(roles[side == 0 ? role::left_toe : role::right_toe]), up,
+                     d.dance.fps(), f->body.leg_length);
+    for (std::size_t i = f->first_frame + 1; i + 1 < c.size(); ++i)
+      if (c[i] && (!c[i - 1] || !c[i + 1])) {
+        sum += v[i];
+        ++n;
+      }
+  }
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
+// The toe slide of composed dances is in the contacts' first and last frames, whose speed (a
+// central difference) carries the toe's travel in the air next to them: eased into and out of
+// each contact (`contact_ease_beats`, the default) the toes arrive and leave at rest, and those
+// frames, and the toe slide as a whole, slide far less than without (0 beats) on the same units,
+// the seams within the floor (at 100 / 140 BPM: edges 0.0026 / 0.0003 against 0.017 / 0.008 leg/s,
+// toe slide 0.000046 / 0.000039 against 0.00021 / 0.00016).
+TEST(compose, toes_eased_into_and_out_of_their_contacts_slide_less) {
+  for (double bpm : {100.0, 140.0}) {
+    compose_options o = four_phrases(2);
+    o.bpm = bpm;
+    o.counts = 64;
+    result<std::vector<composed_dance>> eased = compose_dances(library(), o);
+    o.contact_ease_beats = 0.0;
+    result<std::vector<composed_dance>> sharp = compose_dances(library(), o);
+    ASSERT_TRUE(eased && sharp);
+    ASSERT_EQ(eased->front().slots.size(), sharp->front().slots.size());
+    const double edge_eased = contact_edge_speed(eased->front()),
+                 edge_sharp = contact_edge_speed(sharp->front());
+    EXPECT_LT(edge_eased, 0.5 * edge_sharp) << bpm << " BPM: " << edge_eased << " against " << edge_sharp;
+    const composed_dance &a = eased->front(), &b = sharp->front();
+    result<dance_quality> qa = score_dance(a.dance, a.count_times_s, a.join_times_s);
+    result<dance_quality> qb = score_dance(b.dance, b.count_times_s, b.join_times_s);
+    ASSERT_TRUE(qa && qb);
+    EXPECT_LT(qa->toe_slide_leg_per_s, 0.75 * qb->toe_slide_leg_per_s)
+        << bpm << " BPM: " << qa->toe_slide_leg_per_s << " against " << qb->toe_slide_leg_per_s;
+    EXPECT_LE(qa->seam_jerk_ratio, 1.2);
+    EXPECT_NEAR(qa->beat_align_score, qb->beat_align_score, 0.05);
+  }
 }
 
 }  // namespace

@@ -65,6 +65,7 @@ TEST(mirror, compose_uses_the_mirror_image_and_marks_it) {
   o.counts = 16;
   o.start_s = 1.0;
   o.motion_beat_shift_beats = 0.0;  // frames then map one to one (below)
+  o.contact_ease_beats = 0.0;       // the legs as the units have them near every contact (below)
   o.mirror = false;
   EXPECT_FALSE(compose_dances(takes, o));
   o.mirror = true;
