@@ -9,15 +9,15 @@
 //     counts with their own unit starts as joins. Prints one row per kind: the means.
 //     CONTINUATION_COST, RHYTHM_WEIGHT, FOOT_RELEASE_BEATS, BLEND_MAX_BEATS, ACCENT_BLEND_MAX_BEATS,
 //     SEAM_JERK_TARGET, MOTION_BEAT_SHIFT_BEATS, MOTION_BEAT_MAX_SLOWDOWN, SWING_SLOWDOWN_SHARE,
-//     FOOT_HOLD_MAX_SPEED, CONTACT_EASE_BEATS, SAME_MOVEMENT_HEIGHT, CLOSING_HOLD_S, LEAD_IN_BEATS and
-//     HOLD_CONTACT_EDGES (0 / 1) in the environment override those options (in profile too); SONG_BPMS
-//     (comma-separated) and COUNTS the songs; PRINT_DANCES=1 prints every dance's scores and units,
-//     SLIDE_SPLIT=1 every dance's toe slide by the planted frame's distance from its contact's nearer end
-//     (frames 0..5+), CONTACTS=1 the contacts of the sources and the dances by the stretch of the unit they
-//     start in (contacts near a join apart), SLOTS=1 every slot's toe slide distance against its unit's in
-//     its take (and, where it slid over 0.02 leg more, its frames over 0.05 leg/s). Also prints the toe slide
-//     of the dances' units as danced in their takes (over the source frames the slots use): the dance's units
-//     may slide more or less than the takes as a whole.
+//     FOOT_HOLD_MAX_SPEED, CONTACT_EASE_BEATS, KEEP_SLIDE_SPEED (0 / 1), SAME_MOVEMENT_HEIGHT,
+//     CLOSING_HOLD_S, LEAD_IN_BEATS and HOLD_CONTACT_EDGES (0 / 1) in the environment override those options
+//     (in profile too); SONG_BPMS (comma-separated) and COUNTS the songs; PRINT_DANCES=1 prints every dance's
+//     scores and units, SLIDE_SPLIT=1 every dance's toe slide by the planted frame's distance from its
+//     contact's nearer end (frames 0..5+), CONTACTS=1 the contacts of the sources and the dances by the
+//     stretch of the unit they start in (contacts near a join apart), SLOTS=1 every slot's toe slide distance
+//     against its unit's in its take (and, where it slid over 0.02 leg more, its frames over 0.05 leg/s).
+//     Also prints the toe slide of the dances' units as danced in their takes (over the source frames the
+//     slots use): the dance's units may slide more or less than the takes as a whole.
 //   compose_bench phase FILE BPM START [JOINS_FILE]
 //     Where a dance's kinematic beats and toe landings fall against a grid of BPM from START s
 //     (per tenth of a beat), split into those within half a beat of a join (JOINS_FILE: one time
@@ -115,6 +115,7 @@ compose_options song_options(double bpm, std::uint64_t seed, double blend) {
   if (const char* c = std::getenv("RHYTHM_WEIGHT")) o.rhythm_weight = std::strtod(c, nullptr);
   if (const char* c = std::getenv("FOOT_RELEASE_BEATS")) o.foot_release_beats = std::strtod(c, nullptr);
   if (const char* c = std::getenv("CONTACT_EASE_BEATS")) o.contact_ease_beats = std::strtod(c, nullptr);
+  if (const char* c = std::getenv("KEEP_SLIDE_SPEED")) o.keep_slide_speed = std::strtod(c, nullptr) != 0.0;
   if (const char* c = std::getenv("BLEND_MAX_BEATS")) o.blend_max_beats = std::strtod(c, nullptr);
   if (const char* c = std::getenv("SEAM_JERK_TARGET")) o.seam_jerk_target = std::strtod(c, nullptr);
   if (const char* c = std::getenv("MOTION_BEAT_SHIFT_BEATS"))

@@ -902,7 +902,9 @@ struct foot_plan {
   std::vector<double> own_speed[2];      // the units' own toe speed on the floor there, leg/s of their take
   std::vector<double> weight[2];
   std::vector<std::size_t> anchor_frame[2];
+  std::vector<double> rate;  // source seconds per output second there (above 1: the unit sped up)
   explicit foot_plan(std::size_t frames) {
+    rate.assign(frames, 1.0);
     for (int side = 0; side < 2; ++side) {
       planted[side].assign(frames, 0);
       own_speed[side].assign(frames, 0.0);
@@ -954,10 +956,16 @@ struct foot_plan {
 // is taken up by the leg (two_bone_ik), and after a lock ends the difference is released over
 // `release_frames` (a quintic smootherstep), so no foot jumps. A lock starting while another is
 // being released carries it on.
+// Each leg's hip, knee, ankle and toe (left, right).
+constexpr role k_leg_chain[2][4] = {{role::left_hip, role::left_knee, role::left_ankle, role::left_toe},
+                                    {role::right_hip, role::right_knee, role::right_ankle, role::right_toe}};
+
+void move_toes(frames_buffer& b, const skeleton& sk, const body_roles& roles, const fk_plan& plan,
+               const std::vector<Eigen::Vector3d>& offset);
+
 void lock_feet(frames_buffer& b, const skeleton& sk, const body_roles& roles, const foot_plan& plan_feet,
                std::size_t release_frames, int up) {
-  const role chain[2][4] = {{role::left_hip, role::left_knee, role::left_ankle, role::left_toe},
-                            {role::right_hip, role::right_knee, role::right_ankle, role::right_toe}};
+  const auto& chain = k_leg_chain;
   for (const auto& c : chain)
     for (role r : c)
       if (roles[r] < 0) return;
@@ -999,6 +1007,15 @@ void lock_feet(frames_buffer& b, const skeleton& sk, const body_roles& roles, co
       }
     }
   }
+  move_toes(b, sk, roles, plan, offset);
+}
+
+// Toes of frames `f` moved by offset[2 f + side] (on the floor), the leg reaching them by
+// two-bone IK (lock_feet's second half).
+void move_toes(frames_buffer& b, const skeleton& sk, const body_roles& roles, const fk_plan& plan,
+               const std::vector<Eigen::Vector3d>& offset) {
+  std::vector<Eigen::Vector3d> pos(b.num_points);
+  std::vector<Eigen::Quaterniond> rot(b.num_points);
   for (std::size_t f = 0; f < b.num_frames; ++f) {
     bool any = false;
     for (int side = 0; side < 2; ++side)
@@ -1008,12 +1025,64 @@ void lock_feet(frames_buffer& b, const skeleton& sk, const body_roles& roles, co
     for (int side = 0; side < 2; ++side) {
       const Eigen::Vector3d& off = offset[2 * f + static_cast<std::size_t>(side)];
       if (off.squaredNorm() <= 1e-12) continue;
-      const auto hip = static_cast<std::size_t>(roles[chain[side][0]]);
-      const auto knee = static_cast<std::size_t>(roles[chain[side][1]]);
-      const auto ankle = static_cast<std::size_t>(roles[chain[side][2]]);
+      const auto hip = static_cast<std::size_t>(roles[k_leg_chain[side][0]]);
+      const auto knee = static_cast<std::size_t>(roles[k_leg_chain[side][1]]);
+      const auto ankle = static_cast<std::size_t>(roles[k_leg_chain[side][2]]);
       two_bone_ik(b, sk, f, hip, knee, ankle, pos[ankle] + off, pos, rot);
     }
   }
+}
+
+// A unit played faster than its take slides its planted toes faster too (the dancer's own slides
+// and pivots, and on captures the markers' jitter): where a toe is planted in its unit and free
+// of every lock, it slides at most at its take's speed (its step on the floor from frame to
+// frame divided by the retiming's speed-up, `foot_plan::rate`), the difference taken up by the
+// leg and handed back over `release_frames` after the contact, in the air (docs/compose.md,
+// "Faster songs").
+void keep_slide_speed(frames_buffer& b, const skeleton& sk, const body_roles& roles, const foot_plan& feet,
+                      std::size_t release_frames, int up) {
+  for (const auto& c : k_leg_chain)
+    for (role r : c)
+      if (roles[r] < 0) return;
+  const fk_plan plan(sk);
+  std::vector<Eigen::Vector3d> pos(b.num_points);
+  std::vector<Eigen::Quaterniond> rot(b.num_points);
+  std::vector<Eigen::Vector3d> toe(b.num_frames * 2);
+  for (std::size_t f = 0; f < b.num_frames; ++f) {
+    plan.run(std::span<const double>(b.values.data() + f * b.num_channels, b.num_channels), pos, rot);
+    for (int side = 0; side < 2; ++side)
+      toe[2 * f + static_cast<std::size_t>(side)] =
+          pos[static_cast<std::size_t>(roles[k_leg_chain[side][3]])];
+  }
+  std::vector<Eigen::Vector3d> offset(b.num_frames * 2, Eigen::Vector3d::Zero());
+  bool any = false;
+  for (int side = 0; side < 2; ++side) {
+    const auto sd = static_cast<std::size_t>(side);
+    Eigen::Vector3d released = Eigen::Vector3d::Zero();  // the offset where the last contact ended
+    std::size_t since = release_frames;                  // frames since then
+    for (std::size_t f = 1; f < b.num_frames; ++f) {
+      Eigen::Vector3d& off = offset[2 * f + sd];
+      const Eigen::Vector3d& before = offset[2 * (f - 1) + sd];
+      const bool free_planted = feet.planted[side][f] && feet.weight[side][f] <= 0.0;
+      const bool was = feet.planted[side][f - 1] && feet.weight[side][f - 1] <= 0.0;
+      if (free_planted && was) {
+        const Eigen::Vector3d step = on_floor(toe[2 * f + sd] - toe[2 * (f - 1) + sd], up);
+        const double keep = 1.0 / std::max(1.0, feet.rate[f]);
+        off = before + (keep - 1.0) * step;  // the toe's step on the floor at its take's speed
+      } else if (free_planted) {
+        off = before;  // a contact starts: whatever is being handed back stays as it is
+      } else {
+        if (was) released = before, since = 0;
+        ++since;
+        off = since < release_frames
+                  ? Eigen::Vector3d(released * (1.0 - smootherstep(static_cast<double>(since) /
+                                                                   static_cast<double>(release_frames))))
+                  : Eigen::Vector3d::Zero();
+      }
+      any = any || off.squaredNorm() > 1e-12;
+    }
+  }
+  if (any) move_toes(b, sk, roles, plan, offset);
 }
 
 // The source seconds per count at each of a unit's counts `c` (increasing): the harmonic mean of
@@ -1286,6 +1355,7 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
         if (a.planted[0][sf] && a.planted[1][sf]) lead_in = b0;
       }
     }
+    double prev_src_s = 0.0;
     for (std::size_t f = f_begin; f < f_end; ++f) {
       const double tau = static_cast<double>(f) * dt;
       // Before count 0 the first unit's own lead into its first count (lead_in beats of its
@@ -1306,6 +1376,8 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
         src_s = stance[k]->at(phi);
       }
       sample(take.dance, src_s, b, f);
+      if (f > f_begin) feet.rate[f] = (src_s - prev_src_s) / dt;
+      prev_src_s = src_s;
       const auto sf = static_cast<std::size_t>(
           std::clamp<std::int64_t>(frame_at(src_s, take.dance.frame_time_s, rounding::nearest), 0,
                                    static_cast<std::int64_t>(a.fk.num_frames - 1)));
@@ -1508,6 +1580,10 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
   // feet do what the units' own do.
   lock_feet(b, sk, p.takes[0].roles, feet, release_frames, up);
   write_rotations(b, layouts);
+  if (o.keep_slide_speed) {
+    keep_slide_speed(b, sk, p.takes[0].roles, feet, release_frames, up);
+    write_rotations(b, layouts);
+  }
   if (o.hold_contact_edges)
     hold_contact_edges(b, sk, p.takes[0].roles, feet, release_frames, up, dt, layouts);
   ease_contact_edges(b, sk, p.takes[0].roles,
@@ -1676,6 +1752,7 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"hold_contact_edges", o.hold_contact_edges},
                      {"foot_release_beats", o.foot_release_beats},
                      {"contact_ease_beats", o.contact_ease_beats},
+                     {"keep_slide_speed", o.keep_slide_speed},
                      {"foot_landing_share_of_blend", k_landing_share},
                      {"foot_hold_max_speed_leg_per_s", o.foot_hold_max_speed},
                      {"velocity_weight_s2", o.velocity_weight},

@@ -162,6 +162,12 @@ struct compose_options {
   // (docs/compose.md, "Contact edges eased": synthetic toe slide -55 to -85 %, Beat Align and
   // seams unchanged; 0.125-0.5 beat alike; 0.25 as foot_release_beats).
   double contact_ease_beats = 0.25;
+  // A unit played faster than its take slides its planted toes faster too (its dancer's slides,
+  // pivots and capture jitter): where a toe is planted in its unit and no lock holds it, it slides
+  // at most at its take's speed, its step on the floor divided by the retiming's speed-up, the
+  // leg reaching it (docs/compose.md, "Faster songs": Perfume at 140 BPM from 130 toe slide 0.283
+  // -> 0.263 leg/s). No threshold; false gives the units' own slides, sped up.
+  bool keep_slide_speed = true;
   // Jerk of a transition, its toes held as the foot lock will hold them, over the units' own: the
   // lower of their jerk within a beat of it and their mean over the dance, which the seam ratio
   // compares the joins with (ratio, 0.001..1000): 1, a join as smooth as the units it joins

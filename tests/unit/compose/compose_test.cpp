@@ -542,5 +542,41 @@ TEST(compose, toes_eased_into_and_out_of_their_contacts_slide_less) {
   }
 }
 
+// A unit played faster than its take would slide its planted toes faster too: where a toe is
+// planted in its unit and no lock holds it, it slides at its take's speed. Takes whose dancer
+// drifts along the floor at 3 cm/s (the toes slide while planted), composed 35 % faster: the toes
+// slide no faster than in the takes, and without the rule (`keep_slide_speed` false) faster
+// (0.0136 against 0.0164 leg/s; the takes 0.040, whose toes no transition holds).
+TEST(compose, sped_up_units_slide_their_toes_at_their_takes_speed) {
+  std::vector<compose_take> takes;
+  for (std::uint64_t i = 0; i < 3; ++i) {
+    compose_take t = testing::synthetic_compose_take(41 + i, 100.0, 4);
+    const skeleton& sk = t.dance.skeleton;
+    std::size_t x = sk.num_channels();
+    for (std::size_t c = sk.channel_begin[0]; c < sk.channel_begin[0] + sk.channel_count[0]; ++c)
+      if (sk.channels[c] == channel::x_position) x = c;
+    EXPECT_LT(x, sk.num_channels());
+    for (std::size_t f = 0; f < t.dance.num_frames; ++f)
+      t.dance.values[f * sk.num_channels() + x] += 3.0 * static_cast<double>(f) * t.dance.frame_time_s;
+    takes.push_back(std::move(t));
+  }
+  const source_scores sources = score_sources(takes);
+  compose_options o = four_phrases(1);
+  o.bpm = 135.0;
+  result<std::vector<composed_dance>> kept = compose_dances(takes, o);
+  o.keep_slide_speed = false;
+  result<std::vector<composed_dance>> sped = compose_dances(takes, o);
+  ASSERT_TRUE(kept && sped);
+  const composed_dance &a = kept->front(), &b = sped->front();
+  result<dance_quality> qa = score_dance(a.dance, a.count_times_s, a.join_times_s);
+  result<dance_quality> qb = score_dance(b.dance, b.count_times_s, b.join_times_s);
+  ASSERT_TRUE(qa && qb);
+  EXPECT_LE(qa->toe_slide_leg_per_s, sources.slide)
+      << qa->toe_slide_leg_per_s << " against " << sources.slide;
+  EXPECT_LT(qa->toe_slide_leg_per_s, 0.9 * qb->toe_slide_leg_per_s)
+      << qa->toe_slide_leg_per_s << " against " << qb->toe_slide_leg_per_s;
+  EXPECT_LE(qa->seam_jerk_ratio, 1.2);
+}
+
 }  // namespace
 }  // namespace dancecut
