@@ -75,9 +75,12 @@ struct compose_options {
   // Cost per count of a unit's own motion off its counts, in median joins of the library (the
   // median of its join-cost matrix): a placed unit costs rhythm_weight x median join x its counts
   // x (1 - the Beat Align Score of its motion beats on its own counts, the scorer's kernel) (>= 0;
-  // 0, the default: the search ignores rhythm; docs/compose.md, "A rhythm term": 0.5 raises
-  // Beat Align everywhere measured but lifts the Bandai take's seams over 1.2).
-  double rhythm_weight = 0.0;
+  // 0: the search ignores rhythm). 0.01, the default: a fifth of the seeded jitter (`jitter`, per
+  // join) per count, so it decides among dances the joins find near-equal (docs/compose.md, "A
+  // rhythm term": on the tuning libraries 1, 21, 51 Beat Align 0.18-0.22 -> 0.36-0.41 and seams
+  // lower, the Perfume dances' within 0.015; 0.5 raises Beat Align everywhere measured but lifts
+  // the Bandai take's seams over 1.2).
+  double rhythm_weight = 0.01;
   // Two units of one length dance one movement, and are never placed one after the other, when
   // their body-frame poses at their counts differ by at most this, RMS over the points and all
   // their counts, in body heights (0..1; 0, the default: every unit its own; pairwise, not
