@@ -963,6 +963,21 @@ constexpr role k_leg_chain[2][4] = {{role::left_hip, role::left_knee, role::left
 void move_toes(frames_buffer& b, const skeleton& sk, const body_roles& roles, const fk_plan& plan,
                const std::vector<Eigen::Vector3d>& offset);
 
+// The world positions of both toes in every frame of `b`: toe[2 f + side] (0 left, 1 right).
+std::vector<Eigen::Vector3d> toe_positions(const frames_buffer& b, const fk_plan& plan,
+                                           const body_roles& roles) {
+  std::vector<Eigen::Vector3d> pos(b.num_points);
+  std::vector<Eigen::Quaterniond> rot(b.num_points);
+  std::vector<Eigen::Vector3d> toe(b.num_frames * 2);
+  for (std::size_t f = 0; f < b.num_frames; ++f) {
+    plan.run(std::span<const double>(b.values.data() + f * b.num_channels, b.num_channels), pos, rot);
+    for (int side = 0; side < 2; ++side)
+      toe[2 * f + static_cast<std::size_t>(side)] =
+          pos[static_cast<std::size_t>(roles[k_leg_chain[side][3]])];
+  }
+  return toe;
+}
+
 void lock_feet(frames_buffer& b, const skeleton& sk, const body_roles& roles, const foot_plan& plan_feet,
                std::size_t release_frames, int up) {
   const auto& chain = k_leg_chain;
@@ -970,14 +985,7 @@ void lock_feet(frames_buffer& b, const skeleton& sk, const body_roles& roles, co
     for (role r : c)
       if (roles[r] < 0) return;
   const fk_plan plan(sk);
-  std::vector<Eigen::Vector3d> pos(b.num_points);
-  std::vector<Eigen::Quaterniond> rot(b.num_points);
-  std::vector<Eigen::Vector3d> toe(b.num_frames * 2);
-  for (std::size_t f = 0; f < b.num_frames; ++f) {
-    plan.run(std::span<const double>(b.values.data() + f * b.num_channels, b.num_channels), pos, rot);
-    for (int side = 0; side < 2; ++side)
-      toe[2 * f + static_cast<std::size_t>(side)] = pos[static_cast<std::size_t>(roles[chain[side][3]])];
-  }
+  const std::vector<Eigen::Vector3d> toe = toe_positions(b, plan, roles);
   std::vector<Eigen::Vector3d> offset(b.num_frames * 2, Eigen::Vector3d::Zero());
   for (int side = 0; side < 2; ++side) {
     const auto sd = static_cast<std::size_t>(side);
@@ -1045,15 +1053,7 @@ void keep_slide_speed(frames_buffer& b, const skeleton& sk, const body_roles& ro
     for (role r : c)
       if (roles[r] < 0) return;
   const fk_plan plan(sk);
-  std::vector<Eigen::Vector3d> pos(b.num_points);
-  std::vector<Eigen::Quaterniond> rot(b.num_points);
-  std::vector<Eigen::Vector3d> toe(b.num_frames * 2);
-  for (std::size_t f = 0; f < b.num_frames; ++f) {
-    plan.run(std::span<const double>(b.values.data() + f * b.num_channels, b.num_channels), pos, rot);
-    for (int side = 0; side < 2; ++side)
-      toe[2 * f + static_cast<std::size_t>(side)] =
-          pos[static_cast<std::size_t>(roles[k_leg_chain[side][3]])];
-  }
+  const std::vector<Eigen::Vector3d> toe = toe_positions(b, plan, roles);
   std::vector<Eigen::Vector3d> offset(b.num_frames * 2, Eigen::Vector3d::Zero());
   bool any = false;
   for (int side = 0; side < 2; ++side) {
@@ -1106,13 +1106,10 @@ double retimed(const std::vector<double>& c, const std::vector<double>& d, std::
          (p3 - p2) * d[k + 1];
 }
 
-// Where the dance's own contact rules (features/foot_contact.h, as scored) find a toe planted
-// that its unit had in the air (retimed slower, a lift or a landing is slower than the dancer's,
-// and the rules hold the toe down while it already moves), the toe is held where the contact
-// has it planted (its unit's own planted frame next to those frames), by the foot lock.
-void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& roles,
-                        const foot_plan& units_feet, std::size_t release_frames, int up, double dt,
-                        const std::vector<rotation_layout>& layouts) {
+// The toes' contact state as the dance's own contact rules see `b` (features/foot_contact.h, as
+// scored): left and right per frame, 1 while planted; nothing when the features fail.
+std::optional<std::array<std::vector<std::uint8_t>, 2>> seen_contacts(frames_buffer& b, const skeleton& sk,
+                                                                      const body_roles& roles, double dt) {
   motion m;
   m.skeleton = sk;
   m.frame_time_s = dt;
@@ -1120,11 +1117,24 @@ void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& 
   m.values = std::move(b.values);  // lent for the features, and given back
   result<feature_set> f = extract_features(m, feature_options{}, &roles);
   b.values = std::move(m.values);
-  if (!f) return;
+  if (!f) return std::nullopt;
+  return std::array<std::vector<std::uint8_t>, 2>{std::move(f->left_foot.contact),
+                                                  std::move(f->right_foot.contact)};
+}
+
+// Where the dance's own contact rules (features/foot_contact.h, as scored) find a toe planted
+// that its unit had in the air (retimed slower, a lift or a landing is slower than the dancer's,
+// and the rules hold the toe down while it already moves), the toe is held where the contact
+// has it planted (its unit's own planted frame next to those frames), by the foot lock.
+void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& roles,
+                        const foot_plan& units_feet, std::size_t release_frames, int up, double dt,
+                        const std::vector<rotation_layout>& layouts) {
+  const auto seen_both = seen_contacts(b, sk, roles, dt);
+  if (!seen_both) return;
   foot_plan hold(b.num_frames);
   bool any = false;
   for (int side = 0; side < 2; ++side) {
-    const std::vector<std::uint8_t>& seen = side == 0 ? f->left_foot.contact : f->right_foot.contact;
+    const std::vector<std::uint8_t>& seen = (*seen_both)[static_cast<std::size_t>(side)];
     const std::vector<std::uint8_t>& own = units_feet.planted[side];
     const std::size_t n = std::min(seen.size(), own.size());
     for (std::size_t lo = 0; lo < n;) {
@@ -1185,18 +1195,12 @@ void ease_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& 
                         std::size_t ease_frames, int up, double dt,
                         const std::vector<rotation_layout>& layouts) {
   if (ease_frames == 0) return;
-  motion m;
-  m.skeleton = sk;
-  m.frame_time_s = dt;
-  m.num_frames = b.num_frames;
-  m.values = std::move(b.values);  // lent for the features, and given back
-  result<feature_set> f = extract_features(m, feature_options{}, &roles);
-  b.values = std::move(m.values);
-  if (!f) return;
+  const auto seen_both = seen_contacts(b, sk, roles, dt);
+  if (!seen_both) return;
   foot_plan ease(b.num_frames);
   bool any = false;
   for (int side = 0; side < 2; ++side) {
-    const std::vector<std::uint8_t>& seen = side == 0 ? f->left_foot.contact : f->right_foot.contact;
+    const std::vector<std::uint8_t>& seen = (*seen_both)[static_cast<std::size_t>(side)];
     const std::size_t n = std::min(seen.size(), b.num_frames);
     // The contacts, lo..hi-1 each.
     std::vector<std::pair<std::size_t, std::size_t>> contacts;

@@ -93,6 +93,11 @@ TEST(compose, excluded_units_never_appear) {
   for (const compose_slot& s : second->front().slots) EXPECT_EQ(excluded.count(s.unit_id), 0u) << s.unit_id;
 }
 
+// The scores of a composed dance on its target's counts, its joins as the seam ratio's.
+result<dance_quality> score_composed(const composed_dance& d) {
+  return score_dance(d.dance, d.count_times_s, d.join_times_s);
+}
+
 // The scores of takes on their own counts, their own unit starts as joins: the mean seam ratio
 // and toe slide.
 struct source_scores {
@@ -138,7 +143,7 @@ TEST(compose, seams_and_feet_meet_the_floors_and_beat_the_naive_baseline) {
       result<composed_dance> naive = compose_naive(takes, o);
       ASSERT_TRUE(r && naive);
       const composed_dance& d = r->front();
-      result<dance_quality> q = score_dance(d.dance, d.count_times_s, d.join_times_s);
+      result<dance_quality> q = score_composed(d);
       result<dance_quality> qn = score_dance(naive->dance, naive->count_times_s, naive->join_times_s);
       ASSERT_TRUE(q && qn);
       EXPECT_GT(q->joins, 4u);
@@ -164,13 +169,12 @@ TEST(compose, hard_cuts_of_the_same_units_miss_the_seam_floor) {
   result<std::vector<composed_dance>> r = compose_dances(library(), o);
   ASSERT_TRUE(r);
   const composed_dance& d = r->front();
-  result<dance_quality> q = score_dance(d.dance, d.count_times_s, d.join_times_s);
+  result<dance_quality> q = score_composed(d);
   o.blend_beats = compose_options{}.blend_beats;
   o.blend_max_beats = compose_options{}.blend_max_beats;
   result<std::vector<composed_dance>> smooth = compose_dances(library(), o);
   ASSERT_TRUE(smooth);
-  result<dance_quality> qs =
-      score_dance(smooth->front().dance, smooth->front().count_times_s, smooth->front().join_times_s);
+  result<dance_quality> qs = score_composed(smooth->front());
   ASSERT_TRUE(q && qs);
   EXPECT_GT(q->seam_jerk_ratio, 1.2);
   EXPECT_GT(q->seam_jerk_ratio, 2.0 * qs->seam_jerk_ratio);
@@ -218,8 +222,8 @@ TEST(compose, the_rhythm_term_raises_the_dances_beat_align) {
       result<std::vector<composed_dance>> with = compose_dances(takes, o);
       ASSERT_TRUE(with && without);
       const composed_dance &a = without->front(), &b = with->front();
-      result<dance_quality> qa = score_dance(a.dance, a.count_times_s, a.join_times_s);
-      result<dance_quality> qb = score_dance(b.dance, b.count_times_s, b.join_times_s);
+      result<dance_quality> qa = score_composed(a);
+      result<dance_quality> qb = score_composed(b);
       ASSERT_TRUE(qa && qb);
       EXPECT_LE(qb->seam_jerk_ratio, 1.5) << bpm << " BPM, seed " << seed;
       off += qa->beat_align_score;
@@ -416,8 +420,8 @@ std::pair<dance_quality, dance_quality> slowed_dances(Change change) {
   for (std::size_t i = 0; i < std::min(a.slots.size(), b.slots.size()); ++i)
     EXPECT_EQ(a.slots[i].unit_id, b.slots[i].unit_id);
   EXPECT_EQ(a.dance.num_frames, b.dance.num_frames);
-  result<dance_quality> qa = score_dance(a.dance, a.count_times_s, a.join_times_s);
-  result<dance_quality> qb = score_dance(b.dance, b.count_times_s, b.join_times_s);
+  result<dance_quality> qa = score_composed(a);
+  result<dance_quality> qb = score_composed(b);
   EXPECT_TRUE(qa && qb);
   if (!qa || !qb) return {};
   return {*qa, *qb};
@@ -455,8 +459,7 @@ TEST(compose, slowing_the_stance_rather_than_the_steps_keeps_the_steps_speed) {
   ASSERT_TRUE(alike && stance);
   EXPECT_GT(swing_speed(stance->front()), swing_speed(alike->front()))
       << swing_speed(stance->front()) << " against " << swing_speed(alike->front());
-  result<dance_quality> q =
-      score_dance(stance->front().dance, stance->front().count_times_s, stance->front().join_times_s);
+  result<dance_quality> q = score_composed(stance->front());
   ASSERT_TRUE(q);
   EXPECT_GT(q->joins, 4u);
   EXPECT_LE(q->seam_jerk_ratio, 1.2);
@@ -532,8 +535,8 @@ TEST(compose, toes_eased_into_and_out_of_their_contacts_slide_less) {
                  edge_sharp = contact_edge_speed(sharp->front());
     EXPECT_LT(edge_eased, 0.5 * edge_sharp) << bpm << " BPM: " << edge_eased << " against " << edge_sharp;
     const composed_dance &a = eased->front(), &b = sharp->front();
-    result<dance_quality> qa = score_dance(a.dance, a.count_times_s, a.join_times_s);
-    result<dance_quality> qb = score_dance(b.dance, b.count_times_s, b.join_times_s);
+    result<dance_quality> qa = score_composed(a);
+    result<dance_quality> qb = score_composed(b);
     ASSERT_TRUE(qa && qb);
     EXPECT_LT(qa->toe_slide_leg_per_s, 0.75 * qb->toe_slide_leg_per_s)
         << bpm << " BPM: " << qa->toe_slide_leg_per_s << " against " << qb->toe_slide_leg_per_s;
@@ -568,8 +571,8 @@ TEST(compose, sped_up_units_slide_their_toes_at_their_takes_speed) {
   result<std::vector<composed_dance>> sped = compose_dances(takes, o);
   ASSERT_TRUE(kept && sped);
   const composed_dance &a = kept->front(), &b = sped->front();
-  result<dance_quality> qa = score_dance(a.dance, a.count_times_s, a.join_times_s);
-  result<dance_quality> qb = score_dance(b.dance, b.count_times_s, b.join_times_s);
+  result<dance_quality> qa = score_composed(a);
+  result<dance_quality> qb = score_composed(b);
   ASSERT_TRUE(qa && qb);
   EXPECT_LE(qa->toe_slide_leg_per_s, sources.slide)
       << qa->toe_slide_leg_per_s << " against " << sources.slide;
