@@ -1046,7 +1046,7 @@ void move_toes(frames_buffer& b, const skeleton& sk, const body_roles& roles, co
 // of every lock, it slides at most at its take's speed (its step on the floor from frame to
 // frame divided by the retiming's speed-up, `foot_plan::rate`), the difference taken up by the
 // leg and handed back over `release_frames` after the contact, in the air (docs/compose.md,
-// "Faster songs").
+// "Contact edges eased, slides at the take's speed, a rhythm tie-breaker").
 void keep_slide_speed(frames_buffer& b, const skeleton& sk, const body_roles& roles, const foot_plan& feet,
                       std::size_t release_frames, int up) {
   for (const auto& c : k_leg_chain)

@@ -168,7 +168,7 @@ struct compose_options {
   // A unit played faster than its take slides its planted toes faster too (its dancer's slides,
   // pivots and capture jitter): where a toe is planted in its unit and no lock holds it, it slides
   // at most at its take's speed, its step on the floor divided by the retiming's speed-up, the
-  // leg reaching it (docs/compose.md, "Faster songs": Perfume at 140 BPM from 130 toe slide 0.283
+  // leg reaching it (docs/compose.md, "Contact edges eased, ...": Perfume at 140 BPM from 130 toe slide 0.283
   // -> 0.263 leg/s). No threshold; false gives the units' own slides, sped up.
   bool keep_slide_speed = true;
   // Jerk of a transition, its toes held as the foot lock will hold them, over the units' own: the
