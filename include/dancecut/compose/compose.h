@@ -162,14 +162,15 @@ struct compose_options {
   // long in the air before a landing, leaving from it over up to this long after a lift (its
   // horizontal speed 0 at the contact's edge). The toe slide of composed dances was in the
   // contacts' first and last frames, whose speed carries the travel in the air next to them
-  // (docs/compose.md, "Contact edges eased": synthetic toe slide -55 to -85 %, Beat Align and
-  // seams unchanged; 0.125-0.5 beat alike; 0.25 as foot_release_beats).
+  // (docs/compose.md, "Contact edges eased, ...": alone, toe slide on the tuning libraries 1 / 21
+  // / 51 0.00018 / 0.00048 / 0.00062 -> 0.00006 / 0.00009 / 0.00024 leg/s, Beat Align and seams
+  // unchanged; 0.125-0.5 beat alike; 0.25 as foot_release_beats).
   double contact_ease_beats = 0.25;
   // A unit played faster than its take slides its planted toes faster too (its dancer's slides,
   // pivots and capture jitter): where a toe is planted in its unit and no lock holds it, it slides
   // at most at its take's speed, its step on the floor divided by the retiming's speed-up, the
-  // leg reaching it (docs/compose.md, "Contact edges eased, ...": Perfume at 140 BPM from 130 toe slide 0.283
-  // -> 0.263 leg/s). No threshold; false gives the units' own slides, sped up.
+  // leg reaching it (docs/compose.md, "Contact edges eased, ...": Perfume at 140 BPM from 130,
+  // toe slide 0.304 -> 0.284 leg/s). No threshold; false gives the units' own slides, sped up.
   bool keep_slide_speed = true;
   // Jerk of a transition, its toes held as the foot lock will hold them, over the units' own: the
   // lower of their jerk within a beat of it and their mean over the dance, which the seam ratio
