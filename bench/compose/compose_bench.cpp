@@ -9,15 +9,15 @@
 //     counts with their own unit starts as joins. Prints one row per kind: the means.
 //     CONTINUATION_COST, RHYTHM_WEIGHT, FOOT_RELEASE_BEATS, BLEND_MAX_BEATS, ACCENT_BLEND_MAX_BEATS,
 //     SEAM_JERK_TARGET, MOTION_BEAT_SHIFT_BEATS, MOTION_BEAT_MAX_SLOWDOWN, SWING_SLOWDOWN_SHARE,
-//     FOOT_HOLD_MAX_SPEED, SAME_MOVEMENT_HEIGHT, CLOSING_HOLD_S, LEAD_IN_BEATS and HOLD_CONTACT_EDGES
-//     (0 / 1) in the environment override those options (in profile too); SONG_BPMS
-//     (comma-separated) and COUNTS the songs; PRINT_DANCES=1 prints every dance's scores and units,
-//     SLIDE_SPLIT=1 every dance's toe slide by the planted frame's distance from its contact's nearer end
-//     (frames 0..5+), CONTACTS=1 the contacts of the sources and the dances by the stretch of the unit they
-//     start in (contacts near a join apart), SLOTS=1 every slot's toe slide distance against its unit's in
-//     its take (and, where it slid over 0.02 leg more, its frames over 0.05 leg/s). Also prints the toe slide
-//     of the dances' units as danced in their takes (over the source frames the slots use): the dance's units
-//     may slide more or less than the takes as a whole.
+//     FOOT_HOLD_MAX_SPEED, CONTACT_EASE_BEATS, KEEP_SLIDE_SPEED (0 / 1), SAME_MOVEMENT_HEIGHT,
+//     CLOSING_HOLD_S, LEAD_IN_BEATS and HOLD_CONTACT_EDGES (0 / 1) in the environment override those options
+//     (in profile too); SONG_BPMS (comma-separated) and COUNTS the songs; PRINT_DANCES=1 prints every dance's
+//     scores and units, SLIDE_SPLIT=1 every dance's toe slide by the planted frame's distance from its
+//     contact's nearer end (frames 0..5+), CONTACTS=1 the contacts of the sources and the dances by the
+//     stretch of the unit they start in (contacts near a join apart), SLOTS=1 every slot's toe slide distance
+//     against its unit's in its take (and, where it slid over 0.02 leg more, its frames over 0.05 leg/s).
+//     Also prints the toe slide of the dances' units as danced in their takes (over the source frames the
+//     slots use): the dance's units may slide more or less than the takes as a whole.
 //   compose_bench phase FILE BPM START [JOINS_FILE]
 //     Where a dance's kinematic beats and toe landings fall against a grid of BPM from START s
 //     (per tenth of a beat), split into those within half a beat of a join (JOINS_FILE: one time
@@ -30,6 +30,9 @@
 //     Percentiles of the planted toe's horizontal speed (leg/s) over the frames with one toe planted.
 //   compose_bench landings FILE
 //     The toe landings of a motion file (the contact rules'), one frame per line, both feet.
+//   compose_bench slides FILE
+//     A motion file's toe slide by the planted frame's distance from its contact's nearer end (as
+//     SLIDE_SPLIT=1 prints it for the quality run's dances).
 //   compose_bench speed [UNITS...]
 //     The time to compose a 3-minute dance (120 BPM, 360 counts) from libraries of UNITS units
 //     (default 250 500 1000 2000): analysis of the takes (forward kinematics, join descriptors), the
@@ -111,6 +114,8 @@ compose_options song_options(double bpm, std::uint64_t seed, double blend) {
   if (const char* c = std::getenv("CONTINUATION_COST")) o.continuation_cost = std::strtod(c, nullptr);
   if (const char* c = std::getenv("RHYTHM_WEIGHT")) o.rhythm_weight = std::strtod(c, nullptr);
   if (const char* c = std::getenv("FOOT_RELEASE_BEATS")) o.foot_release_beats = std::strtod(c, nullptr);
+  if (const char* c = std::getenv("CONTACT_EASE_BEATS")) o.contact_ease_beats = std::strtod(c, nullptr);
+  if (const char* c = std::getenv("KEEP_SLIDE_SPEED")) o.keep_slide_speed = std::strtod(c, nullptr) != 0.0;
   if (const char* c = std::getenv("BLEND_MAX_BEATS")) o.blend_max_beats = std::strtod(c, nullptr);
   if (const char* c = std::getenv("SEAM_JERK_TARGET")) o.seam_jerk_target = std::strtod(c, nullptr);
   if (const char* c = std::getenv("MOTION_BEAT_SHIFT_BEATS"))
@@ -154,6 +159,7 @@ struct contact_split {
       const foot_signals& fs = side ? f->right_foot : f->left_foot;
       const auto toe = static_cast<std::size_t>(roles[side ? role::right_toe : role::left_toe]);
       const std::size_t lo_frame = f->first_frame + 1, nf = fs.contact.size();
+      const std::vector<double> toe_speed = floor_speeds(*p, toe, up, rate, f->body.leg_length);
       for (std::size_t i = lo_frame; i + 1 < nf;) {
         if (!fs.contact[i]) {
           ++i;
@@ -162,9 +168,7 @@ struct contact_split {
         std::size_t j = i;
         double sum = 0.0, ends = 0.0, lifts = 0.0;
         while (j + 1 < nf && fs.contact[j]) {
-          Eigen::Vector3d v = (p->position(j + 1, toe) - p->position(j - 1, toe)) * 0.5 * rate;
-          v[up] = 0.0;
-          const double s = v.norm() / f->body.leg_length;
+          const double s = toe_speed[j];
           sum += s;
           if (j == i || j + 1 == nf || !fs.contact[j + 1]) ends += s;
           if (j != i && (j + 1 == nf || !fs.contact[j + 1])) lifts += s;
@@ -216,16 +220,45 @@ struct frame_slide {
     for (int side = 0; side < 2; ++side) {
       const foot_signals& fs = side ? f->right_foot : f->left_foot;
       const auto toe = static_cast<std::size_t>(roles[side ? role::right_toe : role::left_toe]);
+      const std::vector<double> v = floor_speeds(*p, toe, up, m.fps(), f->body.leg_length);
       for (std::size_t i = f->first_frame + 1; i + 1 < m.num_frames; ++i) {
         if (!fs.contact[i]) continue;
-        Eigen::Vector3d v = (p->position(i + 1, toe) - p->position(i - 1, toe)) * 0.5 * m.fps();
-        v[up] = 0.0;
-        speed[i] += v.norm() / f->body.leg_length;
+        speed[i] += v[i];
         planted[i] += 1;
       }
     }
   }
 };
+
+// Where a motion's toe slide comes from: the planted frames' mean horizontal toe speed (leg/s)
+// by the frames to the contact's nearer end (0: its first or last frame, ..., 5 and more), with
+// how many frames each; printed on one line.
+void print_slide_split(const motion& m) {
+  const body_roles roles = find_body_roles(m.skeleton);
+  result<feature_set> f = extract_features(m, {}, &roles);
+  result<poses> p = forward_kinematics(m, fk_options{0, static_cast<std::size_t>(-1), false});
+  if (!f || !p) std::exit(1);
+  const double rate = m.fps();
+  double by_end[6] = {}, n_end[6] = {};
+  for (int side = 0; side < 2; ++side) {
+    const foot_signals& fs = side ? f->right_foot : f->left_foot;
+    const auto toe = static_cast<std::size_t>(roles[side ? role::right_toe : role::left_toe]);
+    const std::size_t nf = fs.contact.size();
+    const int up = f->body.up == axis::z ? 2 : f->body.up == axis::x ? 0 : 1;
+    const std::vector<double> speed = floor_speeds(*p, toe, up, rate, f->body.leg_length);
+    for (std::size_t i = std::max<std::size_t>(1, f->first_frame + 1); i + 1 < nf; ++i) {
+      if (!fs.contact[i]) continue;
+      std::size_t to_end = 0, from_start = 0;
+      while (i + to_end < nf && fs.contact[i + to_end]) ++to_end;
+      while (from_start < i && fs.contact[i - from_start]) ++from_start;
+      const std::size_t k = std::min<std::size_t>(std::min(to_end, from_start) - 1, 5);
+      by_end[k] += speed[i];
+      n_end[k] += 1;
+    }
+  }
+  for (int k = 0; k < 6; ++k) std::printf(" %.5f(%.0f)", by_end[k] / std::max(1.0, n_end[k]), n_end[k]);
+  std::printf("\n");
+}
 
 int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, double velocity_weight) {
   const std::vector<compose_take> takes = bench_library(lib_seed);
@@ -302,33 +335,9 @@ int quality(std::uint64_t lib_seed, std::uint64_t compose_seed, double blend, do
             },
             d.join_times_s, 60.0 / bpm);
       if (std::getenv("SLIDE_SPLIT")) {
-        // Where the toe slide comes from: planted frames by the frames since the contact began
-        // and until it ends.
-        const body_roles roles = find_body_roles(d.dance.skeleton);
-        result<feature_set> f = extract_features(d.dance, {}, &roles);
-        result<poses> p = forward_kinematics(d.dance, fk_options{0, static_cast<std::size_t>(-1), false});
-        const double rate = d.dance.fps();
-        double by_end[6] = {}, n_end[6] = {};
-        for (int side = 0; side < 2; ++side) {
-          const foot_signals& fs = side ? f->right_foot : f->left_foot;
-          const auto toe = static_cast<std::size_t>(roles[side ? role::right_toe : role::left_toe]);
-          const std::size_t nf = fs.contact.size();
-          for (std::size_t i = 1; i + 1 < nf; ++i) {
-            if (!fs.contact[i]) continue;
-            std::size_t to_end = 0, from_start = 0;
-            while (i + to_end < nf && fs.contact[i + to_end]) ++to_end;
-            while (from_start < i && fs.contact[i - from_start]) ++from_start;
-            Eigen::Vector3d v = (p->position(i + 1, toe) - p->position(i - 1, toe)) * 0.5 * rate;
-            v[f->body.up == axis::z ? 2 : 1] = 0.0;
-            const std::size_t k = std::min<std::size_t>(std::min(to_end, from_start) - 1, 5);
-            by_end[k] += v.norm() / f->body.leg_length;
-            n_end[k] += 1;
-          }
-        }
         std::printf("  %.0f BPM seed %llu slide by frames from the contact's nearer end (0..5+): ", bpm,
                     static_cast<unsigned long long>(s));
-        for (int k = 0; k < 6; ++k) std::printf(" %.5f(%.0f)", by_end[k] / std::max(1.0, n_end[k]), n_end[k]);
-        std::printf("\n");
+        print_slide_split(d.dance);
       }
       if (std::getenv("PRINT_DANCES")) {
         const dance_quality q = score_or_die(d.dance, d.count_times_s, d.join_times_s);
@@ -396,6 +405,8 @@ struct join_profile {
                                 static_cast<std::size_t>(roles[role::right_toe])};
     const foot_signals* contact[2] = {&f->left_foot, &f->right_foot};
     const role toe_role[2] = {role::left_toe, role::right_toe};
+    const std::vector<double> toe_speed[2] = {floor_speeds(*p, toe[0], up, rate, f->body.leg_length),
+                                              floor_speeds(*p, toe[1], up, rate, f->body.leg_length)};
     for (double t : joins_s) {
       const auto j = static_cast<std::int64_t>(std::llround(t / m.frame_time_s));
       for (int k = -span; k <= span; ++k) {
@@ -430,9 +441,7 @@ struct join_profile {
         feet[slot] += product;
         for (int side = 0; side < 2; ++side) {
           if (!contact[side]->contact[i]) continue;
-          Eigen::Vector3d v = (p->position(i + 1, toe[side]) - p->position(i - 1, toe[side])) * 0.5 * rate;
-          v[up] = 0.0;
-          slide[slot] += v.norm() / f->body.leg_length;
+          slide[slot] += toe_speed[side][i];
           n_slide[slot] += 1;
         }
       }
@@ -687,6 +696,13 @@ int main(int argc, char** argv) {
                  argc > 5 ? argv[5] : nullptr);
   if (mode == "toespeeds" && argc >= 3) return toe_speeds(argv[2]);
   if (mode == "landings" && argc >= 3) return landings(argv[2]);
+  if (mode == "slides" && argc >= 3) {
+    result<motion> m = read_motion(argv[2]);
+    if (!m) return 1;
+    std::printf("toe slide by frames from the contact's nearer end (0..5+):");
+    print_slide_split(*m);
+    return 0;
+  }
   if (mode == "speed") {
     std::vector<std::size_t> sizes;
     for (int i = 2; i < argc; ++i) sizes.push_back(std::strtoull(argv[i], nullptr, 10));

@@ -235,21 +235,13 @@ result<take_analysis> analyse_take(const compose_take& take) {
   result<poses> p = forward_kinematics(take.dance, fo);
   if (!p) return std::move(p).take_error();
   a.fk = std::move(*p);
-  // The toes' horizontal speed (central differences), what the foot hold compares with
+  // The toes' horizontal speed (the toe slide's kernel), what the foot hold compares with
   // foot_hold_max_speed: once per take, not per output frame.
   const int up = up_index(a.body.up);
-  const double dt = take.dance.frame_time_s;
-  for (int side = 0; side < 2; ++side) {
-    const auto toe = static_cast<std::size_t>(a.roles[side == 0 ? role::left_toe : role::right_toe]);
-    const std::size_t n = a.fk.num_frames;
-    a.toe_floor_speed[side].assign(n, 0.0);
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t f0 = k > 0 ? k - 1 : 0, f1 = std::min(n - 1, k + 1);
-      if (f1 > f0)
-        a.toe_floor_speed[side][k] = on_floor(a.fk.position(f1, toe) - a.fk.position(f0, toe), up).norm() /
-                                     (static_cast<double>(f1 - f0) * dt * a.body.leg_length);
-    }
-  }
+  for (int side = 0; side < 2; ++side)
+    a.toe_floor_speed[side] =
+        floor_speeds(a.fk, static_cast<std::size_t>(a.roles[side == 0 ? role::left_toe : role::right_toe]),
+                     up, take.dance.fps(), a.body.leg_length);
   a.motion_beats_s = kinematic_beats(a.fk, scored_joints(take.dance.skeleton), take.dance.fps(),
                                      quality_options{}.kinetic_smoothing_s);
   a.usable = true;
@@ -910,7 +902,9 @@ struct foot_plan {
   std::vector<double> own_speed[2];      // the units' own toe speed on the floor there, leg/s of their take
   std::vector<double> weight[2];
   std::vector<std::size_t> anchor_frame[2];
+  std::vector<double> rate;  // source seconds per output second there (above 1: the unit sped up)
   explicit foot_plan(std::size_t frames) {
+    rate.assign(frames, 1.0);
     for (int side = 0; side < 2; ++side) {
       planted[side].assign(frames, 0);
       own_speed[side].assign(frames, 0.0);
@@ -962,22 +956,36 @@ struct foot_plan {
 // is taken up by the leg (two_bone_ik), and after a lock ends the difference is released over
 // `release_frames` (a quintic smootherstep), so no foot jumps. A lock starting while another is
 // being released carries it on.
-void lock_feet(frames_buffer& b, const skeleton& sk, const body_roles& roles, const foot_plan& plan_feet,
-               std::size_t release_frames, int up) {
-  const role chain[2][4] = {{role::left_hip, role::left_knee, role::left_ankle, role::left_toe},
-                            {role::right_hip, role::right_knee, role::right_ankle, role::right_toe}};
-  for (const auto& c : chain)
-    for (role r : c)
-      if (roles[r] < 0) return;
-  const fk_plan plan(sk);
+// Each leg's hip, knee, ankle and toe (left, right).
+constexpr role k_leg_chain[2][4] = {{role::left_hip, role::left_knee, role::left_ankle, role::left_toe},
+                                    {role::right_hip, role::right_knee, role::right_ankle, role::right_toe}};
+
+void move_toes(frames_buffer& b, const skeleton& sk, const body_roles& roles, const fk_plan& plan,
+               const std::vector<Eigen::Vector3d>& offset);
+
+// The world positions of both toes in every frame of `b`: toe[2 f + side] (0 left, 1 right).
+std::vector<Eigen::Vector3d> toe_positions(const frames_buffer& b, const fk_plan& plan,
+                                           const body_roles& roles) {
   std::vector<Eigen::Vector3d> pos(b.num_points);
   std::vector<Eigen::Quaterniond> rot(b.num_points);
   std::vector<Eigen::Vector3d> toe(b.num_frames * 2);
   for (std::size_t f = 0; f < b.num_frames; ++f) {
     plan.run(std::span<const double>(b.values.data() + f * b.num_channels, b.num_channels), pos, rot);
     for (int side = 0; side < 2; ++side)
-      toe[2 * f + static_cast<std::size_t>(side)] = pos[static_cast<std::size_t>(roles[chain[side][3]])];
+      toe[2 * f + static_cast<std::size_t>(side)] =
+          pos[static_cast<std::size_t>(roles[k_leg_chain[side][3]])];
   }
+  return toe;
+}
+
+void lock_feet(frames_buffer& b, const skeleton& sk, const body_roles& roles, const foot_plan& plan_feet,
+               std::size_t release_frames, int up) {
+  const auto& chain = k_leg_chain;
+  for (const auto& c : chain)
+    for (role r : c)
+      if (roles[r] < 0) return;
+  const fk_plan plan(sk);
+  const std::vector<Eigen::Vector3d> toe = toe_positions(b, plan, roles);
   std::vector<Eigen::Vector3d> offset(b.num_frames * 2, Eigen::Vector3d::Zero());
   for (int side = 0; side < 2; ++side) {
     const auto sd = static_cast<std::size_t>(side);
@@ -1007,6 +1015,15 @@ void lock_feet(frames_buffer& b, const skeleton& sk, const body_roles& roles, co
       }
     }
   }
+  move_toes(b, sk, roles, plan, offset);
+}
+
+// Toes of frames `f` moved by offset[2 f + side] (on the floor), the leg reaching them by
+// two-bone IK (lock_feet's second half).
+void move_toes(frames_buffer& b, const skeleton& sk, const body_roles& roles, const fk_plan& plan,
+               const std::vector<Eigen::Vector3d>& offset) {
+  std::vector<Eigen::Vector3d> pos(b.num_points);
+  std::vector<Eigen::Quaterniond> rot(b.num_points);
   for (std::size_t f = 0; f < b.num_frames; ++f) {
     bool any = false;
     for (int side = 0; side < 2; ++side)
@@ -1016,12 +1033,56 @@ void lock_feet(frames_buffer& b, const skeleton& sk, const body_roles& roles, co
     for (int side = 0; side < 2; ++side) {
       const Eigen::Vector3d& off = offset[2 * f + static_cast<std::size_t>(side)];
       if (off.squaredNorm() <= 1e-12) continue;
-      const auto hip = static_cast<std::size_t>(roles[chain[side][0]]);
-      const auto knee = static_cast<std::size_t>(roles[chain[side][1]]);
-      const auto ankle = static_cast<std::size_t>(roles[chain[side][2]]);
+      const auto hip = static_cast<std::size_t>(roles[k_leg_chain[side][0]]);
+      const auto knee = static_cast<std::size_t>(roles[k_leg_chain[side][1]]);
+      const auto ankle = static_cast<std::size_t>(roles[k_leg_chain[side][2]]);
       two_bone_ik(b, sk, f, hip, knee, ankle, pos[ankle] + off, pos, rot);
     }
   }
+}
+
+// A unit played faster than its take slides its planted toes faster too (the dancer's own slides
+// and pivots, and on captures the markers' jitter): where a toe is planted in its unit and free
+// of every lock, it slides at most at its take's speed (its step on the floor from frame to
+// frame divided by the retiming's speed-up, `foot_plan::rate`), the difference taken up by the
+// leg and handed back over `release_frames` after the contact, in the air (docs/compose.md,
+// "Contact edges eased, slides at the take's speed, a rhythm tie-breaker").
+void keep_slide_speed(frames_buffer& b, const skeleton& sk, const body_roles& roles, const foot_plan& feet,
+                      std::size_t release_frames, int up) {
+  for (const auto& c : k_leg_chain)
+    for (role r : c)
+      if (roles[r] < 0) return;
+  const fk_plan plan(sk);
+  const std::vector<Eigen::Vector3d> toe = toe_positions(b, plan, roles);
+  std::vector<Eigen::Vector3d> offset(b.num_frames * 2, Eigen::Vector3d::Zero());
+  bool any = false;
+  for (int side = 0; side < 2; ++side) {
+    const auto sd = static_cast<std::size_t>(side);
+    Eigen::Vector3d released = Eigen::Vector3d::Zero();  // the offset where the last contact ended
+    std::size_t since = release_frames;                  // frames since then
+    for (std::size_t f = 1; f < b.num_frames; ++f) {
+      Eigen::Vector3d& off = offset[2 * f + sd];
+      const Eigen::Vector3d& before = offset[2 * (f - 1) + sd];
+      const bool free_planted = feet.planted[side][f] && feet.weight[side][f] <= 0.0;
+      const bool was = feet.planted[side][f - 1] && feet.weight[side][f - 1] <= 0.0;
+      if (free_planted && was) {
+        const Eigen::Vector3d step = on_floor(toe[2 * f + sd] - toe[2 * (f - 1) + sd], up);
+        const double keep = 1.0 / std::max(1.0, feet.rate[f]);
+        off = before + (keep - 1.0) * step;  // the toe's step on the floor at its take's speed
+      } else if (free_planted) {
+        off = before;  // a contact starts: whatever is being handed back stays as it is
+      } else {
+        if (was) released = before, since = 0;
+        ++since;
+        off = since < release_frames
+                  ? Eigen::Vector3d(released * (1.0 - smootherstep(static_cast<double>(since) /
+                                                                   static_cast<double>(release_frames))))
+                  : Eigen::Vector3d::Zero();
+      }
+      any = any || off.squaredNorm() > 1e-12;
+    }
+  }
+  if (any) move_toes(b, sk, roles, plan, offset);
 }
 
 // The source seconds per count at each of a unit's counts `c` (increasing): the harmonic mean of
@@ -1045,13 +1106,10 @@ double retimed(const std::vector<double>& c, const std::vector<double>& d, std::
          (p3 - p2) * d[k + 1];
 }
 
-// Where the dance's own contact rules (features/foot_contact.h, as scored) find a toe planted
-// that its unit had in the air (retimed slower, a lift or a landing is slower than the dancer's,
-// and the rules hold the toe down while it already moves), the toe is held where the contact
-// has it planted (its unit's own planted frame next to those frames), by the foot lock.
-void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& roles,
-                        const foot_plan& units_feet, std::size_t release_frames, int up, double dt,
-                        const std::vector<rotation_layout>& layouts) {
+// The toes' contact state as the dance's own contact rules see `b` (features/foot_contact.h, as
+// scored): left and right per frame, 1 while planted; nothing when the features fail.
+std::optional<std::array<std::vector<std::uint8_t>, 2>> seen_contacts(frames_buffer& b, const skeleton& sk,
+                                                                      const body_roles& roles, double dt) {
   motion m;
   m.skeleton = sk;
   m.frame_time_s = dt;
@@ -1059,11 +1117,24 @@ void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& 
   m.values = std::move(b.values);  // lent for the features, and given back
   result<feature_set> f = extract_features(m, feature_options{}, &roles);
   b.values = std::move(m.values);
-  if (!f) return;
+  if (!f) return std::nullopt;
+  return std::array<std::vector<std::uint8_t>, 2>{std::move(f->left_foot.contact),
+                                                  std::move(f->right_foot.contact)};
+}
+
+// Where the dance's own contact rules (features/foot_contact.h, as scored) find a toe planted
+// that its unit had in the air (retimed slower, a lift or a landing is slower than the dancer's,
+// and the rules hold the toe down while it already moves), the toe is held where the contact
+// has it planted (its unit's own planted frame next to those frames), by the foot lock.
+void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& roles,
+                        const foot_plan& units_feet, std::size_t release_frames, int up, double dt,
+                        const std::vector<rotation_layout>& layouts) {
+  const auto seen_both = seen_contacts(b, sk, roles, dt);
+  if (!seen_both) return;
   foot_plan hold(b.num_frames);
   bool any = false;
   for (int side = 0; side < 2; ++side) {
-    const std::vector<std::uint8_t>& seen = side == 0 ? f->left_foot.contact : f->right_foot.contact;
+    const std::vector<std::uint8_t>& seen = (*seen_both)[static_cast<std::size_t>(side)];
     const std::vector<std::uint8_t>& own = units_feet.planted[side];
     const std::size_t n = std::min(seen.size(), own.size());
     for (std::size_t lo = 0; lo < n;) {
@@ -1110,6 +1181,66 @@ void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& 
   }
   if (!any) return;
   lock_feet(b, sk, roles, hold, release_frames, up);
+  write_rotations(b, layouts);
+}
+
+// The toe's travel eased into and out of every contact the dance's own contact rules see: over
+// up to `ease_frames` in the air before a landing the toe is drawn onto its place there (its
+// horizontal speed falling to 0 as it arrives), and after a lift it leaves from where it was
+// (its horizontal speed rising from 0), each the share smootherstep of the way between its own
+// path and the contact's place, the leg reaching it by two-bone IK. The contact's first and last
+// frames then no longer carry the toe's travel in the air next to them (the toe slide's central
+// differences), which is where the slide of the composed dances is (docs/compose.md).
+void ease_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& roles,
+                        std::size_t ease_frames, int up, double dt,
+                        const std::vector<rotation_layout>& layouts) {
+  if (ease_frames == 0) return;
+  const auto seen_both = seen_contacts(b, sk, roles, dt);
+  if (!seen_both) return;
+  foot_plan ease(b.num_frames);
+  bool any = false;
+  for (int side = 0; side < 2; ++side) {
+    const std::vector<std::uint8_t>& seen = (*seen_both)[static_cast<std::size_t>(side)];
+    const std::size_t n = std::min(seen.size(), b.num_frames);
+    // The contacts, lo..hi-1 each.
+    std::vector<std::pair<std::size_t, std::size_t>> contacts;
+    for (std::size_t lo = 0; lo < n;) {
+      if (!seen[lo]) {
+        ++lo;
+        continue;
+      }
+      std::size_t hi = lo;
+      while (hi < n && seen[hi]) ++hi;
+      contacts.emplace_back(lo, hi);
+      lo = hi;
+    }
+    std::vector<double>& w = ease.weight[side];
+    for (std::size_t c = 0; c < contacts.size(); ++c) {
+      const auto [lo, hi] = contacts[c];
+      // The air before it (after the previous contact) and after it (before the next), each
+      // shared with the neighbouring contact's ease, a free frame between them (the foot lock
+      // anchors a run of weights where it starts).
+      const std::size_t air_before = c > 0 ? lo - contacts[c - 1].second : lo;
+      const std::size_t air_after = c + 1 < contacts.size() ? contacts[c + 1].first - hi : n - hi;
+      const std::size_t in = std::min(ease_frames, c > 0 ? (air_before - 1) / 2 : air_before);
+      const std::size_t out =
+          std::min(ease_frames, c + 1 < contacts.size() ? (air_after - 1) / 2 : air_after);
+      for (std::size_t k = 0; k < in; ++k) {
+        const std::size_t fr = lo - in + k;
+        w[fr] = smootherstep(static_cast<double>(k + 1) / static_cast<double>(in + 1));
+        ease.anchor_frame[side][fr] = lo;
+        any = true;
+      }
+      for (std::size_t k = 0; k < out; ++k) {
+        const std::size_t fr = hi + k;
+        w[fr] = 1.0 - smootherstep(static_cast<double>(k + 1) / static_cast<double>(out + 1));
+        ease.anchor_frame[side][fr] = hi - 1;
+        any = true;
+      }
+    }
+  }
+  if (!any) return;
+  lock_feet(b, sk, roles, ease, 0, up);
   write_rotations(b, layouts);
 }
 
@@ -1228,6 +1359,7 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
         if (a.planted[0][sf] && a.planted[1][sf]) lead_in = b0;
       }
     }
+    double prev_src_s = 0.0;
     for (std::size_t f = f_begin; f < f_end; ++f) {
       const double tau = static_cast<double>(f) * dt;
       // Before count 0 the first unit's own lead into its first count (lead_in beats of its
@@ -1248,6 +1380,8 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
         src_s = stance[k]->at(phi);
       }
       sample(take.dance, src_s, b, f);
+      if (f > f_begin) feet.rate[f] = (src_s - prev_src_s) / dt;
+      prev_src_s = src_s;
       const auto sf = static_cast<std::size_t>(
           std::clamp<std::int64_t>(frame_at(src_s, take.dance.frame_time_s, rounding::nearest), 0,
                                    static_cast<std::int64_t>(a.fk.num_frames - 1)));
@@ -1450,8 +1584,15 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
   // feet do what the units' own do.
   lock_feet(b, sk, p.takes[0].roles, feet, release_frames, up);
   write_rotations(b, layouts);
+  if (o.keep_slide_speed) {
+    keep_slide_speed(b, sk, p.takes[0].roles, feet, release_frames, up);
+    write_rotations(b, layouts);
+  }
   if (o.hold_contact_edges)
     hold_contact_edges(b, sk, p.takes[0].roles, feet, release_frames, up, dt, layouts);
+  ease_contact_edges(b, sk, p.takes[0].roles,
+                     static_cast<std::size_t>(std::llround(o.contact_ease_beats * beat / dt)), up, dt,
+                     layouts);
 
   out.dance.skeleton = sk;
   out.dance.frame_time_s = dt;
@@ -1471,26 +1612,28 @@ status compose_options::validate() const {
     return value_error(std::string(name) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " +
                        (std::isnan(v) ? std::string("nan") : std::to_string(v)));
   };
-  for (const status& s : {range("bpm", bpm, 30.0, 300.0),
-                          range("start_s", start_s, 0.0, 60.0),
-                          range("variety", variety, 0.0, 1e6),
-                          range("continuation_cost", continuation_cost, 0.0, 1e6),
-                          range("same_movement_height", same_movement_height, 0.0, 1.0),
-                          closing_hold_s == 0.0 ? ok_status() : range("closing_hold_s", closing_hold_s, 1.0, 60.0),
-                          range("closing_hold_height", closing_hold_height, 0.0, 1.0),
-                          range("closing_hold_search_share", closing_hold_search_share, 0.0, 1.0),
-                          lead_in_beats == 0.0 ? ok_status() : range("lead_in_beats", lead_in_beats, 0.25, 8.0),
-                          range("jitter", jitter, 0.0, 1.0),
-                          range("blend_beats", blend_beats, 0.0, 2.0),
-                          range("foot_release_beats", foot_release_beats, 0.0, 2.0),
-                          range("foot_hold_max_speed", foot_hold_max_speed, 0.0, 1e3),
-                          range("blend_max_beats", blend_max_beats, 0.0, 2.0),
-                          range("accent_blend_max_beats", accent_blend_max_beats, 0.0, 2.0),
-                          range("seam_jerk_target", seam_jerk_target, 1e-3, 1e3),
-                          range("motion_beat_shift_beats", motion_beat_shift_beats, 0.0, 0.5),
-                          range("motion_beat_max_slowdown", motion_beat_max_slowdown, 0.0, 1.0),
-                          range("swing_slowdown_share", swing_slowdown_share, 0.0, 1.0),
-                          range("velocity_weight", velocity_weight, 0.0, 1e3)})
+  for (const status& s :
+       {range("bpm", bpm, 30.0, 300.0),
+        range("start_s", start_s, 0.0, 60.0),
+        range("variety", variety, 0.0, 1e6),
+        range("continuation_cost", continuation_cost, 0.0, 1e6),
+        range("same_movement_height", same_movement_height, 0.0, 1.0),
+        closing_hold_s == 0.0 ? ok_status() : range("closing_hold_s", closing_hold_s, 1.0, 60.0),
+        range("closing_hold_height", closing_hold_height, 0.0, 1.0),
+        range("closing_hold_search_share", closing_hold_search_share, 0.0, 1.0),
+        lead_in_beats == 0.0 ? ok_status() : range("lead_in_beats", lead_in_beats, 0.25, 8.0),
+        range("jitter", jitter, 0.0, 1.0),
+        range("blend_beats", blend_beats, 0.0, 2.0),
+        range("foot_release_beats", foot_release_beats, 0.0, 2.0),
+        range("contact_ease_beats", contact_ease_beats, 0.0, 2.0),
+        range("foot_hold_max_speed", foot_hold_max_speed, 0.0, 1e3),
+        range("blend_max_beats", blend_max_beats, 0.0, 2.0),
+        range("accent_blend_max_beats", accent_blend_max_beats, 0.0, 2.0),
+        range("seam_jerk_target", seam_jerk_target, 1e-3, 1e3),
+        range("motion_beat_shift_beats", motion_beat_shift_beats, 0.0, 0.5),
+        range("motion_beat_max_slowdown", motion_beat_max_slowdown, 0.0, 1.0),
+        range("swing_slowdown_share", swing_slowdown_share, 0.0, 1.0),
+        range("velocity_weight", velocity_weight, 0.0, 1e3)})
     if (!s) return s;
   if (status s = range("rhythm_weight", rhythm_weight, 0.0, 1e6); !s) return s;
   if (fps != 0.0) {
@@ -1612,6 +1755,8 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"swing_slowdown_share", o.swing_slowdown_share},
                      {"hold_contact_edges", o.hold_contact_edges},
                      {"foot_release_beats", o.foot_release_beats},
+                     {"contact_ease_beats", o.contact_ease_beats},
+                     {"keep_slide_speed", o.keep_slide_speed},
                      {"foot_landing_share_of_blend", k_landing_share},
                      {"foot_hold_max_speed_leg_per_s", o.foot_hold_max_speed},
                      {"velocity_weight_s2", o.velocity_weight},

@@ -31,7 +31,8 @@
 //      across the transition is held on the floor by two-bone IK of its leg (Holden 2017) until
 //      its unit lifts it (or slides it: `foot_hold_max_speed`), then handed back over
 //      `foot_release_beats`; a toe landing at the transition's end is held where the dance's
-//      contact rules see it land (`hold_contact_edges`); elsewhere the feet are the units' own.
+//      contact rules see it land (`hold_contact_edges`); elsewhere the feet are the units' own,
+//      their travel eased into and out of every contact over `contact_ease_beats`.
 // Units from takes whose skeleton differs from the first take's are left out (retargeting is not
 // done), and the plan says so.
 #pragma once
@@ -74,9 +75,12 @@ struct compose_options {
   // Cost per count of a unit's own motion off its counts, in median joins of the library (the
   // median of its join-cost matrix): a placed unit costs rhythm_weight x median join x its counts
   // x (1 - the Beat Align Score of its motion beats on its own counts, the scorer's kernel) (>= 0;
-  // 0, the default: the search ignores rhythm; docs/compose.md, "A rhythm term": 0.5 raises
-  // Beat Align everywhere measured but lifts the Bandai take's seams over 1.2).
-  double rhythm_weight = 0.0;
+  // 0: the search ignores rhythm). 0.01, the default: a fifth of the seeded jitter (`jitter`, per
+  // join) per count, so it decides among dances the joins find near-equal (docs/compose.md, "A
+  // rhythm term": on the tuning libraries 1, 21, 51 Beat Align 0.18-0.22 -> 0.36-0.41 and seams
+  // lower, the Perfume dances' within 0.015; 0.5 raises Beat Align everywhere measured but lifts
+  // the Bandai take's seams over 1.2).
+  double rhythm_weight = 0.01;
   // Two units of one length dance one movement, and are never placed one after the other, when
   // their body-frame poses at their counts differ by at most this, RMS over the points and all
   // their counts, in body heights (0..1; 0, the default: every unit its own; pairwise, not
@@ -153,6 +157,21 @@ struct compose_options {
   // Where the dance's own contact rules find a toe planted that its unit had in the air (a lift
   // or landing retimed slower), hold the toe there (the foot lock) (docs/compose.md, "Feet").
   bool hold_contact_edges = true;
+  // Beats (0..2; 0 off) over which a toe's travel eases into and out of every contact the
+  // dance's own contact rules see, after the foot locks: drawn onto its place over up to this
+  // long in the air before a landing, leaving from it over up to this long after a lift (its
+  // horizontal speed 0 at the contact's edge). The toe slide of composed dances was in the
+  // contacts' first and last frames, whose speed carries the travel in the air next to them
+  // (docs/compose.md, "Contact edges eased, ...": alone, toe slide on the tuning libraries 1 / 21
+  // / 51 0.00018 / 0.00048 / 0.00062 -> 0.00006 / 0.00009 / 0.00024 leg/s, Beat Align and seams
+  // unchanged; 0.125-0.5 beat alike; 0.25 as foot_release_beats).
+  double contact_ease_beats = 0.25;
+  // A unit played faster than its take slides its planted toes faster too (its dancer's slides,
+  // pivots and capture jitter): where a toe is planted in its unit and no lock holds it, it slides
+  // at most at its take's speed, its step on the floor divided by the retiming's speed-up, the
+  // leg reaching it (docs/compose.md, "Contact edges eased, ...": Perfume at 140 BPM from 130,
+  // toe slide 0.304 -> 0.284 leg/s). No threshold; false gives the units' own slides, sped up.
+  bool keep_slide_speed = true;
   // Jerk of a transition, its toes held as the foot lock will hold them, over the units' own: the
   // lower of their jerk within a beat of it and their mean over the dance, which the seam ratio
   // compares the joins with (ratio, 0.001..1000): 1, a join as smooth as the units it joins
