@@ -432,7 +432,7 @@ struct beam_state {
   std::uint32_t unit = 0;    // index into units
   std::uint32_t position = 0;
   double join = 0.0;
-  std::vector<std::uint32_t> used;  // sorted unit indices on the path (with repeats)
+  std::vector<std::uint32_t> used;  // sorted reuse keys of the units on the path (with repeats)
 };
 
 std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_options& o,
@@ -492,6 +492,16 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
       if (it != by_start.end()) successor[u] = it->second;
     }
   }
+  // Per unit, the unit the variety cost counts it as: a unit and its mirror image are one unit
+  // (one id: excluding the id excludes both), so danced on both sides it is danced twice. Counted
+  // apart, the dances alternated a unit and its mirror image: the Perfume dances danced aachan's,
+  // kashiyuka's and nocchi's counts 92-96, each on both sides, six times in a row.
+  std::vector<std::uint32_t> reuse_key(nu);
+  {
+    std::map<std::size_t, std::uint32_t> first_of_id;
+    for (std::size_t u = 0; u < nu; ++u)
+      reuse_key[u] = first_of_id.try_emplace(p.units[u].id, static_cast<std::uint32_t>(u)).first->second;
+  }
   const std::size_t n = o.counts;
   std::vector<beam_state> arena;
   std::vector<std::vector<beam_state>> pending(n + 1);
@@ -503,7 +513,7 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
     s.unit = static_cast<std::uint32_t>(u);
     s.position = static_cast<std::uint32_t>(p.units[u].num_counts);
     s.cost = rhythm[u] + jitter_scale * hash_unit(o.seed, 0, u);
-    s.used = {s.unit};
+    s.used = {reuse_key[u]};
     pending[p.units[u].num_counts].push_back(std::move(s));
   }
   for (std::size_t pos = 1; pos <= n; ++pos) {
@@ -518,7 +528,8 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
       beam_state& c = cand[i];
       if (c.parent >= 0) {
         c.used = arena[static_cast<std::size_t>(c.parent)].used;
-        c.used.insert(std::upper_bound(c.used.begin(), c.used.end(), c.unit), c.unit);
+        const std::uint32_t key = reuse_key[c.unit];
+        c.used.insert(std::upper_bound(c.used.begin(), c.used.end(), key), key);
       }
       kept[pos].push_back(static_cast<std::int64_t>(arena.size()));
       arena.push_back(std::move(c));
@@ -555,7 +566,7 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
         if (len > room || u == s.unit || pos + len > n) continue;
         if (!p.same_movement.empty() && p.same_movement[s.unit * nu + u]) continue;
         const double j = join[s.unit * nu + u];
-        const auto uses = std::equal_range(s.used.begin(), s.used.end(), static_cast<std::uint32_t>(u));
+        const auto uses = std::equal_range(s.used.begin(), s.used.end(), reuse_key[u]);
         const double reuse = o.variety * static_cast<double>(uses.second - uses.first) +
                              (successor[s.unit] == u ? o.continuation_cost : 0.0);
         beam_state next;
