@@ -40,7 +40,8 @@ contact_events detect_contacts(std::span<const double> speed, std::span<const do
   for (std::size_t i = 0; i < n; ++i) {
     switch (s) {
       case state::air:
-        if (speed[i] < t.landing_speed_leg_per_s && height[i] < t.landing_max_height_leg) {
+        if ((speed[i] < t.landing_speed_leg_per_s && height[i] < t.landing_max_height_leg) ||
+            (t.touchdown_height_leg > 0.0 && height[i] < t.touchdown_height_leg)) {
           ev.landings.push_back(i);
           s = state::planted;
         }

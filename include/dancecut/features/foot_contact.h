@@ -27,6 +27,10 @@ struct contact_thresholds {
   double takeoff_accel_leg_per_s2 = 8.0;    // speed-up rate over which a planted toe takes off
   double lift_height_leg = 0.06;            // a take-off counts only if the toe rises this high
   double landing_max_height_leg = 0.15;     // a toe stopping higher than this is not landing
+  // Our addition, off (0) by default: in the air, a toe that comes this close to the floor has
+  // landed whatever its speed (a toe that slides on as it lands; 1 degree of joint jitter moves a
+  // planted toe at about the landing speed).
+  double touchdown_height_leg = 0.0;
 };
 
 // Toe kinematics from positions, all in leg lengths: speed (central differences of position,
@@ -46,11 +50,12 @@ struct contact_events {
 
 // Runs the three rules over the signals. The foot starts planted when its first sample is both
 // slow and under the lift height, else in the air. In the air, the first frame whose speed is
-// under the landing threshold while the toe is under landing_max_height_leg is a landing. Planted, the first frame whose acceleration is over the
-// take-off threshold starts a tentative take-off at that frame; it is confirmed (and recorded)
-// when the height exceeds the lift threshold before the speed falls under the landing threshold
-// again; otherwise the foot is still down and nothing is recorded. contact[i] = 1 while planted
-// (including tentative take-offs that were not confirmed). Expects equal sizes.
+// under the landing threshold while the toe is under landing_max_height_leg is a landing, or
+// (touchdown_height_leg > 0) the first frame whose toe is under touchdown_height_leg. Planted, the first
+// frame whose acceleration is over the take-off threshold starts a tentative take-off at that frame; it is
+// confirmed (and recorded) when the height exceeds the lift threshold before the speed falls under the
+// landing threshold again; otherwise the foot is still down and nothing is recorded. contact[i] = 1 while
+// planted (including tentative take-offs that were not confirmed). Expects equal sizes.
 contact_events detect_contacts(std::span<const double> speed_leg_per_s, std::span<const double> accel_leg_per_s2,
                                std::span<const double> height_leg, const contact_thresholds& thresholds,
                                std::span<std::uint8_t> contact);

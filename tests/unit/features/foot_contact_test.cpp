@@ -76,5 +76,25 @@ TEST(foot_contact, the_top_of_a_jump_is_not_a_landing) {
   EXPECT_EQ(ev.landings, (std::vector<std::size_t>{6}));
 }
 
+TEST(foot_contact, a_toe_that_slides_on_as_it_lands_lands_at_its_touchdown) {
+  // The toe comes down to the floor at frame 4 still moving (1.5 leg/s) and slows under the
+  // landing speed only at frame 7 (a toe sliding on after a jump; or joint jitter).
+  contact_case c{{0.1, 2.0, 2.0, 2.0, 1.5, 1.2, 0.8, 0.3, 0.1},
+                 {0, 30, 0, -5, -10, -10, -10, -10, 0},
+                 {0, 0.1, 0.2, 0.1, 0.01, 0.0, 0.0, 0.0, 0.0}};
+  std::vector<std::uint8_t> contact(9);
+  contact_thresholds t{0.5, 8.0, 0.06};
+  EXPECT_EQ(detect_contacts(c.speed, c.accel, c.height, t, contact).landings, (std::vector<std::size_t>{7}));
+  t.touchdown_height_leg = 0.02;  // the landing pattern's detector (segment_options::landing_pattern_*)
+  const auto ev = detect_contacts(c.speed, c.accel, c.height, t, contact);
+  EXPECT_EQ(ev.takeoffs, (std::vector<std::size_t>{1}));
+  EXPECT_EQ(ev.landings, (std::vector<std::size_t>{4}));
+  EXPECT_EQ(contact, (std::vector<std::uint8_t>{1, 0, 0, 0, 1, 1, 1, 1, 1}));
+  // Off (0), a toe under the floor percentile (negative height) is no touchdown.
+  t.touchdown_height_leg = 0.0;
+  c.height[2] = -0.01;
+  EXPECT_EQ(detect_contacts(c.speed, c.accel, c.height, t, contact).landings, (std::vector<std::size_t>{7}));
+}
+
 }  // namespace
 }  // namespace dancecut
