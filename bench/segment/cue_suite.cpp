@@ -190,6 +190,15 @@ int main(int argc, char** argv) {
       {"pose_texture_factor", &o.pose_texture_factor},
       {"foot_phase_offset_counts", &o.foot_phase_offset_counts},
       {"body_texture_held_min", &o.body_texture_held_min},
+      {"landing_pattern_weight", &o.landing_pattern_weight},
+      {"landing_pattern_step_landings", &o.landing_pattern_step_landings},
+      {"landing_pattern_tolerance_counts", &o.landing_pattern_tolerance_counts},
+      {"landing_pattern_speed_leg_per_s", &o.landing_pattern_speed_leg_per_s},
+      {"landing_pattern_height_leg", &o.landing_pattern_height_leg},
+      {"landing_pattern_takeoff_accel_leg_per_s2", &o.landing_pattern_takeoff_accel_leg_per_s2},
+      {"landing_pattern_touchdown_height_leg", &o.landing_pattern_touchdown_height_leg},
+      {"landing_pattern_texture_factor", &o.landing_pattern_texture_factor},
+      {"landing_pattern_texture_percentile", &o.landing_pattern_texture_percentile},
   };
   double cancels = o.lead_switch_cancels_even ? 1.0 : 0.0;
   dbl["lead_switch_cancels_even"] = &cancels;

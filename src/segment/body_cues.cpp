@@ -1,6 +1,7 @@
 #include "dancecut/segment/body_cues.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -9,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "dancecut/features/foot_contact.h"
 #include "dancecut/features/pose_trajectory.h"
 #include "dancecut/features/signal.h"
 #include "dancecut/segment/segmentation.h"
@@ -109,6 +111,106 @@ double foot_ratio(const body_cue_values& c, std::size_t k) {
   return std::max(ratio_at(c.foot_pattern_change, k), ratio_at(c.foot_lift_change, k));
 }
 
+// Each foot's landings (fractional counts) from the landing detector run again on the features'
+// toe signals with the landing pattern's own thresholds (segment_options::landing_pattern_*).
+std::array<std::vector<double>, 2> steady_landings(const feature_set& f, const count_grid& grid,
+                                                   const segment_options& o) {
+  contact_thresholds th;
+  th.landing_speed_leg_per_s = o.landing_pattern_speed_leg_per_s;
+  th.landing_max_height_leg = o.landing_pattern_height_leg;
+  th.takeoff_accel_leg_per_s2 = o.landing_pattern_takeoff_accel_leg_per_s2;
+  th.touchdown_height_leg = o.landing_pattern_touchdown_height_leg;
+  std::array<std::vector<double>, 2> at;
+  const std::size_t K = grid.size(), b = f.first_frame;
+  for (int foot = 0; foot < 2; ++foot) {
+    const foot_signals& ft = foot == 0 ? f.left_foot : f.right_foot;
+    if (ft.speed_leg_per_s.size() != f.num_frames || f.num_frames <= b) continue;
+    const std::size_t n = f.num_frames - b;
+    std::vector<std::uint8_t> contact(n);
+    const contact_events ev = detect_contacts(std::span(ft.speed_leg_per_s).subspan(b, n),
+                                              std::span(ft.accel_leg_per_s2).subspan(b, n),
+                                              std::span(ft.height_leg).subspan(b, n), th, contact);
+    for (std::size_t l : ev.landings) {
+      const double t = static_cast<double>(l + b) * f.frame_time_s;
+      const std::size_t k = std::min(grid.nearest_count(t), K - 1);
+      at[static_cast<std::size_t>(foot)].push_back(static_cast<double>(k) +
+                                                   (t - grid.time_s(k)) / grid.beat_s(k));
+    }
+  }
+  return at;
+}
+
+// The landings (both feet) in [from, from + 2) counts, as phases from `from`, each foot sorted.
+using foot_phases = std::array<std::vector<double>, 2>;
+foot_phases window_phases(const std::array<std::vector<double>, 2>& at, double from) {
+  foot_phases w;
+  for (std::size_t foot = 0; foot < 2; ++foot)
+    for (double x : at[foot])
+      if (x >= from && x < from + 2.0) w[foot].push_back(x - from);
+  return w;
+}
+
+// Landings of two windows left unmatched: per foot, a one-to-one matching within `tol` counts
+// (one sweep over both sorted lists, as eval/boundary_match.h), the feet of `b` swapped if asked.
+double unmatched_landings(const foot_phases& a, const foot_phases& b, double tol, bool swap_b) {
+  double left = 0.0;
+  for (std::size_t foot = 0; foot < 2; ++foot) {
+    const std::vector<double>& x = a[foot];
+    const std::vector<double>& y = b[swap_b ? 1 - foot : foot];
+    std::size_t i = 0, j = 0, pairs = 0;
+    while (i < x.size() && j < y.size()) {
+      if (std::abs(x[i] - y[j]) <= tol)
+        ++pairs, ++i, ++j;
+      else if (x[i] < y[j])
+        ++i;
+      else
+        ++j;
+    }
+    left += static_cast<double>(x.size() + y.size() - 2 * pairs);
+  }
+  return left;
+}
+
+// The landing pattern's change at every count (body_cues.h): the 2 counts after k (from a
+// quarter count before it, so a landing on the count a little early stays in its window) against
+// the 2 before. Steps on every other count land with one foot in each 2-count window, the other
+// foot in the next: where both windows hold the landings of one foot, each a different one, the
+// rhythm goes on when the counts after mirror (feet swapped) the counts before.
+// Only the even counts of a phrase: a window from an odd count straddles two 2-count figures.
+void add_landing_pattern(const feature_set& f, const count_grid& grid, const segment_options& o,
+                         body_cue_values& c) {
+  const std::size_t K = grid.size();
+  c.landing_pattern_landings.assign(K, 0.0);
+  c.landing_pattern_change.assign(K, 0.0);
+  const auto at = steady_landings(f, grid, o);
+  const double tol = o.landing_pattern_tolerance_counts;
+  const auto one_foot = [](const foot_phases& w) -> int {
+    if (w[0].empty() == w[1].empty()) return -1;
+    return w[0].empty() ? 1 : 0;
+  };
+  for (std::size_t k = 2; k + 2 < K; ++k) {
+    if (grid.count_in_phrase(k) % 2 == 1) continue;
+    const double x = static_cast<double>(k) - 0.25;
+    const foot_phases after = window_phases(at, x), before = window_phases(at, x - 2.0);
+    double d = unmatched_landings(after, before, tol, false);
+    const int fa = one_foot(after), fb = one_foot(before);
+    if (fa >= 0 && fb >= 0 && fa != fb) d = std::min(d, unmatched_landings(after, before, tol, true));
+    c.landing_pattern_landings[k] = d;
+  }
+  // A dance whose landings change on most even counts (the Perfume dancers': median 1-2 landings,
+  // the synthetic dancer's 0): the step becomes the texture factor times that median when larger.
+  std::vector<double> even;
+  for (std::size_t k = 2; k + 2 < K; ++k)
+    if (grid.count_in_phrase(k) % 2 == 0 && !grid.is_phrase_start(k))
+      even.push_back(c.landing_pattern_landings[k]);
+  double step = o.landing_pattern_step_landings;
+  if (o.landing_pattern_texture_factor > 0.0 && !even.empty())
+    step = std::max(
+        step, o.landing_pattern_texture_factor * percentile(even, o.landing_pattern_texture_percentile));
+  c.landing_pattern_step_used = step;
+  for (std::size_t k = 0; k < K; ++k) c.landing_pattern_change[k] = c.landing_pattern_landings[k] / step;
+}
+
 }  // namespace
 
 std::uint32_t body_cue_bits(const body_cue_values& c, std::size_t k) {
@@ -120,7 +222,7 @@ std::uint32_t body_cue_bits(const body_cue_values& c, std::size_t k) {
   if (c.isolation_change[k] >= 1.0) bits |= cue_isolation;
   if (c.footwork_change[k] >= 1.0 || c.lead_switch[k]) bits |= cue_footwork;
   if (arm_ratio(c, k) >= 1.0) bits |= cue_arm_shape;
-  if (foot_ratio(c, k) >= 1.0) bits |= cue_foot_pattern;
+  if (foot_ratio(c, k) >= 1.0 || ratio_at(c.landing_pattern_change, k) >= 1.0) bits |= cue_foot_pattern;
   return bits;
 }
 
@@ -189,6 +291,24 @@ status check_body_cue_options(const segment_options& o) {
                "0 to 100 (percent of the counts)");
   if (!(o.body_texture_held_min >= 0.0 && o.body_texture_held_min < 1.0))
     return bad("body_texture_held_min", o.body_texture_held_min, "0 (off) to 1 (exclusive) steps");
+  if (!(o.landing_pattern_weight >= 0.0) || !std::isfinite(o.landing_pattern_weight))
+    return bad("landing_pattern_weight", o.landing_pattern_weight, ">= 0");
+  const std::pair<const char*, double> landing[] = {
+      {"landing_pattern_step_landings", o.landing_pattern_step_landings},
+      {"landing_pattern_speed_leg_per_s", o.landing_pattern_speed_leg_per_s},
+      {"landing_pattern_height_leg", o.landing_pattern_height_leg},
+      {"landing_pattern_takeoff_accel_leg_per_s2", o.landing_pattern_takeoff_accel_leg_per_s2},
+      {"landing_pattern_touchdown_height_leg", o.landing_pattern_touchdown_height_leg}};
+  for (const auto& [name, v] : landing)
+    if (!(v > 0.0) || !std::isfinite(v)) return bad(name, v, "> 0 in its unit");
+  if (!(o.landing_pattern_texture_factor >= 0.0 && o.landing_pattern_texture_factor <= 100.0))
+    return bad("landing_pattern_texture_factor", o.landing_pattern_texture_factor,
+               "0 (off) to 100 times the median");
+  if (!(o.landing_pattern_texture_percentile >= 0.0 && o.landing_pattern_texture_percentile <= 100.0))
+    return bad("landing_pattern_texture_percentile", o.landing_pattern_texture_percentile,
+               "0 to 100 (percent of the even counts)");
+  if (!(o.landing_pattern_tolerance_counts >= 0.0 && o.landing_pattern_tolerance_counts <= 1.0))
+    return bad("landing_pattern_tolerance_counts", o.landing_pattern_tolerance_counts, "0 to 1 counts");
   if (!(o.pose_texture_factor >= 0.0 && o.pose_texture_factor <= 100.0))
     return bad("pose_texture_factor", o.pose_texture_factor, "0 (off) to 100 times the median change");
   return ok_status();
@@ -404,6 +524,7 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
     c.lead_switch[static_cast<std::size_t>(at)] = 1;
   }
   add_pose_changes(f, grid, o, c);
+  add_landing_pattern(f, grid, o, c);
   const auto part = [&](double ratio, double weight, double dead_zone) {
     return weight * std::clamp((ratio - dead_zone) / (1.0 - dead_zone), 0.0, o.body_cue_cap);
   };
@@ -413,7 +534,8 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
         part(c.level_change[k], w, dz) + part(c.turn_change[k], w, dz) + part(c.travel_change[k], w, dz) +
         part(c.isolation_change[k], w, dz) + part(c.footwork_change[k], o.footwork_weight, dz) +
         (c.lead_switch[k] ? o.lead_switch_weight : 0.0) + part(arm_ratio(c, k), o.arm_shape_weight, dz) +
-        part(foot_ratio(c, k), o.foot_pattern_weight, dz);
+        part(foot_ratio(c, k), o.foot_pattern_weight, dz) +
+        part(c.landing_pattern_change[k], o.landing_pattern_weight, dz);
   }
   return c;
 }

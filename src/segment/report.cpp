@@ -93,11 +93,21 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
     seg["foot_lift_texture_percentile"] = so.foot_lift_texture_percentile;
     seg["arm_motion_texture_factor"] = so.arm_motion_texture_factor;
     seg["select_by_sum"] = so.select_by_sum;
+    seg["landing_pattern_weight"] = so.landing_pattern_weight;
+    seg["landing_pattern_step_landings"] = so.landing_pattern_step_landings;
+    seg["landing_pattern_tolerance_counts"] = so.landing_pattern_tolerance_counts;
+    seg["landing_pattern_speed_leg_per_s"] = so.landing_pattern_speed_leg_per_s;
+    seg["landing_pattern_height_leg"] = so.landing_pattern_height_leg;
+    seg["landing_pattern_takeoff_accel_leg_per_s2"] = so.landing_pattern_takeoff_accel_leg_per_s2;
+    seg["landing_pattern_touchdown_height_leg"] = so.landing_pattern_touchdown_height_leg;
+    seg["landing_pattern_texture_factor"] = so.landing_pattern_texture_factor;
+    seg["landing_pattern_texture_percentile"] = so.landing_pattern_texture_percentile;
     if (!s.body.score.empty()) {
       seg["arm_shape_step_used_leg"] = s.body.arm_shape_step_used_leg;
       seg["foot_pattern_step_used_leg"] = s.body.foot_pattern_step_used_leg;
       seg["foot_lift_step_used_leg"] = s.body.foot_lift_step_used_leg;
       seg["arm_motion_step_used_leg_per_count"] = s.body.arm_motion_step_used_leg;
+      seg["landing_pattern_step_used_landings"] = s.body.landing_pattern_step_used;
     }
   }
   return {{"features", features}, {"segment", seg}};
@@ -225,6 +235,7 @@ void write_segmentation_json(std::ostream& out, const segmentation& s, const fea
     diag["foot_pattern_change_leg"] = s.body.foot_pattern_leg;
     diag["foot_lift_change_leg"] = s.body.foot_lift_leg;
     diag["arm_motion_change_leg_per_count"] = s.body.arm_motion_leg;
+    diag["landing_pattern_change_landings"] = s.body.landing_pattern_landings;
   }
   j["diagnostics"] = diag;
   out << j.dump(2) << "\n";

@@ -56,6 +56,11 @@ struct body_cue_values {
   // moving arm), leg lengths per count, and its ratio to arm_motion_step_leg_per_count or the
   // texture step; scored with the arm shape (the larger of the two ratios).
   std::vector<double> arm_motion_leg, arm_motion_change;
+  // Per count k: the landing pattern's change (segment_options::landing_pattern_*), landings
+  // left unmatched, and its ratio to landing_pattern_step_landings; scored with its own weight
+  // under the foot_pattern cue. 0 on odd counts of a phrase and where a window leaves the grid.
+  std::vector<double> landing_pattern_landings, landing_pattern_change;
+  double landing_pattern_step_used = 0.0;  // the step it was divided by, landings (or the texture step)
   std::vector<std::uint8_t> lead_switch;  // 1: the foot landing at k also made the step before
   // The steps the pose ratios were divided by, leg lengths (the option, or the texture step).
   double arm_shape_step_used_leg = 0.0, foot_pattern_step_used_leg = 0.0, foot_lift_step_used_leg = 0.0,

@@ -82,11 +82,15 @@ struct segment_options {
   // dancecut method only.
   int novelty_window_counts = 1;        // counts compared on either side of a count
   double novelty_weight = 1.0;          // weight of the arm novelty (robust z-score) in the score
-  double foot_novelty_weight = 0.75;     // weight of the foot novelty (robust z-score) in the score
+  // The foot novelty's weight: 0 (was 0.75) and the rhythm's 0 (was 0.5) since the landing pattern
+  // (below) measures the feet's rhythm: they added extras, no feet hit, on the tuning suites
+  // (docs/evaluation.md "The landing pattern: the defaults of 2026-12-24 evening").
+  double foot_novelty_weight = 0.0;     // weight of the foot novelty (robust z-score) in the score
   double symmetry_weight = 1.0;         // weight of a surviving symmetry switch
-  double rhythm_weight = 0.5;           // weight of a change of foot rhythm
+  double rhythm_weight = 0.0;           // weight of a change of foot rhythm (rule 3's uneven landing)
   double effort_weight = 0.25;          // weight of a Weight Effort minimum at the count
-  double even_penalty = 1.0;            // subtracted when the count is an even-rhythm landing
+  // Subtracted when the count is an even-rhythm landing: 0.5 (was 1), chosen with the landing pattern.
+  double even_penalty = 0.5;
   // Subtracted on the 2nd, 4th, 6th and 8th count of a phrase, score units. 1.5 (was 0.75): chosen
   // on the Perfume trio's counts 1-59 (take agreement 0.41 -> 0.59; 1.5-2.5 give the same),
   // reported on counts 60-119 (0.35 -> 0.46) and the held-out synthetic suites (equal or better);
@@ -145,8 +149,9 @@ struct segment_options {
   // docs/evaluation.md "The texture only where changes drift").
   double body_texture_held_min = 0.15;
   // Score of a leading-foot switch (the same foot lands twice in a row after alternating feet),
-  // score units: 2.5 like the other cues (tune wide noisy F1 0.954 -> 0.961).
-  double lead_switch_weight = 2.5;
+  // score units: 1.5 (was 2.5 like the other cues, tune wide noisy F1 0.954 -> 0.961), chosen with
+  // the landing pattern, which finds most new leading feet on every count too.
+  double lead_switch_weight = 1.5;
   // The longest interval between the same foot's two landings that is a leading-foot switch, counts:
   // 2.25 (was 1.25) takes a new lead on every other count too, but only under the rule of
   // lead_switch_short_counts (tune wide noisy 2 feet hits more; the Perfume takes keep under the
@@ -184,7 +189,7 @@ struct segment_options {
   // Score of a change of one step, score units: 2.5 (was 1.25), enough for a boundary alone, like
   // the body cues; chosen with score_threshold (docs/evaluation.md "The defaults of 2026-12-18").
   double arm_shape_weight = 2.5;
-  double foot_pattern_weight = 2.5;
+  double foot_pattern_weight = 1.5;  // 1.5 (was 2.5), chosen with the landing pattern
   // A dance whose arms (or feet) change shape on most counts: the step becomes this times the
   // pose_texture_percentile-th percentile of the dance's changes when that is larger (0: off).
   // The 25th percentile separates real from synthetic dance better than the median: the Perfume
@@ -208,6 +213,32 @@ struct segment_options {
   // factor: 12 keeps the Perfume takes' boundaries as they were (their wrist paths change 0.17-0.20
   // leg lengths a count at p25; 4.5 and 8 put them over the cap).
   double arm_motion_texture_factor = 12.0;
+  // The landing pattern (body_cues.h): each foot's landings over the 2 counts after a count
+  // (from a quarter count before it) against the 2 counts before, matched within
+  // landing_pattern_tolerance_counts; the landings left unmatched, divided by the step. Its
+  // landings come from the landing detector run again with thresholds of its own (steadier under
+  // jitter than the features' default, bench/segment/landing_check.sh, docs/features.md):
+  //   a landing needs the toe under landing_pattern_speed_leg_per_s (1.0, the features' 0.5: the
+  //   planted toe of the synthetic dancer moves at 0.37 leg lengths/s at the median with 1 degree
+  //   of jitter, 0.57 with 1.5) and within landing_pattern_height_leg of the floor (0.045, the
+  //   features' 0.15: a planted toe's height p99 is 0.048 with jitter, a toe 0.05-0.2 count before
+  //   it lands p10 0.04); a take-off, acceleration over landing_pattern_takeoff_accel_leg_per_s2
+  //   (4, the features' 8: the middle of the plateau 3-6 on the tuning suites); and a toe in the
+  //   air that comes within landing_pattern_touchdown_height_leg of the floor has landed whatever
+  //   its speed (0.02: the synthetic toe slides on for up to half a count after a jump lands;
+  //   the median landing 0.013 / 0.005 beat early noisy / heavy, none missed noisy; 0.01 a
+  //   landing 0.13 beat late at p95 heavy, 0.03 0.02-0.03 beat early at the median).
+  double landing_pattern_weight = 2.5;             // score units of a change of one step (0: off)
+  double landing_pattern_step_landings = 1.0;      // landings left unmatched
+  double landing_pattern_tolerance_counts = 0.25;  // half the shortest landing interval (half counts)
+  double landing_pattern_speed_leg_per_s = 1.0;
+  double landing_pattern_height_leg = 0.045;
+  double landing_pattern_takeoff_accel_leg_per_s2 = 4.0;
+  double landing_pattern_touchdown_height_leg = 0.02;
+  // Its texture: the step becomes this times the median change over the even inner counts when
+  // that is larger (0: off).
+  double landing_pattern_texture_factor = 8.0;
+  double landing_pattern_texture_percentile = 50.0;  // percent of the even inner counts
 
   // ok, or error_code::value naming the first field out of its range (segment() checks it too).
   status validate() const;

@@ -189,7 +189,7 @@ TEST(cues_on_synth, selecting_by_sum_keeps_the_gap_and_the_largest_sum) {
   s.jitter_deg = 1.0;
   s.wobble_beats = 0.05;
   std::size_t differ = 0;
-  for (std::uint64_t seed = 1125; seed <= 1136; ++seed) {  // tuning seeds
+  for (std::uint64_t seed = 1125; seed <= 1172; ++seed) {  // tuning seeds
     const testing::analysed_synth_take t = testing::suite_take(s, seed);
     differ +=
         expect_sum_at_least_highest_first(t.f, t.grid, segment_options{}, "seed " + std::to_string(seed));

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -120,6 +121,77 @@ TEST(compute_body_cues, a_new_leading_foot_is_found_in_slow_and_syncopated_rhyth
   EXPECT_EQ(s.lead_switch[28], 1);
 }
 
+// The landing pattern (segment_options::landing_pattern_*): the same arms throughout and a new
+// foot rhythm at counts 4 (steps on every other count), 12 (jumps), 14 (every count again), 20
+// (every count after a hold) and 28 (on the "and"), with 1 degree of jitter and a wobble of 0.05
+// beat: landings are left unmatched at each of them and at no other even count (steps on every
+// other count alternate their feet from one 2-count window to the next: no change), and the
+// default method cuts each of them.
+TEST(compute_body_cues, the_landing_pattern_changes_where_the_feet_change_rhythm) {
+  synth_options so;
+  so.bpm = 120.0;
+  so.fps = 40.0;
+  so.start_s = 1.5;
+  so.jitter_deg = 1.0;
+  so.wobble_beats = 0.05;
+  choreography plan;
+  plan.num_counts = 32;
+  const auto add = [&](int first, int n, foot_rhythm feet) {
+    synth_unit u;
+    u.first_count = first;
+    u.num_counts = n;
+    u.arms = arm_pattern::arm_circles;
+    u.feet = feet;
+    u.lead_foot = 0;
+    plan.units.push_back(u);
+  };
+  add(0, 4, foot_rhythm::every_count);
+  add(4, 4, foot_rhythm::every_other_count);
+  add(8, 4, foot_rhythm::every_count);
+  add(12, 2, foot_rhythm::jumps);
+  add(14, 2, foot_rhythm::every_count);
+  add(16, 4, foot_rhythm::hold);
+  add(20, 8, foot_rhythm::every_count);
+  add(28, 4, foot_rhythm::syncopated);
+  const result<synth_dance> d = render_dance(so, plan);
+  ASSERT_TRUE(d) << d.error().describe();
+  const result<feature_set> f = extract_features(d->dance);
+  ASSERT_TRUE(f);
+  const result<count_grid> g =
+      count_grid::from_tempo(so.bpm, so.start_s, d->dance.frame_time_s, d->dance.num_frames);
+  ASSERT_TRUE(g);
+  const segment_options o;
+  const body_cue_values c = compute_body_cues(*f, *g, o);
+  ASSERT_EQ(c.landing_pattern_landings.size(), g->size());
+  EXPECT_EQ(c.landing_pattern_step_used, o.landing_pattern_step_landings);  // no texture here
+  const std::vector<std::size_t> starts = {4, 12, 14, 20, 28};
+  for (std::size_t k = 2; k <= 30; k += 2) {
+    if (k % 8 == 0) continue;
+    const bool start = std::find(starts.begin(), starts.end(), k) != starts.end();
+    if (start)
+      EXPECT_GE(c.landing_pattern_landings[k], 1.0) << "count " << k;
+    else
+      EXPECT_EQ(c.landing_pattern_landings[k], 0.0) << "count " << k;
+  }
+  for (std::size_t k = 1; k < 32; k += 2) EXPECT_EQ(c.landing_pattern_landings[k], 0.0) << "odd count " << k;
+  const result<segmentation> s = segment(*f, *g, o);
+  ASSERT_TRUE(s);
+  for (std::size_t k : starts) {
+    bool cut = false;
+    for (const boundary& b : s->boundaries) cut = cut || b.count == k;
+    EXPECT_TRUE(cut) << "count " << k;
+  }
+  // Off, the method misses some of them (the test shows what the cue adds).
+  segment_options off;
+  off.landing_pattern_weight = 0.0;
+  const result<segmentation> s0 = segment(*f, *g, off);
+  ASSERT_TRUE(s0);
+  std::size_t found_off = 0;
+  for (std::size_t k : starts)
+    for (const boundary& b : s0->boundaries) found_off += b.count == k;
+  EXPECT_LT(found_off, starts.size());
+}
+
 TEST(check_body_cue_options, names_the_option_out_of_range) {
   segment_options o;
   o.level_step_leg = 0.0;
@@ -132,6 +204,18 @@ TEST(check_body_cue_options, names_the_option_out_of_range) {
   s = check_body_cue_options(o);
   ASSERT_FALSE(s);
   EXPECT_NE(s.error().message.find("body_window_counts"), std::string::npos) << s.error().describe();
+  o = segment_options{};
+  o.landing_pattern_touchdown_height_leg = -0.01;
+  s = check_body_cue_options(o);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("landing_pattern_touchdown_height_leg"), std::string::npos)
+      << s.error().describe();
+  o = segment_options{};
+  o.landing_pattern_tolerance_counts = 1.5;
+  s = check_body_cue_options(o);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("landing_pattern_tolerance_counts"), std::string::npos)
+      << s.error().describe();
 }
 
 }  // namespace

@@ -207,7 +207,8 @@ TEST(methods, landing_and_shiratori_baselines) {
 TEST(methods, dancecut_finds_a_foot_rhythm_change_with_the_arms_unchanged) {
   // From count 4 to count 8 the left foot hops (in the air for the second half of every count);
   // the arms do not change and there is no symmetry switch or landing cue. Only the foot novelty
-  // sees the new unit at count 4.
+  // sees the new unit at count 4 (off by default since the landing pattern, 2026-12-24: given
+  // here at its weight before).
   feature_set f = flat_features();
   for (std::size_t k = 4; k < 8; ++k)
     for (std::size_t i = frame_of_count(static_cast<double>(k) + 0.5); i < frame_of_count(static_cast<double>(k + 1)); ++i) {
@@ -217,6 +218,7 @@ TEST(methods, dancecut_finds_a_foot_rhythm_change_with_the_arms_unchanged) {
     }
   segment_options o;
   o.which = method::dancecut;
+  o.foot_novelty_weight = 0.75;
   auto s = segment(f, grid(), o);
   ASSERT_TRUE(s) << s.error().describe();
   auto c = counts_of(*s);
