@@ -195,8 +195,10 @@ struct segment_options {
   // The 25th percentile separates real from synthetic dance better than the median: the Perfume
   // dancers' arm changes are 0.50-0.52 leg lengths at p25 (0.65-0.68 at p50), the synthetic
   // dancer's at most 0.26 (0.63 at p50); so the Perfume arm step is about 2.3 leg lengths and a
-  // synthetic one 0.4-1.2. 4.5 / 25 (were 2.25 / 50): chosen with score_threshold.
-  double pose_texture_factor = 4.5;
+  // synthetic one 0.4-1.2. 4.5 / 25 (were 2.25 / 50): chosen with score_threshold; 4.25 since
+  // the landing pattern (fewer Perfume boundaries, 28-29, left room under the cap of 32; tuning
+  // figure hits 198 -> 202 of 211; docs/evaluation.md "The landing pattern").
+  double pose_texture_factor = 4.25;
   double pose_texture_percentile = 25.0;  // percent of the counts
   // The same rule for the highest toe's change (foot_lift_step_leg), with its own percentile: the
   // Perfume dancers' toes change their highest lift on most counts (p75 0.13-0.15 leg lengths),
