@@ -2,7 +2,7 @@
 // any method) on synthetic suites, count-exact P / R / F1 and the recall of inner unit starts by
 // the kind of change. Built and run by bench/segment/cue_suite.sh.
 //
-//   bench_cue_suite [tune|tunex|tunex2|heldout|fresh|fresh2|all] [--defaults] [--method NAME]
+//   bench_cue_suite [tune|tunex|tunex2|heldout|fresh|fresh2|fresh3|all] [--defaults] [--method NAME]
 //                   [--misses] [OPTION=VALUE ...]
 //   bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] [OPTION=VALUE ...]
 //
@@ -25,70 +25,11 @@
 #include "dancecut/eval/take_agreement.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
+#include "suites.h"
 
 using namespace dancecut;
 
 namespace {
-
-std::vector<std::uint64_t> range(std::uint64_t a, int n) {
-  std::vector<std::uint64_t> v;
-  for (int i = 0; i < n; ++i) v.push_back(a + static_cast<std::uint64_t>(i));
-  return v;
-}
-
-std::vector<synth_suite> suites(const std::string& which) {
-  std::vector<synth_suite> s;
-  const auto add = [&](std::string name, move_family f, std::uint64_t first, int n, double j, double w,
-                       double b) {
-    synth_suite x;
-    x.name = std::move(name);
-    x.family = f;
-    x.seeds = range(first, n);
-    x.jitter_deg = j, x.wobble_beats = w, x.behind_beat_s = b;
-    s.push_back(x);
-  };
-  if (which == "tune" || which == "all") {
-    add("tune wide clean (seeds 1001-1024)", move_family::wide, 1001, 24, 0, 0, 0);
-    add("tune wide noisy (seeds 1101-1124)", move_family::wide, 1101, 24, 1.0, 0.05, 0.0);
-    add("tune classic noisy (seeds 1201-1212)", move_family::classic, 1201, 12, 1.0, 0.05, 0.03);
-  }
-  // More tuning seeds (chosen on too, never reported as held out): the kinds with few unit starts
-  // per suite (feet: 17-26) need more dances to tell a change of one or two hits from noise.
-  if (which == "tunex") {
-    add("tunex wide clean (seeds 1025-1048)", move_family::wide, 1025, 24, 0, 0, 0);
-    add("tunex wide noisy (seeds 1125-1172)", move_family::wide, 1125, 48, 1.0, 0.05, 0.0);
-    add("tunex wide heavy (seeds 1301-1324)", move_family::wide, 1301, 24, 1.5, 0.1, 0.04);
-  }
-  // Still more tuning seeds (2026-12-24; the texture's held-median rule was tuned on these too).
-  if (which == "tunex2")
-    add("tunex2 wide noisy (seeds 1401-1496)", move_family::wide, 1401, 96, 1.0, 0.05, 0.0);
-  if (which == "heldout" || which == "all") {
-    add("held-out wide noisy (seeds 1-24)", move_family::wide, 1, 24, 1.0, 0.05, 0.0);
-    add("held-out wide_b noisy (seeds 1-24)", move_family::wide_b, 1, 24, 1.0, 0.05, 0.0);
-    add("held-out wide heavy (seeds 101-124)", move_family::wide, 101, 24, 1.5, 0.1, 0.04);
-    add("held-out wide_b heavy (seeds 101-124)", move_family::wide_b, 101, 24, 1.5, 0.1, 0.04);
-    add("held-out classic noisy (seeds 101-106)", move_family::classic, 101, 6, 1.0, 0.05, 0.03);
-  }
-  // Held-out seeds no one had read before 2026-12-24 (the seeds of `heldout` had been read for
-  // misses in earlier sessions): reported only. `fresh` was read once since (a miss there pointed
-  // to the texture's held-median rule, then chosen on the tuning seeds); `fresh2` had never been
-  // run when the defaults of 2026-12-24 were fixed.
-  const auto fresh = [&](const std::string& name, std::uint64_t noisy, std::uint64_t heavy,
-                         std::uint64_t classic) {
-    const auto seeds = [](std::uint64_t a, int n) {
-      return " (seeds " + std::to_string(a) + "-" + std::to_string(a + static_cast<std::uint64_t>(n) - 1) +
-             ")";
-    };
-    add(name + " wide noisy" + seeds(noisy, 24), move_family::wide, noisy, 24, 1.0, 0.05, 0.0);
-    add(name + " wide_b noisy" + seeds(noisy, 24), move_family::wide_b, noisy, 24, 1.0, 0.05, 0.0);
-    add(name + " wide heavy" + seeds(heavy, 24), move_family::wide, heavy, 24, 1.5, 0.1, 0.04);
-    add(name + " wide_b heavy" + seeds(heavy, 24), move_family::wide_b, heavy, 24, 1.5, 0.1, 0.04);
-    add(name + " classic noisy" + seeds(classic, 6), move_family::classic, classic, 6, 1.0, 0.05, 0.03);
-  };
-  if (which == "fresh") fresh("fresh", 201, 301, 201);
-  if (which == "fresh2") fresh("fresh2", 401, 601, 401);
-  return s;
-}
 
 struct takes_request {
   double bpm = 0.0, start_s = 0.0;
@@ -222,7 +163,7 @@ int main(int argc, char** argv) {
     } else if (takes_mode && a.find('=') == std::string::npos)
       takes.files.push_back(a);
     else if (a == "tune" || a == "tunex" || a == "heldout" || a == "fresh" || a == "fresh2" ||
-             a == "tunex2" || a == "all")
+             a == "fresh3" || a == "tunex2" || a == "all")
       which = a;
     else if (a == "--misses")
       misses = true;
@@ -241,12 +182,13 @@ int main(int argc, char** argv) {
       else
         return std::fprintf(stderr, "unknown option %s\n", k.c_str()), 2;
     } else {
-      return std::fprintf(stderr,
-                          "usage: bench_cue_suite [tune|tunex|tunex2|heldout|fresh|fresh2|all] [--defaults] "
-                          "[--method M] "
-                          "[--misses] [OPTION=VALUE ...]\n"
-                          "       bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] "
-                          "[OPTION=VALUE ...]\n"),
+      return std::fprintf(
+                 stderr,
+                 "usage: bench_cue_suite [tune|tunex|tunex2|heldout|fresh|fresh2|fresh3|all] [--defaults] "
+                 "[--method M] "
+                 "[--misses] [OPTION=VALUE ...]\n"
+                 "       bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] "
+                 "[OPTION=VALUE ...]\n"),
              2;
     }
   }
@@ -256,7 +198,7 @@ int main(int argc, char** argv) {
     if (takes.files.size() < 2) return std::fprintf(stderr, "takes: give at least 2 BVH files\n"), 2;
     return run_takes(takes, o);
   }
-  for (const synth_suite& s : suites(which)) {
+  for (const synth_suite& s : bench::suites(which)) {
     const auto r = score_synth_suite(s, o);
     if (!r) return std::fprintf(stderr, "%s: %s\n", s.name.c_str(), r.error().describe().c_str()), 1;
     std::printf("%-42s P %.3f R %.3f F1 %.3f (pm1 F1 %.3f) |", s.name.c_str(), r->exact.precision,

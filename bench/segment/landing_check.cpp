@@ -5,7 +5,7 @@
 // ones' timing error (detected - planned, beats) are pooled over a suite's dances. Built and run by
 // bench/segment/landing_check.sh (docs/features.md, "Foot contact").
 //
-//   bench_landing_check [tune|tunex|heldout] [--steady] [window=BEATS] [OPTION=VALUE ...]
+//   bench_landing_check MODE [--steady] [window=BEATS] [OPTION=VALUE ...]
 //
 // Without --steady the detector runs with the features' thresholds (feature_options::contact);
 // --steady starts from the landing pattern's own (segment_options::landing_pattern_*). OPTION is a
@@ -23,36 +23,11 @@
 #include "dancecut/features/feature_set.h"
 #include "dancecut/features/foot_contact.h"
 #include "dancecut/segment/segmentation.h"
+#include "suites.h"
 
 using namespace dancecut;
 
 namespace {
-
-std::vector<synth_suite> suites(const std::string& which) {
-  std::vector<synth_suite> s;
-  const auto add = [&](std::string name, move_family f, std::uint64_t first, int n, double j, double w,
-                       double b) {
-    synth_suite x;
-    x.name = std::move(name);
-    x.family = f;
-    for (int i = 0; i < n; ++i) x.seeds.push_back(first + static_cast<std::uint64_t>(i));
-    x.jitter_deg = j, x.wobble_beats = w, x.behind_beat_s = b;
-    s.push_back(x);
-  };
-  // The seeds of bench_cue_suite's modes (cue_suite.cpp).
-  if (which == "tune") {
-    add("tune wide clean 1001-1024", move_family::wide, 1001, 24, 0, 0, 0);
-    add("tune wide noisy 1101-1124", move_family::wide, 1101, 24, 1.0, 0.05, 0.0);
-    add("tune classic noisy 1201-1212", move_family::classic, 1201, 12, 1.0, 0.05, 0.03);
-    add("tunex wide heavy 1301-1324", move_family::wide, 1301, 24, 1.5, 0.1, 0.04);
-  }
-  if (which == "tunex") add("tunex wide noisy 1125-1172", move_family::wide, 1125, 48, 1.0, 0.05, 0.0);
-  if (which == "heldout") {
-    add("held-out wide_b noisy 1-24", move_family::wide_b, 1, 24, 1.0, 0.05, 0.0);
-    add("held-out wide_b heavy 101-124", move_family::wide_b, 101, 24, 1.5, 0.1, 0.04);
-  }
-  return s;
-}
 
 double pct(std::vector<double> v, double p) {
   if (v.empty()) return NAN;
@@ -77,7 +52,8 @@ int main(int argc, char** argv) {
   };
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "tune" || a == "tunex" || a == "heldout") {
+    if (a == "tune" || a == "tunex" || a == "tunex2" || a == "heldout" || a == "fresh" || a == "fresh2" ||
+        a == "fresh3" || a == "all") {
       which = a;
     } else if (a == "--steady") {
       const segment_options so;
@@ -89,12 +65,12 @@ int main(int argc, char** argv) {
       *dbl[a.substr(0, eq)] = std::atof(a.c_str() + eq + 1);
     } else {
       return std::fprintf(stderr,
-                          "usage: bench_landing_check [tune|tunex|heldout] [--steady] [window=BEATS] "
+                          "usage: bench_landing_check MODE [--steady] [window=BEATS] "
                           "[OPTION=VALUE ...]\n"),
              2;
     }
   }
-  for (const synth_suite& s : suites(which)) {
+  for (const synth_suite& s : bench::suites(which)) {
     std::size_t planned = 0, detected = 0, matched = 0;
     std::vector<double> err;
     for (std::uint64_t seed : s.seeds) {

@@ -40,9 +40,9 @@ std::string describe(const suite_score& r) {
 }
 
 // Every kind of change is held to kind_floor but the ones given in `weak` (kind, floor): on the
-// held-out move family, feet-only changes (0.82) and a new arm figure (0.81) stay under the issue's
-// 0.85 with the defaults; docs/evaluation.md, "Wider vocabulary" and "Held poses in the tuning
-// family".
+// held-out move family's fresh seeds a new arm figure of the same symmetry (0.78-0.83) stays under
+// the issue's 0.85 with the defaults; docs/evaluation.md, "Wider vocabulary" and "The landing
+// pattern".
 void expect_floors(const synth_suite& s, double kind_floor,
                    const std::vector<std::pair<std::string, double>>& weak, double f1_floor) {
   const result<suite_score> r = score_synth_suite(s, segment_options{});
@@ -66,40 +66,39 @@ void expect_floors(const synth_suite& s, double kind_floor,
 }
 
 TEST(cues_on_synth, held_out_seeds_find_every_kind_of_change) {
-  // The issue's floors, every kind >= 0.85 and F1 >= 0.92 (measured with the wide family's held
-  // poses, 2026-12-24: F1 0.966, feet 21/23, figure 31/32, symmetry 23/24, every other kind 1.0).
+  // The issue's floors, every kind >= 0.85 and F1 >= 0.92 (measured with the landing pattern,
+  // 2026-12-24 evening: F1 0.989, feet 22/23, figure 31/32, isolation 22/23, every other kind 1.0).
   expect_floors(suite(move_family::wide, 1, 24, 1.0, 0.05, 0.0), 0.85, {}, 0.92);
 }
 
 TEST(cues_on_synth, held_out_move_family_finds_every_kind_of_change) {
-  // The issue's F1 floor (measured 0.934); feet 14/17, figure 26/32, every other kind >= 0.94.
-  expect_floors(suite(move_family::wide_b, 1, 24, 1.0, 0.05, 0.0), 0.85, {{"feet", 0.75}, {"figure", 0.75}},
-                0.92);
+  // The issue's floors (measured F1 0.958; feet 17/17, figure 28/32, symmetry 18/19, every other
+  // kind 1.0; before the landing pattern feet 14/17 and figure 26/32 were held to 0.75).
+  expect_floors(suite(move_family::wide_b, 1, 24, 1.0, 0.05, 0.0), 0.85, {}, 0.92);
 }
 
 TEST(cues_on_synth, heavy_noise_keeps_f1) {
   for (move_family f : {move_family::wide, move_family::wide_b}) {
     const result<suite_score> r = score_synth_suite(suite(f, 101, 24, 1.5, 0.1, 0.04), segment_options{});
     ASSERT_TRUE(r) << r.error().describe();
-    // The issue's floor, 0.85; measured 0.906 (wide) and 0.905 (wide_b) on these 24 seeds.
+    // The issue's floor, 0.85; measured 0.957 (wide) and 0.932 (wide_b) on these 24 seeds.
     EXPECT_GE(r->exact.f1, 0.85) << move_family_name(f) << ": " << describe(*r);
   }
 }
 
-// Seeds read once (bench/segment/cue_suite.sh `fresh`: a miss there, before the defaults were
-// re-chosen on 2026-12-24, pointed to body_texture_held_min, whose threshold was then chosen on
-// tuning seeds; `fresh2`, never run before the defaults were fixed, is in docs/evaluation.md):
-// the F1 floors hold (measured noisy 0.949 wide / 0.927 wide_b, heavy 0.917 / 0.879), but not every
-// kind: feet 21/26 on wide, feet 19/24 and figure 19/24 on wide_b stay under 0.85
-// (docs/evaluation.md, "Held poses in the tuning family" and "The texture only where changes drift").
+// Seeds read once (bench/segment/cue_suite.sh `fresh` and `fresh2`, docs/evaluation.md; never
+// tuned on): the F1 floors hold (measured with the landing pattern, noisy 0.972 / 0.977 wide,
+// 0.950 / 0.941 wide_b, heavy 0.946 / 0.935 wide, 0.890 / 0.909 wide_b) and every kind but a new
+// figure on wide_b (20/24 and 18/23) reaches 0.85 (feet 24/26, 18/20, 24/24, 23/23).
 TEST(cues_on_synth, fresh_held_out_seeds_keep_f1) {
-  expect_floors(suite(move_family::wide, 201, 24, 1.0, 0.05, 0.0), 0.85, {{"feet", 0.75}}, 0.92);
-  expect_floors(suite(move_family::wide_b, 201, 24, 1.0, 0.05, 0.0), 0.85, {{"feet", 0.75}, {"figure", 0.75}},
-                0.92);
-  for (move_family f : {move_family::wide, move_family::wide_b}) {
-    const result<suite_score> r = score_synth_suite(suite(f, 301, 24, 1.5, 0.1, 0.04), segment_options{});
-    ASSERT_TRUE(r) << r.error().describe();
-    EXPECT_GE(r->exact.f1, 0.85) << move_family_name(f) << ": " << describe(*r);
+  for (const auto& [noisy, heavy] : {std::pair<std::uint64_t, std::uint64_t>{201, 301}, {401, 601}}) {
+    expect_floors(suite(move_family::wide, noisy, 24, 1.0, 0.05, 0.0), 0.85, {}, 0.92);
+    expect_floors(suite(move_family::wide_b, noisy, 24, 1.0, 0.05, 0.0), 0.85, {{"figure", 0.75}}, 0.92);
+    for (move_family f : {move_family::wide, move_family::wide_b}) {
+      const result<suite_score> r = score_synth_suite(suite(f, heavy, 24, 1.5, 0.1, 0.04), segment_options{});
+      ASSERT_TRUE(r) << r.error().describe();
+      EXPECT_GE(r->exact.f1, 0.85) << move_family_name(f) << " seeds " << heavy << ": " << describe(*r);
+    }
   }
 }
 

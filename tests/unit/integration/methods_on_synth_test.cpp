@@ -215,7 +215,7 @@ TEST(methods_on_perfume, phrase_start_truth_is_recalled) {
 // boundaries (phrase starts left out) agree across them with a mean pairwise F1 of at least 0.6
 // (the floor) over counts 1-119 and over each half, 1-59 and 60-119. The defaults were
 // chosen on the synthetic tuning suites under the 32-boundary cap above, not on this agreement;
-// measured 0.708 (halves 0.709 / 0.704), docs/evaluation.md "Agreement across takes".
+// measured 0.750 (halves 0.799 / 0.694), docs/evaluation.md "Agreement across takes".
 TEST(methods_on_perfume, the_trio_agrees_on_the_default_cuts) {
   std::vector<take_boundaries> cuts;
   for (const char* name : {"perfume/aachan.bvh", "perfume/kashiyuka.bvh", "perfume/nocchi.bvh"}) {
