@@ -41,6 +41,9 @@ inline std::vector<synth_suite> suites(const std::string& which) {
     add("tunex wide heavy (seeds 1301-1324)", move_family::wide, 1301, 24, 1.5, 0.1, 0.04);
   }
   // Still more tuning seeds (2026-12-24; the texture's held-median rule was tuned on these too).
+  // Classic tuning seeds (2026-12-24 evening): `tune` has only 12 classic dances.
+  if (which == "tunex3")
+    add("tunex3 classic noisy (seeds 1501-1548)", move_family::classic, 1501, 48, 1.0, 0.05, 0.03);
   if (which == "tunex2")
     add("tunex2 wide noisy (seeds 1401-1496)", move_family::wide, 1401, 96, 1.0, 0.05, 0.0);
   if (which == "heldout" || which == "all") {
