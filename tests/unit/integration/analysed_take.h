@@ -13,6 +13,7 @@
 #include "dancecut/eval/synth_suite.h"
 #include "dancecut/features/feature_set.h"
 #include "dancecut/segment/count_grid.h"
+#include "dancecut/synth/dancer.h"
 
 namespace dancecut::testing {
 
@@ -41,21 +42,30 @@ struct analysed_synth_take {
   count_grid grid;  // the dance's bpm from its start_s
 };
 
-// The dance of `seed` in `suite` (suite_dance_options); throws like perfume_take.
-inline analysed_synth_take suite_take(const synth_suite& suite, std::uint64_t seed) {
+namespace detail {
+inline analysed_synth_take analyse(result<synth_dance> d, const synth_options& so, const std::string& what) {
   const auto fail = [&](const std::string& step, const error& e) {
-    throw std::runtime_error("suite_take seed " + std::to_string(seed) + ": " + step +
-                             " failed: " + e.describe());
+    throw std::runtime_error(what + ": " + step + " failed: " + e.describe());
   };
-  const synth_options so = suite_dance_options(suite, seed);
-  result<synth_dance> d = synthesize_dance(so);
-  if (!d) fail("synthesize_dance", d.error());
+  if (!d) fail("rendering", d.error());
   result<feature_set> f = extract_features(d->dance);
   if (!f) fail("extract_features", f.error());
   result<count_grid> g =
       count_grid::from_tempo(so.bpm, so.start_s, d->dance.frame_time_s, d->dance.num_frames);
   if (!g) fail("count_grid::from_tempo", g.error());
   return {std::move(*d), std::move(*f), std::move(*g)};
+}
+}  // namespace detail
+
+// The dance of `seed` in `suite` (suite_dance_options); throws like perfume_take.
+inline analysed_synth_take suite_take(const synth_suite& suite, std::uint64_t seed) {
+  const synth_options so = suite_dance_options(suite, seed);
+  return detail::analyse(synthesize_dance(so), so, "suite_take seed " + std::to_string(seed));
+}
+
+// A given plan rendered with `so` (render_dance: a hand-made choreography); throws like perfume_take.
+inline analysed_synth_take plan_take(const synth_options& so, choreography plan) {
+  return detail::analyse(render_dance(so, std::move(plan)), so, "plan_take");
 }
 
 }  // namespace dancecut::testing

@@ -122,14 +122,8 @@ TEST(cues_on_synth, steady_noisy_figure_is_no_boundary) {
     u.feet = foot_rhythm::every_other_count;
     plan.units.push_back(u);
   }
-  const result<synth_dance> d = render_dance(o, plan);
-  ASSERT_TRUE(d) << d.error().describe();
-  const result<feature_set> f = extract_features(d->dance);
-  ASSERT_TRUE(f) << f.error().describe();
-  const result<count_grid> g =
-      count_grid::from_tempo(o.bpm, o.start_s, d->dance.frame_time_s, d->dance.num_frames);
-  ASSERT_TRUE(g);
-  const result<segmentation> s = segment(*f, *g, segment_options{});
+  const testing::analysed_synth_take t = testing::plan_take(o, plan);
+  const result<segmentation> s = segment(t.f, t.grid, segment_options{});
   ASSERT_TRUE(s) << s.error().describe();
   for (const boundary& b : s->boundaries)
     EXPECT_EQ(b.count % 8, 0u) << "a boundary inside a steady figure at count " << b.count;

@@ -16,6 +16,7 @@
 #include "dancecut/segment/count_grid.h"
 #include "dancecut/segment/segmentation.h"
 #include "dancecut/synth/dancer.h"
+#include "integration/analysed_take.h"
 
 namespace dancecut {
 namespace {
@@ -103,20 +104,14 @@ TEST(compute_body_cues, a_new_leading_foot_is_found_in_slow_and_syncopated_rhyth
   add(16, 8, foot_rhythm::syncopated, 0);
   add(24, 4, foot_rhythm::syncopated, 0);
   add(28, 4, foot_rhythm::syncopated, 1);
-  const result<synth_dance> d = render_dance(so, plan);
-  ASSERT_TRUE(d) << d.error().describe();
-  const result<feature_set> f = extract_features(d->dance);
-  ASSERT_TRUE(f);
-  const result<count_grid> g =
-      count_grid::from_tempo(so.bpm, so.start_s, d->dance.frame_time_s, d->dance.num_frames);
-  ASSERT_TRUE(g);
-  const body_cue_values c = compute_body_cues(*f, *g, segment_options{});
+  const testing::analysed_synth_take t = testing::plan_take(so, plan);
+  const body_cue_values c = compute_body_cues(t.f, t.grid, segment_options{});
   for (std::size_t k = 1; k < 32; ++k)
     EXPECT_EQ(c.lead_switch[k], k == 12 || k == 28 ? 1 : 0) << "count " << k;
   // Only switches one count apart (the rule before) miss the slow one.
   segment_options short_only;
   short_only.lead_switch_max_counts = short_only.lead_switch_short_counts;
-  const body_cue_values s = compute_body_cues(*f, *g, short_only);
+  const body_cue_values s = compute_body_cues(t.f, t.grid, short_only);
   EXPECT_EQ(s.lead_switch[12], 0);
   EXPECT_EQ(s.lead_switch[28], 1);
 }
@@ -153,16 +148,10 @@ TEST(compute_body_cues, the_landing_pattern_changes_where_the_feet_change_rhythm
   add(16, 4, foot_rhythm::hold);
   add(20, 8, foot_rhythm::every_count);
   add(28, 4, foot_rhythm::syncopated);
-  const result<synth_dance> d = render_dance(so, plan);
-  ASSERT_TRUE(d) << d.error().describe();
-  const result<feature_set> f = extract_features(d->dance);
-  ASSERT_TRUE(f);
-  const result<count_grid> g =
-      count_grid::from_tempo(so.bpm, so.start_s, d->dance.frame_time_s, d->dance.num_frames);
-  ASSERT_TRUE(g);
+  const testing::analysed_synth_take t = testing::plan_take(so, plan);
   const segment_options o;
-  const body_cue_values c = compute_body_cues(*f, *g, o);
-  ASSERT_EQ(c.landing_pattern_landings.size(), g->size());
+  const body_cue_values c = compute_body_cues(t.f, t.grid, o);
+  ASSERT_EQ(c.landing_pattern_landings.size(), t.grid.size());
   EXPECT_EQ(c.landing_pattern_step_used, o.landing_pattern_step_landings);  // no texture here
   const std::vector<std::size_t> starts = {4, 12, 14, 20, 28};
   for (std::size_t k = 2; k <= 30; k += 2) {
@@ -174,7 +163,7 @@ TEST(compute_body_cues, the_landing_pattern_changes_where_the_feet_change_rhythm
       EXPECT_EQ(c.landing_pattern_landings[k], 0.0) << "count " << k;
   }
   for (std::size_t k = 1; k < 32; k += 2) EXPECT_EQ(c.landing_pattern_landings[k], 0.0) << "odd count " << k;
-  const result<segmentation> s = segment(*f, *g, o);
+  const result<segmentation> s = segment(t.f, t.grid, o);
   ASSERT_TRUE(s);
   for (std::size_t k : starts) {
     bool cut = false;
@@ -184,7 +173,7 @@ TEST(compute_body_cues, the_landing_pattern_changes_where_the_feet_change_rhythm
   // Off, the method misses some of them (the test shows what the cue adds).
   segment_options off;
   off.landing_pattern_weight = 0.0;
-  const result<segmentation> s0 = segment(*f, *g, off);
+  const result<segmentation> s0 = segment(t.f, t.grid, off);
   ASSERT_TRUE(s0);
   std::size_t found_off = 0;
   for (std::size_t k : starts)
