@@ -10,14 +10,16 @@
 //     CONTINUATION_COST, RHYTHM_WEIGHT, FOOT_RELEASE_BEATS, BLEND_MAX_BEATS, ACCENT_BLEND_MAX_BEATS,
 //     SEAM_JERK_TARGET, MOTION_BEAT_SHIFT_BEATS, MOTION_BEAT_MAX_SLOWDOWN, SWING_SLOWDOWN_SHARE,
 //     FOOT_HOLD_MAX_SPEED, CONTACT_EASE_BEATS, KEEP_SLIDE_SPEED (0 / 1), SAME_MOVEMENT_HEIGHT,
-//     CLOSING_HOLD_S, LEAD_IN_BEATS and HOLD_CONTACT_EDGES (0 / 1) in the environment override those options
-//     (in profile too); SONG_BPMS (comma-separated) and COUNTS the songs; PRINT_DANCES=1 prints every dance's
-//     scores and units, SLIDE_SPLIT=1 every dance's toe slide by the planted frame's distance from its
-//     contact's nearer end (frames 0..5+), CONTACTS=1 the contacts of the sources and the dances by the
-//     stretch of the unit they start in (contacts near a join apart), SLOTS=1 every slot's toe slide distance
-//     against its unit's in its take (and, where it slid over 0.02 leg more, its frames over 0.05 leg/s).
-//     Also prints the toe slide of the dances' units as danced in their takes (over the source frames the
-//     slots use): the dance's units may slide more or less than the takes as a whole.
+//     CLOSING_HOLD_S, LEAD_IN_BEATS, HOLD_CONTACT_EDGES and TAKEOFF_ON_LIFT (0 / 1) in the environment
+//     override those options; SCORE_TAKEOFF_ON_LIFT=0 scores (and reads every tool's contacts) with the
+//     segmentation's contact rules, the measure before session 10 (in profile too); SONG_BPMS
+//     (comma-separated) and COUNTS the songs; PRINT_DANCES=1 prints every dance's scores and units,
+//     SLIDE_SPLIT=1 every dance's toe slide by the planted frame's distance from its contact's nearer end
+//     (frames 0..5+), CONTACTS=1 the contacts of the sources and the dances by the stretch of the unit they
+//     start in (contacts near a join apart), SLOTS=1 every slot's toe slide distance against its unit's in
+//     its take (and, where it slid over 0.02 leg more, its frames over 0.05 leg/s). Also prints the toe slide
+//     of the dances' units as danced in their takes (over the source frames the slots use): the dance's units
+//     may slide more or less than the takes as a whole.
 //   compose_bench phase FILE BPM START [JOINS_FILE]
 //     Where a dance's kinematic beats and toe landings fall against a grid of BPM from START s
 //     (per tenth of a beat), split into those within half a beat of a join (JOINS_FILE: one time
@@ -77,8 +79,20 @@ struct row {
   }
 };
 
+// The score's contact rules: a planted toe rising over the lift height takes off (the default),
+// or with SCORE_TAKEOFF_ON_LIFT=0 the segmentation's rules (the measure before session 10).
+bool score_takeoff_on_lift() {
+  const char* c = std::getenv("SCORE_TAKEOFF_ON_LIFT");
+  return !c || std::strtod(c, nullptr) != 0.0;
+}
+
+// The features the bench reads the toes' contacts with: the score's.
+feature_options bench_features() { return scored_feature_options(score_takeoff_on_lift()); }
+
 dance_quality score_or_die(const motion& m, std::span<const double> beats, std::span<const double> joins) {
-  result<dance_quality> q = score_dance(m, beats, joins);
+  quality_options qo;
+  qo.takeoff_on_lift = score_takeoff_on_lift();
+  result<dance_quality> q = score_dance(m, beats, joins, qo);
   if (!q) {
     std::fprintf(stderr, "score: %s\n", q.error().describe().c_str());
     std::exit(1);
@@ -126,6 +140,7 @@ compose_options song_options(double bpm, std::uint64_t seed, double blend) {
   if (const char* c = std::getenv("FOOT_HOLD_MAX_SPEED")) o.foot_hold_max_speed = std::strtod(c, nullptr);
   if (const char* c = std::getenv("HOLD_CONTACT_EDGES"))
     o.hold_contact_edges = std::strtod(c, nullptr) != 0.0;
+  if (const char* c = std::getenv("TAKEOFF_ON_LIFT")) o.takeoff_on_lift = std::strtod(c, nullptr) != 0.0;
   if (const char* c = std::getenv("SAME_MOVEMENT_HEIGHT")) o.same_movement_height = std::strtod(c, nullptr);
   if (const char* c = std::getenv("CLOSING_HOLD_S")) o.closing_hold_s = std::strtod(c, nullptr);
   if (const char* c = std::getenv("LEAD_IN_BEATS")) o.lead_in_beats = std::strtod(c, nullptr);
@@ -150,7 +165,7 @@ struct contact_split {
   template <typename F>
   void add(const motion& m, F stretch_at, std::span<const double> joins = {}, double beat = 0.0) {
     const body_roles roles = find_body_roles(m.skeleton);
-    result<feature_set> f = extract_features(m, {}, &roles);
+    result<feature_set> f = extract_features(m, bench_features(), &roles);
     result<poses> p = forward_kinematics(m, fk_options{0, static_cast<std::size_t>(-1), false});
     if (!f || !p) std::exit(1);
     const double rate = m.fps();
@@ -211,7 +226,7 @@ struct frame_slide {
   std::vector<int> planted;
   explicit frame_slide(const motion& m) {
     const body_roles roles = find_body_roles(m.skeleton);
-    result<feature_set> f = extract_features(m, {}, &roles);
+    result<feature_set> f = extract_features(m, bench_features(), &roles);
     result<poses> p = forward_kinematics(m, fk_options{0, static_cast<std::size_t>(-1), false});
     if (!f || !p) std::exit(1);
     speed.assign(m.num_frames, 0.0);
@@ -235,7 +250,7 @@ struct frame_slide {
 // how many frames each; printed on one line.
 void print_slide_split(const motion& m) {
   const body_roles roles = find_body_roles(m.skeleton);
-  result<feature_set> f = extract_features(m, {}, &roles);
+  result<feature_set> f = extract_features(m, bench_features(), &roles);
   result<poses> p = forward_kinematics(m, fk_options{0, static_cast<std::size_t>(-1), false});
   if (!f || !p) std::exit(1);
   const double rate = m.fps();
@@ -396,7 +411,7 @@ struct join_profile {
   void add(const motion& m, std::span<const double> joins_s) {
     result<poses> p = forward_kinematics(m, fk_options{0, static_cast<std::size_t>(-1), false});
     const body_roles roles = find_body_roles(m.skeleton);
-    result<feature_set> f = extract_features(m, {}, &roles);
+    result<feature_set> f = extract_features(m, bench_features(), &roles);
     if (!p || !f) std::exit(1);
     const double rate = m.fps();
     const double r3 = std::pow(rate, 3.0) / f->body.height;
@@ -576,7 +591,7 @@ int phase(const char* path, double bpm, double start_s, const char* joins_file) 
   std::printf("beat align (all kinematic beats) %.3f\n", q.beat_align_score);
   {
     const body_roles roles = find_body_roles(m->skeleton);
-    result<feature_set> f = extract_features(*m, {}, &roles);
+    result<feature_set> f = extract_features(*m, bench_features(), &roles);
     if (!f) return 1;
     int lh[2][10] = {};
     int nl[2] = {0, 0};
@@ -673,7 +688,7 @@ int landings(const char* path) {
   result<motion> m = read_motion(path);
   if (!m) return 1;
   const body_roles roles = find_body_roles(m->skeleton);
-  result<feature_set> f = extract_features(*m, {}, &roles);
+  result<feature_set> f = extract_features(*m, bench_features(), &roles);
   if (!f) return 1;
   for (const foot_signals* fs : {&f->left_foot, &f->right_foot})
     for (std::size_t l : fs->landings) std::printf("%zu\n", l);

@@ -222,10 +222,10 @@ struct prepared {
 
 // The analysis a source needs (world positions, toe contact, body); fails with the features' or
 // forward kinematics' error.
-result<take_analysis> analyse_take(const compose_take& take) {
+result<take_analysis> analyse_take(const compose_take& take, bool takeoff_on_lift) {
   take_analysis a;
   a.roles = find_body_roles(take.dance.skeleton);
-  result<feature_set> f = extract_features(take.dance, feature_options{}, &a.roles);
+  result<feature_set> f = extract_features(take.dance, scored_feature_options(takeoff_on_lift), &a.roles);
   if (!f) return std::move(f).take_error();
   a.body = f->body;
   a.planted[0] = f->left_foot.contact;
@@ -292,7 +292,7 @@ result<prepared> prepare(std::span<const compose_take> takes, const compose_opti
                           "'s (units are not retargeted)");
       continue;
     }
-    result<take_analysis> a = analyse_take(take);
+    result<take_analysis> a = analyse_take(take, o.takeoff_on_lift);
     if (!a) {
       out.notes.push_back(take.name + ": left out (" + a.error().message + ")");
       continue;
@@ -317,7 +317,7 @@ result<prepared> prepare(std::span<const compose_take> takes, const compose_opti
       image->segments = takes[t].segments;
       image->library_ids = takes[t].library_ids;
       image->dance = mirror_motion(takes[t].dance, *map);
-      result<take_analysis> a = analyse_take(*image);
+      result<take_analysis> a = analyse_take(*image, o.takeoff_on_lift);
       if (!a) {
         out.notes.push_back(takes[t].name + ": no mirrored units (" + a.error().message + ")");
         continue;
@@ -1109,13 +1109,14 @@ double retimed(const std::vector<double>& c, const std::vector<double>& d, std::
 // The toes' contact state as the dance's own contact rules see `b` (features/foot_contact.h, as
 // scored): left and right per frame, 1 while planted; nothing when the features fail.
 std::optional<std::array<std::vector<std::uint8_t>, 2>> seen_contacts(frames_buffer& b, const skeleton& sk,
-                                                                      const body_roles& roles, double dt) {
+                                                                      const body_roles& roles, double dt,
+                                                                      bool takeoff_on_lift) {
   motion m;
   m.skeleton = sk;
   m.frame_time_s = dt;
   m.num_frames = b.num_frames;
   m.values = std::move(b.values);  // lent for the features, and given back
-  result<feature_set> f = extract_features(m, feature_options{}, &roles);
+  result<feature_set> f = extract_features(m, scored_feature_options(takeoff_on_lift), &roles);
   b.values = std::move(m.values);
   if (!f) return std::nullopt;
   return std::array<std::vector<std::uint8_t>, 2>{std::move(f->left_foot.contact),
@@ -1128,8 +1129,8 @@ std::optional<std::array<std::vector<std::uint8_t>, 2>> seen_contacts(frames_buf
 // has it planted (its unit's own planted frame next to those frames), by the foot lock.
 void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& roles,
                         const foot_plan& units_feet, std::size_t release_frames, int up, double dt,
-                        const std::vector<rotation_layout>& layouts) {
-  const auto seen_both = seen_contacts(b, sk, roles, dt);
+                        bool takeoff_on_lift, const std::vector<rotation_layout>& layouts) {
+  const auto seen_both = seen_contacts(b, sk, roles, dt, takeoff_on_lift);
   if (!seen_both) return;
   foot_plan hold(b.num_frames);
   bool any = false;
@@ -1192,10 +1193,10 @@ void hold_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& 
 // frames then no longer carry the toe's travel in the air next to them (the toe slide's central
 // differences), which is where the slide of the composed dances is (docs/compose.md).
 void ease_contact_edges(frames_buffer& b, const skeleton& sk, const body_roles& roles,
-                        std::size_t ease_frames, int up, double dt,
+                        std::size_t ease_frames, int up, double dt, bool takeoff_on_lift,
                         const std::vector<rotation_layout>& layouts) {
   if (ease_frames == 0) return;
-  const auto seen_both = seen_contacts(b, sk, roles, dt);
+  const auto seen_both = seen_contacts(b, sk, roles, dt, takeoff_on_lift);
   if (!seen_both) return;
   foot_plan ease(b.num_frames);
   bool any = false;
@@ -1589,10 +1590,10 @@ composed_dance render(std::span<const compose_take> takes, const prepared& p, co
     write_rotations(b, layouts);
   }
   if (o.hold_contact_edges)
-    hold_contact_edges(b, sk, p.takes[0].roles, feet, release_frames, up, dt, layouts);
+    hold_contact_edges(b, sk, p.takes[0].roles, feet, release_frames, up, dt, o.takeoff_on_lift, layouts);
   ease_contact_edges(b, sk, p.takes[0].roles,
                      static_cast<std::size_t>(std::llround(o.contact_ease_beats * beat / dt)), up, dt,
-                     layouts);
+                     o.takeoff_on_lift, layouts);
 
   out.dance.skeleton = sk;
   out.dance.frame_time_s = dt;
@@ -1754,6 +1755,7 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"motion_beat_max_slowdown", o.motion_beat_max_slowdown},
                      {"swing_slowdown_share", o.swing_slowdown_share},
                      {"hold_contact_edges", o.hold_contact_edges},
+                     {"takeoff_on_lift", o.takeoff_on_lift},
                      {"foot_release_beats", o.foot_release_beats},
                      {"contact_ease_beats", o.contact_ease_beats},
                      {"keep_slide_speed", o.keep_slide_speed},

@@ -1,5 +1,6 @@
 #include "dancecut/features/foot_contact.h"
 
+#include <algorithm>
 #include <cassert>
 #include <vector>
 
@@ -37,18 +38,49 @@ contact_events detect_contacts(std::span<const double> speed, std::span<const do
   enum class state { planted, tentative, air };
   state s = (speed[0] < t.landing_speed_leg_per_s && height[0] < t.lift_height_leg) ? state::planted : state::air;
   std::size_t tentative_start = 0;
+  // takeoff_on_lift: whether the toe was under the lift height in this contact, the last frame it
+  // was under the landing speed, and whether it has moved since a take-off (a toe lifted while
+  // still slow lands only once it has been at the landing speed or is back under the lift
+  // height: else it would land on the frame after it lifted).
+  bool was_down = s == state::planted;
+  bool moved = true;
+  std::size_t last_slow = 0;
   for (std::size_t i = 0; i < n; ++i) {
+    if (s != state::air) {
+      if (height[i] <= t.lift_height_leg) was_down = true;
+      if (speed[i] < t.landing_speed_leg_per_s) last_slow = i;
+    } else if (speed[i] >= t.landing_speed_leg_per_s || height[i] <= t.lift_height_leg) {
+      moved = true;
+    }
     switch (s) {
       case state::air:
-        if (speed[i] < t.landing_speed_leg_per_s && height[i] < t.landing_max_height_leg) {
+        if (moved && speed[i] < t.landing_speed_leg_per_s && height[i] < t.landing_max_height_leg) {
           ev.landings.push_back(i);
           s = state::planted;
+          was_down = height[i] <= t.lift_height_leg;
+          last_slow = i;
         }
         break;
       case state::planted:
-        if (accel[i] > t.takeoff_accel_leg_per_s2) {
+        if (t.takeoff_on_lift && !was_down &&
+            (speed[i] >= t.landing_speed_leg_per_s || accel[i] > t.takeoff_accel_leg_per_s2)) {
+          // Landed over the lift height (a slowed swing stops at its top) and moving again
+          // without having come down: it was no landing.
+          assert(!ev.landings.empty());
+          const std::size_t landed = ev.landings.back();
+          ev.landings.pop_back();
+          for (std::size_t j = landed; j < i; ++j) contact[j] = 0;
+          s = state::air;
+          moved = speed[i] >= t.landing_speed_leg_per_s;
+        } else if (accel[i] > t.takeoff_accel_leg_per_s2) {
           s = state::tentative;
           tentative_start = i;
+        } else if (t.takeoff_on_lift && was_down && height[i] > t.lift_height_leg) {
+          const std::size_t off = std::min(last_slow + 1, i);
+          ev.takeoffs.push_back(off);
+          for (std::size_t j = off; j < i; ++j) contact[j] = 0;
+          s = state::air;
+          moved = speed[i] >= t.landing_speed_leg_per_s;
         }
         break;
       case state::tentative:

@@ -137,7 +137,7 @@ result<dance_quality> score_dance(const motion& m, std::span<const double> music
 
   // Features: the planted state of each toe, the body measures and the analysed range (the
   // leading reference pose left out), exactly as the segmentation sees them.
-  result<feature_set> fr = extract_features(m, feature_options{}, &roles);
+  result<feature_set> fr = extract_features(m, scored_feature_options(o.takeoff_on_lift), &roles);
   if (!fr) return std::move(fr).take_error();
   const feature_set& f = *fr;
   fk_options fo;
@@ -250,6 +250,12 @@ result<dance_quality> score_dance(const motion& m, std::span<const double> music
   return q;
 }
 
+feature_options scored_feature_options(bool takeoff_on_lift) {
+  feature_options fo;
+  fo.contact.takeoff_on_lift = takeoff_on_lift;
+  return fo;
+}
+
 std::string dance_quality_json(const dance_quality& q, int indent) {
   nlohmann::ordered_json j;
   j["format"] = "dancecut-quality";
@@ -267,7 +273,8 @@ std::string dance_quality_json(const dance_quality& q, int indent) {
   j["jerk_elsewhere_height_per_s3"] = q.jerk_elsewhere_height_per_s3;
   j["parameters"] = {{"beat_sigma_s", q.options.beat_sigma_s},
                      {"kinetic_smoothing_s", q.options.kinetic_smoothing_s},
-                     {"join_window_s", q.options.join_window_s}};
+                     {"join_window_s", q.options.join_window_s},
+                     {"takeoff_on_lift", q.options.takeoff_on_lift}};
   return j.dump(indent);
 }
 

@@ -157,6 +157,10 @@ struct compose_options {
   // Where the dance's own contact rules find a toe planted that its unit had in the air (a lift
   // or landing retimed slower), hold the toe there (the foot lock) (docs/compose.md, "Feet").
   bool hold_contact_edges = true;
+  // The contact rules compose reads the takes' and the dance's toes with take a planted toe off
+  // once it rises over the lift height (quality_options::takeoff_on_lift: the rules the toe slide
+  // is scored by; docs/compose.md, "Take-off on lift"). false: the segmentation's rules.
+  bool takeoff_on_lift = true;
   // Beats (0..2; 0 off) over which a toe's travel eases into and out of every contact the
   // dance's own contact rules see, after the foot locks: drawn onto its place over up to this
   // long in the air before a landing, leaving from it over up to this long after a lift (its

@@ -27,6 +27,19 @@ struct contact_thresholds {
   double takeoff_accel_leg_per_s2 = 8.0;    // speed-up rate over which a planted toe takes off
   double lift_height_leg = 0.06;            // a take-off counts only if the toe rises this high
   double landing_max_height_leg = 0.15;     // a toe stopping higher than this is not landing
+  // Off by default (the segmentation's and the tempo's contacts are the paper's rules). On: a
+  // planted toe that was under lift_height_leg in this contact and rises over it has taken off,
+  // even when its acceleration never passed takeoff_accel_leg_per_s2 (or its tentative take-off
+  // was dropped while it still sped up under the landing speed): a step danced slower than its
+  // take speeds up gently, its acceleration falling with the square of the slow-down, and with
+  // the paper's rule alone a whole step, the toe in the air, reads as planted. The take-off is
+  // the frame after the toe was last under the landing speed (the instant it stopped being slow;
+  // the frame it rose over the lift height if it was slow all the way); and a landing over the lift
+  // height (a slowed swing slows under the landing speed at its top) whose toe moves again (at the
+  // landing speed, or the take-off acceleration) before it comes under the lift height was no
+  // landing. The quality scores and compose's contact rules turn it on (quality/dance_quality.h,
+  // docs/quality.md).
+  bool takeoff_on_lift = false;
 };
 
 // Toe kinematics from positions, all in leg lengths: speed (central differences of position,
@@ -46,11 +59,15 @@ struct contact_events {
 
 // Runs the three rules over the signals. The foot starts planted when its first sample is both
 // slow and under the lift height, else in the air. In the air, the first frame whose speed is
-// under the landing threshold while the toe is under landing_max_height_leg is a landing. Planted, the first frame whose acceleration is over the
-// take-off threshold starts a tentative take-off at that frame; it is confirmed (and recorded)
-// when the height exceeds the lift threshold before the speed falls under the landing threshold
-// again; otherwise the foot is still down and nothing is recorded. contact[i] = 1 while planted
-// (including tentative take-offs that were not confirmed). Expects equal sizes.
+// under the landing threshold while the toe is under landing_max_height_leg is a landing. Planted, the first
+// frame whose acceleration is over the take-off threshold starts a tentative take-off at that frame; it is
+// confirmed (and recorded) when the height exceeds the lift threshold before the speed falls under the
+// landing threshold again; otherwise the foot is still down and nothing is recorded. contact[i] = 1 while
+// planted (including tentative take-offs that were not confirmed). With takeoff_on_lift, a planted toe that
+// was under the lift height in this contact and rises over it takes off at the frame after its speed was last
+// under the landing threshold (at most the frame it rose), a toe lifted that way lands only once it has moved
+// or is back under the lift height, and a landing over the lift height is undone (landing and contact frames)
+// when the toe moves again before it comes down. Expects equal sizes.
 contact_events detect_contacts(std::span<const double> speed_leg_per_s, std::span<const double> accel_leg_per_s2,
                                std::span<const double> height_leg, const contact_thresholds& thresholds,
                                std::span<std::uint8_t> contact);

@@ -15,8 +15,8 @@
 //     over the frames. A root that accelerates while both feet slide scores high; lower is better.
 //     EDGE measures foot speed in metres per frame at 30 fps; here in leg lengths per second, so
 //     the score is comparable across bodies, units and frame rates (leg^2/s^2).
-//   Toe slide: the mean horizontal speed of a toe while it is planted (features/foot_contact.h),
-//     leg lengths per second.
+//   Toe slide: the mean horizontal speed of a toe while it is planted (features/foot_contact.h,
+//     a toe rising over the lift height taken off: scored_feature_options), leg lengths per second.
 //   Seam jerk ratio: the mean jerk (third time derivative of the joint positions, body heights per
 //     s^3, averaged over the joints) in the frames within `join_window_s` of each join, over the
 //     mean jerk in all other frames inside the units (between the first and the last music beat,
@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "dancecut/core/error.h"
+#include "dancecut/features/feature_set.h"
 #include "dancecut/skeleton/body.h"
 #include "dancecut/skeleton/forward_kinematics.h"
 #include "dancecut/skeleton/motion.h"
@@ -46,6 +47,12 @@ struct quality_options {
   // Frames within this many seconds of a join count as "at the join" for the seam ratio (a third
   // of a beat at 120 BPM: the blend window plus the frames the derivative stencil reaches).
   double join_window_s = 0.15;
+  // The toe slide's contacts take a planted toe off once it rises over the lift height
+  // (contact_thresholds::takeoff_on_lift, features/foot_contact.h), for the source takes and the
+  // composed dances alike: a step danced slower than its take speeds up too gently for the
+  // paper's take-off rule, and a whole step, the toe 0.16 leg in the air, read as planted
+  // (docs/quality.md, "Take-off on lift"). false: the segmentation's contacts.
+  bool takeoff_on_lift = true;
 
   // Fails (error_code::value) naming the field when a value is not finite and positive.
   status validate() const;
@@ -98,6 +105,11 @@ double mean_joint_jerk(const poses& p, std::span<const std::size_t> points, std:
 // for leg lengths per second). The toe slide's kernel (score_dance), and the composer's planted
 // toes' own speed that its foot hold compares with foot_hold_max_speed (compose.h).
 std::vector<double> floor_speeds(const poses& p, std::size_t point, int up, double rate, double unit);
+
+// The feature options the scores read the toes' contacts with: the features' defaults
+// (features/feature_set.h) with contact.takeoff_on_lift as given. compose's contact rules use
+// the same, so that a composed dance is held to the contacts it is scored by.
+feature_options scored_feature_options(bool takeoff_on_lift);
 
 // The points the scores read (kinematic beats, joint jerk): every joint but End Sites.
 std::vector<std::size_t> scored_joints(const skeleton& s);

@@ -1,12 +1,14 @@
 // Tests of the dance quality scores (include/dancecut/quality/dance_quality.h).
 #include "dancecut/quality/dance_quality.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "dancecut/bvh/reader.h"
+#include "dancecut/features/feature_set.h"
+#include "dancecut/features/foot_contact.h"
 #include "dancecut/synth/dancer.h"
 #include "test_support.h"
 
@@ -193,6 +195,118 @@ TEST(score_dance, refuses_bad_input) {
   EXPECT_FALSE(score_dance(tiny, d.count_times_s));
 }
 
+// A step danced 1.6 times slower than its take, as the contact rules' signals see it: the toe's
+// speed-up rate passes the take-off threshold (8 leg/s^2) for one frame while the toe is still
+// under the landing speed, then stays under it (accelerations fall with the square of the
+// slow-down) while the toe rises 0.16 leg and comes down. The paper's rule drops the tentative
+// take-off and reads the whole step as planted; with takeoff_on_lift the toe takes off the frame
+// after it was last slow and lands when it slows again on the floor.
+TEST(takeoff_on_lift, a_slowed_step_the_paper_rule_reads_as_planted_takes_off) {
+  //                        0    1    2    3    4    5    6    7    8    9   10   11   12   13
+  const std::vector<double> speed{0.0, 0.1, 0.3, 0.45, 0.6, 0.8, 0.9, 0.9, 0.8, 0.6, 0.4, 0.1, 0.0, 0.0};
+  const std::vector<double> accel{0.0, 4.0, 8.5, 5.0, 5.0, 4.0, 2.0, 0.0, -2.0, -5.0, -6.0, -5.0, -1.0, 0.0};
+  const std::vector<double> height{0.0,  0.0,  0.01, 0.03, 0.07, 0.12, 0.16,
+                                   0.16, 0.12, 0.06, 0.02, 0.0,  0.0,  0.0};
+  contact_thresholds t;
+  std::vector<std::uint8_t> paper(speed.size()), lift(speed.size());
+  const contact_events ev_paper = detect_contacts(speed, accel, height, t, paper);
+  EXPECT_TRUE(ev_paper.takeoffs.empty());
+  for (auto v : paper) EXPECT_EQ(v, 1);  // 0.16 leg in the air, "planted"
+  t.takeoff_on_lift = true;
+  const contact_events ev = detect_contacts(speed, accel, height, t, lift);
+  EXPECT_EQ(ev.takeoffs, (std::vector<std::size_t>{4}));  // the frame after the toe was last slow
+  EXPECT_EQ(ev.landings, (std::vector<std::size_t>{10}));
+  EXPECT_EQ(lift, (std::vector<std::uint8_t>{1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1}));
+}
+
+// A toe lifted while still slow (under the landing speed all the way up) does not land on the
+// next frame in the air: it lands once it has moved or is back under the lift height.
+TEST(takeoff_on_lift, a_slow_lift_lands_only_back_on_the_floor) {
+  const std::vector<double> speed{0.1, 0.2, 0.3, 0.3, 0.3, 0.3, 0.2, 0.1, 0.1};
+  const std::vector<double> accel(speed.size(), 0.0);
+  const std::vector<double> height{0.0, 0.03, 0.07, 0.10, 0.12, 0.08, 0.05, 0.01, 0.0};
+  contact_thresholds t;
+  t.takeoff_on_lift = true;
+  std::vector<std::uint8_t> c(speed.size());
+  const contact_events ev = detect_contacts(speed, accel, height, t, c);
+  EXPECT_EQ(ev.takeoffs, (std::vector<std::size_t>{2}));
+  EXPECT_EQ(ev.landings, (std::vector<std::size_t>{6}));
+  EXPECT_EQ(c, (std::vector<std::uint8_t>{1, 1, 0, 0, 0, 0, 1, 1, 1}));
+  // Off (the default): the paper's rules, the toe planted throughout.
+  t.takeoff_on_lift = false;
+  const contact_events off = detect_contacts(speed, accel, height, t, c);
+  EXPECT_TRUE(off.takeoffs.empty());
+  for (auto v : c) EXPECT_EQ(v, 1);
+}
+
+// A synthetic take played 1.6 times slower (its channels interpolated): with the paper's rules
+// its slowed steps read as planted, the toe high in the air; the score's rules
+// (scored_feature_options, takeoff_on_lift on by default) see no planted toe higher than 0.1 leg
+// (the landing rule accepts up to 0.15) and a toe slide near the take's, and the take at its own speed
+// scores the same under both (its take-offs pass the paper's acceleration rule).
+// A slowed swing stops at its top (0.14 leg, under the landing rule's 0.15 cap): the paper's rule
+// lands it there and keeps it planted through the way down; with takeoff_on_lift the landing is
+// undone once the toe moves again before it came under the lift height, and the toe lands on the
+// floor.
+TEST(takeoff_on_lift, a_landing_at_the_top_of_a_slowed_swing_is_undone) {
+  const std::vector<double> speed{0.8, 0.6, 0.4, 0.2, 0.3, 0.6, 0.8, 0.6, 0.3, 0.1};
+  const std::vector<double> accel{0.0, -5.0, -5.0, 0.0, 4.0, 5.0, 0.0, -5.0, -6.0, -2.0};
+  const std::vector<double> height{0.10, 0.12, 0.14, 0.14, 0.13, 0.11, 0.08, 0.05, 0.02, 0.0};
+  contact_thresholds t;
+  std::vector<std::uint8_t> c(speed.size());
+  const contact_events paper = detect_contacts(speed, accel, height, t, c);
+  EXPECT_EQ(paper.landings, (std::vector<std::size_t>{2}));
+  EXPECT_EQ(c, (std::vector<std::uint8_t>{0, 0, 1, 1, 1, 1, 1, 1, 1, 1}));
+  t.takeoff_on_lift = true;
+  const contact_events ev = detect_contacts(speed, accel, height, t, c);
+  EXPECT_EQ(ev.landings, (std::vector<std::size_t>{8}));
+  EXPECT_TRUE(ev.takeoffs.empty());
+  EXPECT_EQ(c, (std::vector<std::uint8_t>{0, 0, 0, 0, 0, 0, 0, 0, 1, 1}));
+}
+
+TEST(score_dance, a_slowed_take_keeps_its_steps_in_the_air_with_the_lift_rule) {
+  const synth_dance d = make_dance(3);
+  const double k = 1.6;
+  const std::size_t nc = d.dance.skeleton.num_channels();
+  motion slow = d.dance;
+  slow.num_frames = static_cast<std::size_t>(std::floor(static_cast<double>(d.dance.num_frames - 1) * k)) + 1;
+  slow.values.assign(slow.num_frames * nc, 0.0);
+  for (std::size_t f = 0; f < slow.num_frames; ++f) {
+    const double x = static_cast<double>(f) / k;
+    const auto a = std::min(static_cast<std::size_t>(x), d.dance.num_frames - 1);
+    const std::size_t b = std::min(a + 1, d.dance.num_frames - 1);
+    const double w = x - static_cast<double>(a);
+    for (std::size_t c = 0; c < nc; ++c)
+      slow.values[f * nc + c] = (1.0 - w) * d.dance.values[a * nc + c] + w * d.dance.values[b * nc + c];
+  }
+  const auto planted_high = [&](bool lift) {
+    result<feature_set> f = extract_features(slow, scored_feature_options(lift));
+    EXPECT_TRUE(f);
+    std::size_t high = 0;
+    for (const foot_signals* ft : {&f->left_foot, &f->right_foot})
+      for (std::size_t i = f->first_frame; i < f->num_frames; ++i)
+        high += ft->contact[i] && ft->height_leg[i] > 0.1;
+    return high;
+  };
+  EXPECT_GT(planted_high(false), 20u);
+  EXPECT_EQ(planted_high(true), 0u);
+
+  std::vector<double> counts;
+  for (double t : d.count_times_s) counts.push_back(t * k);
+  quality_options paper;
+  paper.takeoff_on_lift = false;
+  result<dance_quality> take = score_dance(d.dance, d.count_times_s);
+  result<dance_quality> take_paper = score_dance(d.dance, d.count_times_s, {}, paper);
+  result<dance_quality> slowed = score_dance(slow, counts);
+  result<dance_quality> slowed_paper = score_dance(slow, counts, {}, paper);
+  ASSERT_TRUE(take && take_paper && slowed && slowed_paper);
+  EXPECT_DOUBLE_EQ(take->toe_slide_leg_per_s, take_paper->toe_slide_leg_per_s);
+  // Measured: the take 0.00064 leg/s; slowed, 0.0103 with the paper's rules, 0.0011 with the lift
+  // rule (what is left: slowed landings seen a frame or two early).
+  EXPECT_LT(slowed->toe_slide_leg_per_s, 0.3 * slowed_paper->toe_slide_leg_per_s);
+  EXPECT_LT(slowed->toe_slide_leg_per_s, 2.0 * take->toe_slide_leg_per_s);
+}
+
 TEST(score_dance, json_carries_every_parameter) {
   const synth_dance d = make_dance(2);
   result<dance_quality> q = score_dance(d.dance, d.count_times_s);
@@ -200,6 +314,7 @@ TEST(score_dance, json_carries_every_parameter) {
   const nlohmann::json j = nlohmann::json::parse(dance_quality_json(*q));
   EXPECT_EQ(j["format"], "dancecut-quality");
   EXPECT_DOUBLE_EQ(j["parameters"]["beat_sigma_s"].get<double>(), 0.05);
+  EXPECT_TRUE(j["parameters"]["takeoff_on_lift"].get<bool>());
   EXPECT_DOUBLE_EQ(j["beat_align_score"].get<double>(), q->beat_align_score);
 }
 
