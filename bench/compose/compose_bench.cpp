@@ -35,6 +35,10 @@
 //   compose_bench slides FILE
 //     A motion file's toe slide by the planted frame's distance from its contact's nearer end (as
 //     SLIDE_SPLIT=1 prints it for the quality run's dances).
+//   compose_bench score FILE BPM START [JOINS_FILE]
+//     One line: the file's Beat Align, PFC, toe slide and seam ratio against a grid of BPM from
+//     START s (as `dancecut score --bpm --start --joins`), SCORE_TAKEOFF_ON_LIFT=0 for the measure
+//     before session 10.
 //   compose_bench speed [UNITS...]
 //     The time to compose a 3-minute dance (120 BPM, 360 counts) from libraries of UNITS units
 //     (default 250 500 1000 2000): analysis of the takes (forward kinematics, join descriptors), the
@@ -716,6 +720,26 @@ int main(int argc, char** argv) {
     if (!m) return 1;
     std::printf("toe slide by frames from the contact's nearer end (0..5+):");
     print_slide_split(*m);
+    return 0;
+  }
+  if (mode == "score" && argc >= 5) {
+    // One line: Beat Align, PFC, toe slide, seam ratio against a grid of BPM from START s
+    // (JOINS_FILE: one join time per line), the score's contacts as SCORE_TAKEOFF_ON_LIFT says.
+    result<motion> m = read_motion(argv[2]);
+    if (!m) return 1;
+    const double bpm = std::strtod(argv[3], nullptr), start_s = std::strtod(argv[4], nullptr);
+    std::vector<double> grid, joins;
+    for (double t = start_s; t <= m->duration_s(); t += 60.0 / bpm) grid.push_back(t);
+    if (argc > 5) {
+      if (FILE* f = std::fopen(argv[5], "r")) {
+        double t = 0;
+        while (std::fscanf(f, "%lf", &t) == 1) joins.push_back(t);
+        std::fclose(f);
+      }
+    }
+    const dance_quality q = score_or_die(*m, grid, joins);
+    std::printf("beat_align %.3f pfc %.4f toe_slide %.4f seam %.2f\n", q.beat_align_score, q.physical_foot_contact,
+                q.toe_slide_leg_per_s, q.seam_jerk_ratio);
     return 0;
   }
   if (mode == "speed") {
