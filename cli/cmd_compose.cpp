@@ -38,6 +38,8 @@ struct compose_cli {
   bool naive = false;
   bool no_mirror = false;
   bool no_hold_contact_edges = false;
+  bool no_keep_slide_speed = false;
+  bool no_takeoff_on_lift = false;
   bool repeat_structure = false;
   phrase_repeat_options repeats;
   std::string view;
@@ -174,6 +176,8 @@ void run_compose(compose_cli& o) {
   }
   o.options.mirror = !o.no_mirror;
   o.options.hold_contact_edges = !o.no_hold_contact_edges;
+  o.options.keep_slide_speed = !o.no_keep_slide_speed;
+  o.options.takeoff_on_lift = !o.no_takeoff_on_lift;
   if (o.db.empty()) o.options.exclude = o.exclude;  // with --db: library segment ids, mapped below
   if (o.audio.empty()) o.options.counts = static_cast<std::size_t>(o.counts);
   o.options.alternatives = static_cast<std::size_t>(o.alternatives);
@@ -263,6 +267,17 @@ void register_compose(CLI::App& app) {
   sub->add_flag(
       "--no-hold-contact-edges", o->no_hold_contact_edges,
       "Leave the toes the dance's contact rules find planted, but its units had in the air, as retimed");
+  sub->add_flag(
+      "--no-takeoff-on-lift", o->no_takeoff_on_lift,
+      "Read the toes' contacts with the segmentation's rules, not the score's (a planted toe rising "
+      "over the lift height stays planted until its speed-up passes the take-off threshold)");
+  add_number(*sub, "--contact-ease", o->options.contact_ease_beats, {0.0, 2.0, "beats"},
+             "Ease a toe's travel into and out of every contact the dance's contact rules see over this long "
+             "(0: off)");
+  sub->add_flag(
+      "--no-keep-slide-speed", o->no_keep_slide_speed,
+      "A unit played faster than its take slides its planted toes faster too (default: at its take's "
+      "speed)");
   add_number(
       *sub, "--seam-jerk-target", o->options.seam_jerk_target, {1e-3, 1e3, "ratio"},
       "A transition's mean joint jerk (toes held) at most this times the units' own: the lower of theirs "
