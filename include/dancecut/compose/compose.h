@@ -159,7 +159,9 @@ struct compose_options {
   bool hold_contact_edges = true;
   // The contact rules compose reads the takes' and the dance's toes with take a planted toe off
   // once it rises over the lift height (quality_options::takeoff_on_lift: the rules the toe slide
-  // is scored by; docs/compose.md, "Take-off on lift"). false: the segmentation's rules.
+  // is scored by; docs/compose.md, "Take-off on lift": with the score's new rules, 80 BPM on the
+  // tuning libraries 1 / 21 / 51 0.00047 / 0.00092 / 0.00067 -> 0.00014 / 0.00034 / 0.00046 leg/s,
+  // the sources' 0.00042 / 0.00056 / 0.00067). false: the segmentation's rules.
   bool takeoff_on_lift = true;
   // Beats (0..2; 0 off) over which a toe's travel eases into and out of every contact the
   // dance's own contact rules see, after the foot locks: drawn onto its place over up to this
