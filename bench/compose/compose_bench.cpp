@@ -39,6 +39,9 @@
 //     One line: the file's Beat Align, PFC, toe slide and seam ratio against a grid of BPM from
 //     START s (as `dancecut score --bpm --start --joins`), SCORE_TAKEOFF_ON_LIFT=0 for the measure
 //     before session 10.
+//   compose_bench toeslide FILE [FROM TO]
+//     The toe slide's sum over planted frames (leg/s) and the planted frames over frames [FROM, TO)
+//     (the score's contacts and kernel), to sum a dance's units as danced from its plan.
 //   compose_bench speed [UNITS...]
 //     The time to compose a 3-minute dance (120 BPM, 360 counts) from libraries of UNITS units
 //     (default 250 500 1000 2000): analysis of the takes (forward kinematics, join descriptors), the
@@ -740,6 +743,35 @@ int main(int argc, char** argv) {
     const dance_quality q = score_or_die(*m, grid, joins);
     std::printf("beat_align %.3f pfc %.4f toe_slide %.4f seam %.2f\n", q.beat_align_score, q.physical_foot_contact,
                 q.toe_slide_leg_per_s, q.seam_jerk_ratio);
+    return 0;
+  }
+  if (mode == "toeslide" && argc >= 3) {
+    // The toe slide's sum (leg/s summed over planted frames) and planted frames over frames
+    // [FROM, TO) of a file (default all): the score's kernel and contacts, so slides over a
+    // dance's units as danced in their takes can be summed from a plan's source_frames.
+    result<motion> m = read_motion(argv[2]);
+    if (!m) return 1;
+    const body_roles roles = find_body_roles(m->skeleton);
+    result<feature_set> f = extract_features(*m, bench_features(), &roles);
+    result<poses> p = forward_kinematics(*m, fk_options{0, static_cast<std::size_t>(-1), false});
+    if (!f || !p) return 1;
+    const std::size_t from = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 0;
+    const std::size_t to = argc > 4 ? std::strtoull(argv[4], nullptr, 10) : m->num_frames;
+    const int up = f->body.up == axis::z ? 2 : f->body.up == axis::x ? 0 : 1;
+    double sum = 0.0;
+    std::size_t planted = 0;
+    for (int side = 0; side < 2; ++side) {
+      const foot_signals& fs = side ? f->right_foot : f->left_foot;
+      const auto toe = static_cast<std::size_t>(roles[side ? role::right_toe : role::left_toe]);
+      const std::vector<double> speed = floor_speeds(*p, toe, up, m->fps(), f->body.leg_length);
+      for (std::size_t i = std::max<std::size_t>({from, f->first_frame + 1, 1});
+           i + 1 < std::min(to + 1, m->num_frames); ++i) {
+        if (i >= to || !fs.contact[i]) continue;
+        sum += speed[i];
+        ++planted;
+      }
+    }
+    std::printf("%.6f %zu\n", sum, planted);
     return 0;
   }
   if (mode == "speed") {

@@ -6,7 +6,9 @@
 # usage: bench/compose/perfume.sh DANCECUT OUTDIR [extra compose options...]
 #   PERFUME=folder of aachan.bvh, kashiyuka.bvh, nocchi.bvh (default ../shared/data/perfume from
 #   the repository); TAKE_TEMPO=the takes' tempo options (default "--bpm 130 --start 2.8", the
-#   hand-set grid; " " to estimate each take's). Needs /usr/bin/python3.
+#   hand-set grid; " " to estimate each take's); COMPOSE_BENCH=path of compose_bench also prints each
+#   tempo's toe slide of the dances' units as danced in their takes (the plans' source frames, the
+#   score's contacts: `compose_bench toeslide`) beside the dances'. Needs /usr/bin/python3.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 D=$1; W=$2; shift 2
@@ -51,3 +53,27 @@ for bpm in [int(x) for x in sys.argv[2].split()]:
     print("  tempo (count 0, beats from the target's):", " ".join(f"{b:.2f}({c:+.2f})" for b, c in t))
     print("  Beat Align:", " ".join(f"{x:.3f}" for x in ba), "| seam:", " ".join(f"{x:.2f}" for x in seam))
 PY
+if [[ -n ${COMPOSE_BENCH:-} ]]; then
+  /usr/bin/python3 - "$W" "$BPMS" "$SEEDS" "$COMPOSE_BENCH" <<'PY'
+import json, subprocess, sys
+W, bpms, seeds, cb = sys.argv[1], sys.argv[2].split(), sys.argv[3].split(), sys.argv[4]
+cache = {}
+def slide(f, a=0, b=10**9):  # (sum of planted toe speeds, planted frames)
+    if (f, a, b) not in cache:
+        o = subprocess.run([cb, 'toeslide', f, str(a), str(b)], capture_output=True, text=True, check=True).stdout.split()
+        cache[(f, a, b)] = (float(o[0]), int(o[1]))
+    return cache[(f, a, b)]
+for bpm in bpms:
+    units, dances = [], []
+    for k in seeds:
+        s = n = 0.0
+        for slot in json.load(open(f"{W}/pc{bpm}-{k}.json"))['slots']:
+            x, y = slide(slot['take'], *slot['source_frames'])
+            s, n = s + x, n + y
+        units.append(s / n)
+        d = slide(f"{W}/pc{bpm}-{k}.bvh")
+        dances.append(d[0] / d[1])
+    u, c = sum(units) / len(units), sum(dances) / len(dances)
+    print(f"{bpm} BPM: toe slide {c:.3f}, its units as danced in their takes {u:.3f} ({100 * (c / u - 1):+.0f} %)")
+PY
+fi
