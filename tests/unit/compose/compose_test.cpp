@@ -581,5 +581,40 @@ TEST(compose, sped_up_units_slide_their_toes_at_their_takes_speed) {
   EXPECT_LE(qa->seam_jerk_ratio, 1.2);
 }
 
+// A song far slower than the library (80 BPM from takes of 100-135 BPM: units slowed 1.4-1.7
+// times). With the segmentation's contact rules, in compose and in the score, a slowed step's
+// take-off is dropped and the whole step, the toe in the air, reads as planted and slides; with the
+// score's rules (`takeoff_on_lift`, the default in both), applied to the takes and the dance alike,
+// the dance's toes slide no more than the takes' own (docs/compose.md, "Take-off on lift"; measured:
+// 0.00018 against the takes' 0.00043 leg/s; with the old rules 0.0049 against the same 0.00043).
+TEST(compose, a_slow_song_slides_no_more_than_its_takes_with_the_lift_rule) {
+  const std::vector<compose_take>& takes = library();
+  const source_scores sources = score_sources(takes);
+  compose_options o = four_phrases(1);
+  o.bpm = 80.0;
+  o.counts = 64;
+  result<std::vector<composed_dance>> lifted = compose_dances(takes, o);
+  o.takeoff_on_lift = false;
+  result<std::vector<composed_dance>> paper = compose_dances(takes, o);
+  ASSERT_TRUE(lifted && paper);
+  result<dance_quality> q = score_composed(lifted->front());
+  quality_options old_rules;
+  old_rules.takeoff_on_lift = false;
+  const composed_dance& p = paper->front();
+  result<dance_quality> q_old = score_dance(p.dance, p.count_times_s, p.join_times_s, old_rules);
+  double sources_old = 0.0;
+  for (const compose_take& t : takes) {
+    result<dance_quality> qs = score_dance(t.dance, t.grid.times_s(), {}, old_rules);
+    ASSERT_TRUE(qs);
+    sources_old += qs->toe_slide_leg_per_s / static_cast<double>(takes.size());
+  }
+  ASSERT_TRUE(q && q_old);
+  EXPECT_LE(q->toe_slide_leg_per_s, 1.1 * sources.slide)
+      << q->toe_slide_leg_per_s << " against " << sources.slide;
+  EXPECT_GT(q_old->toe_slide_leg_per_s, 2.0 * sources_old)
+      << q_old->toe_slide_leg_per_s << " against " << sources_old;
+  EXPECT_LE(q->seam_jerk_ratio, 1.2);
+}
+
 }  // namespace
 }  // namespace dancecut
