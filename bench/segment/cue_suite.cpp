@@ -2,7 +2,8 @@
 // any method) on synthetic suites, count-exact P / R / F1 and the recall of inner unit starts by
 // the kind of change. Built and run by bench/segment/cue_suite.sh.
 //
-//   bench_cue_suite [tune|tunex|tunex2|tunex3|heldout|fresh|fresh2|fresh3|all] [--defaults] [--method NAME]
+//   bench_cue_suite [tune|tunex|tunex2|tunex3|tunex4|heldout|fresh|fresh2|fresh3|all] [--defaults] [--method
+//   NAME]
 //                   [--misses] [OPTION=VALUE ...]
 //   bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] [OPTION=VALUE ...]
 //
@@ -163,7 +164,7 @@ int main(int argc, char** argv) {
     } else if (takes_mode && a.find('=') == std::string::npos)
       takes.files.push_back(a);
     else if (a == "tune" || a == "tunex" || a == "heldout" || a == "fresh" || a == "fresh2" ||
-             a == "fresh3" || a == "tunex2" || a == "tunex3" || a == "all")
+             a == "fresh3" || a == "tunex2" || a == "tunex3" || a == "tunex4" || a == "all")
       which = a;
     else if (a == "--misses")
       misses = true;
@@ -182,13 +183,14 @@ int main(int argc, char** argv) {
       else
         return std::fprintf(stderr, "unknown option %s\n", k.c_str()), 2;
     } else {
-      return std::fprintf(stderr,
-                          "usage: bench_cue_suite [tune|tunex|tunex2|tunex3|heldout|fresh|fresh2|fresh3|all] "
-                          "[--defaults] "
-                          "[--method M] "
-                          "[--misses] [OPTION=VALUE ...]\n"
-                          "       bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] "
-                          "[OPTION=VALUE ...]\n"),
+      return std::fprintf(
+                 stderr,
+                 "usage: bench_cue_suite [tune|tunex|tunex2|tunex3|tunex4|heldout|fresh|fresh2|fresh3|all] "
+                 "[--defaults] "
+                 "[--method M] "
+                 "[--misses] [OPTION=VALUE ...]\n"
+                 "       bench_cue_suite takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] "
+                 "[OPTION=VALUE ...]\n"),
              2;
     }
   }

@@ -1,7 +1,7 @@
 #!/bin/bash
 # Builds bench/segment/cue_suite.cpp against BUILD_DIR/libdancecut.a and prints the tuning and
 # held-out tables of docs/evaluation.md (recall of inner unit starts by kind of change).
-#   bench/segment/cue_suite.sh [BUILD_DIR] [tune|tunex|tunex2|tunex3|heldout|fresh|fresh2|fresh3|all] [--defaults] [--method M] [--misses] [OPTION=VALUE ...]
+#   bench/segment/cue_suite.sh [BUILD_DIR] [tune|tunex|tunex2|tunex3|tunex4|heldout|fresh|fresh2|fresh3|all] [--defaults] [--method M] [--misses] [OPTION=VALUE ...]
 #   bench/segment/cue_suite.sh [BUILD_DIR] takes BPM START LAST_COUNT A.bvh B.bvh ... [--defaults] [OPTION=VALUE ...]
 # (the agreement across takes of one choreography, docs/evaluation.md "Agreement across takes").
 # Both start from every cue on (the defaults plus the footwork cue, every_cue_options());

@@ -44,6 +44,13 @@ inline std::vector<synth_suite> suites(const std::string& which) {
   // Classic tuning seeds (2026-12-24 evening): `tune` has only 12 classic dances.
   if (which == "tunex3")
     add("tunex3 classic noisy (seeds 1501-1548)", move_family::classic, 1501, 48, 1.0, 0.05, 0.03);
+  // Still more tuning seeds (2026-12-24 night), added with the tuning family's close figure pair
+  // (forward_point_hold <-> forward_point_sway, docs/synth.md): the pair is one in about 20 figure
+  // changes, so a choice of the arm shape's step needs more dances than tune..tunex3 hold.
+  if (which == "tunex4") {
+    add("tunex4 wide noisy (seeds 1601-1696)", move_family::wide, 1601, 96, 1.0, 0.05, 0.0);
+    add("tunex4 wide heavy (seeds 1701-1748)", move_family::wide, 1701, 48, 1.5, 0.1, 0.04);
+  }
   if (which == "tunex2")
     add("tunex2 wide noisy (seeds 1401-1496)", move_family::wide, 1401, 96, 1.0, 0.05, 0.0);
   if (which == "heldout" || which == "all") {
