@@ -18,6 +18,8 @@ std::string_view arm_pattern_name(arm_pattern p) {
     case arm_pattern::one_arm_wave: return "one_arm_wave";
     case arm_pattern::arms_out_hold: return "arms_out_hold";
     case arm_pattern::forward_point_hold: return "forward_point_hold";
+    case arm_pattern::forward_point_sway:
+      return "forward_point_sway";
   }
   return "?";
 }
@@ -202,7 +204,8 @@ family_moves moves_of(move_family f) {
   // against a moving figure is in the data the method is tuned on (issue 12 section 2); wide_b's
   // held V and diagonal stay held out.
   return {{arm_pattern::symmetric_pumps, arm_pattern::arm_circles, arm_pattern::arms_out_hold},
-          {arm_pattern::mirrored_waves, arm_pattern::one_arm_points, arm_pattern::forward_point_hold},
+          {arm_pattern::mirrored_waves, arm_pattern::one_arm_points, arm_pattern::forward_point_hold,
+           arm_pattern::forward_point_sway},
           {foot_rhythm::every_count, foot_rhythm::every_other_count, foot_rhythm::hold, foot_rhythm::jumps,
            foot_rhythm::syncopated},
           {isolation::hip_sway, isolation::chest_twist},

@@ -179,6 +179,12 @@ arms_state pattern_arms(arm_pattern p, int lead, double v) {
       s.arm[static_cast<std::size_t>(other)] = make_arm(other, 35.0, -20.0, 110.0, Vector3d(-sx, 0.2, 0.4));
       break;
     }
+    case arm_pattern::forward_point_sway: {
+      const double w = std::sin(k_pi * v);  // one sway over 2 counts
+      s.arm[static_cast<std::size_t>(lead)] = make_arm(lead, 90.0 + 20.0 * w, 85.0, 3.0);
+      s.arm[static_cast<std::size_t>(other)] = make_arm(other, 15.0, 40.0, 60.0);
+      break;
+    }
   }
   return s;
 }

@@ -22,16 +22,23 @@ enum class arm_pattern {
   symmetric_pumps,  // both arms pump up on the "and", down on the count, mirror images (symmetric)
   arm_circles,      // both arms circle, nearly straight, over 2 counts, mirror images (symmetric)
   mirrored_waves,   // the arms wave in opposite phase, one high and straight, one low and bent (asymmetric)
-  one_arm_points,   // one straight arm points up / forward on alternate counts, the other hand on the hip (asymmetric)
+  one_arm_points,   // one straight arm points up / forward on alternate counts, the other hand on the hip
+                    // (asymmetric)
   // The held-out move family (choreography_options::family = wide_b) only:
-  claps,            // both hands meet in front of the chest on every count, open on the "and" (symmetric)
-  held_v,           // both arms held straight up in a V: a held pose (symmetric)
-  diagonal_hold,    // one arm held up on the diagonal, the other bent across the waist: a held pose (asymmetric)
-  one_arm_wave,     // one straight arm waves overhead over 2 counts, the other hand on the hip (asymmetric)
+  claps,          // both hands meet in front of the chest on every count, open on the "and" (symmetric)
+  held_v,         // both arms held straight up in a V: a held pose (symmetric)
+  diagonal_hold,  // one arm held up on the diagonal, the other bent across the waist: a held pose
+                  // (asymmetric)
+  one_arm_wave,   // one straight arm waves overhead over 2 counts, the other hand on the hip (asymmetric)
   // The tuning move family (wide) only, its own held poses (not wide_b's V and diagonal):
-  arms_out_hold,       // both arms held straight out to the sides at shoulder height, a T: a held pose (symmetric)
+  arms_out_hold,  // both arms held straight out to the sides at shoulder height, a T: a held pose (symmetric)
   forward_point_hold,  // one straight arm held pointing forward at shoulder height, the other hand on the
                        // hip: a held pose (asymmetric)
+  // One straight arm pointing forward, swaying slowly up and down about shoulder height over 2
+  // counts, the other arm hanging with its forearm forward (asymmetric): a moving figure whose
+  // wrists stay near the held forward point's, the tuning family's close pair (issue 12; wide_b's
+  // held diagonal and one-arm wave are as close, docs/synth.md).
+  forward_point_sway,
 };
 // What the feet do during a unit.
 enum class foot_rhythm {

@@ -121,6 +121,39 @@ TEST(plan_choreography, wide_family_draws_its_held_poses) {
   EXPECT_EQ(unit_changes(t, pumps), static_cast<std::uint32_t>(change_figure));
 }
 
+// The tuning family's close figure pair (2026-12-24 night): the swaying forward point is drawn in
+// wide only, at phrase starts and as a change inside a phrase, also right after the held forward
+// point (the pair whose wrists stay nearest), and is asymmetric like it.
+TEST(plan_choreography, wide_family_draws_the_swaying_forward_point) {
+  EXPECT_FALSE(is_symmetric(arm_pattern::forward_point_sway));
+  EXPECT_EQ(arm_pattern_name(arm_pattern::forward_point_sway), "forward_point_sway");
+  for (move_family fam : {move_family::classic, move_family::wide, move_family::wide_b}) {
+    int drawn = 0, after_hold = 0;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+      choreography_options o;
+      o.num_phrases = 8;
+      o.seed = seed;
+      o.family = fam;
+      result<choreography> c = plan_choreography(o);
+      ASSERT_TRUE(c);
+      for (std::size_t i = 0; i < c->units.size(); ++i) {
+        if (c->units[i].arms != arm_pattern::forward_point_sway) continue;
+        ++drawn;
+        if (i > 0 && c->units[i - 1].arms == arm_pattern::forward_point_hold &&
+            c->units[i].changes == change_figure)
+          ++after_hold;
+      }
+    }
+    const std::string name(move_family_name(fam));
+    if (fam == move_family::wide) {
+      EXPECT_GE(drawn, 10) << name;
+      EXPECT_GE(after_hold, 2) << name;
+    } else {
+      EXPECT_EQ(drawn, 0) << name;
+    }
+  }
+}
+
 TEST(choreography_names, round_trip_and_describe) {
   EXPECT_EQ(change_names(0), "none");
   EXPECT_EQ(change_names(change_feet | change_level), "feet,level");
