@@ -130,6 +130,7 @@ int main(int argc, char** argv) {
       {"arm_shape_weight", &o.arm_shape_weight},
       {"foot_pattern_weight", &o.foot_pattern_weight},
       {"pose_texture_factor", &o.pose_texture_factor},
+      {"arm_shape_texture_onset_leg", &o.arm_shape_texture_onset_leg},
       {"foot_phase_offset_counts", &o.foot_phase_offset_counts},
       {"body_texture_held_min", &o.body_texture_held_min},
       {"landing_pattern_weight", &o.landing_pattern_weight},

@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
       {"arm_motion_step_leg_per_count", &o.arm_motion_step_leg_per_count},
       {"arm_shape_weight", &o.arm_shape_weight},
       {"pose_texture_factor", &o.pose_texture_factor},
+      {"arm_shape_texture_onset_leg", &o.arm_shape_texture_onset_leg},
       {"arm_motion_texture_factor", &o.arm_motion_texture_factor},
       {"score_threshold", &o.score_threshold},
       {"odd_count_penalty", &o.odd_count_penalty},

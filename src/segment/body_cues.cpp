@@ -67,7 +67,8 @@ double window_mean(const std::vector<double>& v, std::size_t from, std::size_t t
 
 // The pose trajectories' changes (features/pose_trajectory.h) and their ratios to the step, or to
 // the cue's texture factor times the given percentile of the dance's changes when that is larger
-// (pose_texture_* for the arm shape and the foot pattern, arm_motion_texture_factor, and
+// (pose_texture_* for the arm shape, from arm_shape_texture_onset_leg, and the foot pattern,
+// arm_motion_texture_factor, and
 // foot_lift_texture_*).
 void add_pose_changes(const feature_set& fs, const count_grid& grid, const segment_options& o,
                       body_cue_values& c) {
@@ -76,19 +77,22 @@ void add_pose_changes(const feature_set& fs, const count_grid& grid, const segme
   po.samples_per_count = o.pose_samples_per_count;
   po.foot_phase_offset_counts = o.foot_phase_offset_counts;
   pose_trajectory_changes p = pose_trajectory_change(fs, grid, po);
+  // onset: the percentile must reach it for the texture to apply (0: always).
   const auto ratios = [&](const std::vector<double>& leg, double step, std::vector<double>& ratio,
-                          double factor, double pct) {
+                          double factor, double pct, double onset = 0.0) {
     double used = step;
     if (factor > 0.0 && leg.size() > 2) {
       const std::span<const double> inner(leg.begin() + 1, leg.end() - 1);
-      used = std::max(step, factor * percentile(inner, pct));
+      const double q = percentile(inner, pct);
+      if (q >= onset) used = std::max(step, factor * q);
     }
     ratio.resize(leg.size());
     for (std::size_t k = 0; k < leg.size(); ++k) ratio[k] = leg[k] / used;
     return used;
   };
   const double f = o.pose_texture_factor, pct = o.pose_texture_percentile;
-  c.arm_shape_step_used_leg = ratios(p.arm_change_leg, o.arm_shape_step_leg, c.arm_shape_change, f, pct);
+  c.arm_shape_step_used_leg = ratios(p.arm_change_leg, o.arm_shape_step_leg, c.arm_shape_change, f, pct,
+                                     o.arm_shape_texture_onset_leg);
   c.foot_pattern_step_used_leg =
       ratios(p.foot_change_leg, o.foot_pattern_step_leg, c.foot_pattern_change, f, pct);
   c.arm_motion_step_used_leg = ratios(p.arm_motion_change_leg, o.arm_motion_step_leg_per_count,
@@ -289,6 +293,8 @@ status check_body_cue_options(const segment_options& o) {
   if (!(o.foot_lift_texture_percentile >= 0.0 && o.foot_lift_texture_percentile <= 100.0))
     return bad("foot_lift_texture_percentile", o.foot_lift_texture_percentile,
                "0 to 100 (percent of the counts)");
+  if (!(o.arm_shape_texture_onset_leg >= 0.0 && o.arm_shape_texture_onset_leg <= 10.0))
+    return bad("arm_shape_texture_onset_leg", o.arm_shape_texture_onset_leg, "0 (always) to 10 leg lengths");
   if (!(o.body_texture_held_min >= 0.0 && o.body_texture_held_min < 1.0))
     return bad("body_texture_held_min", o.body_texture_held_min, "0 (off) to 1 (exclusive) steps");
   if (!(o.landing_pattern_weight >= 0.0) || !std::isfinite(o.landing_pattern_weight))

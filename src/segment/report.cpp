@@ -89,6 +89,7 @@ nlohmann::ordered_json parameters_json(const feature_set& f, const segmentation&
     seg["foot_pattern_weight"] = so.foot_pattern_weight;
     seg["pose_texture_factor"] = so.pose_texture_factor;
     seg["pose_texture_percentile"] = so.pose_texture_percentile;
+    seg["arm_shape_texture_onset_leg"] = so.arm_shape_texture_onset_leg;
     seg["foot_lift_texture_factor"] = so.foot_lift_texture_factor;
     seg["foot_lift_texture_percentile"] = so.foot_lift_texture_percentile;
     seg["arm_motion_texture_factor"] = so.arm_motion_texture_factor;

@@ -200,6 +200,14 @@ struct segment_options {
   // figure hits 198 -> 202 of 211; docs/evaluation.md "The landing pattern").
   double pose_texture_factor = 4.25;
   double pose_texture_percentile = 25.0;  // percent of the counts
+  // The arm shape's texture applies only to a dance whose percentile above reaches this, leg
+  // lengths (0: always, as until 2026-12-24 night). The Perfume dancers' arms change 0.50-0.52 at
+  // p25; the synthetic wide dances' at most 0.31 (tuning suites, heavy noise), where the texture
+  // step (up to 1.3) hid the closest new figures (0.35-0.44 leg lengths: a held pose against a
+  // slow figure near it) and added no precision the floor step lacked. 0.35: every tuning wide
+  // dance keeps the floor step, every Perfume take its texture (docs/evaluation.md "The closest
+  // figures"). The foot pattern keeps the texture always.
+  double arm_shape_texture_onset_leg = 0.35;
   // The same rule for the highest toe's change (foot_lift_step_leg), with its own percentile: the
   // Perfume dancers' toes change their highest lift on most counts (p75 0.13-0.15 leg lengths),
   // the synthetic dancer's only at a hold (p75 at most 0.02 with heavy noise). 6 x p75: the

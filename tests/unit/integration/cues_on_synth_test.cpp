@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -39,10 +40,10 @@ std::string describe(const suite_score& r) {
   return out;
 }
 
-// Every kind of change is held to kind_floor but the ones given in `weak` (kind, floor): on the
-// held-out move family's fresh seeds a new arm figure of the same symmetry (0.78-0.83) stays under
-// the issue's 0.85 with the defaults; docs/evaluation.md, "Wider vocabulary" and "The landing
-// pattern".
+// Every kind of change is held to kind_floor but the ones given in `weak` (kind, floor); none is
+// weak since the arm shape's texture onset (2026-12-24 night: a new arm figure on the held-out
+// move family's fresh seeds 0.78-0.83 -> 0.87-0.88); docs/evaluation.md, "Wider vocabulary", "The
+// landing pattern" and "The closest figures".
 void expect_floors(const synth_suite& s, double kind_floor,
                    const std::vector<std::pair<std::string, double>>& weak, double f1_floor) {
   const result<suite_score> r = score_synth_suite(s, segment_options{});
@@ -67,13 +68,16 @@ void expect_floors(const synth_suite& s, double kind_floor,
 
 TEST(cues_on_synth, held_out_seeds_find_every_kind_of_change) {
   // The issue's floors, every kind >= 0.85 and F1 >= 0.92 (measured with the landing pattern,
-  // 2026-12-24 evening: F1 0.989, feet 22/23, figure 31/32, isolation 22/23, every other kind 1.0).
+  // 2026-12-24 evening: F1 0.989, feet 22/23, figure 31/32, isolation 22/23, every other kind 1.0;
+  // with the tuning family's swaying forward point and the arm shape's texture onset, 2026-12-24
+  // night: the same).
   expect_floors(suite(move_family::wide, 1, 24, 1.0, 0.05, 0.0), 0.85, {}, 0.92);
 }
 
 TEST(cues_on_synth, held_out_move_family_finds_every_kind_of_change) {
-  // The issue's floors (measured F1 0.958; feet 17/17, figure 28/32, symmetry 18/19, every other
-  // kind 1.0; before the landing pattern feet 14/17 and figure 26/32 were held to 0.75).
+  // The issue's floors (measured F1 0.967; figure 31/32, every other kind 1.0; 0.958 and figure
+  // 28/32 before the arm shape's texture onset; before the landing pattern feet 14/17 and figure
+  // 26/32 were held to 0.75).
   expect_floors(suite(move_family::wide_b, 1, 24, 1.0, 0.05, 0.0), 0.85, {}, 0.92);
 }
 
@@ -81,19 +85,21 @@ TEST(cues_on_synth, heavy_noise_keeps_f1) {
   for (move_family f : {move_family::wide, move_family::wide_b}) {
     const result<suite_score> r = score_synth_suite(suite(f, 101, 24, 1.5, 0.1, 0.04), segment_options{});
     ASSERT_TRUE(r) << r.error().describe();
-    // The issue's floor, 0.85; measured 0.957 (wide) and 0.932 (wide_b) on these 24 seeds.
+    // The issue's floor, 0.85; measured 0.944 (wide) and 0.928 (wide_b) on these 24 seeds (0.959 /
+    // 0.932 before the arm shape's texture onset: recall up, precision down).
     EXPECT_GE(r->exact.f1, 0.85) << move_family_name(f) << ": " << describe(*r);
   }
 }
 
 // Seeds read once (bench/segment/cue_suite.sh `fresh` and `fresh2`, docs/evaluation.md; never
-// tuned on): the F1 floors hold (measured with the landing pattern, noisy 0.972 / 0.977 wide,
-// 0.950 / 0.941 wide_b, heavy 0.946 / 0.935 wide, 0.890 / 0.909 wide_b) and every kind but a new
-// figure on wide_b (20/24 and 18/23) reaches 0.85 (feet 24/26, 18/20, 24/24, 23/23).
+// tuned on): the F1 floors hold (measured with the arm shape's texture onset, noisy 0.981 / 0.983
+// wide, 0.953 / 0.943 wide_b, heavy 0.952 / 0.941 wide, 0.880 / 0.897 wide_b) and every kind
+// reaches 0.85 (a new figure on wide_b 21/24 and 20/23, 20/24 and 18/23 before the onset; feet
+// 24/26, 18/20, 24/24, 23/23).
 TEST(cues_on_synth, fresh_held_out_seeds_keep_f1) {
   for (const auto& [noisy, heavy] : {std::pair<std::uint64_t, std::uint64_t>{201, 301}, {401, 601}}) {
     expect_floors(suite(move_family::wide, noisy, 24, 1.0, 0.05, 0.0), 0.85, {}, 0.92);
-    expect_floors(suite(move_family::wide_b, noisy, 24, 1.0, 0.05, 0.0), 0.85, {{"figure", 0.75}}, 0.92);
+    expect_floors(suite(move_family::wide_b, noisy, 24, 1.0, 0.05, 0.0), 0.85, {}, 0.92);
     for (move_family f : {move_family::wide, move_family::wide_b}) {
       const result<suite_score> r = score_synth_suite(suite(f, heavy, 24, 1.5, 0.1, 0.04), segment_options{});
       ASSERT_TRUE(r) << r.error().describe();
@@ -179,13 +185,18 @@ bool expect_sum_at_least_highest_first(const feature_set& f, const count_grid& g
 TEST(cues_on_synth, selecting_by_sum_keeps_the_gap_and_the_largest_sum) {
   synth_suite s;
   s.family = move_family::wide;
-  s.jitter_deg = 1.0;
-  s.wobble_beats = 0.05;
   std::size_t differ = 0;
-  for (std::uint64_t seed = 1125; seed <= 1172; ++seed) {  // tuning seeds
-    const testing::analysed_synth_take t = testing::suite_take(s, seed);
-    differ +=
-        expect_sum_at_least_highest_first(t.f, t.grid, segment_options{}, "seed " + std::to_string(seed));
+  // Tuning seeds, clean and noisy (with the defaults of 2026-12-24 night the two rules differ on
+  // the clean ones only).
+  for (const auto& [first, last, jitter] :
+       {std::tuple<std::uint64_t, std::uint64_t, double>{1025, 1048, 0.0}, {1125, 1172, 1.0}}) {
+    s.jitter_deg = jitter;
+    s.wobble_beats = jitter > 0.0 ? 0.05 : 0.0;
+    for (std::uint64_t seed = first; seed <= last; ++seed) {
+      const testing::analysed_synth_take t = testing::suite_take(s, seed);
+      differ +=
+          expect_sum_at_least_highest_first(t.f, t.grid, segment_options{}, "seed " + std::to_string(seed));
+    }
   }
   EXPECT_GE(differ, 1u) << "the two rules never differed: the test shows nothing";
 }

@@ -12,7 +12,9 @@
 #include <cstdlib>
 #include <string>
 
+#include "dancecut/eval/synth_suite.h"
 #include "dancecut/features/feature_set.h"
+#include "dancecut/features/signal.h"
 #include "dancecut/segment/count_grid.h"
 #include "dancecut/segment/segmentation.h"
 #include "dancecut/synth/dancer.h"
@@ -181,6 +183,38 @@ TEST(compute_body_cues, the_landing_pattern_changes_where_the_feet_change_rhythm
   EXPECT_LT(found_off, starts.size());
 }
 
+// The arm shape's texture applies only from its onset (arm_shape_texture_onset_leg): a synthetic
+// dance under heavy noise whose arm changes reach 0.1-0.35 leg lengths at the texture percentile
+// keeps the floor step, where the texture alone (onset 0) raised it; at an onset the dance
+// reaches, the texture step is back. The foot pattern's texture does not depend on it.
+TEST(compute_body_cues, arm_shape_texture_applies_from_its_onset) {
+  synth_suite heavy;
+  heavy.family = move_family::wide;
+  heavy.jitter_deg = 1.5;
+  heavy.wobble_beats = 0.1;
+  heavy.behind_beat_s = 0.04;
+  const testing::analysed_synth_take t = testing::suite_take(heavy, 1302);
+  const segment_options o;
+  const body_cue_values c = compute_body_cues(t.f, t.grid, o);
+  ASSERT_GT(c.arm_shape_leg.size(), 8u);
+  const std::span<const double> inner(c.arm_shape_leg.begin() + 1, c.arm_shape_leg.end() - 1);
+  const double q = percentile(inner, o.pose_texture_percentile);
+  // The dance sits where the rule matters: the texture step would exceed the floor step, but
+  // the percentile is under the onset.
+  ASSERT_GT(o.pose_texture_factor * q, 1.5 * o.arm_shape_step_leg) << "p25 " << q;
+  ASSERT_LT(q, o.arm_shape_texture_onset_leg);
+  EXPECT_EQ(c.arm_shape_step_used_leg, o.arm_shape_step_leg);
+  for (std::size_t k = 0; k < c.arm_shape_leg.size(); ++k)
+    EXPECT_DOUBLE_EQ(c.arm_shape_change[k], c.arm_shape_leg[k] / o.arm_shape_step_leg) << k;
+  for (double onset : {0.0, q}) {
+    segment_options always = o;
+    always.arm_shape_texture_onset_leg = onset;
+    const body_cue_values a = compute_body_cues(t.f, t.grid, always);
+    EXPECT_DOUBLE_EQ(a.arm_shape_step_used_leg, o.pose_texture_factor * q) << "onset " << onset;
+    EXPECT_EQ(a.foot_pattern_step_used_leg, c.foot_pattern_step_used_leg) << "onset " << onset;
+  }
+}
+
 TEST(check_body_cue_options, names_the_option_out_of_range) {
   segment_options o;
   o.level_step_leg = 0.0;
@@ -199,6 +233,11 @@ TEST(check_body_cue_options, names_the_option_out_of_range) {
   ASSERT_FALSE(s);
   EXPECT_NE(s.error().message.find("landing_pattern_touchdown_height_leg"), std::string::npos)
       << s.error().describe();
+  o = segment_options{};
+  o.arm_shape_texture_onset_leg = -0.1;
+  s = check_body_cue_options(o);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("arm_shape_texture_onset_leg"), std::string::npos) << s.error().describe();
   o = segment_options{};
   o.landing_pattern_tolerance_counts = 1.5;
   s = check_body_cue_options(o);
