@@ -110,6 +110,10 @@ void add_method_options(CLI::App& cmd, method_options& o) {
       cmd, "--foot-pattern-weight", o.segment.foot_pattern_weight, {0.0, 10.0, ""},
       "dancecut method: score of the feet's 2-count stepping pattern changing by one step; 0 = off, the "
       "default chosen with --arm-shape-weight");
+  add_number(cmd, "--landing-pattern-weight", o.segment.landing_pattern_weight, {0.0, 10.0, ""},
+             "dancecut method: score of each foot's landings over 2 counts changing by one step (a landing "
+             "left unmatched against the 2 counts before: a feet-only unit change); 0 = off "
+             "(docs/segmentation.md 4)");
 }
 
 method parse_method(const std::string& name) {

@@ -60,6 +60,15 @@ expect_exit 0 "$DC" segment "$TMP/d.bvh" --format json -o "$TMP/e.json" \
   && python3 -c "import json,sys; t=json.load(open('$TMP/e.json'))['tempo']; sys.exit(0 if t['source']=='estimated' and abs(t['bpm']-125)<3 else 1)" \
   && pass "estimated tempo" || fail "estimated tempo"
 
+# --landing-pattern-weight reaches the parameter block (0 turns the cue off); out of 0-10 it is refused.
+expect_exit 0 "$DC" segment "$TMP/d.bvh" --bpm 125 --start 1.5 --landing-pattern-weight 0 --format json -o "$TMP/lp.json" \
+  && python3 -c "
+import json,sys; s=json.load(open('$TMP/s.json'))['parameters']['segment']; z=json.load(open('$TMP/lp.json'))['parameters']['segment']
+sys.exit(0 if s['landing_pattern_weight']==2.5 and z['landing_pattern_weight']==0 else 1)" \
+  && pass "--landing-pattern-weight in the parameters" || fail "--landing-pattern-weight"
+expect_exit 2 "$DC" segment "$TMP/d.bvh" --bpm 125 --start 1.5 --landing-pattern-weight 11 -o "$TMP/never_lp.json" \
+  && grep -q -- "--landing-pattern-weight" "$TMP/err" && [ ! -e "$TMP/never_lp.json" ] && pass "bad --landing-pattern-weight"
+
 # Bad input: exit 2, a message naming the problem, no output file.
 expect_exit 2 "$DC" segment "$TMP/d.bvh" --bpm -3 --start 1.5 && grep -q -- "--bpm" "$TMP/err" && pass "bad --bpm"
 expect_exit 2 "$DC" segment "$TMP/d.bvh" --bpm 125 --start 1.5 --method nope && grep -q "okada2015" "$TMP/err" && pass "bad --method"
