@@ -57,6 +57,17 @@ inline analysed_synth_take analyse(result<synth_dance> d, const synth_options& s
 }
 }  // namespace detail
 
+// A suite of `family` with the heavy noise of docs/evaluation.md (1.5 deg jitter, 0.1 beat wobble,
+// 40 ms behind), no seeds: for suite_take.
+inline synth_suite heavy_suite(move_family family) {
+  synth_suite s;
+  s.family = family;
+  s.jitter_deg = 1.5;
+  s.wobble_beats = 0.1;
+  s.behind_beat_s = 0.04;
+  return s;
+}
+
 // The dance of `seed` in `suite` (suite_dance_options); throws like perfume_take.
 inline analysed_synth_take suite_take(const synth_suite& suite, std::uint64_t seed) {
   const synth_options so = suite_dance_options(suite, seed);

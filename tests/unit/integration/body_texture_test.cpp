@@ -61,11 +61,7 @@ TEST(body_texture, a_cue_the_dance_changes_on_most_counts_is_scaled_by_its_media
 }
 
 TEST(body_texture, leaves_the_synthetic_dancer_as_it_was) {
-  synth_suite s;
-  s.family = move_family::wide;
-  s.jitter_deg = 1.5;
-  s.wobble_beats = 0.1;
-  s.behind_beat_s = 0.04;
+  const synth_suite s = testing::heavy_suite(move_family::wide);
   for (std::uint64_t seed : {101u, 102u}) {
     const testing::analysed_synth_take t = testing::suite_take(s, seed);
     auto off = segment(t.f, t.grid, cues_on(0.0));

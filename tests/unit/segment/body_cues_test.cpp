@@ -188,12 +188,7 @@ TEST(compute_body_cues, the_landing_pattern_changes_where_the_feet_change_rhythm
 // keeps the floor step, where the texture alone (onset 0) raised it; at an onset the dance
 // reaches, the texture step is back. The foot pattern's texture does not depend on it.
 TEST(compute_body_cues, arm_shape_texture_applies_from_its_onset) {
-  synth_suite heavy;
-  heavy.family = move_family::wide;
-  heavy.jitter_deg = 1.5;
-  heavy.wobble_beats = 0.1;
-  heavy.behind_beat_s = 0.04;
-  const testing::analysed_synth_take t = testing::suite_take(heavy, 1302);
+  const testing::analysed_synth_take t = testing::suite_take(testing::heavy_suite(move_family::wide), 1302);
   const segment_options o;
   const body_cue_values c = compute_body_cues(t.f, t.grid, o);
   ASSERT_GT(c.arm_shape_leg.size(), 8u);

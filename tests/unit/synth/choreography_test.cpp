@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace dancecut {
 namespace {
@@ -76,6 +78,22 @@ TEST(plan_choreography, changes_say_what_differs_from_the_unit_before) {
   }
 }
 
+// The plans of seeds 1..n of a family, 8 phrases each (an empty list when one fails to plan).
+std::vector<choreography> plans(move_family fam, int n) {
+  std::vector<choreography> out;
+  for (int seed = 1; seed <= n; ++seed) {
+    choreography_options o;
+    o.num_phrases = 8;
+    o.seed = static_cast<std::uint64_t>(seed);
+    o.family = fam;
+    result<choreography> c = plan_choreography(o);
+    EXPECT_TRUE(c) << move_family_name(fam) << " seed " << seed;
+    if (!c) return {};
+    out.push_back(std::move(*c));
+  }
+  return out;
+}
+
 // The tuning family's own held poses: the wide family draws both (at phrase starts and as a
 // change inside a phrase), the other families neither; the T is symmetric, the forward point not,
 // and the changes between them say so.
@@ -84,14 +102,8 @@ TEST(plan_choreography, wide_family_draws_its_held_poses) {
   EXPECT_FALSE(is_symmetric(arm_pattern::forward_point_hold));
   for (move_family fam : {move_family::classic, move_family::wide, move_family::wide_b}) {
     int at_phrase_start[2] = {0, 0}, inside[2] = {0, 0};
-    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-      choreography_options o;
-      o.num_phrases = 8;
-      o.seed = seed;
-      o.family = fam;
-      result<choreography> c = plan_choreography(o);
-      ASSERT_TRUE(c);
-      for (const synth_unit& u : c->units) {
+    for (const choreography& c : plans(fam, 20)) {
+      for (const synth_unit& u : c.units) {
         const int i = u.arms == arm_pattern::arms_out_hold        ? 0
                       : u.arms == arm_pattern::forward_point_hold ? 1
                                                                   : -1;
@@ -129,18 +141,12 @@ TEST(plan_choreography, wide_family_draws_the_swaying_forward_point) {
   EXPECT_EQ(arm_pattern_name(arm_pattern::forward_point_sway), "forward_point_sway");
   for (move_family fam : {move_family::classic, move_family::wide, move_family::wide_b}) {
     int drawn = 0, after_hold = 0;
-    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-      choreography_options o;
-      o.num_phrases = 8;
-      o.seed = seed;
-      o.family = fam;
-      result<choreography> c = plan_choreography(o);
-      ASSERT_TRUE(c);
-      for (std::size_t i = 0; i < c->units.size(); ++i) {
-        if (c->units[i].arms != arm_pattern::forward_point_sway) continue;
+    for (const choreography& c : plans(fam, 40)) {
+      for (std::size_t i = 0; i < c.units.size(); ++i) {
+        if (c.units[i].arms != arm_pattern::forward_point_sway) continue;
         ++drawn;
-        if (i > 0 && c->units[i - 1].arms == arm_pattern::forward_point_hold &&
-            c->units[i].changes == change_figure)
+        if (i > 0 && c.units[i - 1].arms == arm_pattern::forward_point_hold &&
+            c.units[i].changes == change_figure)
           ++after_hold;
       }
     }
