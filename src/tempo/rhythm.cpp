@@ -50,7 +50,11 @@ constexpr double k_hip_parity_ratio = 0.25;       // ... and the hips' profile o
 constexpr double k_hip_alone_ratio = -0.1;        // or the hips alone: their profile on the other beats under its mean ...
 constexpr double k_feet_agree_ratio = 0.35;       // ... and the feet agree (odd-beat landings <= 35 % of the even ones)
 constexpr std::size_t k_half_step_min_count = 3;  // steps half a beat apart: at least this many ...
-constexpr double k_half_step_fraction = 0.15;    // ... and this fraction of all steps: tempo x2
+constexpr double k_half_step_fraction = 0.15;    // ... and this fraction of all steps: tempo x2,
+// when at least this many of them come one after the other (four landings on successive half-beats):
+// a synthetic unit stepping on every count of a fast dance read at half gives 4-5 in a row, the
+// isolated quick steps of a slow composed dance 1 (docs/tempo.md, "The octave on composed dances").
+constexpr std::size_t k_half_step_min_run = 3;
 constexpr double k_support_fraction = 0.9;       // the tempi a salience supports: within 90 % of its peak
 constexpr double k_octave_peak_tolerance = 0.03;  // an octave change moves to the salience's peak within 3 %
 // A tempo one of the checks below overruled (an octave, the vote) keeps this share of its
@@ -119,6 +123,7 @@ void add_common_parameters(rhythm_estimate& e, const rhythm_options& o) {
   e.parameters.emplace_back("hip_parity_ratio", k_hip_parity_ratio);
   e.parameters.emplace_back("half_step_min_count", static_cast<double>(k_half_step_min_count));
   e.parameters.emplace_back("half_step_fraction", k_half_step_fraction);
+  e.parameters.emplace_back("half_step_min_run", static_cast<double>(k_half_step_min_run));
   e.parameters.emplace_back("hip_alone_ratio", k_hip_alone_ratio);
   e.parameters.emplace_back("feet_agree_ratio", k_feet_agree_ratio);
   e.parameters.emplace_back("support_fraction", k_support_fraction);
@@ -1284,16 +1289,28 @@ void stage_octave_up(motion_context& c) {
   if (e.bpm * 2.0 > c.o.max_bpm * 1.03) return;
   const double p = c.period();
   const std::vector<double> lands = dance_landings(c);
-  std::size_t half_steps = 0, steps = 0;
+  std::size_t half_steps = 0, steps = 0, run = 0, longest = 0;
   for (std::size_t i = 1; i < lands.size(); ++i) {
     const double gap = (lands[i] - lands[i - 1]) / p;
     if (gap < k_landing_window_beats) continue;  // both feet together: a jump
     ++steps;
-    if (std::abs(gap - 0.5) <= k_landing_window_beats) ++half_steps;
+    if (std::abs(gap - 0.5) <= k_landing_window_beats) {
+      ++half_steps;
+      longest = std::max(longest, ++run);
+    } else {
+      run = 0;
+    }
   }
   e.notes.push_back(fmt2("feet double check: %.0f of %.0f steps are half a beat apart", static_cast<double>(half_steps),
-                         static_cast<double>(steps)));
+                         static_cast<double>(steps)) +
+                    fmt(", at most %.0f in a row", static_cast<double>(longest)));
   if (half_steps < k_half_step_min_count || static_cast<double>(half_steps) < k_half_step_fraction * static_cast<double>(steps)) return;
+  // Sustained: steps half a beat apart again and again, not a quick step here and there (a slow
+  // dance's grace steps, each between longer gaps, read at twice its tempo otherwise).
+  if (longest < k_half_step_min_run) {
+    e.notes.push_back(fmt("tempo kept: the steps half a beat apart never come %.0f in a row", static_cast<double>(k_half_step_min_run)));
+    return;
+  }
   // Some salience must peak near the double (within k_octave_peak_tolerance, as for the envelope's
   // octave change): climbing from 2T can reach a peak far off it (a composed dance at 100 BPM
   // climbed from 199.9 to 167, and the refined period followed it there).
