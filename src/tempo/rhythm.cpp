@@ -50,13 +50,18 @@ constexpr double k_hip_parity_ratio = 0.25;       // ... and the hips' profile o
 constexpr double k_hip_alone_ratio = -0.1;        // or the hips alone: their profile on the other beats under its mean ...
 constexpr double k_feet_agree_ratio = 0.35;       // ... and the feet agree (odd-beat landings <= 35 % of the even ones)
 constexpr std::size_t k_half_step_min_count = 3;  // steps half a beat apart: at least this many ...
-constexpr double k_half_step_fraction = 0.15;    // ... and this fraction of all steps: tempo x2,
+constexpr double k_half_step_fraction = 0.15;     // ... and this fraction of all steps: tempo x2,
 // when at least this many of them come one after the other (four landings on successive half-beats):
 // a synthetic unit stepping on every count of a fast dance read at half gives 4-5 in a row, the
-// isolated quick steps of a slow composed dance 1 (docs/tempo.md, "The octave on composed dances").
+// isolated quick steps of a slow composed dance 1 (docs/tempo.md, "The octave and the comb on
+// composed dances").
 constexpr std::size_t k_half_step_min_run = 3;
 constexpr double k_support_fraction = 0.9;       // the tempi a salience supports: within 90 % of its peak
 constexpr double k_octave_peak_tolerance = 0.03;  // an octave change moves to the salience's peak within 3 %
+// The comb's peak over periods (comb_peak) is the largest value that is also the largest within
+// this fraction of the tempo on either side (0.5 %: over a 64-beat dance a third of a beat of drift,
+// a grid of its own; the spurious maxima a window's edge climbs to lie 2-4 % off, docs/tempo.md).
+constexpr double k_comb_peak_reach = 0.005;
 // A tempo one of the checks below overruled (an octave, the vote) keeps this share of its
 // confidence: the estimate's own salience or grid said otherwise.
 constexpr double k_overruled_confidence = 0.8;
@@ -128,6 +133,7 @@ void add_common_parameters(rhythm_estimate& e, const rhythm_options& o) {
   e.parameters.emplace_back("feet_agree_ratio", k_feet_agree_ratio);
   e.parameters.emplace_back("support_fraction", k_support_fraction);
   e.parameters.emplace_back("octave_peak_tolerance", k_octave_peak_tolerance);
+  e.parameters.emplace_back("comb_peak_reach", k_comb_peak_reach);
   e.parameters.emplace_back("audio_offset_s", o.audio_offset_s);
 }
 
@@ -623,7 +629,8 @@ std::size_t comb_common_avx2(const std::vector<double>& pairs, const novelty_env
 // is within end_s every lane's is: that stretch runs without a test per lane.
 detail::comb_best detail::comb_search(const std::vector<double>& sm, const novelty_envelope& env,
                                       const std::vector<double>& periods, std::size_t begin, std::size_t end,
-                                      double from_s, double end_s) {
+                                      double from_s, double end_s, std::vector<comb_best>* per_period) {
+  if (per_period != nullptr) per_period->assign(end > begin ? end - begin : 0, comb_best{});
 #if DANCECUT_AVX2_KERNELS
   const bool avx2 = detail::cpu_has_avx2() && sm.size() < (std::size_t{1} << 31);
   std::vector<double> pairs;  // sample i and sample i + 1 (the last repeated) side by side
@@ -683,15 +690,35 @@ detail::comb_best detail::comb_search(const std::vector<double>& sm, const novel
       for (std::size_t k = 0; k < lanes; ++k) {
         const double mean = cnt[k] > 0 ? acc[k] / static_cast<double>(cnt[k]) : 0.0;
         if (mean > best.value) best = {mean, pp, from_s + phs[k]};
+        if (per_period != nullptr && mean > (*per_period)[q - begin].value)
+          (*per_period)[q - begin] = {mean, pp, from_s + phs[k]};
       }
     }
   }
   return best;
 }
 
+std::size_t detail::comb_peak(const std::vector<double>& values, std::size_t reach) {
+  const std::size_t n = values.size();
+  if (n == 0) return 0;
+  std::size_t top = 0;
+  for (std::size_t q = 1; q < n; ++q)
+    if (values[q] > values[top]) top = q;
+  if (n < 2 * reach + 1) return top;
+  std::size_t best = n;
+  for (std::size_t q = reach; q + reach < n; ++q) {
+    if (best < n && values[q] <= values[best]) continue;
+    bool peak = true;
+    for (std::size_t j = q - reach; j <= q + reach && peak; ++j) peak = values[j] <= values[q];
+    if (peak) best = q;
+  }
+  return best < n ? best : top;
+}
+
 namespace {
 
 using detail::comb_best;
+using detail::comb_peak;
 using detail::comb_search;
 
 // Refines the line (a, p) to the grid (period within +-2 % in 0.02 BPM steps, any phase) that
@@ -699,10 +726,17 @@ using detail::comb_search;
 // The comb's maximum over periods is jagged (grids a few per cent off still meet many hits at
 // their best phase), so the periods stay within `support`, the tempi the envelope's salience
 // supports (supported_tempi); when the line lies outside it, the +-2 % go around the salience's
-// peak instead. Long takes search the two halves of the periods on two threads; the halves'
-// winners are compared in the order one search would meet them, so the result is the same.
-void comb_refine(const novelty_envelope& env, double from_s, double end_s, const tempo_support& support,
-                 double& a, double& p) {
+// peak instead. The comb's maximum must be a peak of it (comb_peak, k_comb_peak_reach): at the
+// window's edge it is checked past the edge (below). Long takes search the two halves of the
+// periods on two threads; the halves' winners are compared in the order one search would meet
+// them, so the result is the same.
+struct comb_moved {  // the comb's maximum was not its peak (comb_peak): what was passed over
+  bool moved = false;
+  double max_bpm = 0.0, peak_bpm = 0.0, low_bpm = 0.0, high_bpm = 0.0;
+};
+
+comb_moved comb_refine(const novelty_envelope& env, double from_s, double end_s, const tempo_support& support,
+                       double& a, double& p) {
   std::vector<double> sm(env.values.size());
   gaussian_smooth(env.values, 0.05 * env.rate_hz, sm);
   std::vector<double> periods;
@@ -715,21 +749,58 @@ void comb_refine(const novelty_envelope& env, double from_s, double end_s, const
     lo = hi = bpm0;  // no salience near the tempo: nothing to move the period to, the phase only
   }
   for (double bpm = lo; bpm <= hi; bpm += 0.02) periods.push_back(60.0 / bpm);
-  if (periods.empty()) return;
+  if (periods.empty()) return {};
   constexpr double k_thread_beats = 400.0;  // beats per comb from which a second thread pays
   const bool two = available_threads() > 1 && (end_s - from_s) / p >= k_thread_beats && periods.size() > 1;
   const std::size_t mid = two ? periods.size() / 2 : periods.size();
   comb_best half[2];
+  std::vector<comb_best> per[2];
   parallel_for(two ? 2 : 1, [&](std::size_t i) {
-    half[i] = i == 0 ? comb_search(sm, env, periods, 0, mid, from_s, end_s)
-                     : comb_search(sm, env, periods, mid, periods.size(), from_s, end_s);
+    half[i] = i == 0 ? comb_search(sm, env, periods, 0, mid, from_s, end_s, &per[0])
+                     : comb_search(sm, env, periods, mid, periods.size(), from_s, end_s, &per[1]);
   });
   comb_best best = half[0];
   if (two && half[1].value > best.value) best = half[1];
-  if (best.value > -1.0) {
+  if (best.value <= -1.0) return {};
+  // The comb's maximum stands when it is a peak (the largest within the reach on either side).
+  // Within the reach of the window's edge that cannot be told from the window alone: the comb is
+  // searched twice the reach further beyond that edge. When its best peak there lies within the
+  // window, the maximum was climbing towards a grid further off (past the reach beyond the edge)
+  // and the window's own best peak is taken; when it lies just past the edge, the edge's maximum
+  // is the shoulder of that peak and stands, as before.
+  std::vector<comb_best> all = std::move(per[0]);
+  all.insert(all.end(), per[1].begin(), per[1].end());
+  const auto reach = static_cast<std::size_t>(std::lround(k_comb_peak_reach * bpm0 / 0.02));
+  std::size_t top = 0;
+  for (std::size_t q = 1; q < all.size(); ++q)
+    if (all[q].value > all[top].value) top = q;
+  const bool low_edge = top < reach, high_edge = top + reach >= all.size();
+  if (!support.found || reach == 0 || (!low_edge && !high_edge)) {
     p = best.period;
     a = best.phase_s;
+    return {};
   }
+  std::vector<double> below, above;  // 0.02 BPM steps beyond each edge searched, outwards
+  for (std::size_t j = 1; j <= 2 * reach; ++j) {
+    if (low_edge && lo - 0.02 * static_cast<double>(j) > 0.0)
+      below.push_back(60.0 / (lo - 0.02 * static_cast<double>(j)));
+    if (high_edge) above.push_back(60.0 / (60.0 / periods.back() + 0.02 * static_cast<double>(j)));
+  }
+  std::vector<comb_best> ext_below, ext_above;
+  if (!below.empty()) comb_search(sm, env, below, 0, below.size(), from_s, end_s, &ext_below);
+  if (!above.empty()) comb_search(sm, env, above, 0, above.size(), from_s, end_s, &ext_above);
+  std::vector<comb_best> line(ext_below.rbegin(), ext_below.rend());  // in rising BPM, as `all`
+  line.insert(line.end(), all.begin(), all.end());
+  line.insert(line.end(), ext_above.begin(), ext_above.end());
+  std::vector<double> values(line.size());
+  for (std::size_t q = 0; q < line.size(); ++q) values[q] = line[q].value;
+  const std::size_t at = comb_peak(values, reach);
+  const bool inside = at >= ext_below.size() && at < ext_below.size() + all.size();
+  const comb_best& peak = inside ? line[at] : best;  // a peak just past the edge: the edge as before
+  p = peak.period;
+  a = peak.phase_s;
+  if (peak.period == best.period) return {};
+  return {true, 60.0 / best.period, 60.0 / peak.period, lo, 60.0 / periods.back()};
 }
 
 // The tracked beats become the constant-tempo grid through them (robust_line, then comb_refine),
@@ -743,6 +814,7 @@ void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_env
   if (t.size() < 4) return;
   std::vector<bool> use;
   double a = 0.0, p = 0.0;
+  comb_moved moved;
   if (known_bpm) {
     p = 60.0 / *known_bpm;
     std::vector<double> offsets(t.size());
@@ -754,13 +826,20 @@ void regularise_beats(rhythm_estimate& e, const beat_track& b, const novelty_env
     use.assign(t.size(), true);
   } else {
     if (!robust_line(t, a, p, use)) return;
-    if (env.values.size() > 8) comb_refine(env, from_s, end_s, support, a, p);
+    if (env.values.size() > 8) moved = comb_refine(env, from_s, end_s, support, a, p);
   }
   grid_beats(e, a, p, from_s, end_s, t, b.strength);
   std::size_t inliers = 0;
   for (bool u : use) inliers += u ? 1 : 0;
   e.notes.push_back(fmt2("motion beats regularised to a constant-tempo grid (%.0f of %.0f tracked beats within 1/4 beat)",
                          static_cast<double>(inliers), static_cast<double>(t.size())));
+  if (moved.moved) {
+    e.notes.push_back(
+        fmt2("comb: its best grid in the searched %.2f-%.2f BPM, ", moved.low_bpm, moved.high_bpm) +
+        fmt2("%.2f BPM, lies at the edge and is no peak of the comb searched past it: its peak at %.2f BPM "
+             "taken",
+             moved.max_bpm, moved.peak_bpm));
+  }
 }
 
 // Replaces the beats by the grid a + k p within [from_s, end_s]; each new beat keeps the strength
@@ -1301,14 +1380,15 @@ void stage_octave_up(motion_context& c) {
       run = 0;
     }
   }
-  e.notes.push_back(fmt2("feet double check: %.0f of %.0f steps are half a beat apart", static_cast<double>(half_steps),
-                         static_cast<double>(steps)) +
+  e.notes.push_back(fmt2("feet double check: %.0f of %.0f steps are half a beat apart",
+                         static_cast<double>(half_steps), static_cast<double>(steps)) +
                     fmt(", at most %.0f in a row", static_cast<double>(longest)));
   if (half_steps < k_half_step_min_count || static_cast<double>(half_steps) < k_half_step_fraction * static_cast<double>(steps)) return;
   // Sustained: steps half a beat apart again and again, not a quick step here and there (a slow
   // dance's grace steps, each between longer gaps, read at twice its tempo otherwise).
   if (longest < k_half_step_min_run) {
-    e.notes.push_back(fmt("tempo kept: the steps half a beat apart never come %.0f in a row", static_cast<double>(k_half_step_min_run)));
+    e.notes.push_back(fmt("tempo kept: the steps half a beat apart never come %.0f in a row",
+                          static_cast<double>(k_half_step_min_run)));
     return;
   }
   // Some salience must peak near the double (within k_octave_peak_tolerance, as for the envelope's

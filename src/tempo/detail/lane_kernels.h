@@ -29,8 +29,16 @@ struct comb_best {
 // below the period; the grid whose beats from from_s + phase to end_s (each beat the last plus
 // the period) have the largest mean of `sm`, sampled linearly at `env`'s rate and start (0 outside
 // it). Ties keep the first met (periods in order, phases rising). Returns value -1 when no period.
+// `per_period`, when given, gets each period's own best grid (end - begin entries, in order).
 comb_best comb_search(const std::vector<double>& sm, const novelty_envelope& env,
                       const std::vector<double>& periods, std::size_t begin, std::size_t end, double from_s,
-                      double end_s);
+                      double end_s, std::vector<comb_best>* per_period = nullptr);
+
+// The comb's peak over its periods (`values`, one per period, in order): the largest value that is
+// also the largest within `reach` periods on either side, with all of them in the window; when no
+// value has its whole reach inside (a short window), the largest. The comb's maximum over periods
+// is jagged and can climb to a window's edge towards a grid a few per cent off (docs/tempo.md,
+// "The octave and the comb on composed dances"): the edge is no peak then. Ties keep the first.
+std::size_t comb_peak(const std::vector<double>& values, std::size_t reach);
 
 }  // namespace dancecut::detail

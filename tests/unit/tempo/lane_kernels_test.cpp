@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <numbers>
@@ -104,6 +105,59 @@ TEST(comb_search, lanes_equal_one_phase_at_a_time) {
     const double beats = (got.phase_s - 1.23) / got.period;
     EXPECT_NEAR(beats, std::round(beats), 0.05) << "and their phase";
   }
+}
+
+TEST(comb_search, per_period_bests_are_each_periods_own_search) {
+  novelty_envelope env;
+  env.rate_hz = 100.0;
+  env.start_s = 0.0;
+  std::vector<double> sm = random_signal(2000, 5);
+  for (double& x : sm) x = 0.1 * (x + 1.0);
+  for (double t = 0.8; t < 20.0; t += 0.4) sm[static_cast<std::size_t>(std::lround(t * env.rate_hz))] += 1.0;
+  env.values = sm;
+  std::vector<double> periods;
+  for (double bpm = 147.0; bpm <= 153.0; bpm += 0.02) periods.push_back(60.0 / bpm);
+  std::vector<detail::comb_best> per;
+  const detail::comb_best best = detail::comb_search(sm, env, periods, 3, periods.size(), 0.5, 19.5, &per);
+  ASSERT_EQ(per.size(), periods.size() - 3);
+  double top = -1.0;
+  for (std::size_t q = 3; q < periods.size(); q += 37) {
+    const detail::comb_best one = detail::comb_search(sm, env, periods, q, q + 1, 0.5, 19.5);
+    EXPECT_EQ(per[q - 3].value, one.value) << q;
+    EXPECT_EQ(per[q - 3].period, one.period) << q;
+    EXPECT_EQ(per[q - 3].phase_s, one.phase_s) << q;
+  }
+  for (const detail::comb_best& b : per) top = std::max(top, b.value);
+  EXPECT_EQ(best.value, top) << "the overall best is the best period's";
+}
+
+// The comb's maximum over periods climbing to the window's edge is not its peak (the composed
+// Perfume dance at 150 BPM, seed 10, on the hand-set grid: the comb rose from its peak at 149.7 BPM
+// to the window's edge at 152.2, towards a grid 2.4 % fast; docs/tempo.md, "The octave and the
+// comb on composed dances").
+TEST(comb_peak, the_edge_is_no_peak_the_interior_peak_is) {
+  std::vector<double> v;
+  for (int i = 0; i <= 300; ++i) {  // a peak of 1.0 at 100, a dip at 180, rising to 1.05 at the end
+    const double x = i;
+    v.push_back(1.0 - 0.001 * std::abs(x - 100.0) * (x < 180.0 ? 1.0 : 0.0) +
+                (x >= 180.0 ? -0.08 + 0.13 * (x - 180.0) / 120.0 : 0.0));
+  }
+  ASSERT_GT(v.back(), v[100]);
+  EXPECT_EQ(detail::comb_peak(v, 37), 100u);
+  // Jagged bumps on the slope to the edge are no peak within the reach either.
+  for (int i = 200; i < 300; i += 3) v[static_cast<std::size_t>(i)] += 0.004;
+  EXPECT_EQ(detail::comb_peak(v, 37), 100u);
+  // An interior maximum is its own peak: the comb's maximum as before.
+  std::vector<double> hill(301);
+  for (std::size_t i = 0; i < hill.size(); ++i) hill[i] = -std::abs(static_cast<double>(i) - 140.0);
+  EXPECT_EQ(detail::comb_peak(hill, 37), 140u);
+  // A window shorter than the reach on both sides: its maximum, wherever it is.
+  const std::vector<double> shortw = {0.1, 0.2, 0.3, 0.4};
+  EXPECT_EQ(detail::comb_peak(shortw, 37), 3u);
+  // No value has its whole reach above the others (a monotone rise): the maximum, at the edge.
+  std::vector<double> rise(200);
+  for (std::size_t i = 0; i < rise.size(); ++i) rise[i] = static_cast<double>(i);
+  EXPECT_EQ(detail::comb_peak(rise, 37), 199u);
 }
 
 }  // namespace
