@@ -34,6 +34,24 @@ for case in 110:1 110:2 124:2 100:8 116:9; do
     fi
   done
 done
+# Two dances that the estimator misread until the comb's peak and the feet's run (docs/tempo.md,
+# "The octave and the comb on composed dances"): 150 BPM seed 10 on the hand-set grid read 152.24
+# BPM (the comb's maximum at its window's edge, climbing towards a grid 2.4 % fast), 95 BPM seed 10
+# on the estimated grids 189.48 (five isolated quick steps half a beat apart doubled the tempo).
+for case in 150:10:hand-set 95:10:estimated; do
+  IFS=: read -r bpm seed grid <<< "$case"
+  grid_opts=()
+  [ "$grid" = hand-set ] && grid_opts=(--bpm 130 --start 2.8)
+  expect_exit 0 "$DC" compose "$P/aachan.bvh" "$P/kashiyuka.bvh" "$P/nocchi.bvh" "${grid_opts[@]}" \
+    --target-bpm "$bpm" --counts 64 --target-start 1 --seed "$seed" -o "$TMP/c.bvh" -q || { fail "compose at $bpm BPM, seed $seed ($grid grid)"; continue; }
+  expect_exit 0 "$DC" tempo "$TMP/c.bvh" --format json -o "$TMP/t.json" || { fail "tempo at $bpm BPM, seed $seed"; continue; }
+  read -r got c0 < <(python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(d['bpm'], (d['count0_s'] - 1.0) * float(sys.argv[2]) / 60.0)" "$TMP/t.json" "$bpm")
+  if python3 -c "import sys; sys.exit(0 if abs(float(sys.argv[1]) - float(sys.argv[2])) <= 1 and abs(float(sys.argv[3])) <= 0.25 else 1)" "$got" "$bpm" "$c0"; then
+    pass "$bpm BPM seed $seed ($grid grid): $got BPM, count 0 $c0 beats off"
+  else
+    fail "$bpm BPM seed $seed ($grid grid) read $got BPM, count 0 $c0 beats off (want within 1 BPM and 1/4 beat)"
+  fi
+done
 [ "$ok" -ge 4 ] && pass "composed on the takes' estimated grids: $ok of 5 at the target tempo and count 0" \
   || fail "composed on the takes' estimated grids: only $ok of 5 at the target tempo and count 0"
 [ "$ok_hand" -ge 4 ] && pass "composed on the hand-set grid: $ok_hand of 5 at the target tempo and count 0" \
