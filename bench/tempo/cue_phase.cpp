@@ -113,6 +113,11 @@ int main(int argc, char** argv) {
     report(name, h, n);
     std::printf("%-22s mean signed phase %+.3f beat\n", "", n > 0 ? sum / n : 0.0);
   };
+  if (std::getenv("CUE_LANDINGS")) {  // the landing times themselves, one line
+    std::printf("landings");
+    for (double t : s->landing_times_s) std::printf(" %.4f", t);
+    std::printf("\n");
+  }
   events("toe landings", s->landing_times_s);
   result<poses> p = forward_kinematics(*m);
   if (p) {
