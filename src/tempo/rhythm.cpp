@@ -1175,6 +1175,12 @@ struct motion_context {
   double end_s = 0.0;       // the motion's end, capture s
 
   double period() const { return 60.0 / e.bpm; }
+  // The earliest count 0 at the current tempo: k_count0_early_beats before the dance start (a
+  // given count 0: a quarter beat before it). In beats of the tempo, so an octave change moves it.
+  double count0_floor() const {
+    return o.known_count0_s ? *o.known_count0_s - 0.25 * period()
+                            : a.dance_start_s - k_count0_early_beats * period();
+  }
   // The grid's beats may be moved (no count 0 given) and the tempo changed (no tempo given).
   bool may_rephase() const { return !o.known_count0_s && e.beat_times_s.size() >= 8; }
   bool may_change_octave() const { return may_rephase() && !o.known_bpm; }
@@ -1213,8 +1219,7 @@ status stage_track(motion_context& c) {
   e.dance_start_s = c.a.dance_start_s;
   e.dance_start_origin = {c.a.dance_start_confidence, estimate_source::motion,
                           ": body speed leaves the still lead-in"};
-  const double period = c.period();
-  c.count0_min = c.o.known_count0_s ? *c.o.known_count0_s - 0.25 * period : c.a.dance_start_s - k_count0_early_beats * period;
+  c.count0_min = c.count0_floor();
   set_beats(e, c.a.machinery.beats, c.count0_min, c.end_s, 0.0);
   if (e.beat_times_s.empty()) return make_error(error_code::value, "no beats were found in the motion after its lead-in");
   return ok_status();
@@ -1355,6 +1360,14 @@ void stage_octave_down(motion_context& c) {
   e.tempo_candidates_bpm.insert(e.tempo_candidates_bpm.begin(), e.bpm);
   e.tempo_candidate_scores.insert(e.tempo_candidate_scores.begin(),
                                   e.tempo_candidate_scores.empty() ? 0.0 : e.tempo_candidate_scores.front());
+  // Count 0 is the first beat from k_count0_early_beats before the dance start in beats of the new
+  // tempo: the grid's beat before the first kept one may be it (it fell outside the margin of the
+  // doubled tempo's shorter beat; a composed dance that starts moving on count 0 lost its count 0).
+  c.count0_min = c.count0_floor();
+  while (!kept.empty() && kept.front() - 60.0 / e.bpm >= c.count0_min) {
+    kept.insert(kept.begin(), kept.front() - 60.0 / e.bpm);
+    kept_strength.insert(kept_strength.begin(), kept_strength.front());
+  }
   e.beat_times_s = std::move(kept);
   e.beat_strength = std::move(kept_strength);
   e.count0_s = e.beat_times_s.front();
