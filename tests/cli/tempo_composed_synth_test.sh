@@ -7,6 +7,7 @@
 # beat on count 0, 0.11 beat before the start the estimate reads, was left out and count 0 read
 # 0.89 beat late (docs/tempo.md, "The octave and the comb on composed dances").
 source "$(dirname "$0")/lib.sh"
+source "$(dirname "$0")/tempo_read_back.sh"
 takes=()
 for s in 1 2 3 4; do
   expect_exit 0 "$DC" synth -q -o "$TMP/take$s.bvh" --bpm $((88 + 12 * s)) --fps 60 --phrases 4 --seed $((80 + s)) \
@@ -16,12 +17,6 @@ done
 for bpm in 80 90; do
   expect_exit 0 "$DC" compose "${takes[@]}" --target-bpm $bpm --counts 64 --target-start 1 --seed 1 -o "$TMP/c$bpm.bvh" -q \
     || { fail "compose at $bpm BPM"; continue; }
-  expect_exit 0 "$DC" tempo "$TMP/c$bpm.bvh" --format json -o "$TMP/t$bpm.json" || { fail "tempo at $bpm BPM"; continue; }
-  read -r got c0 < <(python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(d['bpm'], (d['count0_s'] - 1.0) * float(sys.argv[2]) / 60.0)" "$TMP/t$bpm.json" "$bpm")
-  if python3 -c "import sys; sys.exit(0 if abs(float(sys.argv[1]) - float(sys.argv[2])) <= 1 and abs(float(sys.argv[3])) <= 0.25 else 1)" "$got" "$bpm" "$c0"; then
-    pass "$bpm BPM: $got BPM, count 0 $c0 beats off"
-  else
-    fail "$bpm BPM read $got BPM, count 0 $c0 beats off (want within 1 BPM and 1/4 beat)"
-  fi
+  expect_tempo_read_back "$TMP/c$bpm.bvh" "$bpm" "$bpm BPM"
 done
 finish

@@ -10,6 +10,7 @@
 # A floor of 4 of 5 so that one change of compose's choices does not fail it. Needs the shared
 # Perfume takes (skips without them).
 source "$(dirname "$0")/lib.sh"
+source "$(dirname "$0")/tempo_read_back.sh"
 need_shared perfume/aachan.bvh
 P=$SHARED/perfume
 ok=0 ok_hand=0
@@ -44,13 +45,7 @@ for case in 150:10:hand-set 95:10:estimated; do
   [ "$grid" = hand-set ] && grid_opts=(--bpm 130 --start 2.8)
   expect_exit 0 "$DC" compose "$P/aachan.bvh" "$P/kashiyuka.bvh" "$P/nocchi.bvh" "${grid_opts[@]}" \
     --target-bpm "$bpm" --counts 64 --target-start 1 --seed "$seed" -o "$TMP/c.bvh" -q || { fail "compose at $bpm BPM, seed $seed ($grid grid)"; continue; }
-  expect_exit 0 "$DC" tempo "$TMP/c.bvh" --format json -o "$TMP/t.json" || { fail "tempo at $bpm BPM, seed $seed"; continue; }
-  read -r got c0 < <(python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(d['bpm'], (d['count0_s'] - 1.0) * float(sys.argv[2]) / 60.0)" "$TMP/t.json" "$bpm")
-  if python3 -c "import sys; sys.exit(0 if abs(float(sys.argv[1]) - float(sys.argv[2])) <= 1 and abs(float(sys.argv[3])) <= 0.25 else 1)" "$got" "$bpm" "$c0"; then
-    pass "$bpm BPM seed $seed ($grid grid): $got BPM, count 0 $c0 beats off"
-  else
-    fail "$bpm BPM seed $seed ($grid grid) read $got BPM, count 0 $c0 beats off (want within 1 BPM and 1/4 beat)"
-  fi
+  expect_tempo_read_back "$TMP/c.bvh" "$bpm" "$bpm BPM seed $seed ($grid grid)"
 done
 [ "$ok" -ge 4 ] && pass "composed on the takes' estimated grids: $ok of 5 at the target tempo and count 0" \
   || fail "composed on the takes' estimated grids: only $ok of 5 at the target tempo and count 0"

@@ -80,18 +80,25 @@ detail::comb_best comb_reference(const std::vector<double>& sm, const novelty_en
   return best;
 }
 
-TEST(comb_search, lanes_equal_one_phase_at_a_time) {
-  // A 60 s envelope at 100 Hz with hits every 0.47 s from 1.23 s, plus noise; periods around it.
+// An envelope of n samples at 100 Hz from start_s: noise in [0, 0.2] (seed) plus a hit of 1 every
+// `every` s from first_s.
+novelty_envelope hits_envelope(std::size_t n, unsigned seed, double start_s, double first_s, double every) {
   novelty_envelope env;
   env.rate_hz = 100.0;
-  env.start_s = 0.4;
-  std::vector<double> sm = random_signal(6000, 3);
-  for (double& x : sm) x = 0.1 * (x + 1.0);
-  for (double t = 1.23; t < 60.0; t += 0.47) {
+  env.start_s = start_s;
+  env.values = random_signal(n, seed);
+  for (double& x : env.values) x = 0.1 * (x + 1.0);
+  for (double t = first_s; t < start_s + static_cast<double>(n) / env.rate_hz; t += every) {
     const auto i = static_cast<std::size_t>(std::lround((t - env.start_s) * env.rate_hz));
-    if (i < sm.size()) sm[i] += 1.0;
+    if (i < n) env.values[i] += 1.0;
   }
-  env.values = sm;
+  return env;
+}
+
+TEST(comb_search, lanes_equal_one_phase_at_a_time) {
+  // A 60 s envelope at 100 Hz with hits every 0.47 s from 1.23 s, plus noise; periods around it.
+  const novelty_envelope env = hits_envelope(6000, 3, 0.4, 1.23, 0.47);
+  const std::vector<double>& sm = env.values;
   std::vector<double> periods;
   for (double bpm = 60.0 / 0.47 * 0.98; bpm <= 60.0 / 0.47 * 1.02; bpm += 0.02) periods.push_back(60.0 / bpm);
   // from_s before the envelope and end_s past it: lanes read outside it at both ends.
@@ -108,13 +115,8 @@ TEST(comb_search, lanes_equal_one_phase_at_a_time) {
 }
 
 TEST(comb_search, per_period_bests_are_each_periods_own_search) {
-  novelty_envelope env;
-  env.rate_hz = 100.0;
-  env.start_s = 0.0;
-  std::vector<double> sm = random_signal(2000, 5);
-  for (double& x : sm) x = 0.1 * (x + 1.0);
-  for (double t = 0.8; t < 20.0; t += 0.4) sm[static_cast<std::size_t>(std::lround(t * env.rate_hz))] += 1.0;
-  env.values = sm;
+  const novelty_envelope env = hits_envelope(2000, 5, 0.0, 0.8, 0.4);
+  const std::vector<double>& sm = env.values;
   std::vector<double> periods;
   for (double bpm = 147.0; bpm <= 153.0; bpm += 0.02) periods.push_back(60.0 / bpm);
   std::vector<detail::comb_best> per;
