@@ -352,8 +352,18 @@ double find_dance_start(const motion_signals& s, double still_displacement_heigh
     }
   }
   if (start < head || start >= n) return t0;  // moving within the first 0.5 s: no lead-in
-  const std::vector<double> lead(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(start));
-  const double noise = quantile_nearest_rank(lead, 0.9) + 0.1 * still_displacement_height;
+  std::vector<double> lead(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(start));
+  double noise = quantile_nearest_rank(lead, 0.9) + 0.1 * still_displacement_height;
+  if (noise >= still_displacement_height && *std::max_element(lead.begin(), lead.end()) >=
+                                                k_dance_start_moving_lead_ratio * still_displacement_height) {
+    // No still lead-in: a dance that keeps coming back near its opening pose starts where it
+    // first leaves it.
+    start = 0;
+    while (start < n && d[start] < still_displacement_height) ++start;
+    if (start < head) return t0;
+    lead.assign(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(start));
+    noise = quantile_nearest_rank(lead, 0.9) + 0.1 * still_displacement_height;
+  }
   while (start > 0 && d[start - 1] > noise) --start;
   confidence = std::clamp(1.0 - noise / still_displacement_height, 0.0, 1.0);
   return t0 + time_at(static_cast<std::int64_t>(start), 1.0 / s.frame_rate_hz);

@@ -1199,6 +1199,7 @@ void add_motion_parameters(motion_context& c) {
   e.parameters.emplace_back("landing_max_height_leg", c.am.signal_options.landing_max_height_leg);
   e.parameters.emplace_back("dance_start_sustain_s", k_dance_start_sustain_s);
   e.parameters.emplace_back("dance_start_sustain_fraction", k_dance_start_sustain_fraction);
+  e.parameters.emplace_back("dance_start_moving_lead_ratio", k_dance_start_moving_lead_ratio);
   e.parameters.emplace_back("down_smooth_beats", k_down_smooth_beats);
   e.parameters.emplace_back("down_full_landings", k_down_full_landings);
   e.parameters.emplace_back("down_rephase_beats", k_down_rephase_beats);

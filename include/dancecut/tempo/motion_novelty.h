@@ -72,15 +72,23 @@ result<motion_signals> compute_motion_signals(const motion& m, const joint_mappi
 // a moment; 1 s is two beats at 120 BPM).
 inline constexpr double k_dance_start_sustain_s = 1.0;
 inline constexpr double k_dance_start_sustain_fraction = 0.8;
+// What precedes that departure is no still lead-in when it goes this many times the threshold
+// from the opening pose and is over the threshold a tenth of the time (its noise level, below,
+// reaches the threshold): a dance that keeps coming back near its opening pose. The held lead-in
+// poses of the heavy synthetic sweep (1.5 deg jitter) go at most 1.21 times the threshold, dances
+// composed from synthetic takes that return near their pose 2.3-2.7 times (docs/tempo.md, "The
+// octave and the comb on composed dances").
+inline constexpr double k_dance_start_moving_lead_ratio = 2.0;
 
 // End of the still lead-in. The opening pose is the mean pose of the first 0.25 s (after a
 // reference pose). The dance starts where the mean displacement of the body's points from it
 // first exceeds `still_displacement_height` body heights and stays over it
 // (k_dance_start_sustain_*); when that happens within the first 0.5 s there is no lead-in.
-// Otherwise the start is moved back to where it left the lead-in's own noise level (its 90th percentile plus a tenth of
-// the threshold). A relative, position-based test:
-// joint jitter in a held pose moves the points little even when it makes them fast. Returns the
-// time (capture seconds; the first frame when there is no lead-in) and writes a confidence (0..1).
+// When what precedes it is no still lead-in (k_dance_start_moving_lead_ratio), the dance starts
+// where it first exceeds the threshold. Otherwise the start is moved back to where it left the lead-in's own
+// noise level (its 90th percentile plus a tenth of the threshold). A relative, position-based test: joint
+// jitter in a held pose moves the points little even when it makes them fast. Returns the time (capture
+// seconds; the first frame when there is no lead-in) and writes a confidence (0..1).
 double find_dance_start(const motion_signals& s, double still_displacement_height, double& confidence);
 
 }  // namespace dancecut

@@ -91,5 +91,41 @@ TEST(motion_signals, long_take_in_chunks_equals_the_whole_signal_at_once) {
   EXPECT_EQ(distance_differ, 0u) << "frames whose displacement differs from the whole-signal computation";
 }
 
+// find_dance_start on displacement signals (body heights, 60 fps): a held pose with sway, then the
+// dance; and a dance that leaves its opening pose at 1.1 s but keeps coming back near it (as
+// dances composed from synthetic takes do, docs/tempo.md "The octave and the comb on composed
+// dances"): its "lead-in" goes 2.3 times the threshold away, no still pose.
+motion_signals displacement_signal(const std::vector<double>& d) {
+  motion_signals s;
+  s.frame_rate_hz = 60.0;
+  s.displacement_height = d;
+  return s;
+}
+
+TEST(find_dance_start, a_still_lead_in_ends_where_the_dance_leaves_it_for_good) {
+  std::vector<double> d(600, 0.0);  // 10 s
+  for (std::size_t f = 0; f < d.size(); ++f) {
+    const double t = static_cast<double>(f) / 60.0;
+    d[f] = t < 2.0 ? 0.02 + 0.014 * std::sin(7.0 * t)
+                   : 0.1;  // sway up to 0.034 (jitter's 1.13x), then the dance
+  }
+  double confidence = 0.0;
+  EXPECT_NEAR(find_dance_start(displacement_signal(d), 0.03, confidence), 2.0,
+              0.1);  // the sway's last rise into it
+}
+
+TEST(find_dance_start, a_dance_coming_back_near_its_opening_pose_starts_where_it_first_leaves_it) {
+  std::vector<double> d(1200, 0.0);  // 20 s: still to 1.1 s, then in and out of the pose, then away
+  for (std::size_t f = 0; f < d.size(); ++f) {
+    const double t = static_cast<double>(f) / 60.0;
+    if (t >= 1.1 && t < 12.0)
+      d[f] = 0.035 + 0.035 * std::sin(2.0 * 3.14159265358979 * 1.5 * (t - 1.1));  // 0 .. 0.07
+    if (t >= 12.0) d[f] = 0.1;
+  }
+  double confidence = 0.0;
+  EXPECT_NEAR(find_dance_start(displacement_signal(d), 0.03, confidence), 1.1, 0.05)
+      << "the departure that stays comes at 12 s, but the body was moving from 1.1 s";
+}
+
 }  // namespace
 }  // namespace dancecut
