@@ -10,6 +10,7 @@
 # A floor of 4 of 5 so that one change of compose's choices does not fail it. Needs the shared
 # Perfume takes (skips without them).
 source "$(dirname "$0")/lib.sh"
+source "$(dirname "$0")/tempo_read_back.sh"
 need_shared perfume/aachan.bvh
 P=$SHARED/perfume
 ok=0 ok_hand=0
@@ -33,6 +34,18 @@ for case in 110:1 110:2 124:2 100:8 116:9; do
       echo "note: $bpm BPM seed $seed ($grid grid) read $got BPM, count 0 $c0 beats off"
     fi
   done
+done
+# Two dances that the estimator misread until the comb's peak and the feet's run (docs/tempo.md,
+# "The octave and the comb on composed dances"): 150 BPM seed 10 on the hand-set grid read 152.24
+# BPM (the comb's maximum at its window's edge, climbing towards a grid 2.4 % fast), 95 BPM seed 10
+# on the estimated grids 189.48 (five isolated quick steps half a beat apart doubled the tempo).
+for case in 150:10:hand-set 95:10:estimated; do
+  IFS=: read -r bpm seed grid <<< "$case"
+  grid_opts=()
+  [ "$grid" = hand-set ] && grid_opts=(--bpm 130 --start 2.8)
+  expect_exit 0 "$DC" compose "$P/aachan.bvh" "$P/kashiyuka.bvh" "$P/nocchi.bvh" "${grid_opts[@]}" \
+    --target-bpm "$bpm" --counts 64 --target-start 1 --seed "$seed" -o "$TMP/c.bvh" -q || { fail "compose at $bpm BPM, seed $seed ($grid grid)"; continue; }
+  expect_tempo_read_back "$TMP/c.bvh" "$bpm" "$bpm BPM seed $seed ($grid grid)"
 done
 [ "$ok" -ge 4 ] && pass "composed on the takes' estimated grids: $ok of 5 at the target tempo and count 0" \
   || fail "composed on the takes' estimated grids: only $ok of 5 at the target tempo and count 0"
