@@ -492,15 +492,17 @@ std::vector<std::vector<std::size_t>> search(const prepared& p, const compose_op
       if (it != by_start.end()) successor[u] = it->second;
     }
   }
-  // Per unit, the unit the variety cost counts it as: a unit and its mirror image are one unit
-  // (one id: excluding the id excludes both), so danced on both sides it is danced twice. Counted
-  // apart, the dances alternated a unit and its mirror image: the Perfume dances danced aachan's,
-  // kashiyuka's and nocchi's counts 92-96, each on both sides, six times in a row.
+  // Per unit, the unit the variety cost counts it as: itself, or with variety_both_sides its id
+  // (a unit and its mirror image, danced on both sides, danced twice; counted apart, the Perfume
+  // dances danced aachan's, kashiyuka's and nocchi's counts 92-96, each on both sides, four to six
+  // times in a row; docs/compose.md, "Both sides are one unit").
   std::vector<std::uint32_t> reuse_key(nu);
   {
     std::map<std::size_t, std::uint32_t> first_of_id;
     for (std::size_t u = 0; u < nu; ++u)
-      reuse_key[u] = first_of_id.try_emplace(p.units[u].id, static_cast<std::uint32_t>(u)).first->second;
+      reuse_key[u] = o.variety_both_sides
+                         ? first_of_id.try_emplace(p.units[u].id, static_cast<std::uint32_t>(u)).first->second
+                         : static_cast<std::uint32_t>(u);
   }
   const std::size_t n = o.counts;
   std::vector<beam_state> arena;
@@ -1750,6 +1752,7 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"seed", o.seed},
                      {"variety", o.variety},
                      {"same_movement_height", o.same_movement_height},
+                     {"variety_both_sides", o.variety_both_sides},
                      {"closing_hold_s", o.closing_hold_s},
                      {"closing_hold_height", o.closing_hold_height},
                      {"closing_hold_search_share", o.closing_hold_search_share},

@@ -12,7 +12,7 @@
 //      in the root's heading frame, body heights; velocities after retiming to the target tempo,
 //      weighed by `velocity_weight`, 0 by default),
 //      plus a variety cost (the same unit twice in a row is never allowed; each reuse within the
-//      dance costs `variety`, a unit and its mirror image being one unit). A seeded jitter of the costs makes `seed` choose among near-equal
+//      dance costs `variety`; with `variety_both_sides` a unit and its mirror image are one unit). A seeded jitter of the costs makes `seed` choose among near-equal
 //      dances, repeatably. Where the song repeats a phrase (`repeat_of`, from
 //      compose/song_phrases.h) the phrase repeats the earlier phrase's units.
 //   3. Each unit is retimed count by count: the source time of a target time is the same fraction
@@ -66,7 +66,12 @@ struct compose_options {
   double start_s = 1.0;        // time of count 0 in the output, seconds (0..60); a lead-in before it (lead_in_beats)
   double fps = 0.0;            // output frame rate; 0 = the first take's (1..480)
   std::uint64_t seed = 1;      // the same seed gives the same dance
-  double variety = 0.5;        // cost added per earlier use of the same unit (either side) in the dance (join-cost units, >= 0)
+  double variety = 0.5;        // cost added per earlier use of the same unit in the dance (join-cost units, >= 0)
+  // Off by default: a unit and its mirror image are one unit to the variety cost (one id, as
+  // excluding a segment excludes both). On, the Perfume dances stop looping one figure on both
+  // sides, but their count 0 / tempo read back fails more often (docs/compose.md, "Both sides
+  // are one unit").
+  bool variety_both_sides = false;
   // Cost of a join into the unit that followed in the same take (join-cost units, >= 0): such a
   // join costs nothing otherwise, and on real takes the cheapest dance replays a take. 0.05 (12
   // times the median join of the synthetic library; 0.02-0.5 all remove every continuation there,

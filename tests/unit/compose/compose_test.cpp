@@ -64,14 +64,15 @@ TEST(compose, four_phrases_read_back_last_the_song_and_tile_phrases) {
                  d.slots[i].mirrored == d.slots[i - 1].mirrored);
 }
 
-// A unit and its mirror image are one unit (one id) to the variety cost: danced on both sides it
-// is danced twice. Counted apart, the dances alternated a unit and its mirror image (the Perfume
+// variety_both_sides: a unit and its mirror image are one unit (one id) to the variety cost: danced
+// on both sides it is danced twice. Counted apart, the dances alternated a unit and its mirror image (the Perfume
 // dances: the same four counts on both sides, six times in a row). The library has far more units
 // than a 64-count dance needs, so no id is danced twice.
-TEST(compose, a_unit_and_its_mirror_image_are_one_unit_to_the_variety_cost) {
+TEST(compose, with_variety_both_sides_a_unit_and_its_mirror_image_are_one_unit) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     compose_options o = four_phrases(seed);
     o.counts = 64;
+    o.variety_both_sides = true;
     result<std::vector<composed_dance>> r = compose_dances(library(), o);
     ASSERT_TRUE(r) << r.error().describe();
     std::set<std::size_t> ids;
