@@ -21,9 +21,12 @@ struct score_cli {
   std::string output;
   tempo_options tempo;
   quality_options quality;
+  bool no_takeoff_on_lift = false;
 };
 
-void run_score(const score_cli& o) {
+void run_score(const score_cli& cli) {
+  score_cli o = cli;
+  if (o.no_takeoff_on_lift) o.quality.takeoff_on_lift = false;
   if (o.format != "text" && o.format != "json") die_usage("unknown --format \"" + o.format + "\"; expected text or json");
   check(o.quality.validate());
   const motion m = read_motion(o.path);
@@ -58,6 +61,9 @@ void register_score(CLI::App& app) {
   add_number(*sub, "--beat-sigma", o->quality.beat_sigma_s, {0.0, 10.0, "s", true}, "Beat Align Score sigma");
   add_number(*sub, "--join-window", o->quality.join_window_s, {0.0, 10.0, "s", true},
              "Frames within this many seconds of a join are at the join");
+  sub->add_flag("--no-takeoff-on-lift", o->no_takeoff_on_lift,
+                "Contacts by the paper's rules alone: a planted toe that rises over the lift height without the "
+                "take-off acceleration stays planted (default: it has taken off; docs/quality.md)");
   sub->add_option("--format", o->format, "text or json")->default_val("text");
   sub->add_option("-o,--output", o->output, "Output file (default: standard output); written atomically");
   sub->callback([o] { run_score(*o); });

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# dancecut compose's feet options reach the plan's parameters: --contact-ease (beats, 0..2),
+# dancecut compose's feet options reach the plan's parameters (and score's --no-takeoff-on-lift its own): --contact-ease (beats, 0..2),
 # --no-keep-slide-speed, --no-takeoff-on-lift, and their defaults (0.25 beat, on, on; rhythm_weight
 # 0.01); a --contact-ease out of range or not a number is refused naming the option and its range,
 # exit 2, nothing written.
@@ -28,4 +28,12 @@ for bad in 2.5 -0.1 abc; do
     && grep -q -- "--contact-ease" "$TMP/err" && grep -q "from 0 to 2 beats" "$TMP/err" && [ ! -e bad.bvh ] && [ ! -e bad.json ] \
     && pass "--contact-ease $bad refused, its range named, nothing written" || fail "--contact-ease $bad: $(cat "$TMP/err")"
 done
+# dancecut score scores the contacts the same way (take-off on lift) unless told otherwise; the
+# parameter says which, and the paper's rules alone read a slowed step's swing as planted.
+if expect_exit 0 "$DC" score d.bvh --bpm 100 --start 1 --format json -o s.json \
+  && expect_exit 0 "$DC" score d.bvh --bpm 100 --start 1 --format json -o p.json --no-takeoff-on-lift; then
+  [ "$(param s.json takeoff_on_lift)" = True ] && [ "$(param p.json takeoff_on_lift)" = False ] \
+    && pass "score: take-off on lift by default, --no-takeoff-on-lift in its parameters" \
+    || fail "score parameters: $(param s.json takeoff_on_lift) / $(param p.json takeoff_on_lift)"
+fi
 finish
