@@ -242,6 +242,8 @@ void register_compose(CLI::App& app) {
   add_whole(*sub, "--seed", o->options.seed, std::uint64_t{0}, ~std::uint64_t{0}, "", "The same seed gives the same dance");
   add_whole(*sub, "--alternatives", o->alternatives, 1, 100, "dances", "Write this many different dances, best first");
   add_number(*sub, "--variety", o->options.variety, {0.0, 1e6, ""}, "Cost of each reuse of a unit within the dance");
+  add_number(*sub, "--velocity-weight", o->options.velocity_weight, {0.0, 1e3, "s^2"},
+             "Weight of the velocity difference in a join's cost (0: poses only)");
   sub->add_flag("--variety-both-sides", o->options.variety_both_sides,
                 "A unit and its mirror image are one unit to --variety (danced on both sides, danced twice)");
   add_number(*sub, "--same-movement", o->options.same_movement_height, {0.0, 1.0, "body heights"},
