@@ -1752,7 +1752,6 @@ std::string composed_plan_json(const composed_dance& d, std::span<const compose_
                      {"seed", o.seed},
                      {"variety", o.variety},
                      {"same_movement_height", o.same_movement_height},
-                     {"velocity_weight", o.velocity_weight},
                      {"variety_both_sides", o.variety_both_sides},
                      {"closing_hold_s", o.closing_hold_s},
                      {"closing_hold_height", o.closing_hold_height},

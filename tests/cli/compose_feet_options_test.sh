@@ -38,8 +38,8 @@ if expect_exit 0 "$DC" score d.bvh --bpm 100 --start 1 --format json -o s.json \
 fi
 # --velocity-weight (the join cost's velocity term, s^2) reaches the plan; out of range refused.
 if expect_exit 0 "$DC" compose "${base[@]}" -o v.bvh --plan v.json --velocity-weight 0.01; then
-  [ "$(param v.json velocity_weight)" = 0.01 ] && [ "$(param d.json velocity_weight)" = 0.0 ] \
-    && pass "--velocity-weight reaches the plan (default 0)" || fail "velocity_weight: $(param v.json velocity_weight)"
+  [ "$(param v.json velocity_weight_s2)" = 0.01 ] && [ "$(param d.json velocity_weight_s2)" = 0.0 ] \
+    && pass "--velocity-weight reaches the plan (default 0)" || fail "velocity_weight_s2: $(param v.json velocity_weight_s2)"
 fi
 expect_exit 2 "$DC" compose "${base[@]}" -o bad.bvh --velocity-weight -1 && [ ! -e bad.bvh ] \
   && pass "--velocity-weight -1 refused, nothing written" || fail "--velocity-weight -1: $(cat "$TMP/err")"
