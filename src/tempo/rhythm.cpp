@@ -1258,12 +1258,17 @@ void stage_down_phase(motion_context& c, bool report) {
   const novelty_envelope* const feet[] = {&c.a.part(motion_channel::foot_landing)};
   const novelty_envelope* const both[] = {&c.a.part(motion_channel::foot_landing),
                                           &c.a.part(motion_channel::hip_bounce)};
-  const double at_hips = profile_peak_beats(fold_down(hips, {}, a, p, 1.0, c.a.dance_start_s, c.end_s));
+  const down_profile h = fold_down(hips, {}, a, p, 1.0, c.a.dance_start_s, c.end_s);
+  const double at_hips = profile_peak_beats(h);
   const down_profile f = fold_down(feet, landings, a, p, 1.0, c.a.dance_start_s, c.end_s);
   const double at_feet = profile_peak_beats(f);
   double apart = at_feet - at_hips;
   apart -= std::round(apart);
-  const bool agree = std::abs(apart) <= k_down_feet_agree_beats;
+  // Hips that never bounce (a root held at one height: an in-place export) fold to a flat profile
+  // whose peak is its first bin: the feet and hips together then decide, as before the hips led.
+  const auto [h_lo, h_hi] = std::minmax_element(h.total.begin(), h.total.end());
+  const bool hips_flat = h.total.empty() || *h_hi - *h_lo <= 1e-12;
+  const bool agree = hips_flat || std::abs(apart) <= k_down_feet_agree_beats;
   const double shift =
       agree ? profile_peak_beats(fold_down(both, landings, a, p, 1.0, c.a.dance_start_s, c.end_s)) : at_hips;
   if (report) {

@@ -232,6 +232,34 @@ TEST(rhythm_from_motion, beat_phase_follows_the_hips_when_the_feet_lead) {
   }
 }
 
+// Hips that never bounce (the root held at one height, as an in-place export has it) fold to a
+// flat profile; the down phase then takes the feet and hips together. Following the flat profile's
+// first bin instead, the synthetic dances at 120 BPM read count 0 +0.47 to +0.49 beat off.
+TEST(rhythm_from_motion, a_root_at_one_height_leaves_the_phase_to_the_feet) {
+  for (std::uint64_t seed : {3ULL, 5ULL, 7ULL}) {
+    synth_options so;
+    so.bpm = 120.0;
+    so.fps = 60.0;
+    so.start_s = 2.0;
+    so.choreography.num_phrases = 4;
+    so.choreography.seed = seed;
+    result<synth_dance> d = synthesize_dance(so);
+    ASSERT_TRUE(d) << d.error().message;
+    motion& m = d->dance;
+    const std::size_t nc = m.skeleton.num_channels();
+    std::size_t y = nc;
+    for (std::uint32_t ch = m.skeleton.channel_begin[0]; ch < m.skeleton.channel_begin[0] + m.skeleton.channel_count[0]; ++ch)
+      if (m.skeleton.channels[ch] == channel::y_position) y = ch;
+    ASSERT_LT(y, nc) << "the synthetic root has a Yposition channel";
+    for (std::size_t f = 1; f < m.num_frames; ++f) m.values[f * nc + y] = m.values[y];
+    result<rhythm_estimate> r = estimate_rhythm(m);
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_NEAR(r->bpm, 120.0, k_tempo_tolerance * 120.0) << "seed " << seed;
+    const double c0 = (r->count0_s - so.start_s) / 0.5;
+    EXPECT_LE(std::abs(c0), k_count0_beats) << "seed " << seed << ": count 0 " << c0 << " beats off";
+  }
+}
+
 // The tempo vote end to end (vote_on_tempo, docs/tempo.md "Composed dances"): a dance whose
 // legs and hips (their rotations and the root) come from a synthetic dance at 137 BPM and the rest
 // of its body from one at 110 BPM. The hips' bounce (periodicity 0.8-0.9) carries the summed
