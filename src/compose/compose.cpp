@@ -1058,7 +1058,8 @@ void move_toes(frames_buffer& b, const skeleton& sk, const body_roles& roles, co
 // and pivots, and on captures the markers' jitter): where a toe is planted in its unit and free
 // of every lock, it slides at most at its take's speed (its step on the floor from frame to
 // frame divided by the retiming's speed-up, `foot_plan::rate`), the difference taken up by the
-// leg and handed back over `release_frames` after the contact, in the air (docs/compose.md,
+// leg, kept while the toe stays planted (free or locked), and handed back over `release_frames`
+// after the contact, in the air (docs/compose.md,
 // "Contact edges eased, slides at the take's speed, a rhythm tie-breaker").
 void keep_slide_speed(frames_buffer& b, const skeleton& sk, const body_roles& roles, const foot_plan& feet,
                       std::size_t release_frames, int up) {
@@ -1082,10 +1083,12 @@ void keep_slide_speed(frames_buffer& b, const skeleton& sk, const body_roles& ro
         const Eigen::Vector3d step = on_floor(toe[2 * f + sd] - toe[2 * (f - 1) + sd], up);
         const double keep = 1.0 / std::max(1.0, feet.rate[f]);
         off = before + (keep - 1.0) * step;  // the toe's step on the floor at its take's speed
-      } else if (free_planted) {
-        off = before;  // a contact starts: whatever is being handed back stays as it is
+      } else if (feet.planted[side][f]) {
+        // A contact starts, or a lock holds the toe (lock_feet ran before): whatever is being
+        // handed back stays as it is (handed back under a lock, the held toe slid; review).
+        off = before;
       } else {
-        if (was) released = before, since = 0;
+        if (feet.planted[side][f - 1]) released = before, since = 0;
         ++since;
         off = since < release_frames
                   ? Eigen::Vector3d(released * (1.0 - smootherstep(static_cast<double>(since) /
