@@ -1190,16 +1190,21 @@ struct motion_context {
   }
 };
 
-void add_motion_parameters(motion_context& c) {
-  rhythm_estimate& e = c.e;
-  add_common_parameters(e, c.o);
-  e.parameters.emplace_back("still_displacement_height", c.o.still_displacement_height);
-  e.parameters.emplace_back("motion_envelope_rate_hz", k_motion_rate_hz);
-  e.parameters.emplace_back("toe_smooth_s", c.am.signal_options.toe_smooth_s);
-  e.parameters.emplace_back("landing_max_height_leg", c.am.signal_options.landing_max_height_leg);
+// The dance start's parameters (find_dance_start): every estimate that reads the motion's start.
+void add_dance_start_parameters(rhythm_estimate& e, const rhythm_options& o) {
+  e.parameters.emplace_back("still_displacement_height", o.still_displacement_height);
   e.parameters.emplace_back("dance_start_sustain_s", k_dance_start_sustain_s);
   e.parameters.emplace_back("dance_start_sustain_fraction", k_dance_start_sustain_fraction);
   e.parameters.emplace_back("dance_start_moving_lead_ratio", k_dance_start_moving_lead_ratio);
+}
+
+void add_motion_parameters(motion_context& c) {
+  rhythm_estimate& e = c.e;
+  add_common_parameters(e, c.o);
+  add_dance_start_parameters(e, c.o);
+  e.parameters.emplace_back("motion_envelope_rate_hz", k_motion_rate_hz);
+  e.parameters.emplace_back("toe_smooth_s", c.am.signal_options.toe_smooth_s);
+  e.parameters.emplace_back("landing_max_height_leg", c.am.signal_options.landing_max_height_leg);
   e.parameters.emplace_back("down_smooth_beats", k_down_smooth_beats);
   e.parameters.emplace_back("down_full_landings", k_down_full_landings);
   e.parameters.emplace_back("down_rephase_beats", k_down_rephase_beats);
@@ -1554,6 +1559,7 @@ result<rhythm_estimate> estimate_rhythm_combined(const analysed_motion& am, cons
   if (!am.signals) return no_signals(am);
   rhythm_estimate e;
   add_common_parameters(e, o);
+  add_dance_start_parameters(e, o);  // the motion's dance start is the estimate's
   e.parameters.emplace_back("audio_phrase_decisive", k_audio_phrase_decisive);
   e.parameters.emplace_back("tempo_agree_fraction", k_tempo_agree);
   e.parameters.emplace_back("phase_agree_s", k_phase_agree_s);
