@@ -125,7 +125,8 @@ std::array<std::vector<double>, 2> steady_landings(const feature_set& f, const c
   th.takeoff_accel_leg_per_s2 = o.landing_pattern_takeoff_accel_leg_per_s2;
   th.touchdown_height_leg = o.landing_pattern_touchdown_height_leg;
   std::array<std::vector<double>, 2> at;
-  const std::size_t K = grid.size(), b = f.first_frame;
+  if (grid.size() < 2) return at;
+  const std::size_t b = f.first_frame;
   for (int foot = 0; foot < 2; ++foot) {
     const foot_signals& ft = foot == 0 ? f.left_foot : f.right_foot;
     if (ft.speed_leg_per_s.size() != f.num_frames || f.num_frames <= b) continue;
@@ -135,10 +136,7 @@ std::array<std::vector<double>, 2> steady_landings(const feature_set& f, const c
                                               std::span(ft.accel_leg_per_s2).subspan(b, n),
                                               std::span(ft.height_leg).subspan(b, n), th, contact);
     for (std::size_t l : ev.landings) {
-      const double t = static_cast<double>(l + b) * f.frame_time_s;
-      const std::size_t k = std::min(grid.nearest_count(t), K - 1);
-      at[static_cast<std::size_t>(foot)].push_back(static_cast<double>(k) +
-                                                   (t - grid.time_s(k)) / grid.beat_s(k));
+      at[static_cast<std::size_t>(foot)].push_back(grid.count_at(static_cast<double>(l + b) * f.frame_time_s));
     }
   }
   return at;
@@ -344,12 +342,7 @@ body_cue_values compute_body_cues(const feature_set& f, const count_grid& grid, 
     int foot;
   };
   std::vector<hit> hits;
-  const auto frac_count = [&](std::size_t frame) {
-    const double t = static_cast<double>(frame) * f.frame_time_s;
-    const std::size_t k = std::min(grid.nearest_count(t), K - 1);
-    const double b = grid.beat_s(k);
-    return static_cast<double>(k) + (t - grid.time_s(k)) / b;
-  };
+  const auto frac_count = [&](std::size_t frame) { return grid.count_at(static_cast<double>(frame) * f.frame_time_s); };
   for (int foot = 0; foot < 2; ++foot)
     for (std::size_t l : (foot == 0 ? f.left_foot.landings : f.right_foot.landings))
       hits.push_back({frac_count(l), foot});

@@ -159,6 +159,14 @@ std::size_t count_grid::nearest_count(double t) const {
   return (t - times_s_[lo] < times_s_[hi] - t) ? lo : hi;
 }
 
+double count_grid::count_at(double t) const {
+  assert(times_s_.size() >= 2);
+  const auto it = std::upper_bound(times_s_.begin(), times_s_.end(), t);
+  const std::size_t k =
+      std::min(times_s_.size() - 2, it == times_s_.begin() ? 0 : static_cast<std::size_t>(it - times_s_.begin()) - 1);
+  return static_cast<double>(k) + (t - times_s_[k]) / (times_s_[k + 1] - times_s_[k]);
+}
+
 std::int64_t count_grid::snap(double t, double tolerance_beats) const {
   if (times_s_.empty()) return -1;
   const std::size_t k = nearest_count(t);

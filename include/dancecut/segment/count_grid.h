@@ -80,6 +80,10 @@ class count_grid {
 
   // The count nearest to `time_s` (ties go to the later count). Expects a non-empty grid.
   std::size_t nearest_count(double time_s) const;
+  // `time_s` as a fractional count: k + the share of count k's interval it lies into, k the count
+  // at or before it (the first or last interval extended outside the grid); increasing in
+  // `time_s` on grids of uneven beats too. Expects at least two counts.
+  double count_at(double time_s) const;
   // The count nearest to `time_s` when it lies within `tolerance_beats` local beats of it
   // (|time_s - time_s(k)| <= tolerance_beats * beat_s(k) + 1e-9), else -1.
   std::int64_t snap(double time_s, double tolerance_beats) const;

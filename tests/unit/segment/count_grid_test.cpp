@@ -64,6 +64,25 @@ TEST(count_grid, rejects_bad_tempo) {
   EXPECT_FALSE(count_grid::from_tempo(120.0, 1.0, 0.025, 100, 0));
 }
 
+// A time as a fractional count, on beats of uneven length: the share of the interval it lies in,
+// the ends extended. (Measured from the nearest count by that count's next interval, a time just
+// before a count read less than one just after the interval's middle: phases of sorted landings
+// went back on grids of uneven beats; review.)
+TEST(count_grid, count_at_is_the_share_of_the_interval_and_increases) {
+  auto g = count_grid::from_beats({0.5, 1.0, 1.4, 1.8}, 0.025, 121);
+  ASSERT_TRUE(g) << g.error().describe();
+  EXPECT_NEAR(g->count_at(0.75), 0.5, 1e-12);
+  EXPECT_NEAR(g->count_at(1.2), 1.5, 1e-12);
+  EXPECT_NEAR(g->count_at(1.0), 1.0, 1e-12);
+  EXPECT_NEAR(g->count_at(0.25), -0.5, 1e-12);  // before the first count: its interval extended
+  EXPECT_NEAR(g->count_at(2.0), 3.5, 1e-12);    // after the last: the last interval extended
+  double last = -1e9;
+  for (double t = 0.3; t < 2.0; t += 0.01) {
+    EXPECT_GT(g->count_at(t), last) << t;
+    last = g->count_at(t);
+  }
+}
+
 TEST(count_grid, from_beats_keeps_beats_inside_and_follows_a_drift) {
   auto g = count_grid::from_beats({-0.5, 0.5, 1.0, 1.6, 2.3, 50.0}, 0.025, 121);  // motion ends at 3 s
   ASSERT_TRUE(g) << g.error().describe();
