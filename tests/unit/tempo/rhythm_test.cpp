@@ -182,6 +182,17 @@ TEST(rhythm_json, carries_format_version_and_every_parameter) {
 
 // Replaces the channels of the `joints` of `m` (those the skeleton has) from frame 1 on (frame 0
 // is the T-pose) by those of `from` (the same skeleton) `lead` frames later, clamped to its end.
+// The synthetic dancer: four phrases from count 0 at 2 s.
+synth_options four_phrases_from_2s(double bpm, double fps, std::uint64_t seed) {
+  synth_options so;
+  so.bpm = bpm;
+  so.fps = fps;
+  so.start_s = 2.0;
+  so.choreography.num_phrases = 4;
+  so.choreography.seed = seed;
+  return so;
+}
+
 void replace_joints(motion& m, const motion& from, std::initializer_list<role> joints, std::size_t lead) {
   const body_roles roles = find_body_roles(m.skeleton);
   const std::size_t nc = m.skeleton.num_channels();
@@ -209,12 +220,7 @@ void replace_joints(motion& m, const motion& from, std::initializer_list<role> j
 TEST(rhythm_from_motion, beat_phase_follows_the_hips_when_the_feet_lead) {
   for (const auto& [bpm, fps, seed] : {std::tuple{105.0, 120.0, 9ULL}, std::tuple{110.0, 40.0, 3ULL},
                                        std::tuple{124.0, 60.0, 5ULL}, std::tuple{140.0, 30.0, 7ULL}}) {
-    synth_options so;
-    so.bpm = bpm;
-    so.fps = fps;
-    so.start_s = 2.0;
-    so.choreography.num_phrases = 4;
-    so.choreography.seed = seed;
+    const synth_options so = four_phrases_from_2s(bpm, fps, seed);
     result<synth_dance> d = synthesize_dance(so);
     ASSERT_TRUE(d) << d.error().message;
     motion& m = d->dance;
@@ -237,12 +243,7 @@ TEST(rhythm_from_motion, beat_phase_follows_the_hips_when_the_feet_lead) {
 // first bin instead, the synthetic dances at 120 BPM read count 0 +0.47 to +0.49 beat off.
 TEST(rhythm_from_motion, a_root_at_one_height_leaves_the_phase_to_the_feet) {
   for (std::uint64_t seed : {3ULL, 5ULL, 7ULL}) {
-    synth_options so;
-    so.bpm = 120.0;
-    so.fps = 60.0;
-    so.start_s = 2.0;
-    so.choreography.num_phrases = 4;
-    so.choreography.seed = seed;
+    const synth_options so = four_phrases_from_2s(120.0, 60.0, seed);
     result<synth_dance> d = synthesize_dance(so);
     ASSERT_TRUE(d) << d.error().message;
     motion& m = d->dance;
