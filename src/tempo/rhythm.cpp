@@ -495,6 +495,12 @@ void fill_tempo(rhythm_estimate& e, const machinery_result& r, estimate_source s
 }
 
 // Beats from count 0 on (within [count0, end]).
+// The earliest count 0 at beat period `period_s`: k_count0_early_beats before the dance start, or
+// a quarter beat before a given count 0.
+double earliest_count0_s(const std::optional<double>& known_count0_s, double dance_start_s, double period_s) {
+  return known_count0_s ? *known_count0_s - 0.25 * period_s : dance_start_s - k_count0_early_beats * period_s;
+}
+
 void set_beats(rhythm_estimate& e, const beat_track& b, double count0_min_s, double end_s, double shift_s) {
   e.beat_times_s.clear();
   e.beat_strength.clear();
@@ -1177,10 +1183,7 @@ struct motion_context {
   double period() const { return 60.0 / e.bpm; }
   // The earliest count 0 at the current tempo: k_count0_early_beats before the dance start (a
   // given count 0: a quarter beat before it). In beats of the tempo, so an octave change moves it.
-  double count0_floor() const {
-    return o.known_count0_s ? *o.known_count0_s - 0.25 * period()
-                            : a.dance_start_s - k_count0_early_beats * period();
-  }
+  double count0_floor() const { return earliest_count0_s(o.known_count0_s, a.dance_start_s, period()); }
   // The grid's beats may be moved (no count 0 given) and the tempo changed (no tempo given).
   bool may_rephase() const { return !o.known_count0_s && e.beat_times_s.size() >= 8; }
   bool may_change_octave() const { return may_rephase() && !o.known_bpm; }
@@ -1577,8 +1580,8 @@ result<rhythm_estimate> estimate_rhythm_combined(const analysed_motion& am, cons
   e.dance_start_origin = {mo.dance_start_confidence, estimate_source::motion,
                           ": body speed leaves the still lead-in"};
   const double period = 60.0 / e.bpm;
-  const double count0_min = o.known_count0_s ? *o.known_count0_s - 0.25 * period : mo.dance_start_s - k_count0_early_beats * period;
-  set_beats(e, au.machinery.beats, count0_min, am.duration_s, o.audio_offset_s);
+  set_beats(e, au.machinery.beats, earliest_count0_s(o.known_count0_s, mo.dance_start_s, period), am.duration_s,
+            o.audio_offset_s);
   if (e.beat_times_s.empty()) return make_error(error_code::value, "no audio beats fall within the capture after its lead-in");
   e.count0_origin = {mo.dance_start_confidence, estimate_source::audio,
                      " beat nearest after the motion's dance start"};
