@@ -1428,6 +1428,8 @@ void stage_octave_up(motion_context& c) {
     return;
   }
   e.notes.push_back(fmt2("tempo %.2f -> %.2f BPM: the feet step half a beat apart", e.bpm, e.bpm * 2.0));
+  // Count 0's margin in beats of the doubled tempo (as after the feet halve it).
+  c.count0_min = earliest_count0_s(c.o.known_count0_s, c.a.dance_start_s, 0.5 * p);
   regrid(e, e.beat_times_s.front(), 0.5 * p, c.count0_min, c.end_s);
   // The period came from the hits' grid at half the tempo, where half as many beats fixed it:
   // refine it on the new beat with the same comb search (+-2 %) the hits' grid had.
