@@ -976,6 +976,14 @@ constexpr role k_leg_chain[2][4] = {{role::left_hip, role::left_knee, role::left
 void move_toes(frames_buffer& b, const skeleton& sk, const body_roles& roles, const fk_plan& plan,
                const std::vector<Eigen::Vector3d>& offset);
 
+// Whether both legs' hip, knee, ankle and toe are known (what the foot passes move).
+bool has_legs(const body_roles& roles) {
+  for (const auto& c : k_leg_chain)
+    for (role r : c)
+      if (roles[r] < 0) return false;
+  return true;
+}
+
 // The world positions of both toes in every frame of `b`: toe[2 f + side] (0 left, 1 right).
 std::vector<Eigen::Vector3d> toe_positions(const frames_buffer& b, const fk_plan& plan,
                                            const body_roles& roles) {
@@ -993,10 +1001,7 @@ std::vector<Eigen::Vector3d> toe_positions(const frames_buffer& b, const fk_plan
 
 void lock_feet(frames_buffer& b, const skeleton& sk, const body_roles& roles, const foot_plan& plan_feet,
                std::size_t release_frames, int up) {
-  const auto& chain = k_leg_chain;
-  for (const auto& c : chain)
-    for (role r : c)
-      if (roles[r] < 0) return;
+  if (!has_legs(roles)) return;
   const fk_plan plan(sk);
   const std::vector<Eigen::Vector3d> toe = toe_positions(b, plan, roles);
   std::vector<Eigen::Vector3d> offset(b.num_frames * 2, Eigen::Vector3d::Zero());
@@ -1063,9 +1068,7 @@ void move_toes(frames_buffer& b, const skeleton& sk, const body_roles& roles, co
 // "Contact edges eased, slides at the take's speed, a rhythm tie-breaker").
 void keep_slide_speed(frames_buffer& b, const skeleton& sk, const body_roles& roles, const foot_plan& feet,
                       std::size_t release_frames, int up) {
-  for (const auto& c : k_leg_chain)
-    for (role r : c)
-      if (roles[r] < 0) return;
+  if (!has_legs(roles)) return;
   const fk_plan plan(sk);
   const std::vector<Eigen::Vector3d> toe = toe_positions(b, plan, roles);
   std::vector<Eigen::Vector3d> offset(b.num_frames * 2, Eigen::Vector3d::Zero());
